@@ -1,0 +1,54 @@
+# All set-up for a fresh Debian machine (run as root): system packages, the venv, the project.
+# `make setup` is idempotent: it installs only what is missing.
+
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+# SWI-Prolog for the abstract layer; the X/EGL/Mesa runtime that Drake's headless RenderEngineVtk loads.
+APT_PACKAGES := swi-prolog-nox libx11-6 libsm6 libxt6 libglib2.0-0 libgomp1 \
+                libegl1 libgl1 libopengl0 libegl-mesa0 libgl1-mesa-dri libglx-mesa0
+SCENARIO ?= models/scenarios/default.yaml
+SEED ?= 0
+OUT ?= runs/learn-seed$(SEED)
+
+.PHONY: setup test lint pytest plunit simulate learn bench clean
+
+setup: $(VENV)/.installed
+
+.apt-stamp:
+	@missing=""; for p in $(APT_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  echo "apt-get install:$$missing"; \
+	  apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $$missing; \
+	fi
+	@touch $@
+
+$(VENV)/.installed: pyproject.toml .apt-stamp
+	@[ -x $(BIN)/python ] || $(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install -q --upgrade pip
+	$(BIN)/pip install -q -e '.[dev]'
+	@touch $@
+
+lint: setup
+	$(BIN)/ruff check diagrams systems tests
+
+plunit: setup
+	@for t in prolog/*.plt; do [ -e "$$t" ] || continue; \
+	  echo "plunit $$t"; swipl -q -g 'run_tests' -t halt "$$t" || exit 1; done
+
+pytest: setup
+	$(BIN)/pytest -q
+
+test: lint plunit pytest
+
+simulate: setup
+	$(BIN)/tooluse simulate --scenario $(SCENARIO) --duration 2 --snapshot runs/simulate
+
+learn: setup
+	$(BIN)/tooluse simulate --scenario $(SCENARIO) --duration 5 --snapshot $(OUT)
+
+bench: setup
+	$(BIN)/tooluse bench --scenario $(SCENARIO)
+
+clean:
+	rm -rf runs .pytest_cache .ruff_cache
