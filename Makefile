@@ -30,7 +30,7 @@ $(VENV)/.installed: pyproject.toml .apt-stamp
 	@touch $@
 
 lint: setup
-	$(BIN)/ruff check diagrams systems tests
+	$(BIN)/ruff check diagrams systems tests models
 
 plunit: setup
 	@for t in prolog/*.plt; do [ -e "$$t" ] || continue; \

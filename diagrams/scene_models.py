@@ -1,0 +1,110 @@
+"""SDFormat models of the table, the tube, the cube and the tools, generated from the scenario's parameters.
+
+Each object is one body made of boxes. The table is rigid; everything that moves is a compliant hydroelastic
+body so that flat faces rest and slide on patches, not on single points.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from diagrams.scenario import Cube, Table, ToolShape, Tube, tool_parts
+
+# Contact properties: hydroelastic modulus (Pa), Hunt-Crossley dissipation (s/m), Coulomb friction.
+COMPLIANT_MODULUS = 5.0e6
+DISSIPATION = 5.0
+FRICTION_OBJECTS = 0.4
+TABLE_SIZE_Z = 0.70
+
+
+@dataclass(frozen=True)
+class BoxPart:
+    name: str
+    size: tuple[float, float, float]
+    center: tuple[float, float, float]
+    color: tuple[float, ...]
+
+
+def _fmt(values) -> str:
+    return " ".join(f"{v:.9g}" for v in values)
+
+
+def _box_xml(part: BoxPart, compliant: bool, friction: float) -> str:
+    hydro = (f"<drake:compliant_hydroelastic/><drake:hydroelastic_modulus>{COMPLIANT_MODULUS:g}"
+             f"</drake:hydroelastic_modulus>" if compliant else "<drake:rigid_hydroelastic/>")
+    pose = f"<pose>{_fmt(part.center)} 0 0 0</pose>"
+    geometry = f"<geometry><box><size>{_fmt(part.size)}</size></box></geometry>"
+    return (f"<visual name='{part.name}_visual'>{pose}{geometry}"
+            f"<material><diffuse>{_fmt(part.color)}</diffuse></material></visual>"
+            f"<collision name='{part.name}'>{pose}{geometry}<drake:proximity_properties>{hydro}"
+            f"<drake:hunt_crossley_dissipation>{DISSIPATION:g}</drake:hunt_crossley_dissipation>"
+            f"<drake:mu_dynamic>{friction:g}</drake:mu_dynamic><drake:mu_static>{friction:g}</drake:mu_static>"
+            f"</drake:proximity_properties></collision>")
+
+
+def _inertia_xml(mass: float, parts: list[BoxPart]) -> str:
+    """Mass spread over the boxes by volume; the inertia is about the body origin's axes through the COM."""
+    volumes = [p.size[0] * p.size[1] * p.size[2] for p in parts]
+    total = sum(volumes)
+    com = [sum(v * p.center[i] for v, p in zip(volumes, parts, strict=True)) / total for i in range(3)]
+    ixx = iyy = izz = ixy = ixz = iyz = 0.0
+    for v, p in zip(volumes, parts, strict=True):
+        m = mass * v / total
+        a, b, c = p.size
+        dx, dy, dz = (p.center[i] - com[i] for i in range(3))
+        ixx += m * ((b * b + c * c) / 12 + dy * dy + dz * dz)
+        iyy += m * ((a * a + c * c) / 12 + dx * dx + dz * dz)
+        izz += m * ((a * a + b * b) / 12 + dx * dx + dy * dy)
+        ixy -= m * dx * dy
+        ixz -= m * dx * dz
+        iyz -= m * dy * dz
+    return (f"<inertial><pose>{_fmt(com)} 0 0 0</pose><mass>{mass:.9g}</mass><inertia>"
+            f"<ixx>{ixx:.9g}</ixx><ixy>{ixy:.9g}</ixy><ixz>{ixz:.9g}</ixz>"
+            f"<iyy>{iyy:.9g}</iyy><iyz>{iyz:.9g}</iyz><izz>{izz:.9g}</izz></inertia></inertial>")
+
+
+def _model_sdf(name: str, parts: list[BoxPart], mass: float | None, compliant: bool, friction: float) -> str:
+    inertial = _inertia_xml(mass, parts) if mass is not None else ""
+    boxes = "".join(_box_xml(p, compliant, friction) for p in parts)
+    return (f"<?xml version='1.0'?><sdf version='1.9' xmlns:drake='http://drake.mit.edu'>"
+            f"<model name='{name}'><link name='{name}'>{inertial}{boxes}</link></model></sdf>")
+
+
+def table_sdf(table: Table) -> str:
+    """The table slab; its body origin is at the centre of its top face."""
+    size = (table.x_max - table.x_min, table.y_max - table.y_min, TABLE_SIZE_Z)
+    part = BoxPart("top", size, (0.0, 0.0, -TABLE_SIZE_Z / 2), tuple(table.color))
+    return _model_sdf("table", [part], None, compliant=False, friction=FRICTION_OBJECTS)
+
+
+def tube_parts(tube: Tube) -> list[BoxPart]:
+    """The tube in its body frame: origin on the table at the middle of the mouth, x into the tube."""
+    t, h, f = tube.wall_thickness, tube.wall_height, tube.floor_thickness
+    length, width = tube.inner_length, tube.inner_width
+    outer_length, outer_width = length + t, width + 2 * t
+    wall, floor = tuple(tube.wall_color), tuple(tube.floor_color)
+    return [
+        BoxPart("floor", (outer_length, outer_width, f), (outer_length / 2, 0.0, f / 2), floor),
+        BoxPart("wall_left", (outer_length, t, h), (outer_length / 2, width / 2 + t / 2, f + h / 2), wall),
+        BoxPart("wall_right", (outer_length, t, h), (outer_length / 2, -width / 2 - t / 2, f + h / 2), wall),
+        BoxPart("wall_back", (t, width, h), (length + t / 2, 0.0, f + h / 2), wall),
+    ]
+
+
+def tube_sdf(tube: Tube) -> str:
+    return _model_sdf("tube", tube_parts(tube), tube.mass, compliant=True, friction=FRICTION_OBJECTS)
+
+
+def cube_sdf(cube: Cube) -> str:
+    """The cube; its body origin is its centre."""
+    part = BoxPart("cube", (cube.size,) * 3, (0.0, 0.0, 0.0), tuple(cube.color))
+    return _model_sdf("cube", [part], cube.mass, compliant=True, friction=FRICTION_OBJECTS)
+
+
+def tool_sdf(name: str, shape: ToolShape, color: list[float]) -> str:
+    """A tool; its body origin is the centre of its handle's bottom face, x along the handle."""
+    thickness = shape.thickness
+    parts = [BoxPart(part_name, (x1 - x0, y1 - y0, thickness), ((x0 + x1) / 2, (y0 + y1) / 2, thickness / 2),
+                     tuple(color))
+             for part_name, (x0, y0, x1, y1) in tool_parts(shape)]
+    return _model_sdf(name, parts, shape.mass, compliant=True, friction=FRICTION_OBJECTS)

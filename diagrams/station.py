@@ -1,0 +1,210 @@
+"""The Baxter station: plant, scene graph, cameras and drivers, built in a straight line from a Scenario.
+
+Exported ports (Drake naming):
+  inputs   right_arm.desired_state   [q(7), v(7)] of the right arm, rad and rad/s
+           gripper.position_command  [opening] metres between the fingers (0 = closed; at most 0.041666)
+  outputs  baxter.state              Baxter's joint state [q(16), v(16)]: right arm, left arm, two fingers
+           plant.state               the whole plant's state (robot and every free object)
+           body_poses                every body's pose X_WB
+           wrist_camera.rgb_image    ImageRgba8U from the right hand camera
+           global_camera.rgb_image   ImageRgba8U from the camera above the table
+           contact_results           the plant's contact results
+The arms are driven by the plant's own PD-controlled actuators with gravity compensation fed forward; the left
+arm holds the scenario's tucked posture. Rendered images are computed only when a downstream system asks.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.geometry import (
+    ClippingRange,
+    ColorRenderCamera,
+    DepthRange,
+    DepthRenderCamera,
+    LightParameter,
+    MakeRenderEngineVtk,
+    Meshcat,
+    MeshcatVisualizer,
+    MeshcatVisualizerParams,
+    RenderCameraCore,
+    RenderEngineVtkParams,
+    Role,
+)
+from pydrake.math import RigidTransform, RollPitchYaw
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant
+from pydrake.multibody.tree import JointActuatorIndex, PdControllerGains
+from pydrake.systems.framework import BasicVector, Diagram, DiagramBuilder, LeafSystem
+from pydrake.systems.sensors import CameraInfo, RgbdSensor
+
+from diagrams import scene_models
+from diagrams.scenario import MODELS_DIR, PACKAGE_NAME, Camera, Scenario, cube_center
+
+RENDERER = "vtk"
+RIGHT_ARM_JOINTS = [f"right_{j}" for j in ("s0", "s1", "e0", "e1", "w0", "w1", "w2")]
+LEFT_ARM_JOINTS = [f"left_{j}" for j in ("s0", "s1", "e0", "e1", "w0", "w1", "w2")]
+FINGER_JOINTS = ["r_gripper_l_finger_joint", "r_gripper_r_finger_joint"]
+BAXTER_JOINTS = RIGHT_ARM_JOINTS + LEFT_ARM_JOINTS + FINGER_JOINTS
+
+
+def add_baxter(plant: MultibodyPlant):
+    parser = Parser(plant)
+    parser.package_map().Add(PACKAGE_NAME, str(MODELS_DIR))
+    (baxter,) = parser.AddModels(url=f"package://{PACKAGE_NAME}/baxter/baxter.urdf")
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base", baxter))
+    return baxter
+
+
+def add_scene_objects(plant: MultibodyPlant, scenario: Scenario) -> None:
+    """The table (welded) and the tube, the cube and the tools (free bodies resting on it)."""
+    parser = Parser(plant)
+    table, tube, cube = scenario.table, scenario.tube, scenario.cube
+    (table_model,) = parser.AddModelsFromString(scene_models.table_sdf(table), "sdf")
+    X_WTable = RigidTransform([(table.x_min + table.x_max) / 2, (table.y_min + table.y_max) / 2, table.top_z])
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("table", table_model), X_WTable)
+
+    parser.AddModelsFromString(scene_models.tube_sdf(tube), "sdf")
+    X_WTube = RigidTransform([tube.mouth_x, tube.center_y, table.top_z])
+    plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName("tube"), X_WTube)
+
+    parser.AddModelsFromString(scene_models.cube_sdf(cube), "sdf")
+    x, y = cube_center(tube, cube)
+    z = table.top_z + tube.floor_thickness + cube.size / 2
+    plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName("cube"), RigidTransform([x, y, z]))
+
+    for placement in scenario.tools:
+        shape = scenario.shapes[placement.name]
+        parser.AddModelsFromString(scene_models.tool_sdf(placement.name, shape, placement.color), "sdf")
+        plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName(placement.name),
+                                     RigidTransform([placement.x, placement.y, table.top_z]))
+
+
+def set_pd_gains(plant: MultibodyPlant, scenario: Scenario) -> None:
+    c = scenario.controller
+    gains = dict(zip(RIGHT_ARM_JOINTS, zip(c.arm_kp, c.arm_kd, strict=True), strict=True))
+    gains.update(zip(LEFT_ARM_JOINTS, zip(c.arm_kp, c.arm_kd, strict=True), strict=True))
+    gains.update({j: (c.finger_kp, c.finger_kd) for j in FINGER_JOINTS})
+    for i in range(plant.num_actuators()):
+        actuator = plant.get_joint_actuator(JointActuatorIndex(i))
+        kp, kd = gains[actuator.joint().name()]
+        actuator.set_controller_gains(PdControllerGains(p=kp, d=kd))
+
+
+class BaxterCommand(LeafSystem):
+    """Assembles the desired state of Baxter's PD actuators (in actuator order) from the right arm's desired
+    state, the gripper opening, and the left arm's fixed tucked posture."""
+
+    def __init__(self, plant: MultibodyPlant, baxter, left_posture):
+        super().__init__()
+        self._right = self.DeclareVectorInputPort("right_arm.desired_state", 14)
+        self._gripper = self.DeclareVectorInputPort("gripper.position_command", 1)
+        names = [plant.get_joint_actuator(i).joint().name() for i in plant.GetJointActuatorIndices(baxter)]
+        self._right_rows = [names.index(j) for j in RIGHT_ARM_JOINTS]
+        self._left_rows = [names.index(j) for j in LEFT_ARM_JOINTS]
+        self._finger_rows = [names.index(j) for j in FINGER_JOINTS]
+        self._left_posture = np.asarray(left_posture, dtype=float)
+        self._nu = len(names)
+        self.DeclareVectorOutputPort("desired_state", 2 * self._nu, self._calc)
+
+    def _calc(self, context, output: BasicVector) -> None:
+        right = self._right.Eval(context)
+        opening = float(np.clip(self._gripper.Eval(context)[0], 0.0, 2 * 0.020833))
+        q, v = np.zeros(self._nu), np.zeros(self._nu)
+        q[self._right_rows], v[self._right_rows] = right[:7], right[7:]
+        q[self._left_rows] = self._left_posture
+        q[self._finger_rows] = [opening / 2, -opening / 2]
+        output.SetFromVector(np.concatenate([q, v]))
+
+
+class GravityCompensation(LeafSystem):
+    """Feeds forward the torques that hold Baxter's joints against gravity at the measured configuration."""
+
+    def __init__(self, plant: MultibodyPlant, baxter):
+        super().__init__()
+        self._plant = plant
+        self._plant_context = plant.CreateDefaultContext()
+        self._state = self.DeclareVectorInputPort("plant_state", plant.num_multibody_states())
+        self._dofs = [plant.get_joint_actuator(i).joint().velocity_start()
+                      for i in plant.GetJointActuatorIndices(baxter)]
+        self.DeclareVectorOutputPort("actuation", len(self._dofs), self._calc)
+
+    def _calc(self, context, output: BasicVector) -> None:
+        self._plant.SetPositionsAndVelocities(self._plant_context, self._state.Eval(context))
+        tau_g = self._plant.CalcGravityGeneralizedForces(self._plant_context)
+        output.SetFromVector(-tau_g[self._dofs])
+
+
+def make_renderer_params(scenario: Scenario) -> RenderEngineVtkParams:
+    light = scenario.light
+    return RenderEngineVtkParams(
+        default_clear_color=[0.55, 0.57, 0.60],
+        lights=[
+            LightParameter(type="directional", frame="world", direction=[0.0, 0.0, -1.0],
+                           intensity=light.intensity * (1.0 - light.fill)),
+            LightParameter(type="directional", frame="camera", direction=[0.0, 0.0, 1.0],
+                           intensity=light.intensity * light.fill),
+        ])
+
+
+def make_rgbd_sensor(camera: Camera, parent_id, X_PC: RigidTransform, name: str) -> RgbdSensor:
+    cx, cy = camera.center()
+    info = CameraInfo(camera.width, camera.height, camera.fx, camera.fy, cx, cy)
+    core = RenderCameraCore(RENDERER, info, ClippingRange(camera.near, camera.far), RigidTransform())
+    sensor = RgbdSensor(parent_id, X_PC, ColorRenderCamera(core, False),
+                        DepthRenderCamera(core, DepthRange(camera.near * 1.01, camera.far * 0.99)))
+    sensor.set_name(name)
+    return sensor
+
+
+def global_camera_pose(camera: Camera) -> RigidTransform:
+    """X_WC of the global camera."""
+    return RigidTransform(RollPitchYaw(np.radians(camera.rpy_deg)), camera.xyz)
+
+
+def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlant(scenario.plant_config, builder)
+    baxter = add_baxter(plant)
+    add_scene_objects(plant, scenario)
+    set_pd_gains(plant, scenario)
+    plant.Finalize()
+    q0 = dict(zip(RIGHT_ARM_JOINTS, scenario.right_arm_posture, strict=True))
+    q0.update(zip(LEFT_ARM_JOINTS, scenario.left_arm_posture, strict=True))
+    q0.update(zip(FINGER_JOINTS, [scenario.gripper_opening / 2, -scenario.gripper_opening / 2], strict=True))
+    for joint_name, q in q0.items():
+        plant.GetJointByName(joint_name).set_default_positions([q])
+
+    command = builder.AddNamedSystem("baxter_command", BaxterCommand(plant, baxter, scenario.left_arm_posture))
+    builder.Connect(command.get_output_port(), plant.get_desired_state_input_port(baxter))
+    gravity = builder.AddNamedSystem("gravity_compensation", GravityCompensation(plant, baxter))
+    builder.Connect(plant.get_state_output_port(), gravity.get_input_port())
+    builder.Connect(gravity.get_output_port(), plant.get_actuation_input_port(baxter))
+
+    scene_graph.AddRenderer(RENDERER, MakeRenderEngineVtk(make_renderer_params(scenario)))
+    hand_camera = plant.GetFrameByName("right_hand_camera")
+    hand_body = hand_camera.body()
+    wrist = builder.AddSystem(make_rgbd_sensor(
+        scenario.wrist_camera, plant.GetBodyFrameIdOrThrow(hand_body.index()),
+        hand_camera.GetFixedPoseInBodyFrame(), "wrist_camera"))
+    glob = builder.AddSystem(make_rgbd_sensor(
+        scenario.global_camera, scene_graph.world_frame_id(), global_camera_pose(scenario.global_camera),
+        "global_camera"))
+    for sensor in (wrist, glob):
+        builder.Connect(scene_graph.get_query_output_port(), sensor.query_object_input_port())
+
+    builder.ExportInput(command.GetInputPort("right_arm.desired_state"), "right_arm.desired_state")
+    builder.ExportInput(command.GetInputPort("gripper.position_command"), "gripper.position_command")
+    builder.ExportOutput(plant.get_state_output_port(baxter), "baxter.state")
+    builder.ExportOutput(plant.get_state_output_port(), "plant.state")
+    builder.ExportOutput(plant.get_body_poses_output_port(), "body_poses")
+    builder.ExportOutput(plant.get_contact_results_output_port(), "contact_results")
+    builder.ExportOutput(wrist.color_image_output_port(), "wrist_camera.rgb_image")
+    builder.ExportOutput(glob.color_image_output_port(), "global_camera.rgb_image")
+    builder.ExportOutput(scene_graph.get_query_output_port(), "query_object")
+
+    if meshcat is not None:
+        MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat,
+                                       MeshcatVisualizerParams(role=Role.kIllustration, prefix="illustration"))
+    diagram = builder.Build()
+    diagram.set_name("station")
+    return diagram
