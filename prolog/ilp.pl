@@ -1,0 +1,771 @@
+/*  ilp.pl -- the ILP core of tool use learning (Wicaksono & Sammut, section 5, Algorithm 2).
+
+    The robot learns tool_pose(Handle, Hook, Cube, Tube) by trial and error. The hypothesis is a
+    version space bounded by h_s, the most specific clause (initially the demonstration's
+    preconditions), and h_g, the most general one (initially `true`). A success generalises h_s by a
+    typed, constrained least general generalisation (LGG); a failure specialises h_g by
+    negative-based reduction: h_g gains literals of h_s that the failed trial lacked. Tools are
+    ranked by that version space: a candidate must satisfy all of h_g and as much of h_s as it can.
+
+    REPRESENTATION
+    A clause, hypothesis or example alike, is the term
+
+        clause(Head, Body, Types)
+
+    - Head is the literal tool_pose(Handle, Hook, Cube, Tube) (any predicate works: nothing here
+      knows a literal's name).
+    - Body is a list of literals. Its order counts: it is the order of the demonstration's
+      preconditions, the order a clause is printed in, and the tie-break order of the reduction.
+    - Types is the clause's typing, a list of Term-Type pairs. An example lists its objects, e.g.
+      [tool_1_handle-handle, tool_1_hook_1-hook, cube-cube, tube-tube, tool_1-tool]. A term the
+      typing does not list is an attribute value (left, back, deep, ...) of type `value`; a typing
+      may give attributes a kind, as `left-value(side)`, which both restricts their pairing in the
+      LGG and names the variables that generalise them (Side). A hypothesis lists every one of its
+      variables and every typed constant it kept. The typing rides inside the clause so that a
+      variable keeps its type through copying.
+    An example is a ground clause: its head holds the trial's objects and its body the literals
+    true before the tool action about them. Arguments are constants or variables; a compound
+    argument is treated as one opaque constant.
+
+    h_g is a list of literals that is a sub-list of h_s's body: the SAME terms, sharing h_s's
+    variables ("variable alignment"); [] means `true`. hg_clause/3 makes it a clause. Because h_g
+    shares variables with h_s, keep the two in one term (the version_space/4 below does) when you
+    store or send them.
+
+    DESIGN
+    - Objects are never named in a hypothesis: in the LGG every pair of object terms becomes a
+      variable even when the two are the same constant (the head's pairs first, so the head reads
+      tool_pose(Handle, Hook, Cube, Tube)), and the same pair is always the same variable, which is
+      how a relation shared by the examples survives as a shared variable. Identical attribute
+      values stay constants, differing ones become a variable. So lgg(E, E) is E with its objects
+      made variables, which is the initial h_s.
+    - Typed: only literals of the same predicate and arity are paired, and a pair of literals is
+      dropped when two of their paired terms differ in type.
+    - Constrained: the LGG keeps only literals linked to the head (a literal is linked when it
+      shares a variable with the head or with a linked literal); a literal such as
+      gripping(Tool), whose objects the head does not reach, is dropped, as is a ground literal.
+      The result is then reduced under typed theta-subsumption with the head fixed: while some
+      literal L has a substitution theta that maps the body into the body without L, the body is
+      replaced by its image under theta (a subset, still linked). This removes duplicates and
+      literals made redundant by more specific ones (touching(Hook, Cube, X) beside
+      touching(Hook, Cube, back)); the result is the unique reduced form. Literals are tried from
+      the last to the first, so a duplicate keeps its first place.
+    - h_g follows h_s: each h_s literal remembers which literals of the old h_s it generalises
+      (a literal folded away by the reduction hands its origins to its image). After a
+      generalisation, h_g is the new h_s literals that generalise old h_g literals; an h_g literal
+      whose generalisation was dropped is dropped too. The followed h_g may accept a negative
+      again, so update_version_space/4 re-runs the reduction after every success.
+    - Negative-based reduction is greedy set cover: repeatedly add the h_s literal that rejects
+      the most still-accepted negatives while h_g still accepts every positive; ties go to the
+      earliest literal in h_s. When no single literal rejects any of them (their variables
+      interact, e.g. in_tube_side(Cube, Tube, Side) and attached_side(Handle, Hook, Side)), the
+      unit is a component of h_s: literals linked through variables other than the head's,
+      tried in h_s order. Then a pruning pass, from the last literal to the first, drops every
+      literal h_g can lose without accepting a negative it rejected. The result is irredundant
+      (no literal can go) but, greedy, not necessarily of minimum size. A negative that h_s itself
+      covers cannot be rejected and is left accepted.
+    - Coverage is typed theta-subsumption with the head bound first. count_covered/3 is exact: the
+      largest number of h_s literals matched under ONE consistent substitution of the non-head
+      variables, by exhaustive search that branches only on literals sharing unbound variables
+      with later ones (the others are counted independently).
+    - Everything is deterministic: lists keep their given order, ties are broken by position or
+      by the standard order of terms, and no result depends on hashing or variable addresses.
+*/
+
+:- module(ilp,
+          [ lgg/3,                      % +Clause1, +Clause2, -Lgg
+            initial_hs/2,               % +Demonstration, -Hs
+            generalise/5,               % +Hs, +Hg, +Positive, -NewHs, -NewHg
+            specialise_hg/5,            % +Hs, +Hg, +Negatives, +Positives, -NewHg
+            hg_clause/3,                % +Hs, +Hg, -HgClause
+            covers/2,                   % +Clause, +Example
+            count_covered/3,            % +Hs, +Example, -N
+            rank_tools/4,               % +Hs, +Hg, +Candidates, -Ranked
+            init_version_space/2,       % +Demonstration, -VersionSpace
+            update_version_space/4,     % +VersionSpace0, +Outcome, +Example, -VersionSpace
+            portray_hypothesis/2,       % +Stream, +Clause
+            hypothesis_variable_names/2 % +Clause, -Bindings
+          ]).
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(pairs)).
+:- use_module(library(ordsets)).
+:- use_module(library(occurs)).
+
+                 /*******************************
+                 *            TYPES             *
+                 *******************************/
+
+%   type_of(+Term, +Types, -Type): Type is Term's type in the typing Types; a term the typing
+%   does not list is an untyped attribute value, of type `value`.
+type_of(Term, Types, Type) :-
+    (   member(T-Ty, Types),
+        T == Term
+    ->  Type = Ty
+    ;   Type = value
+    ).
+
+%   object_type(+Type): Type is the type of an object (cube, tube, tool, handle, hook, ...), not of
+%   an attribute value.
+object_type(Type) :-
+    Type \== value,
+    Type \= value(_).
+
+%   typed_variables(+Types, -VarTypes): VarTypes are the pairs of Types whose term is a variable.
+typed_variables([], []).
+typed_variables([T-Ty|Types], VarTypes) :-
+    (   var(T)
+    ->  VarTypes = [T-Ty|VarTypes1]
+    ;   VarTypes = VarTypes1
+    ),
+    typed_variables(Types, VarTypes1).
+
+%   well_typed(+VarTypes, +Types): every variable of VarTypes that is bound is bound to a term of
+%   its type in the typing Types.
+well_typed([], _).
+well_typed([V-Ty|VarTypes], Types) :-
+    (   var(V)
+    ->  true
+    ;   type_of(V, Types, Ty)
+    ),
+    well_typed(VarTypes, Types).
+
+%   restrict_types(+Terms, +Types0, -Types): Types types the Terms: each variable, and each
+%   constant that Types0 gives a type other than `value`.
+restrict_types([], _, []).
+restrict_types([T|Ts], Types0, Types) :-
+    type_of(T, Types0, Ty),
+    (   ( var(T) ; Ty \== value )
+    ->  Types = [T-Ty|Types1]
+    ;   Types = Types1
+    ),
+    restrict_types(Ts, Types0, Types1).
+
+                 /*******************************
+                 *        LIST UTILITIES        *
+                 *******************************/
+
+%   eq_member(+X, +List): X is identical (==) to an element of List.
+eq_member(X, [Y|Ys]) :-
+    (   X == Y
+    ->  true
+    ;   eq_member(X, Ys)
+    ).
+
+%   shares_variable(+Vars1, +Vars2): some variable is in both lists.
+shares_variable(Vars1, Vars2) :-
+    member(V, Vars1),
+    eq_member(V, Vars2),
+    !.
+
+%   numbered(+List, +I0, -Pairs): Pairs is List with each element keyed by its position, from I0.
+numbered([], _, []).
+numbered([X|Xs], I, [I-X|Pairs]) :-
+    I1 is I + 1,
+    numbered(Xs, I1, Pairs).
+
+%   clause_terms(+Head, +Body, -Terms): Terms are the distinct (==) arguments of Head and of the
+%   literals of Body, in order of first occurrence.
+clause_terms(Head, Body, Terms) :-
+    maplist(literal_args, [Head|Body], ArgLists),
+    append(ArgLists, Args),
+    list_to_set(Args, Terms).
+
+%   literal_args(+Literal, -Args): Args are Literal's arguments.
+literal_args(Literal, Args) :-
+    Literal =.. [_|Args].
+
+%   list_conj(+Literals, -Conjunction): Conjunction is the non-empty list Literals as a ','/2 term.
+list_conj([L], L) :- !.
+list_conj([L|Ls], (L, C)) :-
+    list_conj(Ls, C).
+
+                 /*******************************
+                 *             LGG              *
+                 *******************************/
+
+%!  lgg(+Clause1, +Clause2, -Lgg) is semidet.
+%
+%   Lgg is the typed, constrained, reduced least general generalisation of Clause1 and Clause2
+%   (see DESIGN). Fails when the heads differ in predicate or in the types of their arguments.
+lgg(Clause1, Clause2, Lgg) :-
+    lgg_tracked(Clause1, Clause2, Lgg, _).
+
+%!  initial_hs(+Demonstration, -Hs) is semidet.
+%
+%   Hs is the first h_s: the demonstration's preconditions with its objects made variables,
+%   linked and reduced, i.e. the LGG of the demonstration with itself.
+initial_hs(Demonstration, Hs) :-
+    lgg(Demonstration, Demonstration, Hs).
+
+%   lgg_tracked(+Clause1, +Clause2, -Lgg, -Origins): as lgg/3; Origins holds, for each body
+%   literal of Lgg in order, the ordset of positions of the Clause1 body literals it generalises.
+lgg_tracked(clause(H1, B1, T1), clause(H2, B2, T2), clause(H, B, T), Origins) :-
+    lgg_literal(H1, H2, T1-T2, [], S0, H),
+    numbered(B1, 1, IB1),
+    lgg_body(IB1, B2, T1-T2, S0, S, Tagged0),
+    table_types(S, Types0),
+    linked_literals(H, Tagged0, Tagged1),
+    reduce(H, Tagged1, Types0, Tagged),
+    pairs_keys_values(Tagged, Origins, B),
+    clause_terms(H, B, Terms),
+    restrict_types(Terms, Types0, T).
+
+%   lgg_body(+IndexedBody1, +Body2, +Typings, +S0, -S, -Tagged): Tagged are the LGGs [I]-L of
+%   every pair of a literal of Body1 (at position I) and a literal of Body2 that generalise, in
+%   that order; S0/S is the table of generalised term pairs (see lgg_term/6).
+lgg_body([], _, _, S, S, []).
+lgg_body([I-L1|IB1], B2, Typings, S0, S, Tagged) :-
+    lgg_partners(B2, I, L1, Typings, S0, S1, Tagged, Tagged1),
+    lgg_body(IB1, B2, Typings, S1, S, Tagged1).
+
+%   lgg_partners(+Body2, +I, +L1, +Typings, +S0, -S, -Tagged, ?Tail): Tagged, ending in Tail, are
+%   the LGGs [I]-L of L1 with each literal of Body2 it generalises with.
+lgg_partners([], _, _, _, S, S, Tagged, Tagged).
+lgg_partners([L2|B2], I, L1, Typings, S0, S, Tagged0, Tagged) :-
+    (   lgg_literal(L1, L2, Typings, S0, S1, L)
+    ->  Tagged0 = [[I]-L|Tagged1]
+    ;   S1 = S0,
+        Tagged0 = Tagged1
+    ),
+    lgg_partners(B2, I, L1, Typings, S1, S, Tagged1, Tagged).
+
+%   lgg_literal(+L1, +L2, +Typings, +S0, -S, -L): L is the LGG of literals L1 and L2, which have
+%   the same predicate and arity and pairwise equal argument types; fails otherwise.
+lgg_literal(L1, L2, Typings, S0, S, L) :-
+    L1 =.. [P|As1],
+    L2 =.. [P|As2],
+    same_length(As1, As2),
+    foldl(lgg_arg(Typings), As1, As2, Gs, S0, S),
+    L =.. [P|Gs].
+
+%   lgg_arg(+Typings, +A, +B, -G, +S0, -S): G generalises argument A with argument B (foldl form).
+lgg_arg(Typings, A, B, G, S0, S) :-
+    lgg_term(A, B, Typings, S0, S, G).
+
+%   lgg_term(+A, +B, +T1-T2, +S0, -S, -G): G generalises term A (typed by T1) with term B (typed
+%   by T2). S0/S is the table of pairs m(A, B, G, Type) seen so far: a pair seen before gets its
+%   old G, so the same pair is always the same variable. Fails when A and B differ in type.
+lgg_term(A, B, T1-T2, S0, S, G) :-
+    (   member(m(A0, B0, G0, _), S0),
+        A0 == A,
+        B0 == B
+    ->  G = G0,
+        S = S0
+    ;   type_of(A, T1, Type),
+        type_of(B, T2, Type),
+        generalised_term(A, B, Type, G),
+        S = [m(A, B, G, Type)|S0]
+    ).
+
+%   generalised_term(+A, +B, +Type, -G): G is A when A and B are the same attribute value;
+%   otherwise (objects, or different terms) G is left a fresh variable.
+generalised_term(A, B, Type, G) :-
+    (   A == B,
+        \+ object_type(Type)
+    ->  G = A
+    ;   true
+    ).
+
+%   table_types(+S, -Types): Types types every generalised term of the table S.
+table_types([], []).
+table_types([m(_, _, G, Type)|S], [G-Type|Types]) :-
+    table_types(S, Types).
+
+                 /*******************************
+                 *          REDUCTION           *
+                 *******************************/
+
+%   linked_literals(+Head, +Tagged0, -Tagged): Tagged are the literals O-L of Tagged0 linked to
+%   Head: L shares a variable with Head or with a linked literal.
+linked_literals(Head, Tagged0, Tagged) :-
+    term_variables(Head, HeadVars),
+    pairs_values(Tagged0, Literals),
+    maplist(term_variables, Literals, VarLists),
+    reachable_variables(VarLists, HeadVars, Linked),
+    include(tagged_mentions(Linked), Tagged0, Tagged).
+
+%   tagged_mentions(+Vars, +O-L): literal L has a variable of Vars.
+tagged_mentions(Vars, _-L) :-
+    term_variables(L, LVars),
+    shares_variable(LVars, Vars).
+
+%   reachable_variables(+VarLists, +Vars0, -Vars): Vars are Vars0 and every variable reachable
+%   from them through the variable lists (one per literal) that share a variable.
+reachable_variables(VarLists, Vars0, Vars) :-
+    (   member(LVars, VarLists),
+        shares_variable(LVars, Vars0),
+        member(V, LVars),
+        \+ eq_member(V, Vars0)
+    ->  reachable_variables(VarLists, [V|Vars0], Vars)
+    ;   Vars = Vars0
+    ).
+
+%   reduce(+Head, +Tagged0, +Types, -Tagged): Tagged is the body Tagged0 (a list of O-L) reduced
+%   under typed theta-subsumption with Head fixed (see DESIGN).
+reduce(Head, Tagged0, Types, Tagged) :-
+    length(Tagged0, N),
+    (   between(1, N, J),
+        K is N + 1 - J,
+        fold_literal(Head, Tagged0, Types, K, Tagged1)
+    ->  reduce(Head, Tagged1, Types, Tagged)
+    ;   Tagged = Tagged0
+    ).
+
+%   fold_literal(+Head, +Tagged0, +Types, +K, -Tagged): the K-th literal of Tagged0 is redundant:
+%   a substitution theta maps the whole body into the body without it; Tagged is the image of
+%   the body under theta, each kept literal carrying the origins of all literals mapped onto it.
+fold_literal(Head, Tagged0, Types, K, Tagged) :-
+    nth1(K, Tagged0, _, Rest),
+    pairs_values(Tagged0, Body),
+    pairs_values(Rest, RestBody),
+    once(theta_map(clause(Head, Body, Types), clause(Head, RestBody, Types), Map)),
+    pairs_keys(Tagged0, Origins),
+    image(Rest, 1, Map, Origins, Tagged).
+
+%   image(+Rest, +J, +Map, +Origins, -Tagged): Tagged are the literals of Rest (positions from J)
+%   that Map hits, each with the union of the Origins of the positions Map sends to it.
+image([], _, _, _, []).
+image([_-L|Rest], J, Map, Origins, Tagged) :-
+    preimage_origins(Map, J, Origins, Os),
+    (   Os == []
+    ->  Tagged = Tagged1
+    ;   Tagged = [Os-L|Tagged1]
+    ),
+    J1 is J + 1,
+    image(Rest, J1, Map, Origins, Tagged1).
+
+%   preimage_origins(+Map, +J, +Origins, -Os): Os is the union of the origins of every position
+%   I with I-J in Map.
+preimage_origins([], _, _, []).
+preimage_origins([I-J0|Map], J, Origins, Os) :-
+    preimage_origins(Map, J, Origins, Os1),
+    (   J0 == J
+    ->  nth1(I, Origins, O),
+        ord_union(O, Os1, Os)
+    ;   Os = Os1
+    ).
+
+                 /*******************************
+                 *          COVERAGE            *
+                 *******************************/
+
+%   bind_head(+General, +Specific, -GeneralBody, -SpecificBody, -VarTypes, -SpecificTypes):
+%   GeneralBody is a copy of General's body whose head has been bound, well typed, to Specific's
+%   head; SpecificBody/SpecificTypes are a copy of Specific's body/typing with its variables
+%   frozen to constants, so that matching cannot bind them; VarTypes types the copy's variables.
+bind_head(clause(HG, BG, TG), clause(HS, BS, TS), BP, BT, VarTypes, TT) :-
+    copy_term(HG-BG-TG, HP-BP-TP),
+    copy_term(HS-BS-TS, HT-BT-TT),
+    numbervars(HT-BT-TT, 0, _),
+    typed_variables(TP, VarTypes),
+    HP = HT,
+    well_typed(VarTypes, TT).
+
+%   theta_map(+General, +Specific, -Map): General theta-subsumes Specific by a well-typed
+%   substitution that maps General's head onto Specific's; Map pairs each position of General's
+%   body with the position of the Specific literal it maps to. Nondeterministic.
+theta_map(General, Specific, Map) :-
+    bind_head(General, Specific, BP, BT, VarTypes, TT),
+    numbered(BP, 1, IP),
+    numbered(BT, 1, IT),
+    match_literals(IP, IT, VarTypes, TT, Map).
+
+%   match_literals(+Pattern, +Target, +VarTypes, +Types, -Map): each literal I-L of Pattern
+%   unifies with a literal J-T of the ground Target, keeping the variables well typed; Map holds
+%   the pairs I-J.
+match_literals([], _, _, _, []).
+match_literals([I-L|Pattern], Target, VarTypes, Types, [I-J|Map]) :-
+    member(J-L, Target),
+    well_typed(VarTypes, Types),
+    match_literals(Pattern, Target, VarTypes, Types, Map).
+
+%!  covers(+Clause, +Example) is semidet.
+%
+%   Clause theta-subsumes Example: with Clause's head bound to Example's head, a well-typed
+%   substitution of the remaining variables maps every body literal of Clause into Example's body.
+covers(Clause, Example) :-
+    once(theta_map(Clause, Example, _)).
+
+%!  hg_clause(+Hs, +Hg, -HgClause) is det.
+%
+%   HgClause is h_g as a clause: h_s's head and typing with body Hg.
+hg_clause(clause(Head, _, Types), Hg, clause(Head, Hg, Types)).
+
+%!  count_covered(+Hs, +Example, -N) is semidet.
+%
+%   N is the largest number of h_s's body literals that the ground Example satisfies under one
+%   well-typed substitution, with the head bound first. Fails when the heads do not bind.
+count_covered(clause(Head, Body, Types), Example, N) :-
+    maplist(flagged(may), Body, Flagged),
+    best_score(clause(Head, Flagged, Types), Example, N).
+
+%   flagged(+Flag, +L, -Flag-L): L marked optional (may) or mandatory (must) for best_score/3.
+flagged(Flag, L, Flag-L).
+
+%   best_score(+FlaggedClause, +Example, -N): N is the largest number of the clause's flagged
+%   literals matched in Example under one substitution that matches every `must` literal; fails
+%   when there is none.
+best_score(FlaggedClause, Example, N) :-
+    bind_head(FlaggedClause, Example, Flagged, Target, VarTypes, Types),
+    best_match(Flagged, Target, VarTypes, Types, N).
+
+%   best_match(+Flagged, +Target, +VarTypes, +Types, -N): N is the largest number of literals of
+%   Flagged matched into Target by one well-typed extension of the current bindings, every
+%   `must` literal among them. A literal sharing no unbound variable with the later ones is
+%   counted on its own; otherwise both its matches and (if optional) its omission are searched.
+best_match([], _, _, _, 0).
+best_match([F-L|Flagged], Target, VarTypes, Types, N) :-
+    term_variables(L, LVars),
+    term_variables(Flagged, LaterVars),
+    (   \+ shares_variable(LVars, LaterVars)
+    ->  (   \+ \+ match_literal(L, Target, VarTypes, Types)
+        ->  Hit = 1
+        ;   F == may,
+            Hit = 0
+        ),
+        best_match(Flagged, Target, VarTypes, Types, N0),
+        N is N0 + Hit
+    ;   findall(N1, matched_score(L, Flagged, Target, VarTypes, Types, N1), Matched),
+        findall(N2, skipped_score(F, Flagged, Target, VarTypes, Types, N2), Skipped),
+        append(Matched, Skipped, Ns),
+        max_list(Ns, N)
+    ).
+
+%   matched_score(+L, +Flagged, +Target, +VarTypes, +Types, -N): N is 1 + the best score of
+%   Flagged after matching L one way (one solution per way).
+matched_score(L, Flagged, Target, VarTypes, Types, N) :-
+    match_literal(L, Target, VarTypes, Types),
+    best_match(Flagged, Target, VarTypes, Types, N0),
+    N is N0 + 1.
+
+%   skipped_score(+F, +Flagged, +Target, +VarTypes, +Types, -N): L is optional (F = may) and N is
+%   the best score of Flagged without it.
+skipped_score(may, Flagged, Target, VarTypes, Types, N) :-
+    best_match(Flagged, Target, VarTypes, Types, N).
+
+%   match_literal(+L, +Target, +VarTypes, +Types): L unifies with a literal of the ground list
+%   Target, keeping the variables well typed. Nondeterministic.
+match_literal(L, Target, VarTypes, Types) :-
+    member(L, Target),
+    well_typed(VarTypes, Types).
+
+                 /*******************************
+                 *        TOOL RANKING          *
+                 *******************************/
+
+%!  rank_tools(+Hs, +Hg, +Candidates, -Ranked) is det.
+%
+%   Ranked are the Candidates (ground examples, one per tool and hook) that satisfy all of h_g,
+%   as Score-Candidate, Score being the number of h_s literals they satisfy along with h_g under
+%   one substitution; best first, ties by the standard order of the candidate's head (its tool
+%   and hook ids), then by input order. Candidates failing h_g are left out.
+rank_tools(Hs, Hg, Candidates, Ranked) :-
+    Hs = clause(Head, Body, Types),
+    hg_positions(Hg, Body, Positions),
+    numbered(Body, 1, IBody),
+    maplist(position_flag(Positions), IBody, Flagged),
+    numbered(Candidates, 1, ICandidates),
+    foldl(rank_key(clause(Head, Flagged, Types)), ICandidates, Keyed, []),
+    keysort(Keyed, Sorted),
+    pairs_values(Sorted, Ranked).
+
+%   position_flag(+Positions, +I-L, -Flag-L): L is mandatory when its position I is one of h_g's.
+position_flag(Positions, I-L, Flag-L) :-
+    (   ord_memberchk(I, Positions)
+    ->  Flag = must
+    ;   Flag = may
+    ).
+
+%   rank_key(+FlaggedHs, +I-Candidate, -Keyed, ?Tail): Keyed, ending in Tail, holds the sort key
+%   k(-Score, Head, I) of Candidate with Score-Candidate, when Candidate satisfies h_g.
+rank_key(FlaggedHs, I-Candidate, Keyed, Tail) :-
+    (   best_score(FlaggedHs, Candidate, Score)
+    ->  Candidate = clause(Head, _, _),
+        NegScore is -Score,
+        Keyed = [k(NegScore, Head, I)-(Score-Candidate)|Tail]
+    ;   Keyed = Tail
+    ).
+
+                 /*******************************
+                 *  NEGATIVE-BASED REDUCTION    *
+                 *******************************/
+
+%!  specialise_hg(+Hs, +Hg, +Negatives, +Positives, -NewHg) is det.
+%
+%   NewHg is Hg specialised with literals of h_s so that it rejects every negative example that
+%   h_s rejects while accepting every positive, then pruned to be irredundant (see DESIGN).
+%   Hg must be a sub-list of Hs's body (the same terms); NewHg is one too, in h_s's order.
+specialise_hg(Hs, Hg, Negatives, Positives, NewHg) :-
+    Hs = clause(_, Body, _),
+    hg_positions(Hg, Body, Ps0),
+    grow_hg(Hs, Ps0, Negatives, Positives, Ps1),
+    prune_hg(Hs, Ps1, Negatives, Ps),
+    positions_literals(Ps, Body, NewHg).
+
+%   hg_positions(+Hg, +Body, -Positions): Positions is the ordset of the positions in Body of the
+%   literals of Hg; throws a domain error when a literal of Hg is not (==) in Body.
+hg_positions(Hg, Body, Positions) :-
+    numbered(Body, 1, IBody),
+    maplist(literal_position(IBody, Hg), Hg, Ps),
+    sort(Ps, Positions).
+
+%   literal_position(+IBody, +Hg, +L, -P): P is the first position of L in the indexed body IBody.
+literal_position(IBody, Hg, L, P) :-
+    (   member(P-L0, IBody),
+        L0 == L
+    ->  true
+    ;   domain_error(hg_sublist_of_hs_body, Hg)
+    ).
+
+%   positions_literals(+Positions, +Body, -Literals): Literals are Body's literals at Positions.
+positions_literals(Positions, Body, Literals) :-
+    maplist(body_literal(Body), Positions, Literals).
+
+%   body_literal(+Body, +P, -L): L is the P-th literal of Body.
+body_literal(Body, P, L) :-
+    nth1(P, Body, L).
+
+%   accepts(+Hs, +Positions, +Example): h_g made of Hs's literals at Positions covers Example.
+accepts(Hs, Positions, Example) :-
+    Hs = clause(_, Body, _),
+    positions_literals(Positions, Body, Hg),
+    hg_clause(Hs, Hg, HgClause),
+    covers(HgClause, Example).
+
+%   rejected_count(+Hs, +Positions, +Examples, -N): N of Examples are rejected by that h_g.
+rejected_count(Hs, Positions, Examples, N) :-
+    exclude(accepts(Hs, Positions), Examples, Rejected),
+    length(Rejected, N).
+
+%   grow_hg(+Hs, +Ps0, +Negatives, +Positives, -Ps): Ps extends the h_g positions Ps0, one best
+%   step at a time, until no accepted negative can be rejected.
+grow_hg(Hs, Ps0, Negatives, Positives, Ps) :-
+    include(accepts(Hs, Ps0), Negatives, Accepted),
+    (   Accepted \== [],
+        best_step(Hs, Ps0, Accepted, Positives, Step)
+    ->  ord_union(Ps0, Step, Ps1),
+        grow_hg(Hs, Ps1, Negatives, Positives, Ps)
+    ;   Ps = Ps0
+    ).
+
+%   best_step(+Hs, +Ps0, +Accepted, +Positives, -Step): Step is the set of h_s positions to add
+%   to h_g: the single literal rejecting most of the Accepted negatives or, when no single one
+%   rejects any, the best component; fails when neither rejects one.
+best_step(Hs, Ps0, Accepted, Positives, Step) :-
+    single_steps(Hs, Ps0, Singles),
+    component_steps(Hs, Ps0, Components),
+    (   best_of(Singles, Hs, Ps0, Accepted, Positives, Step)
+    ->  true
+    ;   best_of(Components, Hs, Ps0, Accepted, Positives, Step)
+    ).
+
+%   single_steps(+Hs, +Ps0, -Steps): Steps are [P] for each h_s position P not in Ps0, in order.
+single_steps(clause(_, Body, _), Ps0, Steps) :-
+    length(Body, N),
+    numlist(1, N, All),
+    ord_subtract(All, Ps0, Free),
+    maplist(singleton_set, Free, Steps).
+
+%   singleton_set(+P, -Set): Set is [P].
+singleton_set(P, [P]).
+
+%   component_steps(+Hs, +Ps0, -Steps): Steps are the components of Hs's body (positions of
+%   literals linked through non-head variables) less Ps0, those with two or more positions left,
+%   in order of their first position.
+component_steps(clause(Head, Body, _), Ps0, Steps) :-
+    term_variables(Head, HeadVars),
+    maplist(non_head_variables(HeadVars), Body, VarLists),
+    numbered(VarLists, 1, IVarLists),
+    maplist(component(VarLists, IVarLists), IVarLists, Components0),
+    sort(Components0, Components),
+    maplist(ord_subtract_from(Ps0), Components, Left),
+    include(two_or_more, Left, Steps).
+
+%   non_head_variables(+HeadVars, +L, -Vars): Vars are L's variables that are not in HeadVars.
+non_head_variables(HeadVars, L, Vars) :-
+    term_variables(L, LVars),
+    exclude(in_vars(HeadVars), LVars, Vars).
+
+%   in_vars(+Vars, +V): V is one of Vars.
+in_vars(Vars, V) :-
+    eq_member(V, Vars).
+
+%   component(+VarLists, +IVarLists, +I-Vars, -Component): Component is the ordset of I and the
+%   positions of the literals sharing a non-head variable reachable from Vars, the non-head
+%   variables of the literal at I.
+component(VarLists, IVarLists, I-Vars, Component) :-
+    reachable_variables(VarLists, Vars, Reached),
+    include(shares_reached(Reached), IVarLists, Members),
+    pairs_keys(Members, Positions),
+    sort([I|Positions], Component).
+
+%   shares_reached(+Reached, +P-LVars): the literal at P has one of the Reached variables.
+shares_reached(Reached, _-LVars) :-
+    shares_variable(LVars, Reached).
+
+%   ord_subtract_from(+Remove, +Set, -Left): Left is Set without the elements of Remove.
+ord_subtract_from(Remove, Set, Left) :-
+    ord_subtract(Set, Remove, Left).
+
+%   two_or_more(+List): List has at least two elements.
+two_or_more([_, _|_]).
+
+%   best_of(+Steps, +Hs, +Ps0, +Accepted, +Positives, -Best): Best is the first of the Steps that
+%   keeps every positive accepted and rejects the most Accepted negatives, at least one.
+best_of(Steps, Hs, Ps0, Accepted, Positives, Best) :-
+    foldl(scored_step(Hs, Ps0, Accepted, Positives), Steps, Scored, []),
+    pairs_keys(Scored, Gains),
+    max_list(Gains, Max),
+    Max > 0,
+    memberchk(Max-Best, Scored).
+
+%   scored_step(+Hs, +Ps0, +Accepted, +Positives, +Step, -Scored, ?Tail): Scored, ending in Tail,
+%   holds Gain-Step when h_g with Step still accepts every positive, Gain being the number of
+%   Accepted negatives it then rejects.
+scored_step(Hs, Ps0, Accepted, Positives, Step, Scored, Tail) :-
+    ord_union(Ps0, Step, Ps1),
+    (   forall(member(P, Positives), accepts(Hs, Ps1, P))
+    ->  rejected_count(Hs, Ps1, Accepted, Gain),
+        Scored = [Gain-Step|Tail]
+    ;   Scored = Tail
+    ).
+
+%   prune_hg(+Hs, +Ps0, +Negatives, -Ps): Ps is Ps0 less every position, tried from the last to
+%   the first, whose removal would let h_g accept a negative it rejects.
+prune_hg(Hs, Ps0, Negatives, Ps) :-
+    rejected_count(Hs, Ps0, Negatives, R),
+    reverse(Ps0, Candidates),
+    foldl(prune_position(Hs, Negatives, R), Candidates, Ps0, Ps).
+
+%   prune_position(+Hs, +Negatives, +R, +P, +Ps0, -Ps): Ps is Ps0 without P if h_g without it
+%   still rejects R of the Negatives, else Ps0.
+prune_position(Hs, Negatives, R, P, Ps0, Ps) :-
+    ord_del_element(Ps0, P, Ps1),
+    (   rejected_count(Hs, Ps1, Negatives, R)
+    ->  Ps = Ps1
+    ;   Ps = Ps0
+    ).
+
+                 /*******************************
+                 *        GENERALISATION        *
+                 *******************************/
+
+%!  generalise(+Hs, +Hg, +Positive, -NewHs, -NewHg) is semidet.
+%
+%   NewHs is the LGG of h_s with the positive example; NewHg is h_g following it: the literals of
+%   NewHs that generalise literals of Hg (a sub-list of Hs's body), in NewHs's order. Fails when
+%   the heads do not generalise.
+generalise(Hs, Hg, Positive, NewHs, NewHg) :-
+    Hs = clause(_, Body, _),
+    hg_positions(Hg, Body, Positions),
+    lgg_tracked(Hs, Positive, NewHs, Origins),
+    NewHs = clause(_, NewBody, _),
+    pairs_keys_values(Tagged, Origins, NewBody),
+    include(origin_in(Positions), Tagged, Followers),
+    pairs_values(Followers, NewHg).
+
+%   origin_in(+Positions, +Origins-L): L generalises a literal at one of Positions.
+origin_in(Positions, Origins-_) :-
+    ord_intersect(Origins, Positions).
+
+                 /*******************************
+                 *        VERSION SPACE         *
+                 *******************************/
+
+%!  init_version_space(+Demonstration, -VersionSpace) is semidet.
+%
+%   VersionSpace is version_space(Hs, Hg, Positives, Negatives) before any trial: h_s from the
+%   demonstration, h_g = [] (true), the demonstration the only positive, no negatives.
+init_version_space(Demonstration, version_space(Hs, [], [Demonstration], [])) :-
+    initial_hs(Demonstration, Hs).
+
+%!  update_version_space(+VersionSpace0, +Outcome, +Example, -VersionSpace) is semidet.
+%
+%   VersionSpace is VersionSpace0 refined by a trial's Example with Outcome `positive` (h_s
+%   generalised, h_g following, then re-specialised against all negatives) or `negative` (h_g
+%   specialised); the example is appended to its list (Algorithm 2, lines 10-18).
+update_version_space(version_space(Hs0, Hg0, Pos0, Neg), positive, Example,
+                     version_space(Hs, Hg, Pos, Neg)) :-
+    append(Pos0, [Example], Pos),
+    generalise(Hs0, Hg0, Example, Hs, Hg1),
+    specialise_hg(Hs, Hg1, Neg, Pos, Hg).
+update_version_space(version_space(Hs, Hg0, Pos, Neg0), negative, Example,
+                     version_space(Hs, Hg, Pos, Neg)) :-
+    append(Neg0, [Example], Neg),
+    specialise_hg(Hs, Hg0, Neg, Pos, Hg).
+
+                 /*******************************
+                 *          PRINTING            *
+                 *******************************/
+
+%!  portray_hypothesis(+Stream, +Clause) is det.
+%
+%   Writes Clause to Stream as a Prolog clause, `Head :- Body.` (or `Head.` for an empty body),
+%   with the variable names of hypothesis_variable_names/2.
+portray_hypothesis(Stream, Clause) :-
+    Clause = clause(Head, Body, _),
+    hypothesis_variable_names(Clause, Bindings),
+    clause_term(Head, Body, Term),
+    portray_clause(Stream, Term, [variable_names(Bindings)]).
+
+%   clause_term(+Head, +Body, -Term): Term is the Prolog clause with Head and the literal list Body.
+clause_term(Head, [], Head) :- !.
+clause_term(Head, Body, (Head :- Conj)) :-
+    list_conj(Body, Conj).
+
+%!  hypothesis_variable_names(+Clause, -Bindings) is det.
+%
+%   Bindings are Name=Var for Clause's variables in order of first occurrence (head first): Name
+%   comes from the variable's type (handle -> Handle, value(side) -> Side, free_space ->
+%   FreeSpace, untyped -> Value), numbered from 2 when taken (Hook, Hook2), and begins with `_`
+%   when the variable occurs only once, so that the printed clause loads without warnings.
+hypothesis_variable_names(clause(Head, Body, Types), Bindings) :-
+    term_variables(Head-Body, Vars),
+    foldl(variable_name(Head-Body, Types), Vars, Bindings, [], _).
+
+%   variable_name(+Term, +Types, +V, -Name=V, +Used0, -Used): Name is V's name, unique in Used0.
+variable_name(Term, Types, V, Name=V, Used0, [Unique|Used0]) :-
+    type_of(V, Types, Type),
+    type_word(Type, Word),
+    camel_case(Word, Base),
+    unique_name(Base, Used0, 1, Unique),
+    occurrences_of_var(V, Term, Count),
+    (   Count =:= 1
+    ->  atom_concat('_', Unique, Name)
+    ;   Name = Unique
+    ).
+
+%   type_word(+Type, -Word): Word names variables of Type: the kind of an attribute value(Kind),
+%   else the type itself.
+type_word(value(Kind), Kind) :- !.
+type_word(Type, Type).
+
+%   camel_case(+Word, -Name): Name is Word's `_`-separated parts, each capitalised, joined.
+camel_case(Word, Name) :-
+    atomic_list_concat(Parts, '_', Word),
+    maplist(capitalise, Parts, Caps),
+    atomic_list_concat(Caps, Name).
+
+%   capitalise(+Part, -Cap): Cap is Part with its first letter in upper case.
+capitalise(Part, Cap) :-
+    (   sub_atom(Part, 0, 1, _, First)
+    ->  upcase_atom(First, Up),
+        sub_atom(Part, 1, _, 0, Tail),
+        atom_concat(Up, Tail, Cap)
+    ;   Cap = Part
+    ).
+
+%   unique_name(+Base, +Used, +N, -Name): Name is Base (N = 1) or Base followed by the first
+%   number from 2 that makes it not in Used.
+unique_name(Base, Used, N, Name) :-
+    (   N =:= 1
+    ->  Candidate = Base
+    ;   atom_concat(Base, N, Candidate)
+    ),
+    (   memberchk(Candidate, Used)
+    ->  N1 is N + 1,
+        unique_name(Base, Used, N1, Name)
+    ;   Name = Candidate
+    ).
