@@ -1,0 +1,145 @@
+/*  The constraint solver: the primitive goal of position_tool (section 4.3, Fig. 2a).
+
+    The placement literals of the tool-pose hypothesis and the action's constraints become linear
+    constraints, in library(clpr), on the translation (Dx, Dy) of the held tool in W. They are posted
+    one literal at a time: the action's physical limits first (the tube's walls), then the placement
+    literals. A literal whose constraints cannot hold together with those already posted, or that has
+    no numeric form, is left out and reported ("the unsolved constraints are ignored"). Each of Dx and
+    Dy is then set to the middle of the interval the kept constraints leave it (the bound, if only one
+    side is bounded; 0, if neither is), the choice with the most room on either side.
+
+    Numeric forms, with every part's box moved by (Dx, Dy):
+      touching(Part, Cube, back)   the part's front face on the cube's back face (x), the two
+                                   overlapping across (y) by at least the tolerance; likewise for the
+                                   front, left and right faces;
+      inside(Part, Tube)           the part between the side walls, its back end past the mouth and
+                                   not beyond the back wall;
+      between_walls(Tool, Tube)    the whole tool between the side walls (y);
+      before_back_wall(Tool, Tube) the whole tool in front of the back wall (x);
+      beside(Handle, Cube, Tube)   the handle on the open side of the cube (the side away from the
+                                   wall the cube is against), not across it.
+*/
+:- module(solver, [
+    position_goal/2,
+    solve_placement/2
+]).
+
+:- use_module(library(apply)).
+:- use_module(library(lists)).
+:- use_module(library(clpr)).
+:- use_module(world).
+:- use_module(actions).
+
+%!  position_goal(+Action, -Pose) is det.
+%   Pose is the primitive goal of Action, position_tool(Tool, Hook, Cube, Tube), in the current world:
+%       pose(Dx, Dy, Dropped)   move the held tool by (Dx, Dy) metres in W; Dropped lists the
+%                               constraint literals that were left out;
+%       no_pose(Why)            nothing to move to: Why is preconditions_false (the action's
+%                               preconditions do not hold in the world) or dropped(Literals), when
+%                               not one constraint could be kept.
+%   An error names an argument of Action that is not an object of the world.
+position_goal(Action, Pose) :-
+    must_be_position_action(Action),
+    forall(arg(_, Action, Id), must_be_known_object(Id)),
+    action(Action, Pre, Placement, _, Constraints),
+    (   holds_all(Pre)
+    ->  append(Constraints, Placement, Literals),
+        solve_placement(Literals, Pose)
+    ;   Pose = no_pose(preconditions_false)
+    ).
+
+must_be_position_action(Action) :-
+    (   nonvar(Action), Action = position_tool(_, _, _, _), ground(Action)
+    ->  true
+    ;   domain_error(position_tool_action, Action)
+    ).
+
+must_be_known_object(Id) :-
+    (   known_object(Id)
+    ->  true
+    ;   existence_error(object, Id)
+    ).
+
+% holds_all(Literals): the literals hold in the world, under one binding.
+holds_all([]).
+holds_all([Literal|Literals]) :-
+    world:Literal,
+    holds_all(Literals).
+
+%!  solve_placement(+Literals, -Pose) is det.
+%   Pose is pose(Dx, Dy, Dropped) or no_pose(dropped(Literals)), as for position_goal/2, for the
+%   constraint literals Literals, posted in their order, on the current world's boxes.
+solve_placement(Literals, Pose) :-
+    post_literals(Literals, Dx, Dy, Kept, Dropped),
+    (   Kept == []
+    ->  Pose = no_pose(dropped(Dropped))
+    ;   settle(Dx),
+        settle(Dy),
+        Pose = pose(Dx, Dy, Dropped)
+    ).
+
+% post_literals(Literals, Dx, Dy, Kept, Dropped): posts each literal whose constraints are consistent
+% with those posted before it; the others are Dropped.
+post_literals([], _, _, [], []).
+post_literals([Literal|Literals], Dx, Dy, Kept, Dropped) :-
+    (   constraints_of(Literal, Dx, Dy, Constraints),
+        post_all(Constraints)
+    ->  Kept = [Literal|Kept1], Dropped = Dropped1
+    ;   Kept = Kept1, Dropped = [Literal|Dropped1]
+    ),
+    post_literals(Literals, Dx, Dy, Kept1, Dropped1).
+
+post_all([]).
+post_all([Constraint|Constraints]) :-
+    { Constraint },
+    post_all(Constraints).
+
+% settle(V): fixes V at the middle of its feasible interval (see the module comment).
+settle(V) :-
+    (   inf(V, Low)
+    ->  (   sup(V, High) -> Value is (Low + High) / 2 ; Value = Low )
+    ;   (   sup(V, High) -> Value = High ; Value = 0.0 )
+    ),
+    { V = Value }.
+
+% moved(Id, Dx, Dy, Box): Box is Id's box translated by (Dx, Dy), as clpr expressions.
+moved(Id, Dx, Dy, box(X0 + Dx, Y0 + Dy, X1 + Dx, Y1 + Dy)) :-
+    box(Id, X0, Y0, X1, Y1).
+
+% constraints_of(Literal, Dx, Dy, Constraints): the linear constraints that make Literal hold once
+% the held tool is moved by (Dx, Dy). Fails for a literal with no numeric form.
+constraints_of(touching(Part, Cube, Face), Dx, Dy, Constraints) :-
+    moved(Part, Dx, Dy, PartBox),
+    box(Cube, CX0, CY0, CX1, CY1),
+    tolerance(T),
+    face_constraints(Face, PartBox, box(CX0, CY0, CX1, CY1), T, Constraints).
+constraints_of(inside(Part, Tube), Dx, Dy, [PY0 >= FY0, PY1 =< FY1, PX1 >= FX0 + T, PX1 =< FX1]) :-
+    moved(Part, Dx, Dy, box(_, PY0, PX1, PY1)),
+    free_space(Tube, FX0, FY0, FX1, FY1),
+    tolerance(T).
+constraints_of(between_walls(Tool, Tube), Dx, Dy, [Y0 >= FY0, Y1 =< FY1]) :-
+    moved(Tool, Dx, Dy, box(_, Y0, _, Y1)),
+    free_space(Tube, _, FY0, _, FY1).
+constraints_of(before_back_wall(Tool, Tube), Dx, Dy, [X1 =< FX1]) :-
+    moved(Tool, Dx, Dy, box(_, _, X1, _)),
+    free_space(Tube, _, _, FX1, _).
+constraints_of(beside(Handle, Cube, Tube), Dx, Dy, [Constraint]) :-
+    in_tube_side(Cube, Tube, Side),
+    moved(Handle, Dx, Dy, box(_, HY0, _, HY1)),
+    box(Cube, _, CY0, _, CY1),
+    beside_constraint(Side, HY0, HY1, CY0, CY1, Constraint).
+
+% face_constraints(Face, PartBox, CubeBox, Tolerance, Constraints): the part against the cube's Face.
+face_constraints(back, box(PX0, PY0, _, PY1), box(_, CY0, CX1, CY1), T,
+                 [PX0 = CX1, PY0 =< CY1 - T, PY1 >= CY0 + T]).
+face_constraints(front, box(_, PY0, PX1, PY1), box(CX0, CY0, _, CY1), T,
+                 [PX1 = CX0, PY0 =< CY1 - T, PY1 >= CY0 + T]).
+face_constraints(left, box(PX0, PY0, PX1, _), box(CX0, _, CX1, CY1), T,
+                 [PY0 = CY1, PX0 =< CX1 - T, PX1 >= CX0 + T]).
+face_constraints(right, box(PX0, _, PX1, PY1), box(CX0, CY0, CX1, _), T,
+                 [PY1 = CY0, PX0 =< CX1 - T, PX1 >= CX0 + T]).
+
+% beside_constraint(CubeSide, HY0, HY1, CY0, CY1, Constraint): the handle across from a cube against
+% the left wall lies to its right, and to its left if the cube is against the right wall.
+beside_constraint(left, _, HY1, CY0, _, HY1 =< CY0).
+beside_constraint(right, HY0, _, _, CY1, HY0 >= CY1).
