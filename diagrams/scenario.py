@@ -9,9 +9,10 @@ field and the value, before anything is built.
 
 import dataclasses as dc
 import math
+import typing
 from pathlib import Path
 
-from pydrake.common.yaml import yaml_load_typed
+from pydrake.common.yaml import yaml_load_data, yaml_load_typed
 from pydrake.multibody.plant import MultibodyPlantConfig
 
 MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
@@ -41,7 +42,7 @@ class ToolShape:
     handle_width: float = 0.02
     thickness: float = 0.015
     hooks: list[Hook] = dc.field(default_factory=list)
-    mass: float = 0.15
+    mass: float = 0.08
 
 
 @dc.dataclass
@@ -153,7 +154,7 @@ class Controller:
 class Scenario:
     seed: int = 0
     plant_config: MultibodyPlantConfig = dc.field(default_factory=lambda: MultibodyPlantConfig(
-        time_step=0.002, discrete_contact_approximation="sap", contact_model="point"))
+        time_step=0.002, discrete_contact_approximation="sap", contact_model="hydroelastic_with_fallback"))
     table: Table = dc.field(default_factory=Table)
     tube: Tube = dc.field(default_factory=Tube)
     cube: Cube = dc.field(default_factory=Cube)
@@ -204,15 +205,64 @@ def load_scenario(filename: str | Path, overrides: dict | None = None) -> Scenar
 
 
 def _yaml_load(path: Path, schema):
+    """Checks the raw YAML against the schema first, so that a wrong key or value is reported by its field
+    path (for example `cube.depth`), then lets Drake's yaml_load_typed build the dataclass."""
+    try:
+        raw = yaml_load_data(path.read_text())
+    except RuntimeError as error:
+        raise ScenarioError(f"{path}: not valid YAML: {str(error).splitlines()[0]}") from None
+    if raw is None:
+        raw = {}
+    _check_yaml_value(raw, schema, "", path)
     try:
         return yaml_load_typed(filename=str(path), schema=schema)
-    except (RuntimeError, ValueError, TypeError) as error:
-        raise ScenarioError(f"{path}: {_first_line(error)}") from None
+    except (RuntimeError, ValueError, TypeError, AssertionError) as error:
+        raise ScenarioError(f"{path}: {str(error).strip().splitlines()[0]}") from None
 
 
-def _first_line(error: Exception) -> str:
-    text = str(error).strip()
-    return text.splitlines()[0] if text else type(error).__name__
+def _schema_fields(schema) -> dict | None:
+    if dc.is_dataclass(schema):
+        return {f.name: f.type for f in dc.fields(schema)}
+    if hasattr(schema, "__fields__"):  # a pydrake-bound struct such as MultibodyPlantConfig
+        return {f.name: f.type for f in schema.__fields__}
+    return None
+
+
+def _check_yaml_value(value, schema, field: str, path: Path) -> None:
+    where = field or "the top level"
+    fields = _schema_fields(schema)
+    if fields is not None:
+        if not isinstance(value, dict):
+            raise ScenarioError(f"{path}: {where} must be a mapping of fields, got {value!r}")
+        for key, item in value.items():
+            if key not in fields or key == "shapes":
+                known = sorted(k for k in fields if k != "shapes")
+                raise ScenarioError(f"{path}: unknown field {_join(field, key)!r} (known fields: {known})")
+            _check_yaml_value(item, fields[key], _join(field, key), path)
+        return
+    origin, args = typing.get_origin(schema), typing.get_args(schema)
+    if origin is list:
+        if not isinstance(value, list):
+            raise ScenarioError(f"{path}: {where} must be a list, got {value!r}")
+        for index, item in enumerate(value):
+            _check_yaml_value(item, args[0], f"{field}[{index}]", path)
+    elif origin is dict:
+        if not isinstance(value, dict):
+            raise ScenarioError(f"{path}: {where} must be a mapping, got {value!r}")
+        for key, item in value.items():
+            _check_yaml_value(item, args[1], _join(field, str(key)), path)
+    elif schema is float and not (isinstance(value, int | float) and not isinstance(value, bool)):
+        raise ScenarioError(f"{path}: {where} must be a number, got {value!r}")
+    elif schema is int and not (isinstance(value, int) and not isinstance(value, bool)):
+        raise ScenarioError(f"{path}: {where} must be an integer, got {value!r}")
+    elif schema is bool and not isinstance(value, bool):
+        raise ScenarioError(f"{path}: {where} must be true or false, got {value!r}")
+    elif schema is str and not isinstance(value, str):
+        raise ScenarioError(f"{path}: {where} must be a string, got {value!r}")
+
+
+def _join(field: str, key: str) -> str:
+    return f"{field}.{key}" if field else key
 
 
 def _resolve_tool_shapes(scenario: Scenario, base: Path) -> dict[str, ToolShape]:

@@ -3,7 +3,8 @@
 Exported ports (Drake naming):
   inputs   right_arm.desired_state   [q(7), v(7)] of the right arm, rad and rad/s
            gripper.position_command  [opening] metres between the fingers (0 = closed; at most 0.041666)
-  outputs  baxter.state              Baxter's joint state [q(16), v(16)]: right arm, left arm, two fingers
+  outputs  baxter.state              Baxter's joint state [q(16), v(16)]: right arm, two fingers, left arm
+                                     (systems.baxter_names.BAXTER_JOINTS)
            plant.state               the whole plant's state (robot and every free object)
            body_poses                every body's pose X_WB
            wrist_camera.rgb_image    ImageRgba8U from the right hand camera
@@ -39,12 +40,9 @@ from pydrake.systems.sensors import CameraInfo, RgbdSensor
 
 from diagrams import scene_models
 from diagrams.scenario import MODELS_DIR, PACKAGE_NAME, Camera, Scenario, cube_center
+from systems.baxter_names import FINGER_JOINTS, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS, WRIST_CAMERA_FRAME
 
 RENDERER = "vtk"
-RIGHT_ARM_JOINTS = [f"right_{j}" for j in ("s0", "s1", "e0", "e1", "w0", "w1", "w2")]
-LEFT_ARM_JOINTS = [f"left_{j}" for j in ("s0", "s1", "e0", "e1", "w0", "w1", "w2")]
-FINGER_JOINTS = ["r_gripper_l_finger_joint", "r_gripper_r_finger_joint"]
-BAXTER_JOINTS = RIGHT_ARM_JOINTS + LEFT_ARM_JOINTS + FINGER_JOINTS
 
 
 def add_baxter(plant: MultibodyPlant):
@@ -181,7 +179,7 @@ def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     builder.Connect(gravity.get_output_port(), plant.get_actuation_input_port(baxter))
 
     scene_graph.AddRenderer(RENDERER, MakeRenderEngineVtk(make_renderer_params(scenario)))
-    hand_camera = plant.GetFrameByName("right_hand_camera")
+    hand_camera = plant.GetFrameByName(WRIST_CAMERA_FRAME)
     hand_body = hand_camera.body()
     wrist = builder.AddSystem(make_rgbd_sensor(
         scenario.wrist_camera, plant.GetBodyFrameIdOrThrow(hand_body.index()),

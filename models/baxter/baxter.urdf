@@ -930,7 +930,7 @@
       </geometry>
       <drake:proximity_properties>
         <drake:compliant_hydroelastic />
-        <drake:hydroelastic_modulus value="5e+06" />
+        <drake:hydroelastic_modulus value="1e+06" />
         <drake:hunt_crossley_dissipation value="5" />
         <drake:mu_dynamic value="1" />
         <drake:mu_static value="1" />
@@ -952,7 +952,7 @@
       </geometry>
       <drake:proximity_properties>
         <drake:compliant_hydroelastic />
-        <drake:hydroelastic_modulus value="5e+06" />
+        <drake:hydroelastic_modulus value="1e+06" />
         <drake:hunt_crossley_dissipation value="5" />
         <drake:mu_dynamic value="1" />
         <drake:mu_static value="1" />
@@ -998,7 +998,7 @@
       </geometry>
       <drake:proximity_properties>
         <drake:compliant_hydroelastic />
-        <drake:hydroelastic_modulus value="5e+06" />
+        <drake:hydroelastic_modulus value="1e+06" />
         <drake:hunt_crossley_dissipation value="5" />
         <drake:mu_dynamic value="1" />
         <drake:mu_static value="1" />
@@ -1032,7 +1032,7 @@
       </geometry>
       <drake:proximity_properties>
         <drake:compliant_hydroelastic />
-        <drake:hydroelastic_modulus value="5e+06" />
+        <drake:hydroelastic_modulus value="1e+06" />
         <drake:hunt_crossley_dissipation value="5" />
         <drake:mu_dynamic value="1" />
         <drake:mu_static value="1" />
@@ -1054,7 +1054,7 @@
       </geometry>
       <drake:proximity_properties>
         <drake:compliant_hydroelastic />
-        <drake:hydroelastic_modulus value="5e+06" />
+        <drake:hydroelastic_modulus value="1e+06" />
         <drake:hunt_crossley_dissipation value="5" />
         <drake:mu_dynamic value="1" />
         <drake:mu_static value="1" />
@@ -1101,7 +1101,7 @@
       </geometry>
       <drake:proximity_properties>
         <drake:compliant_hydroelastic />
-        <drake:hydroelastic_modulus value="5e+06" />
+        <drake:hydroelastic_modulus value="1e+06" />
         <drake:hunt_crossley_dissipation value="5" />
         <drake:mu_dynamic value="1" />
         <drake:mu_static value="1" />

@@ -113,7 +113,7 @@ TIP_SIZE = (0.016, 0.0065, 0.037)
 
 # Finger pads and tips are compliant hydroelastic with high friction, so that a grasp holds on a contact
 # patch (which resists twisting) instead of a single point.
-GRIP_MODULUS = 5.0e6
+GRIP_MODULUS = 1.0e6
 GRIP_DISSIPATION = 5.0
 GRIP_FRICTION = 1.0
 
