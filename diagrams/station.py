@@ -33,7 +33,7 @@ from pydrake.geometry import (
 )
 from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.parsing import Parser
-from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant
+from pydrake.multibody.plant import AddMultibodyPlant, AddMultibodyPlantSceneGraph, MultibodyPlant
 from pydrake.multibody.tree import JointActuatorIndex, PdControllerGains
 from pydrake.systems.framework import BasicVector, Diagram, DiagramBuilder, LeafSystem
 from pydrake.systems.sensors import CameraInfo, RgbdSensor
@@ -57,9 +57,7 @@ def add_scene_objects(plant: MultibodyPlant, scenario: Scenario) -> None:
     """The table (welded) and the tube, the cube and the tools (free bodies resting on it)."""
     parser = Parser(plant)
     table, tube, cube = scenario.table, scenario.tube, scenario.cube
-    (table_model,) = parser.AddModelsFromString(scene_models.table_sdf(table), "sdf")
-    X_WTable = RigidTransform([(table.x_min + table.x_max) / 2, (table.y_min + table.y_max) / 2, table.top_z])
-    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("table", table_model), X_WTable)
+    add_table(plant, table)
 
     parser.AddModelsFromString(scene_models.tube_sdf(tube), "sdf")
     X_WTube = RigidTransform([tube.mouth_x, tube.center_y, table.top_z])
@@ -157,6 +155,23 @@ def make_rgbd_sensor(camera: Camera, parent_id, X_PC: RigidTransform, name: str)
 def global_camera_pose(camera: Camera) -> RigidTransform:
     """X_WC of the global camera."""
     return RigidTransform(RollPitchYaw(np.radians(camera.rpy_deg)), camera.xyz)
+
+
+def add_table(plant: MultibodyPlant, table) -> None:
+    (table_model,) = Parser(plant).AddModelsFromString(scene_models.table_sdf(table), "sdf")
+    X_WTable = RigidTransform([(table.x_min + table.x_max) / 2, (table.y_min + table.y_max) / 2, table.top_z])
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("table", table_model), X_WTable)
+
+
+def MakeIkWorld(scenario: Scenario) -> tuple[Diagram, MultibodyPlant]:
+    """Baxter and the table, in a plant of the controllers' own: what inverse kinematics keeps clear of.
+    (The objects on the table move, and the controllers know them only through perception.)"""
+    builder = DiagramBuilder()
+    plant, _ = AddMultibodyPlantSceneGraph(builder, 0.0)
+    add_baxter(plant)
+    add_table(plant, scenario.table)
+    plant.Finalize()
+    return builder.Build(), plant
 
 
 def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:

@@ -32,12 +32,15 @@ def right_arm_indices(plant: MultibodyPlant) -> list[int]:
 
 def solve_gripper_pose(plant: MultibodyPlant, q_full_seed: np.ndarray, X_WG: RigidTransform,
                        position_tolerance: float = 1e-4, angle_tolerance: float = 1e-3,
-                       min_distance: float | None = None) -> IkResult:
+                       min_distance: float | None = None, plant_context=None) -> IkResult:
     """Right-arm joint angles that put the gripper frame at X_WG, all other joints held at the seed.
-    With `min_distance`, the robot also keeps that clearance from the scene's collision geometry
-    (the plant must then be connected to a SceneGraph)."""
+    With `min_distance`, the robot also keeps that clearance from the scene's collision geometry; then
+    `plant_context` must be the plant's context inside a diagram that connects it to its SceneGraph."""
     arm = right_arm_indices(plant)
-    ik = InverseKinematics(plant, with_joint_limits=True)
+    if plant_context is None:
+        ik = InverseKinematics(plant, with_joint_limits=True)
+    else:
+        ik = InverseKinematics(plant, plant_context, with_joint_limits=True)
     q = ik.q()
     prog = ik.get_mutable_prog()
     gripper = plant.GetFrameByName(GRIPPER_FRAME)

@@ -1,0 +1,41 @@
+"""The small immutable records that the behaviour layer and the controllers pass through abstract ports."""
+
+from dataclasses import dataclass
+
+ARM_STATES = ("idle", "moving", "arrived", "failed")
+GRIPPER_COMMANDS = ("open", "close")
+
+
+@dataclass(frozen=True)
+class ArmGoal:
+    """Where the gripper should go: straight to p_WG (metres, in W) pointing down, its fingers closing along
+    W's y axis. A new `goal_id` is a new goal; id 0 means "hold where you are"."""
+
+    goal_id: int = 0
+    p_WG: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    # Straight-line motion in Cartesian space (for moving a tool in the tube) or free joint-space motion.
+    straight: bool = False
+    speed_fraction: float = 0.4
+
+
+@dataclass(frozen=True)
+class ArmStatus:
+    goal_id: int = 0
+    state: str = "idle"
+    reason: str = ""
+    p_WG: tuple[float, float, float] = (0.0, 0.0, 0.0)  # where the gripper is, measured
+
+
+@dataclass(frozen=True)
+class GripperGoal:
+    goal_id: int = 0
+    command: str = "open"
+
+
+@dataclass(frozen=True)
+class GripperStatus:
+    goal_id: int = 0
+    command: str = "open"
+    settled: bool = False
+    holding: bool = False
+    opening: float = 0.0  # metres between the fingers, measured

@@ -1,0 +1,154 @@
+"""IkController: moves Baxter's right gripper to a goal with Drake's InverseKinematics and a smooth joint
+trajectory within the arm's velocity limits (Table 1's "IK solving").
+
+A new goal is planned once, from where the arm is commanded to be: straight-line goals are cut into short
+Cartesian steps, each solved from the previous one (so the gripper, and a tool it holds, travels along the
+line); free goals are one solve. Each solve keeps the gripper pointing down, respects joint limits and keeps
+the robot clear of the table. A goal without a solution gives a failed status with the reason, and the arm
+holds still: it never jumps.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.math import RigidTransform
+from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.trajectories import PiecewisePolynomial
+
+from systems.arm_kinematics import R_WG_DOWN, joint_trajectory, right_arm_indices, solve_gripper_pose
+from systems.baxter_names import BAXTER_JOINTS, GRIPPER_FRAME, RIGHT_ARM_JOINTS
+from systems.commands import ArmGoal, ArmStatus
+
+# Clearance kept between the robot and the table: small, since the fingers must reach a tool on it.
+TABLE_CLEARANCE = 0.001
+
+
+@dataclass(frozen=True)
+class ArmPlan:
+    goal_id: int
+    trajectory: PiecewisePolynomial  # the right arm's 7 joint angles over time
+    failed_reason: str = ""
+
+
+def cartesian_steps(p_start: np.ndarray, p_goal: np.ndarray, spacing: float) -> list[np.ndarray]:
+    """Points every `spacing` metres (at most) along the segment, ending at the goal."""
+    count = max(1, int(np.ceil(np.linalg.norm(p_goal - p_start) / spacing)))
+    return [p_start + (p_goal - p_start) * (k / count) for k in range(1, count + 1)]
+
+
+def through_waypoints(qs: list[np.ndarray], velocity_limits: np.ndarray, t_start: float,
+                      speed_fraction: float) -> PiecewisePolynomial:
+    """A trajectory through joint waypoints, at rest at both ends, each segment timed so that no joint
+    exceeds `speed_fraction` of its limit."""
+    segments = [joint_trajectory(qs[0], qs[1], velocity_limits, t_start, speed_fraction, min_duration=0.05)]
+    if len(qs) == 2:
+        return segments[0]
+    times = [t_start]
+    for a, b in zip(qs[:-1], qs[1:], strict=True):
+        times.append(times[-1] + max(0.05, float(np.max(np.abs(b - a) / (speed_fraction * velocity_limits)))))
+    return PiecewisePolynomial.CubicWithContinuousSecondDerivatives(
+        times, np.column_stack(qs), np.zeros(len(qs[0])), np.zeros(len(qs[0])))
+
+
+class IkController(LeafSystem):
+    """Inputs `arm_goal` (ArmGoal) and `baxter.state`; outputs `right_arm.desired_state` and `arm_status`.
+
+    `ik_world` is a diagram holding `plant` (Baxter and the fixed scene it must keep clear of) and its
+    SceneGraph (diagrams.station.MakeIkWorld); `q_home` is the right arm's posture at the start."""
+
+    def __init__(self, ik_world, plant, q_home, period: float = 0.05, step_spacing: float = 0.02,
+                 arrive_tolerance: float = 0.005):
+        super().__init__()
+        self._use_ik_world(ik_world, plant)
+        self._period = period
+        self._spacing = step_spacing
+        self._tolerance = arrive_tolerance
+        self._goal = self.DeclareAbstractInputPort("arm_goal", AbstractValue.Make(ArmGoal()))
+        self._state = self.DeclareVectorInputPort("baxter.state", 2 * len(BAXTER_JOINTS))
+        self._plan = self.DeclareAbstractState(
+            AbstractValue.Make(ArmPlan(0, self._hold(np.asarray(q_home, float), 0.0))))
+        self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
+        self.DeclareVectorOutputPort("right_arm.desired_state", 14, self._calc_desired,
+                                     {self.time_ticket(), self.abstract_state_ticket(self._plan)})
+        self.DeclareAbstractOutputPort("arm_status", lambda: AbstractValue.Make(ArmStatus()), self._calc_status)
+
+    def _use_ik_world(self, ik_world, plant) -> None:
+        self._ik_diagram = ik_world
+        self._ik_context = ik_world.CreateDefaultContext()
+        self._plant = plant
+        self._plant_context = plant.GetMyMutableContextFromRoot(self._ik_context)
+        self._arm = right_arm_indices(plant)
+        self._baxter_rows = [plant.GetJointByName(name).position_start() for name in BAXTER_JOINTS]
+        self._velocity_limits = np.array([plant.GetJointByName(n).velocity_upper_limits()[0]
+                                          for n in RIGHT_ARM_JOINTS])
+        self._gripper = plant.GetFrameByName(GRIPPER_FRAME)
+
+    @staticmethod
+    def _hold(q: np.ndarray, t: float) -> PiecewisePolynomial:
+        return PiecewisePolynomial.ZeroOrderHold([t, t + 1.0], np.column_stack([q, q]))
+
+    def _measured_q_full(self, context) -> np.ndarray:
+        q = np.zeros(self._plant.num_positions())
+        q[self._baxter_rows] = self._state.Eval(context)[:len(BAXTER_JOINTS)]
+        return q
+
+    def _commanded_q(self, plan: ArmPlan, t: float) -> np.ndarray:
+        trajectory = plan.trajectory
+        return trajectory.value(min(max(t, trajectory.start_time()), trajectory.end_time())).ravel()
+
+    def _update(self, context, state) -> None:
+        goal = self._goal.Eval(context)
+        plan = context.get_abstract_state(self._plan).get_value()
+        if goal.goal_id == plan.goal_id:
+            return
+        t = context.get_time()
+        q_now = self._commanded_q(plan, t)
+        q_full = self._measured_q_full(context)
+        q_full[self._arm] = q_now
+        state.get_mutable_abstract_state(self._plan).set_value(self._plan_goal(goal, q_full, t))
+
+    def _plan_goal(self, goal: ArmGoal, q_full: np.ndarray, t: float) -> ArmPlan:
+        q_start = q_full[self._arm].copy()
+        if goal.goal_id == 0:
+            return ArmPlan(0, self._hold(q_start, t))
+        self._plant.SetPositions(self._plant_context, q_full)
+        p_start = self._gripper.CalcPoseInWorld(self._plant_context).translation()
+        p_goal = np.asarray(goal.p_WG, float)
+        targets = cartesian_steps(p_start, p_goal, self._spacing) if goal.straight else [p_goal]
+        qs = [q_start]
+        for p in targets:
+            result = solve_gripper_pose(self._plant, q_full, RigidTransform(R_WG_DOWN, p),
+                                        min_distance=TABLE_CLEARANCE, plant_context=self._plant_context)
+            if not result.success:
+                return ArmPlan(goal.goal_id, self._hold(q_start, t), result.reason)
+            q_full[self._arm] = result.q
+            qs.append(result.q)
+        return ArmPlan(goal.goal_id, through_waypoints(qs, self._velocity_limits, t, goal.speed_fraction))
+
+    def _calc_desired(self, context, output: BasicVector) -> None:
+        plan = context.get_abstract_state(self._plan).get_value()
+        t = context.get_time()
+        trajectory = plan.trajectory
+        moving = trajectory.start_time() < t < trajectory.end_time()
+        v = trajectory.EvalDerivative(t, 1).ravel() if moving else np.zeros(7)
+        output.SetFromVector(np.concatenate([self._commanded_q(plan, t), v]))
+
+    def _calc_status(self, context, output) -> None:
+        plan = context.get_abstract_state(self._plan).get_value()
+        q_full = self._measured_q_full(context)
+        self._plant.SetPositions(self._plant_context, q_full)
+        p_WG = tuple(float(x) for x in self._gripper.CalcPoseInWorld(self._plant_context).translation())
+        if plan.failed_reason:
+            status = ArmStatus(plan.goal_id, "failed", plan.failed_reason, p_WG)
+        elif plan.goal_id == 0:
+            status = ArmStatus(0, "idle", "", p_WG)
+        else:
+            trajectory = plan.trajectory
+            q_goal = trajectory.value(trajectory.end_time()).ravel()
+            q_full[self._arm] = q_goal
+            self._plant.SetPositions(self._plant_context, q_full)
+            p_goal = self._gripper.CalcPoseInWorld(self._plant_context).translation()
+            done = context.get_time() >= trajectory.end_time() and np.linalg.norm(p_goal - p_WG) < self._tolerance
+            status = ArmStatus(plan.goal_id, "arrived" if done else "moving", "", p_WG)
+        output.set_value(status)
