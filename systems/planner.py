@@ -1,0 +1,193 @@
+"""The planner system: plans over the abstract state with prolog/planner.pl and publishes the active
+action (the paper's /abs_action topic).
+
+The plan and the index of the active action are the system's abstract state, updated periodically:
+- `waiting`: no plan yet; the first abstract state with an object in it (a cube, tube or tool) is
+  planned from.
+- `running`: the active action is plan[index]. It is done when its add effects (as the planner expects
+  them, instantiated at planning time) all hold in the observed abstract state, or when the controller
+  reports `done` for it; then the next action becomes active. When the controller reports `failed`, the
+  planner replans from the observed state, at most `max_replans` times, and then reports `failed`.
+- `complete`, `failed`, `no_plan`: final; `reason` says why for the last two.
+Every activation of an action gets a new `step` number; a controller report counts only for the step
+it names, so a stale report about an earlier activation is ignored.
+
+`next_progress` is the whole update as a plain function, so it can be tested without a simulator.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import LeafSystem
+
+from systems.prolog_engine import Term, Var, engine
+
+PLAN_STATUSES = ("waiting", "running", "complete", "failed", "no_plan")
+CONTROLLER_STATES = ("idle", "running", "done", "failed")
+DEFAULT_GOAL = Term("out_of_tube", ("cube", "tube"))
+OBJECT_TYPES = ("cube", "tube", "tool")
+
+
+@dataclass(frozen=True)
+class ActiveAction:
+    """The action the primitive layer must perform now (the paper's /abs_action).
+
+    `name` and `args` give the action ('' and () when none is active), `index` its place in `plan`,
+    `step` the number of this activation (0 before any), `plan_status` one of PLAN_STATUSES and
+    `reason` why there is no plan or why it failed."""
+
+    name: str = ""
+    args: tuple[str, ...] = ()
+    index: int = 0
+    step: int = 0
+    plan_status: str = "waiting"
+    reason: str = ""
+    plan: tuple[Term, ...] = ()
+
+    @property
+    def term(self) -> Term:
+        return Term(self.name, self.args)
+
+
+@dataclass(frozen=True)
+class ControllerStatus:
+    """What the primitive layer reports about the activation `step` of the action named `action`:
+    `state` is one of CONTROLLER_STATES; `message` explains a failure."""
+
+    state: str = "idle"
+    step: int = 0
+    action: str = ""
+    message: str = ""
+
+    def __post_init__(self):
+        if self.state not in CONTROLLER_STATES:
+            raise ValueError(f"ControllerStatus.state must be one of {CONTROLLER_STATES}, got {self.state!r}")
+
+
+@dataclass(frozen=True)
+class PlanProgress:
+    """The planner's abstract state: the plan, each action's expected add effects, the active index."""
+
+    plan: tuple[Term, ...] = ()
+    effects: tuple[tuple[Term, ...], ...] = ()
+    index: int = 0
+    step: int = 0
+    status: str = "waiting"
+    reason: str = ""
+    replans: int = 0
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """A plan with each action's expected add effects, or no plan and the reason."""
+
+    found: bool
+    plan: tuple[Term, ...] = ()
+    effects: tuple[tuple[Term, ...], ...] = ()
+    reason: str = ""
+
+
+def make_plan(abstract_state: tuple[Term, ...], goal: Term) -> PlanResult:
+    """Plans from `abstract_state` to `goal` with prolog/planner.pl (raises PrologError if the goal names
+    an object the state does not have)."""
+    prolog = engine()
+    prolog.load_project_file("planner")
+    state = list(abstract_state)
+    result = prolog.once("planner:plan", state, goal, Var("Result"))["Result"]
+    if result.name == "no_plan":
+        return PlanResult(found=False, reason=str(result.args[0]))
+    actions = result.args[0]
+    effects = prolog.once("planner:planned_effects", state, actions, Var("Effects"))["Effects"]
+    return PlanResult(found=True, plan=tuple(_action_term(a) for a in actions),
+                      effects=tuple(tuple(_action_term(e) for e in added) for added in effects))
+
+
+def _action_term(value: object) -> Term:
+    return value if isinstance(value, Term) else Term(value)
+
+
+def _planned(progress: PlanProgress, result: PlanResult, replans: int, why: str = "") -> PlanProgress:
+    if not result.found:
+        reason = f"{why}; replanning: {result.reason}" if why else result.reason
+        return replace(progress, status="no_plan", reason=reason, replans=replans)
+    status = "running" if result.plan else "complete"
+    return PlanProgress(plan=result.plan, effects=result.effects, index=0, step=progress.step + 1,
+                        status=status, reason=why, replans=replans)
+
+
+def _sees_objects(observed: tuple[Term, ...]) -> bool:
+    return any(t.name in OBJECT_TYPES for t in observed)
+
+
+def next_progress(progress: PlanProgress, observed: tuple[Term, ...], controller: ControllerStatus,
+                  plan: Callable[[tuple[Term, ...]], PlanResult], max_replans: int) -> PlanProgress:
+    """One update of the planner: `observed` is the abstract state, `plan` plans from a state."""
+    if progress.status == "waiting":
+        return _planned(progress, plan(observed), replans=0) if _sees_objects(observed) else progress
+    if progress.status != "running":
+        return progress
+    active = progress.plan[progress.index]
+    about_active = controller.step == progress.step and controller.action == active.name
+    if about_active and controller.state == "failed":
+        why = f"{active} failed" + (f": {controller.message}" if controller.message else "")
+        if progress.replans >= max_replans:
+            return replace(progress, status="failed", reason=f"{why}; gave up after {progress.replans} replans")
+        return _planned(progress, plan(observed), replans=progress.replans + 1, why=why)
+    effects_hold = set(progress.effects[progress.index]) <= set(observed)
+    if effects_hold or (about_active and controller.state == "done"):
+        index = progress.index + 1
+        status = "running" if index < len(progress.plan) else "complete"
+        return replace(progress, index=index, step=progress.step + 1, status=status)
+    return progress
+
+
+def active_action_of(progress: PlanProgress) -> ActiveAction:
+    """What the planner publishes for its state."""
+    if progress.status != "running":
+        return ActiveAction(index=progress.index, step=progress.step, plan_status=progress.status,
+                            reason=progress.reason, plan=progress.plan)
+    action = progress.plan[progress.index]
+    return ActiveAction(name=action.name, args=tuple(action.args), index=progress.index, step=progress.step,
+                        plan_status="running", reason=progress.reason, plan=progress.plan)
+
+
+class PrologPlanner(LeafSystem):
+    """Inputs `abstract_state` (tuple of Term, from the Translator) and `controller_status`
+    (ControllerStatus); output `active_action` (ActiveAction), computed from the abstract state only
+    (no direct feedthrough). Updates every `period` seconds."""
+
+    def __init__(self, goal: Term = DEFAULT_GOAL, period: float = 0.05, max_replans: int = 3):
+        super().__init__()
+        if not isinstance(goal, Term):
+            raise TypeError(f"goal must be a Term, got {goal!r}")
+        if period <= 0 or max_replans < 0:
+            raise ValueError(f"need period > 0 and max_replans >= 0, got {period}, {max_replans}")
+        engine().load_project_file("planner")
+        self._goal = goal
+        self._max_replans = max_replans
+        self._observed = self.DeclareAbstractInputPort("abstract_state", AbstractValue.Make(()))
+        self._controller = self.DeclareAbstractInputPort("controller_status",
+                                                         AbstractValue.Make(ControllerStatus()))
+        self._progress = self.DeclareAbstractState(AbstractValue.Make(PlanProgress()))
+        self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
+        self.DeclareAbstractOutputPort(
+            "active_action", lambda: AbstractValue.Make(ActiveAction()), self._calc_active_action,
+            prerequisites_of_calc={self.abstract_state_ticket(self._progress)})
+
+    def _update(self, context, state) -> None:
+        observed = self._observed.Eval(context)
+        controller = self._controller.Eval(context)
+        if not isinstance(observed, tuple) or not all(isinstance(t, Term) for t in observed):
+            raise TypeError(f"abstract_state must be a tuple of Term, got {observed!r:.200}")
+        if not isinstance(controller, ControllerStatus):
+            raise TypeError(f"controller_status must be a ControllerStatus, got {controller!r:.200}")
+        progress = context.get_abstract_state(self._progress).get_value()
+        updated = next_progress(progress, observed, controller, lambda s: make_plan(s, self._goal),
+                                self._max_replans)
+        state.get_mutable_abstract_state(self._progress).set_value(updated)
+
+    def _calc_active_action(self, context, output) -> None:
+        output.set_value(active_action_of(context.get_abstract_state(self._progress).get_value()))
