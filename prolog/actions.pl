@@ -59,6 +59,7 @@ set_tool_pose_hypothesis(Hypothesis) :-
     retractall(tool_pose(_, _, _, _)),
     assertz((Head :- Body)).
 
+% hypothesis_parts(Hypothesis, Head, Literals): the head and body literals of either form.
 hypothesis_parts(Hypothesis, _, _) :-
     var(Hypothesis),
     !,
@@ -74,18 +75,21 @@ hypothesis_parts([Head|Literals], Head, Literals) :-
 hypothesis_parts(Hypothesis, _, _) :-
     type_error(tool_pose_hypothesis, Hypothesis).
 
+% must_be_tool_pose_head(Head): Head is tool_pose/4, or a type error names it.
 must_be_tool_pose_head(Head) :-
     (   nonvar(Head), Head = tool_pose(_, _, _, _)
     ->  true
     ;   type_error(tool_pose_head, Head)
     ).
 
+% must_be_world_literal(Literal): Literal is a world literal, or a domain error names it.
 must_be_world_literal(Literal) :-
     (   callable(Literal), world_literal(Literal)
     ->  true
     ;   domain_error(world_literal, Literal)
     ).
 
+% conjunction_to_list(Body, Literals), list_to_conjunction(Literals, Body): a clause body both ways.
 conjunction_to_list(true, []) :- !.
 conjunction_to_list((A, B), Literals) :-
     !,

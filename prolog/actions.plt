@@ -30,7 +30,7 @@ test(default_is_the_papers) :-
 
 :- end_tests(loaded_hypothesis).
 
-:- begin_tests(action_models, [setup(restore_default), cleanup(restore_default)]).
+:- begin_tests(action_models, [setup(restore_default)]).
 
 test(find_tool, [true(Model =@= [[in_tube(_, _), tool(t), gripper_empty], [above_tool(t)], [above_tool(_)], []])]) :-
     action(find_tool(t), Pre, Add, Del, Constraints),
@@ -71,14 +71,13 @@ test(six_actions, [true(Names == [find_tool, grip_tool, position_tool, pull_cube
 
 :- end_tests(action_models).
 
-:- begin_tests(tool_pose_hypothesis, [setup(restore_default), cleanup(restore_default)]).
+:- begin_tests(tool_pose_hypothesis, [setup(restore_default)]).
 
 test(holds_in_the_world) :-
-    restore_default,
     positioned_world,
     assertion(tool_pose(tool_1_handle, tool_1_hook_1, cube, tube)).
 
-test(replace_with_clause) :-
+test(replace_with_clause, [cleanup(restore_default)]) :-
     set_tool_pose_hypothesis((tool_pose(H, K, _, T) :- attached_end(H, K, back), inside(H, T))),
     tool_pose_split(h, k, c, t, Conditions, Placement),
     assertion(Conditions == [attached_end(h, k, back)]),
@@ -87,13 +86,13 @@ test(replace_with_clause) :-
     Pre = [gripping(tool), handle(tool, Handle)|_],
     assertion(Add == [inside(Handle, t)]).
 
-test(replace_with_list_changes_pull_cube) :-
+test(replace_with_list_changes_pull_cube, [cleanup(restore_default)]) :-
     set_tool_pose_hypothesis([tool_pose(H, K, C, _), attached_side(H, K, left), touching(K, C, front)]),
     action(pull_cube(t, k, c, u), Pre, _, _, _),
     assertion(Pre =@= [gripping(t), handle(t, H2), hook(t, k), in_tube(c, u),
                        attached_side(H2, k, left), touching(k, c, front)]).
 
-test(empty_body) :-
+test(empty_body, [cleanup(restore_default)]) :-
     set_tool_pose_hypothesis([tool_pose(_, _, _, _)]),
     tool_pose_split(h, k, c, t, Conditions, Placement),
     assertion(Conditions-Placement == []-[]).
@@ -102,7 +101,6 @@ test(rejects_non_world_literal, [error(domain_error(world_literal, flies(_)))]) 
     set_tool_pose_hypothesis([tool_pose(H, _, _, _), flies(H)]).
 
 test(rejected_hypothesis_keeps_the_old_one) :-
-    restore_default,
     catch(set_tool_pose_hypothesis([tool_pose(H, _, _, _), flies(H)]), _, true),
     tool_pose_split(_, _, _, _, Conditions, _),
     assertion(length(Conditions, 3)).

@@ -19,6 +19,7 @@
 :- use_module(library(lists)).
 :- use_module(library(ordsets)).
 :- use_module(actions).
+:- use_module(world, [qualitative_value/1]).
 
 %!  max_plan_length(-Length) is det.
 %   The longest plan searched for: a guard, well above Table 1's six actions.
@@ -44,16 +45,16 @@ plan(State0, Goal, Result) :-
         Result = no_plan(Reason)
     ).
 
+% goal_literals(Goal, Literals): the goal as a list of literals.
 goal_literals(Goal, Literals) :-
     (   is_list(Goal) -> Literals = Goal ; Literals = [Goal] ).
 
+% check_goal_literal(State, Literal): the goal Literal is ground and its objects are in State.
 check_goal_literal(State, Literal) :-
     must_be(ground, Literal),
     must_be(callable, Literal),
     forall(( arg(_, Literal, Id), atom(Id), \+ qualitative_value(Id) ),
            must_name_an_object(State, Id, Literal)).
-
-qualitative_value(Value) :- memberchk(Value, [back, front, middle, left, right, shallow, deep]).
 
 % must_name_an_object(State, Id, Literal): Id, an argument of the goal Literal, is an object of State.
 must_name_an_object(State, Id, Literal) :-
@@ -62,6 +63,7 @@ must_name_an_object(State, Id, Literal) :-
     ;   existence_error(object, Id, goal(Literal))
     ).
 
+% state_object(State, Id): State has a type literal for Id.
 state_object(State, Id) :-
     member(Literal, State),
     type_literal(Literal, Id),
@@ -89,12 +91,15 @@ satisfied([Literal|Literals], State) :-
     member(Literal, State),
     satisfied(Literals, State).
 
+% must_be_ground_effects(Action, Add): the action and its add effects are ground, or a domain error
+% names them (a hypothesis with a placement variable no condition binds).
 must_be_ground_effects(Action, Add) :-
     (   ground(Action-Add)
     ->  true
     ;   domain_error(ground_action_and_effects, Action-Add)
     ).
 
+% matches_any(Patterns, Literal): Literal is an instance of one of the delete patterns.
 matches_any(Patterns, Literal) :-
     member(Pattern, Patterns),
     \+ Pattern \= Literal,
@@ -126,6 +131,8 @@ expand_layer([State-Reversed|Layer], Seen0, Seen, Next) :-
     foldl(keep_unseen(Reversed), Moves, Seen0-Next, Seen1-Rest),
     expand_layer(Layer, Seen1, Seen, Rest).
 
+% keep_unseen(Reversed, Action-State, Seen0-Next, Seen-Rest): a state not seen before joins the next
+% layer, with its plan.
 keep_unseen(Reversed, Action-State, Seen0-Next, Seen-Rest) :-
     (   get_assoc(State, Seen0, _)
     ->  Seen = Seen0, Next = Rest
@@ -163,6 +170,7 @@ planned_effects(State0, Actions, Effects) :-
     sort(State0, State),
     foldl(planned_effect, Actions, Effects, State, _).
 
+% planned_effect(Action, Added, State, Next): Action applies in State, adding Added and leading to Next.
 planned_effect(Action, Added, State, Next) :-
     (   transition(State, Action, Added, Next)
     ->  true

@@ -48,16 +48,11 @@ position_goal(Action, Pose) :-
     ;   Pose = no_pose(preconditions_false)
     ).
 
+% must_be_position_action(Action): Action is a ground position_tool/4, or a domain error names it.
 must_be_position_action(Action) :-
     (   nonvar(Action), Action = position_tool(_, _, _, _), ground(Action)
     ->  true
     ;   domain_error(position_tool_action, Action)
-    ).
-
-must_be_known_object(Id) :-
-    (   known_object(Id)
-    ->  true
-    ;   existence_error(object, Id)
     ).
 
 % holds_all(Literals): the literals hold in the world, under one binding.
@@ -89,6 +84,7 @@ post_literals([Literal|Literals], Dx, Dy, Kept, Dropped) :-
     ),
     post_literals(Literals, Dx, Dy, Kept1, Dropped1).
 
+% post_all(Constraints): every constraint posted to clpr.
 post_all([]).
 post_all([Constraint|Constraints]) :-
     { Constraint },

@@ -13,6 +13,8 @@
     abstract_state/1,
     holds/1,
     known_object/1,
+    must_be_known_object/1,
+    qualitative_value/1,
     tool_placement_literal/1,
     world_literal/1,
     % primitive facts
@@ -65,22 +67,26 @@ replace_objects(Objects, HeldTools) :-
     maplist(assert_object, Objects),
     forall(member(Tool, HeldTools), assertz(held(Tool))).
 
+% check_object_term(Term): Term is an object term of replace_objects/2, or a type error names it.
 check_object_term(Term) :-
     (   object_term(Term)
     ->  true
     ;   type_error(object_term, Term)
     ).
 
+% object_term(Term): Term has the shape of a cube, tube or tool of replace_objects/2.
 object_term(cube(Id, Box)) :- atom(Id), box_term(Box).
 object_term(tube(Id, Box, Free)) :- atom(Id), box_term(Box), box_term(Free).
 object_term(tool(Id, Box, Handle, Hooks)) :-
     atom(Id), box_term(Box), box_term(Handle), is_list(Hooks), maplist(box_term, Hooks).
 
+% box_term(Box): Box is box(Xmin, Ymin, Xmax, Ymax) of numbers, min below max.
 box_term(box(X0, Y0, X1, Y1)) :-
     maplist(number, [X0, Y0, X1, Y1]),
     X0 < X1,
     Y0 < Y1.
 
+% check_held_tools(HeldTools, Objects): at most one tool is held, and it is one of Objects.
 check_held_tools(HeldTools, Objects) :-
     (   HeldTools = [_, _|_]
     ->  domain_error(at_most_one_held_tool, HeldTools)
@@ -93,11 +99,13 @@ must_be_listed_tool(Tool, Objects) :-
     ;   existence_error(tool, Tool)
     ).
 
+% forget_primitive_facts: the world is empty.
 forget_primitive_facts :-
     retractall(cube(_)), retractall(tube(_)), retractall(tool(_)),
     retractall(part_of(_, _)), retractall(handle(_, _)), retractall(hook(_, _)),
     retractall(box(_, _, _, _, _)), retractall(free_space(_, _, _, _, _)), retractall(held(_)).
 
+% assert_object(Term): the facts of one object term; a tool's parts are named here.
 assert_object(cube(Id, Box)) :-
     assertz(cube(Id)),
     assert_box(Id, Box).
@@ -113,16 +121,19 @@ assert_object(tool(Id, Box, HandleBox, HookBoxes)) :-
     assertz(handle(Id, Handle)),
     foldl(assert_hook(Id), HookBoxes, 1, _).
 
+% assert_hook(Tool, Box, N, N1): Tool's N-th hook, <Tool>_hook_<N>, has Box.
 assert_hook(Tool, Box, N, N1) :-
     format(atom(Hook), '~w_hook_~d', [Tool, N]),
     assert_part(Tool, Hook, Box),
     assertz(hook(Tool, Hook)),
     N1 is N + 1.
 
+% assert_part(Tool, Part, Box): Part of Tool has Box.
 assert_part(Tool, Part, Box) :-
     assertz(part_of(Part, Tool)),
     assert_box(Part, Box).
 
+% assert_box(Id, Box): Id's footprint is Box.
 assert_box(Id, box(X0, Y0, X1, Y1)) :-
     assertz(box(Id, X0, Y0, X1, Y1)).
 
@@ -153,6 +164,7 @@ overlapping(A0, A1, B0, B1) :- clearly_less(max(A0, B0), min(A1, B1)).
 % within(A0, A1, B0, B1): the interval [A0, A1] lies inside [B0, B1], allowing for the tolerance.
 within(A0, A1, B0, B1) :- at_most(B0, A0), at_most(A1, B1).
 
+% centre_x(Id, X), centre_y(Id, Y): the centre of Id's box.
 centre_x(Id, X) :- box(Id, X0, _, X1, _), X is (X0 + X1) / 2.
 centre_y(Id, Y) :- box(Id, _, Y0, _, Y1), Y is (Y0 + Y1) / 2.
 
@@ -365,7 +377,7 @@ holds(Literal) :-
     ->  true
     ;   domain_error(world_literal, Literal)
     ),
-    forall(object_argument(Literal, Id), must_be_known(Id)),
+    forall(object_argument(Literal, Id), must_be_known_object(Id)),
     call(Literal).
 
 % object_argument(Literal, Id): Id, an argument of Literal, must name an object (it is not a value
@@ -376,9 +388,13 @@ object_argument(Literal, Id) :-
     atom(Id),
     \+ qualitative_value(Id).
 
+%!  qualitative_value(?Value) is semidet.
+%   Value is a word a literal can take in place of an object: a handle's end, a side, a depth.
 qualitative_value(Value) :- memberchk(Value, [back, front, middle, left, right, shallow, deep]).
 
-must_be_known(Id) :-
+%!  must_be_known_object(+Id) is det.
+%   Id names an object of the current world, or an existence error names it.
+must_be_known_object(Id) :-
     (   known_object(Id)
     ->  true
     ;   existence_error(object, Id)
