@@ -296,6 +296,7 @@ class PrologEngine:
     """The process's SWI-Prolog engine. Get it with `engine()`; do not make another."""
 
     def __init__(self):
+        self._loaded_files: set[Path] = set()
         self._failed_files: set[Path] = set()
         if self.once("prolog_engine:current_predicate", Term("/", ("load_checked", 3))) is None:
             self._install_helpers()
@@ -313,6 +314,8 @@ class PrologEngine:
         stay). Raises PrologLoadError, after unloading the file, if SWI-Prolog reported an error (such as
         a syntax error) on the way; the next call loads it afresh."""
         file = Path(path).resolve()
+        if file in self._loaded_files:
+            return
         if not file.is_file():
             raise PrologLoadError(str(file), None, "no such Prolog file")
         condition = "true" if file in self._failed_files else "not_loaded"
@@ -322,6 +325,7 @@ class PrologEngine:
             self._failed_files.add(file)
             raise _load_error(str(file), errors)
         self._failed_files.discard(file)
+        self._loaded_files.add(file)
 
     def load_project_file(self, name: str) -> None:
         """Loads prolog/<name>.pl of this repository."""
