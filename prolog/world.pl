@@ -184,44 +184,46 @@ width_of(Thing, W) :- tube(Thing), free_space(Thing, _, Y0, _, Y1), W is Y1 - Y0
    The cube and the tube
    --------------------------------------------------------------------------------------------- */
 
-%   in_tube(Cube, Tube): the cube's centre lies in the tube's free space.
+%   The cube's situation is judged against the tube's outer box: its mouth is the box's minimum x and
+%   its axis the box's middle in y. (The free space is for what fits between the walls.)
+
+%   in_tube(Cube, Tube): the cube's centre lies within the tube.
 in_tube(Cube, Tube) :-
     cube(Cube), tube(Tube),
     centre_x(Cube, X), centre_y(Cube, Y),
-    free_space(Tube, FX0, FY0, FX1, FY1),
-    X >= FX0, X =< FX1, Y >= FY0, Y =< FY1.
+    box(Tube, TX0, TY0, TX1, TY1),
+    X >= TX0, X =< TX1, Y >= TY0, Y =< TY1.
 
-%   in_tube_side(Cube, Tube, Side): the cube, in the tube, lies towards its left (+y) or right (-y) wall.
+%   in_tube_side(Cube, Tube, Side): the cube, in the tube, lies left (+y) or right (-y) of its axis.
 in_tube_side(Cube, Tube, Side) :-
     in_tube(Cube, Tube),
     centre_y(Cube, Y),
-    free_space(Tube, _, FY0, _, FY1),
-    Middle is (FY0 + FY1) / 2,
-    (   clearly_less(Middle, Y) -> Side = left
-    ;   clearly_less(Y, Middle) -> Side = right
+    centre_y(Tube, Axis),
+    (   clearly_less(Axis, Y) -> Side = left
+    ;   clearly_less(Y, Axis) -> Side = right
     ).
 
 %   depth_in_tube(Cube, Tube, Depth): the cube, in the tube, has its front face Depth metres behind the
-%   mouth. A number for the constraint solver, so it is not part of the abstract state.
+%   mouth. A number for the constraint solver and the learner, so not part of the abstract state.
 depth_in_tube(Cube, Tube, Depth) :-
     in_tube(Cube, Tube),
     box(Cube, CX0, _, _, _),
-    free_space(Tube, FX0, _, _, _),
-    Depth is CX0 - FX0.
+    box(Tube, Mouth, _, _, _),
+    Depth is CX0 - Mouth.
 
 %   in_tube_depth(Cube, Tube, Depth): the cube, in the tube, lies in its front half (shallow) or its
 %   back half (deep), judged by the cube's centre.
 in_tube_depth(Cube, Tube, Depth) :-
     in_tube(Cube, Tube),
     centre_x(Cube, X),
-    free_space(Tube, FX0, _, FX1, _),
-    (   clearly_less(X, (FX0 + FX1) / 2) -> Depth = shallow ; Depth = deep ).
+    centre_x(Tube, Middle),
+    (   clearly_less(X, Middle) -> Depth = shallow ; Depth = deep ).
 
 %   out_of_tube(Cube, Tube): the cube's centre is in front of the tube's mouth.
 out_of_tube(Cube, Tube) :-
     cube(Cube), tube(Tube),
     centre_x(Cube, X),
-    free_space(Tube, Mouth, _, _, _),
+    box(Tube, Mouth, _, _, _),
     clearly_less(X, Mouth).
 
 

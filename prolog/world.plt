@@ -107,6 +107,13 @@ test(depth_deep, [true(Quality == deep)]) :-
     scene(deep, []),
     in_tube_depth(cube, tube, Quality).
 
+test(situation_is_judged_against_the_tube_box) :-
+    % a free space that leaves out the cube's strip does not change where the cube is
+    cube_object(left, Cube),
+    replace_objects([tube(tube, box(0.60, -0.12, 0.90, 0.02), box(0.60, -0.11, 0.89, -0.04)), Cube], []),
+    assertion(in_tube(cube, tube)),
+    assertion(in_tube_side(cube, tube, left)).
+
 :- end_tests(cube_and_tube).
 
 :- begin_tests(structure).
