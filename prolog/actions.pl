@@ -143,7 +143,8 @@ action(position_tool(Tool, Hook, Cube, Tube), Pre, Placement, [away_from(Tool, C
 %   pull_cube(Tool, Hook, Cube, Tube): draw the held tool out along the tube's axis (IK), bringing the
 %   cube out with it. Requires the whole tool pose.
 action(pull_cube(Tool, Hook, Cube, Tube), Pre, [out_of_tube(Cube, Tube)],
-       [in_tube(Cube, Tube), in_tube_side(Cube, Tube, _), in_tube_depth(Cube, Tube, _), inside(_, Tube)],
+       [in_tube(Cube, Tube), in_tube_side(Cube, Tube, _), in_tube_depth(Cube, Tube, _),
+        in_free_space(_, Tube)],
        []) :-
     tool_pose_split(Handle, Hook, Cube, Tube, Conditions, Placement),
     append([[gripping(Tool), handle(Tool, Handle), hook(Tool, Hook), in_tube(Cube, Tube)],

@@ -32,7 +32,8 @@ test(default_is_the_papers) :-
 
 :- begin_tests(action_models, [setup(restore_default)]).
 
-test(find_tool, [true(Model =@= [[in_tube(_, _), tool(t), gripper_empty], [above_tool(t)], [above_tool(_)], []])]) :-
+test(find_tool,
+     [true(Model =@= [[in_tube(_, _), tool(t), gripper_empty], [above_tool(t)], [above_tool(_)], []])]) :-
     action(find_tool(t), Pre, Add, Del, Constraints),
     Model = [Pre, Add, Del, Constraints].
 
@@ -55,18 +56,22 @@ test(pull_cube) :-
                        attached_end(H, k, back), in_tube_side(c, u, S), attached_side(H, k, S),
                        touching(k, c, back)]),
     assertion(Add == [out_of_tube(c, u)]),
-    assertion(Del =@= [in_tube(c, u), in_tube_side(c, u, _), in_tube_depth(c, u, _), inside(_, u)]),
+    assertion(Del =@= [in_tube(c, u), in_tube_side(c, u, _), in_tube_depth(c, u, _),
+                       in_free_space(_, u)]),
     assertion(Constraints == []).
 
-test(move_tool_away, [true(Model =@= [[gripping(t), cube(c)], [away_from(t, c)], [touching(_, c, _)], []])]) :-
+test(move_tool_away,
+     [true(Model =@= [[gripping(t), cube(c)], [away_from(t, c)], [touching(_, c, _)], []])]) :-
     action(move_tool_away(t, c), Pre, Add, Del, Constraints),
     Model = [Pre, Add, Del, Constraints].
 
-test(ungrip_tool, [true(Model =@= [[gripping(t), cube(C), away_from(t, C)], [gripper_empty], [gripping(t)], []])]) :-
+test(ungrip_tool,
+     [true(Model =@= [[gripping(t), cube(C), away_from(t, C)], [gripper_empty], [gripping(t)], []])]) :-
     action(ungrip_tool(t), Pre, Add, Del, Constraints),
     Model = [Pre, Add, Del, Constraints].
 
-test(six_actions, [true(Names == [find_tool, grip_tool, position_tool, pull_cube, move_tool_away, ungrip_tool])]) :-
+test(six_actions,
+     [true(Names == [find_tool, grip_tool, position_tool, pull_cube, move_tool_away, ungrip_tool])]) :-
     findall(Name, (action(Action, _, _, _, _), functor(Action, Name, _)), Names).
 
 :- end_tests(action_models).
@@ -78,13 +83,13 @@ test(holds_in_the_world) :-
     assertion(tool_pose(tool_1_handle, tool_1_hook_1, cube, tube)).
 
 test(replace_with_clause, [cleanup(restore_default)]) :-
-    set_tool_pose_hypothesis((tool_pose(H, K, _, T) :- attached_end(H, K, back), inside(H, T))),
+    set_tool_pose_hypothesis((tool_pose(H, K, _, T) :- attached_end(H, K, back), in_free_space(H, T))),
     tool_pose_split(h, k, c, t, Conditions, Placement),
     assertion(Conditions == [attached_end(h, k, back)]),
-    assertion(Placement == [inside(h, t)]),
+    assertion(Placement == [in_free_space(h, t)]),
     action(position_tool(tool, k, c, t), Pre, Add, _, _),
     Pre = [gripping(tool), handle(tool, Handle)|_],
-    assertion(Add == [inside(Handle, t)]).
+    assertion(Add == [in_free_space(Handle, t)]).
 
 test(replace_with_list_changes_pull_cube, [cleanup(restore_default)]) :-
     set_tool_pose_hypothesis([tool_pose(H, K, C, _), attached_side(H, K, left), touching(K, C, front)]),

@@ -54,8 +54,8 @@ test(wrong_side_hook_satisfies_no_tool_pose, [true(Result == no_plan(no_tool_sat
 
 test(nothing_in_tube, [true(Result == no_plan(nothing_in_tube))]) :-
     start_state(left, State0),
-    subtract(State0, [in_tube(cube, tube), in_tube_side(cube, tube, left), in_tube_depth(cube, tube, shallow)],
-             State),
+    scene_literals([_, _|InTube]),
+    subtract(State0, InTube, State),
     plan(State, out_of_tube(cube, tube), Result).
 
 test(goal_already_holds, [true(Result == plan([]))]) :-
@@ -85,7 +85,8 @@ test(planned_effects, [true(Effects == [[above_tool(tool_2)], [gripping(tool_2)]
     table_1(Plan),
     planned_effects(State, Plan, Effects).
 
-test(planned_effects_of_an_inapplicable_action, [error(domain_error(applicable_action, grip_tool(tool_2)))]) :-
+test(planned_effects_of_an_inapplicable_action,
+     [error(domain_error(applicable_action, grip_tool(tool_2)))]) :-
     start_state(left, State),
     planned_effects(State, [grip_tool(tool_2)], _).
 

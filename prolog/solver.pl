@@ -9,15 +9,15 @@
     side is bounded; 0, if neither is), the choice with the most room on either side.
 
     Numeric forms, with every part's box moved by (Dx, Dy):
-      touching(Part, Cube, back)   the part's front face on the cube's back face (x), the two
-                                   overlapping across (y) by at least the tolerance; likewise for the
-                                   front, left and right faces;
-      inside(Part, Tube)           the part between the side walls, its back end past the mouth and
-                                   not beyond the back wall;
-      between_walls(Tool, Tube)    the whole tool between the side walls (y);
-      before_back_wall(Tool, Tube) the whole tool in front of the back wall (x);
-      beside(Handle, Cube, Tube)   the handle on the open side of the cube (the side away from the
-                                   wall the cube is against), not across it.
+      touching(Part, Cube, back)    the part's front face on the cube's back face (x), the two
+                                    overlapping across (y) by at least the tolerance; likewise for
+                                    the front, left and right faces;
+      in_free_space(Part, Tube)     the part between the side walls, its back end past the mouth
+                                    and not beyond the back wall;
+      between_walls(Tool, Tube)     the whole tool between the side walls (y);
+      before_back_wall(Tool, Tube)  the whole tool in front of the back wall (x);
+      beside(Handle, Cube, Tube)    the handle on the open side of the cube (the side away from the
+                                    wall the cube is against), not across it.
 */
 :- module(solver, [
     position_goal/2,
@@ -109,7 +109,8 @@ constraints_of(touching(Part, Cube, Face), Dx, Dy, Constraints) :-
     box(Cube, CX0, CY0, CX1, CY1),
     tolerance(T),
     face_constraints(Face, PartBox, box(CX0, CY0, CX1, CY1), T, Constraints).
-constraints_of(inside(Part, Tube), Dx, Dy, [PY0 >= FY0, PY1 =< FY1, PX1 >= FX0 + T, PX1 =< FX1]) :-
+constraints_of(in_free_space(Part, Tube), Dx, Dy,
+               [PY0 >= FY0, PY1 =< FY1, PX1 >= FX0 + T, PX1 =< FX1]) :-
     moved(Part, Dx, Dy, box(_, PY0, PX1, PY1)),
     free_space(Tube, FX0, FY0, FX1, FY1),
     tolerance(T).

@@ -74,8 +74,8 @@ test(the_pose_makes_the_placement_hold) :-
     tube_object(Tube), cube_object(left, Cube), moved_tool(left, Dx, Dy, Moved),
     replace_objects([Tube, Cube, Moved], [tool_1]),
     assertion(touching(tool_1_hook_1, cube, back)),
-    assertion(inside(tool_1_handle, tube)),
-    assertion(inside(tool_1_hook_1, tube)),
+    assertion(in_free_space(tool_1_handle, tube)),
+    assertion(in_free_space(tool_1_hook_1, tube)),
     assertion(tool_pose(tool_1_handle, tool_1_hook_1, cube, tube)).
 
 % Deep in the tube the hook (0.03 wide) cannot reach behind the cube (back face at 0.88) without
@@ -99,7 +99,7 @@ test(literal_without_numeric_form_is_dropped) :-
     assertion(close_to(0.17, Dx)).
 
 test(learned_placement_literal_is_solved, [cleanup(restore_default)]) :-
-    set_tool_pose_hypothesis([tool_pose(H, K, C, T), attached_end(H, K, back), inside(H, T),
+    set_tool_pose_hypothesis([tool_pose(H, K, C, T), attached_end(H, K, back), in_free_space(H, T),
                               touching(K, C, back)]),
     world(left, left, [tool_1]),
     position_goal(position_tool(tool_1, tool_1_hook_1, cube, tube), pose(Dx, Dy, Dropped)),

@@ -23,7 +23,7 @@
     in_tube/2, in_tube_side/3, in_tube_depth/3, depth_in_tube/3, out_of_tube/2,
     attached_end/3, attached_side/3,
     narrower/2, wider/2, longer/2, shorter/2, fits_across/2,
-    touching/3, inside/2, away_from/2,
+    touching/3, in_free_space/2, away_from/2,
     gripping/1, gripper_empty/0
 ]).
 
@@ -297,9 +297,9 @@ face_contact(left, box(PX0, PY0, PX1, _), box(CX0, _, CX1, CY1)) :-
 face_contact(right, box(PX0, _, PX1, PY1), box(CX0, CY0, CX1, _)) :-
     about_equal(PY1, CY0), overlapping(PX0, PX1, CX0, CX1).
 
-%   inside(Part, Tube): a part of a tool is in the tube's free space: between its side walls, with its
-%   back end past the mouth and not beyond the back wall.
-inside(Part, Tube) :-
+%   in_free_space(Part, Tube): a part of a tool is in the tube's free space: between its side walls,
+%   with its back end past the mouth and not beyond the back wall.
+in_free_space(Part, Tube) :-
     part_of(Part, _), tube(Tube),
     box(Part, _, PY0, PX1, PY1),
     free_space(Tube, FX0, FY0, FX1, FY1),
@@ -331,7 +331,7 @@ gripper_empty :- \+ held(_).
 %   Literal says where a tool's part is relative to the scene, so moving the tool makes it true
 %   (position_tool's effects); every other literal of a tool-pose hypothesis must already hold.
 tool_placement_literal(touching(_, _, _)).
-tool_placement_literal(inside(_, _)).
+tool_placement_literal(in_free_space(_, _)).
 tool_placement_literal(away_from(_, _)).
 
 
@@ -359,7 +359,7 @@ world_literal(longer(_, _)).
 world_literal(shorter(_, _)).
 world_literal(fits_across(_, _)).
 world_literal(touching(_, _, _)).
-world_literal(inside(_, _)).
+world_literal(in_free_space(_, _)).
 world_literal(away_from(_, _)).
 world_literal(gripping(_)).
 world_literal(gripper_empty).

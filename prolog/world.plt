@@ -197,12 +197,12 @@ test(touching_needs_overlap_across) :-
     replace_objects([Tube, Cube, Tool], [tool_1]),
     assertion(\+ touching(tool_1_hook_1, cube, back)).
 
-test(inside) :-
+test(in_free_space) :-
     positioned_scene,
-    assertion(inside(tool_1_handle, tube)),
-    assertion(inside(tool_1_hook_1, tube)),
+    assertion(in_free_space(tool_1_handle, tube)),
+    assertion(in_free_space(tool_1_hook_1, tube)),
     scene(left, []),
-    assertion(\+ inside(tool_1_handle, tube)).
+    assertion(\+ in_free_space(tool_1_handle, tube)).
 
 test(away_from) :-
     scene(left, []),
@@ -242,7 +242,7 @@ test(positioned_state) :-
     abstract_state(State),
     assertion(memberchk(touching(tool_1_hook_1, cube, back), State)),
     assertion(memberchk(gripping(tool_1), State)),
-    assertion(memberchk(inside(tool_1_handle, tube), State)).
+    assertion(memberchk(in_free_space(tool_1_handle, tube), State)).
 
 test(holds) :-
     scene(left, []),

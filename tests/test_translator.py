@@ -126,7 +126,7 @@ def test_positioned_tool_touches_the_cube_back():
     positioned = tool("tool_1", **HOOK_LEFT_BACK, dx=0.04, dy=0.2375)
     state = abstract_state_of(record(tools=(positioned,), held="tool_1"))
     assert lit("touching", "tool_1_hook_1", "cube", "back") in state
-    assert lit("inside", "tool_1_handle", "tube") in state
+    assert lit("in_free_space", "tool_1_handle", "tube") in state
     assert lit("away_from", "tool_1", "cube") not in state
 
 
