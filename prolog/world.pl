@@ -56,8 +56,9 @@ tolerance(0.005).
 %       cube(Id, box(Xmin, Ymin, Xmax, Ymax))
 %       tube(Id, Box, FreeSpaceBox)
 %       tool(Id, Box, HandleBox, HookBoxes)
-%   HeldTools is [] or [Tool], the tool in the gripper. The whole input is checked before anything
-%   is retracted, so a malformed record leaves the previous world in place.
+%   HeldTools is [] or [Tool], the tool in the gripper. A hook is given by its box alone: where it is
+%   attached (attached_end/3, attached_side/3) is derived from the boxes. The whole input is checked
+%   before anything is retracted, so a malformed record leaves the previous world in place.
 replace_objects(Objects, HeldTools) :-
     must_be(list, Objects),
     must_be(list, HeldTools),

@@ -56,7 +56,8 @@ def _box_term(box: Box2) -> Term:
 
 
 def object_term(obj: DetectedObject) -> Term:
-    """The world model's term for one detected object (see world:replace_objects/2)."""
+    """The world model's term for one detected object (see world:replace_objects/2). Hooks go as boxes:
+    the world model derives their end and side from the geometry."""
     if obj.kind == "cube":
         return Term("cube", (obj.id, _box_term(obj.box)))
     if obj.kind == "tube":
