@@ -64,10 +64,13 @@
       literal h_g can lose without accepting a negative it rejected. The result is irredundant
       (no literal can go) but, greedy, not necessarily of minimum size. A negative that h_s itself
       covers cannot be rejected and is left accepted.
-    - Coverage is typed theta-subsumption with the head bound first. count_covered/3 is exact: the
-      largest number of h_s literals matched under ONE consistent substitution of the non-head
-      variables, by exhaustive search that branches only on literals sharing unbound variables
-      with later ones (the others are counted independently).
+    - Coverage is typed theta-subsumption with the head bound first. The matcher splits the
+      literals into components that share no unbound variable, solves each on its own, and
+      within one branches first on the literal with the fewest matches, so the cost stays
+      linear in the usual case where the head binding leaves few free variables.
+      count_covered/3 is exact, not greedy: the largest number of h_s literals matched under ONE
+      consistent substitution of the non-head variables, by exhaustive search over the matches
+      and omissions of each literal (of a component, not of the whole clause).
     - Everything is deterministic: lists keep their given order, ties are broken by position or
       by the standard order of terms, and no result depends on hashing or variable addresses.
 */
@@ -320,7 +323,7 @@ fold_literal(Head, Tagged0, Types, K, Tagged) :-
     nth1(K, Tagged0, _, Rest),
     pairs_values(Tagged0, Body),
     pairs_values(Rest, RestBody),
-    once(theta_map(clause(Head, Body, Types), clause(Head, RestBody, Types), Map)),
+    theta_map(clause(Head, Body, Types), clause(Head, RestBody, Types), Map),
     pairs_keys(Tagged0, Origins),
     image(Rest, 1, Map, Origins, Tagged).
 
@@ -363,30 +366,132 @@ bind_head(clause(HG, BG, TG), clause(HS, BS, TS), BP, BT, VarTypes, TT) :-
     HP = HT,
     well_typed(VarTypes, TT).
 
-%   theta_map(+General, +Specific, -Map): General theta-subsumes Specific by a well-typed
-%   substitution that maps General's head onto Specific's; Map pairs each position of General's
-%   body with the position of the Specific literal it maps to. Nondeterministic.
-theta_map(General, Specific, Map) :-
-    bind_head(General, Specific, BP, BT, VarTypes, TT),
-    numbered(BP, 1, IP),
-    numbered(BT, 1, IT),
-    match_literals(IP, IT, VarTypes, TT, Map).
+%   In the matcher a pattern literal is lit(Flag, I, L): the literal L at position I of the
+%   general clause's body, mandatory (Flag = must) or optional (Flag = may).
 
-%   match_literals(+Pattern, +Target, +VarTypes, +Types, -Map): each literal I-L of Pattern
-%   unifies with a literal J-T of the ground Target, keeping the variables well typed; Map holds
-%   the pairs I-J.
-match_literals([], _, _, _, []).
-match_literals([I-L|Pattern], Target, VarTypes, Types, [I-J|Map]) :-
-    member(J-L, Target),
+%   theta_map(+General, +Specific, -Map) is semidet: General theta-subsumes Specific by a
+%   well-typed substitution that maps General's head onto Specific's; Map pairs each position
+%   of General's body with the position of the Specific literal it maps to (the first match
+%   found).
+theta_map(clause(Head, Body, Types), Specific, Map) :-
+    numbered(Body, 1, IBody),
+    maplist(pattern_literal(must), IBody, Lits),
+    best_cover(clause(Head, Lits, Types), Specific, _, Map).
+
+%   pattern_literal(+Flag, +I-L, -Lit): Lit is the pattern literal lit(Flag, I, L).
+pattern_literal(Flag, I-L, lit(Flag, I, L)).
+
+%   best_cover(+Pattern, +Specific, -Score, -Map) is semidet: Pattern is a clause whose body is
+%   pattern literals; Score is the largest number of them that map into Specific's body under
+%   one well-typed substitution that binds the head first and maps every `must` literal; Map
+%   holds the positions I-J of the first such match. Fails when there is none.
+best_cover(Pattern, Specific, Score, Map) :-
+    bind_head(Pattern, Specific, Lits, Body, VarTypes, Types),
+    numbered(Body, 1, Target),
+    cover(Lits, Target, VarTypes, Types, Score, Map).
+
+%   cover(+Lits, +Target, +VarTypes, +Types, -Score, -Map): Score and Map are the best cover of
+%   the pattern literals Lits in the frozen, indexed Target. Lits are split into components
+%   that share no unbound variable; each is solved once, on its own, and the scores added.
+cover(Lits, Target, VarTypes, Types, Score, Map) :-
+    lit_components(Lits, Components),
+    foldl(cover_component(Target, VarTypes, Types), Components, 0-[], Score-Map).
+
+%   cover_component(+Target, +VarTypes, +Types, +Component, +S0-M0, -S-M): S-M adds the best
+%   cover of Component to S0-M0 (foldl form); fails when Component has none.
+cover_component(Target, VarTypes, Types, Component, S0-M0, S-M) :-
+    once(component_cover(Component, Target, VarTypes, Types, S1, M1)),
+    S is S0 + S1,
+    append(M0, M1, M).
+
+%   component_cover(+Lits, +Target, +VarTypes, +Types, -Score, -Map): a cover of one component,
+%   the best one first. A literal with no match under the current bindings is left out (or, if
+%   mandatory, fails the cover); of the others, the one with the fewest matches is branched on
+%   (first fail). When all are mandatory the first success is the best; otherwise every branch
+%   is scored and the first of the highest is taken.
+component_cover(Lits, Target, VarTypes, Types, Score, Map) :-
+    maplist(lit_matches(Target, VarTypes, Types), Lits, Matches),
+    pairs_keys_values(Pairs, Matches, Lits),
+    \+ ( member(P, Pairs), dead_must(P) ),
+    exclude(no_match, Pairs, Live),
+    (   Live == []
+    ->  Score = 0,
+        Map = []
+    ;   pairs_keys_values(Live, LiveMatches, LiveLits),
+        fewest(LiveMatches, K),
+        nth1(K, LiveMatches, Js),
+        nth1(K, LiveLits, Lit, Rest),
+        (   all_must(LiveLits)
+        ->  branch_cover(Lit, Js, Rest, Target, VarTypes, Types, Score, Map)
+        ;   findall(S-M, branch_cover(Lit, Js, Rest, Target, VarTypes, Types, S, M), Options),
+            best_option(Options, Score-Map)
+        )
+    ).
+
+%   lit_matches(+Target, +VarTypes, +Types, +Lit, -Js): Js are the positions of the Target
+%   literals that Lit's literal can map to now, well typed.
+lit_matches(Target, VarTypes, Types, lit(_, _, L), Js) :-
+    findall(J, ( member(J-T, Target), \+ \+ ( L = T, well_typed(VarTypes, Types) ) ), Js).
+
+%   dead_must(+Js-Lit): Lit is mandatory and has no match.
+dead_must([]-lit(must, _, _)).
+
+%   no_match(+Js-Lit): Lit has no match.
+no_match([]-_).
+
+%   fewest(+Matches, -K): K is the position of the first shortest list of Matches.
+fewest(Matches, K) :-
+    maplist(length, Matches, Lengths),
+    min_list(Lengths, Min),
+    once(nth1(K, Lengths, Min)).
+
+%   all_must(+Lits): every one of the pattern literals Lits is mandatory.
+all_must(Lits) :-
+    \+ memberchk(lit(may, _, _), Lits).
+
+%   branch_cover(+Lit, +Js, +Rest, +Target, +VarTypes, +Types, -Score, -Map): Lit maps to the
+%   Target literal at one of Js and Rest is covered after that, or Lit is optional and Rest is
+%   covered without it. Nondeterministic, the matches in order first.
+branch_cover(lit(_, I, L), Js, Rest, Target, VarTypes, Types, Score, [I-J|Map]) :-
+    member(J, Js),
+    memberchk(J-L, Target),
     well_typed(VarTypes, Types),
-    match_literals(Pattern, Target, VarTypes, Types, Map).
+    cover(Rest, Target, VarTypes, Types, Score0, Map),
+    Score is Score0 + 1.
+branch_cover(lit(may, _, _), _, Rest, Target, VarTypes, Types, Score, Map) :-
+    cover(Rest, Target, VarTypes, Types, Score, Map).
+
+%   best_option(+Options, -Best): Best is the first Score-Map of Options with the highest Score.
+best_option(Options, Max-Map) :-
+    pairs_keys(Options, Scores),
+    max_list(Scores, Max),
+    memberchk(Max-Map, Options).
+
+%   lit_components(+Lits, -Components): Components partition the pattern literals Lits into
+%   groups linked by shared (unbound) variables, in order of their first literal.
+lit_components([], []).
+lit_components([Lit|Lits], [[Lit|In]|Components]) :-
+    lit_variables(Lit, Vars),
+    maplist(lit_variables, Lits, VarLists),
+    reachable_variables(VarLists, Vars, Reached),
+    partition(lit_shares(Reached), Lits, In, Out),
+    lit_components(Out, Components).
+
+%   lit_variables(+Lit, -Vars): Vars are the unbound variables of a pattern literal.
+lit_variables(lit(_, _, L), Vars) :-
+    term_variables(L, Vars).
+
+%   lit_shares(+Vars, +Lit): the pattern literal Lit has a variable of Vars.
+lit_shares(Vars, Lit) :-
+    lit_variables(Lit, LVars),
+    shares_variable(LVars, Vars).
 
 %!  covers(+Clause, +Example) is semidet.
 %
 %   Clause theta-subsumes Example: with Clause's head bound to Example's head, a well-typed
 %   substitution of the remaining variables maps every body literal of Clause into Example's body.
 covers(Clause, Example) :-
-    once(theta_map(Clause, Example, _)).
+    theta_map(Clause, Example, _).
 
 %!  hg_clause(+Hs, +Hg, -HgClause) is det.
 %
@@ -396,60 +501,12 @@ hg_clause(clause(Head, _, Types), Hg, clause(Head, Hg, Types)).
 %!  count_covered(+Hs, +Example, -N) is semidet.
 %
 %   N is the largest number of h_s's body literals that the ground Example satisfies under one
-%   well-typed substitution, with the head bound first. Fails when the heads do not bind.
+%   well-typed substitution, with the head bound first (exact, see DESIGN). Fails when the
+%   heads do not bind.
 count_covered(clause(Head, Body, Types), Example, N) :-
-    maplist(flagged(may), Body, Flagged),
-    best_score(clause(Head, Flagged, Types), Example, N).
-
-%   flagged(+Flag, +L, -Flag-L): L marked optional (may) or mandatory (must) for best_score/3.
-flagged(Flag, L, Flag-L).
-
-%   best_score(+FlaggedClause, +Example, -N): N is the largest number of the clause's flagged
-%   literals matched in Example under one substitution that matches every `must` literal; fails
-%   when there is none.
-best_score(FlaggedClause, Example, N) :-
-    bind_head(FlaggedClause, Example, Flagged, Target, VarTypes, Types),
-    best_match(Flagged, Target, VarTypes, Types, N).
-
-%   best_match(+Flagged, +Target, +VarTypes, +Types, -N): N is the largest number of literals of
-%   Flagged matched into Target by one well-typed extension of the current bindings, every
-%   `must` literal among them. A literal sharing no unbound variable with the later ones is
-%   counted on its own; otherwise both its matches and (if optional) its omission are searched.
-best_match([], _, _, _, 0).
-best_match([F-L|Flagged], Target, VarTypes, Types, N) :-
-    term_variables(L, LVars),
-    term_variables(Flagged, LaterVars),
-    (   \+ shares_variable(LVars, LaterVars)
-    ->  (   \+ \+ match_literal(L, Target, VarTypes, Types)
-        ->  Hit = 1
-        ;   F == may,
-            Hit = 0
-        ),
-        best_match(Flagged, Target, VarTypes, Types, N0),
-        N is N0 + Hit
-    ;   findall(N1, matched_score(L, Flagged, Target, VarTypes, Types, N1), Matched),
-        findall(N2, skipped_score(F, Flagged, Target, VarTypes, Types, N2), Skipped),
-        append(Matched, Skipped, Ns),
-        max_list(Ns, N)
-    ).
-
-%   matched_score(+L, +Flagged, +Target, +VarTypes, +Types, -N): N is 1 + the best score of
-%   Flagged after matching L one way (one solution per way).
-matched_score(L, Flagged, Target, VarTypes, Types, N) :-
-    match_literal(L, Target, VarTypes, Types),
-    best_match(Flagged, Target, VarTypes, Types, N0),
-    N is N0 + 1.
-
-%   skipped_score(+F, +Flagged, +Target, +VarTypes, +Types, -N): L is optional (F = may) and N is
-%   the best score of Flagged without it.
-skipped_score(may, Flagged, Target, VarTypes, Types, N) :-
-    best_match(Flagged, Target, VarTypes, Types, N).
-
-%   match_literal(+L, +Target, +VarTypes, +Types): L unifies with a literal of the ground list
-%   Target, keeping the variables well typed. Nondeterministic.
-match_literal(L, Target, VarTypes, Types) :-
-    member(L, Target),
-    well_typed(VarTypes, Types).
+    numbered(Body, 1, IBody),
+    maplist(pattern_literal(may), IBody, Lits),
+    best_cover(clause(Head, Lits, Types), Example, N, _).
 
                  /*******************************
                  *        TOOL RANKING          *
@@ -465,23 +522,24 @@ rank_tools(Hs, Hg, Candidates, Ranked) :-
     Hs = clause(Head, Body, Types),
     hg_positions(Hg, Body, Positions),
     numbered(Body, 1, IBody),
-    maplist(position_flag(Positions), IBody, Flagged),
+    maplist(position_flag(Positions), IBody, Lits),
     numbered(Candidates, 1, ICandidates),
-    foldl(rank_key(clause(Head, Flagged, Types)), ICandidates, Keyed, []),
+    foldl(rank_key(clause(Head, Lits, Types)), ICandidates, Keyed, []),
     keysort(Keyed, Sorted),
     pairs_values(Sorted, Ranked).
 
-%   position_flag(+Positions, +I-L, -Flag-L): L is mandatory when its position I is one of h_g's.
-position_flag(Positions, I-L, Flag-L) :-
+%   position_flag(+Positions, +I-L, -Lit): Lit is the pattern literal of L, mandatory when its
+%   position I is one of h_g's.
+position_flag(Positions, I-L, lit(Flag, I, L)) :-
     (   ord_memberchk(I, Positions)
     ->  Flag = must
     ;   Flag = may
     ).
 
-%   rank_key(+FlaggedHs, +I-Candidate, -Keyed, ?Tail): Keyed, ending in Tail, holds the sort key
+%   rank_key(+Pattern, +I-Candidate, -Keyed, ?Tail): Keyed, ending in Tail, holds the sort key
 %   k(-Score, Head, I) of Candidate with Score-Candidate, when Candidate satisfies h_g.
-rank_key(FlaggedHs, I-Candidate, Keyed, Tail) :-
-    (   best_score(FlaggedHs, Candidate, Score)
+rank_key(Pattern, I-Candidate, Keyed, Tail) :-
+    (   best_cover(Pattern, Candidate, Score, _)
     ->  Candidate = clause(Head, _, _),
         NegScore is -Score,
         Keyed = [k(NegScore, Head, I)-(Score-Candidate)|Tail]
