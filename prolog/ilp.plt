@@ -46,12 +46,12 @@ trial(N, Options, clause(tool_pose(Handle, Hook, cube, tube), Body, Types)) :-
                    true-in_free_space(Handle, tube),
                    true-gripping(Tool)
                  ],
-    include(holds, Candidates, Held),
+    include(kept, Candidates, Held),
     pairs_values(Held, Body),
     trial_types(Tool, Handle, Hook, Types).
 
-%   holds(+Flag-Literal): the literal is part of the trial.
-holds(true-_).
+%   kept(+Flag-Literal): the literal is part of the trial.
+kept(true-_).
 
 %   trial_types(+Tool, +Handle, +Hook, -Types): the typing of a trial's objects and attributes.
 trial_types(Tool, Handle, Hook,
