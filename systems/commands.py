@@ -39,3 +39,31 @@ class GripperStatus:
     settled: bool = False
     holding: bool = False
     opening: float = 0.0  # metres between the fingers, measured
+
+
+SERVO_STATES = ("idle", "servoing", "centred", "lost")
+
+
+@dataclass(frozen=True)
+class ServoRequest:
+    """Centre the wrist camera's view of `tool` (a perception id) over the grasp point expected at
+    `p_W_expected` (x, y in W, from the global view). A new `request_id` starts a new servoing."""
+
+    request_id: int = 0
+    tool: str = ""
+    p_W_expected: tuple[float, float] = (0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class ServoStatus:
+    """`correction_id` counts the corrections; each asks the gripper to go to `target_xy` (at the height it
+    is at). `error` is the last measured distance (m, in the table plane) between the grasp point and the
+    point under the gripper, as measured in the wrist image; `pixel_error` is that error in pixels."""
+
+    request_id: int = 0
+    state: str = "idle"
+    correction_id: int = 0
+    target_xy: tuple[float, float] = (0.0, 0.0)
+    error: float = float("nan")
+    pixel_error: tuple[float, float] = (float("nan"), float("nan"))
+    reason: str = ""

@@ -105,6 +105,14 @@ def make_plan(abstract_state: tuple[Term, ...], goal: Term) -> PlanResult:
                       effects=tuple(tuple(_action_term(e) for e in added) for added in effects))
 
 
+def restricted_to_tool(abstract_state: tuple[Term, ...], tool: str) -> tuple[Term, ...]:
+    """The abstract state with every other tool, and each literal about it or its parts, left out: what the
+    robot attends to once a tool has been chosen for it (by the teacher, or by the learner's ranking)."""
+    others = {t.args[0] for t in abstract_state if t.name == "tool" and t.args[0] != tool}
+    others |= {t.args[0] for t in abstract_state if t.name == "part_of" and t.args[1] in others}
+    return tuple(t for t in abstract_state if not others.intersection(a for a in t.args if isinstance(a, str)))
+
+
 def _action_term(value: object) -> Term:
     return value if isinstance(value, Term) else Term(value)
 
@@ -157,9 +165,10 @@ def active_action_of(progress: PlanProgress) -> ActiveAction:
 class PrologPlanner(LeafSystem):
     """Inputs `abstract_state` (tuple of Term, from the Translator) and `controller_status`
     (ControllerStatus); output `active_action` (ActiveAction), computed from the abstract state only
-    (no direct feedthrough). Updates every `period` seconds."""
+    (no direct feedthrough). Updates every `period` seconds. With `tool`, plans only with that tool."""
 
-    def __init__(self, goal: Term = DEFAULT_GOAL, period: float = 0.05, max_replans: int = 3):
+    def __init__(self, goal: Term = DEFAULT_GOAL, period: float = 0.05, max_replans: int = 3,
+                 tool: str | None = None):
         super().__init__()
         if not isinstance(goal, Term):
             raise TypeError(f"goal must be a Term, got {goal!r}")
@@ -168,6 +177,7 @@ class PrologPlanner(LeafSystem):
         engine().load_project_file("planner")
         self._goal = goal
         self._max_replans = max_replans
+        self._tool = tool
         self._observed = self.DeclareAbstractInputPort("abstract_state", AbstractValue.Make(()))
         self._controller = self.DeclareAbstractInputPort("controller_status",
                                                          AbstractValue.Make(ControllerStatus()))
@@ -185,6 +195,8 @@ class PrologPlanner(LeafSystem):
         if not isinstance(controller, ControllerStatus):
             raise TypeError(f"controller_status must be a ControllerStatus, got {controller!r:.200}")
         progress = context.get_abstract_state(self._progress).get_value()
+        if self._tool is not None:
+            observed = restricted_to_tool(observed, self._tool)
         updated = next_progress(progress, observed, controller, lambda s: make_plan(s, self._goal),
                                 self._max_replans)
         state.get_mutable_abstract_state(self._progress).set_value(updated)

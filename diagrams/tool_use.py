@@ -1,0 +1,237 @@
+"""The whole tool-use diagram, and one episode of it.
+
+MakeToolUseDiagram wires the station, the ObjectDetector, the Translator, the PrologPlanner, the Behaviours
+and the IK, visual-servoing and gripper controllers into one Diagram; every connection is a port, and no
+system reads the plant's poses except the station's own cameras. `run_episode` simulates it until the plan
+completes or fails, or a time limit passes, and judges the outcome from the plant alone: the cube's centre
+has left the tube and the tube was not dragged more than 2 cm.
+"""
+
+import dataclasses as dc
+import json
+import time
+
+import numpy as np
+from pydrake.geometry import Meshcat
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import Diagram, DiagramBuilder
+
+from diagrams.meshcat_display import ActionDisplay
+from diagrams.scenario import Scenario, ScenarioError
+from diagrams.station import MakeIkWorld, MakeStation, add_baxter
+from systems.behaviours import Behaviours, BehaviourSettings
+from systems.gripper_controller import GripperController
+from systems.ik_controller import IkController
+from systems.perception import CameraModel, Knowledge, ObjectDetector
+from systems.planner import ActiveAction, PrologPlanner
+from systems.translator import Translator, abstract_state_of
+from systems.visual_servo import VisualServo
+
+TUBE_DRAG_LIMIT = 0.02
+FINAL_STATUSES = ("complete", "failed", "no_plan")
+
+
+def behaviour_settings(scenario: Scenario) -> BehaviourSettings:
+    """Heights from the scene's known geometry: the table, the tube's floor plate and walls, the tools."""
+    thickness = max((shape.thickness for shape in scenario.shapes.values()), default=0.015)
+    grasp = thickness / 2 - 0.001  # fingertips 3.5 mm below the gripper frame
+    tube = scenario.tube
+    return BehaviourSettings(table_z=scenario.table.top_z, grasp_height=grasp,
+                             transport_height=grasp + tube.floor_thickness + tube.wall_height + 0.04,
+                             place_height=grasp + tube.floor_thickness + 0.002)
+
+
+def MakeToolUseDiagram(scenario: Scenario, tool: str | None = None, hypothesis=None,
+                       meshcat: Meshcat | None = None) -> Diagram:
+    """`tool` is the perception id of the tool to use (None: any the planner finds); `hypothesis` a
+    tool_pose clause for the action models (None: the one loaded)."""
+    if hypothesis is not None:
+        from systems.translator import abstract_layer
+        abstract_layer().once("actions:set_tool_pose_hypothesis", hypothesis)
+    builder = DiagramBuilder()
+    station = builder.AddNamedSystem("station", MakeStation(scenario, meshcat))
+    detector = builder.AddNamedSystem("object_detector", ObjectDetector(scenario))
+    translator = builder.AddNamedSystem("translator", Translator())
+    planner = builder.AddNamedSystem("planner", PrologPlanner(tool=tool))
+    behaviours = builder.AddNamedSystem("behaviours", Behaviours(behaviour_settings(scenario)))
+    ik_world, ik_plant = MakeIkWorld(scenario)
+    ik = builder.AddNamedSystem("ik_controller", IkController(ik_world, ik_plant, scenario.right_arm_posture))
+    gripper = builder.AddNamedSystem("gripper_controller", GripperController(scenario.controller.finger_kp))
+    fk_plant = MultibodyPlant(0.0)
+    add_baxter(fk_plant)
+    fk_plant.Finalize()
+    servo = builder.AddNamedSystem("visual_servo", VisualServo(
+        fk_plant, CameraModel.of(scenario.wrist_camera), Knowledge.of(scenario), scenario.wrist_camera.rate))
+
+    connect = builder.Connect
+    for camera in ("global_camera", "wrist_camera"):
+        connect(station.GetOutputPort(f"{camera}.rgb_image"), detector.GetInputPort(f"{camera}.rgb_image"))
+    connect(station.GetOutputPort("wrist_camera.rgb_image"), servo.GetInputPort("wrist_camera.rgb_image"))
+    for system in (detector, ik, gripper, servo):
+        connect(station.GetOutputPort("baxter.state"), system.GetInputPort("baxter.state"))
+    connect(detector.GetOutputPort("primitive_states"), translator.GetInputPort("primitive_states"))
+    connect(detector.GetOutputPort("primitive_states"), behaviours.GetInputPort("primitive_states"))
+    connect(translator.GetOutputPort("abstract_state"), planner.GetInputPort("abstract_state"))
+    connect(translator.GetOutputPort("primitive_goal"), behaviours.GetInputPort("primitive_goal"))
+    connect(planner.GetOutputPort("active_action"), translator.GetInputPort("active_action"))
+    connect(planner.GetOutputPort("active_action"), behaviours.GetInputPort("active_action"))
+    connect(behaviours.GetOutputPort("controller_status"), planner.GetInputPort("controller_status"))
+    connect(behaviours.GetOutputPort("arm_goal"), ik.GetInputPort("arm_goal"))
+    connect(behaviours.GetOutputPort("gripper_goal"), gripper.GetInputPort("gripper_goal"))
+    connect(behaviours.GetOutputPort("servo_request"), servo.GetInputPort("servo_request"))
+    connect(ik.GetOutputPort("arm_status"), behaviours.GetInputPort("arm_status"))
+    connect(gripper.GetOutputPort("gripper_status"), behaviours.GetInputPort("gripper_status"))
+    connect(servo.GetOutputPort("servo_status"), behaviours.GetInputPort("servo_status"))
+    connect(ik.GetOutputPort("right_arm.desired_state"), station.GetInputPort("right_arm.desired_state"))
+    connect(gripper.GetOutputPort("gripper.position_command"), station.GetInputPort("gripper.position_command"))
+    if meshcat is not None:
+        display = builder.AddNamedSystem("action_display", ActionDisplay(meshcat, scenario.table.top_z))
+        connect(planner.GetOutputPort("active_action"), display.GetInputPort("active_action"))
+        connect(translator.GetOutputPort("primitive_goal"), display.GetInputPort("primitive_goal"))
+    diagram = builder.Build()
+    diagram.set_name("tool_use")
+    return diagram
+
+
+@dc.dataclass
+class ActionRecord:
+    name: str
+    args: list[str]
+    start: float
+    end: float | None = None
+
+
+@dc.dataclass
+class Outcome:
+    """One episode. `result` is success or failure (physics: did the cube leave the tube?) or error (the
+    episode could not be carried out: IK failure, dropped tool, lost detection, no plan)."""
+
+    result: str
+    reason: str
+    tool: str | None
+    plan_status: str
+    actions: list[ActionRecord]
+    abstract_state_before_pull: list[str]
+    pose: dict | None
+    cube_start: list[float]
+    cube_end: list[float]
+    tube_drag: float
+    simulated_s: float
+    wall_s: float
+
+    def to_json(self) -> dict:
+        return dc.asdict(self)
+
+    def write(self, path) -> None:
+        with open(path, "w") as f:
+            json.dump(self.to_json(), f, indent=2)
+            f.write("\n")
+
+
+def _pose_of(plant, context, name):
+    return plant.GetBodyByName(name).EvalPoseInWorld(context).translation().copy()
+
+
+def judge(cube_end: np.ndarray, tube_start: np.ndarray, tube_end: np.ndarray) -> tuple[bool, float]:
+    """The cube's centre is in front of the tube's mouth (the tube's frame is at the middle of its mouth),
+    and the tube moved less than TUBE_DRAG_LIMIT."""
+    drag = float(np.linalg.norm(tube_end[:2] - tube_start[:2]))
+    return bool(cube_end[0] < tube_end[0] and drag < TUBE_DRAG_LIMIT), drag
+
+
+def run_episode(scenario: Scenario, tool: str | None = None, hypothesis=None, time_limit: float = 90.0,
+                meshcat: Meshcat | None = None, check_every: float = 0.25) -> Outcome:
+    diagram = MakeToolUseDiagram(scenario, tool, hypothesis, meshcat)
+    station = diagram.GetSubsystemByName("station")
+    plant = station.GetSubsystemByName("plant")
+    planner = diagram.GetSubsystemByName("planner")
+    translator = diagram.GetSubsystemByName("translator")
+    simulator = Simulator(diagram)
+    context = simulator.get_mutable_context()
+    plant_context = plant.GetMyContextFromRoot(context)
+    planner_context = planner.GetMyContextFromRoot(context)
+    cube_start, tube_start = _pose_of(plant, plant_context, "cube"), _pose_of(plant, plant_context, "tube")
+    actions: list[ActionRecord] = []
+    before_pull: list[str] = []
+    pose = None
+    active = ActiveAction()
+    wall = time.perf_counter()
+    if meshcat is not None:
+        meshcat.StartRecording()
+    while context.get_time() < time_limit:
+        simulator.AdvanceTo(context.get_time() + check_every)
+        active = planner.GetOutputPort("active_action").Eval(planner_context)
+        if active.plan_status == "running" and (not actions or actions[-1].end is not None
+                                                or (actions[-1].name, actions[-1].args) != (active.name,
+                                                                                           list(active.args))):
+            now = context.get_time()
+            if actions and actions[-1].end is None:
+                actions[-1].end = now
+            actions.append(ActionRecord(active.name, list(active.args), now))
+            if active.name == "pull_cube":
+                before_pull = [str(t) for t in translator.GetOutputPort("abstract_state").Eval(
+                    translator.GetMyContextFromRoot(context))]
+            if active.name == "position_tool":
+                pose = None
+        if active.name == "position_tool" and pose is None:
+            goal = translator.GetOutputPort("primitive_goal").Eval(translator.GetMyContextFromRoot(context))
+            if goal.step == active.step:
+                pose = {"solved": goal.solved, "dx": goal.dx, "dy": goal.dy,
+                        "dropped": [str(t) for t in goal.dropped], "reason": goal.reason}
+        if active.plan_status in FINAL_STATUSES:
+            break
+    if actions and actions[-1].end is None:
+        actions[-1].end = context.get_time()
+    simulator.AdvanceTo(context.get_time() + 0.5)  # let the cube come to rest before judging
+    if meshcat is not None:
+        meshcat.StopRecording()
+        meshcat.PublishRecording()
+    cube_end, tube_end = _pose_of(plant, plant_context, "cube"), _pose_of(plant, plant_context, "tube")
+    success, drag = judge(cube_end, tube_start, tube_end)
+    if success:
+        result, reason = "success", "the cube left the tube"
+    elif active.plan_status in ("failed", "no_plan"):
+        result, reason = "error", active.reason
+    elif active.plan_status == "complete":
+        result, reason = "failure", ("the tube was dragged" if drag >= TUBE_DRAG_LIMIT
+                                     else "the plan completed but the cube is still in the tube")
+    else:
+        result, reason = "error", f"time limit of {time_limit:g} s reached during {active.name or 'planning'}"
+    return Outcome(result, reason, tool, active.plan_status, actions, before_pull, pose,
+                   cube_start.tolist(), cube_end.tolist(), drag, context.get_time(), time.perf_counter() - wall)
+
+
+def observe_scene(scenario: Scenario):
+    """What the robot sees before anything moves: the detector's first record and its abstract state."""
+    builder = DiagramBuilder()
+    station = builder.AddNamedSystem("station", MakeStation(scenario))
+    detector = builder.AddNamedSystem("object_detector", ObjectDetector(scenario))
+    for camera in ("global_camera", "wrist_camera"):
+        builder.Connect(station.GetOutputPort(f"{camera}.rgb_image"), detector.GetInputPort(f"{camera}.rgb_image"))
+    builder.Connect(station.GetOutputPort("baxter.state"), detector.GetInputPort("baxter.state"))
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    context = simulator.get_mutable_context()
+    station.GetInputPort("right_arm.desired_state").FixValue(
+        station.GetMyMutableContextFromRoot(context), np.concatenate([scenario.right_arm_posture, np.zeros(7)]))
+    station.GetInputPort("gripper.position_command").FixValue(station.GetMyMutableContextFromRoot(context),
+                                                              [scenario.gripper_opening])
+    simulator.AdvanceTo(1e-3)
+    states = detector.GetOutputPort("primitive_states").Eval(detector.GetMyContextFromRoot(context))
+    return states, abstract_state_of(states)
+
+
+def teacher_tool_id(scenario: Scenario, states) -> str:
+    """The perception id of the scenario's teacher tool: the teacher points at the tool on the table, i.e. the
+    detected tool whose box holds the point where the teacher's tool lies."""
+    name = scenario.teacher_tool
+    placement = {t.name: t for t in scenario.tools}.get(name)
+    if placement is None:
+        raise ScenarioError(f"teacher_tool: {name!r} is not one of the tools {[t.name for t in scenario.tools]}")
+    for tool in states.of_kind("tool"):
+        box = tool.handle
+        if box.x_min <= placement.x <= box.x_max and box.y_min - 0.01 <= placement.y <= box.y_max + 0.01:
+            return tool.id
+    raise ScenarioError(f"teacher_tool: perception sees no tool where {name!r} lies ({placement.x}, {placement.y})")
+

@@ -1,0 +1,248 @@
+"""Behaviours: the primitive layer's dispatch. The active action from the planner selects the controllers that
+carry it out (Table 1's technique column) and the goals they get:
+
+  find_tool(T)            IK to above T's grasp point (known, from the global view), visual servoing over it
+                          with the wrist camera, then straight down to take it
+  grip_tool(T)            close the gripper; done when it holds something
+  position_tool(T, ...)   the constraint solver's goal (the translator's primitive_goal): lift, carry the tool
+                          over its target, lower it into the tube
+  pull_cube(T, ...)       IK straight back towards the robot until the cube is past the tube's mouth
+  move_tool_away(T, C)    IK straight up, out of the tube
+  ungrip_tool(T)          open the gripper
+
+Each action runs as a few phases; the controllers' statuses move it on, and the result is reported to the
+planner as a ControllerStatus for the action's `step`. The whole update is `next_behaviour`, a plain function.
+Outputs come from the state only, which breaks the loops through the controllers and the planner.
+"""
+
+from dataclasses import dataclass, replace
+
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import LeafSystem
+
+from systems.commands import ArmGoal, ArmStatus, GripperGoal, GripperStatus, ServoRequest, ServoStatus
+from systems.planner import ActiveAction, ControllerStatus
+from systems.primitive_states import PrimitiveStates
+from systems.tool_geometry import grasp_point
+from systems.translator import PrimitiveGoal
+
+
+@dataclass(frozen=True)
+class BehaviourSettings:
+    """Heights are of the gripper frame above the table top (metres)."""
+
+    table_z: float = -0.18
+    hover_height: float = 0.25  # where the wrist camera looks down on a tool
+    grasp_height: float = 0.0065  # fingertips 3 mm above the table, around a 15 mm handle
+    transport_height: float = 0.1065  # the tool's bottom 10 cm up: above the tube's walls
+    place_height: float = 0.0145  # the tool's bottom 2 mm above the tube's floor plate
+    pull_margin: float = 0.03  # pull until the cube's back face is this far past the mouth
+    pull_speed_fraction: float = 0.15
+    carry_speed_fraction: float = 0.25
+
+
+@dataclass(frozen=True)
+class BehaviourState:
+    step: int = 0
+    action: str = ""
+    phase: str = "idle"
+    next_id: int = 1
+    arm_goal: ArmGoal = ArmGoal()
+    gripper_goal: GripperGoal = GripperGoal(0, "open")
+    servo_request: ServoRequest = ServoRequest()
+    report: ControllerStatus = ControllerStatus()
+    target_xy: tuple[float, float] = (0.0, 0.0)
+    servo_corrections: int = 0
+
+
+@dataclass(frozen=True)
+class Observations:
+    """What the behaviours read at one update."""
+
+    active: ActiveAction
+    states: PrimitiveStates
+    goal: PrimitiveGoal
+    arm: ArmStatus
+    gripper: GripperStatus
+    servo: ServoStatus
+
+
+def _report(state: BehaviourState, status: str, message: str = "") -> BehaviourState:
+    return replace(state, report=ControllerStatus(status, state.step, state.action, message))
+
+
+def _fail(state: BehaviourState, message: str) -> BehaviourState:
+    return replace(_report(state, "failed", message), phase="failed")
+
+
+def _done(state: BehaviourState) -> BehaviourState:
+    return replace(_report(state, "done"), phase="done")
+
+
+def _move(state: BehaviourState, p_WG, phase: str, straight: bool = True, speed: float = 0.4) -> BehaviourState:
+    goal = ArmGoal(state.next_id, tuple(float(v) for v in p_WG), straight, speed)
+    return replace(state, arm_goal=goal, next_id=state.next_id + 1, phase=phase)
+
+
+def _grip(state: BehaviourState, command: str, phase: str) -> BehaviourState:
+    return replace(state, gripper_goal=GripperGoal(state.next_id, command), next_id=state.next_id + 1, phase=phase)
+
+
+def _arrived(state: BehaviourState, arm: ArmStatus) -> bool:
+    return arm.goal_id == state.arm_goal.goal_id and arm.state == "arrived"
+
+
+def _arm_failed(state: BehaviourState, arm: ArmStatus) -> bool:
+    return arm.goal_id == state.arm_goal.goal_id and arm.state == "failed"
+
+
+def _holding_lost(state: BehaviourState, gripper: GripperStatus) -> bool:
+    return (gripper.goal_id == state.gripper_goal.goal_id and gripper.command == "close" and gripper.settled
+            and not gripper.holding)
+
+
+def _find_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
+    tool_id = o.active.args[0]
+    if state.phase == "start":
+        tools = {t.id: t for t in o.states.of_kind("tool")}
+        if tool_id not in tools:
+            return _fail(state, f"perception does not see tool {tool_id}")
+        xy = grasp_point(tools[tool_id].handle)
+        state = _grip(replace(state, target_xy=xy), "open", "start")
+        return _move(state, (*xy, s.table_z + s.hover_height), "to_hover", straight=False)
+    if state.phase == "to_hover" and _arrived(state, o.arm):
+        request = ServoRequest(state.next_id, tool_id, state.target_xy)
+        return replace(state, servo_request=request, next_id=state.next_id + 1, phase="servo", servo_corrections=0)
+    if state.phase == "servo" and o.servo.request_id == state.servo_request.request_id:
+        if o.servo.state == "lost":
+            return _fail(state, f"visual servoing lost tool {tool_id}: {o.servo.reason}")
+        if o.servo.state == "centred":
+            return _move(state, (*o.arm.p_WG[:2], s.table_z + s.grasp_height), "descend", speed=0.2)
+        if o.servo.correction_id > state.servo_corrections:
+            state = replace(state, servo_corrections=o.servo.correction_id)
+            return _move(state, (*o.servo.target_xy, s.table_z + s.hover_height), "servo", speed=0.2)
+    if state.phase == "descend" and _arrived(state, o.arm):
+        return _done(state)
+    return state
+
+
+def _grip_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
+    if state.phase == "start":
+        return _grip(state, "close", "closing")
+    gripper = o.gripper
+    if state.phase == "closing" and gripper.goal_id == state.gripper_goal.goal_id and gripper.settled:
+        if gripper.holding:
+            return _done(state)
+        return _fail(state, f"the gripper closed on nothing (opening {gripper.opening:.4f} m)")
+    return state
+
+
+def _position_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
+    if state.phase == "start":
+        if o.goal.step != o.active.step:
+            return state  # the translator has not solved for this activation yet
+        if not o.goal.solved:
+            return _fail(state, f"no pose for the tool: {o.goal.reason}")
+        target = (o.arm.p_WG[0] + o.goal.dx, o.arm.p_WG[1] + o.goal.dy)
+        state = replace(state, target_xy=target)
+        return _move(state, (*o.arm.p_WG[:2], s.table_z + s.transport_height), "lift", speed=0.2)
+    if state.phase == "lift" and _arrived(state, o.arm):
+        return _move(state, (*state.target_xy, s.table_z + s.transport_height), "carry", speed=s.carry_speed_fraction)
+    if state.phase == "carry" and _arrived(state, o.arm):
+        return _move(state, (*state.target_xy, s.table_z + s.place_height), "lower", speed=0.2)
+    if state.phase == "lower" and _arrived(state, o.arm):
+        return _done(state)
+    return state
+
+
+def _pull_cube(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
+    if state.phase == "start":
+        cube_id, tube_id = o.active.args[2], o.active.args[3]
+        try:
+            cube, tube = o.states.by_id(cube_id), o.states.by_id(tube_id)
+        except KeyError as error:
+            return _fail(state, f"perception lost an object of the pull: {error}")
+        distance = cube.box.x_max - tube.box.x_min + s.pull_margin
+        p = o.arm.p_WG
+        return _move(state, (p[0] - distance, p[1], p[2]), "pulling", speed=s.pull_speed_fraction)
+    if state.phase == "pulling" and _arrived(state, o.arm):
+        return _done(state)
+    return state
+
+
+def _move_tool_away(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
+    if state.phase == "start":
+        return _move(state, (*o.arm.p_WG[:2], s.table_z + s.transport_height), "lifting", speed=0.2)
+    if state.phase == "lifting" and _arrived(state, o.arm):
+        return _done(state)
+    return state
+
+
+def _ungrip_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
+    if state.phase == "start":
+        return _grip(state, "open", "opening")
+    gripper = o.gripper
+    if state.phase == "opening" and gripper.goal_id == state.gripper_goal.goal_id and gripper.settled:
+        return _done(state)
+    return state
+
+
+BEHAVIOURS = {"find_tool": _find_tool, "grip_tool": _grip_tool, "position_tool": _position_tool,
+              "pull_cube": _pull_cube, "move_tool_away": _move_tool_away, "ungrip_tool": _ungrip_tool}
+# Actions during which the gripper must keep holding the tool.
+HOLDING_ACTIONS = ("position_tool", "pull_cube", "move_tool_away")
+
+
+def next_behaviour(state: BehaviourState, o: Observations, settings: BehaviourSettings) -> BehaviourState:
+    """One update of the dispatch."""
+    active = o.active
+    if active.plan_status != "running":
+        return state
+    if active.step != state.step:
+        if active.name not in BEHAVIOURS:
+            return _fail(replace(state, step=active.step, action=active.name),
+                         f"no behaviour is linked to action {active.name}")
+        state = _report(replace(state, step=active.step, action=active.name, phase="start"), "running")
+    if state.phase in ("done", "failed"):
+        return state
+    if _arm_failed(state, o.arm):
+        return _fail(state, f"inverse kinematics: {o.arm.reason}")
+    if state.action in HOLDING_ACTIONS and _holding_lost(state, o.gripper):
+        return _fail(state, f"the tool was dropped (opening {o.gripper.opening:.4f} m)")
+    return BEHAVIOURS[state.action](state, o, settings)
+
+
+class Behaviours(LeafSystem):
+    """Inputs `active_action`, `primitive_states`, `primitive_goal`, `arm_status`, `gripper_status`,
+    `servo_status`; outputs `arm_goal`, `gripper_goal`, `servo_request` and `controller_status`."""
+
+    def __init__(self, settings: BehaviourSettings, period: float = 0.05):
+        super().__init__()
+        self._settings = settings
+        inputs = {"active_action": ActiveAction(), "primitive_states": PrimitiveStates(),
+                  "primitive_goal": PrimitiveGoal(), "arm_status": ArmStatus(), "gripper_status": GripperStatus(),
+                  "servo_status": ServoStatus()}
+        self._inputs = {name: self.DeclareAbstractInputPort(name, AbstractValue.Make(value))
+                        for name, value in inputs.items()}
+        self._state = self.DeclareAbstractState(AbstractValue.Make(BehaviourState()))
+        self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
+        ticket = {self.abstract_state_ticket(self._state)}
+        for name, field, default in (("arm_goal", "arm_goal", ArmGoal()), ("gripper_goal", "gripper_goal",
+                                                                          GripperGoal(0, "open")),
+                                     ("servo_request", "servo_request", ServoRequest()),
+                                     ("controller_status", "report", ControllerStatus())):
+            self.DeclareAbstractOutputPort(name, lambda default=default: AbstractValue.Make(default),
+                                           self._copier(field), ticket)
+
+    def _copier(self, field: str):
+        def calc(context, output):
+            output.set_value(getattr(context.get_abstract_state(self._state).get_value(), field))
+        return calc
+
+    def _update(self, context, state) -> None:
+        read = {name: port.Eval(context) for name, port in self._inputs.items()}
+        observations = Observations(read["active_action"], read["primitive_states"], read["primitive_goal"],
+                                    read["arm_status"], read["gripper_status"], read["servo_status"])
+        current = context.get_abstract_state(self._state).get_value()
+        state.get_mutable_abstract_state(self._state).set_value(next_behaviour(current, observations, self._settings))
+
