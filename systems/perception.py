@@ -1,0 +1,647 @@
+"""Object detection (section 4.2 and Algorithm 1 of the paper): the ObjectDetector system and its algorithm.
+
+Algorithm 1, per image: Gaussian smoothing, Canny edges on the grey image, contours of the edge map, and each
+contour classified by the shape of its polygon (approxPolyDP): number of edges, area, angles between adjacent
+sides, convexity and perimeter. Shape decides the class, never colour. Every object is an axis-aligned prism
+on the table, so each is reported as its min/max corner points in the table plane of W.
+
+Pixels reach the table plane through the camera model. A prism seen from above shows its top face and the side
+faces that look towards the camera, so its silhouette is larger than its footprint. Projecting the silhouette
+onto the plane of the object's base and onto the plane of its top face gives, on every side, one exact bound
+and one too large, so the footprint is the intersection of the two projections: each bound is the inner one.
+A hole seen through an opening (the tube's floor between its walls) is the other way round: the union.
+The heights (table, the tube's floor and walls, the cube, the tools) are background knowledge from the
+scenario, as are the cameras' intrinsics and the global camera's pose; the wrist camera's pose comes from the
+forward kinematics of Baxter's joint state.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+from pydrake.math import RigidTransform
+
+from systems.primitive_states import Box2, Hook
+
+# Algorithm 1, steps 2 to 4. The Canny thresholds are grey levels of the smoothed image (L1 Sobel gradient);
+# they are what makes the detector fail in low light, as the paper's does.
+GAUSSIAN_KERNEL = (5, 5)
+CANNY_LOW, CANNY_HIGH = 12, 36
+# Polygon approximation tolerance in the table plane, and the cell size of footprint rasters.
+POLYGON_TOLERANCE = 0.002
+FOOTPRINT_CELL = 0.0005
+CLEANING = 0.005  # footprints are cleaned of details narrower than this (a cube's: CUBE_CLEANING of its size)
+CUBE_CLEANING = 0.3
+# A right angle within this tolerance (degrees) counts as one: everything is axis aligned.
+ANGLE_TOLERANCE = 20.0
+# A side of a polygon within this angle (degrees) of x or y runs along it; a short one further off is a corner
+# cut off by smoothing.
+SIDE_TOLERANCE = 12.0
+# The longest such cut: smoothing cuts a pixel or two, and at an inner corner of a footprint the two projections
+# of the silhouette overlap in a sliver (about the tool's thickness times its distance from the camera's axis
+# over the camera's height).
+CUT_CORNER = 0.015
+
+
+@dataclass(frozen=True)
+class CameraModel:
+    """A pinhole camera as Drake's RgbdSensor renders it: pixel (col, row) is sampled at (col + 0.5, row + 0.5)."""
+
+    width: int
+    height: int
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+
+    @classmethod
+    def of(cls, camera) -> CameraModel:
+        """From a diagrams.scenario.Camera."""
+        cx, cy = camera.center()
+        return cls(camera.width, camera.height, camera.fx, camera.fy, cx, cy)
+
+
+def pixels_to_plane(pixels: np.ndarray, camera: CameraModel, X_WC: RigidTransform, z: float) -> np.ndarray:
+    """Where the rays through pixel indices (N x 2, col and row) meet the horizontal plane at height z: (N x 2)
+    x and y in W. Rays that do not go down to the plane give NaN."""
+    pixels = np.asarray(pixels, dtype=float).reshape(-1, 2)
+    d_C = np.stack([(pixels[:, 0] + 0.5 - camera.cx) / camera.fx,
+                    (pixels[:, 1] + 0.5 - camera.cy) / camera.fy, np.ones(len(pixels))])
+    d_W = X_WC.rotation().matrix() @ d_C
+    p_WC = X_WC.translation()
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = (z - p_WC[2]) / d_W[2]
+    s = np.where(s > 0, s, np.nan)
+    return (p_WC[:2, None] + s * d_W[:2]).T
+
+
+def plane_to_pixels(xy: np.ndarray, z: float, camera: CameraModel, X_WC: RigidTransform) -> np.ndarray:
+    """The image coordinates (N x 2, col and row, continuous: pixel (c, r) covers [c, c + 1)) of points of the
+    plane at height z."""
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+    p_W = np.column_stack([xy, np.full(len(xy), z)])
+    p_C = X_WC.inverse().multiply(p_W.T)
+    return np.column_stack([camera.fx * p_C[0] / p_C[2] + camera.cx, camera.fy * p_C[1] / p_C[2] + camera.cy])
+
+
+@dataclass(frozen=True)
+class Knowledge:
+    """Background knowledge about the objects: the heights of the planes they are bounded by, and their sizes
+    as far as classification needs them."""
+
+    table_z: float
+    tube_floor_z: float  # top of the tube's floor plate: the free space, and the cube's base inside the tube
+    tube_top_z: float  # top of the tube's walls
+    cube_size: float
+    tool_thickness: float
+
+    @classmethod
+    def of(cls, scenario) -> Knowledge:
+        tube = scenario.tube
+        thicknesses = {shape.thickness for shape in scenario.shapes.values()}
+        if len(thicknesses) > 1:
+            raise ValueError(f"perception assumes one tool thickness, the scenario's tools have {sorted(thicknesses)}")
+        thickness = thicknesses.pop() if thicknesses else 0.015
+        top = scenario.table.top_z
+        return cls(top, top + tube.floor_thickness, top + tube.floor_thickness + tube.wall_height,
+                   scenario.cube.size, thickness)
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Algorithm 1, steps 1 to 4: smoothing, edges, contours.
+
+@dataclass(frozen=True)
+class Contours:
+    """The contours of the edge map, with their hierarchy: `parent[i]` is the index of the contour that encloses
+    contour i (-1 for none). A contour at even depth is the outline of a connected set of edges (an object's
+    silhouette); at odd depth it bounds a region between edges (a face, or the floor seen through the tube)."""
+
+    points: tuple[np.ndarray, ...]
+    parent: np.ndarray
+    depth: np.ndarray
+
+    def is_hole(self, i: int) -> bool:
+        return bool(self.depth[i] % 2)
+
+    def children(self, i: int) -> list[int]:
+        return [int(k) for k in np.flatnonzero(self.parent == i)]
+
+    def ancestors(self, i: int) -> list[int]:
+        found = []
+        k = int(self.parent[i])
+        while k >= 0:
+            found.append(k)
+            k = int(self.parent[k])
+        return found
+
+    def boundary(self, i: int) -> np.ndarray:
+        """The boundary of what contour i encloses, through the middle of the three-pixel edges, where Canny put
+        them: a silhouette's outline is one pixel outside that, a region's one pixel inside."""
+        points = self.points[i]
+        x, y, w, h = cv2.boundingRect(points)
+        corner = np.array([x - 2, y - 2])
+        mask = np.zeros((h + 4, w + 4), np.uint8)
+        cv2.drawContours(mask, [points - corner], -1, 1, thickness=cv2.FILLED)
+        mask = (cv2.dilate if self.is_hole(i) else cv2.erode)(mask, np.ones((3, 3), np.uint8))
+        outlines, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+        if not outlines:
+            return points
+        return max(outlines, key=cv2.contourArea).reshape(-1, 2) + corner
+
+
+def grey_of(rgb: np.ndarray) -> np.ndarray:
+    return cv2.cvtColor(np.ascontiguousarray(rgb[:, :, :3]), cv2.COLOR_RGB2GRAY)
+
+
+def edge_map(grey: np.ndarray) -> np.ndarray:
+    """Gaussian smoothing and Canny edges, thickened to three pixels: a closing bridges short gaps along an edge
+    and the dilation those where edges meet at a corner, so that every face is a region of its own."""
+    edges = cv2.Canny(cv2.GaussianBlur(grey, GAUSSIAN_KERNEL, 0), CANNY_LOW, CANNY_HIGH)
+    edges = cv2.morphologyEx(edges, cv2.MORPH_CLOSE, np.ones((5, 5), np.uint8))
+    return cv2.dilate(edges, np.ones((3, 3), np.uint8))
+
+
+def find_contours(edges: np.ndarray) -> Contours:
+    points, hierarchy = cv2.findContours(edges, cv2.RETR_TREE, cv2.CHAIN_APPROX_NONE)
+    if hierarchy is None:
+        return Contours((), np.zeros(0, int), np.zeros(0, int))
+    parent = hierarchy[0][:, 3].astype(int)
+    depth = np.zeros(len(points), int)
+    for i in range(len(points)):
+        k = parent[i]
+        while k >= 0:
+            depth[i] += 1
+            k = parent[k]
+    return Contours(tuple(p.reshape(-1, 2) for p in points), parent, depth)
+
+
+def touches_border(points: np.ndarray, camera: CameraModel) -> bool:
+    """A contour on the image border belongs to something only partly in view."""
+    return bool(points[:, 0].min() <= 0 or points[:, 1].min() <= 0 or points[:, 0].max() >= camera.width - 1
+                or points[:, 1].max() >= camera.height - 1)
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Algorithm 1, step 6: the shape of a contour in the table plane.
+
+@dataclass(frozen=True)
+class ShapeFeatures:
+    """The paper's contour properties, in the table plane: the polygon's vertices, the area (m^2), the
+    perimeter (m), the interior angles (degrees), convexity, and the extents along x and y (m)."""
+
+    vertices: int
+    area: float
+    perimeter: float
+    angles: tuple[float, ...]
+    convex: bool
+    width_x: float
+    width_y: float
+
+    @property
+    def rectilinear(self) -> bool:
+        """Every corner is a right angle, inwards (90) or outwards (270)."""
+        return all(min(abs(a - 90.0), abs(a - 270.0)) <= ANGLE_TOLERANCE for a in self.angles)
+
+    @property
+    def aspect(self) -> float:
+        return max(self.width_x, self.width_y) / max(min(self.width_x, self.width_y), 1e-9)
+
+
+def polygon_features(polygon: np.ndarray) -> ShapeFeatures:
+    """Features of a simple polygon given by its vertices (N x 2, metres), counter-clockwise or clockwise."""
+    p = np.asarray(polygon, dtype=float).reshape(-1, 2)
+    n = len(p)
+    area2 = float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
+    orientation = 1.0 if area2 >= 0 else -1.0
+    angles = []
+    for i in range(n):
+        a, b, c = p[i - 1], p[i], p[(i + 1) % n]
+        u, v = a - b, c - b
+        inner = math.degrees(math.atan2(abs(u[0] * v[1] - u[1] * v[0]), float(u @ v)))
+        # A reflex vertex turns against the polygon's orientation.
+        turn = (b - a)[0] * (c - b)[1] - (b - a)[1] * (c - b)[0]
+        angles.append(360.0 - inner if turn * orientation < 0 else inner)
+    perimeter = float(np.sum(np.linalg.norm(p - np.roll(p, -1, axis=0), axis=1)))
+    convex = n >= 3 and all(a <= 180.0 + 1e-6 for a in angles)
+    return ShapeFeatures(n, abs(area2) / 2, perimeter, tuple(angles), convex,
+                         float(np.ptp(p[:, 0])), float(np.ptp(p[:, 1])))
+
+
+def interior_angles(p: np.ndarray) -> np.ndarray:
+    """Interior angle at each vertex of a simple polygon (degrees; above 180 at reflex vertices)."""
+    before, after = np.roll(p, 1, axis=0), np.roll(p, -1, axis=0)
+    u, v = before - p, after - p
+    inner = np.degrees(np.arctan2(np.abs(u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]), np.sum(u * v, axis=1)))
+    turn = (p - before)[:, 0] * (after - p)[:, 1] - (p - before)[:, 1] * (after - p)[:, 0]
+    orientation = np.sign(np.sum(p[:, 0] * after[:, 1] - after[:, 0] * p[:, 1])) or 1.0
+    return np.where(turn * orientation < 0, 360.0 - inner, inner)
+
+
+def square_corners(polygon: np.ndarray, short: float) -> np.ndarray:
+    """Undoes what smoothing does to a polygon's corners: drops vertices on a straight line (the approximation
+    keeps its starting point) and replaces a corner cut off by a short diagonal edge (every true side runs
+    along x or y) with the corner itself."""
+    p = np.asarray(polygon, float)
+    changed = True
+    while changed and len(p) > 3:
+        changed = False
+        angles = interior_angles(p)
+        straight = np.abs(angles - 180.0) < ANGLE_TOLERANCE
+        if straight.any():
+            p = p[~straight]
+            changed = True
+            continue
+        n = len(p)
+        lengths = np.linalg.norm(np.roll(p, -1, axis=0) - p, axis=1)
+        for i in np.argsort(lengths):
+            j = (i + 1) % n
+            if lengths[i] >= short or n <= 4:
+                break
+            dx, dy = np.abs(p[j] - p[i])
+            if math.degrees(math.atan2(min(dx, dy), max(dx, dy))) < SIDE_TOLERANCE:
+                continue  # along x or y: a true side, however short
+            corner = _line_intersection(p[i - 1], p[i], p[j], p[(j + 1) % n])
+            if corner is None or max(np.linalg.norm(corner - p[i]), np.linalg.norm(corner - p[j])) > short:
+                continue  # a step between parallel sides, not a cut corner
+            p = np.delete(p, j, axis=0)
+            p[i if j > i else i - 1] = corner
+            changed = True
+            break
+    return p
+
+
+def _line_intersection(a0, a1, b0, b1) -> np.ndarray | None:
+    """Where the line through a0, a1 meets the line through b0, b1 (None if they are parallel)."""
+    da, db = a1 - a0, b1 - b0
+    denominator = da[0] * db[1] - da[1] * db[0]
+    if abs(denominator) < 1e-12 * (np.linalg.norm(da) * np.linalg.norm(db) + 1e-30):
+        return None
+    t = ((b0 - a0)[0] * db[1] - (b0 - a0)[1] * db[0]) / denominator
+    return a0 + t * da
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Footprints: the exact box trick, on a raster of the table plane.
+
+@dataclass(frozen=True)
+class Footprint:
+    """A region of the table plane as a raster: cell (row, col) is the square at
+    (x0 + col * cell, y0 + row * cell), of side `cell`."""
+
+    mask: np.ndarray
+    x0: float
+    y0: float
+    cell: float = FOOTPRINT_CELL
+
+    def columns_x(self, cols) -> np.ndarray:
+        return self.x0 + np.asarray(cols, float) * self.cell
+
+    def rows_y(self, rows) -> np.ndarray:
+        return self.y0 + np.asarray(rows, float) * self.cell
+
+    def box(self) -> Box2 | None:
+        rows, cols = np.nonzero(self.mask)
+        if len(rows) == 0:
+            return None
+        return Box2(float(self.columns_x(cols.min())), float(self.rows_y(rows.min())),
+                    float(self.columns_x(cols.max() + 1)), float(self.rows_y(rows.max() + 1)))
+
+    def cleaned(self, size: float) -> Footprint:
+        """The footprint closed, then opened, by a square of side `size`: notches and spikes narrower than that
+        (the edge's place wavers by a pixel or two along a boundary, more where thin faces meet) go, while
+        axis-aligned rectangles and their unions, outer and inner corners alike, stay exactly as they are."""
+        cells = 2 * int(round(size / self.cell / 2)) + 1  # odd, so that the square is centred
+        kernel = np.ones((cells, cells), np.uint8)
+        mask = cv2.copyMakeBorder(self.mask.astype(np.uint8), cells, cells, cells, cells, cv2.BORDER_CONSTANT,
+                                  value=0)
+        mask = cv2.morphologyEx(cv2.morphologyEx(mask, cv2.MORPH_CLOSE, kernel), cv2.MORPH_OPEN, kernel)
+        return Footprint(mask[cells:-cells, cells:-cells].astype(bool), self.x0, self.y0, self.cell)
+
+    def outline(self, tolerance: float = POLYGON_TOLERANCE, hull: bool = False) -> np.ndarray:
+        """The polygon of the largest region (or its convex hull), simplified to `tolerance`, in metres."""
+        contours, _ = cv2.findContours(self.mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+        if not contours:
+            return np.zeros((0, 2))
+        largest = max(contours, key=cv2.contourArea)
+        if hull:
+            largest = cv2.convexHull(largest)
+        polygon = cv2.approxPolyDP(largest, tolerance / self.cell, True).reshape(-1, 2).astype(float)
+        polygon = np.column_stack([self.columns_x(polygon[:, 0] + 0.5), self.rows_y(polygon[:, 1] + 0.5)])
+        return square_corners(polygon, CUT_CORNER)
+
+    def solidity(self) -> float:
+        """The area over the area of the convex hull: 1 for a convex region."""
+        contours, _ = cv2.findContours(self.mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+        if not contours:
+            return 0.0
+        largest = max(contours, key=cv2.contourArea)
+        return float(cv2.contourArea(largest) / max(cv2.contourArea(cv2.convexHull(largest)), 1e-9))
+
+
+def rasterize(polygons: list[np.ndarray], combine: str, cell: float = FOOTPRINT_CELL) -> Footprint:
+    """The intersection (`combine="inner"`, a solid's footprint) or the union (`"outer"`, a hole's) of polygons
+    in the table plane."""
+    everything = np.concatenate(polygons)
+    x0, y0 = everything.min(axis=0) - 2 * cell
+    x1, y1 = everything.max(axis=0) + 2 * cell
+    shape = (int(math.ceil((y1 - y0) / cell)) + 1, int(math.ceil((x1 - x0) / cell)) + 1)
+    mask = None
+    shift = 4  # fillPoly's fixed point bits: sub-cell vertices
+    for polygon in polygons:
+        layer = np.zeros(shape, np.uint8)
+        vertices = np.round((polygon - [x0, y0]) / cell * (1 << shift) - 0.5 * (1 << shift)).astype(np.int32)
+        cv2.fillPoly(layer, [vertices], 1, lineType=cv2.LINE_8, shift=shift)
+        mask = layer if mask is None else (mask & layer if combine == "inner" else mask | layer)
+    return Footprint(mask.astype(bool), float(x0), float(y0), cell)
+
+
+def footprint_of(points: np.ndarray, camera: CameraModel, X_WC: RigidTransform, z_low: float, z_high: float,
+                 combine: str = "inner", cleaning: float = CLEANING) -> Footprint | None:
+    """The footprint of a prism between heights z_low and z_high whose silhouette (or, for a hole, whose
+    visible floor) is the contour `points` (pixel indices), cleaned of details narrower than `cleaning`."""
+    polygons = [pixels_to_plane(points, camera, X_WC, z) for z in (z_low, z_high)]
+    if any(np.isnan(p).any() for p in polygons):
+        return None
+    return rasterize(polygons, combine).cleaned(cleaning)
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Tools: handle and hooks.
+
+@dataclass(frozen=True)
+class ToolParts:
+    handle: Box2
+    hooks: tuple[Hook, ...]
+
+
+def split_tool(footprint: Footprint, min_hook_length: float = 0.008) -> ToolParts | None:
+    """A tool's footprint, split into the handle along x and the hooks sticking out of it sideways.
+
+    The handle spans the tool's whole length; in most columns the footprint is just the handle, so the handle's
+    sides are the median of the columns' lowest and highest cells. A hook is a run of columns reaching at least
+    `min_hook_length` beyond a side; its extent along x is measured halfway out, clear of the corner where it
+    meets the handle."""
+    mask = footprint.mask
+    columns = np.flatnonzero(mask.any(axis=0))
+    if len(columns) < 2:
+        return None
+    occupied = mask[:, columns]
+    low = np.argmax(occupied, axis=0)
+    high = mask.shape[0] - 1 - np.argmax(occupied[::-1], axis=0)
+    handle_low, handle_high = int(np.median(low)), int(np.median(high))
+    if handle_high <= handle_low:
+        return None
+    cell = footprint.cell
+    reach = int(round(min_hook_length / cell))
+    handle = Box2(float(footprint.columns_x(columns[0])), float(footprint.rows_y(handle_low)),
+                  float(footprint.columns_x(columns[-1] + 1)), float(footprint.rows_y(handle_high + 1)))
+    hooks = []
+    for side, beyond in (("left", high > handle_high + reach), ("right", low < handle_low - reach)):
+        for start, stop in _runs(beyond):
+            run = columns[start:stop]
+            if side == "left":
+                tip = int(high[start:stop].max())
+                middle_row = (handle_high + tip) // 2
+                y_min, y_max = handle.y_max, float(footprint.rows_y(tip + 1))
+            else:
+                tip = int(low[start:stop].min())
+                middle_row = (handle_low + tip) // 2
+                y_min, y_max = float(footprint.rows_y(tip)), handle.y_min
+            # The hook's columns halfway out, within its run widened by the handle's corner allowance.
+            window = slice(max(run[0] - reach, 0), min(run[-1] + reach + 1, mask.shape[1]))
+            across = np.flatnonzero(mask[middle_row, window]) + window.start
+            if len(across) == 0:
+                continue
+            x_min, x_max = float(footprint.columns_x(across.min())), float(footprint.columns_x(across.max() + 1))
+            if x_max - x_min < 2 * cell or y_max - y_min < 2 * cell:
+                continue
+            hooks.append(Hook(Box2(x_min, y_min, x_max, y_max), hook_end(handle, 0.5 * (x_min + x_max)), side))
+    return ToolParts(handle, tuple(sorted(hooks, key=lambda h: (h.box.x_min, h.side))))
+
+
+def _runs(flags: np.ndarray) -> list[tuple[int, int]]:
+    """[start, stop) of every run of True."""
+    padded = np.concatenate([[False], flags, [False]]).astype(int)
+    changes = np.flatnonzero(np.diff(padded))
+    return list(zip(changes[::2], changes[1::2], strict=True))
+
+
+def hook_end(handle: Box2, x: float) -> str:
+    """Which end of the handle a hook centred at x is at: the back (+x) third, the front third, or the middle."""
+    u = (x - handle.x_min) / handle.width_x
+    return "back" if u > 2 / 3 else "front" if u < 1 / 3 else "middle"
+
+
+def expected_vertices(parts: ToolParts) -> int:
+    """The corners of a handle with these hooks: four, and per hook two where it is flush with an end of the
+    handle (the hook's outer side continues the handle's end), else four."""
+    corners = 4
+    tolerance = 2 * POLYGON_TOLERANCE
+    for hook in parts.hooks:
+        flush = (abs(hook.box.x_max - parts.handle.x_max) < tolerance
+                 or abs(hook.box.x_min - parts.handle.x_min) < tolerance)
+        corners += 2 if flush else 4
+    return corners
+
+
+@dataclass(frozen=True)
+class Detection:
+    """One object found in one image, before it has an id. `pixels` is its contour, for drawing."""
+
+    kind: str
+    box: Box2
+    parts: ToolParts | None = None
+    free_space: Box2 | None = None
+    features: ShapeFeatures | None = None
+    pixels: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), int), compare=False, repr=False)
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Algorithm 1, steps 5 to 8: classify each contour; the min/max corner points of cubes, tubes and tools.
+
+# What a tool, a tube and a cube can look like, in metres (background knowledge, loose on purpose).
+TOOL_HANDLE_WIDTH = (0.005, 0.045)
+TOOL_LENGTH = (0.10, 0.60)
+TOOL_MAX_HOOK_LENGTH = 0.15
+TUBE_MIN_AREA = 0.01
+CUBE_SIZE_RATIO = (0.6, 1.4)
+MIN_CONTOUR_PIXELS = 40.0
+WALL_CONTACT = 0.002  # a cube's side this close to where a wall hides the cube is against that wall
+
+
+def classify_tool(footprint: Footprint) -> tuple[ToolParts, ShapeFeatures] | None:
+    """A tool is rectilinear and long: a stick is a convex thin rectangle, a tool with hooks a non-convex
+    polygon whose corners are those of its handle and hooks (L: one hook, T: two hooks or one in the middle)."""
+    outline = footprint.outline()
+    if len(outline) < 4:
+        return None
+    features = polygon_features(outline)
+    if not features.rectilinear:
+        return None
+    parts = split_tool(footprint)
+    if parts is None:
+        return None
+    handle = parts.handle
+    if not (TOOL_HANDLE_WIDTH[0] <= handle.width_y <= TOOL_HANDLE_WIDTH[1]
+            and TOOL_LENGTH[0] <= handle.width_x <= TOOL_LENGTH[1] and handle.width_x >= 5 * handle.width_y):
+        return None
+    if any(h.box.width_y > TOOL_MAX_HOOK_LENGTH for h in parts.hooks):
+        return None
+    if features.convex != (not parts.hooks) or features.vertices != expected_vertices(parts):
+        return None
+    return parts, features
+
+
+def classify_cube(footprint: Footprint, knowledge: Knowledge) -> ShapeFeatures | None:
+    """A cube's top face: a convex square of about the cube's size. The top face of a small cube is a few dozen
+    pixels across, so a pixel's step along a side (where a sliver of a side face shows) is a large part of it:
+    convexity is measured as solidity, and the corners are those of the hull simplified to a tenth of a side."""
+    outline = footprint.outline(tolerance=0.1 * knowledge.cube_size, hull=True)
+    if len(outline) < 4:
+        return None
+    features = polygon_features(outline)
+    low, high = (r * knowledge.cube_size for r in CUBE_SIZE_RATIO)
+    if (features.vertices == 4 and features.rectilinear and footprint.solidity() > 0.9 and features.aspect < 1.3
+            and low <= features.width_x <= high and low <= features.width_y <= high):
+        return features
+    return None
+
+
+def classify_tube(footprint: Footprint) -> ShapeFeatures | None:
+    """A tube's silhouette: a large region that nearly fills its bounding box (its mouth is lower than its walls,
+    so the footprint has a shallow notch there), with the floor as a hole (checked by the caller)."""
+    outline = footprint.outline()
+    if len(outline) < 4:
+        return None
+    features = polygon_features(outline)
+    if features.area >= TUBE_MIN_AREA and features.area >= 0.85 * features.width_x * features.width_y:
+        return features
+    return None
+
+
+def free_space_beside(floor: Box2, cube: Box2 | None) -> Box2:
+    """The tube's inner free space: its inner floor, less the cube's strip along the whole tube when the cube
+    is inside, i.e. the strip between the cube and the far wall (the wider side if the cube is not at a wall)."""
+    if cube is None or not (floor.x_min < cube.center[0] < floor.x_max and floor.y_min < cube.center[1] < floor.y_max):
+        return floor
+    right = (floor.y_min, cube.y_min)
+    left = (cube.y_max, floor.y_max)
+    y_min, y_max = max(right, left, key=lambda span: span[1] - span[0])
+    if y_max - y_min <= 0:
+        return floor
+    return Box2(floor.x_min, y_min, floor.x_max, y_max)
+
+
+def cube_behind_walls(cube: Box2, inner: Box2, camera_position: np.ndarray, knowledge: Knowledge) -> Box2:
+    """The cube's box with each side the tube's walls hide from the camera moved out to the wall.
+
+    A wall higher than the cube hides a strip of the cube's top next to it when the camera looks over that wall:
+    the strip between the wall and where the line of sight over the wall's inner top edge meets the plane of the
+    cube's top. A side of the cube that ends at that line (within a pixel or two) is against the wall."""
+    top = knowledge.tube_floor_z + knowledge.cube_size
+    if top >= knowledge.tube_top_z:
+        return cube
+    c = np.asarray(camera_position, float)
+    scale = (top - c[2]) / (knowledge.tube_top_z - c[2])
+
+    def sight(x: float, y: float) -> np.ndarray:
+        """Where the line of sight over the wall's edge at (x, y) meets the plane of the cube's top."""
+        return c[:2] + (np.array([x, y]) - c[:2]) * scale
+
+    x_mid, y_mid = cube.center
+    x_min, y_min, x_max, y_max = cube.corners()
+    tolerance = WALL_CONTACT
+    line = sight(x_mid, inner.y_min)[1]
+    if line > inner.y_min and y_min < line + tolerance:
+        y_min = inner.y_min
+    line = sight(x_mid, inner.y_max)[1]
+    if line < inner.y_max and y_max > line - tolerance:
+        y_max = inner.y_max
+    line = sight(inner.x_max, y_mid)[0]
+    if line < inner.x_max and x_max > line - tolerance:
+        x_max = inner.x_max
+    return Box2(x_min, y_min, x_max, y_max)
+
+
+@dataclass(frozen=True)
+class View:
+    """What one image shows: its detections and its median grey level (0..255)."""
+
+    detections: tuple[Detection, ...]
+    brightness: float
+
+    def of_kind(self, kind: str) -> tuple[Detection, ...]:
+        return tuple(d for d in self.detections if d.kind == kind)
+
+
+def detect_objects(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge) -> View:
+    """Algorithm 1 on one image: every cube, tube and tool it shows wholly, in the table plane of W.
+
+    A contour that outlines a set of edges is a silhouette: a tube (with its floor as the largest hole in it) or
+    a tool. A contour around a region between edges is a face: the cube is its top face, as its side faces run
+    into the dark faces of the tube's walls. Objects cut by the image's border are left out."""
+    grey = grey_of(rgb)
+    contours = find_contours(edge_map(grey))
+    candidates = {i for i, p in enumerate(contours.points)
+                  if cv2.contourArea(p) >= MIN_CONTOUR_PIXELS and not touches_border(p, camera)}
+    tubes, tools = {}, []
+    for i in sorted(candidates):
+        if contours.is_hole(i):
+            continue
+        tube = _tube_of(contours, i, candidates, camera, X_WC, knowledge)
+        if tube is not None:
+            tubes[i] = tube
+            continue
+        points = contours.boundary(i)
+        footprint = footprint_of(points, camera, X_WC, knowledge.table_z, knowledge.table_z + knowledge.tool_thickness)
+        tool = classify_tool(footprint) if footprint is not None else None
+        if tool is not None:
+            parts, features = tool
+            tools.append(Detection("tool", footprint.box(), parts=parts, features=features, pixels=points))
+    cubes = []
+    for i in sorted(candidates):
+        if not contours.is_hole(i):
+            continue
+        tube = next((tubes[k] for k in contours.ancestors(i) if k in tubes), None)
+        base = knowledge.tube_floor_z if tube is not None else knowledge.table_z
+        top = base + knowledge.cube_size
+        points = contours.boundary(i)
+        footprint = footprint_of(points, camera, X_WC, top, top, cleaning=CUBE_CLEANING * knowledge.cube_size)
+        features = classify_cube(footprint, knowledge) if footprint is not None else None
+        if features is not None:
+            box = footprint.box()
+            if tube is not None:
+                box = cube_behind_walls(box, tube.free_space, X_WC.translation(), knowledge)
+            cubes.append(Detection("cube", box, features=features, pixels=points))
+    detections = tools
+    cube = min(cubes, key=lambda d: abs(d.box.width_x - knowledge.cube_size) + abs(d.box.width_y - knowledge.cube_size),
+               default=None)
+    if cube is not None:
+        detections.append(cube)
+    if tubes:
+        tube = max(tubes.values(), key=lambda d: d.features.area)
+        free = free_space_beside(tube.free_space, cube.box if cube is not None else None)
+        detections.append(Detection("tube", tube.box, free_space=free, features=tube.features, pixels=tube.pixels))
+    return View(tuple(detections), float(np.median(grey)))
+
+
+def _tube_of(contours: Contours, i: int, candidates, camera: CameraModel, X_WC: RigidTransform,
+             knowledge: Knowledge) -> Detection | None:
+    """The tube, if contour i is its silhouette; its `free_space` is then the whole inner floor."""
+    holes = [k for k in contours.children(i) if k in candidates]
+    floor = max(holes, key=lambda k: cv2.contourArea(contours.points[k]), default=None)
+    if floor is None or cv2.contourArea(contours.points[floor]) < 0.3 * cv2.contourArea(contours.points[i]):
+        return None
+    points = contours.boundary(i)
+    footprint = footprint_of(points, camera, X_WC, knowledge.table_z, knowledge.tube_top_z)
+    features = classify_tube(footprint) if footprint is not None else None
+    if features is None:
+        return None
+    inner = footprint_of(contours.boundary(floor), camera, X_WC, knowledge.tube_floor_z, knowledge.tube_top_z,
+                         combine="outer")
+    if inner is None:
+        return None
+    return Detection("tube", footprint.box(), free_space=inner.box(), features=features, pixels=points)
