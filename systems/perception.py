@@ -22,9 +22,15 @@ from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
+from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.systems.framework import EventStatus, LeafSystem
+from pydrake.systems.sensors import ImageRgba8U
 
-from systems.primitive_states import Box2, Hook
+from diagrams.station import add_baxter, global_camera_pose
+from systems.baxter_names import FINGER_JOINTS, GRIPPER_FRAME, WRIST_CAMERA_FRAME
+from systems.primitive_states import Box2, DetectedObject, Hook, PrimitiveStates
 
 # Algorithm 1, steps 2 to 4. The Canny thresholds are grey levels of the smoothed image (L1 Sobel gradient);
 # they are what makes the detector fail in low light, as the paper's does.
@@ -454,7 +460,8 @@ class Detection:
     kind: str
     box: Box2
     parts: ToolParts | None = None
-    free_space: Box2 | None = None
+    free_space: Box2 | None = None  # a tube's: its inner floor less the cube's strip, if the cube is in view
+    inner: Box2 | None = None  # a tube's inner floor
     features: ShapeFeatures | None = None
     pixels: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), int), compare=False, repr=False)
 
@@ -614,7 +621,7 @@ def detect_objects(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, k
         if features is not None:
             box = footprint.box()
             if tube is not None:
-                box = cube_behind_walls(box, tube.free_space, X_WC.translation(), knowledge)
+                box = cube_behind_walls(box, tube.inner, X_WC.translation(), knowledge)
             cubes.append(Detection("cube", box, features=features, pixels=points))
     detections = tools
     cube = min(cubes, key=lambda d: abs(d.box.width_x - knowledge.cube_size) + abs(d.box.width_y - knowledge.cube_size),
@@ -624,7 +631,8 @@ def detect_objects(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, k
     if tubes:
         tube = max(tubes.values(), key=lambda d: d.features.area)
         free = free_space_beside(tube.free_space, cube.box if cube is not None else None)
-        detections.append(Detection("tube", tube.box, free_space=free, features=tube.features, pixels=tube.pixels))
+        detections.append(Detection("tube", tube.box, free_space=free, inner=tube.inner, features=tube.features,
+                                    pixels=tube.pixels))
     return View(tuple(detections), float(np.median(grey)))
 
 
@@ -644,4 +652,302 @@ def _tube_of(contours: Contours, i: int, candidates, camera: CameraModel, X_WC: 
                          combine="outer")
     if inner is None:
         return None
-    return Detection("tube", footprint.box(), free_space=inner.box(), features=features, pixels=points)
+    return Detection("tube", footprint.box(), free_space=inner.box(), inner=inner.box(), features=features,
+                     pixels=points)
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# A tool held in the gripper, seen by the wrist camera.
+
+# Where a held tool is: the planner grasps a tool with the gripper frame this far above the tool's base (the
+# grasp of tests/test_station.py), and the fingers close on the handle, their joints' opening exceeding the gap
+# between the pads by FINGER_OVERLAP (the pads overlap at zero opening).
+GRASP_HEIGHT = 0.0065
+FINGER_OVERLAP = 0.003
+GRIP_TOLERANCE = 0.004  # the fingers hold a handle when their gap is its width within this
+
+
+@dataclass(frozen=True)
+class HandleView:
+    """The part of a held tool's handle the wrist camera sees (a box in the plane of the handle's top face), and
+    whether its end away from the gripper is the handle's end rather than the image's border."""
+
+    box: Box2
+    end_visible: bool
+
+
+def held_handle(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, p_WG: np.ndarray,
+                knowledge: Knowledge) -> HandleView | None:
+    """The held tool's handle as the wrist camera sees it: the top face of a band along x, as wide as a handle
+    and centred on the gripper, from the gripper's body (which hides the rest) to the handle's end (with a hook
+    there, if the tool has one at that end) or to the image's border. None if the image shows no such band."""
+    top = p_WG[2] - GRASP_HEIGHT + knowledge.tool_thickness
+    edges = edge_map(grey_of(rgb))
+    # The image's border closes a band that runs out of view.
+    edges[[0, -1], :] = 255
+    edges[:, [0, -1]] = 255
+    contours = find_contours(edges)
+    best = None
+    for i, points in enumerate(contours.points):
+        if not contours.is_hole(i) or cv2.contourArea(points) < MIN_CONTOUR_PIXELS:
+            continue
+        boundary = contours.boundary(i)
+        footprint = footprint_of(boundary, camera, X_WC, top, top)
+        parts = split_tool(footprint) if footprint is not None else None
+        if parts is None:
+            continue
+        band = parts.handle
+        near_end = min(abs(band.x_min - p_WG[0]), abs(band.x_max - p_WG[0]))
+        if (TOOL_HANDLE_WIDTH[0] <= band.width_y <= TOOL_HANDLE_WIDTH[1] and band.width_x > band.width_y
+                and abs(band.center[1] - p_WG[1]) < band.width_y / 2 and near_end < HELD_REACH):
+            if best is None or band.width_x > best.box.width_x:
+                best = HandleView(band, not _reaches_border(boundary, camera))
+    return best
+
+
+def _reaches_border(points: np.ndarray, camera: CameraModel, margin: int = 3) -> bool:
+    return bool(points[:, 0].min() <= margin or points[:, 1].min() <= margin
+                or points[:, 0].max() >= camera.width - 1 - margin or points[:, 1].max() >= camera.height - 1 - margin)
+
+
+HELD_REACH = 0.06  # the band of a held handle starts within this of the gripper, where the gripper's body ends
+
+
+@dataclass(frozen=True)
+class Grasp:
+    """The tool in the gripper, and where its handle's centre is relative to the gripper frame (W's x and y)."""
+
+    tool_id: str
+    offset: tuple[float, float]
+
+
+NO_GRASP = None
+
+
+def moved_tool(tool: DetectedObject, handle_center: tuple[float, float]) -> DetectedObject:
+    """The same tool, translated so that its handle is centred at `handle_center`."""
+    dx, dy = (handle_center[0] - tool.handle.center[0], handle_center[1] - tool.handle.center[1])
+
+    def shift(box: Box2) -> Box2:
+        return Box2(box.x_min + dx, box.y_min + dy, box.x_max + dx, box.y_max + dy)
+
+    hooks = tuple(Hook(shift(h.box), h.end, h.side) for h in tool.hooks)
+    return DetectedObject("tool", tool.id, shift(tool.box), handle=shift(tool.handle), hooks=hooks)
+
+
+def follow_grasp(record: PrimitiveStates, grasp: Grasp | None, handle: HandleView | None, p_WG: np.ndarray,
+                 opening: float) -> Grasp | None:
+    """The grasp after one look of the wrist camera. A grasp begins when the fingers hold a tool of the record
+    whose handle the camera sees between them, and lasts while the fingers stay closed on that handle's width.
+    The camera's view of the handle places it across x, and along x when it shows the handle's end; otherwise
+    the tool keeps its place relative to the gripper (where it lay when the grasp began)."""
+    gap = opening - FINGER_OVERLAP
+    if grasp is not None:
+        tool = record.by_id(grasp.tool_id) if grasp.tool_id in {o.id for o in record.objects} else None
+        if tool is None or abs(gap - tool.handle.width_y) > GRIP_TOLERANCE:
+            return None
+    elif handle is not None:
+        band = handle.box
+        tools = [o for o in record.of_kind("tool")
+                 if abs(o.handle.width_y - band.width_y) < GRIP_TOLERANCE and abs(gap - band.width_y) < GRIP_TOLERANCE
+                 and o.handle.x_min < p_WG[0] < o.handle.x_max]
+        if not tools:
+            return None
+        tool = min(tools, key=lambda o: abs(o.handle.center[1] - band.center[1]))
+        grasp = Grasp(tool.id, (tool.handle.center[0] - p_WG[0], tool.handle.center[1] - p_WG[1]))
+    else:
+        return None
+    if handle is None:
+        return grasp
+    band, x = handle.box, p_WG[0] + grasp.offset[0]
+    if handle.end_visible:
+        # The band's end away from the gripper is the handle's end; its other end is where the gripper hides it.
+        half = tool.handle.width_x / 2
+        x = band.x_min + half if abs(band.x_min - p_WG[0]) > abs(band.x_max - p_WG[0]) else band.x_max - half
+    return Grasp(grasp.tool_id, (x - p_WG[0], band.center[1] - p_WG[1]))
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# The record: detections become objects with ids that stay the same from one look to the next.
+
+MATCH_DISTANCE = 0.08  # a detection whose centre is within this of an object of the last record is that object
+MIN_BRIGHTNESS = 60.0  # median grey level below which an image is too dark to be trusted
+
+
+def to_object(detection: Detection, object_id: str, free_space: Box2 | None = None) -> DetectedObject:
+    if detection.kind == "tool":
+        return DetectedObject("tool", object_id, detection.box, handle=detection.parts.handle,
+                              hooks=detection.parts.hooks)
+    if detection.kind == "tube":
+        return DetectedObject("tube", object_id, detection.box, free_space=free_space or detection.free_space)
+    return DetectedObject(detection.kind, object_id, detection.box)
+
+
+def _distance(a: Box2, b: Box2) -> float:
+    return math.dist(a.center, b.center)
+
+
+def merged_objects(previous: tuple[DetectedObject, ...], view: View, keep: str | None = None) -> tuple[
+        DetectedObject, ...]:
+    """The objects of the last record updated with what a view shows. A cube or tube seen replaces the last
+    one. A tool seen takes the id of the nearest tool of the last record within MATCH_DISTANCE, or else a new
+    id: tools are numbered tool_1, tool_2, ... in the order in which they are first seen, and among those first
+    seen together from the robot's left to its right (decreasing y), then front to back. Objects not seen keep
+    their last place (the arm hides them, or the tool is in the tube). The tool `keep` (the one in the gripper)
+    is left as it is."""
+    by_id = {o.id: o for o in previous}
+    if view.of_kind("cube"):
+        by_id["cube"] = to_object(view.of_kind("cube")[0], "cube")
+    unmatched = []
+    old_tools = {o.id: o for o in previous if o.kind == "tool"}
+    pairs = sorted(((_distance(d.box, o.box), k, o.id) for k, d in enumerate(view.of_kind("tool"))
+                    for o in old_tools.values()), key=lambda t: t[:2])
+    matched_detections, matched_ids = {}, set()
+    for distance, k, object_id in pairs:
+        if distance < MATCH_DISTANCE and k not in matched_detections and object_id not in matched_ids:
+            matched_detections[k] = object_id
+            matched_ids.add(object_id)
+    for k, detection in enumerate(view.of_kind("tool")):
+        if k in matched_detections:
+            if matched_detections[k] != keep:
+                by_id[matched_detections[k]] = to_object(detection, matched_detections[k])
+        else:
+            unmatched.append(detection)
+    number = max((int(i.split("_")[1]) for i in old_tools if i.split("_")[1].isdigit()), default=0)
+    for detection in sorted(unmatched, key=lambda d: (-d.box.center[1], d.box.center[0])):
+        number += 1
+        by_id[f"tool_{number}"] = to_object(detection, f"tool_{number}")
+    if view.of_kind("tube"):
+        # The free space beside the cube, wherever the cube was seen last.
+        tube = view.of_kind("tube")[0]
+        cube = by_id["cube"].box if "cube" in by_id else None
+        by_id["tube"] = to_object(tube, "tube", free_space=free_space_beside(tube.inner, cube))
+    return tuple(sorted(by_id.values(), key=_record_order))
+
+
+def _record_order(o: DetectedObject):
+    """Cube, tube, then tools by number."""
+    if o.kind != "tool":
+        return (0 if o.kind == "cube" else 1, 0, o.id)
+    suffix = o.id.split("_")[-1]
+    return (2, int(suffix) if suffix.isdigit() else 0, o.id)
+
+
+def world_record(previous: PrimitiveStates, view: View, time: float, held: str | None = None) -> PrimitiveStates:
+    """The record after a look of the global camera, or a flagged empty one when the image cannot be trusted: too
+    dark, or (before anything is known) without the cube or the tube, which every scene has."""
+    if view.brightness < MIN_BRIGHTNESS:
+        return PrimitiveStates(time, valid=False, reason=f"too dark: the global camera's image has a median grey "
+                                                         f"level of {view.brightness:.0f}, below {MIN_BRIGHTNESS:.0f}")
+    if not previous.valid:
+        missing = [kind for kind in ("tube", "cube") if not view.of_kind(kind)]
+        if missing:
+            return PrimitiveStates(time, valid=False, reason=f"no {' and no '.join(missing)} found in the global "
+                                                             f"camera's image")
+    objects = merged_objects(previous.objects if previous.valid else (), view, keep=held)
+    return PrimitiveStates(time, objects, held_tool=held if held in {o.id for o in objects} else None)
+
+
+def checked_rgb(image, camera: CameraModel, port: str) -> np.ndarray:
+    """The RGB pixels of an image from `port`, which must be an ImageRgba8U of the scenario camera's size."""
+    if not isinstance(image, ImageRgba8U):
+        raise ValueError(f"{port}: expected an ImageRgba8U (8-bit RGBA) image, got {type(image).__name__}")
+    if (image.width(), image.height()) != (camera.width, camera.height):
+        raise ValueError(f"{port}: expected a {camera.width}x{camera.height} image (the scenario's camera), "
+                         f"got {image.width()}x{image.height()}")
+    return image.data[:, :, :3]
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# The system.
+
+class ObjectDetector(LeafSystem):
+    """Perception: the paper's /pri_states from the two cameras (Algorithm 1 on each image).
+
+    Input ports
+      global_camera.rgb_image   ImageRgba8U from the camera above the table (pose and intrinsics: the scenario)
+      wrist_camera.rgb_image    ImageRgba8U from the right hand camera (intrinsics: the scenario)
+      baxter.state              [q(16), v(16)] of Baxter (the station's order): the wrist camera's and the
+                                gripper's poses by forward kinematics, and the fingers' opening
+    Output port
+      primitive_states          PrimitiveStates: the latest record
+
+    Rendering is paid for only when a camera is looked at: a periodic update at each camera's scenario rate
+    evaluates that camera's image and stores the new record in the abstract state; the output copies it. The
+    global camera gives the state of the world (the cube, the tube and the tools); the wrist camera, when it sees
+    an object whole (the hand above it), refines it, and it follows the tool in the gripper (`held_tool`).
+    A forced unrestricted update looks with both cameras at once (for tests and snapshots).
+    """
+
+    def __init__(self, scenario):
+        super().__init__()
+        self._knowledge = Knowledge.of(scenario)
+        self._global_camera = CameraModel.of(scenario.global_camera)
+        self._wrist_camera = CameraModel.of(scenario.wrist_camera)
+        self._X_WGlobal = global_camera_pose(scenario.global_camera)
+        self._plant = MultibodyPlant(0.0)
+        add_baxter(self._plant)
+        self._plant.Finalize()
+        self._plant_context = self._plant.CreateDefaultContext()
+        self._camera_frame = self._plant.GetFrameByName(WRIST_CAMERA_FRAME)
+        self._gripper_frame = self._plant.GetFrameByName(GRIPPER_FRAME)
+        self._fingers = [self._plant.GetJointByName(name).position_start() for name in FINGER_JOINTS]
+
+        self._global_image = self.DeclareAbstractInputPort(
+            "global_camera.rgb_image", AbstractValue.Make(ImageRgba8U(scenario.global_camera.width,
+                                                                     scenario.global_camera.height)))
+        self._wrist_image = self.DeclareAbstractInputPort(
+            "wrist_camera.rgb_image", AbstractValue.Make(ImageRgba8U(scenario.wrist_camera.width,
+                                                                    scenario.wrist_camera.height)))
+        self._baxter_state = self.DeclareVectorInputPort("baxter.state", 2 * self._plant.num_positions())
+        self._record = self.DeclareAbstractState(AbstractValue.Make(
+            PrimitiveStates(valid=False, reason="no image has been looked at yet")))
+        self._grasp = self.DeclareAbstractState(AbstractValue.Make(NO_GRASP))
+        self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / scenario.global_camera.rate, 0.0, self._look_globally)
+        self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / scenario.wrist_camera.rate, 0.0, self._look_from_wrist)
+        self.DeclareForcedUnrestrictedUpdateEvent(self._look_with_both)
+        self.DeclareStateOutputPort("primitive_states", self._record)
+
+    def _look_with_both(self, context, state) -> EventStatus:
+        self._look_globally(context, state)
+        return self._look_from_wrist(context, state)
+
+    # Simultaneous updates share `state`: each reads what the one before it wrote.
+    def _look_globally(self, context, state) -> EventStatus:
+        rgb = checked_rgb(self._global_image.Eval(context), self._global_camera, "global_camera.rgb_image")
+        view = detect_objects(rgb, self._global_camera, self._X_WGlobal, self._knowledge)
+        previous = state.get_abstract_state(self._record).get_value()
+        grasp = state.get_abstract_state(self._grasp).get_value()
+        held = grasp.tool_id if grasp is not None else None
+        record = world_record(previous, view, context.get_time(), held)
+        state.get_mutable_abstract_state(self._record).set_value(record)
+        if not record.valid:
+            state.get_mutable_abstract_state(self._grasp).set_value(NO_GRASP)
+        return EventStatus.Succeeded()
+
+    def _look_from_wrist(self, context, state) -> EventStatus:
+        rgb = checked_rgb(self._wrist_image.Eval(context), self._wrist_camera, "wrist_camera.rgb_image")
+        previous = state.get_abstract_state(self._record).get_value()
+        if not previous.valid:
+            return EventStatus.DidNothing()
+        q = self._baxter_state.Eval(context)[:self._plant.num_positions()]
+        self._plant.SetPositions(self._plant_context, q)
+        X_WC = self._camera_frame.CalcPoseInWorld(self._plant_context)
+        p_WG = self._gripper_frame.CalcPoseInWorld(self._plant_context).translation()
+        opening = float(q[self._fingers[0]] - q[self._fingers[1]])
+        grasp = state.get_abstract_state(self._grasp).get_value()
+        objects = previous.objects
+        band = None
+        if float(np.median(grey_of(rgb))) >= MIN_BRIGHTNESS:
+            view = detect_objects(rgb, self._wrist_camera, X_WC, self._knowledge)
+            objects = merged_objects(objects, view, keep=grasp.tool_id if grasp is not None else None)
+            band = held_handle(rgb, self._wrist_camera, X_WC, p_WG, self._knowledge)
+        record = PrimitiveStates(context.get_time(), objects)
+        grasp = follow_grasp(record, grasp, band, p_WG, opening)
+        if grasp is not None:
+            tool = moved_tool(record.by_id(grasp.tool_id), (p_WG[0] + grasp.offset[0], p_WG[1] + grasp.offset[1]))
+            objects = tuple(tool if o.id == tool.id else o for o in objects)
+            record = PrimitiveStates(context.get_time(), objects, held_tool=tool.id)
+        state.get_mutable_abstract_state(self._record).set_value(record)
+        state.get_mutable_abstract_state(self._grasp).set_value(grasp)
+        return EventStatus.Succeeded()
