@@ -787,39 +787,44 @@ def _distance(a: Box2, b: Box2) -> float:
     return math.dist(a.center, b.center)
 
 
+def assign_ids(previous: tuple[DetectedObject, ...], view: View) -> list[tuple[Detection, str]]:
+    """Every detection of a view with its id. The cube is `cube`, the tube `tube`. A tool takes the id of the
+    nearest tool of the last record within MATCH_DISTANCE, or else a new one: tools are numbered tool_1, tool_2,
+    ... in the order in which they are first seen, and among those first seen together from the robot's left
+    to its right (decreasing y), then front to back."""
+    labelled = [(d, d.kind) for d in view.detections if d.kind != "tool"]
+    tools = view.of_kind("tool")
+    old_tools = [o for o in previous if o.kind == "tool"]
+    pairs = sorted((_distance(d.box, o.box), k, o.id) for k, d in enumerate(tools) for o in old_tools)
+    ids: dict[int, str] = {}
+    for distance, k, object_id in pairs:
+        if distance < MATCH_DISTANCE and k not in ids and object_id not in ids.values():
+            ids[k] = object_id
+    number = max((_tool_number(o.id) for o in old_tools), default=0)
+    for k in sorted(set(range(len(tools))) - set(ids), key=lambda k: (-tools[k].box.center[1], tools[k].box.center[0])):
+        number += 1
+        ids[k] = f"tool_{number}"
+    return labelled + [(tools[k], ids[k]) for k in range(len(tools))]
+
+
+def _tool_number(object_id: str) -> int:
+    suffix = object_id.rsplit("_", 1)[-1]
+    return int(suffix) if suffix.isdigit() else 0
+
+
 def merged_objects(previous: tuple[DetectedObject, ...], view: View, keep: str | None = None) -> tuple[
         DetectedObject, ...]:
-    """The objects of the last record updated with what a view shows. A cube or tube seen replaces the last
-    one. A tool seen takes the id of the nearest tool of the last record within MATCH_DISTANCE, or else a new
-    id: tools are numbered tool_1, tool_2, ... in the order in which they are first seen, and among those first
-    seen together from the robot's left to its right (decreasing y), then front to back. Objects not seen keep
-    their last place (the arm hides them, or the tool is in the tube). The tool `keep` (the one in the gripper)
-    is left as it is."""
+    """The objects of the last record updated with what a view shows (ids by `assign_ids`). Objects not seen
+    keep their last place: the arm hides them, or the tool is in the tube. The tool `keep` (the one in the
+    gripper) is left as it is. The tube's free space is worked out beside the cube wherever it was seen last."""
     by_id = {o.id: o for o in previous}
-    if view.of_kind("cube"):
-        by_id["cube"] = to_object(view.of_kind("cube")[0], "cube")
-    unmatched = []
-    old_tools = {o.id: o for o in previous if o.kind == "tool"}
-    pairs = sorted(((_distance(d.box, o.box), k, o.id) for k, d in enumerate(view.of_kind("tool"))
-                    for o in old_tools.values()), key=lambda t: t[:2])
-    matched_detections, matched_ids = {}, set()
-    for distance, k, object_id in pairs:
-        if distance < MATCH_DISTANCE and k not in matched_detections and object_id not in matched_ids:
-            matched_detections[k] = object_id
-            matched_ids.add(object_id)
-    for k, detection in enumerate(view.of_kind("tool")):
-        if k in matched_detections:
-            if matched_detections[k] != keep:
-                by_id[matched_detections[k]] = to_object(detection, matched_detections[k])
-        else:
-            unmatched.append(detection)
-    number = max((int(i.split("_")[1]) for i in old_tools if i.split("_")[1].isdigit()), default=0)
-    for detection in sorted(unmatched, key=lambda d: (-d.box.center[1], d.box.center[0])):
-        number += 1
-        by_id[f"tool_{number}"] = to_object(detection, f"tool_{number}")
-    if view.of_kind("tube"):
-        # The free space beside the cube, wherever the cube was seen last.
-        tube = view.of_kind("tube")[0]
+    tube = None
+    for detection, object_id in assign_ids(previous, view):
+        if detection.kind == "tube":
+            tube = detection
+        elif object_id != keep:
+            by_id[object_id] = to_object(detection, object_id)
+    if tube is not None:
         cube = by_id["cube"].box if "cube" in by_id else None
         by_id["tube"] = to_object(tube, "tube", free_space=free_space_beside(tube.inner, cube))
     return tuple(sorted(by_id.values(), key=_record_order))
@@ -827,10 +832,7 @@ def merged_objects(previous: tuple[DetectedObject, ...], view: View, keep: str |
 
 def _record_order(o: DetectedObject):
     """Cube, tube, then tools by number."""
-    if o.kind != "tool":
-        return (0 if o.kind == "cube" else 1, 0, o.id)
-    suffix = o.id.split("_")[-1]
-    return (2, int(suffix) if suffix.isdigit() else 0, o.id)
+    return (("cube", "tube", "tool").index(o.kind), _tool_number(o.id), o.id)
 
 
 def world_record(previous: PrimitiveStates, view: View, time: float, held: str | None = None) -> PrimitiveStates:
