@@ -28,6 +28,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import EventStatus, LeafSystem
 from pydrake.systems.sensors import ImageRgba8U
 
+from diagrams.scenario import tube_footprint
 from diagrams.station import add_baxter, global_camera_pose
 from systems.baxter_names import FINGER_JOINTS, GRIPPER_FRAME, WRIST_CAMERA_FRAME
 from systems.primitive_states import Box2, DetectedObject, Hook, PrimitiveStates
@@ -103,6 +104,7 @@ class Knowledge:
     tube_top_z: float  # top of the tube's walls
     cube_size: float
     tool_thickness: float
+    tube_size: tuple[float, float] | None = None  # the tube's outer length (x) and width (y); None: any
 
     @classmethod
     def of(cls, scenario) -> Knowledge:
@@ -112,8 +114,9 @@ class Knowledge:
             raise ValueError(f"perception assumes one tool thickness, the scenario's tools have {sorted(thicknesses)}")
         thickness = thicknesses.pop() if thicknesses else 0.015
         top = scenario.table.top_z
+        x0, y0, x1, y1 = tube_footprint(tube)
         return cls(top, top + tube.floor_thickness, top + tube.floor_thickness + tube.wall_height,
-                   scenario.cube.size, thickness)
+                   scenario.cube.size, thickness, (x1 - x0, y1 - y0))
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -474,6 +477,7 @@ TOOL_HANDLE_WIDTH = (0.005, 0.045)
 TOOL_LENGTH = (0.10, 0.60)
 TOOL_MAX_HOOK_LENGTH = 0.15
 TUBE_MIN_AREA = 0.01
+TUBE_SIZE_TOLERANCE = 0.01
 CUBE_SIZE_RATIO = (0.6, 1.4)
 MIN_CONTOUR_PIXELS = 40.0
 WALL_CONTACT = 0.002  # a cube's side this close to where a wall hides the cube is against that wall
@@ -517,16 +521,20 @@ def classify_cube(footprint: Footprint, knowledge: Knowledge) -> ShapeFeatures |
     return None
 
 
-def classify_tube(footprint: Footprint) -> ShapeFeatures | None:
-    """A tube's silhouette: a large region that nearly fills its bounding box (its mouth is lower than its walls,
-    so the footprint has a shallow notch there), with the floor as a hole (checked by the caller)."""
+def classify_tube(footprint: Footprint, knowledge: Knowledge) -> ShapeFeatures | None:
+    """A tube's silhouette: a region that nearly fills its bounding box (its mouth is lower than its walls, so
+    the footprint has a shallow notch there) and is the tube's size, with the floor as a hole (checked by the
+    caller). A tool in the tube, or the arm above it, joins its silhouette: then it is no tube."""
     outline = footprint.outline()
     if len(outline) < 4:
         return None
     features = polygon_features(outline)
-    if features.area >= TUBE_MIN_AREA and features.area >= 0.85 * features.width_x * features.width_y:
-        return features
-    return None
+    if features.area < TUBE_MIN_AREA or features.area < 0.9 * features.width_x * features.width_y:
+        return None
+    if knowledge.tube_size is not None and max(abs(features.width_x - knowledge.tube_size[0]),
+                                               abs(features.width_y - knowledge.tube_size[1])) > TUBE_SIZE_TOLERANCE:
+        return None
+    return features
 
 
 def free_space_beside(floor: Box2, cube: Box2 | None) -> Box2:
@@ -645,7 +653,7 @@ def _tube_of(contours: Contours, i: int, candidates, camera: CameraModel, X_WC: 
         return None
     points = contours.boundary(i)
     footprint = footprint_of(points, camera, X_WC, knowledge.table_z, knowledge.tube_top_z)
-    features = classify_tube(footprint) if footprint is not None else None
+    features = classify_tube(footprint, knowledge) if footprint is not None else None
     if features is None:
         return None
     inner = footprint_of(contours.boundary(floor), camera, X_WC, knowledge.tube_floor_z, knowledge.tube_top_z,
