@@ -49,7 +49,9 @@ def write_snapshots(station, station_context, out_dir: Path, scenario=None) -> l
         return written
     knowledge = Knowledge.of(scenario)
     plant = station.GetSubsystemByName("plant")
-    X_WWrist = plant.GetFrameByName(WRIST_CAMERA_FRAME).CalcPoseInWorld(plant.GetMyContextFromRoot(station_context))
+    # station_context is the station's own context, also when the station is part of a larger diagram.
+    plant_context = station.GetSubsystemContext(plant, station_context)
+    X_WWrist = plant.GetFrameByName(WRIST_CAMERA_FRAME).CalcPoseInWorld(plant_context)
     poses = {"global_camera": global_camera_pose(scenario.global_camera), "wrist_camera": X_WWrist}
     known = ()
     # The global camera first: the ids it gives name what the wrist camera sees too.

@@ -18,7 +18,7 @@ forward kinematics of Baxter's joint state.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import cv2
 import numpy as np
@@ -222,25 +222,17 @@ class ShapeFeatures:
 def polygon_features(polygon: np.ndarray) -> ShapeFeatures:
     """Features of a simple polygon given by its vertices (N x 2, metres), counter-clockwise or clockwise."""
     p = np.asarray(polygon, dtype=float).reshape(-1, 2)
-    n = len(p)
-    area2 = float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
-    orientation = 1.0 if area2 >= 0 else -1.0
-    angles = []
-    for i in range(n):
-        a, b, c = p[i - 1], p[i], p[(i + 1) % n]
-        u, v = a - b, c - b
-        inner = math.degrees(math.atan2(abs(u[0] * v[1] - u[1] * v[0]), float(u @ v)))
-        # A reflex vertex turns against the polygon's orientation.
-        turn = (b - a)[0] * (c - b)[1] - (b - a)[1] * (c - b)[0]
-        angles.append(360.0 - inner if turn * orientation < 0 else inner)
-    perimeter = float(np.sum(np.linalg.norm(p - np.roll(p, -1, axis=0), axis=1)))
-    convex = n >= 3 and all(a <= 180.0 + 1e-6 for a in angles)
-    return ShapeFeatures(n, abs(area2) / 2, perimeter, tuple(angles), convex,
-                         float(np.ptp(p[:, 0])), float(np.ptp(p[:, 1])))
+    after = np.roll(p, -1, axis=0)
+    area = abs(float(np.sum(p[:, 0] * after[:, 1] - after[:, 0] * p[:, 1]))) / 2
+    perimeter = float(np.sum(np.linalg.norm(after - p, axis=1)))
+    angles = tuple(float(a) for a in interior_angles(p))
+    convex = len(p) >= 3 and all(a <= 180.0 + 1e-6 for a in angles)
+    return ShapeFeatures(len(p), area, perimeter, angles, convex, float(np.ptp(p[:, 0])), float(np.ptp(p[:, 1])))
 
 
 def interior_angles(p: np.ndarray) -> np.ndarray:
-    """Interior angle at each vertex of a simple polygon (degrees; above 180 at reflex vertices)."""
+    """Interior angle at each vertex of a simple polygon (degrees; above 180 at reflex vertices, which turn
+    against the polygon's orientation)."""
     before, after = np.roll(p, 1, axis=0), np.roll(p, -1, axis=0)
     u, v = before - p, after - p
     inner = np.degrees(np.arctan2(np.abs(u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]), np.sum(u * v, axis=1)))
@@ -458,15 +450,13 @@ def expected_vertices(parts: ToolParts) -> int:
 
 @dataclass(frozen=True)
 class Detection:
-    """One object found in one image, before it has an id. `pixels` is its contour, for drawing."""
+    """One object found in one image, before it has an id."""
 
     kind: str
     box: Box2
     parts: ToolParts | None = None
-    free_space: Box2 | None = None  # a tube's: its inner floor less the cube's strip, if the cube is in view
-    inner: Box2 | None = None  # a tube's inner floor
+    free_space: Box2 | None = None  # a tube's: its inner floor, the free space between its walls
     features: ShapeFeatures | None = None
-    pixels: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), int), compare=False, repr=False)
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -537,19 +527,6 @@ def classify_tube(footprint: Footprint, knowledge: Knowledge) -> ShapeFeatures |
     return features
 
 
-def free_space_beside(floor: Box2, cube: Box2 | None) -> Box2:
-    """The tube's inner free space: its inner floor, less the cube's strip along the whole tube when the cube
-    is inside, i.e. the strip between the cube and the far wall (the wider side if the cube is not at a wall)."""
-    if cube is None or not (floor.x_min < cube.center[0] < floor.x_max and floor.y_min < cube.center[1] < floor.y_max):
-        return floor
-    right = (floor.y_min, cube.y_min)
-    left = (cube.y_max, floor.y_max)
-    y_min, y_max = max(right, left, key=lambda span: span[1] - span[0])
-    if y_max - y_min <= 0:
-        return floor
-    return Box2(floor.x_min, y_min, floor.x_max, y_max)
-
-
 def cube_behind_walls(cube: Box2, inner: Box2, camera_position: np.ndarray, knowledge: Knowledge) -> Box2:
     """The cube's box with each side the tube's walls hide from the camera moved out to the wall.
 
@@ -602,57 +579,33 @@ def detect_objects(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, k
     contours = find_contours(edge_map(grey))
     candidates = {i for i, p in enumerate(contours.points)
                   if cv2.contourArea(p) >= MIN_CONTOUR_PIXELS and not touches_border(p, camera)}
-    tubes, tools = {}, []
-    for i in sorted(candidates):
-        if contours.is_hole(i):
-            continue
-        tube = _tube_of(contours, i, candidates, camera, X_WC, knowledge)
-        if tube is not None:
-            tubes[i] = tube
-            continue
-        points = contours.boundary(i)
-        footprint = footprint_of(points, camera, X_WC, knowledge.table_z, knowledge.table_z + knowledge.tool_thickness)
-        tool = classify_tool(footprint) if footprint is not None else None
-        if tool is not None:
-            parts, features = tool
-            tools.append(Detection("tool", footprint.box(), parts=parts, features=features, pixels=points))
+    silhouettes = sorted(i for i in candidates if not contours.is_hole(i))
+    tubes = {i: tube for i in silhouettes if (tube := _tube_of(contours, i, candidates, camera, X_WC, knowledge))}
+    tools = [tool for i in silhouettes if i not in tubes
+             and (tool := _tool_of(contours.boundary(i), camera, X_WC, knowledge))]
     cubes = []
-    for i in sorted(candidates):
-        if not contours.is_hole(i):
-            continue
+    for i in sorted(candidates - set(silhouettes)):
         tube = next((tubes[k] for k in contours.ancestors(i) if k in tubes), None)
-        base = knowledge.tube_floor_z if tube is not None else knowledge.table_z
-        top = base + knowledge.cube_size
-        points = contours.boundary(i)
-        footprint = footprint_of(points, camera, X_WC, top, top, cleaning=CUBE_CLEANING * knowledge.cube_size)
-        features = classify_cube(footprint, knowledge) if footprint is not None else None
-        if features is not None:
-            box = footprint.box()
-            if tube is not None:
-                box = cube_behind_walls(box, tube.inner, X_WC.translation(), knowledge)
-            cubes.append(Detection("cube", box, features=features, pixels=points))
-    detections = tools
+        cube = _cube_of(contours.boundary(i), tube, camera, X_WC, knowledge)
+        if cube is not None:
+            cubes.append(cube)
+    # One cube and one tube in the scene: the likeliest of each.
     cube = min(cubes, key=lambda d: abs(d.box.width_x - knowledge.cube_size) + abs(d.box.width_y - knowledge.cube_size),
                default=None)
-    if cube is not None:
-        detections.append(cube)
+    detections = tools + ([cube] if cube is not None else [])
     if tubes:
-        tube = max(tubes.values(), key=lambda d: d.features.area)
-        free = free_space_beside(tube.free_space, cube.box if cube is not None else None)
-        detections.append(Detection("tube", tube.box, free_space=free, inner=tube.inner, features=tube.features,
-                                    pixels=tube.pixels))
+        detections.append(max(tubes.values(), key=lambda d: d.features.area))
     return View(tuple(detections), float(np.median(grey)))
 
 
 def _tube_of(contours: Contours, i: int, candidates, camera: CameraModel, X_WC: RigidTransform,
              knowledge: Knowledge) -> Detection | None:
-    """The tube, if contour i is its silhouette; its `free_space` is then the whole inner floor."""
+    """The tube, if contour i is its silhouette; its free space is the floor seen between its walls."""
     holes = [k for k in contours.children(i) if k in candidates]
     floor = max(holes, key=lambda k: cv2.contourArea(contours.points[k]), default=None)
     if floor is None or cv2.contourArea(contours.points[floor]) < 0.3 * cv2.contourArea(contours.points[i]):
         return None
-    points = contours.boundary(i)
-    footprint = footprint_of(points, camera, X_WC, knowledge.table_z, knowledge.tube_top_z)
+    footprint = footprint_of(contours.boundary(i), camera, X_WC, knowledge.table_z, knowledge.tube_top_z)
     features = classify_tube(footprint, knowledge) if footprint is not None else None
     if features is None:
         return None
@@ -660,8 +613,32 @@ def _tube_of(contours: Contours, i: int, candidates, camera: CameraModel, X_WC: 
                          combine="outer")
     if inner is None:
         return None
-    return Detection("tube", footprint.box(), free_space=inner.box(), inner=inner.box(), features=features,
-                     pixels=points)
+    return Detection("tube", footprint.box(), free_space=inner.box(), features=features)
+
+
+def _tool_of(silhouette: np.ndarray, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge
+             ) -> Detection | None:
+    footprint = footprint_of(silhouette, camera, X_WC, knowledge.table_z, knowledge.table_z + knowledge.tool_thickness)
+    tool = classify_tool(footprint) if footprint is not None else None
+    if tool is None:
+        return None
+    parts, features = tool
+    return Detection("tool", footprint.box(), parts=parts, features=features)
+
+
+def _cube_of(face: np.ndarray, tube: Detection | None, camera: CameraModel, X_WC: RigidTransform,
+             knowledge: Knowledge) -> Detection | None:
+    """The cube, if the region `face` is its top face; in the tube (`tube` encloses the face) it stands on the
+    tube's floor, and the walls may hide a strip of it."""
+    top = (knowledge.tube_floor_z if tube is not None else knowledge.table_z) + knowledge.cube_size
+    footprint = footprint_of(face, camera, X_WC, top, top, cleaning=CUBE_CLEANING * knowledge.cube_size)
+    features = classify_cube(footprint, knowledge) if footprint is not None else None
+    if features is None:
+        return None
+    box = footprint.box()
+    if tube is not None:
+        box = cube_behind_walls(box, tube.free_space, X_WC.translation(), knowledge)
+    return Detection("cube", box, features=features)
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -782,12 +759,12 @@ MATCH_DISTANCE = 0.08  # a detection whose centre is within this of an object of
 MIN_BRIGHTNESS = 60.0  # median grey level below which an image is too dark to be trusted
 
 
-def to_object(detection: Detection, object_id: str, free_space: Box2 | None = None) -> DetectedObject:
+def to_object(detection: Detection, object_id: str) -> DetectedObject:
     if detection.kind == "tool":
         return DetectedObject("tool", object_id, detection.box, handle=detection.parts.handle,
                               hooks=detection.parts.hooks)
     if detection.kind == "tube":
-        return DetectedObject("tube", object_id, detection.box, free_space=free_space or detection.free_space)
+        return DetectedObject("tube", object_id, detection.box, free_space=detection.free_space)
     return DetectedObject(detection.kind, object_id, detection.box)
 
 
@@ -824,17 +801,11 @@ def merged_objects(previous: tuple[DetectedObject, ...], view: View, keep: str |
         DetectedObject, ...]:
     """The objects of the last record updated with what a view shows (ids by `assign_ids`). Objects not seen
     keep their last place: the arm hides them, or the tool is in the tube. The tool `keep` (the one in the
-    gripper) is left as it is. The tube's free space is worked out beside the cube wherever it was seen last."""
+    gripper) is left as it is."""
     by_id = {o.id: o for o in previous}
-    tube = None
     for detection, object_id in assign_ids(previous, view):
-        if detection.kind == "tube":
-            tube = detection
-        elif object_id != keep:
+        if object_id != keep:
             by_id[object_id] = to_object(detection, object_id)
-    if tube is not None:
-        cube = by_id["cube"].box if "cube" in by_id else None
-        by_id["tube"] = to_object(tube, "tube", free_space=free_space_beside(tube.inner, cube))
     return tuple(sorted(by_id.values(), key=_record_order))
 
 

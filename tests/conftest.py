@@ -17,9 +17,8 @@ def ground_truth(scenario, plant, plant_context) -> dict:
     cube = (cube_x - half, cube_y - half, cube_x + half, cube_y + half)
     tube_x, tube_y = xy("tube")  # the middle of the mouth
     wall = tube.inner_width / 2 + tube.wall_thickness
-    inner = (tube_x, tube_y - tube.inner_width / 2, tube_x + tube.inner_length, tube_y + tube.inner_width / 2)
-    # The inner floor less the cube's strip, along the tube's whole length.
-    free_space = (inner[0], inner[1], inner[2], cube[1]) if cube_y > tube_y else (inner[0], cube[3], inner[2], inner[3])
+    # The free space is the inner floor between the walls (docs/conventions.md).
+    free_space = (tube_x, tube_y - tube.inner_width / 2, tube_x + tube.inner_length, tube_y + tube.inner_width / 2)
     tools = {}
     for placement in scenario.tools:
         shape = scenario.shapes[placement.name]

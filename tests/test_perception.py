@@ -204,7 +204,7 @@ def test_the_default_scene_with_ids_numbered_from_the_robots_left(perception_gro
                                ["tool_a", "tool_b", "tool_c", "tool_d", "tool_e"], strict=True):
         assert hooks_of(record, object_id) == sorted((e, s) for e, s, _ in truth["tools"][name]["hooks"])
         assert corner_error(record.by_id(object_id).box, truth["tools"][name]["box"]) < 0.005
-    # The cube is against the left wall: the free space is the strip to its right, along the whole tube.
+    # The free space is the floor between the walls, the cube in it notwithstanding.
     assert corner_error(record.by_id("tube").free_space, truth["free_space"]) < 0.005
 
 
