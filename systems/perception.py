@@ -2,17 +2,28 @@
 
 Algorithm 1, per image: Gaussian smoothing, Canny edges on the grey image, contours of the edge map, and each
 contour classified by the shape of its polygon (approxPolyDP): number of edges, area, angles between adjacent
-sides, convexity and perimeter. Shape decides the class, never colour. Every object is an axis-aligned prism
-on the table, so each is reported as its min/max corner points in the table plane of W.
+sides, convexity and perimeter. Shape decides the class, never colour: a tube is a rectangle of the tube's size
+with its floor as a hole, a tool a long rectilinear shape (a stick a thin convex rectangle, an L or a T the
+non-convex ones, split into the handle and its hooks), the cube a square face of about the cube's size. Every
+object is an axis-aligned prism, reported as its min/max corner points in the table plane of W.
 
 Pixels reach the table plane through the camera model. A prism seen from above shows its top face and the side
 faces that look towards the camera, so its silhouette is larger than its footprint. Projecting the silhouette
 onto the plane of the object's base and onto the plane of its top face gives, on every side, one exact bound
 and one too large, so the footprint is the intersection of the two projections: each bound is the inner one.
-A hole seen through an opening (the tube's floor between its walls) is the other way round: the union.
-The heights (table, the tube's floor and walls, the cube, the tools) are background knowledge from the
+A hole seen through an opening (the tube's floor between its walls) is the other way round: the union. The
+cube's side faces run into the dark faces of the tube's walls, so the cube is found by its top face alone,
+projected onto its own plane; where a wall higher than the cube hides a strip of it, the cube is against that
+wall. The heights (table, the tube's floor and walls, the cube, the tools) are background knowledge from the
 scenario, as are the cameras' intrinsics and the global camera's pose; the wrist camera's pose comes from the
 forward kinematics of Baxter's joint state.
+
+The record (PrimitiveStates): the cube `cube`, the tube `tube` (its free space: the inner floor between its
+walls, docs/conventions.md) and the tools `tool_1`, `tool_2`, ... numbered when first seen, from the robot's
+left to its right, and matched by place from one look to the next. The global camera gives the world; the
+wrist camera refines what it sees whole and follows the tool in the gripper (`held_tool`). An object the
+cameras do not see keeps its last place. A dark image, or a first look without the cube and the tube, gives
+an empty record flagged invalid with the reason.
 """
 
 from __future__ import annotations
@@ -829,6 +840,29 @@ def world_record(previous: PrimitiveStates, view: View, time: float, held: str |
     return PrimitiveStates(time, objects, held_tool=held if held in {o.id for o in objects} else None)
 
 
+def wrist_record(previous: PrimitiveStates, grasp: Grasp | None, rgb: np.ndarray, camera: CameraModel,
+                 X_WC: RigidTransform, p_WG: np.ndarray, opening: float, knowledge: Knowledge,
+                 time: float) -> tuple[PrimitiveStates, Grasp | None]:
+    """The record and the grasp after a look of the wrist camera (posed at X_WC, the gripper at p_WG, the
+    fingers' joints `opening` apart): objects it sees whole replace their boxes from the global camera, and the
+    tool in the gripper goes where the gripper takes it. The search for a held handle runs only while the
+    fingers are as far apart as some tool's handle is wide."""
+    objects = previous.objects
+    handle = None
+    if float(np.median(grey_of(rgb))) >= MIN_BRIGHTNESS:
+        objects = merged_objects(objects, detect_objects(rgb, camera, X_WC, knowledge),
+                                 keep=grasp.tool_id if grasp is not None else None)
+        gap = opening - FINGER_OVERLAP
+        if any(abs(gap - o.handle.width_y) < GRIP_TOLERANCE for o in objects if o.kind == "tool"):
+            handle = held_handle(rgb, camera, X_WC, p_WG, knowledge)
+    record = PrimitiveStates(time, objects)
+    grasp = follow_grasp(record, grasp, handle, p_WG, opening)
+    if grasp is None:
+        return record, None
+    tool = moved_tool(record.by_id(grasp.tool_id), (p_WG[0] + grasp.offset[0], p_WG[1] + grasp.offset[1]))
+    return PrimitiveStates(time, tuple(tool if o.id == tool.id else o for o in objects), held_tool=tool.id), grasp
+
+
 def checked_rgb(image, camera: CameraModel, port: str) -> np.ndarray:
     """The RGB pixels of an image from `port`, which must be an ImageRgba8U of the scenario camera's size."""
     if not isinstance(image, ImageRgba8U):
@@ -907,28 +941,17 @@ class ObjectDetector(LeafSystem):
         return EventStatus.Succeeded()
 
     def _look_from_wrist(self, context, state) -> EventStatus:
-        rgb = checked_rgb(self._wrist_image.Eval(context), self._wrist_camera, "wrist_camera.rgb_image")
         previous = state.get_abstract_state(self._record).get_value()
         if not previous.valid:
-            return EventStatus.DidNothing()
+            return EventStatus.DidNothing()  # the wrist camera refines the world the global camera gives
+        rgb = checked_rgb(self._wrist_image.Eval(context), self._wrist_camera, "wrist_camera.rgb_image")
         q = self._baxter_state.Eval(context)[:self._plant.num_positions()]
         self._plant.SetPositions(self._plant_context, q)
         X_WC = self._camera_frame.CalcPoseInWorld(self._plant_context)
         p_WG = self._gripper_frame.CalcPoseInWorld(self._plant_context).translation()
         opening = float(q[self._fingers[0]] - q[self._fingers[1]])
-        grasp = state.get_abstract_state(self._grasp).get_value()
-        objects = previous.objects
-        band = None
-        if float(np.median(grey_of(rgb))) >= MIN_BRIGHTNESS:
-            view = detect_objects(rgb, self._wrist_camera, X_WC, self._knowledge)
-            objects = merged_objects(objects, view, keep=grasp.tool_id if grasp is not None else None)
-            band = held_handle(rgb, self._wrist_camera, X_WC, p_WG, self._knowledge)
-        record = PrimitiveStates(context.get_time(), objects)
-        grasp = follow_grasp(record, grasp, band, p_WG, opening)
-        if grasp is not None:
-            tool = moved_tool(record.by_id(grasp.tool_id), (p_WG[0] + grasp.offset[0], p_WG[1] + grasp.offset[1]))
-            objects = tuple(tool if o.id == tool.id else o for o in objects)
-            record = PrimitiveStates(context.get_time(), objects, held_tool=tool.id)
+        record, grasp = wrist_record(previous, state.get_abstract_state(self._grasp).get_value(), rgb,
+                                     self._wrist_camera, X_WC, p_WG, opening, self._knowledge, context.get_time())
         state.get_mutable_abstract_state(self._record).set_value(record)
         state.get_mutable_abstract_state(self._grasp).set_value(grasp)
         return EventStatus.Succeeded()
