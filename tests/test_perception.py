@@ -103,6 +103,45 @@ def test_a_drawn_square_is_a_cube_like_convex_four_gon():
     assert corner_error(cube.box, square) < 0.0015
 
 
+def box_corners(x0, y0, x1, y1, z0, z1):
+    return np.array([[x, y, z] for x in (x0, x1) for y in (y0, y1) for z in (z0, z1)])
+
+
+def image_of(points_W):
+    """Continuous image coordinates of points, as the renderer samples them (pixel c covers [c, c + 1))."""
+    p_C = X_WC_DOWN.inverse().multiply(np.asarray(points_W).T)
+    return np.column_stack([CAMERA.fx * p_C[0] / p_C[2] + CAMERA.cx, CAMERA.fy * p_C[1] / p_C[2] + CAMERA.cy])
+
+
+@pytest.mark.parametrize("center", [(0.0, 0.0), (0.15, 0.2), (-0.18, -0.2), (0.2, -0.05)])
+def test_the_inner_bounds_of_a_prisms_silhouette_on_its_base_and_top_planes_are_its_footprint(center):
+    # A box 66 mm tall seen from 1 m: its silhouette, the hull of its eight corners, shows the side faces that
+    # look towards the camera; on each side one projection is exact and the other too large.
+    box = (center[0] - 0.13, center[1] - 0.07, center[0] + 0.13, center[1] + 0.07)
+    silhouette = cv2.convexHull(image_of(box_corners(*box, 0.0, 0.066)).astype(np.float32)).reshape(-1, 2)
+    on_base = pixels_to_plane(silhouette - 0.5, CAMERA, X_WC_DOWN, 0.0)
+    assert np.ptp(on_base[:, 0]) > box[2] - box[0] + 0.003 or np.ptp(on_base[:, 1]) > box[3] - box[1] + 0.003
+    footprint = footprint_of(silhouette - 0.5, CAMERA, X_WC_DOWN, 0.0, 0.066)
+    assert corner_error(footprint.box(), box) <= footprint.cell + 1e-6  # the raster's cell
+
+
+@pytest.mark.parametrize("center", [(0.0, 0.0), (0.15, 0.2), (-0.18, -0.2)])
+def test_the_outer_bounds_of_a_floor_seen_between_walls_on_the_floor_and_top_planes_are_the_floor(center):
+    # The floor 6 mm up, seen through the opening between walls 66 mm up: the walls hide a strip of it on the
+    # sides the camera looks over, the floor's own edge bounds it on the others.
+    inner = (center[0] - 0.125, center[1] - 0.06, center[0] + 0.125, center[1] + 0.06)
+    floor = image_of(box_corners(*inner, 0.006, 0.006)[::2])
+    opening = image_of(box_corners(*inner, 0.066, 0.066)[::2])
+    _, visible = cv2.intersectConvexConvex(cv2.convexHull(floor.astype(np.float32)),
+                                           cv2.convexHull(opening.astype(np.float32)))
+    visible = visible.reshape(-1, 2)
+    on_floor = pixels_to_plane(visible - 0.5, CAMERA, X_WC_DOWN, 0.006)
+    if center != (0.0, 0.0):
+        assert min(np.ptp(on_floor[:, 0]) - 0.25, np.ptp(on_floor[:, 1]) - 0.12) < -0.003  # partly hidden
+    footprint = footprint_of(visible - 0.5, CAMERA, X_WC_DOWN, 0.006, 0.066, combine="outer")
+    assert corner_error(footprint.box(), inner) <= footprint.cell + 1e-6
+
+
 @pytest.mark.parametrize("hook, end, side", [
     ((0.125, 0.01, 0.15, 0.06), "back", "left"),
     ((-0.15, -0.06, -0.125, -0.01), "front", "right"),
