@@ -616,7 +616,14 @@ def _tube_of(contours: Contours, i: int, candidates, camera: CameraModel, X_WC: 
     floor = max(holes, key=lambda k: cv2.contourArea(contours.points[k]), default=None)
     if floor is None or cv2.contourArea(contours.points[floor]) < 0.3 * cv2.contourArea(contours.points[i]):
         return None
-    footprint = footprint_of(contours.boundary(i), camera, X_WC, knowledge.table_z, knowledge.tube_top_z)
+    silhouette = contours.boundary(i)
+    if knowledge.tube_size is not None:
+        length, width = knowledge.tube_size
+        # On the table's plane the silhouette is larger than the tube by the walls' lean, a few centimetres.
+        if not _extent_within(silhouette, camera, X_WC, knowledge.table_z, (length - 0.03, length + 0.08),
+                              (width - 0.03, width + 0.08)):
+            return None
+    footprint = footprint_of(silhouette, camera, X_WC, knowledge.table_z, knowledge.tube_top_z)
     features = classify_tube(footprint, knowledge) if footprint is not None else None
     if features is None:
         return None
@@ -629,6 +636,9 @@ def _tube_of(contours: Contours, i: int, candidates, camera: CameraModel, X_WC: 
 
 def _tool_of(silhouette: np.ndarray, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge
              ) -> Detection | None:
+    if not _extent_within(silhouette, camera, X_WC, knowledge.table_z, (0.5 * TOOL_LENGTH[0], 1.2 * TOOL_LENGTH[1]),
+                          (0.0, TOOL_LENGTH[1])):
+        return None
     footprint = footprint_of(silhouette, camera, X_WC, knowledge.table_z, knowledge.table_z + knowledge.tool_thickness)
     tool = classify_tool(footprint) if footprint is not None else None
     if tool is None:
@@ -642,6 +652,9 @@ def _cube_of(face: np.ndarray, tube: Detection | None, camera: CameraModel, X_WC
     """The cube, if the region `face` is its top face; in the tube (`tube` encloses the face) it stands on the
     tube's floor, and the walls may hide a strip of it."""
     top = (knowledge.tube_floor_z if tube is not None else knowledge.table_z) + knowledge.cube_size
+    sizes = (0.8 * CUBE_SIZE_RATIO[0] * knowledge.cube_size, 1.2 * CUBE_SIZE_RATIO[1] * knowledge.cube_size)
+    if not _extent_within(face, camera, X_WC, top, sizes, sizes):
+        return None
     footprint = footprint_of(face, camera, X_WC, top, top, cleaning=CUBE_CLEANING * knowledge.cube_size)
     features = classify_cube(footprint, knowledge) if footprint is not None else None
     if features is None:
@@ -650,6 +663,16 @@ def _cube_of(face: np.ndarray, tube: Detection | None, camera: CameraModel, X_WC
     if tube is not None:
         box = cube_behind_walls(box, tube.free_space, X_WC.translation(), knowledge)
     return Detection("cube", box, features=features)
+
+
+def _extent_within(points: np.ndarray, camera: CameraModel, X_WC: RigidTransform, z: float, x_range, y_range) -> bool:
+    """Whether a contour, projected on the plane at height z, spans x and y within the ranges: a quick test
+    before the footprint (the longer side either way for x_range, as a tool may be turned)."""
+    xy = pixels_to_plane(points, camera, X_WC, z)
+    if np.isnan(xy).any():
+        return False
+    spans = sorted(np.ptp(xy, axis=0), reverse=True)
+    return bool(x_range[0] <= spans[0] <= x_range[1] and y_range[0] <= spans[1] <= y_range[1])
 
 
 # ----------------------------------------------------------------------------------------------------------------
