@@ -344,6 +344,10 @@ class Footprint:
         polygon = np.column_stack([self.columns_x(polygon[:, 0] + 0.5), self.rows_y(polygon[:, 1] + 0.5)])
         return square_corners(polygon, CUT_CORNER)
 
+    @property
+    def area(self) -> float:
+        return float(np.count_nonzero(self.mask)) * self.cell ** 2
+
     def solidity(self) -> float:
         """The area over the area of the convex hull: 1 for a convex region."""
         contours, _ = cv2.findContours(self.mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
@@ -504,6 +508,12 @@ def classify_tool(footprint: Footprint) -> tuple[ToolParts, ShapeFeatures] | Non
         return None
     if features.convex != (not parts.hooks) or features.vertices != expected_vertices(parts):
         return None
+    # The handle and the hooks make up the shape: its area (of the region: a thin shape's polygon is too
+    # coarse for it) and its perimeter are theirs.
+    area = handle.width_x * handle.width_y + sum(h.box.width_x * h.box.width_y for h in parts.hooks)
+    perimeter = 2 * (handle.width_x + handle.width_y) + sum(2 * h.box.width_y for h in parts.hooks)
+    if abs(footprint.area - area) > 0.1 * area or abs(features.perimeter - perimeter) > 0.1 * perimeter:
+        return None
     return parts, features
 
 
@@ -517,7 +527,8 @@ def classify_cube(footprint: Footprint, knowledge: Knowledge) -> ShapeFeatures |
     features = polygon_features(outline)
     low, high = (r * knowledge.cube_size for r in CUBE_SIZE_RATIO)
     if (features.vertices == 4 and features.rectilinear and footprint.solidity() > 0.9 and features.aspect < 1.3
-            and low <= features.width_x <= high and low <= features.width_y <= high):
+            and low <= features.width_x <= high and low <= features.width_y <= high
+            and low ** 2 <= features.area <= high ** 2 and 4 * low <= features.perimeter <= 4 * high):
         return features
     return None
 
