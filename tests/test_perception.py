@@ -247,6 +247,19 @@ def test_the_default_scene_with_ids_numbered_from_the_robots_left(perception_gro
     assert corner_error(record.by_id("tube").free_space, truth["free_space"]) < 0.005
 
 
+def test_the_cube_pulled_out_of_the_tube_is_found_on_the_table(perception_ground_truth):
+    rig = Rig(default_scenario())
+    before = rig.look()
+    tube, size = rig.scenario.tube, rig.scenario.cube.size
+    # Out of the mouth and on the table, as after a successful pull.
+    rig.move_body("cube", [tube.mouth_x - 0.06, tube.center_y + 0.02, rig.scenario.table.top_z + size / 2])
+    after = rig.look()
+    truth = rig.truth(perception_ground_truth)
+    assert corner_error(after.by_id("cube").box, truth["cube"]) < 0.005
+    assert after.by_id("cube").box.x_max < after.by_id("tube").box.x_min
+    assert after.by_id("tube") == before.by_id("tube")
+
+
 def test_recoloured_and_renamed_tools_are_detected_the_same(perception_ground_truth):
     base = default_scenario()
     recoloured = copy.deepcopy(base)
