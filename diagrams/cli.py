@@ -33,18 +33,28 @@ def build_parser() -> argparse.ArgumentParser:
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     simulate = commands.add_parser(
-        "simulate", help="run the station with the arms holding their posture",
-        description="Simulate the Baxter station of a scenario for a while, the arms holding their posture. "
-                    "Optionally show it in Meshcat, record a self-contained HTML replay, and write the cameras' "
-                    "images as PNG.")
+        "simulate", help="run one tool-use episode of the full diagram (or, with --hold, the bare station)",
+        description="Run one episode of the whole diagram: perception, translator, Prolog planner and controllers "
+                    "drive Baxter to pull the cube out of the tube with one tool. Prints the outcome (judged from "
+                    "the plant: has the cube left the tube?) and the actions with their timings, and writes "
+                    "outcome.json into --out. With --hold, only the station runs, the arms holding their posture.")
     simulate.add_argument("--scenario", default=DEFAULT_SCENARIO, metavar="FILE",
                           help="scenario YAML file (default: models/scenarios/default.yaml)")
-    simulate.add_argument("--duration", type=positive_float("--duration"), default=2.0, metavar="T",
-                          help="simulated seconds (default: 2)")
+    simulate.add_argument("--tool", metavar="ID",
+                          help="the tool to use: a tool name of the scenario (e.g. tool_b) or a perception id "
+                               "(tool_1, ...); default: the scenario's teacher_tool")
+    simulate.add_argument("--duration", type=positive_float("--duration"), default=None, metavar="T",
+                          help="time limit of the episode in simulated seconds (default 90); with --hold, how "
+                               "long to simulate (default 2)")
+    simulate.add_argument("--hold", action="store_true", help="simulate the station alone, arms holding posture")
+    simulate.add_argument("--out", default="runs/simulate", metavar="DIR",
+                          help="where outcome.json goes (default: runs/simulate)")
     simulate.add_argument("--meshcat", action="store_true",
                           help="start Drake's Meshcat on localhost, print its URL and show the simulation live")
     simulate.add_argument("--record", metavar="HTML", help="write Meshcat's self-contained HTML replay to this file")
-    simulate.add_argument("--snapshot", metavar="DIR", help="write both cameras' images (PNG) at the end into DIR")
+    simulate.add_argument("--snapshot", metavar="DIR",
+                          help="write both cameras' images (PNG), plain and with the detected objects marked, "
+                               "at the end into DIR")
 
     bench = commands.add_parser(
         "bench", help="measure speed: real-time factor with and without cameras",
@@ -69,45 +79,74 @@ def start_meshcat(live: bool):
 
 
 def command_simulate(args) -> int:
-    import numpy as np
-    from pydrake.systems.analysis import Simulator
-
     from diagrams.scenario import load_scenario
-    from diagrams.snapshot import write_snapshots
-    from diagrams.station import MakeStation
 
     scenario = load_scenario(args.scenario)
     record = Path(args.record) if args.record else None
     snapshot = Path(args.snapshot) if args.snapshot else None
     check_writable("--record", record.parent if record else None)
     check_writable("--snapshot", snapshot)
+    if not args.hold:
+        check_writable("--out", Path(args.out))
     meshcat = start_meshcat(args.meshcat) if (args.meshcat or record) else None
+    if args.hold:
+        diagram, station, context = hold_posture(scenario, args.duration or 2.0, meshcat, args.meshcat)
+    else:
+        diagram, station, context = run_one_episode(scenario, args, meshcat)
+    if record:
+        record.write_text(meshcat.StaticHtml())
+        print(f"wrote {record}")
+    if snapshot:
+        from diagrams.snapshot import write_snapshots
+
+        for path in write_snapshots(station, station.GetMyContextFromRoot(context), snapshot, scenario=scenario):
+            print(f"wrote {path}")
+    if args.meshcat and sys.stdin.isatty():
+        input("Meshcat stays up; press Enter to quit. ")
+    return 0
+
+
+def hold_posture(scenario, duration: float, meshcat, live: bool):
+    import numpy as np
+    from pydrake.systems.analysis import Simulator
+
+    from diagrams.station import MakeStation
+
     station = MakeStation(scenario, meshcat)
     simulator = Simulator(station)
     context = simulator.get_mutable_context()
     station.GetInputPort("right_arm.desired_state").FixValue(
         context, np.concatenate([scenario.right_arm_posture, np.zeros(7)]))
     station.GetInputPort("gripper.position_command").FixValue(context, [scenario.gripper_opening])
-    if args.meshcat:
+    if live:
         simulator.set_target_realtime_rate(1.0)
     if meshcat is not None:
         meshcat.StartRecording()
     start = time.perf_counter()
-    simulator.AdvanceTo(args.duration)
+    simulator.AdvanceTo(duration)
     wall = time.perf_counter() - start
-    print(f"simulated {args.duration:g} s in {wall:.2f} s wall time (real-time factor {args.duration / wall:.2f})")
     if meshcat is not None:
         meshcat.StopRecording()
         meshcat.PublishRecording()
-    if record:
-        record.write_text(meshcat.StaticHtml())
-        print(f"wrote {record}")
-    if snapshot:
-        for path in write_snapshots(station, context, snapshot):
-            print(f"wrote {path}")
-    if args.meshcat and sys.stdin.isatty():
-        input("Meshcat stays up; press Enter to quit. ")
-    return 0
+    print(f"simulated {duration:g} s in {wall:.2f} s wall time (real-time factor {duration / wall:.2f})")
+    return station, station, context
+
+
+def run_one_episode(scenario, args, meshcat):
+    from diagrams.tool_use import EpisodeRun, resolve_tool
+
+    tool = resolve_tool(scenario, args.tool)
+    run = EpisodeRun(scenario, tool=tool, meshcat=meshcat, live=args.meshcat)
+    outcome = run.run(time_limit=args.duration or 90.0)
+    print(f"tool {tool}: {outcome.result} ({outcome.reason})")
+    for action in outcome.actions:
+        print(f"  {action.start:7.2f} s - {action.end:7.2f} s  {action.name}({', '.join(action.args)})")
+    print(f"simulated {outcome.simulated_s:.2f} s in {outcome.wall_s:.2f} s wall time "
+          f"(real-time factor {outcome.simulated_s / outcome.wall_s:.2f})")
+    path = Path(args.out) / "outcome.json"
+    outcome.write(path)
+    print(f"wrote {path}")
+    return run.diagram, run.diagram.GetSubsystemByName("station"), run.context
 
 
 def check_writable(flag: str, directory: Path | None) -> None:

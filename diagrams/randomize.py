@@ -22,8 +22,8 @@ import numpy as np
 from diagrams.scenario import Scenario, ScenarioError, check_scenario, tool_footprint, tube_footprint
 from diagrams.station import global_camera_pose
 
-TUBE_MOUTH_X = (0.45, 0.62)
-TUBE_CENTER_Y = (-0.30, 0.0)
+TUBE_MOUTH_X = (0.55, 0.65)
+TUBE_CENTER_Y = (-0.25, -0.05)
 TOOL_AREA = ((0.33, 0.97), (-0.92, 0.08))  # (x range, y range) of a tool's whole footprint
 VIEW_MARGIN = 20  # pixels: every object is this far inside the global camera's image...
 VIEW_HEIGHT = 0.07  # ...from the table up to this height (the tube's walls)

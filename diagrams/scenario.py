@@ -23,6 +23,10 @@ class ScenarioError(ValueError):
     """A scenario that cannot be built; the message names the field and the value."""
 
 
+class ToolChoiceError(ScenarioError):
+    """A tool to use that names no tool of the scenario and no tool perception sees."""
+
+
 @dc.dataclass
 class Hook:
     """A hook on a tool's handle: `length` is how far it sticks out sideways from the handle's edge, `width`
@@ -81,7 +85,7 @@ class Tube:
     """The narrow channel: a floor plate, two side walls and a back wall, open at the end facing the robot
     (the mouth, at x = mouth_x) and open on top. inner_length and inner_width are the free floor inside."""
 
-    mouth_x: float = 0.55
+    mouth_x: float = 0.60
     center_y: float = -0.12
     inner_length: float = 0.25
     inner_width: float = 0.12

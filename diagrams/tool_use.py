@@ -18,7 +18,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Diagram, DiagramBuilder
 
 from diagrams.meshcat_display import ActionDisplay
-from diagrams.scenario import Scenario, ScenarioError
+from diagrams.scenario import Scenario, ToolChoiceError
 from diagrams.station import MakeIkWorld, MakeStation, add_baxter
 from systems.behaviours import Behaviours, BehaviourSettings
 from systems.gripper_controller import GripperController
@@ -29,6 +29,7 @@ from systems.translator import Translator, abstract_state_of
 from systems.visual_servo import VisualServo
 
 TUBE_DRAG_LIMIT = 0.02
+SETTLE_TIME = 0.5  # simulated after the plan ends, so the cube is at rest when it is judged
 FINAL_STATUSES = ("complete", "failed", "no_plan")
 
 
@@ -100,6 +101,7 @@ class ActionRecord:
     args: list[str]
     start: float
     end: float | None = None
+    step: int = 0
 
 
 @dc.dataclass
@@ -111,6 +113,7 @@ class Outcome:
     reason: str
     tool: str | None
     plan_status: str
+    plan_reason: str
     actions: list[ActionRecord]
     abstract_state_before_pull: list[str]
     pose: dict | None
@@ -129,10 +132,6 @@ class Outcome:
             f.write("\n")
 
 
-def _pose_of(plant, context, name):
-    return plant.GetBodyByName(name).EvalPoseInWorld(context).translation().copy()
-
-
 def judge(cube_end: np.ndarray, tube_start: np.ndarray, tube_end: np.ndarray) -> tuple[bool, float]:
     """The cube's centre is in front of the tube's mouth (the tube's frame is at the middle of its mouth),
     and the tube moved less than TUBE_DRAG_LIMIT."""
@@ -140,66 +139,81 @@ def judge(cube_end: np.ndarray, tube_start: np.ndarray, tube_end: np.ndarray) ->
     return bool(cube_end[0] < tube_end[0] and drag < TUBE_DRAG_LIMIT), drag
 
 
+class EpisodeRun:
+    """One episode: the diagram, its simulator and what happened. `run` simulates until the plan completes or
+    fails, or the time limit passes, then judges the outcome from the plant."""
+
+    def __init__(self, scenario: Scenario, tool: str | None = None, hypothesis=None, meshcat: Meshcat | None = None,
+                 live: bool = False):
+        self.diagram = MakeToolUseDiagram(scenario, tool, hypothesis, meshcat)
+        self.tool = tool
+        self.meshcat = meshcat
+        self.simulator = Simulator(self.diagram)
+        if live:
+            self.simulator.set_target_realtime_rate(1.0)
+        self.context = self.simulator.get_mutable_context()
+        self._plant = self.diagram.GetSubsystemByName("station").GetSubsystemByName("plant")
+        self._planner = self.diagram.GetSubsystemByName("planner")
+        self._translator = self.diagram.GetSubsystemByName("translator")
+
+    def _pose(self, name: str) -> np.ndarray:
+        context = self._plant.GetMyContextFromRoot(self.context)
+        return self._plant.GetBodyByName(name).EvalPoseInWorld(context).translation().copy()
+
+    def _output(self, system, port: str):
+        return system.GetOutputPort(port).Eval(system.GetMyContextFromRoot(self.context))
+
+    def run(self, time_limit: float = 90.0, check_every: float = 0.05) -> Outcome:
+        cube_start, tube_start = self._pose("cube"), self._pose("tube")
+        actions: list[ActionRecord] = []
+        before_pull: list[str] = []
+        pose = None
+        active = ActiveAction()
+        wall = time.perf_counter()
+        if self.meshcat is not None:
+            self.meshcat.StartRecording()
+        while self.context.get_time() < time_limit:
+            self.simulator.AdvanceTo(min(self.context.get_time() + check_every, time_limit))
+            now = self.context.get_time()
+            active = self._output(self._planner, "active_action")
+            if active.plan_status == "running" and (not actions or actions[-1].step != active.step):
+                if actions:
+                    actions[-1].end = now
+                actions.append(ActionRecord(active.name, list(active.args), now, step=active.step))
+                if active.name == "pull_cube":
+                    before_pull = [str(t) for t in self._output(self._translator, "abstract_state")]
+            if active.name == "position_tool" and (pose is None or pose["step"] != active.step):
+                goal = self._output(self._translator, "primitive_goal")
+                if goal.step == active.step:
+                    pose = {"step": goal.step, "solved": goal.solved, "dx": goal.dx, "dy": goal.dy,
+                            "dropped": [str(t) for t in goal.dropped], "reason": goal.reason}
+            if active.plan_status in FINAL_STATUSES:
+                break
+        if actions and actions[-1].end is None:
+            actions[-1].end = self.context.get_time()
+        self.simulator.AdvanceTo(self.context.get_time() + SETTLE_TIME)
+        if self.meshcat is not None:
+            self.meshcat.StopRecording()
+            self.meshcat.PublishRecording()
+        cube_end, tube_end = self._pose("cube"), self._pose("tube")
+        success, drag = judge(cube_end, tube_start, tube_end)
+        if success:
+            result, reason = "success", "the cube left the tube"
+        elif active.plan_status in ("failed", "no_plan"):
+            result, reason = "error", active.reason
+        elif active.plan_status == "complete":
+            result, reason = "failure", ("the tube was dragged" if drag >= TUBE_DRAG_LIMIT
+                                         else "the plan completed but the cube is still in the tube")
+        else:
+            result, reason = "error", f"time limit of {time_limit:g} s reached during {active.name or 'planning'}"
+        return Outcome(result, reason, self.tool, active.plan_status, active.reason, actions, before_pull, pose,
+                       cube_start.tolist(), cube_end.tolist(), drag, self.context.get_time(),
+                       time.perf_counter() - wall)
+
+
 def run_episode(scenario: Scenario, tool: str | None = None, hypothesis=None, time_limit: float = 90.0,
-                meshcat: Meshcat | None = None, check_every: float = 0.25) -> Outcome:
-    diagram = MakeToolUseDiagram(scenario, tool, hypothesis, meshcat)
-    station = diagram.GetSubsystemByName("station")
-    plant = station.GetSubsystemByName("plant")
-    planner = diagram.GetSubsystemByName("planner")
-    translator = diagram.GetSubsystemByName("translator")
-    simulator = Simulator(diagram)
-    context = simulator.get_mutable_context()
-    plant_context = plant.GetMyContextFromRoot(context)
-    planner_context = planner.GetMyContextFromRoot(context)
-    cube_start, tube_start = _pose_of(plant, plant_context, "cube"), _pose_of(plant, plant_context, "tube")
-    actions: list[ActionRecord] = []
-    before_pull: list[str] = []
-    pose = None
-    active = ActiveAction()
-    wall = time.perf_counter()
-    if meshcat is not None:
-        meshcat.StartRecording()
-    while context.get_time() < time_limit:
-        simulator.AdvanceTo(context.get_time() + check_every)
-        active = planner.GetOutputPort("active_action").Eval(planner_context)
-        if active.plan_status == "running" and (not actions or actions[-1].end is not None
-                                                or (actions[-1].name, actions[-1].args) != (active.name,
-                                                                                           list(active.args))):
-            now = context.get_time()
-            if actions and actions[-1].end is None:
-                actions[-1].end = now
-            actions.append(ActionRecord(active.name, list(active.args), now))
-            if active.name == "pull_cube":
-                before_pull = [str(t) for t in translator.GetOutputPort("abstract_state").Eval(
-                    translator.GetMyContextFromRoot(context))]
-            if active.name == "position_tool":
-                pose = None
-        if active.name == "position_tool" and pose is None:
-            goal = translator.GetOutputPort("primitive_goal").Eval(translator.GetMyContextFromRoot(context))
-            if goal.step == active.step:
-                pose = {"solved": goal.solved, "dx": goal.dx, "dy": goal.dy,
-                        "dropped": [str(t) for t in goal.dropped], "reason": goal.reason}
-        if active.plan_status in FINAL_STATUSES:
-            break
-    if actions and actions[-1].end is None:
-        actions[-1].end = context.get_time()
-    simulator.AdvanceTo(context.get_time() + 0.5)  # let the cube come to rest before judging
-    if meshcat is not None:
-        meshcat.StopRecording()
-        meshcat.PublishRecording()
-    cube_end, tube_end = _pose_of(plant, plant_context, "cube"), _pose_of(plant, plant_context, "tube")
-    success, drag = judge(cube_end, tube_start, tube_end)
-    if success:
-        result, reason = "success", "the cube left the tube"
-    elif active.plan_status in ("failed", "no_plan"):
-        result, reason = "error", active.reason
-    elif active.plan_status == "complete":
-        result, reason = "failure", ("the tube was dragged" if drag >= TUBE_DRAG_LIMIT
-                                     else "the plan completed but the cube is still in the tube")
-    else:
-        result, reason = "error", f"time limit of {time_limit:g} s reached during {active.name or 'planning'}"
-    return Outcome(result, reason, tool, active.plan_status, actions, before_pull, pose,
-                   cube_start.tolist(), cube_end.tolist(), drag, context.get_time(), time.perf_counter() - wall)
+                meshcat: Meshcat | None = None) -> Outcome:
+    return EpisodeRun(scenario, tool, hypothesis, meshcat).run(time_limit)
 
 
 def observe_scene(scenario: Scenario):
@@ -222,16 +236,32 @@ def observe_scene(scenario: Scenario):
     return states, abstract_state_of(states)
 
 
-def teacher_tool_id(scenario: Scenario, states) -> str:
-    """The perception id of the scenario's teacher tool: the teacher points at the tool on the table, i.e. the
-    detected tool whose box holds the point where the teacher's tool lies."""
-    name = scenario.teacher_tool
+def teacher_tool_id(scenario: Scenario, name: str, states) -> str:
+    """The perception id of the scenario's tool `name`: the teacher points at the tool on the table, i.e. the
+    detected tool whose handle holds the point where that tool lies."""
     placement = {t.name: t for t in scenario.tools}.get(name)
     if placement is None:
-        raise ScenarioError(f"teacher_tool: {name!r} is not one of the tools {[t.name for t in scenario.tools]}")
+        raise ToolChoiceError(f"{name!r} is not one of the tools {[t.name for t in scenario.tools]}")
     for tool in states.of_kind("tool"):
         box = tool.handle
         if box.x_min <= placement.x <= box.x_max and box.y_min - 0.01 <= placement.y <= box.y_max + 0.01:
             return tool.id
-    raise ScenarioError(f"teacher_tool: perception sees no tool where {name!r} lies ({placement.x}, {placement.y})")
+    raise ToolChoiceError(f"perception sees no tool where {name!r} lies ({placement.x}, {placement.y})")
 
+
+
+def resolve_tool(scenario: Scenario, name: str | None) -> str:
+    """The perception id of the tool to use: `name` is a tool of the scenario (the teacher points at it), a
+    perception id (tool_1, ...), or None for the scenario's teacher_tool."""
+    states, _ = observe_scene(scenario)
+    if name is None:
+        if not scenario.teacher_tool:
+            raise ToolChoiceError("--tool: the scenario names no teacher_tool, so a tool must be given")
+        return teacher_tool_id(scenario, scenario.teacher_tool, states)
+    if name in scenario.shapes:
+        return teacher_tool_id(scenario, name, states)
+    seen = [t.id for t in states.of_kind("tool")]
+    if name in seen:
+        return name
+    raise ToolChoiceError(f"--tool: {name!r} is neither a tool of the scenario {sorted(scenario.shapes)} "
+                          f"nor a tool perception sees {seen}")

@@ -5,9 +5,10 @@ The plan and the index of the active action are the system's abstract state, upd
 - `waiting`: no plan yet; the first abstract state with an object in it (a cube, tube or tool) is
   planned from.
 - `running`: the active action is plan[index]. It is done when its add effects (as the planner expects
-  them, instantiated at planning time) all hold in the observed abstract state, or when the controller
-  reports `done` for it; then the next action becomes active. When the controller reports `failed`, the
-  planner replans from the observed state, at most `max_replans` times, and then reports `failed`.
+  them, instantiated at planning time) all hold in the observed abstract state while its controller is not
+  still running it, or when the controller reports `done` for it; then the next action becomes active.
+  When the controller reports `failed`, the planner replans from the observed state, at most
+  `max_replans` times, and then reports `failed`.
 - `complete`, `failed`, `no_plan`: final; `reason` says why for the last two.
 Every activation of an action gets a new `step` number; a controller report counts only for the step
 it names, so a stale report about an earlier activation is ignored.
@@ -144,8 +145,11 @@ def next_progress(progress: PlanProgress, observed: tuple[Term, ...], controller
         if progress.replans >= max_replans:
             return replace(progress, status="failed", reason=f"{why}; gave up after {progress.replans} replans")
         return _planned(progress, plan(observed), replans=progress.replans + 1, why=why)
+    # The observed effects end an action only while its controller is not still carrying it out: a held
+    # tool passes over its target (in the table plane) before it is lowered there.
     effects_hold = set(progress.effects[progress.index]) <= set(observed)
-    if effects_hold or (about_active and controller.state == "done"):
+    still_running = about_active and controller.state == "running"
+    if (effects_hold and not still_running) or (about_active and controller.state == "done"):
         index = progress.index + 1
         status = "running" if index < len(progress.plan) else "complete"
         return replace(progress, index=index, step=progress.step + 1, status=status)

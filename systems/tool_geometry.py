@@ -4,7 +4,7 @@ the wrist view), so that both aim at the same point."""
 from systems.primitive_states import Box2
 
 # Along the handle from its front end (-x), far enough from a hook at that end to leave room for the fingers.
-GRASP_OFFSET = 0.08
+GRASP_OFFSET = 0.10
 
 
 def grasp_point(handle: Box2) -> tuple[float, float]:

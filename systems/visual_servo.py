@@ -10,6 +10,7 @@ the tool. The tool may be centimetres from where the global camera saw it.
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
@@ -17,8 +18,23 @@ from pydrake.systems.sensors import ImageRgba8U
 
 from systems.baxter_names import BAXTER_JOINTS, GRIPPER_FRAME, WRIST_CAMERA_FRAME
 from systems.commands import ServoRequest, ServoStatus
-from systems.perception import CameraModel, Knowledge, checked_rgb, detect_objects, plane_to_pixels
+from systems.perception import (
+    MIN_CONTOUR_PIXELS,
+    TOOL_HANDLE_WIDTH,
+    CameraModel,
+    Knowledge,
+    checked_rgb,
+    edge_map,
+    find_contours,
+    footprint_of,
+    grey_of,
+    plane_to_pixels,
+    split_tool,
+)
+from systems.primitive_states import Box2
 from systems.tool_geometry import grasp_point
+
+FRONT_END_MARGIN = 5  # pixels: a band's front end this close to the image's border may be cut by it
 
 
 @dataclass(frozen=True)
@@ -31,18 +47,44 @@ class ServoSettings:
     still_speed: float = 0.01  # rad/s: the arm counts as still below this joint speed
 
 
+def handle_bands(rgb: np.ndarray, camera: CameraModel, X_WC, top_z: float) -> list[Box2]:
+    """The handles the wrist camera sees from above, as far as it sees them: thin bands along x in the plane of
+    the handles' top faces, whose front end (-x) is in view. The gripper's body hides the part of a handle
+    beyond it, and the image's border may cut a band, so only the front end of a band is trusted."""
+    edges = edge_map(grey_of(rgb))
+    edges[[0, -1], :] = 255  # the border closes a band that runs out of view
+    edges[:, [0, -1]] = 255
+    contours = find_contours(edges)
+    bands = []
+    for i, points in enumerate(contours.points):
+        if not contours.is_hole(i) or cv2.contourArea(points) < MIN_CONTOUR_PIXELS:
+            continue
+        footprint = footprint_of(contours.boundary(i), camera, X_WC, top_z, top_z)
+        parts = split_tool(footprint) if footprint is not None else None
+        if parts is None:
+            continue
+        band = parts.handle
+        front = plane_to_pixels([band.x_min, band.center[1]], top_z, camera, X_WC)[0]
+        in_view = FRONT_END_MARGIN <= front[0] <= camera.width - FRONT_END_MARGIN and \
+            FRONT_END_MARGIN <= front[1] <= camera.height - FRONT_END_MARGIN
+        if TOOL_HANDLE_WIDTH[0] <= band.width_y <= TOOL_HANDLE_WIDTH[1] and band.width_x > 2 * band.width_y \
+                and in_view:
+            bands.append(band)
+    return bands
+
+
 def image_error(rgb: np.ndarray, camera: CameraModel, X_WC, knowledge: Knowledge, p_WG: np.ndarray,
                 expected_xy: np.ndarray, search_radius: float):
-    """(pixel error, displacement): the pixel of the grasp point of the tool nearest `expected_xy` in the wrist
-    image minus the pixel straight under the gripper, both on the plane of the tools' top faces, and the same
-    error in metres in W (the plane's known depth under the camera scales it). None when no tool is near."""
-    view = detect_objects(rgb, camera, X_WC, knowledge)
-    points = [np.array(grasp_point(d.parts.handle)) for d in view.detections if d.kind == "tool"]
+    """(pixel error, displacement): the pixel of the grasp point of the handle nearest `expected_xy` in the
+    wrist image minus the pixel straight under the gripper, both on the plane of the handles' top faces, and
+    the same error in metres in W (the plane's known depth under the camera scales it). None when no handle
+    is near enough."""
+    z = knowledge.table_z + knowledge.tool_thickness
+    points = [np.array(grasp_point(band)) for band in handle_bands(rgb, camera, X_WC, z)]
     points = [p for p in points if np.linalg.norm(p - expected_xy) <= search_radius]
     if not points:
         return None
     grasp_xy = min(points, key=lambda p: np.linalg.norm(p - expected_xy))
-    z = knowledge.table_z + knowledge.tool_thickness
     grasp_pixel, under_gripper_pixel = plane_to_pixels(np.vstack([grasp_xy, p_WG[:2]]), z, camera, X_WC)
     return grasp_pixel - under_gripper_pixel, grasp_xy - p_WG[:2]
 

@@ -98,7 +98,6 @@ def test_advances_on_add_effects_and_on_controller_done():
     harness.report("done", find)                               # ... for the controller
     grip = harness.tick()
     assert (grip.name, grip.index, grip.step) == ("grip_tool", 1, 2)
-    harness.report("running", grip)
     names = []
     for observed in (GRIPPED, POSITIONED, PULLED, MOVED_AWAY, RELEASED):  # each action's add effects
         harness.observe(observed)
@@ -107,6 +106,18 @@ def test_advances_on_add_effects_and_on_controller_done():
     final = harness.active()
     assert final.plan_status == "complete" and final.index == 6
     assert harness.tick() == final
+
+
+def test_observed_effects_wait_while_the_controller_still_runs_the_action():
+    harness = Harness()
+    harness.observe(GRIPPED)
+    position = harness.tick()
+    assert position.name == "position_tool"
+    harness.report("running", position)
+    harness.observe(POSITIONED)                                # over the target, not yet lowered into it
+    assert harness.tick() == position
+    harness.report("done", position)
+    assert harness.tick().name == "pull_cube"
 
 
 def test_done_for_another_step_is_ignored():

@@ -10,7 +10,7 @@ from systems.baxter_names import GRIPPER_FRAME
 
 from station_helpers import commanded_station, concatenate, default_scenario, gripper_goals, hold, station_at_rest
 
-GRASP_X, GRASP_Y = 0.48, -0.30  # over tool_a's handle, 7 cm in front of its centre
+GRASP_X, GRASP_Y = 0.55, -0.30  # over tool_a's handle, where the gripper takes it (tool_geometry)
 OPEN = 0.04
 
 

@@ -6,7 +6,7 @@ plant_config:
   discrete_contact_approximation: sap
   contact_model: hydroelastic_with_fallback
 tube:
-  mouth_x: 0.55
+  mouth_x: 0.60
   center_y: -0.12
   inner_length: 0.25
   inner_width: 0.12
@@ -18,9 +18,9 @@ tool_sets:
   - package://tooluse/tools/wide_hooks.yaml
   - package://tooluse/tools/narrow_hooks.yaml
 tools:
-  - {name: tool_a, shape: narrow_hook_left_back, x: 0.55, y: -0.30, color: [0.16, 0.42, 0.24, 1.0]}
-  - {name: tool_b, shape: hook_right_back, x: 0.55, y: -0.44, color: [0.16, 0.42, 0.24, 1.0]}
-  - {name: tool_c, shape: hooks_both_back, x: 0.55, y: -0.59, color: [0.16, 0.42, 0.24, 1.0]}
-  - {name: tool_d, shape: stick, x: 0.55, y: -0.72, color: [0.16, 0.42, 0.24, 1.0]}
-  - {name: tool_e, shape: hook_left_front, x: 0.55, y: -0.84, color: [0.16, 0.42, 0.24, 1.0]}
+  - {name: tool_a, shape: narrow_hook_left_back, x: 0.60, y: -0.30, color: [0.16, 0.42, 0.24, 1.0]}
+  - {name: tool_b, shape: hook_right_back, x: 0.60, y: -0.44, color: [0.16, 0.42, 0.24, 1.0]}
+  - {name: tool_c, shape: hooks_both_back, x: 0.60, y: -0.59, color: [0.16, 0.42, 0.24, 1.0]}
+  - {name: tool_d, shape: stick, x: 0.60, y: -0.72, color: [0.16, 0.42, 0.24, 1.0]}
+  - {name: tool_e, shape: hook_left_front, x: 0.60, y: -0.84, color: [0.16, 0.42, 0.24, 1.0]}
 teacher_tool: tool_a
