@@ -25,6 +25,18 @@ def positive_float(flag: str):
     return parse
 
 
+def non_negative_int(flag: str):
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{flag} must be an integer, got {text!r}") from None
+        if value < 0:
+            raise argparse.ArgumentTypeError(f"{flag} must not be negative, got {text!r}")
+        return value
+    return parse
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="tooluse",
@@ -55,6 +67,36 @@ def build_parser() -> argparse.ArgumentParser:
     simulate.add_argument("--snapshot", metavar="DIR",
                           help="write both cameras' images (PNG), plain and with the detected objects marked, "
                                "at the end into DIR")
+
+    learn = commands.add_parser(
+        "learn", help="learn the tool_pose hypothesis by trial and error (Algorithm 2)",
+        description="The teacher demonstrates with the scenario's teacher_tool; then Baxter learns the tool_pose "
+                    "hypothesis by trial and error, every trial a full simulated episode judged by physics, until "
+                    "K consecutive successes or N trials. Prints a line per trial; writes DIR/result.json (every "
+                    "trial, h_s and h_g after it, the summary), DIR/hypothesis.pl and DIR/learning_curve.png. Run "
+                    "again with the same DIR, it resumes after the last finished trial.")
+    learn.add_argument("--scenario", default=DEFAULT_SCENARIO, metavar="FILE", help="scenario YAML file")
+    learn.add_argument("--seed", type=non_negative_int("--seed"), default=0, metavar="N",
+                       help="seed of the cube's positions (default 0)")
+    learn.add_argument("--out", required=True, metavar="DIR", help="output folder (new, empty, or this run's)")
+    learn.add_argument("--record", action="store_true", help="also write each trial's Meshcat HTML replay into DIR")
+    learn.add_argument("--successes", type=non_negative_int("--successes"), default=3, metavar="K",
+                       help="consecutive successes that end learning (default 3)")
+    learn.add_argument("--trials", type=non_negative_int("--trials"), default=20, metavar="N",
+                       help="the most trials (default 20)")
+
+    evaluate = commands.add_parser(
+        "evaluate", help="run a learned hypothesis on fresh configurations and report its success rate",
+        description="Run the hypothesis of a learning run (DIR/hypothesis.pl) on M fresh configurations: the cube, "
+                    "the tube and the tools placed at random (seeded); each episode selects its tool by the "
+                    "learned version space. Prints each episode and the success rate.")
+    evaluate.add_argument("--hypothesis", required=True, metavar="FILE", help="a hypothesis.pl written by learn")
+    evaluate.add_argument("--scenario", default=DEFAULT_SCENARIO, metavar="FILE", help="scenario YAML file")
+    evaluate.add_argument("--episodes", type=non_negative_int("--episodes"), default=10, metavar="M",
+                          help="how many configurations (default 10)")
+    evaluate.add_argument("--seed", type=non_negative_int("--seed"), default=0, metavar="N",
+                          help="seed of the configurations")
+    evaluate.add_argument("--out", metavar="JSON", help="also write the results to this JSON file")
 
     bench = commands.add_parser(
         "bench", help="measure speed: real-time factor with and without cameras",
@@ -157,6 +199,41 @@ def check_writable(flag: str, directory: Path | None) -> None:
     directory.mkdir(parents=True, exist_ok=True)
 
 
+def command_learn(args) -> int:
+    from diagrams.learning import LearningRun, LearningSettings
+    from diagrams.scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out: {str(out)!r} is not a directory")
+    settings = LearningSettings(consecutive_successes=args.successes, max_trials=args.trials)
+    start = time.perf_counter()
+    result = LearningRun(scenario, Path(args.scenario), args.seed, out, settings, record=args.record).run()
+    summary = result["summary"]
+    state = (f"converged after {summary['trials_to_convergence']} trials" if summary["converged"]
+             else f"did not converge in {summary['trials']} trials" + (f" ({summary['stopped']})"
+                                                                      if summary["stopped"] else ""))
+    print(f"{state}; h_s {summary['initial_hs_size']} -> {summary['final_hs_size']} literals, "
+          f"h_g {summary['final_hg_size']} literals; {time.perf_counter() - start:.0f} s wall")
+    print(f"final h_g: {summary['final_hg']}")
+    print(f"wrote {out / 'result.json'}, {out / 'hypothesis.pl'}, {out / 'learning_curve.png'}")
+    return 0
+
+
+def command_evaluate(args) -> int:
+    from diagrams.learning import evaluate
+    from diagrams.scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    report = evaluate(Path(args.hypothesis), scenario, args.episodes, args.seed)
+    print(f"success rate {report['successes']}/{args.episodes} ({100 * report['success_rate']:.0f} %)")
+    if args.out:
+        Path(args.out).write_text(json.dumps(report, indent=1) + "\n")
+        print(f"wrote {args.out}")
+    return 0
+
+
 def command_bench(args) -> int:
     from diagrams.bench import bench_station
     from diagrams.scenario import load_scenario
@@ -172,7 +249,8 @@ def command_bench(args) -> int:
     return 0
 
 
-COMMANDS = {"simulate": command_simulate, "bench": command_bench}
+COMMANDS = {"simulate": command_simulate, "learn": command_learn, "evaluate": command_evaluate,
+            "bench": command_bench}
 
 
 def main(argv=None) -> int:

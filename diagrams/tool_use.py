@@ -20,16 +20,18 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 from diagrams.meshcat_display import ActionDisplay
 from diagrams.scenario import Scenario, ToolChoiceError
 from diagrams.station import MakeIkWorld, MakeStation, add_baxter
+from systems.baxter_names import BAXTER_JOINTS
 from systems.behaviours import Behaviours, BehaviourSettings
 from systems.gripper_controller import GripperController
 from systems.ik_controller import IkController
 from systems.perception import CameraModel, Knowledge, ObjectDetector
 from systems.planner import ActiveAction, PrologPlanner
-from systems.translator import Translator, abstract_state_of
+from systems.translator import Translator, abstract_layer, abstract_state_of
 from systems.visual_servo import VisualServo
 
 TUBE_DRAG_LIMIT = 0.02
 SETTLE_TIME = 0.5  # simulated after the plan ends, so the cube is at rest when it is judged
+AT_REST_SPEED = 0.02  # rad/s (m/s for the fingers): the arm is at rest below this joint speed
 FINAL_STATUSES = ("complete", "failed", "no_plan")
 
 
@@ -45,11 +47,13 @@ def behaviour_settings(scenario: Scenario) -> BehaviourSettings:
 
 def MakeToolUseDiagram(scenario: Scenario, tool: str | None = None, hypothesis=None,
                        meshcat: Meshcat | None = None) -> Diagram:
-    """`tool` is the perception id of the tool to use (None: any the planner finds); `hypothesis` a
-    tool_pose clause for the action models (None: the one loaded)."""
-    if hypothesis is not None:
-        from systems.translator import abstract_layer
-        abstract_layer().once("actions:set_tool_pose_hypothesis", hypothesis)
+    """`tool` is the perception id of the tool to use (None: any the planner finds); `hypothesis` the tool_pose
+    clause of the action models, as [Head | Body] Terms with Vars (None: the paper's default)."""
+    prolog = abstract_layer()
+    if hypothesis is None:
+        prolog.once("actions:reset_tool_pose_hypothesis")
+    else:
+        prolog.once("actions:set_tool_pose_hypothesis", list(hypothesis))
     builder = DiagramBuilder()
     station = builder.AddNamedSystem("station", MakeStation(scenario, meshcat))
     detector = builder.AddNamedSystem("object_detector", ObjectDetector(scenario))
@@ -155,6 +159,11 @@ class EpisodeRun:
         self._plant = self.diagram.GetSubsystemByName("station").GetSubsystemByName("plant")
         self._planner = self.diagram.GetSubsystemByName("planner")
         self._translator = self.diagram.GetSubsystemByName("translator")
+        self._station = self.diagram.GetSubsystemByName("station")
+        # What a learner watching the episode sees: (time, abstract state, whether the arm was at rest) at every
+        # check.
+        self.trace: list[tuple[float, tuple, bool]] = []
+        self.before_pull: tuple = ()  # the abstract state when the pull began
 
     def _pose(self, name: str) -> np.ndarray:
         context = self._plant.GetMyContextFromRoot(self.context)
@@ -166,7 +175,6 @@ class EpisodeRun:
     def run(self, time_limit: float = 90.0, check_every: float = 0.05) -> Outcome:
         cube_start, tube_start = self._pose("cube"), self._pose("tube")
         actions: list[ActionRecord] = []
-        before_pull: list[str] = []
         pose = None
         active = ActiveAction()
         wall = time.perf_counter()
@@ -175,13 +183,16 @@ class EpisodeRun:
         while self.context.get_time() < time_limit:
             self.simulator.AdvanceTo(min(self.context.get_time() + check_every, time_limit))
             now = self.context.get_time()
+            observed = self._output(self._translator, "abstract_state")
+            speed = float(np.max(np.abs(self._output(self._station, "baxter.state")[len(BAXTER_JOINTS):])))
+            self.trace.append((now, observed, speed < AT_REST_SPEED))
             active = self._output(self._planner, "active_action")
             if active.plan_status == "running" and (not actions or actions[-1].step != active.step):
                 if actions:
                     actions[-1].end = now
                 actions.append(ActionRecord(active.name, list(active.args), now, step=active.step))
                 if active.name == "pull_cube":
-                    before_pull = [str(t) for t in self._output(self._translator, "abstract_state")]
+                    self.before_pull = observed
             if active.name == "position_tool" and (pose is None or pose["step"] != active.step):
                 goal = self._output(self._translator, "primitive_goal")
                 if goal.step == active.step:
@@ -206,7 +217,8 @@ class EpisodeRun:
                                          else "the plan completed but the cube is still in the tube")
         else:
             result, reason = "error", f"time limit of {time_limit:g} s reached during {active.name or 'planning'}"
-        return Outcome(result, reason, self.tool, active.plan_status, active.reason, actions, before_pull, pose,
+        return Outcome(result, reason, self.tool, active.plan_status, active.reason, actions,
+                       [str(t) for t in self.before_pull], pose,
                        cube_start.tolist(), cube_end.tolist(), drag, self.context.get_time(),
                        time.perf_counter() - wall)
 

@@ -21,6 +21,8 @@
     tool_pose/4,
     tool_pose_hypothesis/1,
     set_tool_pose_hypothesis/1,
+    default_tool_pose_hypothesis/1,
+    reset_tool_pose_hypothesis/0,
     tool_pose_split/6
 ]).
 
@@ -31,15 +33,25 @@
 %!  tool_pose(?Handle, ?Hook, ?Cube, ?Tube) is nondet.
 %   The current hypothesis of the tool pose that lets Hook, on Handle, pull Cube out of Tube: one
 %   dynamic clause, replaced by set_tool_pose_hypothesis/1. Called directly, it is evaluated on the
-%   current world. The default is the paper's simplified hypothesis: a hook at the handle's back end,
-%   on the side the cube lies on, touching the cube's back face.
+%   current world. It starts as default_tool_pose_hypothesis/1.
 :- dynamic tool_pose/4.
 
-tool_pose(Handle, Hook, Cube, Tube) :-
+%!  default_tool_pose_hypothesis(-Clause) is det.
+%   The paper's simplified hypothesis (section 3): a hook at the handle's back end, on the side the
+%   cube lies on, touching the cube's back face.
+default_tool_pose_hypothesis((tool_pose(Handle, Hook, Cube, Tube) :-
     attached_end(Handle, Hook, back),
     in_tube_side(Cube, Tube, Side),
     attached_side(Handle, Hook, Side),
-    touching(Hook, Cube, back).
+    touching(Hook, Cube, back))).
+
+%!  reset_tool_pose_hypothesis is det.
+%   Puts the default hypothesis back.
+reset_tool_pose_hypothesis :-
+    default_tool_pose_hypothesis(Clause),
+    set_tool_pose_hypothesis(Clause).
+
+:- initialization(reset_tool_pose_hypothesis).
 
 %!  tool_pose_hypothesis(-Clause) is det.
 %   Clause is the current hypothesis as a term (tool_pose(Handle, Hook, Cube, Tube) :- Body).

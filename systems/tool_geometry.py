@@ -8,5 +8,7 @@ GRASP_OFFSET = 0.10
 
 
 def grasp_point(handle: Box2) -> tuple[float, float]:
-    """The point of the handle's centre line where the fingers close, in W."""
-    return handle.x_min + min(GRASP_OFFSET, handle.width_x / 2), handle.center[1]
+    """The point of the handle's centre line where the fingers close, in W. Only the handle's front end and
+    centre line matter, so a handle seen in part (the wrist camera's view, cut by the gripper) gives the same
+    point as the whole handle."""
+    return handle.x_min + GRASP_OFFSET, handle.center[1]

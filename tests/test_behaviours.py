@@ -9,6 +9,7 @@ from systems.behaviours import Behaviours, BehaviourSettings, BehaviourState, Ob
 from systems.commands import ArmStatus, GripperStatus, ServoStatus
 from systems.planner import ActiveAction, ControllerStatus
 from systems.primitive_states import Box2, DetectedObject, Hook, PrimitiveStates
+from systems.tool_geometry import grasp_point
 from systems.translator import PrimitiveGoal
 
 SETTINGS = BehaviourSettings()
@@ -39,10 +40,11 @@ def test_find_tool_hovers_servos_then_descends():
     assert state.report == ControllerStatus("running", 1, "find_tool")
     assert state.gripper_goal.command == "open"
     assert not state.arm_goal.straight
-    assert state.arm_goal.p_WG == pytest.approx((0.48, -0.30, SETTINGS.table_z + SETTINGS.hover_height))
+    grasp = grasp_point(TOOL.handle)
+    assert state.arm_goal.p_WG == pytest.approx((*grasp, SETTINGS.table_z + SETTINGS.hover_height))
     state = next_behaviour(state, observe(find, arm=arrive(state)), SETTINGS)
     assert state.phase == "servo" and state.servo_request.tool == "tool_1"
-    assert state.servo_request.p_W_expected == pytest.approx((0.48, -0.30))
+    assert state.servo_request.p_W_expected == pytest.approx(grasp)
     request = state.servo_request.request_id
     correction = ServoStatus(request, "servoing", 1, (0.49, -0.31), 0.014)
     state = next_behaviour(state, observe(find, servo=correction), SETTINGS)

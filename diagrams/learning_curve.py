@@ -1,0 +1,34 @@
+"""The learning curve of a run: each trial's outcome, and the sizes of h_s and h_g after it."""
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
+
+MARKERS = {"success": ("o", "tab:green"), "failure": ("x", "tab:red"), "error": ("s", "tab:grey")}
+
+
+def plot_learning_curve(result: dict, path: Path) -> None:
+    demonstration = result["demonstration"]
+    trials = [demonstration | {"trial": 0, "outcome": demonstration["outcome"]}] + result["trials"]
+    figure, (outcomes, sizes) = plt.subplots(2, 1, sharex=True, figsize=(8, 5), height_ratios=[1, 2])
+    for outcome, (marker, color) in MARKERS.items():
+        xs = [k for k, t in enumerate(trials) if t["outcome"] == outcome]
+        outcomes.scatter(xs, [1 if outcome == "success" else 0] * len(xs), marker=marker, color=color,
+                         label=outcome, zorder=3)
+    outcomes.set_yticks([0, 1], ["failed", "succeeded"])
+    outcomes.set_ylim(-0.5, 1.5)
+    outcomes.legend(loc="center right", fontsize=8)
+    outcomes.set_title("Tool use learning: trial 0 is the teacher's demonstration")
+    xs = list(range(len(trials)))
+    sizes.plot(xs, [t["hs_size"] for t in trials], "-o", label="|h_s| (literals)")
+    sizes.plot(xs, [t["hg_size"] for t in trials], "-s", label="|h_g| (literals)")
+    sizes.set_xlabel("trial (attempts, repeats included)")
+    sizes.set_ylabel("literals")
+    sizes.legend(fontsize=8)
+    sizes.grid(alpha=0.3)
+    figure.tight_layout()
+    figure.savefig(path, dpi=100)
+    plt.close(figure)
