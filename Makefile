@@ -42,13 +42,14 @@ pytest: setup
 test: lint plunit pytest
 
 simulate: setup
-	$(BIN)/tooluse simulate --scenario $(SCENARIO) --duration 2 --snapshot runs/simulate
+	$(BIN)/tooluse simulate --scenario $(SCENARIO) --out runs/simulate --snapshot runs/simulate
 
+# The paper's learning experiment; run again with the same OUT, it resumes after the last finished trial.
 learn: setup
-	$(BIN)/tooluse simulate --scenario $(SCENARIO) --duration 5 --snapshot $(OUT)
+	$(BIN)/tooluse learn --scenario $(SCENARIO) --seed $(SEED) --out $(OUT)
 
 bench: setup
-	$(BIN)/tooluse bench --scenario $(SCENARIO)
+	$(BIN)/tooluse bench --scenario $(SCENARIO) --out runs/bench.json
 
 clean:
 	rm -rf runs .pytest_cache .ruff_cache

@@ -59,3 +59,49 @@ def bench_station(scenario: Scenario, duration: float) -> dict:
         wall = time.perf_counter() - start
         rows[name] = {"simulated_s": duration, "wall_s": wall, "real_time_factor": duration / wall}
     return rows
+
+
+def bench_episode(scenario: Scenario) -> dict:
+    """Wall time and real-time factor of one teacher episode of the whole diagram."""
+    from diagrams.tool_use import EpisodeRun, resolve_tool
+
+    outcome = EpisodeRun(scenario, tool=resolve_tool(scenario, None)).run()
+    return {"result": outcome.result, "simulated_s": outcome.simulated_s, "wall_s": outcome.wall_s,
+            "real_time_factor": outcome.simulated_s / outcome.wall_s,
+            "actions": {a.name: round(a.end - a.start, 3) for a in outcome.actions}}
+
+
+def run_benchmarks(scenario: Scenario, duration: float, parts: list[str]) -> dict:
+    from diagrams.bench_abstract import bench_abstract_layer
+    from diagrams.bench_perception import bench_perception
+
+    figures = {}
+    if "station" in parts:
+        figures["station"] = bench_station(scenario, duration)
+    if "perception" in parts:
+        figures["perception"] = bench_perception(scenario)
+    if "abstract" in parts:
+        figures["abstract_layer"] = bench_abstract_layer()
+    if "episode" in parts:
+        figures["episode"] = bench_episode(scenario)
+    return figures
+
+
+def report_lines(figures: dict) -> list[str]:
+    lines = []
+    for name, row in figures.get("station", {}).items():
+        lines.append(f"station {name:<16} {row['simulated_s']:6.1f} s simulated in {row['wall_s']:7.2f} s wall "
+                     f"-> real-time factor {row['real_time_factor']:.3f}")
+    for camera, row in figures.get("perception", {}).items():
+        lines.append(f"perception {camera:<14} detection {row['detect_ms']:6.1f} ms/frame, render + detection "
+                     f"{row['render_and_detect_ms']:6.1f} ms/frame ({row['objects_seen']} objects)")
+    abstract = figures.get("abstract_layer")
+    if abstract:
+        for key in ("translator_update", "plan", "primitive_goal"):
+            row = abstract[key]
+            lines.append(f"abstract layer {key:<17} median {row['median_us']:8.0f} us, p90 {row['p90_us']:8.0f} us")
+    episode = figures.get("episode")
+    if episode:
+        lines.append(f"teacher episode: {episode['result']}, {episode['simulated_s']:.2f} s simulated in "
+                     f"{episode['wall_s']:.1f} s wall -> real-time factor {episode['real_time_factor']:.3f}")
+    return lines

@@ -6,6 +6,7 @@ import sys
 import time
 from pathlib import Path
 
+BENCH_PARTS = ("station", "perception", "abstract", "episode")
 DEFAULT_SCENARIO = str(Path(__file__).resolve().parent.parent / "models" / "scenarios" / "default.yaml")
 
 
@@ -99,14 +100,18 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate.add_argument("--out", metavar="JSON", help="also write the results to this JSON file")
 
     bench = commands.add_parser(
-        "bench", help="measure speed: real-time factor with and without cameras",
-        description="Measure the real-time factor of simulating the station for --duration seconds with both "
-                    "cameras rendered at their scenario rates, and without cameras. Prints a table and, with "
-                    "--out, writes the figures as JSON.")
+        "bench", help="measure speed: simulation, perception, abstract layer, one teacher episode",
+        description="Measure speed (figures are reported, never asserted): the real-time factor of the station "
+                    "simulated for --duration seconds with both cameras rendered at their scenario rates and "
+                    "without cameras; milliseconds per frame of detection alone and of rendering plus detection, "
+                    "per camera; microseconds per translator update, plan and primitive goal; and the wall time "
+                    "and real-time factor of one teacher episode. Prints a table and, with --out, writes JSON.")
     bench.add_argument("--scenario", default=DEFAULT_SCENARIO, metavar="FILE", help="scenario YAML file")
     bench.add_argument("--duration", type=positive_float("--duration"), default=10.0, metavar="T",
                        help="simulated seconds per measurement (default: 10)")
     bench.add_argument("--out", metavar="JSON", help="also write the figures to this JSON file")
+    bench.add_argument("--only", nargs="+", choices=BENCH_PARTS, metavar="PART",
+                       help=f"measure only these parts ({', '.join(BENCH_PARTS)})")
     return parser
 
 
@@ -235,14 +240,14 @@ def command_evaluate(args) -> int:
 
 
 def command_bench(args) -> int:
-    from diagrams.bench import bench_station
+    from diagrams.bench import report_lines, run_benchmarks
     from diagrams.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
-    figures = {"scenario": str(args.scenario), "station": bench_station(scenario, args.duration)}
-    for name, row in figures["station"].items():
-        print(f"station {name:<14} {row['simulated_s']:6.1f} s simulated in {row['wall_s']:7.2f} s wall "
-              f"-> real-time factor {row['real_time_factor']:.3f}")
+    parts = args.only or list(BENCH_PARTS)
+    figures = {"scenario": str(args.scenario), **run_benchmarks(scenario, args.duration, parts)}
+    for line in report_lines(figures):
+        print(line)
     if args.out:
         Path(args.out).write_text(json.dumps(figures, indent=2) + "\n")
         print(f"wrote {args.out}")

@@ -105,8 +105,8 @@ class VersionSpace:
     def hg_clause(self):
         return prolog().once("ilp:hg_clause", self.hs, self.term.args[1], Var("C"))["C"]
 
-    def experiment_hypothesis(self) -> list:
-        return prolog().once("learner:experiment_hypothesis", self.term, Var("H"))["H"]
+    def experiment_hypothesis(self, how: str = "version_space") -> list:
+        return prolog().once("learner:experiment_hypothesis", self.term, how, Var("H"))["H"]
 
     def select_tool(self, state, tried: list[tuple[str, str]]):
         candidates = prolog().once("learner:candidates", list(state), Var("Cs"))["Cs"]
@@ -159,12 +159,27 @@ def example_of(state, tool: str, hook: str):
     return result["E"]
 
 
-def cube_after(seed: int, successes: int) -> tuple[str, float]:
-    """Where the cube is put after the `successes`-th success (seeded)."""
-    rng = np.random.default_rng([seed, successes])
-    side = ("left", "right")[int(rng.integers(2))]
-    depth = round(float(rng.uniform(*CUBE_DEPTHS)), 3)
+def cube_after(seed: int, successes: int, first_side: str) -> tuple[str, float]:
+    """Where the cube is put after the `successes`-th success: against the other wall than before (the
+    demonstration's cube is against `first_side`), at a seeded random depth."""
+    other = {"left": "right", "right": "left"}[first_side]
+    side = other if successes % 2 else first_side
+    depth = round(float(np.random.default_rng([seed, successes]).uniform(*CUBE_DEPTHS)), 3)
     return side, depth
+
+
+def same_run(a: dict, b: dict) -> bool:
+    """The same scenario (by content, wherever the file is), seed, settings and result format."""
+    keys = ("scenario_sha256", "seed", "settings", "version")
+    return all(a.get(k) == b.get(k) for k in keys)
+
+
+def progress_line(trial: dict) -> str:
+    tool = trial["tool"] or "-"
+    cube = trial["cube"]
+    return (f"trial {trial['trial']:2d}: tool {tool:<7} cube {cube['side']:<5} {cube['depth']:.3f} m  "
+            f"{trial['outcome']:<7} |h_s| {trial['hs_size']:2d}  |h_g| {trial['hg_size']:2d}  "
+            f"({trial['label']}; {trial['reason']})")
 
 
 def file_digest(path: Path) -> str:
@@ -200,7 +215,7 @@ class LearningRun:
             previous = json.loads(self.result_path.read_text())
         except json.JSONDecodeError as error:
             raise LearningError(f"{self.result_path} is not a learning result ({error})") from None
-        if previous.get("identity") != self.identity:
+        if not same_run(previous.get("identity", {}), self.identity):
             theirs = previous.get("identity", {})
             raise LearningError(f"--out {str(self.out)!r} holds another run's results (scenario "
                                 f"{theirs.get('scenario')!r}, seed {theirs.get('seed')!r}); use another folder")
@@ -240,7 +255,8 @@ class LearningRun:
             trial, space = self._trial(result, space)
             result["trials"].append(trial)
             result["summary"] = self._summary(result)
-            self._save(result)
+            self._save(result)  # before anything else, so that an interruption loses no finished trial
+            self.progress(progress_line(trial))
         result["summary"] = self._summary(result)
         self._save(result)
         comment = (f"The tool_pose hypothesis learned by tooluse learn (Wicaksono & Sammut, Algorithm 2) from "
@@ -283,14 +299,15 @@ class LearningRun:
 
     def _configuration(self, result: dict) -> tuple[str, float]:
         successes = 1 + sum(t["label"] == "positive" for t in result["trials"])  # the demonstration was one
-        return cube_after(self.seed, successes)
+        return cube_after(self.seed, successes, self.scenario.cube.side)
 
     def _trial(self, result: dict, space: VersionSpace):
         index = 1 + sum(t["label"] != "repeat" for t in result["trials"])
         side, depth = self._configuration(result)
         scenario = with_cube(self.scenario, side, depth)
         here = [t for t in result["trials"] if t["cube"] == {"side": side, "depth": depth}]
-        tried = [(t["tool"], t["hook"]) for t in here if t["label"] == "negative"]
+        # A tool that failed here, or could not be carried out even when repeated, is not tried here again.
+        tried = [(t["tool"], t["hook"]) for t in here if t["label"] in ("negative", "none") and t["tool"]]
         repeats = sum(1 for t in reversed(here) if t["label"] == "repeat" or t["outcome"] == "error")
         states, abstract = observe_scene(scenario)
         record = {"trial": index, "cube": {"side": side, "depth": depth}, "tool": None, "hook": None}
@@ -304,7 +321,7 @@ class LearningRun:
             return {**record, "label": "none", "outcome": "error", "reason": result["stopped"],
                     **space.summary()}, space
         tool, hook, candidate, score, how = choice.args
-        run, outcome = self._episode(scenario, tool, space.experiment_hypothesis(), f"trial_{index:02d}")
+        run, outcome = self._episode(scenario, tool, space.experiment_hypothesis(how), f"trial_{index:02d}")
         record.update(tool=tool, hook=hook, score=score, selection=how, pose=outcome.pose,
                       outcome=outcome.result, reason=outcome.reason, plan=[a.name for a in outcome.actions],
                       cube_end=outcome.cube_end, simulated_s=outcome.simulated_s)
@@ -321,8 +338,6 @@ class LearningRun:
             record["example"] = to_json(example)
         record["label"] = label
         record.update(space.summary())
-        self.progress(f"trial {index:2d}: tool {tool:<7} cube {side:<5} {depth:.3f} m  {outcome.result:<7} "
-                      f"|h_s| {record['hs_size']:2d}  |h_g| {record['hg_size']:2d}  ({label}; {outcome.reason})")
         return record, space
 
     def _summary(self, result: dict) -> dict:

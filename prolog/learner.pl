@@ -21,7 +21,7 @@
     tool_action_preconditions/3,
     example/5,
     candidates/2,
-    experiment_hypothesis/2,
+    experiment_hypothesis/3,
     select_tool/4,
     hypothesis_text/2,
     write_hypothesis_file/3,
@@ -54,14 +54,14 @@ tool_action_preconditions([_|Trace], Goal, Before) :-
     tool_action_preconditions(Trace, Goal, Before).
 
 % explained(Before, After): a known action's add effects appear, and its delete effects vanish, in
-% the change from Before to After, its preconditions holding in Before.
+% the change from Before to After. Only the effects are matched: some preconditions (above_tool/1)
+% are not perceived.
 explained(Before, After) :-
     ord_subtract(After, Before, Added),
     ord_subtract(Before, After, Deleted),
     known_action(Name),
-    action(Action, Pre, Add, Delete, _),
+    action(Action, _, Add, Delete, _),
     functor(Action, Name, _),
-    subset_of(Pre, Before),
     Add \== [],
     subset_of(Add, Added),
     forall(member(Pattern, Delete), \+ ( member(L, Before), \+ memberchk(L, Deleted), L = Pattern )),
@@ -120,12 +120,16 @@ candidates(State, Candidates) :-
             ( member(Tool-Hook, Pairs), example(State, Tool, Hook, Example, true) ),
             Candidates).
 
-%!  experiment_hypothesis(+VersionSpace, -Hypothesis) is det.
+%!  experiment_hypothesis(+VersionSpace, +How, -Hypothesis) is det.
 %   The tool_pose clause an experiment runs with, as [Head|Body]: the conditions of h_g (what the
 %   version space says must hold) and h_s's placement literals about the head's objects (where to put
-%   the tool).
-experiment_hypothesis(version_space(clause(Head, HsBody, _), Hg, _, _), [Head|Body]) :-
-    exclude(tool_placement_literal, Hg, Conditions),
+%   the tool). An experiment beyond the version space (How, select_tool/4) tests a tool that h_g
+%   rejects, so it runs with the placement alone.
+experiment_hypothesis(version_space(clause(Head, HsBody, _), Hg, _, _), How, [Head|Body]) :-
+    (   How == version_space
+    ->  exclude(tool_placement_literal, Hg, Conditions)
+    ;   Conditions = []
+    ),
     include(placement_of(Head), HsBody, Placement),
     append(Conditions, Placement, Body).
 

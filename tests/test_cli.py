@@ -12,19 +12,24 @@ def tooluse(*args, cwd=None):
                           cwd=cwd, timeout=300)
 
 
-@pytest.mark.parametrize("args", [["--help"], ["simulate", "--help"], ["bench", "--help"]])
+@pytest.mark.parametrize("args", [["--help"], ["simulate", "--help"], ["learn", "--help"], ["evaluate", "--help"],
+                                  ["bench", "--help"]])
 def test_help_is_complete(args):
     result = tooluse(*args)
     assert result.returncode == 0
     assert "usage: tooluse" in result.stdout
-    for word in {"--help": ["simulate", "bench"], "simulate": ["--scenario", "--duration", "--meshcat", "--record",
-                                                               "--snapshot"],
-                 "bench": ["--scenario", "--duration", "--out"]}[args[0]]:
+    expected = {"--help": ["simulate", "learn", "evaluate", "bench"],
+                "simulate": ["--scenario", "--tool", "--duration", "--hold", "--out", "--meshcat", "--record",
+                             "--snapshot"],
+                "learn": ["--scenario", "--seed", "--out", "--record", "--successes", "--trials"],
+                "evaluate": ["--hypothesis", "--scenario", "--episodes", "--seed"],
+                "bench": ["--scenario", "--duration", "--out", "--only"]}
+    for word in expected[args[0]]:
         assert word in result.stdout
 
 
-def test_simulate_writes_snapshots_and_a_replay(tmp_path):
-    result = tooluse("simulate", "--duration", "0.2", "--snapshot", str(tmp_path / "snap"),
+def test_simulate_hold_writes_snapshots_and_a_replay(tmp_path):
+    result = tooluse("simulate", "--hold", "--duration", "0.2", "--snapshot", str(tmp_path / "snap"),
                      "--record", str(tmp_path / "replay.html"))
     assert result.returncode == 0, result.stderr
     for camera, shape in (("global_camera", (600, 800, 3)), ("wrist_camera", (400, 640, 3))):
@@ -40,6 +45,10 @@ def test_simulate_writes_snapshots_and_a_replay(tmp_path):
     (["simulate", "--duration", "soon"], ["--duration", "'soon'"]),
     (["simulate", "--scenario", "no_such_file.yaml"], ["no_such_file.yaml", "does not exist"]),
     (["fly"], ["invalid choice", "'fly'"]),
+    (["simulate", "--tool", "tool_zz", "--out", "/tmp/tooluse-cli-test"], ["--tool", "'tool_zz'"]),
+    (["learn", "--out", "/tmp/x", "--seed", "-3"], ["--seed", "-3"]),
+    (["learn"], ["--out"]),
+    (["evaluate", "--hypothesis", "no_such.pl", "--episodes", "1"], ["--hypothesis", "no_such.pl"]),
 ])
 def test_bad_flags_give_a_clear_error_without_a_traceback(args, words):
     result = tooluse(*args)

@@ -1,4 +1,5 @@
-# The second set of candidates (Fig. 3b): the same five shapes with hooks narrower than their handles.
+# The second set of candidates (Fig. 3b): five shapes like the first set's, with hooks narrower than their
+# handles; its hook at the wrong end is on the right.
 tools:
   narrow_hook_left_back:
     handle_length: 0.30
@@ -16,7 +17,7 @@ tools:
     handle_length: 0.30
     handle_width: 0.016
     hooks: []
-  narrow_hook_left_front:
+  narrow_hook_right_front:
     handle_length: 0.30
     handle_width: 0.02
-    hooks: [{length: 0.05, width: 0.012, end: front, side: left}]
+    hooks: [{length: 0.05, width: 0.012, end: front, side: right}]
