@@ -2,14 +2,13 @@
 
 import time
 
-import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, EventStatus, LeafSystem
 from pydrake.systems.sensors import ImageRgba8U
 
 from diagrams.scenario import Scenario
-from diagrams.station import MakeStation
+from diagrams.station import MakeStation, hold_posture
 
 
 class CameraPoller(LeafSystem):
@@ -50,9 +49,7 @@ def bench_station(scenario: Scenario, duration: float) -> dict:
         diagram = _station_with_cameras(scenario, with_cameras)
         simulator = Simulator(diagram)
         context = simulator.get_mutable_context()
-        diagram.GetInputPort("right_arm.desired_state").FixValue(
-            context, np.concatenate([scenario.right_arm_posture, np.zeros(7)]))
-        diagram.GetInputPort("gripper.position_command").FixValue(context, [scenario.gripper_opening])
+        hold_posture(diagram, context, scenario)
         simulator.Initialize()
         start = time.perf_counter()
         simulator.AdvanceTo(duration)

@@ -137,7 +137,7 @@ def command_simulate(args) -> int:
         check_writable("--out", Path(args.out))
     meshcat = start_meshcat(args.meshcat) if (args.meshcat or record) else None
     if args.hold:
-        diagram, station, context = hold_posture(scenario, args.duration or 2.0, meshcat, args.meshcat)
+        diagram, station, context = simulate_holding_posture(scenario, args.duration or 2.0, meshcat, args.meshcat)
     else:
         diagram, station, context = run_one_episode(scenario, args, meshcat)
     if record:
@@ -153,18 +153,15 @@ def command_simulate(args) -> int:
     return 0
 
 
-def hold_posture(scenario, duration: float, meshcat, live: bool):
-    import numpy as np
+def simulate_holding_posture(scenario, duration: float, meshcat, live: bool):
     from pydrake.systems.analysis import Simulator
 
-    from diagrams.station import MakeStation
+    from diagrams.station import MakeStation, hold_posture
 
     station = MakeStation(scenario, meshcat)
     simulator = Simulator(station)
     context = simulator.get_mutable_context()
-    station.GetInputPort("right_arm.desired_state").FixValue(
-        context, np.concatenate([scenario.right_arm_posture, np.zeros(7)]))
-    station.GetInputPort("gripper.position_command").FixValue(context, [scenario.gripper_opening])
+    hold_posture(station, context, scenario)
     if live:
         simulator.set_target_realtime_rate(1.0)
     if meshcat is not None:

@@ -174,6 +174,14 @@ def MakeIkWorld(scenario: Scenario) -> tuple[Diagram, MultibodyPlant]:
     return builder.Build(), plant
 
 
+def hold_posture(system, context, scenario: Scenario) -> None:
+    """Fixes the station's inputs (exported by `system`, in its `context`) to the scenario's right-arm
+    posture at rest and its gripper opening: the arms hold still."""
+    system.GetInputPort("right_arm.desired_state").FixValue(
+        context, np.concatenate([scenario.right_arm_posture, np.zeros(7)]))
+    system.GetInputPort("gripper.position_command").FixValue(context, [scenario.gripper_opening])
+
+
 def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(scenario.plant_config, builder)

@@ -19,7 +19,7 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 
 from diagrams.meshcat_display import ActionDisplay
 from diagrams.scenario import Scenario, ToolChoiceError
-from diagrams.station import MakeIkWorld, MakeStation, add_baxter
+from diagrams.station import MakeIkWorld, MakeStation, add_baxter, hold_posture
 from systems.baxter_names import BAXTER_JOINTS
 from systems.behaviours import Behaviours, BehaviourSettings
 from systems.gripper_controller import GripperController
@@ -239,10 +239,7 @@ def observe_scene(scenario: Scenario):
     diagram = builder.Build()
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()
-    station.GetInputPort("right_arm.desired_state").FixValue(
-        station.GetMyMutableContextFromRoot(context), np.concatenate([scenario.right_arm_posture, np.zeros(7)]))
-    station.GetInputPort("gripper.position_command").FixValue(station.GetMyMutableContextFromRoot(context),
-                                                              [scenario.gripper_opening])
+    hold_posture(station, station.GetMyMutableContextFromRoot(context), scenario)
     simulator.AdvanceTo(1e-3)
     states = detector.GetOutputPort("primitive_states").Eval(detector.GetMyContextFromRoot(context))
     return states, abstract_state_of(states)

@@ -96,9 +96,13 @@ def _arm_failed(state: BehaviourState, arm: ArmStatus) -> bool:
     return arm.goal_id == state.arm_goal.goal_id and arm.state == "failed"
 
 
+def _settled(state: BehaviourState, gripper: GripperStatus) -> bool:
+    """The gripper has finished carrying out the last gripper goal."""
+    return gripper.goal_id == state.gripper_goal.goal_id and gripper.settled
+
+
 def _holding_lost(state: BehaviourState, gripper: GripperStatus) -> bool:
-    return (gripper.goal_id == state.gripper_goal.goal_id and gripper.command == "close" and gripper.settled
-            and not gripper.holding)
+    return _settled(state, gripper) and gripper.command == "close" and not gripper.holding
 
 
 def _find_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
@@ -130,7 +134,7 @@ def _grip_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -> 
     if state.phase == "start":
         return _grip(state, "close", "closing")
     gripper = o.gripper
-    if state.phase == "closing" and gripper.goal_id == state.gripper_goal.goal_id and gripper.settled:
+    if state.phase == "closing" and _settled(state, gripper):
         if gripper.holding:
             return _done(state)
         return _fail(state, f"the gripper closed on nothing (opening {gripper.opening:.4f} m)")
@@ -181,8 +185,7 @@ def _move_tool_away(state: BehaviourState, o: Observations, s: BehaviourSettings
 def _ungrip_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
     if state.phase == "start":
         return _grip(state, "open", "opening")
-    gripper = o.gripper
-    if state.phase == "opening" and gripper.goal_id == state.gripper_goal.goal_id and gripper.settled:
+    if state.phase == "opening" and _settled(state, o.gripper):
         return _done(state)
     return state
 

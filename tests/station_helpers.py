@@ -8,7 +8,7 @@ from pydrake.systems.primitives import TrajectorySource, VectorLogSink
 from pydrake.trajectories import PiecewisePolynomial
 
 from diagrams.scenario import MODELS_DIR, load_scenario
-from diagrams.station import MakeStation
+from diagrams.station import MakeStation, hold_posture
 from systems.arm_kinematics import R_WG_DOWN, right_arm_indices, solve_gripper_pose
 
 DEFAULT_SCENARIO = MODELS_DIR / "scenarios" / "default.yaml"
@@ -68,7 +68,5 @@ def station_at_rest(scenario):
     station = MakeStation(scenario)
     simulator = Simulator(station)
     context = simulator.get_mutable_context()
-    station.GetInputPort("right_arm.desired_state").FixValue(
-        context, np.concatenate([scenario.right_arm_posture, np.zeros(7)]))
-    station.GetInputPort("gripper.position_command").FixValue(context, [scenario.gripper_opening])
+    hold_posture(station, context, scenario)
     return station, simulator
