@@ -37,7 +37,7 @@ plunit: setup
 	  echo "plunit $$t"; swipl -q -g 'run_tests' -t halt "$$t" || exit 1; done
 
 pytest: setup
-	$(BIN)/pytest -q
+	$(BIN)/pytest -q -n 2 --dist loadfile
 
 test: lint plunit pytest
 
