@@ -19,9 +19,11 @@ from __future__ import annotations
 import numpy as np
 from pydrake.geometry import (
     ClippingRange,
+    CollisionFilterDeclaration,
     ColorRenderCamera,
     DepthRange,
     DepthRenderCamera,
+    GeometrySet,
     LightParameter,
     MakeRenderEngineVtk,
     Meshcat,
@@ -163,14 +165,25 @@ def add_table(plant: MultibodyPlant, table) -> None:
     plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("table", table_model), X_WTable)
 
 
+IK_TUBE_AWAY = -5.0  # x of the IK world's tube while perception has not seen one: far out of reach
+
+
 def MakeIkWorld(scenario: Scenario) -> tuple[Diagram, MultibodyPlant]:
-    """Baxter and the table, in a plant of the controllers' own: what inverse kinematics keeps clear of.
-    (The objects on the table move, and the controllers know them only through perception.)"""
+    """Baxter, the table and the tube, in a plant of the controllers' own: what inverse kinematics keeps clear
+    of. The tube's shape is known; where it is, the controllers learn from perception (IkController puts it
+    there before each solve), so its body here starts far away."""
     builder = DiagramBuilder()
-    plant, _ = AddMultibodyPlantSceneGraph(builder, 0.0)
+    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
     add_baxter(plant)
     add_table(plant, scenario.table)
+    Parser(plant).AddModelsFromString(scene_models.tube_sdf(scenario.tube), "sdf")
+    tube = plant.GetBodyByName("tube")
+    plant.SetDefaultFloatingBaseBodyPose(tube, RigidTransform([IK_TUBE_AWAY, 0.0, scenario.table.top_z]))
     plant.Finalize()
+    # Only the robot's distance to the scene counts: the tube stands on the table.
+    scene = plant.GetCollisionGeometriesForBody(plant.GetBodyByName("table"))
+    scene_graph.collision_filter_manager().Apply(CollisionFilterDeclaration().ExcludeBetween(
+        GeometrySet(plant.GetCollisionGeometriesForBody(tube)), GeometrySet(scene)))
     return builder.Build(), plant
 
 

@@ -77,6 +77,7 @@ def MakeToolUseDiagram(scenario: Scenario, tool: str | None = None, hypothesis=N
         connect(station.GetOutputPort("baxter.state"), system.GetInputPort("baxter.state"))
     connect(detector.GetOutputPort("primitive_states"), translator.GetInputPort("primitive_states"))
     connect(detector.GetOutputPort("primitive_states"), behaviours.GetInputPort("primitive_states"))
+    connect(detector.GetOutputPort("primitive_states"), ik.GetInputPort("primitive_states"))
     connect(translator.GetOutputPort("abstract_state"), planner.GetInputPort("abstract_state"))
     connect(translator.GetOutputPort("primitive_goal"), behaviours.GetInputPort("primitive_goal"))
     connect(planner.GetOutputPort("active_action"), translator.GetInputPort("active_action"))

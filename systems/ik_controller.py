@@ -4,8 +4,8 @@ trajectory within the arm's velocity limits (Table 1's "IK solving").
 A new goal is planned once, from where the arm is commanded to be: straight-line goals are cut into short
 Cartesian steps, each solved from the previous one (so the gripper, and a tool it holds, travels along the
 line); free goals are one solve. Each solve keeps the gripper pointing down, respects joint limits and keeps
-the robot clear of the table. A goal without a solution gives a failed status with the reason, and the arm
-holds still: it never jumps.
+the robot clear of the table and of the tube, where perception last saw it. A goal without a solution gives a
+failed status with the reason, and the arm holds still: it never jumps.
 """
 
 from dataclasses import dataclass
@@ -19,6 +19,7 @@ from pydrake.trajectories import PiecewisePolynomial
 from systems.arm_kinematics import R_WG_DOWN, joint_trajectory, right_arm_indices, solve_gripper_pose
 from systems.baxter_names import BAXTER_JOINTS, GRIPPER_FRAME, RIGHT_ARM_JOINTS
 from systems.commands import ArmGoal, ArmStatus
+from systems.primitive_states import PrimitiveStates
 
 # Clearance kept between the robot and the table: small, since the fingers must reach a tool on it.
 TABLE_CLEARANCE = 0.001
@@ -52,7 +53,8 @@ def through_waypoints(qs: list[np.ndarray], velocity_limits: np.ndarray, t_start
 
 
 class IkController(LeafSystem):
-    """Inputs `arm_goal` (ArmGoal) and `baxter.state`; outputs `right_arm.desired_state` and `arm_status`.
+    """Inputs `arm_goal` (ArmGoal), `baxter.state` and `primitive_states` (where the tube is); outputs
+    `right_arm.desired_state` and `arm_status`.
 
     `ik_world` is a diagram holding `plant` (Baxter and the fixed scene it must keep clear of) and its
     SceneGraph (diagrams.station.MakeIkWorld); `q_home` is the right arm's posture at the start."""
@@ -66,6 +68,7 @@ class IkController(LeafSystem):
         self._tolerance = arrive_tolerance
         self._goal = self.DeclareAbstractInputPort("arm_goal", AbstractValue.Make(ArmGoal()))
         self._state = self.DeclareVectorInputPort("baxter.state", 2 * len(BAXTER_JOINTS))
+        self._seen = self.DeclareAbstractInputPort("primitive_states", AbstractValue.Make(PrimitiveStates()))
         self._plan = self.DeclareAbstractState(
             AbstractValue.Make(ArmPlan(0, self._hold(np.asarray(q_home, float), 0.0))))
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
@@ -83,13 +86,23 @@ class IkController(LeafSystem):
         self._velocity_limits = np.array([plant.GetJointByName(n).velocity_upper_limits()[0]
                                           for n in RIGHT_ARM_JOINTS])
         self._gripper = plant.GetFrameByName(GRIPPER_FRAME)
+        self._tube = plant.GetBodyByName("tube")
+        self._q_default = plant.GetPositions(self._plant_context).copy()
 
     @staticmethod
     def _hold(q: np.ndarray, t: float) -> PiecewisePolynomial:
         return PiecewisePolynomial.ZeroOrderHold([t, t + 1.0], np.column_stack([q, q]))
 
     def _measured_q_full(self, context) -> np.ndarray:
-        q = np.zeros(self._plant.num_positions())
+        """The IK world's configuration: Baxter as measured, the tube where perception saw it."""
+        self._plant.SetPositions(self._plant_context, self._q_default)
+        tubes = self._seen.Eval(context).of_kind("tube")
+        if tubes:
+            X_WTube = self._tube.EvalPoseInWorld(self._plant_context)
+            box = tubes[0].box
+            p_WTube = [box.x_min, box.center[1], X_WTube.translation()[2]]  # the middle of its mouth
+            self._plant.SetFreeBodyPose(self._plant_context, self._tube, RigidTransform(X_WTube.rotation(), p_WTube))
+        q = self._plant.GetPositions(self._plant_context).copy()
         q[self._baxter_rows] = self._state.Eval(context)[:len(BAXTER_JOINTS)]
         return q
 

@@ -4,11 +4,13 @@ import numpy as np
 import pytest
 from pydrake.systems.analysis import Simulator
 
+from diagrams.scenario import tube_footprint, tube_inner
 from diagrams.station import MakeIkWorld
 from systems.baxter_names import BAXTER_JOINTS, FINGER_JOINTS, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS
 from systems.commands import ArmGoal, GripperGoal
 from systems.gripper_controller import OPEN_WIDTH, GripperController, closing_command
 from systems.ik_controller import IkController, cartesian_steps
+from systems.primitive_states import Box2, DetectedObject, PrimitiveStates
 
 from station_helpers import default_scenario, gripper_goals
 
@@ -35,6 +37,7 @@ def ik_controller_after(scenario, goal, t):
     context = simulator.get_mutable_context()
     controller.GetInputPort("baxter.state").FixValue(context, baxter_state(scenario))
     controller.GetInputPort("arm_goal").FixValue(context, goal)
+    controller.GetInputPort("primitive_states").FixValue(context, PrimitiveStates())
     simulator.AdvanceTo(t)
     return controller, context, plant
 
@@ -134,3 +137,23 @@ def test_gripper_says_whether_it_holds_something():
     assert on_handle.holding and on_handle.settled and on_handle.opening == pytest.approx(0.020)
     assert not on_nothing.holding and on_nothing.settled
     assert not still_closing.holding and not still_closing.settled
+
+
+def test_ik_keeps_the_gripper_out_of_the_tube_where_perception_saw_it(scenario):
+    tube = scenario.tube
+    wall_y = tube.center_y + tube.inner_width / 2 + tube.wall_thickness / 2
+    in_the_wall = ArmGoal(4, (tube.mouth_x + 0.10, wall_y, scenario.table.top_z + 0.03))
+    over_the_wall = ArmGoal(5, (tube.mouth_x + 0.10, wall_y, scenario.table.top_z + 0.10))
+    seen = PrimitiveStates(0.0, (DetectedObject("tube", "tube", Box2(*tube_footprint(tube)),
+                                                free_space=Box2(*tube_inner(tube))),))
+    world, plant = MakeIkWorld(scenario)
+    for goal, record, expected in ((in_the_wall, PrimitiveStates(), "moving"), (in_the_wall, seen, "failed"),
+                                   (over_the_wall, seen, "moving")):
+        controller = IkController(world, plant, scenario.right_arm_posture)
+        simulator = Simulator(controller)
+        context = simulator.get_mutable_context()
+        controller.GetInputPort("baxter.state").FixValue(context, baxter_state(scenario))
+        controller.GetInputPort("arm_goal").FixValue(context, goal)
+        controller.GetInputPort("primitive_states").FixValue(context, record)
+        simulator.AdvanceTo(0.01)
+        assert controller.GetOutputPort("arm_status").Eval(context).state == expected
