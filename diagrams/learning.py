@@ -131,25 +131,36 @@ def settled_states(trace) -> list[list]:
     return kept
 
 
+def tool_action_model(trace):
+    """The new action of a trace: action(tool_action, Pre, Add, Delete) for the change that took the cube out
+    of the tube and no known action explains, in the settled states of the trace; None when the robot never
+    saw the cube come out."""
+    found = prolog().once("learner:tool_action_model", settled_states(trace), GOAL, Var("Action"))
+    return None if found is None else found["Action"]
+
+
 def tool_action_preconditions(trace):
-    """The literals true before the change that took the cube out of the tube and no known action explains,
-    in the settled states of the trace; None when the robot never saw the cube come out."""
-    found = prolog().once("learner:tool_action_preconditions", settled_states(trace), GOAL, Var("Before"))
-    return None if found is None else found["Before"]
+    """The literals true before the tool action (see tool_action_model), or None."""
+    action = tool_action_model(trace)
+    return None if action is None else action.args[1]
 
 
 def demonstration_example(trace, tool: str):
-    """The first positive example, from the abstract states observed during the demonstration."""
-    before = tool_action_preconditions(trace)
-    if before is None:
+    """The new action model the demonstration shows, and the first positive example: its preconditions about
+    the tool's handle and hook, the cube and the tube."""
+    action = tool_action_model(trace)
+    if action is None:
         raise LearningError("the demonstration never took the cube out of the tube as the robot saw it, so "
                             "there is no tool action to learn from")
+    before = action.args[1]
     hooks = [lit.args[1] for lit in before if isinstance(lit, Term) and lit.name == "hook" and lit.args[0] == tool]
     # The hook that did the work is the one the tool pose placed against the cube.
     touching = [h for h in hooks if Term("touching", (h, "cube", "back")) in before] or hooks
     if not touching:
         raise LearningError(f"the demonstration's tool {tool} has no hook")
-    return example_of(before, tool, touching[0])
+    model = {"pre": [str(t) for t in before], "add": [str(t) for t in action.args[2]],
+             "delete": [str(t) for t in action.args[3]]}
+    return model, example_of(before, tool, touching[0])
 
 
 def example_of(state, tool: str, hook: str):
@@ -273,14 +284,15 @@ class LearningRun:
         if outcome.result != "success":
             raise LearningError(f"the teacher's demonstration with {scenario.teacher_tool} did not succeed: "
                                 f"{outcome.result} ({outcome.reason})")
-        example = demonstration_example(run.trace, tool)
+        new_action, example = demonstration_example(run.trace, tool)
         space = VersionSpace.from_demonstration(example)
         summary = space.summary()
         self.progress(f"demonstration: tool {scenario.teacher_tool} ({tool}), cube {scenario.cube.side} "
                       f"{scenario.cube.depth:.3f} m: {outcome.result}; |h_s| {summary['hs_size']}, "
                       f"|h_g| {summary['hg_size']}")
         return {"tool": tool, "cube": {"side": scenario.cube.side, "depth": scenario.cube.depth},
-                "outcome": outcome.result, "simulated_s": outcome.simulated_s, "example": to_json(example),
+                "outcome": outcome.result, "simulated_s": outcome.simulated_s, "new_action": new_action,
+                "example": to_json(example),
                 **summary}
 
     def _finished(self, result: dict) -> bool:

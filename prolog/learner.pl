@@ -19,6 +19,7 @@
 :- module(learner, [
     known_action/1,
     tool_action_preconditions/3,
+    tool_action_model/3,
     example/5,
     candidates/2,
     experiment_hypothesis/3,
@@ -45,13 +46,22 @@ known_action(ungrip_tool).
 %!  tool_action_preconditions(+Trace, +Goal, -Before) is semidet.
 %   Before is the state just before the first change of Trace that makes Goal true and that no known
 %   action explains.
-tool_action_preconditions([Before, After|_], Goal, Before) :-
+tool_action_preconditions(Trace, Goal, Before) :-
+    tool_action_model(Trace, Goal, action(_, Before, _, _)).
+
+%!  tool_action_model(+Trace, +Goal, -Action) is semidet.
+%   The new action the demonstration shows: Action = action(tool_action, Pre, Add, Delete) for the first
+%   change of Trace that makes Goal true and that no known action explains; Pre is the state before it,
+%   Add and Delete what the change added and removed.
+tool_action_model([Before, After|_], Goal, action(tool_action, Before, Added, Deleted)) :-
     memberchk(Goal, After),
     \+ memberchk(Goal, Before),
     \+ explained(Before, After),
-    !.
-tool_action_preconditions([_|Trace], Goal, Before) :-
-    tool_action_preconditions(Trace, Goal, Before).
+    !,
+    ord_subtract(After, Before, Added),
+    ord_subtract(Before, After, Deleted).
+tool_action_model([_|Trace], Goal, Action) :-
+    tool_action_model(Trace, Goal, Action).
 
 % explained(Before, After): a known action's add effects appear, and its delete effects vanish, in
 % the change from Before to After. Only the effects are matched: some preconditions (above_tool/1)

@@ -39,6 +39,13 @@ test(segment_finds_the_state_before_the_unexplained_pull) :-
     tool_action_preconditions(Trace, out_of_tube(cube, tube), Before),
     nth1(3, Trace, Before).
 
+test(the_new_action_model_holds_the_change_no_known_action_explains) :-
+    demonstration(Trace),
+    tool_action_model(Trace, out_of_tube(cube, tube), action(tool_action, _, Add, Delete)),
+    memberchk(out_of_tube(cube, tube), Add),
+    memberchk(in_tube(cube, tube), Delete),
+    memberchk(touching(tool_1_hook_1, cube, back), Delete).
+
 test(segment_fails_when_the_goal_is_never_seen, [fail]) :-
     demonstration([S0, S1, S2|_]),
     tool_action_preconditions([S0, S1, S2], out_of_tube(cube, tube), _).

@@ -6,7 +6,8 @@ carry it out (Table 1's technique column) and the goals they get:
   grip_tool(T)            close the gripper; done when it holds something
   position_tool(T, ...)   the constraint solver's goal (the translator's primitive_goal): lift, carry the tool
                           over its target, lower it into the tube
-  pull_cube(T, ...)       IK straight back towards the robot until the cube is past the tube's mouth
+  pull_cube(T, ...)       IK straight back towards the robot until the tool's back end, and so the cube in
+                          front of its hook, is past the tube's mouth
   move_tool_away(T, C)    IK straight up, out of the tube
   ungrip_tool(T)          open the gripper
 
@@ -36,7 +37,7 @@ class BehaviourSettings:
     grasp_height: float = 0.0065  # fingertips 3 mm above the table, around a 15 mm handle
     transport_height: float = 0.1065  # the tool's bottom 10 cm up: above the tube's walls
     place_height: float = 0.0145  # the tool's bottom 2 mm above the tube's floor plate
-    pull_margin: float = 0.03  # pull until the cube's back face is this far past the mouth
+    pull_margin: float = 0.02  # pull until the tool's back end is this far past the mouth
     pull_speed_fraction: float = 0.15
     carry_speed_fraction: float = 0.25
 
@@ -161,12 +162,14 @@ def _position_tool(state: BehaviourState, o: Observations, s: BehaviourSettings)
 
 def _pull_cube(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
     if state.phase == "start":
-        cube_id, tube_id = o.active.args[2], o.active.args[3]
+        tool_id, tube_id = o.active.args[0], o.active.args[3]
         try:
-            cube, tube = o.states.by_id(cube_id), o.states.by_id(tube_id)
+            tool, tube = o.states.by_id(tool_id), o.states.by_id(tube_id)
         except KeyError as error:
             return _fail(state, f"perception lost an object of the pull: {error}")
-        distance = cube.box.x_max - tube.box.x_min + s.pull_margin
+        # Until the held tool's back end is out: the hook behind the cube brings the cube out before it. (The
+        # tool's place comes from the grasp, which the arm does not hide; the cube's, from the global camera.)
+        distance = tool.box.x_max - tube.box.x_min + s.pull_margin
         p = o.arm.p_WG
         return _move(state, (p[0] - distance, p[1], p[2]), "pulling", speed=s.pull_speed_fraction)
     if state.phase == "pulling" and _arrived(state, o.arm):

@@ -818,16 +818,11 @@ def _distance(a: Box2, b: Box2) -> float:
 
 
 def assign_ids(previous: tuple[DetectedObject, ...], view: View) -> list[tuple[Detection, str]]:
-    """Every detection of a view with its id. The cube is `cube`, the tube `tube`, unless it lies farther than
-    MATCH_DISTANCE from where the last record had it (then it is left out). A tool takes the id of the
+    """Every detection of a view with its id. The cube is `cube`, the tube `tube`. A tool takes the id of the
     nearest tool of the last record within MATCH_DISTANCE, or else a new one: tools are numbered tool_1, tool_2,
     ... in the order in which they are first seen, and among those first seen together from the robot's left
     to its right (decreasing y), then front to back."""
-    last = {o.kind: o.box for o in previous if o.kind != "tool"}
-    # The cube and the tube move only when the tool pushes them, a few centimetres between two looks: one seen
-    # farther than that from where it was is something else that looks like it (a part of the arm, from above).
-    labelled = [(d, d.kind) for d in view.detections
-                if d.kind != "tool" and (d.kind not in last or _distance(d.box, last[d.kind]) < MATCH_DISTANCE)]
+    labelled = [(d, d.kind) for d in view.detections if d.kind != "tool"]
     tools = view.of_kind("tool")
     old_tools = [o for o in previous if o.kind == "tool"]
     pairs = sorted((_distance(d.box, o.box), k, o.id) for k, d in enumerate(tools) for o in old_tools)

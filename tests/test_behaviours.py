@@ -104,10 +104,10 @@ def test_position_tool_fails_without_a_pose():
     assert state.report.state == "failed" and "dropped" in state.report.message
 
 
-def test_pull_cube_pulls_until_the_cube_is_past_the_mouth():
+def test_pull_cube_pulls_until_the_tool_and_the_cube_before_its_hook_are_past_the_mouth():
     pull = action("pull_cube", 4, "tool_1", "tool_1_hook_1", "cube", "tube")
     state = next_behaviour(BehaviourState(), observe(pull), SETTINGS)
-    distance = CUBE.box.x_max - TUBE.box.x_min + SETTINGS.pull_margin
+    distance = TOOL.box.x_max - TUBE.box.x_min + SETTINGS.pull_margin
     assert state.arm_goal.straight
     assert state.arm_goal.p_WG == pytest.approx((HERE[0] - distance, HERE[1], HERE[2]))
 

@@ -251,15 +251,9 @@ def test_the_cube_pulled_out_of_the_tube_is_found_on_the_table(perception_ground
     rig = Rig(default_scenario())
     before = rig.look()
     tube, size = rig.scenario.tube, rig.scenario.cube.size
-    # Out of the mouth and on the table, as after a successful pull, which the cameras watch: the cube moves
-    # a few centimetres between two looks (farther, and it would be taken for something else).
-    start = np.array(rig.truth(perception_ground_truth)["cube"][:2]) + size / 2
-    end = np.array([tube.mouth_x - 0.06, tube.center_y + 0.02])
-    for fraction in np.linspace(0.25, 1.0, 4):
-        x, y = start + fraction * (end - start)
-        base = rig.scenario.table.top_z + (0.0 if fraction == 1.0 else tube.floor_thickness)  # on the floor plate
-        rig.move_body("cube", [x, y, base + size / 2])
-        after = rig.look()
+    # Out of the mouth and on the table, as after a successful pull.
+    rig.move_body("cube", [tube.mouth_x - 0.06, tube.center_y + 0.02, rig.scenario.table.top_z + size / 2])
+    after = rig.look()
     truth = rig.truth(perception_ground_truth)
     assert corner_error(after.by_id("cube").box, truth["cube"]) < 0.005
     assert after.by_id("cube").box.x_max < after.by_id("tube").box.x_min

@@ -73,14 +73,18 @@ def test_the_straight_stick_cannot_be_placed_and_the_cube_stays_in_the_tube():
     assert np.allclose(outcome.cube_end, outcome.cube_start, atol=1e-3)
 
 
+BUMP = np.array([0.022, -0.021, 0.0])  # 3.04 cm in the table plane
+
+
 def test_visual_servoing_takes_a_tool_3cm_from_where_the_global_camera_saw_it():
+    assert np.linalg.norm(BUMP) >= 0.03
     def bump_tool_after_the_first_look(scenario, run):
         run.simulator.AdvanceTo(0.05)  # the global camera has looked (t = 0); its next look is at 0.5 s
         plant = run.diagram.GetSubsystemByName("station").GetSubsystemByName("plant")
         context = plant.GetMyMutableContextFromRoot(run.context)
         body = plant.GetBodyByName("tool_a")
         X = body.EvalPoseInWorld(context)
-        plant.SetFreeBodyPose(context, body, RigidTransform(X.rotation(), X.translation() + [0.02, -0.022, 0.0]))
+        plant.SetFreeBodyPose(context, body, RigidTransform(X.rotation(), X.translation() + BUMP))
 
     scenario = default_scenario()
     scenario.global_camera.rate = 0.05  # one look in the whole episode: it never sees the bump
@@ -97,3 +101,15 @@ def test_an_unreachable_goal_is_an_error_outcome():
     outcome = run.run(time_limit=60.0)
     assert outcome.result == "error"
     assert "inverse kinematics" in outcome.reason
+
+
+def test_meshcat_shows_the_active_action_and_the_planned_tool_pose():
+    from pydrake.geometry import Meshcat, MeshcatParams
+
+    from diagrams.meshcat_display import MARKER, PLANNED_POSE
+
+    meshcat = Meshcat(MeshcatParams(host="localhost"))
+    scenario = default_scenario()
+    run = EpisodeRun(scenario, tool=resolve_tool(scenario, "tool_a"), meshcat=meshcat)
+    run.simulator.AdvanceTo(0.3)
+    assert meshcat.HasPath(MARKER) and meshcat.HasPath(PLANNED_POSE)
