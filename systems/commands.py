@@ -2,9 +2,6 @@
 
 from dataclasses import dataclass
 
-ARM_STATES = ("idle", "moving", "arrived", "failed")
-GRIPPER_COMMANDS = ("open", "close")
-
 
 @dataclass(frozen=True)
 class ArmGoal:
@@ -20,6 +17,8 @@ class ArmGoal:
 
 @dataclass(frozen=True)
 class ArmStatus:
+    """`state` is idle, moving, arrived or failed (with the reason)."""
+
     goal_id: int = 0
     state: str = "idle"
     reason: str = ""
@@ -28,6 +27,8 @@ class ArmStatus:
 
 @dataclass(frozen=True)
 class GripperGoal:
+    """`command` is open or close."""
+
     goal_id: int = 0
     command: str = "open"
 
@@ -39,9 +40,6 @@ class GripperStatus:
     settled: bool = False
     holding: bool = False
     opening: float = 0.0  # metres between the fingers, measured
-
-
-SERVO_STATES = ("idle", "servoing", "centred", "lost")
 
 
 @dataclass(frozen=True)
@@ -56,9 +54,10 @@ class ServoRequest:
 
 @dataclass(frozen=True)
 class ServoStatus:
-    """`correction_id` counts the corrections; each asks the gripper to go to `target_xy` (at the height it
-    is at). `error` is the last measured distance (m, in the table plane) between the grasp point and the
-    point under the gripper, as measured in the wrist image; `pixel_error` is that error in pixels."""
+    """`state` is idle, servoing, centred or lost (with the reason). `correction_id` counts the corrections;
+    each asks the gripper to go to `target_xy` (at the height it is at). `error` is the last measured
+    distance (m, in the table plane) between the grasp point and the point under the gripper, as measured
+    in the wrist image; `pixel_error` is that error in pixels."""
 
     request_id: int = 0
     state: str = "idle"

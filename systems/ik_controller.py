@@ -16,8 +16,14 @@ from pydrake.math import RigidTransform
 from pydrake.systems.framework import BasicVector, LeafSystem
 from pydrake.trajectories import PiecewisePolynomial
 
-from systems.arm_kinematics import R_WG_DOWN, joint_trajectory, right_arm_indices, solve_gripper_pose
-from systems.baxter_names import BAXTER_JOINTS, GRIPPER_FRAME, RIGHT_ARM_JOINTS
+from systems.arm_kinematics import (
+    R_WG_DOWN,
+    joint_trajectory,
+    right_arm_indices,
+    right_arm_velocity_limits,
+    solve_gripper_pose,
+)
+from systems.baxter_names import BAXTER_JOINTS, GRIPPER_FRAME
 from systems.commands import ArmGoal, ArmStatus
 from systems.primitive_states import PrimitiveStates
 
@@ -83,8 +89,7 @@ class IkController(LeafSystem):
         self._plant_context = plant.GetMyMutableContextFromRoot(self._ik_context)
         self._arm = right_arm_indices(plant)
         self._baxter_rows = [plant.GetJointByName(name).position_start() for name in BAXTER_JOINTS]
-        self._velocity_limits = np.array([plant.GetJointByName(n).velocity_upper_limits()[0]
-                                          for n in RIGHT_ARM_JOINTS])
+        self._velocity_limits = right_arm_velocity_limits(plant)
         self._gripper = plant.GetFrameByName(GRIPPER_FRAME)
         self._tube = plant.GetBodyByName("tube")
         self._q_default = plant.GetPositions(self._plant_context).copy()

@@ -6,6 +6,7 @@ from pydrake.systems.analysis import Simulator
 
 from diagrams.scenario import tube_footprint, tube_inner
 from diagrams.station import MakeIkWorld
+from systems.arm_kinematics import right_arm_velocity_limits
 from systems.baxter_names import BAXTER_JOINTS, FINGER_JOINTS, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS
 from systems.commands import ArmGoal, GripperGoal
 from systems.gripper_controller import OPEN_WIDTH, GripperController, closing_command
@@ -70,7 +71,7 @@ def test_ik_controller_plans_a_smooth_motion_to_the_goal_within_velocity_limits(
     np.testing.assert_allclose(X_WG.rotation().matrix()[:, 2], [0, 0, -1], atol=2e-3)  # pointing down
     times = np.linspace(trajectory.start_time(), trajectory.end_time(), 200)
     speeds = np.array([np.abs(trajectory.EvalDerivative(t, 1).ravel()) for t in times])
-    limits = np.array([plant.GetJointByName(j).velocity_upper_limits()[0] for j in RIGHT_ARM_JOINTS])
+    limits = right_arm_velocity_limits(plant)
     assert np.all(speeds <= limits)
     # The commanded start is where the arm is: no jump.
     np.testing.assert_allclose(trajectory.value(trajectory.start_time()).ravel(), scenario.right_arm_posture,

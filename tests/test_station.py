@@ -5,7 +5,7 @@ import pytest
 from pydrake.trajectories import PiecewisePolynomial
 
 from diagrams.station import MakeStation
-from systems.arm_kinematics import joint_trajectory, right_arm_indices
+from systems.arm_kinematics import joint_trajectory, right_arm_indices, right_arm_velocity_limits
 from systems.baxter_names import GRIPPER_FRAME
 
 from station_helpers import commanded_station, concatenate, default_scenario, gripper_goals, hold, station_at_rest
@@ -37,8 +37,7 @@ def test_right_arm_tracks_a_joint_trajectory():
     (q_goal,) = gripper_goals(scenario, [0.15], GRASP_X, GRASP_Y)
     station = MakeStation(scenario)
     plant = station.GetSubsystemByName("plant")
-    limits = np.array([plant.GetJointByName(f"right_{j}").velocity_upper_limits()[0]
-                       for j in ("s0", "s1", "e0", "e1", "w0", "w1", "w2")])
+    limits = right_arm_velocity_limits(plant)
     move = joint_trajectory(scenario.right_arm_posture, q_goal, limits, t_start=0.0)
     trajectory = concatenate([move, hold(q_goal, move.end_time(), move.end_time() + 1.0)])
     diagram, station, simulator = commanded_station(
@@ -59,8 +58,7 @@ def test_gripper_takes_a_tool_lifts_it_5cm_and_holds_it_3s():
     q_above, q_grasp, q_lifted = gripper_goals(base, [0.10, 0.0065, 0.0565], GRASP_X, GRASP_Y)
     scenario = default_scenario(right_arm_posture=list(q_above), gripper_opening=OPEN)
     plant = MakeStation(scenario).GetSubsystemByName("plant")
-    limits = np.array([j.velocity_upper_limits()[0] for j in
-                       (plant.GetJointByName(f"right_{n}") for n in ("s0", "s1", "e0", "e1", "w0", "w1", "w2"))])
+    limits = right_arm_velocity_limits(plant)
     down = joint_trajectory(q_above, q_grasp, limits, t_start=0.5, speed_fraction=0.2)
     t_closed = down.end_time() + 1.0
     up = joint_trajectory(q_grasp, q_lifted, limits, t_start=t_closed, speed_fraction=0.2)
