@@ -26,6 +26,7 @@ from systems.gripper_controller import GripperController
 from systems.ik_controller import IkController
 from systems.perception import CameraModel, Knowledge, ObjectDetector
 from systems.planner import ActiveAction, PrologPlanner
+from systems.tool_geometry import grasp_height
 from systems.translator import Translator, abstract_layer, abstract_state_of
 from systems.visual_servo import VisualServo
 
@@ -38,7 +39,7 @@ FINAL_STATUSES = ("complete", "failed", "no_plan")
 def behaviour_settings(scenario: Scenario) -> BehaviourSettings:
     """Heights from the scene's known geometry: the table, the tube's floor plate and walls, the tools."""
     thickness = max((shape.thickness for shape in scenario.shapes.values()), default=0.015)
-    grasp = thickness / 2 - 0.001  # fingertips 3.5 mm below the gripper frame
+    grasp = grasp_height(thickness)
     tube = scenario.tube
     return BehaviourSettings(table_z=scenario.table.top_z, grasp_height=grasp,
                              transport_height=grasp + tube.floor_thickness + tube.wall_height + 0.04,

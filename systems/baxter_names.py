@@ -7,3 +7,6 @@ FINGER_JOINTS = ["r_gripper_l_finger_joint", "r_gripper_r_finger_joint"]
 BAXTER_JOINTS = RIGHT_ARM_JOINTS + FINGER_JOINTS + LEFT_ARM_JOINTS
 GRIPPER_FRAME = "right_gripper"
 WRIST_CAMERA_FRAME = "right_hand_camera"
+# The hard fingertips overlap by 3 mm when the finger joints are at zero, so the gap between them is the
+# joints' opening less this [baxter_kinematics.md 7.5].
+FINGERTIP_OVERLAP = 0.003

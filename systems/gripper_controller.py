@@ -9,12 +9,10 @@ more. Holding means: commanded closed, fingers at rest, and stopped apart by at 
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from systems.baxter_names import BAXTER_JOINTS, FINGER_JOINTS
+from systems.baxter_names import BAXTER_JOINTS, FINGER_JOINTS, FINGERTIP_OVERLAP
 from systems.commands import GripperGoal, GripperStatus
 
 OPEN_WIDTH = 0.04  # metres between the fingers, just inside the 0.0417 stroke
-# The hard tips overlap by 3 mm when the finger joints are at zero [baxter_kinematics.md 7.5].
-TIP_GAP_AT_ZERO = -0.003
 
 
 def finger_opening(q_left_finger: float) -> float:
@@ -65,6 +63,6 @@ class GripperController(LeafSystem):
             holding = False
         else:
             settled = at_rest
-            holding = at_rest and opening + TIP_GAP_AT_ZERO >= self._min_width
+            holding = at_rest and opening - FINGERTIP_OVERLAP >= self._min_width
         output.set_value(GripperStatus(goal.goal_id, goal.command, bool(settled), bool(holding),
-                                       float(opening + TIP_GAP_AT_ZERO)))
+                                       float(opening - FINGERTIP_OVERLAP)))

@@ -41,8 +41,9 @@ from pydrake.systems.sensors import ImageRgba8U
 
 from diagrams.scenario import tube_footprint
 from diagrams.station import add_baxter, global_camera_pose
-from systems.baxter_names import FINGER_JOINTS, GRIPPER_FRAME, WRIST_CAMERA_FRAME
+from systems.baxter_names import FINGER_JOINTS, FINGERTIP_OVERLAP, GRIPPER_FRAME, WRIST_CAMERA_FRAME
 from systems.primitive_states import Box2, DetectedObject, Hook, PrimitiveStates
+from systems.tool_geometry import grasp_height
 
 # Algorithm 1, steps 2 to 4. The Canny thresholds are grey levels of the smoothed image (L1 Sobel gradient);
 # they are what makes the detector fail in low light, as the paper's does.
@@ -689,11 +690,9 @@ def _extent_within(points: np.ndarray, camera: CameraModel, X_WC: RigidTransform
 # ----------------------------------------------------------------------------------------------------------------
 # A tool held in the gripper, seen by the wrist camera.
 
-# Where a held tool is: the planner grasps a tool with the gripper frame this far above the tool's base (the
-# grasp of tests/test_station.py), and the fingers close on the handle, their joints' opening exceeding the gap
-# between the pads by FINGER_OVERLAP (the pads overlap at zero opening).
-GRASP_HEIGHT = 0.0065
-FINGER_OVERLAP = 0.003
+# Where a held tool is: the behaviours take a tool with the gripper frame at tool_geometry.grasp_height above
+# the tool's base, and the fingers close on the handle, their joints' opening exceeding the gap between the
+# fingertips by FINGERTIP_OVERLAP.
 GRIP_TOLERANCE = 0.004  # the fingers hold a handle when their gap is its width within this
 
 
@@ -711,7 +710,7 @@ def held_handle(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, p_WG
     """The held tool's handle as the wrist camera sees it: the top face of a band along x, as wide as a handle
     and centred on the gripper, from the gripper's body (which hides the rest) to the handle's end (with a hook
     there, if the tool has one at that end) or to the image's border. None if the image shows no such band."""
-    top = p_WG[2] - GRASP_HEIGHT + knowledge.tool_thickness
+    top = p_WG[2] - grasp_height(knowledge.tool_thickness) + knowledge.tool_thickness
     edges = edge_map(grey_of(rgb))
     # The image's border closes a band that runs out of view.
     edges[[0, -1], :] = 255
@@ -771,7 +770,7 @@ def follow_grasp(record: PrimitiveStates, grasp: Grasp | None, handle: HandleVie
     whose handle the camera sees between them, and lasts while the fingers stay closed on that handle's width.
     The camera's view of the handle places it across x, and along x when it shows the handle's end; otherwise
     the tool keeps its place relative to the gripper (where it lay when the grasp began)."""
-    gap = opening - FINGER_OVERLAP
+    gap = opening - FINGERTIP_OVERLAP
     if grasp is not None:
         tool = record.by_id(grasp.tool_id) if grasp.tool_id in {o.id for o in record.objects} else None
         if tool is None or abs(gap - tool.handle.width_y) > GRIP_TOLERANCE:
@@ -886,7 +885,7 @@ def wrist_record(previous: PrimitiveStates, grasp: Grasp | None, rgb: np.ndarray
     if float(np.median(grey_of(rgb))) >= MIN_BRIGHTNESS:
         objects = merged_objects(objects, detect_objects(rgb, camera, X_WC, knowledge),
                                  keep=grasp.tool_id if grasp is not None else None)
-        gap = opening - FINGER_OVERLAP
+        gap = opening - FINGERTIP_OVERLAP
         if any(abs(gap - o.handle.width_y) < GRIP_TOLERANCE for o in objects if o.kind == "tool"):
             handle = held_handle(rgb, camera, X_WC, p_WG, knowledge)
     record = PrimitiveStates(time, objects)

@@ -7,6 +7,13 @@ from systems.primitive_states import Box2
 GRASP_OFFSET = 0.10
 
 
+def grasp_height(thickness: float) -> float:
+    """How high above a tool's base the gripper frame is when it takes the tool. The fingertips reach 3.5 mm
+    past the frame [baxter_kinematics.md 7.2], so they end 4.5 mm below the handle's mid-height: 3 mm above
+    the table for a 15 mm handle."""
+    return thickness / 2 - 0.001
+
+
 def grasp_point(handle: Box2) -> tuple[float, float]:
     """The point of the handle's centre line where the fingers close, in W. Only the handle's front end and
     centre line matter, so a handle seen in part (the wrist camera's view, cut by the gripper) gives the same

@@ -19,9 +19,8 @@ from diagrams.scenario import MODELS_DIR, ScenarioError, check_scenario, load_sc
 from diagrams.snapshot import write_snapshots
 from diagrams.station import MakeStation
 from systems.arm_kinematics import R_WG_DOWN, right_arm_indices, solve_gripper_pose
-from systems.baxter_names import FINGER_JOINTS, WRIST_CAMERA_FRAME
+from systems.baxter_names import FINGER_JOINTS, FINGERTIP_OVERLAP, WRIST_CAMERA_FRAME
 from systems.perception import (
-    FINGER_OVERLAP,
     MIN_BRIGHTNESS,
     CameraModel,
     Knowledge,
@@ -217,7 +216,7 @@ class Rig:
         self.plant.SetPositions(self.plant_context, q)
 
     def set_finger_gap(self, gap):
-        opening = gap + FINGER_OVERLAP
+        opening = gap + FINGERTIP_OVERLAP
         for joint, q in zip(FINGER_JOINTS, (opening / 2, -opening / 2), strict=True):
             self.plant.GetJointByName(joint).set_translation(self.plant_context, q)
 
