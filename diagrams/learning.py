@@ -16,6 +16,7 @@ last finished trial.
 
 import dataclasses as dc
 import hashlib
+import itertools
 import json
 import os
 from collections.abc import Callable
@@ -179,6 +180,12 @@ def cube_after(seed: int, successes: int, first_side: str) -> tuple[str, float]:
     return side, depth
 
 
+def trailing_repeats(trials: list[dict]) -> int:
+    """How often the trial under way has already been repeated: the repeats at the end of the record (a repeat
+    keeps the configuration, so they are all of this trial)."""
+    return len(list(itertools.takewhile(lambda t: t["label"] == "repeat", reversed(trials))))
+
+
 def same_run(a: dict, b: dict) -> bool:
     """The same scenario (by content, wherever the file is), seed, settings and result format."""
     keys = ("scenario_sha256", "seed", "settings", "version")
@@ -320,7 +327,7 @@ class LearningRun:
         here = [t for t in result["trials"] if t["cube"] == {"side": side, "depth": depth}]
         # A tool that failed here, or could not be carried out even when repeated, is not tried here again.
         tried = [(t["tool"], t["hook"]) for t in here if t["label"] in ("negative", "none") and t["tool"]]
-        repeats = sum(1 for t in reversed(here) if t["label"] == "repeat" or t["outcome"] == "error")
+        repeats = trailing_repeats(result["trials"])
         states, abstract = observe_scene(scenario)
         record = {"trial": index, "cube": {"side": side, "depth": depth}, "tool": None, "hook": None}
         if not states.valid:
@@ -332,7 +339,7 @@ class LearningRun:
             result["stopped"] = "no tool is left to try in this configuration"
             return {**record, "label": "none", "outcome": "error", "reason": result["stopped"],
                     **space.summary()}, space
-        tool, hook, candidate, score, how = choice.args
+        tool, hook, _, score, how = choice.args
         run, outcome = self._episode(scenario, tool, space.experiment_hypothesis(how), f"trial_{index:02d}")
         record.update(tool=tool, hook=hook, score=score, selection=how, pose=outcome.pose,
                       outcome=outcome.result, reason=outcome.reason, plan=[a.name for a in outcome.actions],

@@ -15,6 +15,7 @@ from diagrams.learning import (
     from_json,
     settled_states,
     to_json,
+    trailing_repeats,
 )
 from diagrams.scenario import MODELS_DIR, ScenarioError, load_scenario
 from systems.prolog_engine import Term
@@ -39,6 +40,12 @@ def test_cube_moves_to_the_other_wall_after_each_success_at_a_seeded_depth():
     assert cube_after(3, 2, "left") == cube_after(3, 2, "left")
     assert cube_after(3, 2, "left") != cube_after(4, 2, "left")
     assert all(0.04 <= cube_after(s, 1, "right")[1] <= 0.12 for s in range(20))
+
+
+def test_only_the_repeats_of_the_trial_under_way_count():
+    labels = ["none", "negative", "repeat", "positive", "repeat", "repeat"]
+    assert trailing_repeats([{"label": label} for label in labels]) == 2
+    assert trailing_repeats([{"label": label} for label in labels[:4]]) == 0
 
 
 def test_terms_survive_json():
