@@ -31,6 +31,7 @@ $(VENV)/.installed: pyproject.toml .apt-stamp
 
 lint: setup
 	$(BIN)/ruff check diagrams systems tests models
+	$(BIN)/lint-imports
 
 plunit: setup
 	@for t in prolog/*.plt; do [ -e "$$t" ] || continue; \

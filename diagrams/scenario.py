@@ -2,29 +2,26 @@
 
 A scenario names the seed, the plant's time step and contact settings, the table, the tube and the cube in it,
 the tools on the table (their shapes come from tool-set files, their placements from the scenario), the two
-cameras and the light. `load_scenario` checks it as a whole and fails with a `ScenarioError` that names the
-field and the value, before anything is built.
+cameras and the light. `LoadScenario` checks it as a whole (diagrams/scenario_checks.py) and fails with a
+`ScenarioError` that names the field and the value, before anything is built.
 """
 
 
 import dataclasses as dc
-import math
 import typing
 from pathlib import Path
 
+from pydrake.common.schema import Rotation, Transform
 from pydrake.common.yaml import yaml_load_data, yaml_load_typed
 from pydrake.multibody.plant import MultibodyPlantConfig
+from pydrake.systems.sensors import CameraConfig
+
+from diagrams.scenario_checks import ScenarioError, check_scenario
+from systems.baxter_names import WRIST_CAMERA_FRAME
 
 MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
 PACKAGE_NAME = "tooluse"
-
-
-class ScenarioError(ValueError):
-    """A scenario that cannot be built; the message names the field and the value."""
-
-
-class ToolChoiceError(ScenarioError):
-    """A tool to use that names no tool of the scenario and no tool perception sees."""
+RENDERER = "vtk"  # the cameras' render engine: Drake's VTK, headless
 
 
 @dc.dataclass
@@ -109,30 +106,21 @@ class Cube:
     color: list[float] = dc.field(default_factory=lambda: [0.85, 0.12, 0.10, 1.0])
 
 
-@dc.dataclass
-class Camera:
-    """A pinhole RgbdSensor. The wrist camera rides on the right hand camera frame (`parent_frame`); the
-    global camera is fixed in the world at `xyz`/`rpy_deg` (X_WC, with the camera's z axis its optical axis).
-    `rate` is how often perception asks it for an image (Hz)."""
+def wrist_camera_config() -> CameraConfig:
+    """The right hand camera (Baxter's 640x400 mode), on the right_hand_camera frame."""
+    return CameraConfig(name="wrist_camera", width=640, height=400, focal=CameraConfig.FocalLength(x=403.0, y=403.0),
+                        fps=10.0, clipping_near=0.02, clipping_far=5.0, z_near=0.0202, z_far=4.95,
+                        renderer_name=RENDERER, X_PB=Transform(base_frame=WRIST_CAMERA_FRAME))
 
-    width: int = 640
-    height: int = 480
-    fx: float = 500.0
-    fy: float = 500.0
-    cx: float = -1.0
-    cy: float = -1.0
-    rate: float = 10.0
-    near: float = 0.02
-    far: float = 5.0
-    parent_frame: str = ""
-    xyz: list[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])
-    rpy_deg: list[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])
 
-    def center(self) -> tuple[float, float]:
-        """The principal point; -1 means the image centre."""
-        cx = self.cx if self.cx >= 0 else (self.width - 1) / 2
-        cy = self.cy if self.cy >= 0 else (self.height - 1) / 2
-        return cx, cy
+def global_camera_config() -> CameraConfig:
+    """The camera above the table, looking straight down."""
+    rotation = Rotation()
+    rotation.set_rpy_deg([180.0, 0.0, -90.0])
+    return CameraConfig(name="global_camera", width=800, height=600,
+                        focal=CameraConfig.FocalLength(x=930.0, y=930.0), fps=2.0, clipping_near=0.02,
+                        clipping_far=5.0, z_near=0.0202, z_far=4.95, renderer_name=RENDERER,
+                        X_PB=Transform(translation=[0.65, -0.45, 1.10], rotation=rotation))
 
 
 @dc.dataclass
@@ -156,6 +144,8 @@ class Controller:
 
 @dc.dataclass
 class Scenario:
+    """One simulated world (see the module's doc)."""
+
     seed: int = 0
     plant_config: MultibodyPlantConfig = dc.field(default_factory=lambda: MultibodyPlantConfig(
         time_step=0.002, discrete_contact_approximation="sap", contact_model="hydroelastic_with_fallback"))
@@ -170,20 +160,14 @@ class Scenario:
     left_arm_posture: list[float] = dc.field(default_factory=lambda: [-1.0, -2.07, 3.0, 2.55, 0.0, 0.01, 0.0])
     gripper_opening: float = 0.0
     controller: Controller = dc.field(default_factory=Controller)
-    wrist_camera: Camera = dc.field(default_factory=lambda: Camera(
-        width=640, height=400, fx=403.0, fy=403.0, rate=10.0, parent_frame="right_hand_camera"))
-    global_camera: Camera = dc.field(default_factory=lambda: Camera(
-        width=800, height=600, fx=930.0, fy=930.0, rate=2.0, xyz=[0.65, -0.45, 1.10], rpy_deg=[180.0, 0.0, -90.0]))
+    # Drake's CameraConfig: intrinsics, clipping, the pose X_PB on its base frame (the wrist camera's is the hand's
+    # camera frame, the global camera's the world), and `fps`, how often perception looks through it.
+    wrist_camera: CameraConfig = dc.field(default_factory=wrist_camera_config)
+    global_camera: CameraConfig = dc.field(default_factory=global_camera_config)
     light: Light = dc.field(default_factory=Light)
 
     # Resolved at load: the shape of every placed tool, by tool name.
     shapes: dict[str, ToolShape] = dc.field(default_factory=dict)
-
-
-SIDES = ("left", "right")
-HOOK_ENDS = ("back", "front", "middle")
-HOOK_SIDES = ("left", "right", "both")
-CONTACT_APPROXIMATIONS = ("sap", "lagged", "similar", "tamsi")
 
 
 def resolve_path(uri_or_path: str, relative_to: Path) -> Path:
@@ -195,7 +179,7 @@ def resolve_path(uri_or_path: str, relative_to: Path) -> Path:
     return path if path.is_absolute() else relative_to / path
 
 
-def load_scenario(filename: str | Path, overrides: dict | None = None) -> Scenario:
+def LoadScenario(filename: str | Path, overrides: dict | None = None) -> Scenario:
     """Reads, resolves and checks a scenario file. Every problem is a ScenarioError naming field and value."""
     path = Path(filename)
     if not path.is_file():
@@ -283,177 +267,3 @@ def _resolve_tool_shapes(scenario: Scenario, base: Path) -> dict[str, ToolShape]
                                 f"(known: {sorted(library)})")
         shapes[placement.name] = library[placement.shape]
     return shapes
-
-
-def _positive(field: str, value: float) -> None:
-    if not isinstance(value, int | float) or not math.isfinite(value) or value <= 0:
-        raise ScenarioError(f"{field} must be a positive number, got {value!r}")
-
-
-def _one_of(field: str, value: str, allowed: tuple[str, ...]) -> None:
-    if value not in allowed:
-        raise ScenarioError(f"{field} must be one of {list(allowed)}, got {value!r}")
-
-
-def _color(field: str, rgba: list[float]) -> None:
-    if len(rgba) != 4 or not all(0.0 <= c <= 1.0 for c in rgba):
-        raise ScenarioError(f"{field} must be four numbers in [0, 1] (RGBA), got {rgba!r}")
-
-
-def check_scenario(s: Scenario) -> None:
-    if not isinstance(s.seed, int) or s.seed < 0:
-        raise ScenarioError(f"seed must be a non-negative integer, got {s.seed!r}")
-    _positive("plant_config.time_step", s.plant_config.time_step)
-    _one_of("plant_config.discrete_contact_approximation", s.plant_config.discrete_contact_approximation,
-            CONTACT_APPROXIMATIONS)
-    _check_table(s.table)
-    _check_tube_and_cube(s.tube, s.cube)
-    _check_tools(s)
-    for name in ("wrist_camera", "global_camera"):
-        _check_camera(name, getattr(s, name))
-    _positive("light.intensity", s.light.intensity)
-    if not 0.0 <= s.light.fill <= 1.0:
-        raise ScenarioError(f"light.fill must be in [0, 1], got {s.light.fill!r}")
-    for field in ("right_arm_posture", "left_arm_posture"):
-        if len(getattr(s, field)) != 7:
-            raise ScenarioError(f"{field} must list 7 joint angles, got {getattr(s, field)!r}")
-    if not 0.0 <= s.gripper_opening <= GRIPPER_MAX_OPENING:
-        raise ScenarioError(f"gripper_opening must be in [0, {GRIPPER_MAX_OPENING}], got {s.gripper_opening!r}")
-    if s.teacher_tool and s.teacher_tool not in s.shapes:
-        raise ScenarioError(f"teacher_tool: {s.teacher_tool!r} is not one of the tools {sorted(s.shapes)}")
-
-
-GRIPPER_MAX_OPENING = 2 * 0.020833  # total finger stroke [baxter_kinematics.md 7.2]
-
-
-def _check_table(t: Table) -> None:
-    if not (t.x_min < t.x_max):
-        raise ScenarioError(f"table.x_min must be below table.x_max, got {t.x_min!r} and {t.x_max!r}")
-    if not (t.y_min < t.y_max):
-        raise ScenarioError(f"table.y_min must be below table.y_max, got {t.y_min!r} and {t.y_max!r}")
-    if not -0.9 < t.top_z < 0.5:
-        raise ScenarioError(f"table.top_z must be between the floor (-0.9242) and 0.5, got {t.top_z!r}")
-    _color("table.color", t.color)
-
-
-def _check_tube_and_cube(tube: Tube, cube: Cube) -> None:
-    for field in ("inner_length", "inner_width", "wall_thickness", "wall_height", "floor_thickness", "mass"):
-        _positive(f"tube.{field}", getattr(tube, field))
-    for field in ("depth", "size", "mass"):
-        if field == "depth" and cube.depth == 0:
-            continue
-        _positive(f"cube.{field}", getattr(cube, field))
-    _one_of("cube.side", cube.side, SIDES)
-    _color("tube.wall_color", tube.wall_color)
-    _color("tube.floor_color", tube.floor_color)
-    _color("cube.color", cube.color)
-    if cube.size >= tube.inner_width:
-        raise ScenarioError(f"cube.size {cube.size!r} does not fit inside the tube (tube.inner_width "
-                            f"{tube.inner_width!r}): the cube would be outside the tube")
-    if cube.depth + cube.size > tube.inner_length:
-        raise ScenarioError(f"cube.depth {cube.depth!r} puts the cube outside the tube: depth + size "
-                            f"({cube.depth + cube.size:.3f}) exceeds tube.inner_length {tube.inner_length!r}")
-    if cube.size > tube.wall_height + tube.floor_thickness + 0.05:
-        raise ScenarioError(f"cube.size {cube.size!r} sticks far out of the tube's walls "
-                            f"(wall_height {tube.wall_height!r})")
-
-
-def _check_tools(s: Scenario) -> None:
-    names = [p.name for p in s.tools]
-    for index, placement in enumerate(s.tools):
-        if not placement.name.isidentifier():
-            raise ScenarioError(f"tools[{index}].name must be an identifier, got {placement.name!r}")
-        if names.count(placement.name) > 1:
-            raise ScenarioError(f"tools[{index}].name {placement.name!r} is used twice")
-        _color(f"tools[{index}].color", placement.color)
-        shape = s.shapes[placement.name]
-        label = f"tool {placement.shape!r} (tools[{index}])"
-        for field in ("handle_length", "handle_width", "thickness", "mass"):
-            _positive(f"{label}.{field}", getattr(shape, field))
-        if shape.handle_width > 0.8 * GRIPPER_MAX_OPENING:
-            raise ScenarioError(f"{label}.handle_width {shape.handle_width!r} is too wide for the gripper "
-                                f"(opens {GRIPPER_MAX_OPENING:.4f} m)")
-        for k, hook in enumerate(shape.hooks):
-            _positive(f"{label}.hooks[{k}].length", hook.length)
-            _positive(f"{label}.hooks[{k}].width", hook.width)
-            _one_of(f"{label}.hooks[{k}].end", hook.end, HOOK_ENDS)
-            _one_of(f"{label}.hooks[{k}].side", hook.side, HOOK_SIDES)
-            if hook.width > shape.handle_length / 2:
-                raise ScenarioError(f"{label}.hooks[{k}].width {hook.width!r} is more than half the handle")
-    footprints = [("tube", tube_footprint(s.tube))]
-    footprints += [(f"tools[{i}] ({p.name})", tool_footprint(p, s.shapes[p.name])) for i, p in enumerate(s.tools)]
-    t = s.table
-    for label, (x0, y0, x1, y1) in footprints:
-        if x0 < t.x_min or x1 > t.x_max or y0 < t.y_min or y1 > t.y_max:
-            raise ScenarioError(f"{label} at x {x0:.3f}..{x1:.3f}, y {y0:.3f}..{y1:.3f} is not on the table")
-    for i, (label_a, a) in enumerate(footprints):
-        for label_b, b in footprints[i + 1:]:
-            if _overlap(a, b):
-                raise ScenarioError(f"{label_b} is placed on top of {label_a}: their footprints overlap "
-                                    f"({_fmt_box(b)} and {_fmt_box(a)})")
-
-
-def _overlap(a, b, gap: float = 0.01) -> bool:
-    return a[0] < b[2] + gap and b[0] < a[2] + gap and a[1] < b[3] + gap and b[1] < a[3] + gap
-
-
-def _fmt_box(b) -> str:
-    return f"x {b[0]:.3f}..{b[2]:.3f}, y {b[1]:.3f}..{b[3]:.3f}"
-
-
-def _check_camera(name: str, c: Camera) -> None:
-    for field in ("width", "height"):
-        value = getattr(c, field)
-        if not isinstance(value, int) or value <= 0:
-            raise ScenarioError(f"{name}.{field} must be a positive integer, got {value!r}")
-    for field in ("fx", "fy", "rate", "near", "far"):
-        _positive(f"{name}.{field}", getattr(c, field))
-    if c.near >= c.far:
-        raise ScenarioError(f"{name}.near {c.near!r} must be below {name}.far {c.far!r}")
-    if len(c.xyz) != 3 or len(c.rpy_deg) != 3:
-        raise ScenarioError(f"{name}.xyz and {name}.rpy_deg need three numbers each, got {c.xyz!r}, {c.rpy_deg!r}")
-
-
-# Geometry shared by the checks, the models and the tests: footprints are (x_min, y_min, x_max, y_max) in W.
-
-def tube_footprint(tube: Tube) -> tuple[float, float, float, float]:
-    half = tube.inner_width / 2 + tube.wall_thickness
-    return (tube.mouth_x, tube.center_y - half,
-            tube.mouth_x + tube.inner_length + tube.wall_thickness, tube.center_y + half)
-
-
-def tube_inner(tube: Tube) -> tuple[float, float, float, float]:
-    half = tube.inner_width / 2
-    return (tube.mouth_x, tube.center_y - half, tube.mouth_x + tube.inner_length, tube.center_y + half)
-
-
-def cube_center(tube: Tube, cube: Cube) -> tuple[float, float]:
-    """The cube's centre in the table plane, against the `side` inner wall at `depth` from the mouth."""
-    x = tube.mouth_x + cube.depth + cube.size / 2
-    offset = tube.inner_width / 2 - cube.size / 2
-    return x, tube.center_y + (offset if cube.side == "left" else -offset)
-
-
-def tool_parts(shape: ToolShape) -> list[tuple[str, tuple[float, float, float, float]]]:
-    """The tool's boxes in its own frame T (handle centre at the origin, x along the handle): the handle,
-    then one box per hook and side, as (name, (x_min, y_min, x_max, y_max))."""
-    half_l, half_w = shape.handle_length / 2, shape.handle_width / 2
-    parts = [("handle", (-half_l, -half_w, half_l, half_w))]
-    for k, hook in enumerate(shape.hooks):
-        if hook.end == "back":
-            x0 = half_l - hook.width
-        elif hook.end == "front":
-            x0 = -half_l
-        else:
-            x0 = -hook.width / 2
-        sides = ("left", "right") if hook.side == "both" else (hook.side,)
-        for side in sides:
-            y0, y1 = (half_w, half_w + hook.length) if side == "left" else (-half_w - hook.length, -half_w)
-            parts.append((f"hook{k}_{side}", (x0, y0, x0 + hook.width, y1)))
-    return parts
-
-
-def tool_footprint(placement: ToolPlacement, shape: ToolShape) -> tuple[float, float, float, float]:
-    boxes = [box for _, box in tool_parts(shape)]
-    return (placement.x + min(b[0] for b in boxes), placement.y + min(b[1] for b in boxes),
-            placement.x + max(b[2] for b in boxes), placement.y + max(b[3] for b in boxes))

@@ -8,7 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from diagrams.scenario import Cube, Table, ToolShape, Tube, tool_parts
+from diagrams.scenario import Cube, Table, ToolShape, Tube
+from systems.scene_geometry import tool_parts
 
 # Contact properties: hydroelastic modulus (Pa), Hunt-Crossley dissipation (s/m), Coulomb friction.
 COMPLIANT_MODULUS = 5.0e6

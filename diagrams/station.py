@@ -2,7 +2,8 @@
 
 Exported ports (Drake naming):
   inputs   right_arm.desired_state   [q(7), v(7)] of the right arm, rad and rad/s
-           gripper.position_command  [opening] metres between the fingers (0 = closed; at most 0.041666)
+           gripper.position_command  [opening] metres between the fingers (0 = closed; at most
+                                     systems.baxter_names.GRIPPER_MAX_OPENING)
   outputs  baxter.state              Baxter's joint state [q(16), v(16)]: right arm, two fingers, left arm
                                      (systems.baxter_names.BAXTER_JOINTS)
            plant.state               the whole plant's state (robot and every free object)
@@ -11,43 +12,45 @@ Exported ports (Drake naming):
            global_camera.rgb_image   ImageRgba8U from the camera above the table
            contact_results           the plant's contact results
 The arms are driven by the plant's own PD-controlled actuators with gravity compensation fed forward; the left
-arm holds the scenario's tucked posture. Rendered images are computed only when a downstream system asks.
+arm holds the scenario's tucked posture. The cameras are Drake's CameraConfig made into plain RgbdSensors, so an
+image is rendered only when a downstream system asks for it (ApplyCameraConfig would add a sensor that renders
+and publishes at a fixed rate).
+
+The builders also give what the systems need to know of the station, as plain values: the cameras' models and
+poses and the scene's known heights and sizes (camera_model, global_camera_pose, scene_knowledge).
 """
 
 from __future__ import annotations
 
 import numpy as np
 from pydrake.geometry import (
-    ClippingRange,
     CollisionFilterDeclaration,
-    ColorRenderCamera,
-    DepthRange,
-    DepthRenderCamera,
     GeometrySet,
     LightParameter,
     MakeRenderEngineVtk,
     Meshcat,
     MeshcatVisualizer,
     MeshcatVisualizerParams,
-    RenderCameraCore,
     RenderEngineVtkParams,
     Role,
 )
-from pydrake.math import RigidTransform, RollPitchYaw
+from pydrake.math import RigidTransform
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlant, AddMultibodyPlantSceneGraph, MultibodyPlant
 from pydrake.multibody.tree import JointActuatorIndex, PdControllerGains
-from pydrake.systems.framework import BasicVector, Diagram, DiagramBuilder, LeafSystem
-from pydrake.systems.sensors import CameraInfo, RgbdSensor
+from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.sensors import CameraConfig, RgbdSensor
 
 from diagrams import scene_models
-from diagrams.scenario import MODELS_DIR, PACKAGE_NAME, Camera, Scenario, cube_center
-from systems.baxter_names import FINGER_JOINTS, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS, WRIST_CAMERA_FRAME
+from diagrams.scenario import MODELS_DIR, PACKAGE_NAME, Scenario, ScenarioError
+from systems.baxter_command import BaxterCommand
+from systems.baxter_names import FINGER_JOINTS, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS
+from systems.gravity_compensation import GravityCompensation
+from systems.perception import CameraModel, Knowledge
+from systems.scene_geometry import cube_center, tube_footprint
 
-RENDERER = "vtk"
 
-
-def add_baxter(plant: MultibodyPlant):
+def AddBaxter(plant: MultibodyPlant):
     parser = Parser(plant)
     parser.package_map().Add(PACKAGE_NAME, str(MODELS_DIR))
     (baxter,) = parser.AddModels(url=f"package://{PACKAGE_NAME}/baxter/baxter.urdf")
@@ -55,11 +58,11 @@ def add_baxter(plant: MultibodyPlant):
     return baxter
 
 
-def add_scene_objects(plant: MultibodyPlant, scenario: Scenario) -> None:
+def AddSceneObjects(plant: MultibodyPlant, scenario: Scenario) -> None:
     """The table (welded) and the tube, the cube and the tools (free bodies resting on it)."""
     parser = Parser(plant)
     table, tube, cube = scenario.table, scenario.tube, scenario.cube
-    add_table(plant, table)
+    AddTable(plant, table)
 
     parser.AddModelsFromString(scene_models.tube_sdf(tube), "sdf")
     X_WTube = RigidTransform([tube.mouth_x, tube.center_y, table.top_z])
@@ -88,50 +91,6 @@ def set_pd_gains(plant: MultibodyPlant, scenario: Scenario) -> None:
         actuator.set_controller_gains(PdControllerGains(p=kp, d=kd))
 
 
-class BaxterCommand(LeafSystem):
-    """Assembles the desired state of Baxter's PD actuators (in actuator order) from the right arm's desired
-    state, the gripper opening, and the left arm's fixed tucked posture."""
-
-    def __init__(self, plant: MultibodyPlant, baxter, left_posture):
-        super().__init__()
-        self._right = self.DeclareVectorInputPort("right_arm.desired_state", 14)
-        self._gripper = self.DeclareVectorInputPort("gripper.position_command", 1)
-        names = [plant.get_joint_actuator(i).joint().name() for i in plant.GetJointActuatorIndices(baxter)]
-        self._right_rows = [names.index(j) for j in RIGHT_ARM_JOINTS]
-        self._left_rows = [names.index(j) for j in LEFT_ARM_JOINTS]
-        self._finger_rows = [names.index(j) for j in FINGER_JOINTS]
-        self._left_posture = np.asarray(left_posture, dtype=float)
-        self._nu = len(names)
-        self.DeclareVectorOutputPort("desired_state", 2 * self._nu, self._calc)
-
-    def _calc(self, context, output: BasicVector) -> None:
-        right = self._right.Eval(context)
-        opening = float(np.clip(self._gripper.Eval(context)[0], 0.0, 2 * 0.020833))
-        q, v = np.zeros(self._nu), np.zeros(self._nu)
-        q[self._right_rows], v[self._right_rows] = right[:7], right[7:]
-        q[self._left_rows] = self._left_posture
-        q[self._finger_rows] = [opening / 2, -opening / 2]
-        output.SetFromVector(np.concatenate([q, v]))
-
-
-class GravityCompensation(LeafSystem):
-    """Feeds forward the torques that hold Baxter's joints against gravity at the measured configuration."""
-
-    def __init__(self, plant: MultibodyPlant, baxter):
-        super().__init__()
-        self._plant = plant
-        self._plant_context = plant.CreateDefaultContext()
-        self._state = self.DeclareVectorInputPort("plant_state", plant.num_multibody_states())
-        self._dofs = [plant.get_joint_actuator(i).joint().velocity_start()
-                      for i in plant.GetJointActuatorIndices(baxter)]
-        self.DeclareVectorOutputPort("actuation", len(self._dofs), self._calc)
-
-    def _calc(self, context, output: BasicVector) -> None:
-        self._plant.SetPositionsAndVelocities(self._plant_context, self._state.Eval(context))
-        tau_g = self._plant.CalcGravityGeneralizedForces(self._plant_context)
-        output.SetFromVector(-tau_g[self._dofs])
-
-
 def make_renderer_params(scenario: Scenario) -> RenderEngineVtkParams:
     light = scenario.light
     return RenderEngineVtkParams(
@@ -144,22 +103,51 @@ def make_renderer_params(scenario: Scenario) -> RenderEngineVtkParams:
         ])
 
 
-def make_rgbd_sensor(camera: Camera, parent_id, X_PC: RigidTransform, name: str) -> RgbdSensor:
-    cx, cy = camera.center()
-    info = CameraInfo(camera.width, camera.height, camera.fx, camera.fy, cx, cy)
-    core = RenderCameraCore(RENDERER, info, ClippingRange(camera.near, camera.far), RigidTransform())
-    sensor = RgbdSensor(parent_id, X_PC, ColorRenderCamera(core, False),
-                        DepthRenderCamera(core, DepthRange(camera.near * 1.01, camera.far * 0.99)))
-    sensor.set_name(name)
+def camera_model(config: CameraConfig) -> CameraModel:
+    """The pinhole model perception needs of a camera: its image size and intrinsics, as the sensor renders."""
+    intrinsics = config.MakeCameras()[0].core().intrinsics()
+    return CameraModel(intrinsics.width(), intrinsics.height(), intrinsics.focal_x(), intrinsics.focal_y(),
+                       intrinsics.center_x(), intrinsics.center_y())
+
+
+def global_camera_pose(config: CameraConfig) -> RigidTransform:
+    """X_WC of the global camera."""
+    return config.X_PB.GetDeterministicValue()
+
+
+def scene_knowledge(scenario: Scenario) -> Knowledge:
+    """The background knowledge perception has of the scene: the heights of the planes objects are bounded by, and
+    the sizes of the cube, the tube and the tools as far as classification needs them."""
+    tube = scenario.tube
+    thicknesses = {shape.thickness for shape in scenario.shapes.values()}
+    if len(thicknesses) > 1:
+        raise ScenarioError(f"perception assumes one tool thickness, the scenario's tools have {sorted(thicknesses)}")
+    thickness = thicknesses.pop() if thicknesses else 0.015
+    top = scenario.table.top_z
+    x0, y0, x1, y1 = tube_footprint(tube)
+    return Knowledge(top, top + tube.floor_thickness, top + tube.floor_thickness + tube.wall_height,
+                     scenario.cube.size, thickness, (x1 - x0, y1 - y0))
+
+
+def AddCamera(builder: DiagramBuilder, plant: MultibodyPlant, scene_graph, config: CameraConfig) -> RgbdSensor:
+    """An RgbdSensor for the camera `config`, on its base frame (the world, or a frame of the plant)."""
+    color, depth = config.MakeCameras()
+    if config.X_PB.base_frame in (None, "", "world"):
+        parent, X_PB = scene_graph.world_frame_id(), config.X_PB.GetDeterministicValue()
+    else:
+        if not plant.HasFrameNamed(config.X_PB.base_frame):
+            raise ScenarioError(f"{config.name}.X_PB.base_frame: {config.X_PB.base_frame!r} is not a frame of the "
+                                f"plant")
+        frame = plant.GetFrameByName(config.X_PB.base_frame)
+        parent = plant.GetBodyFrameIdOrThrow(frame.body().index())
+        X_PB = frame.GetFixedPoseInBodyFrame() @ config.X_PB.GetDeterministicValue()
+    sensor = builder.AddSystem(RgbdSensor(parent, X_PB, color, depth))
+    sensor.set_name(config.name)
+    builder.Connect(scene_graph.get_query_output_port(), sensor.query_object_input_port())
     return sensor
 
 
-def global_camera_pose(camera: Camera) -> RigidTransform:
-    """X_WC of the global camera."""
-    return RigidTransform(RollPitchYaw(np.radians(camera.rpy_deg)), camera.xyz)
-
-
-def add_table(plant: MultibodyPlant, table) -> None:
+def AddTable(plant: MultibodyPlant, table) -> None:
     (table_model,) = Parser(plant).AddModelsFromString(scene_models.table_sdf(table), "sdf")
     X_WTable = RigidTransform([(table.x_min + table.x_max) / 2, (table.y_min + table.y_max) / 2, table.top_z])
     plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("table", table_model), X_WTable)
@@ -174,8 +162,8 @@ def MakeIkWorld(scenario: Scenario) -> tuple[Diagram, MultibodyPlant]:
     there before each solve), so its body here starts far away."""
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
-    add_baxter(plant)
-    add_table(plant, scenario.table)
+    AddBaxter(plant)
+    AddTable(plant, scenario.table)
     Parser(plant).AddModelsFromString(scene_models.tube_sdf(scenario.tube), "sdf")
     tube = plant.GetBodyByName("tube")
     plant.SetDefaultFloatingBaseBodyPose(tube, RigidTransform([IK_TUBE_AWAY, 0.0, scenario.table.top_z]))
@@ -198,8 +186,8 @@ def hold_posture(system, context, scenario: Scenario) -> None:
 def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(scenario.plant_config, builder)
-    baxter = add_baxter(plant)
-    add_scene_objects(plant, scenario)
+    baxter = AddBaxter(plant)
+    AddSceneObjects(plant, scenario)
     set_pd_gains(plant, scenario)
     plant.Finalize()
     q0 = dict(zip(RIGHT_ARM_JOINTS, scenario.right_arm_posture, strict=True))
@@ -214,17 +202,10 @@ def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     builder.Connect(plant.get_state_output_port(), gravity.get_input_port())
     builder.Connect(gravity.get_output_port(), plant.get_actuation_input_port(baxter))
 
-    scene_graph.AddRenderer(RENDERER, MakeRenderEngineVtk(make_renderer_params(scenario)))
-    hand_camera = plant.GetFrameByName(WRIST_CAMERA_FRAME)
-    hand_body = hand_camera.body()
-    wrist = builder.AddSystem(make_rgbd_sensor(
-        scenario.wrist_camera, plant.GetBodyFrameIdOrThrow(hand_body.index()),
-        hand_camera.GetFixedPoseInBodyFrame(), "wrist_camera"))
-    glob = builder.AddSystem(make_rgbd_sensor(
-        scenario.global_camera, scene_graph.world_frame_id(), global_camera_pose(scenario.global_camera),
-        "global_camera"))
-    for sensor in (wrist, glob):
-        builder.Connect(scene_graph.get_query_output_port(), sensor.query_object_input_port())
+    cameras = (scenario.wrist_camera, scenario.global_camera)
+    for name in sorted({config.renderer_name for config in cameras}):
+        scene_graph.AddRenderer(name, MakeRenderEngineVtk(make_renderer_params(scenario)))
+    wrist, glob = (AddCamera(builder, plant, scene_graph, config) for config in cameras)
 
     builder.ExportInput(command.GetInputPort("right_arm.desired_state"), "right_arm.desired_state")
     builder.ExportInput(command.GetInputPort("gripper.position_command"), "gripper.position_command")

@@ -12,7 +12,7 @@
     The tool-use actions depend on the tool_pose(Handle, Hook, Cube, Tube) hypothesis, which the
     learner replaces at run time (set_tool_pose_hypothesis/1). Its literals are split in two:
     the conditions, which must already hold when the tool is chosen (structural properties and the
-    cube's situation), and the placement literals (world:tool_placement_literal/1), which only moving
+    cube's situation), and the placement literals (vocabulary:tool_placement_literal/1), which only moving
     the tool makes true. position_tool requires the conditions and adds the placement; pull_cube
     requires the whole hypothesis.
 */
@@ -29,6 +29,7 @@
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module(world).
+:- use_module(vocabulary).
 
 %!  tool_pose(?Handle, ?Hook, ?Cube, ?Tube) is nondet.
 %   The current hypothesis of the tool pose that lets Hook, on Handle, pull Cube out of Tube: one
@@ -63,7 +64,7 @@ tool_pose_hypothesis((Head :- Body)) :-
 %!  set_tool_pose_hypothesis(+Hypothesis) is det.
 %   Replaces the hypothesis. Hypothesis is a clause (tool_pose(H, K, C, T) :- Body) or a list
 %   [tool_pose(H, K, C, T) | BodyLiterals]. Every body literal must be a world literal
-%   (world:world_literal/1); otherwise nothing changes and an error names the literal.
+%   (vocabulary:world_literal/1); otherwise nothing changes and an error names the literal.
 set_tool_pose_hypothesis(Hypothesis) :-
     hypothesis_parts(Hypothesis, Head, Literals),
     maplist(must_be_world_literal, Literals),

@@ -33,7 +33,7 @@
 :- use_module(library(lists)).
 :- use_module(library(ordsets)).
 :- use_module(actions).
-:- use_module(world, [tool_placement_literal/1]).
+:- use_module(vocabulary, [tool_placement_literal/1, type_literal/1, value_kind/2]).
 :- use_module(ilp).
 
 %!  known_action(?Name) is nondet.
@@ -106,21 +106,6 @@ about(Objects, Literal) :-
     compound(Literal),
     forall(arg(_, Literal, A), ( memberchk(A, Objects) ; value_kind(A, _) )).
 
-type_literal(cube(_)).
-type_literal(tube(_)).
-type_literal(tool(_)).
-type_literal(handle(_, _)).
-type_literal(hook(_, _)).
-type_literal(part_of(_, _)).
-
-% value_kind(Value, Kind): the kind of an attribute value, which names the variable generalising it.
-value_kind(left, side).
-value_kind(right, side).
-value_kind(back, end).
-value_kind(front, end).
-value_kind(middle, end).
-value_kind(shallow, depth).
-value_kind(deep, depth).
 
 %!  candidates(+State, -Candidates) is det.
 %   One example per tool and hook of State, in the state's order: the tools the robot could try.

@@ -19,7 +19,7 @@
 :- use_module(library(lists)).
 :- use_module(library(ordsets)).
 :- use_module(actions).
-:- use_module(world, [qualitative_value/1]).
+:- use_module(vocabulary, [qualitative_value/1, typed_object/2]).
 
 %!  max_plan_length(-Length) is det.
 %   The longest plan searched for: a guard, well above Table 1's six actions.
@@ -66,13 +66,8 @@ must_name_an_object(State, Id, Literal) :-
 % state_object(State, Id): State has a type literal for Id.
 state_object(State, Id) :-
     member(Literal, State),
-    type_literal(Literal, Id),
+    typed_object(Literal, Id),
     !.
-
-type_literal(cube(Id), Id).
-type_literal(tube(Id), Id).
-type_literal(tool(Id), Id).
-type_literal(part_of(Id, _), Id).
 
 % transition(State, Action, Added, Next): Action's preconditions hold in State; Added are its (ground)
 % add effects and Next the state it leads to: the literals matching a delete pattern removed, then the

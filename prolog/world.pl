@@ -5,7 +5,8 @@
     (section 3 of the paper). Conventions (docs/conventions.md): W frame, metres; the tube's axis is x and
     its mouth is at its minimum x; back = +x, front = -x, left = +y, right = -y.
 
-    Every numeric comparison goes through the perception tolerance, stated once in tolerance/1.
+    Every numeric comparison goes through the perception tolerance, stated once in tolerance/1. The literals
+    the abstract state can hold, and the words they take, are prolog/vocabulary.pl's.
 */
 :- module(world, [
     tolerance/1,
@@ -14,9 +15,6 @@
     holds/1,
     known_object/1,
     must_be_known_object/1,
-    qualitative_value/1,
-    tool_placement_literal/1,
-    world_literal/1,
     % primitive facts
     cube/1, tube/1, tool/1, part_of/2, handle/2, hook/2, box/5, free_space/5,
     % derived literals
@@ -29,6 +27,7 @@
 
 :- use_module(library(apply)).
 :- use_module(library(lists)).
+:- use_module(vocabulary).
 
 %!  tolerance(-Metres) is det.
 %   How far apart two perceived coordinates may be and still count as the same place. Every
@@ -328,42 +327,9 @@ gripping(Tool) :- held(Tool).
 %   gripper_empty: the robot's gripper holds nothing.
 gripper_empty :- \+ held(_).
 
-%!  tool_placement_literal(?Literal) is nondet.
-%   Literal says where a tool's part is relative to the scene, so moving the tool makes it true
-%   (position_tool's effects); every other literal of a tool-pose hypothesis must already hold.
-tool_placement_literal(touching(_, _, _)).
-tool_placement_literal(in_free_space(_, _)).
-tool_placement_literal(away_from(_, _)).
-
-
 /* ---------------------------------------------------------------------------------------------
    The abstract state
    --------------------------------------------------------------------------------------------- */
-
-%!  world_literal(?Template) is nondet.
-%   Template is the most general form of each literal the abstract state can hold.
-world_literal(cube(_)).
-world_literal(tube(_)).
-world_literal(tool(_)).
-world_literal(part_of(_, _)).
-world_literal(handle(_, _)).
-world_literal(hook(_, _)).
-world_literal(in_tube(_, _)).
-world_literal(in_tube_side(_, _, _)).
-world_literal(in_tube_depth(_, _, _)).
-world_literal(out_of_tube(_, _)).
-world_literal(attached_end(_, _, _)).
-world_literal(attached_side(_, _, _)).
-world_literal(narrower(_, _)).
-world_literal(wider(_, _)).
-world_literal(longer(_, _)).
-world_literal(shorter(_, _)).
-world_literal(fits_across(_, _)).
-world_literal(touching(_, _, _)).
-world_literal(in_free_space(_, _)).
-world_literal(away_from(_, _)).
-world_literal(gripping(_)).
-world_literal(gripper_empty).
 
 %!  abstract_state(-Literals) is det.
 %   Literals is the sorted list of every ground literal that holds in the current world.
@@ -390,10 +356,6 @@ object_argument(Literal, Id) :-
     member(Id, Args),
     atom(Id),
     \+ qualitative_value(Id).
-
-%!  qualitative_value(?Value) is semidet.
-%   Value is a word a literal can take in place of an object: a handle's end, a side, a depth.
-qualitative_value(Value) :- memberchk(Value, [back, front, middle, left, right, shallow, deep]).
 
 %!  must_be_known_object(+Id) is det.
 %   Id names an object of the current world, or an existence error names it.

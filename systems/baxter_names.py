@@ -10,3 +10,6 @@ WRIST_CAMERA_FRAME = "right_hand_camera"
 # The hard fingertips overlap by 3 mm when the finger joints are at zero, so the gap between them is the
 # joints' opening less this [baxter_kinematics.md 7.5].
 FINGERTIP_OVERLAP = 0.003
+# The joints' opening with both fingers at the ends of their travel: the standard_narrow stroke
+# [baxter_kinematics.md 7.2].
+GRIPPER_MAX_OPENING = 2 * 0.020833

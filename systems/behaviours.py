@@ -21,11 +21,19 @@ from dataclasses import dataclass, replace
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 
-from systems.commands import ArmGoal, ArmStatus, GripperGoal, GripperStatus, ServoRequest, ServoStatus
-from systems.planner import ActiveAction, ControllerStatus
-from systems.primitive_states import PrimitiveStates
+from systems.messages import (
+    ActiveAction,
+    ArmGoal,
+    ArmStatus,
+    ControllerStatus,
+    GripperGoal,
+    GripperStatus,
+    PrimitiveGoal,
+    PrimitiveStates,
+    ServoRequest,
+    ServoStatus,
+)
 from systems.tool_geometry import grasp_point
-from systems.translator import PrimitiveGoal
 
 
 @dataclass(frozen=True)

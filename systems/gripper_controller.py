@@ -10,7 +10,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import BasicVector, LeafSystem
 
 from systems.baxter_names import BAXTER_JOINTS, FINGER_JOINTS, FINGERTIP_OVERLAP
-from systems.commands import GripperGoal, GripperStatus
+from systems.messages import GripperGoal, GripperStatus
 
 OPEN_WIDTH = 0.04  # metres between the fingers, just inside the 0.0417 stroke
 

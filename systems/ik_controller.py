@@ -24,8 +24,7 @@ from systems.arm_kinematics import (
     solve_gripper_pose,
 )
 from systems.baxter_names import BAXTER_JOINTS, GRIPPER_FRAME
-from systems.commands import ArmGoal, ArmStatus
-from systems.primitive_states import PrimitiveStates
+from systems.messages import ArmGoal, ArmStatus, PrimitiveStates
 
 # Clearance kept between the robot and the table: small, since the fingers must reach a tool on it.
 TABLE_CLEARANCE = 0.001

@@ -39,10 +39,8 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import EventStatus, LeafSystem
 from pydrake.systems.sensors import ImageRgba8U
 
-from diagrams.scenario import tube_footprint
-from diagrams.station import add_baxter, global_camera_pose
 from systems.baxter_names import FINGER_JOINTS, FINGERTIP_OVERLAP, GRIPPER_FRAME, WRIST_CAMERA_FRAME
-from systems.primitive_states import Box2, DetectedObject, Hook, PrimitiveStates
+from systems.messages import Box2, DetectedObject, Hook, PrimitiveStates
 from systems.tool_geometry import grasp_height
 
 # Algorithm 1, steps 2 to 4. The Canny thresholds are grey levels of the smoothed image (L1 Sobel gradient);
@@ -75,12 +73,6 @@ class CameraModel:
     fy: float
     cx: float
     cy: float
-
-    @classmethod
-    def of(cls, camera) -> CameraModel:
-        """From a diagrams.scenario.Camera."""
-        cx, cy = camera.center()
-        return cls(camera.width, camera.height, camera.fx, camera.fy, cx, cy)
 
 
 def pixels_to_plane(pixels: np.ndarray, camera: CameraModel, X_WC: RigidTransform, z: float) -> np.ndarray:
@@ -117,18 +109,6 @@ class Knowledge:
     cube_size: float
     tool_thickness: float
     tube_size: tuple[float, float] | None = None  # the tube's outer length (x) and width (y); None: any
-
-    @classmethod
-    def of(cls, scenario) -> Knowledge:
-        tube = scenario.tube
-        thicknesses = {shape.thickness for shape in scenario.shapes.values()}
-        if len(thicknesses) > 1:
-            raise ValueError(f"perception assumes one tool thickness, the scenario's tools have {sorted(thicknesses)}")
-        thickness = thicknesses.pop() if thicknesses else 0.015
-        top = scenario.table.top_z
-        x0, y0, x1, y1 = tube_footprint(tube)
-        return cls(top, top + tube.floor_thickness, top + tube.floor_thickness + tube.wall_height,
-                   scenario.cube.size, thickness, (x1 - x0, y1 - y0))
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -913,46 +893,47 @@ class ObjectDetector(LeafSystem):
     """Perception: the paper's /pri_states from the two cameras (Algorithm 1 on each image).
 
     Input ports
-      global_camera.rgb_image   ImageRgba8U from the camera above the table (pose and intrinsics: the scenario)
-      wrist_camera.rgb_image    ImageRgba8U from the right hand camera (intrinsics: the scenario)
+      global_camera.rgb_image   ImageRgba8U from the camera above the table
+      wrist_camera.rgb_image    ImageRgba8U from the right hand camera
       baxter.state              [q(16), v(16)] of Baxter (the station's order): the wrist camera's and the
                                 gripper's poses by forward kinematics, and the fingers' opening
     Output port
       primitive_states          PrimitiveStates: the latest record
 
-    Rendering is paid for only when a camera is looked at: a periodic update at each camera's scenario rate
+    `global_camera` and `wrist_camera` are the cameras' models, `X_WGlobal` the global camera's pose, the rates how
+    often each is looked through (Hz), `knowledge` what is known of the scene, `fk_plant` a plant with Baxter for
+    the forward kinematics of the wrist camera and the gripper.
+
+    Rendering is paid for only when a camera is looked at: a periodic update at each camera's rate
     evaluates that camera's image and stores the new record in the abstract state; the output copies it. The
     global camera gives the state of the world (the cube, the tube and the tools); the wrist camera, when it sees
     an object whole (the hand above it), refines it, and it follows the tool in the gripper (`held_tool`).
     A forced unrestricted update looks with both cameras at once (for tests and snapshots).
     """
 
-    def __init__(self, scenario):
+    def __init__(self, global_camera: CameraModel, X_WGlobal: RigidTransform, global_rate: float,
+                 wrist_camera: CameraModel, wrist_rate: float, knowledge: Knowledge, fk_plant: MultibodyPlant):
         super().__init__()
-        self._knowledge = Knowledge.of(scenario)
-        self._global_camera = CameraModel.of(scenario.global_camera)
-        self._wrist_camera = CameraModel.of(scenario.wrist_camera)
-        self._X_WGlobal = global_camera_pose(scenario.global_camera)
-        self._plant = MultibodyPlant(0.0)
-        add_baxter(self._plant)
-        self._plant.Finalize()
-        self._plant_context = self._plant.CreateDefaultContext()
+        self._knowledge = knowledge
+        self._global_camera = global_camera
+        self._wrist_camera = wrist_camera
+        self._X_WGlobal = X_WGlobal
+        self._plant = fk_plant
+        self._plant_context = fk_plant.CreateDefaultContext()
         self._camera_frame = self._plant.GetFrameByName(WRIST_CAMERA_FRAME)
         self._gripper_frame = self._plant.GetFrameByName(GRIPPER_FRAME)
         self._fingers = [self._plant.GetJointByName(name).position_start() for name in FINGER_JOINTS]
 
         self._global_image = self.DeclareAbstractInputPort(
-            "global_camera.rgb_image", AbstractValue.Make(ImageRgba8U(scenario.global_camera.width,
-                                                                     scenario.global_camera.height)))
+            "global_camera.rgb_image", AbstractValue.Make(ImageRgba8U(global_camera.width, global_camera.height)))
         self._wrist_image = self.DeclareAbstractInputPort(
-            "wrist_camera.rgb_image", AbstractValue.Make(ImageRgba8U(scenario.wrist_camera.width,
-                                                                    scenario.wrist_camera.height)))
+            "wrist_camera.rgb_image", AbstractValue.Make(ImageRgba8U(wrist_camera.width, wrist_camera.height)))
         self._baxter_state = self.DeclareVectorInputPort("baxter.state", 2 * self._plant.num_positions())
         self._record = self.DeclareAbstractState(AbstractValue.Make(
             PrimitiveStates(valid=False, reason="no image has been looked at yet")))
         self._grasp = self.DeclareAbstractState(AbstractValue.Make(NO_GRASP))
-        self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / scenario.global_camera.rate, 0.0, self._look_globally)
-        self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / scenario.wrist_camera.rate, 0.0, self._look_from_wrist)
+        self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / global_rate, 0.0, self._look_globally)
+        self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / wrist_rate, 0.0, self._look_from_wrist)
         self.DeclareForcedUnrestrictedUpdateEvent(self._look_with_both)
         self.DeclareStateOutputPort("primitive_states", self._record)
 

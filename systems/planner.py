@@ -21,51 +21,11 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
-from pydrake.common.value import AbstractValue
+from pydrake.common.value import AbstractValue, Value
 from pydrake.systems.framework import LeafSystem
 
-from systems.prolog_engine import Term, Var, engine
-
-PLAN_STATUSES = ("waiting", "running", "complete", "failed", "no_plan")
-CONTROLLER_STATES = ("idle", "running", "done", "failed")
-DEFAULT_GOAL = Term("out_of_tube", ("cube", "tube"))
-OBJECT_TYPES = ("cube", "tube", "tool")
-
-
-@dataclass(frozen=True)
-class ActiveAction:
-    """The action the primitive layer must perform now (the paper's /abs_action).
-
-    `name` and `args` give the action ('' and () when none is active), `index` its place in `plan`,
-    `step` the number of this activation (0 before any), `plan_status` one of PLAN_STATUSES and
-    `reason` why there is no plan or why it failed."""
-
-    name: str = ""
-    args: tuple[str, ...] = ()
-    index: int = 0
-    step: int = 0
-    plan_status: str = "waiting"
-    reason: str = ""
-    plan: tuple[Term, ...] = ()
-
-    @property
-    def term(self) -> Term:
-        return Term(self.name, self.args)
-
-
-@dataclass(frozen=True)
-class ControllerStatus:
-    """What the primitive layer reports about the activation `step` of the action named `action`:
-    `state` is one of CONTROLLER_STATES; `message` explains a failure."""
-
-    state: str = "idle"
-    step: int = 0
-    action: str = ""
-    message: str = ""
-
-    def __post_init__(self):
-        if self.state not in CONTROLLER_STATES:
-            raise ValueError(f"ControllerStatus.state must be one of {CONTROLLER_STATES}, got {self.state!r}")
+from systems.messages import OBJECT_KINDS, TASK_GOAL, ActiveAction, ControllerStatus, Term
+from systems.prolog_engine import Var, engine
 
 
 @dataclass(frozen=True)
@@ -128,7 +88,7 @@ def _planned(progress: PlanProgress, result: PlanResult, replans: int, why: str 
 
 
 def _sees_objects(observed: tuple[Term, ...]) -> bool:
-    return any(t.name in OBJECT_TYPES for t in observed)
+    return any(t.name in OBJECT_KINDS for t in observed)
 
 
 def next_progress(progress: PlanProgress, observed: tuple[Term, ...], controller: ControllerStatus,
@@ -169,9 +129,12 @@ def active_action_of(progress: PlanProgress) -> ActiveAction:
 class PrologPlanner(LeafSystem):
     """Inputs `abstract_state` (tuple of Term, from the Translator) and `controller_status`
     (ControllerStatus); output `active_action` (ActiveAction), computed from the abstract state only
-    (no direct feedthrough). Updates every `period` seconds. With `tool`, plans only with that tool."""
+    (no direct feedthrough). Updates every `period` seconds.
 
-    def __init__(self, goal: Term = DEFAULT_GOAL, period: float = 0.05, max_replans: int = 3,
+    The tool to plan with is a parameter of the context (None: any tool): `tool` is its default, and
+    `set_tool` chooses it in a context, e.g. once the first look has shown which tools there are."""
+
+    def __init__(self, goal: Term = TASK_GOAL, period: float = 0.05, max_replans: int = 3,
                  tool: str | None = None):
         super().__init__()
         if not isinstance(goal, Term):
@@ -181,7 +144,7 @@ class PrologPlanner(LeafSystem):
         engine().load_project_file("planner")
         self._goal = goal
         self._max_replans = max_replans
-        self._tool = tool
+        self._tool = self.DeclareAbstractParameter(Value[object](tool))  # a perception id, or None
         self._observed = self.DeclareAbstractInputPort("abstract_state", AbstractValue.Make(()))
         self._controller = self.DeclareAbstractInputPort("controller_status",
                                                          AbstractValue.Make(ControllerStatus()))
@@ -199,11 +162,16 @@ class PrologPlanner(LeafSystem):
         if not isinstance(controller, ControllerStatus):
             raise TypeError(f"controller_status must be a ControllerStatus, got {controller!r:.200}")
         progress = context.get_abstract_state(self._progress).get_value()
-        if self._tool is not None:
-            observed = restricted_to_tool(observed, self._tool)
+        tool = context.get_abstract_parameter(self._tool).get_value()
+        if tool is not None:
+            observed = restricted_to_tool(observed, tool)
         updated = next_progress(progress, observed, controller, lambda s: make_plan(s, self._goal),
                                 self._max_replans)
         state.get_mutable_abstract_state(self._progress).set_value(updated)
+
+    def set_tool(self, context, tool: str | None) -> None:
+        """Plans, in `context` (this system's), only with `tool`, a perception id (None: with any tool)."""
+        context.get_mutable_abstract_parameter(self._tool).set_value(tool)
 
     def _calc_active_action(self, context, output) -> None:
         output.set_value(active_action_of(context.get_abstract_state(self._progress).get_value()))

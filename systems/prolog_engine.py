@@ -21,6 +21,8 @@ from pathlib import Path
 
 from pyswip import core as _swi  # importing pyswip starts the process's SWI-Prolog engine
 
+from systems.messages import Term
+
 PROLOG_DIR = Path(__file__).resolve().parent.parent / "prolog"
 
 
@@ -45,29 +47,10 @@ class PrologLoadError(PrologError):
 
 
 @dataclass(frozen=True)
-class Term:
-    """A Prolog compound term name(args...), or the atom name when it has no arguments."""
-
-    name: str
-    args: tuple = ()
-
-    def __str__(self) -> str:
-        if not self.args:
-            return self.name
-        return f"{self.name}({', '.join(_text_of(a) for a in self.args)})"
-
-
-@dataclass(frozen=True)
 class Var:
     """A Prolog variable; the same name is the same variable within one call ("_" is always fresh)."""
 
     name: str
-
-
-def _text_of(value: object) -> str:
-    if isinstance(value, list | tuple):
-        return "[" + ", ".join(_text_of(v) for v in value) + "]"
-    return str(value)
 
 
 # --- SWI-Prolog's foreign interface (SWI-Prolog.h), declared here so that pyswip's own prototypes

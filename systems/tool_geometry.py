@@ -1,7 +1,7 @@
 """Where the gripper takes a tool: shared by the behaviours (from the global view) and the visual servo (from
 the wrist view), so that both aim at the same point."""
 
-from systems.primitive_states import Box2
+from systems.messages import Box2
 
 # Along the handle from its front end (-x), far enough from a hook at that end to leave room for the fingers.
 GRASP_OFFSET = 0.10

@@ -12,35 +12,14 @@ translator -> planner -> translator cycle.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 
-from systems.planner import ActiveAction
-from systems.primitive_states import Box2, DetectedObject, PrimitiveStates
-from systems.prolog_engine import PrologEngine, Term, Var, engine
+from systems.messages import ActiveAction, Box2, DetectedObject, PrimitiveGoal, PrimitiveStates, Term
+from systems.prolog_engine import PrologEngine, Var, engine
 
 ABSTRACT_LAYER_FILES = ("world", "actions", "solver")
 POSITION_ACTION = "position_tool"
-
-
-@dataclass(frozen=True)
-class PrimitiveGoal:
-    """The numeric goal of the active position_tool action, from the constraint solver.
-
-    `step` is the ActiveAction.step it was computed for (0: no goal). When `solved`, the held tool must
-    move by (`dx`, `dy`) metres in W, which puts its handle at `target_handle`; `dropped` lists the
-    constraint literals the solver had to leave out. Otherwise `reason` says why there is no pose."""
-
-    step: int = 0
-    action: Term | None = None
-    solved: bool = False
-    dx: float = 0.0
-    dy: float = 0.0
-    target_handle: Box2 | None = None
-    dropped: tuple[Term, ...] = ()
-    reason: str = "no tool-use action is active"
 
 
 def abstract_layer() -> PrologEngine:
@@ -49,6 +28,16 @@ def abstract_layer() -> PrologEngine:
     for name in ABSTRACT_LAYER_FILES:
         prolog.load_project_file(name)
     return prolog
+
+
+def use_tool_pose_hypothesis(hypothesis) -> None:
+    """The action models use the tool_pose clause `hypothesis` ([Head | Body] Terms with Vars; None: the paper's
+    default) from now on."""
+    prolog = abstract_layer()
+    if hypothesis is None:
+        prolog.once("actions:reset_tool_pose_hypothesis")
+    else:
+        prolog.once("actions:set_tool_pose_hypothesis", list(hypothesis))
 
 
 def _box_term(box: Box2) -> Term:

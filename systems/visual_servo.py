@@ -17,7 +17,7 @@ from pydrake.systems.framework import LeafSystem
 from pydrake.systems.sensors import ImageRgba8U
 
 from systems.baxter_names import BAXTER_JOINTS, GRIPPER_FRAME, WRIST_CAMERA_FRAME
-from systems.commands import ServoRequest, ServoStatus
+from systems.messages import Box2, ServoRequest, ServoStatus
 from systems.perception import (
     MIN_CONTOUR_PIXELS,
     TOOL_HANDLE_WIDTH,
@@ -31,7 +31,6 @@ from systems.perception import (
     plane_to_pixels,
     split_tool,
 )
-from systems.primitive_states import Box2
 from systems.tool_geometry import grasp_point
 
 FRONT_END_MARGIN = 5  # pixels: a band's front end this close to the image's border may be cut by it

@@ -1,0 +1,70 @@
+"""Speed of the abstract layer: translating a record, planning, solving. Figures are measured and reported,
+never asserted.
+
+The record is the full test scene made in code: the tube, the cube against its left wall 0.08 deep, and
+five tools on the table (hook left at the back, hook right at the back, T, straight stick, hook left at
+the front).
+"""
+
+import statistics
+import time
+from collections.abc import Callable
+
+from systems.messages import TASK_GOAL, ActiveAction, Box2, DetectedObject, Hook, PrimitiveStates
+from systems.planner import make_plan
+from systems.translator import abstract_state_of, primitive_goal_of
+
+# (id, handle box, hooks as (box, end, side)) in metres, W.
+_TOOLS = (
+    ("tool_1", (0.42, -0.32, 0.72, -0.30), [((0.69, -0.30, 0.72, -0.25), "back", "left")]),
+    ("tool_2", (0.42, -0.42, 0.72, -0.40), [((0.69, -0.47, 0.72, -0.42), "back", "right")]),
+    ("tool_3", (0.42, -0.50, 0.72, -0.48),
+     [((0.69, -0.48, 0.72, -0.43), "back", "left"), ((0.69, -0.55, 0.72, -0.50), "back", "right")]),
+    ("tool_4", (0.42, -0.58, 0.72, -0.56), []),
+    ("tool_5", (0.42, -0.64, 0.72, -0.62), [((0.42, -0.62, 0.45, -0.56), "front", "left")]),
+)
+
+
+def _tool(tool_id: str, handle: tuple, hooks: list) -> DetectedObject:
+    boxes = [Box2(*handle)] + [Box2(*box) for box, _, _ in hooks]
+    outline = Box2(min(b.x_min for b in boxes), min(b.y_min for b in boxes),
+                   max(b.x_max for b in boxes), max(b.y_max for b in boxes))
+    return DetectedObject("tool", tool_id, outline, handle=boxes[0],
+                          hooks=tuple(Hook(Box2(*box), end, side) for box, end, side in hooks))
+
+
+def bench_record(held_tool: str | None = None) -> PrimitiveStates:
+    """The benchmark scene, with `held_tool` in the gripper."""
+    tube = DetectedObject("tube", "tube", Box2(0.60, -0.12, 0.90, 0.02), free_space=Box2(0.60, -0.11, 0.89, 0.01))
+    cube = DetectedObject("cube", "cube", Box2(0.68, -0.04, 0.73, 0.01))
+    return PrimitiveStates(time=0.0, objects=(tube, cube) + tuple(_tool(*t) for t in _TOOLS), held_tool=held_tool)
+
+
+def _microseconds(run: Callable[[], object], repeats: int) -> dict:
+    run()  # loads the Prolog files and warms the engine
+    samples = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        run()
+        samples.append((time.perf_counter() - start) * 1e6)
+    return {"median_us": statistics.median(samples),
+            "p90_us": statistics.quantiles(samples, n=10)[-1] if repeats > 1 else samples[0],
+            "repeats": repeats}
+
+
+def bench_abstract_layer(repeats: int = 200) -> dict:
+    """Microseconds per translator update (record -> abstract state), per plan (Table 1 from the
+    abstract state, with the expected effects) and per primitive goal of position_tool."""
+    if repeats < 1:
+        raise ValueError(f"repeats must be at least 1, got {repeats}")
+    record = bench_record()
+    state = abstract_state_of(record)
+    held = bench_record(held_tool="tool_1")
+    position = ActiveAction(name="position_tool", args=("tool_1", "tool_1_hook_1", "cube", "tube"), step=1,
+                            plan_status="running")
+    return {
+        "literals": len(state),
+        "translator_update": _microseconds(lambda: abstract_state_of(record), repeats),
+        "plan": _microseconds(lambda: make_plan(state, TASK_GOAL), repeats),
+        "primitive_goal": _microseconds(lambda: primitive_goal_of(held, position), repeats),
+    }

@@ -1,0 +1,208 @@
+"""One episode of the whole tool-use diagram: build it once, look, choose the tool, run until the plan ends.
+
+`EpisodeRun` builds the diagram (diagrams/tool_use.py) and simulates it. The first look of its own detector
+shows which tools lie on the table; a `choose` function (the teacher pointing at a tool, the learner's tool
+selection, a perception id given on the command line) turns that look into the `Choice` of tool the planner is
+held to. Then the simulator's monitor watches the episode every CHECK_EVERY simulated seconds, records the
+actions as they run and what the robot sees, and stops the simulation when the plan completes or fails, or the
+time limit passes. The outcome is judged from the plant alone (diagrams/experiments/judge.py).
+"""
+
+import dataclasses as dc
+import json
+import time
+from collections.abc import Callable
+
+import numpy as np
+from pydrake.geometry import Meshcat
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import EventStatus
+
+from diagrams.experiments.judge import TUBE_DRAG_LIMIT, judge
+from diagrams.scenario import Scenario
+from diagrams.tool_use import MakeToolUseDiagram
+from systems.baxter_names import BAXTER_JOINTS
+from systems.messages import ActiveAction, PrimitiveStates, Term
+from systems.translator import use_tool_pose_hypothesis
+
+CHECK_EVERY = 0.05  # simulated seconds between two looks of the monitor (the planner's period)
+SETTLE_TIME = 0.5  # simulated after the plan ends, so the cube is at rest when it is judged
+AT_REST_SPEED = 0.02  # rad/s (m/s for the fingers): the arm is at rest below this joint speed
+FINAL_STATUSES = ("complete", "failed", "no_plan")
+
+
+@dc.dataclass(frozen=True)
+class Choice:
+    """The tool an episode uses: `tool` is a perception id; `hypothesis`, when given, the tool_pose clause the
+    action models use in this episode ([Head | Body] Terms with Vars)."""
+
+    tool: str
+    hypothesis: list | None = None
+
+
+class NoChoice(Exception):
+    """What the first look showed leaves no tool to choose; the message says why. The episode ends before it
+    starts."""
+
+
+# A choice from the first look: the detector's record and the abstract state the translator made of it.
+Chooser = Callable[[PrimitiveStates, tuple[Term, ...]], Choice]
+
+
+@dc.dataclass
+class ActionRecord:
+    name: str
+    args: list[str]
+    start: float
+    end: float | None = None
+    step: int = 0
+
+
+@dc.dataclass
+class Outcome:
+    """One episode. `result` is success or failure (physics: did the cube leave the tube?) or error (the
+    episode could not be carried out: IK failure, dropped tool, lost detection, no plan, no tool to choose)."""
+
+    result: str
+    reason: str
+    tool: str | None
+    plan_status: str
+    plan_reason: str
+    actions: list[ActionRecord]
+    abstract_state_before_pull: list[str]
+    pose: dict | None
+    cube_start: list[float]
+    cube_end: list[float]
+    tube_drag: float
+    simulated_s: float
+    wall_s: float
+
+    def to_json(self) -> dict:
+        return dc.asdict(self)
+
+    def write(self, path) -> None:
+        with open(path, "w") as f:
+            json.dump(self.to_json(), f, indent=2)
+            f.write("\n")
+
+
+class EpisodeRun:
+    """One episode: the diagram, its simulator and what happened. `choose` picks the tool from the episode's
+    first look (None: the planner may use any tool); `hypothesis` is the tool_pose clause of the action models
+    (None: the paper's default). `run` simulates until the plan ends or the time limit passes, then judges."""
+
+    def __init__(self, scenario: Scenario, choose: Chooser | None = None, hypothesis=None,
+                 meshcat: Meshcat | None = None, live: bool = False):
+        self.diagram = MakeToolUseDiagram(scenario, None, hypothesis, meshcat)
+        self.choose = choose
+        self.choice: Choice | None = None
+        self.meshcat = meshcat
+        self.simulator = Simulator(self.diagram)
+        if live:
+            self.simulator.set_target_realtime_rate(1.0)
+        self.context = self.simulator.get_mutable_context()
+        self._station = self.diagram.GetSubsystemByName("station")
+        self._plant = self._station.GetSubsystemByName("plant")
+        self._detector = self.diagram.GetSubsystemByName("object_detector")
+        self._planner = self.diagram.GetSubsystemByName("planner")
+        self._translator = self.diagram.GetSubsystemByName("translator")
+        # What a learner watching the episode sees: (time, abstract state, whether the arm was at rest) at every
+        # check.
+        self.trace: list[tuple[float, tuple, bool]] = []
+        self.before_pull: tuple = ()  # the abstract state when the pull began
+        self.first_look: tuple[PrimitiveStates, tuple] | None = None  # the record and abstract state chosen from
+
+    def _pose(self, name: str) -> np.ndarray:
+        context = self._plant.GetMyContextFromRoot(self.context)
+        return self._plant.GetBodyByName(name).EvalPoseInWorld(context).translation().copy()
+
+    def _output(self, system, port: str, context=None):
+        return system.GetOutputPort(port).Eval(system.GetMyContextFromRoot(context or self.context))
+
+    def run(self, time_limit: float = 90.0) -> Outcome:
+        wall = time.perf_counter()
+        cube_start, tube_start = self._pose("cube"), self._pose("tube")
+        self._actions: list[ActionRecord] = []
+        self._pose_goal = None
+        self._active = ActiveAction()
+        self._next_check = CHECK_EVERY
+        if self.meshcat is not None:
+            self.meshcat.StartRecording()
+        # The detector looks at t = 0; the planner plans from that look at its first update after it.
+        self.simulator.AdvanceTo(min(CHECK_EVERY, time_limit))
+        self._check(self.context)
+        try:
+            self._choose()
+        except NoChoice as no_choice:
+            return self._finish(cube_start, tube_start, wall, no_choice=str(no_choice))
+        if self._active.plan_status not in FINAL_STATUSES:
+            self.simulator.set_monitor(self._check)
+            self.simulator.AdvanceTo(time_limit)
+            self.simulator.clear_monitor()
+        if self._actions and self._actions[-1].end is None:
+            self._actions[-1].end = self.context.get_time()
+        self.simulator.AdvanceTo(self.context.get_time() + SETTLE_TIME)
+        return self._finish(cube_start, tube_start, wall, time_limit=time_limit)
+
+    def _choose(self) -> None:
+        states = self._output(self._detector, "primitive_states")
+        abstract = self._output(self._translator, "abstract_state")
+        self.first_look = (states, abstract)
+        if self.choose is None:
+            return
+        self.choice = self.choose(states, abstract)
+        self._planner.set_tool(self._planner.GetMyMutableContextFromRoot(self.context), self.choice.tool)
+        if self.choice.hypothesis is not None:
+            use_tool_pose_hypothesis(self.choice.hypothesis)
+
+    def _check(self, context) -> EventStatus:
+        """The monitor: every CHECK_EVERY seconds, what the robot sees and which action runs; the simulation
+        ends when the plan does."""
+        now = context.get_time()
+        if now < self._next_check - 1e-9:
+            return EventStatus.DidNothing()
+        self._next_check += CHECK_EVERY
+        observed = self._output(self._translator, "abstract_state", context)
+        speed = float(np.max(np.abs(self._output(self._station, "baxter.state", context)[len(BAXTER_JOINTS):])))
+        self.trace.append((now, observed, speed < AT_REST_SPEED))
+        active = self._active = self._output(self._planner, "active_action", context)
+        actions = self._actions
+        if active.plan_status == "running" and (not actions or actions[-1].step != active.step):
+            if actions:
+                actions[-1].end = now
+            actions.append(ActionRecord(active.name, list(active.args), now, step=active.step))
+            if active.name == "pull_cube":
+                self.before_pull = observed
+        if active.name == "position_tool" and (self._pose_goal is None or self._pose_goal["step"] != active.step):
+            goal = self._output(self._translator, "primitive_goal", context)
+            if goal.step == active.step:
+                self._pose_goal = {"step": goal.step, "solved": goal.solved, "dx": goal.dx, "dy": goal.dy,
+                                   "dropped": [str(t) for t in goal.dropped], "reason": goal.reason}
+        if active.plan_status in FINAL_STATUSES:
+            return EventStatus.ReachedTermination(self._planner, f"the plan ended: {active.plan_status}")
+        return EventStatus.Succeeded()
+
+    def _finish(self, cube_start, tube_start, wall: float, time_limit: float | None = None,
+                no_choice: str | None = None) -> Outcome:
+        if self.meshcat is not None:
+            self.meshcat.StopRecording()
+            self.meshcat.PublishRecording()
+        active = self._active
+        cube_end, tube_end = self._pose("cube"), self._pose("tube")
+        success, drag = judge(cube_end, tube_start, tube_end)
+        if no_choice is not None:
+            result, reason = "error", no_choice
+        elif success:
+            result, reason = "success", "the cube left the tube"
+        elif active.plan_status in ("failed", "no_plan"):
+            result, reason = "error", active.reason
+        elif active.plan_status == "complete":
+            result, reason = "failure", ("the tube was dragged" if drag >= TUBE_DRAG_LIMIT
+                                         else "the plan completed but the cube is still in the tube")
+        else:
+            result, reason = "error", f"time limit of {time_limit:g} s reached during {active.name or 'planning'}"
+        tool = self.choice.tool if self.choice is not None else None
+        return Outcome(result, reason, tool, active.plan_status, active.reason, self._actions,
+                       [str(t) for t in self.before_pull], self._pose_goal,
+                       cube_start.tolist(), cube_end.tolist(), drag, self.context.get_time(),
+                       time.perf_counter() - wall)

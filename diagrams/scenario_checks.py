@@ -1,0 +1,151 @@
+"""The checks of a scenario as a whole, before anything is built: sizes, colours, the cube inside the tube, the
+objects on the table and apart, the cameras. Each failure is a ScenarioError that names the field and the value.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+from systems.baxter_names import GRIPPER_MAX_OPENING
+from systems.messages import HOOK_ENDS, SIDES
+from systems.scene_geometry import tool_footprint, tube_footprint
+
+HOOK_SIDES = (*SIDES, "both")  # a scenario's hook may stick out to both sides at once (a T)
+CONTACT_APPROXIMATIONS = ("sap", "lagged", "similar", "tamsi")
+
+if TYPE_CHECKING:
+    from pydrake.systems.sensors import CameraConfig
+
+    from diagrams.scenario import Cube, Scenario, Table, Tube
+
+
+class ScenarioError(ValueError):
+    """A scenario that cannot be built; the message names the field and the value."""
+
+
+def _positive(field: str, value: float) -> None:
+    if not isinstance(value, int | float) or not math.isfinite(value) or value <= 0:
+        raise ScenarioError(f"{field} must be a positive number, got {value!r}")
+
+
+def _one_of(field: str, value: str, allowed: tuple[str, ...]) -> None:
+    if value not in allowed:
+        raise ScenarioError(f"{field} must be one of {list(allowed)}, got {value!r}")
+
+
+def _color(field: str, rgba: list[float]) -> None:
+    if len(rgba) != 4 or not all(0.0 <= c <= 1.0 for c in rgba):
+        raise ScenarioError(f"{field} must be four numbers in [0, 1] (RGBA), got {rgba!r}")
+
+
+def check_scenario(s: Scenario) -> None:
+    if not isinstance(s.seed, int) or s.seed < 0:
+        raise ScenarioError(f"seed must be a non-negative integer, got {s.seed!r}")
+    _positive("plant_config.time_step", s.plant_config.time_step)
+    _one_of("plant_config.discrete_contact_approximation", s.plant_config.discrete_contact_approximation,
+            CONTACT_APPROXIMATIONS)
+    _check_table(s.table)
+    _check_tube_and_cube(s.tube, s.cube)
+    _check_tools(s)
+    for name in ("wrist_camera", "global_camera"):
+        _check_camera(name, getattr(s, name))
+    _positive("light.intensity", s.light.intensity)
+    if not 0.0 <= s.light.fill <= 1.0:
+        raise ScenarioError(f"light.fill must be in [0, 1], got {s.light.fill!r}")
+    for field in ("right_arm_posture", "left_arm_posture"):
+        if len(getattr(s, field)) != 7:
+            raise ScenarioError(f"{field} must list 7 joint angles, got {getattr(s, field)!r}")
+    if not 0.0 <= s.gripper_opening <= GRIPPER_MAX_OPENING:
+        raise ScenarioError(f"gripper_opening must be in [0, {GRIPPER_MAX_OPENING}], got {s.gripper_opening!r}")
+    if s.teacher_tool and s.teacher_tool not in s.shapes:
+        raise ScenarioError(f"teacher_tool: {s.teacher_tool!r} is not one of the tools {sorted(s.shapes)}")
+
+
+def _check_table(t: Table) -> None:
+    if not (t.x_min < t.x_max):
+        raise ScenarioError(f"table.x_min must be below table.x_max, got {t.x_min!r} and {t.x_max!r}")
+    if not (t.y_min < t.y_max):
+        raise ScenarioError(f"table.y_min must be below table.y_max, got {t.y_min!r} and {t.y_max!r}")
+    if not -0.9 < t.top_z < 0.5:
+        raise ScenarioError(f"table.top_z must be between the floor (-0.9242) and 0.5, got {t.top_z!r}")
+    _color("table.color", t.color)
+
+
+def _check_tube_and_cube(tube: Tube, cube: Cube) -> None:
+    for field in ("inner_length", "inner_width", "wall_thickness", "wall_height", "floor_thickness", "mass"):
+        _positive(f"tube.{field}", getattr(tube, field))
+    for field in ("depth", "size", "mass"):
+        if field == "depth" and cube.depth == 0:
+            continue
+        _positive(f"cube.{field}", getattr(cube, field))
+    _one_of("cube.side", cube.side, SIDES)
+    _color("tube.wall_color", tube.wall_color)
+    _color("tube.floor_color", tube.floor_color)
+    _color("cube.color", cube.color)
+    if cube.size >= tube.inner_width:
+        raise ScenarioError(f"cube.size {cube.size!r} does not fit inside the tube (tube.inner_width "
+                            f"{tube.inner_width!r}): the cube would be outside the tube")
+    if cube.depth + cube.size > tube.inner_length:
+        raise ScenarioError(f"cube.depth {cube.depth!r} puts the cube outside the tube: depth + size "
+                            f"({cube.depth + cube.size:.3f}) exceeds tube.inner_length {tube.inner_length!r}")
+    if cube.size > tube.wall_height + tube.floor_thickness + 0.05:
+        raise ScenarioError(f"cube.size {cube.size!r} sticks far out of the tube's walls "
+                            f"(wall_height {tube.wall_height!r})")
+
+
+def _check_tools(s: Scenario) -> None:
+    names = [p.name for p in s.tools]
+    for index, placement in enumerate(s.tools):
+        if not placement.name.isidentifier():
+            raise ScenarioError(f"tools[{index}].name must be an identifier, got {placement.name!r}")
+        if names.count(placement.name) > 1:
+            raise ScenarioError(f"tools[{index}].name {placement.name!r} is used twice")
+        _color(f"tools[{index}].color", placement.color)
+        shape = s.shapes[placement.name]
+        label = f"tool {placement.shape!r} (tools[{index}])"
+        for field in ("handle_length", "handle_width", "thickness", "mass"):
+            _positive(f"{label}.{field}", getattr(shape, field))
+        if shape.handle_width > 0.8 * GRIPPER_MAX_OPENING:
+            raise ScenarioError(f"{label}.handle_width {shape.handle_width!r} is too wide for the gripper "
+                                f"(opens {GRIPPER_MAX_OPENING:.4f} m)")
+        for k, hook in enumerate(shape.hooks):
+            _positive(f"{label}.hooks[{k}].length", hook.length)
+            _positive(f"{label}.hooks[{k}].width", hook.width)
+            _one_of(f"{label}.hooks[{k}].end", hook.end, HOOK_ENDS)
+            _one_of(f"{label}.hooks[{k}].side", hook.side, HOOK_SIDES)
+            if hook.width > shape.handle_length / 2:
+                raise ScenarioError(f"{label}.hooks[{k}].width {hook.width!r} is more than half the handle")
+    footprints = [("tube", tube_footprint(s.tube))]
+    footprints += [(f"tools[{i}] ({p.name})", tool_footprint(p, s.shapes[p.name])) for i, p in enumerate(s.tools)]
+    t = s.table
+    for label, (x0, y0, x1, y1) in footprints:
+        if x0 < t.x_min or x1 > t.x_max or y0 < t.y_min or y1 > t.y_max:
+            raise ScenarioError(f"{label} at x {x0:.3f}..{x1:.3f}, y {y0:.3f}..{y1:.3f} is not on the table")
+    for i, (label_a, a) in enumerate(footprints):
+        for label_b, b in footprints[i + 1:]:
+            if _overlap(a, b):
+                raise ScenarioError(f"{label_b} is placed on top of {label_a}: their footprints overlap "
+                                    f"({_fmt_box(b)} and {_fmt_box(a)})")
+
+
+def _overlap(a, b, gap: float = 0.01) -> bool:
+    return a[0] < b[2] + gap and b[0] < a[2] + gap and a[1] < b[3] + gap and b[1] < a[3] + gap
+
+
+def _fmt_box(b) -> str:
+    return f"x {b[0]:.3f}..{b[2]:.3f}, y {b[1]:.3f}..{b[3]:.3f}"
+
+
+def _check_camera(name: str, c: CameraConfig) -> None:
+    for field in ("width", "height"):
+        value = getattr(c, field)
+        if not isinstance(value, int) or value <= 0:
+            raise ScenarioError(f"{name}.{field} must be a positive integer, got {value!r}")
+    for field in ("focal_x", "focal_y"):
+        _positive(f"{name}.focal", getattr(c, field)())
+    for field in ("fps", "clipping_near", "clipping_far", "z_near", "z_far"):
+        _positive(f"{name}.{field}", getattr(c, field))
+    if c.clipping_near >= c.clipping_far:
+        raise ScenarioError(f"{name}.clipping_near {c.clipping_near!r} must be below {name}.clipping_far "
+                            f"{c.clipping_far!r}")

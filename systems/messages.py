@@ -1,0 +1,314 @@
+"""The messages between the systems: every port payload and every shared word, defined once.
+
+Perception's record (the paper's `/pri_states`), the abstract state's literals, the planner's active action (the
+paper's `/abs_action`), the translator's primitive goal, and the goals and statuses between the behaviours and the
+controllers. The records are frozen dataclasses so that a Drake AbstractValue holding them can be shared and
+copied safely.
+
+Primitive states: every object is an axis-aligned box in the table plane of the world frame W, given by its
+minimum and maximum corner points (X_min, Y_min, X_max, Y_max) in metres, as in section 4.2 of the paper. A tool
+also carries its parts: the handle's box and each hook's box, with the end of the handle the hook is at and the
+side it sticks out to. The tube carries its inner free space. Conventions (docs/conventions.md): the tube's axis
+is W's x axis, its open end faces the robot (-x); "back" is +x (deeper into the tube), "front" is -x; "left" is
++y, "right" is -y, as seen by the robot looking along +x.
+
+The same words on the Prolog side are in prolog/vocabulary.pl; tests/systems/test_messages.py checks that the
+two agree.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+# The vocabulary: kinds of objects, the words of hooks, cubes and plans.
+OBJECT_KINDS = ("cube", "tube", "tool")
+SIDES = ("left", "right")  # a hook's side of its handle; the tube's wall a cube is against
+HOOK_ENDS = ("back", "front", "middle")
+DEPTHS = ("shallow", "deep")  # the half of the tube a cube lies in
+PLAN_STATUSES = ("waiting", "running", "complete", "failed", "no_plan")
+CONTROLLER_STATES = ("idle", "running", "done", "failed")
+ARM_STATES = ("idle", "moving", "arrived", "failed")
+GRIPPER_COMMANDS = ("open", "close")
+SERVO_STATES = ("idle", "servoing", "centred", "lost")
+TOOL_ACTIONS = ("position_tool", "pull_cube")  # the actions whose model holds the tool_pose hypothesis
+
+
+@dataclass(frozen=True)
+class Term:
+    """A Prolog compound term name(args...), or the atom name when it has no arguments: a literal of the abstract
+    state, an action of a plan, a goal. systems/prolog_engine.py passes it to and from Prolog."""
+
+    name: str
+    args: tuple = ()
+
+    def __str__(self) -> str:
+        if not self.args:
+            return self.name
+        return f"{self.name}({', '.join(_text_of(a) for a in self.args)})"
+
+
+def _text_of(value: object) -> str:
+    if isinstance(value, list | tuple):
+        return "[" + ", ".join(_text_of(v) for v in value) + "]"
+    return str(value)
+
+
+# The task: the cube out of the tube.
+TASK_GOAL = Term("out_of_tube", ("cube", "tube"))
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Perception's record.
+
+class PrimitiveStateError(ValueError):
+    """A primitive state record that is malformed; the message names the field and the value."""
+
+
+def _check_finite(owner: str, name: str, value: float) -> None:
+    if not isinstance(value, int | float) or isinstance(value, bool) or not math.isfinite(value):
+        raise PrimitiveStateError(f"{owner}.{name} must be a finite number, got {value!r}")
+
+
+@dataclass(frozen=True)
+class Box2:
+    """An axis-aligned rectangle in the table plane: its min and max corner points, metres in W."""
+
+    x_min: float
+    y_min: float
+    x_max: float
+    y_max: float
+
+    def __post_init__(self):
+        for name in ("x_min", "y_min", "x_max", "y_max"):
+            _check_finite("Box2", name, getattr(self, name))
+        if not (self.x_min < self.x_max and self.y_min < self.y_max):
+            raise PrimitiveStateError(
+                f"Box2 needs x_min < x_max and y_min < y_max, got "
+                f"({self.x_min}, {self.y_min}, {self.x_max}, {self.y_max})")
+
+    @property
+    def width_x(self) -> float:
+        return self.x_max - self.x_min
+
+    @property
+    def width_y(self) -> float:
+        return self.y_max - self.y_min
+
+    @property
+    def center(self) -> tuple[float, float]:
+        return (0.5 * (self.x_min + self.x_max), 0.5 * (self.y_min + self.y_max))
+
+    def corners(self) -> tuple[float, float, float, float]:
+        return (self.x_min, self.y_min, self.x_max, self.y_max)
+
+
+@dataclass(frozen=True)
+class Hook:
+    """One hook of a tool: its box, the end of the handle it is attached to, and the side it points to."""
+
+    box: Box2
+    end: str
+    side: str
+
+    def __post_init__(self):
+        if not isinstance(self.box, Box2):
+            raise PrimitiveStateError(f"Hook.box must be a Box2, got {self.box!r}")
+        if self.end not in HOOK_ENDS:
+            raise PrimitiveStateError(f"Hook.end must be one of {HOOK_ENDS}, got {self.end!r}")
+        if self.side not in SIDES:
+            raise PrimitiveStateError(f"Hook.side must be one of {SIDES}, got {self.side!r}")
+
+
+@dataclass(frozen=True)
+class DetectedObject:
+    """One detected object. `handle` and `hooks` are set for tools only; `free_space` for the tube only."""
+
+    kind: str
+    id: str
+    box: Box2
+    handle: Box2 | None = None
+    hooks: tuple[Hook, ...] = ()
+    free_space: Box2 | None = None
+
+    def __post_init__(self):
+        if self.kind not in OBJECT_KINDS:
+            raise PrimitiveStateError(f"DetectedObject.kind must be one of {OBJECT_KINDS}, got {self.kind!r}")
+        if not isinstance(self.id, str) or not self.id or not self.id.isidentifier() or self.id != self.id.lower():
+            raise PrimitiveStateError(
+                f"DetectedObject.id must be a lower-case identifier (it becomes a Prolog atom), got {self.id!r}")
+        if not isinstance(self.box, Box2):
+            raise PrimitiveStateError(f"DetectedObject.box of {self.id} must be a Box2, got {self.box!r}")
+        if self.kind == "tool":
+            if not isinstance(self.handle, Box2):
+                raise PrimitiveStateError(f"DetectedObject.handle of tool {self.id} must be a Box2, "
+                                          f"got {self.handle!r}")
+        elif self.handle is not None or self.hooks:
+            raise PrimitiveStateError(f"DetectedObject {self.id} of kind {self.kind} cannot have a handle or hooks")
+        if not isinstance(self.hooks, tuple) or not all(isinstance(h, Hook) for h in self.hooks):
+            raise PrimitiveStateError(f"DetectedObject.hooks of {self.id} must be a tuple of Hook, got {self.hooks!r}")
+        if self.free_space is not None and self.kind != "tube":
+            raise PrimitiveStateError(f"DetectedObject {self.id} of kind {self.kind} cannot have a free_space")
+        if self.kind == "tube" and not isinstance(self.free_space, Box2):
+            raise PrimitiveStateError(f"DetectedObject.free_space of tube {self.id} must be a Box2, "
+                                      f"got {self.free_space!r}")
+
+
+@dataclass(frozen=True)
+class PrimitiveStates:
+    """Every object seen at one time. `valid` is False, with a `reason`, when perception cannot be trusted
+    (for example too little light); then `objects` is empty rather than invented."""
+
+    time: float = 0.0
+    objects: tuple[DetectedObject, ...] = ()
+    valid: bool = True
+    reason: str = ""
+    held_tool: str | None = field(default=None)
+
+    def __post_init__(self):
+        if not isinstance(self.objects, tuple) or not all(isinstance(o, DetectedObject) for o in self.objects):
+            raise PrimitiveStateError(f"PrimitiveStates.objects must be a tuple of DetectedObject, "
+                                      f"got {self.objects!r}")
+        ids = [o.id for o in self.objects]
+        if len(set(ids)) != len(ids):
+            raise PrimitiveStateError(f"PrimitiveStates.objects has duplicate ids: {sorted(ids)}")
+        if not self.valid and self.objects:
+            raise PrimitiveStateError("PrimitiveStates with valid=False must not carry objects")
+        if not self.valid and not self.reason:
+            raise PrimitiveStateError("PrimitiveStates with valid=False must give a reason")
+        if self.held_tool is not None and self.held_tool not in ids:
+            raise PrimitiveStateError(f"PrimitiveStates.held_tool {self.held_tool!r} is not among {ids}")
+
+    def of_kind(self, kind: str) -> tuple[DetectedObject, ...]:
+        return tuple(o for o in self.objects if o.kind == kind)
+
+    def by_id(self, object_id: str) -> DetectedObject:
+        for o in self.objects:
+            if o.id == object_id:
+                return o
+        raise KeyError(f"no object with id {object_id!r}; have {[o.id for o in self.objects]}")
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# The planner's active action and the primitive layer's report on it.
+
+@dataclass(frozen=True)
+class ActiveAction:
+    """The action the primitive layer must perform now (the paper's /abs_action).
+
+    `name` and `args` give the action ('' and () when none is active), `index` its place in `plan`,
+    `step` the number of this activation (0 before any), `plan_status` one of PLAN_STATUSES and
+    `reason` why there is no plan or why it failed."""
+
+    name: str = ""
+    args: tuple[str, ...] = ()
+    index: int = 0
+    step: int = 0
+    plan_status: str = "waiting"
+    reason: str = ""
+    plan: tuple[Term, ...] = ()
+
+    @property
+    def term(self) -> Term:
+        return Term(self.name, self.args)
+
+
+@dataclass(frozen=True)
+class ControllerStatus:
+    """What the primitive layer reports about the activation `step` of the action named `action`:
+    `state` is one of CONTROLLER_STATES; `message` explains a failure."""
+
+    state: str = "idle"
+    step: int = 0
+    action: str = ""
+    message: str = ""
+
+    def __post_init__(self):
+        if self.state not in CONTROLLER_STATES:
+            raise ValueError(f"ControllerStatus.state must be one of {CONTROLLER_STATES}, got {self.state!r}")
+
+
+@dataclass(frozen=True)
+class PrimitiveGoal:
+    """The numeric goal of the active position_tool action, from the constraint solver.
+
+    `step` is the ActiveAction.step it was computed for (0: no goal). When `solved`, the held tool must
+    move by (`dx`, `dy`) metres in W, which puts its handle at `target_handle`; `dropped` lists the
+    constraint literals the solver had to leave out. Otherwise `reason` says why there is no pose."""
+
+    step: int = 0
+    action: Term | None = None
+    solved: bool = False
+    dx: float = 0.0
+    dy: float = 0.0
+    target_handle: Box2 | None = None
+    dropped: tuple[Term, ...] = ()
+    reason: str = "no tool-use action is active"
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Goals and statuses between the behaviours and the controllers.
+
+@dataclass(frozen=True)
+class ArmGoal:
+    """Where the gripper should go: straight to p_WG (metres, in W) pointing down, its fingers closing along
+    W's y axis. A new `goal_id` is a new goal; id 0 means "hold where you are"."""
+
+    goal_id: int = 0
+    p_WG: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    # Straight-line motion in Cartesian space (for moving a tool in the tube) or free joint-space motion.
+    straight: bool = False
+    speed_fraction: float = 0.4
+
+
+@dataclass(frozen=True)
+class ArmStatus:
+    """`state` is one of ARM_STATES; a failure gives the reason."""
+
+    goal_id: int = 0
+    state: str = "idle"
+    reason: str = ""
+    p_WG: tuple[float, float, float] = (0.0, 0.0, 0.0)  # where the gripper is, measured
+
+
+@dataclass(frozen=True)
+class GripperGoal:
+    """`command` is one of GRIPPER_COMMANDS."""
+
+    goal_id: int = 0
+    command: str = "open"
+
+
+@dataclass(frozen=True)
+class GripperStatus:
+    goal_id: int = 0
+    command: str = "open"
+    settled: bool = False
+    holding: bool = False
+    opening: float = 0.0  # metres between the fingers, measured
+
+
+@dataclass(frozen=True)
+class ServoRequest:
+    """Centre the wrist camera's view of `tool` (a perception id) over the grasp point expected at
+    `p_W_expected` (x, y in W, from the global view). A new `request_id` starts a new servoing."""
+
+    request_id: int = 0
+    tool: str = ""
+    p_W_expected: tuple[float, float] = (0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class ServoStatus:
+    """`state` is one of SERVO_STATES; lost gives the reason. `correction_id` counts the corrections;
+    each asks the gripper to go to `target_xy` (at the height it is at). `error` is the last measured
+    distance (m, in the table plane) between the grasp point and the point under the gripper, as measured
+    in the wrist image; `pixel_error` is that error in pixels."""
+
+    request_id: int = 0
+    state: str = "idle"
+    correction_id: int = 0
+    target_xy: tuple[float, float] = (0.0, 0.0)
+    error: float = float("nan")
+    pixel_error: tuple[float, float] = (float("nan"), float("nan"))
+    reason: str = ""

@@ -1,0 +1,66 @@
+"""The `tooluse` command line: help, simulate with its outputs, and clear errors for bad flags and files."""
+
+import subprocess
+import sys
+
+import cv2
+import pytest
+
+
+def tooluse(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "diagrams.apps.cli", *args], capture_output=True, text=True,
+                          cwd=cwd, timeout=300)
+
+
+@pytest.mark.parametrize("args", [["--help"], ["simulate", "--help"], ["learn", "--help"], ["evaluate", "--help"],
+                                  ["bench", "--help"]])
+def test_help_is_complete(args):
+    result = tooluse(*args)
+    assert result.returncode == 0
+    assert "usage: tooluse" in result.stdout
+    expected = {"--help": ["simulate", "learn", "evaluate", "bench"],
+                "simulate": ["--scenario", "--tool", "--duration", "--hold", "--out", "--meshcat", "--record",
+                             "--snapshot"],
+                "learn": ["--scenario", "--seed", "--out", "--record", "--successes", "--trials"],
+                "evaluate": ["--hypothesis", "--scenario", "--episodes", "--seed"],
+                "bench": ["--scenario", "--duration", "--out", "--only"]}
+    for word in expected[args[0]]:
+        assert word in result.stdout
+
+
+def test_simulate_hold_writes_snapshots_and_a_replay(tmp_path):
+    result = tooluse("simulate", "--hold", "--duration", "0.2", "--snapshot", str(tmp_path / "snap"),
+                     "--record", str(tmp_path / "replay.html"))
+    assert result.returncode == 0, result.stderr
+    for camera, shape in (("global_camera", (600, 800, 3)), ("wrist_camera", (400, 640, 3))):
+        image = cv2.imread(str(tmp_path / "snap" / f"{camera}.png"))
+        assert image is not None and image.shape == shape
+    html = (tmp_path / "replay.html").read_text()
+    assert html.startswith("<!DOCTYPE html>") or "<html" in html[:200]
+    assert len(html) > 100_000  # the recorded animation is inside
+
+
+@pytest.mark.parametrize("args, words", [
+    (["simulate", "--duration", "-1"], ["--duration", "-1"]),
+    (["simulate", "--duration", "soon"], ["--duration", "'soon'"]),
+    (["simulate", "--scenario", "no_such_file.yaml"], ["no_such_file.yaml", "does not exist"]),
+    (["fly"], ["invalid choice", "'fly'"]),
+    (["simulate", "--tool", "tool_zz", "--out", "/tmp/tooluse-cli-test"], ["--tool", "'tool_zz'"]),
+    (["learn", "--out", "/tmp/x", "--seed", "-3"], ["--seed", "-3"]),
+    (["learn"], ["--out"]),
+    (["evaluate", "--hypothesis", "no_such.pl", "--episodes", "1"], ["--hypothesis", "no_such.pl"]),
+])
+def test_bad_flags_give_a_clear_error_without_a_traceback(args, words):
+    result = tooluse(*args)
+    assert result.returncode == 2
+    assert "Traceback" not in result.stderr
+    for word in words:
+        assert word in result.stderr
+
+
+def test_a_bad_scenario_is_reported_by_field(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("cube: {depth: 0.5}\n")
+    result = tooluse("simulate", "--scenario", str(bad), "--duration", "0.1")
+    assert result.returncode == 2
+    assert "cube.depth" in result.stderr and "Traceback" not in result.stderr

@@ -1,0 +1,154 @@
+"""The behaviour dispatch as a plain function, and as a system with fixed inputs."""
+
+import dataclasses
+
+import pytest
+from pydrake.systems.analysis import Simulator
+
+from systems.behaviours import Behaviours, BehaviourSettings, BehaviourState, Observations, next_behaviour
+from systems.messages import (
+    ActiveAction,
+    ArmStatus,
+    Box2,
+    ControllerStatus,
+    DetectedObject,
+    GripperStatus,
+    Hook,
+    PrimitiveGoal,
+    PrimitiveStates,
+    ServoStatus,
+)
+from systems.tool_geometry import grasp_point
+
+SETTINGS = BehaviourSettings()
+TOOL = DetectedObject("tool", "tool_1", Box2(0.40, -0.31, 0.70, -0.24), handle=Box2(0.40, -0.31, 0.70, -0.29),
+                      hooks=(Hook(Box2(0.688, -0.29, 0.70, -0.24), "back", "left"),))
+CUBE = DetectedObject("cube", "cube", Box2(0.63, -0.11, 0.68, -0.06))
+TUBE = DetectedObject("tube", "tube", Box2(0.55, -0.192, 0.812, -0.048), free_space=Box2(0.55, -0.18, 0.80, -0.06))
+STATES = PrimitiveStates(0.0, (TOOL, CUBE, TUBE))
+HERE = (0.48, -0.30, 0.07)
+STILL_HERE, NO_GRIPPER, NO_SERVO, NO_GOAL = ArmStatus(p_WG=HERE), GripperStatus(), ServoStatus(), PrimitiveGoal()
+
+
+def observe(active, arm=STILL_HERE, gripper=NO_GRIPPER, servo=NO_SERVO, goal=NO_GOAL):
+    return Observations(active, STATES, goal, arm, gripper, servo)
+
+
+def action(name, step, *args):
+    return ActiveAction(name, args or ("tool_1",), 0, step, "running")
+
+
+def arrive(state, p=HERE):
+    return ArmStatus(state.arm_goal.goal_id, "arrived", "", p)
+
+
+def test_find_tool_hovers_servos_then_descends():
+    find = action("find_tool", 1)
+    state = next_behaviour(BehaviourState(), observe(find), SETTINGS)
+    assert state.report == ControllerStatus("running", 1, "find_tool")
+    assert state.gripper_goal.command == "open"
+    assert not state.arm_goal.straight
+    grasp = grasp_point(TOOL.handle)
+    assert state.arm_goal.p_WG == pytest.approx((*grasp, SETTINGS.table_z + SETTINGS.hover_height))
+    state = next_behaviour(state, observe(find, arm=arrive(state)), SETTINGS)
+    assert state.phase == "servo" and state.servo_request.tool == "tool_1"
+    assert state.servo_request.p_W_expected == pytest.approx(grasp)
+    request = state.servo_request.request_id
+    correction = ServoStatus(request, "servoing", 1, (0.49, -0.31), 0.014)
+    state = next_behaviour(state, observe(find, servo=correction), SETTINGS)
+    assert state.arm_goal.p_WG[:2] == pytest.approx((0.49, -0.31)) and state.arm_goal.straight
+    centred = ServoStatus(request, "centred", 1, (0.49, -0.31), 0.001)
+    state = next_behaviour(state, observe(find, arm=arrive(state, (0.49, -0.31, 0.07)), servo=centred), SETTINGS)
+    assert state.phase == "descend"
+    assert state.arm_goal.p_WG == pytest.approx((0.49, -0.31, SETTINGS.table_z + SETTINGS.grasp_height))
+    state = next_behaviour(state, observe(find, arm=arrive(state)), SETTINGS)
+    assert state.report == ControllerStatus("done", 1, "find_tool")
+
+
+def test_find_tool_fails_when_the_servo_loses_the_tool():
+    find = action("find_tool", 1)
+    state = next_behaviour(BehaviourState(), observe(find), SETTINGS)
+    state = next_behaviour(state, observe(find, arm=arrive(state)), SETTINGS)
+    lost = ServoStatus(state.servo_request.request_id, "lost", 0, reason="no tool in view")
+    state = next_behaviour(state, observe(find, servo=lost), SETTINGS)
+    assert state.report.state == "failed" and "no tool in view" in state.report.message
+
+
+def test_find_tool_fails_for_a_tool_perception_does_not_see():
+    state = next_behaviour(BehaviourState(), observe(action("find_tool", 1, "tool_9")), SETTINGS)
+    assert state.report.state == "failed" and "tool_9" in state.report.message
+
+
+@pytest.mark.parametrize("holding, expected", [(True, "done"), (False, "failed")])
+def test_grip_tool_is_done_only_when_something_is_held(holding, expected):
+    grip = action("grip_tool", 2)
+    state = next_behaviour(BehaviourState(), observe(grip), SETTINGS)
+    assert state.gripper_goal.command == "close"
+    status = GripperStatus(state.gripper_goal.goal_id, "close", True, holding, 0.02 if holding else 0.0)
+    state = next_behaviour(state, observe(grip, gripper=status), SETTINGS)
+    assert state.report.state == expected
+
+
+def test_position_tool_waits_for_the_solver_then_lifts_carries_and_lowers():
+    position = action("position_tool", 3, "tool_1", "tool_1_hook_1", "cube", "tube")
+    state = next_behaviour(BehaviourState(), observe(position, goal=PrimitiveGoal(step=2)), SETTINGS)
+    assert state.phase == "start" and state.arm_goal.goal_id == 0  # nothing moves without a pose
+    goal = PrimitiveGoal(step=3, solved=True, dx=-0.003, dy=0.175, reason="")
+    state = next_behaviour(state, observe(position, goal=goal), SETTINGS)
+    transport = SETTINGS.table_z + SETTINGS.transport_height
+    assert state.phase == "lift" and state.arm_goal.p_WG == pytest.approx((0.48, -0.30, transport))
+    state = next_behaviour(state, observe(position, arm=arrive(state), goal=goal), SETTINGS)
+    assert state.phase == "carry" and state.arm_goal.p_WG == pytest.approx((0.477, -0.125, transport))
+    state = next_behaviour(state, observe(position, arm=arrive(state), goal=goal), SETTINGS)
+    assert state.arm_goal.p_WG == pytest.approx((0.477, -0.125, SETTINGS.table_z + SETTINGS.place_height))
+    state = next_behaviour(state, observe(position, arm=arrive(state), goal=goal), SETTINGS)
+    assert state.report.state == "done"
+
+
+def test_position_tool_fails_without_a_pose():
+    position = action("position_tool", 3, "tool_1", "tool_1_hook_1", "cube", "tube")
+    goal = PrimitiveGoal(step=3, solved=False, reason="dropped([touching(...)])")
+    state = next_behaviour(BehaviourState(), observe(position, goal=goal), SETTINGS)
+    assert state.report.state == "failed" and "dropped" in state.report.message
+
+
+def test_pull_cube_pulls_until_the_tool_and_the_cube_before_its_hook_are_past_the_mouth():
+    pull = action("pull_cube", 4, "tool_1", "tool_1_hook_1", "cube", "tube")
+    state = next_behaviour(BehaviourState(), observe(pull), SETTINGS)
+    distance = TOOL.box.x_max - TUBE.box.x_min + SETTINGS.pull_margin
+    assert state.arm_goal.straight
+    assert state.arm_goal.p_WG == pytest.approx((HERE[0] - distance, HERE[1], HERE[2]))
+
+
+def test_a_dropped_tool_fails_the_action():
+    pull = action("pull_cube", 4, "tool_1", "tool_1_hook_1", "cube", "tube")
+    state = dataclasses.replace(BehaviourState(), gripper_goal=dataclasses.replace(BehaviourState().gripper_goal,
+                                                                                   goal_id=5, command="close"))
+    dropped = GripperStatus(5, "close", True, False, 0.0)
+    state = next_behaviour(state, observe(pull, gripper=dropped), SETTINGS)
+    assert state.report.state == "failed" and "dropped" in state.report.message
+
+
+def test_an_ik_failure_fails_the_action_with_its_reason():
+    away = action("move_tool_away", 5, "tool_1", "cube")
+    state = next_behaviour(BehaviourState(), observe(away), SETTINGS)
+    failed = ArmStatus(state.arm_goal.goal_id, "failed", "no joint angles put right_gripper at ...", HERE)
+    state = next_behaviour(state, observe(away, arm=failed), SETTINGS)
+    assert state.report.state == "failed" and "inverse kinematics" in state.report.message
+
+
+def test_nothing_happens_without_a_running_plan():
+    waiting = ActiveAction(plan_status="waiting")
+    assert next_behaviour(BehaviourState(), observe(waiting), SETTINGS) == BehaviourState()
+
+
+def test_the_system_reports_for_the_active_step():
+    behaviours = Behaviours(SETTINGS)
+    context = behaviours.CreateDefaultContext()
+    inputs = {"active_action": action("ungrip_tool", 6), "primitive_states": STATES, "primitive_goal": PrimitiveGoal(),
+              "arm_status": ArmStatus(), "gripper_status": GripperStatus(), "servo_status": ServoStatus()}
+    for name, value in inputs.items():
+        behaviours.GetInputPort(name).FixValue(context, value)
+    Simulator(behaviours, context).AdvanceTo(0.01)  # one periodic update
+    assert behaviours.GetOutputPort("gripper_goal").Eval(context).command == "open"
+    assert behaviours.GetOutputPort("controller_status").Eval(context) == ControllerStatus("running", 6, "ungrip_tool")

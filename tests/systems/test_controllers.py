@@ -1,0 +1,159 @@
+"""The IK and gripper controllers alone, with fixed inputs."""
+
+import numpy as np
+import pytest
+from pydrake.systems.analysis import Simulator
+
+from diagrams.station import MakeIkWorld
+from systems.arm_kinematics import right_arm_velocity_limits
+from systems.baxter_names import BAXTER_JOINTS, FINGER_JOINTS, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS
+from systems.gripper_controller import OPEN_WIDTH, GripperController, closing_command
+from systems.ik_controller import IkController, cartesian_steps
+from systems.messages import ArmGoal, Box2, DetectedObject, GripperGoal, PrimitiveStates
+from systems.scene_geometry import tube_footprint, tube_inner
+
+from support.stations import default_scenario, gripper_goals
+
+
+def baxter_state(scenario, finger=0.0, finger_speed=0.0):
+    x = np.zeros(2 * len(BAXTER_JOINTS))
+    x[[BAXTER_JOINTS.index(j) for j in RIGHT_ARM_JOINTS]] = scenario.right_arm_posture
+    x[[BAXTER_JOINTS.index(j) for j in LEFT_ARM_JOINTS]] = scenario.left_arm_posture
+    left, right = (BAXTER_JOINTS.index(j) for j in FINGER_JOINTS)
+    x[left], x[right] = finger, -finger
+    x[len(BAXTER_JOINTS) + left], x[len(BAXTER_JOINTS) + right] = finger_speed, -finger_speed
+    return x
+
+
+@pytest.fixture(scope="module")
+def scenario():
+    return default_scenario()
+
+
+def ik_controller_after(scenario, goal, t):
+    world, plant = MakeIkWorld(scenario)
+    controller = IkController(world, plant, scenario.right_arm_posture)
+    simulator = Simulator(controller)
+    context = simulator.get_mutable_context()
+    controller.GetInputPort("baxter.state").FixValue(context, baxter_state(scenario))
+    controller.GetInputPort("arm_goal").FixValue(context, goal)
+    controller.GetInputPort("primitive_states").FixValue(context, PrimitiveStates())
+    simulator.AdvanceTo(t)
+    return controller, context, plant
+
+
+def gripper_at(plant, q_arm):
+    context = plant.CreateDefaultContext()
+    q = plant.GetPositions(context)
+    q[[plant.GetJointByName(j).position_start() for j in RIGHT_ARM_JOINTS]] = q_arm
+    plant.SetPositions(context, q)
+    return plant.GetFrameByName("right_gripper").CalcPoseInWorld(context)
+
+
+def test_ik_controller_holds_the_home_posture_without_a_goal(scenario):
+    controller, context, _ = ik_controller_after(scenario, ArmGoal(), 0.2)
+    desired = controller.GetOutputPort("right_arm.desired_state").Eval(context)
+    np.testing.assert_allclose(desired[:7], scenario.right_arm_posture)
+    np.testing.assert_allclose(desired[7:], 0.0)
+    assert controller.GetOutputPort("arm_status").Eval(context).state == "idle"
+
+
+@pytest.mark.parametrize("straight", [False, True])
+def test_ik_controller_plans_a_smooth_motion_to_the_goal_within_velocity_limits(scenario, straight):
+    goal = ArmGoal(7, (0.48, -0.30, -0.08), straight=straight)
+    controller, context, plant = ik_controller_after(scenario, goal, 0.01)
+    plan = context.get_abstract_state(0).get_value()
+    trajectory = plan.trajectory
+    assert plan.goal_id == 7 and not plan.failed_reason
+    X_WG = gripper_at(plant, trajectory.value(trajectory.end_time()).ravel())
+    np.testing.assert_allclose(X_WG.translation(), goal.p_WG, atol=2e-4)
+    np.testing.assert_allclose(X_WG.rotation().matrix()[:, 2], [0, 0, -1], atol=2e-3)  # pointing down
+    times = np.linspace(trajectory.start_time(), trajectory.end_time(), 200)
+    speeds = np.array([np.abs(trajectory.EvalDerivative(t, 1).ravel()) for t in times])
+    limits = right_arm_velocity_limits(plant)
+    assert np.all(speeds <= limits)
+    # The commanded start is where the arm is: no jump.
+    np.testing.assert_allclose(trajectory.value(trajectory.start_time()).ravel(), scenario.right_arm_posture,
+                               atol=1e-9)
+    assert controller.GetOutputPort("arm_status").Eval(context).state == "moving"
+
+
+def test_ik_controller_moves_a_pointing_down_gripper_along_a_straight_line():
+    (q_above,) = gripper_goals(default_scenario(), [0.10], 0.48, -0.30)
+    scenario = default_scenario(right_arm_posture=list(q_above))
+    goal = ArmGoal(1, (0.62, -0.12, scenario.table.top_z + 0.03), straight=True)
+    _, context, plant = ik_controller_after(scenario, goal, 0.01)
+    trajectory = context.get_abstract_state(0).get_value().trajectory
+    p0 = gripper_at(plant, q_above).translation()
+    direction = (np.asarray(goal.p_WG) - p0) / np.linalg.norm(np.asarray(goal.p_WG) - p0)
+    for t in np.linspace(trajectory.start_time(), trajectory.end_time(), 200):
+        offset = gripper_at(plant, trajectory.value(t).ravel()).translation() - p0
+        assert np.linalg.norm(offset - (offset @ direction) * direction) < 2e-3
+
+
+def test_ik_controller_reports_an_unreachable_goal_and_holds_still(scenario):
+    controller, context, _ = ik_controller_after(scenario, ArmGoal(3, (2.0, 0.0, 0.0)), 0.5)
+    status = controller.GetOutputPort("arm_status").Eval(context)
+    assert status.state == "failed" and status.goal_id == 3
+    assert "p_WG [2.0, 0.0, 0.0]" in status.reason
+    desired = controller.GetOutputPort("right_arm.desired_state").Eval(context)
+    np.testing.assert_allclose(desired[:7], scenario.right_arm_posture)
+
+
+def test_cartesian_steps_end_at_the_goal_and_are_short():
+    steps = cartesian_steps(np.zeros(3), np.array([0.1, 0.0, -0.05]), 0.02)
+    np.testing.assert_allclose(steps[-1], [0.1, 0.0, -0.05])
+    gaps = np.linalg.norm(np.diff(np.vstack([np.zeros(3)] + steps), axis=0), axis=1)
+    assert np.all(gaps <= 0.02 + 1e-12) and len(steps) == 6
+
+
+def gripper_outputs(goal, finger, finger_speed=0.0, kp=2000.0):
+    controller = GripperController(finger_kp=kp, force_limit=15.0)
+    context = controller.CreateDefaultContext()
+    controller.GetInputPort("gripper_goal").FixValue(context, goal)
+    controller.GetInputPort("baxter.state").FixValue(context, baxter_state(default_scenario(), finger, finger_speed))
+    return (controller.GetOutputPort("gripper.position_command").Eval(context)[0],
+            controller.GetOutputPort("gripper_status").Eval(context))
+
+
+def test_gripper_opens_fully():
+    command, status = gripper_outputs(GripperGoal(1, "open"), finger=0.0)
+    assert command == OPEN_WIDTH and not status.holding and not status.settled
+    _, status = gripper_outputs(GripperGoal(1, "open"), finger=OPEN_WIDTH / 2)
+    assert status.settled
+
+
+def test_gripper_closes_with_its_force_limit():
+    command, _ = gripper_outputs(GripperGoal(2, "close"), finger=0.0115)
+    # Each finger is commanded force_limit / kp inside where it is: 15 N at kp 2000.
+    assert command == pytest.approx(2 * 0.0115 - 2 * 15.0 / 2000.0)
+    assert closing_command(0.001, 15.0, 2000.0) == 0.0
+
+
+def test_gripper_says_whether_it_holds_something():
+    _, on_handle = gripper_outputs(GripperGoal(2, "close"), finger=0.0115)  # stopped 20 mm apart
+    _, on_nothing = gripper_outputs(GripperGoal(2, "close"), finger=0.0012)  # closed
+    _, still_closing = gripper_outputs(GripperGoal(2, "close"), finger=0.0115, finger_speed=-0.05)
+    assert on_handle.holding and on_handle.settled and on_handle.opening == pytest.approx(0.020)
+    assert not on_nothing.holding and on_nothing.settled
+    assert not still_closing.holding and not still_closing.settled
+
+
+def test_ik_keeps_the_gripper_out_of_the_tube_where_perception_saw_it(scenario):
+    tube = scenario.tube
+    wall_y = tube.center_y + tube.inner_width / 2 + tube.wall_thickness / 2
+    in_the_wall = ArmGoal(4, (tube.mouth_x + 0.10, wall_y, scenario.table.top_z + 0.03))
+    over_the_wall = ArmGoal(5, (tube.mouth_x + 0.10, wall_y, scenario.table.top_z + 0.10))
+    seen = PrimitiveStates(0.0, (DetectedObject("tube", "tube", Box2(*tube_footprint(tube)),
+                                                free_space=Box2(*tube_inner(tube))),))
+    world, plant = MakeIkWorld(scenario)
+    for goal, record, expected in ((in_the_wall, PrimitiveStates(), "moving"), (in_the_wall, seen, "failed"),
+                                   (over_the_wall, seen, "moving")):
+        controller = IkController(world, plant, scenario.right_arm_posture)
+        simulator = Simulator(controller)
+        context = simulator.get_mutable_context()
+        controller.GetInputPort("baxter.state").FixValue(context, baxter_state(scenario))
+        controller.GetInputPort("arm_goal").FixValue(context, goal)
+        controller.GetInputPort("primitive_states").FixValue(context, record)
+        simulator.AdvanceTo(0.01)
+        assert controller.GetOutputPort("arm_status").Eval(context).state == expected

@@ -1,0 +1,222 @@
+"""The planner system: the action sequence as the abstract state changes and the controllers report."""
+
+import pytest
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+
+from systems.messages import ActiveAction, ControllerStatus, Term
+from systems.planner import PlanProgress, PlanResult, PrologPlanner, make_plan, next_progress
+from systems.prolog_engine import PrologError
+from systems.translator import Translator, abstract_state_of
+
+from support.records import CUBE_LEFT, CUBE_OUT, HOOK_LEFT_BACK, STICK, record, tool
+
+PERIOD = 0.05
+TABLE_1 = ("find_tool(tool_1)", "grip_tool(tool_1)", "position_tool(tool_1, tool_1_hook_1, cube, tube)",
+           "pull_cube(tool_1, tool_1_hook_1, cube, tube)", "move_tool_away(tool_1, cube)", "ungrip_tool(tool_1)")
+
+
+def lit(name, *args):
+    return Term(name, args)
+
+
+class Harness:
+    """A PrologPlanner in its own context and simulator, its inputs fixed by the test."""
+
+    def __init__(self, **options):
+        self.planner = PrologPlanner(period=PERIOD, **options)
+        self.context = self.planner.CreateDefaultContext()
+        self.simulator = Simulator(self.planner, self.context)
+        self.observe(())
+        self.report("idle")
+
+    def observe(self, abstract_state):
+        self.planner.GetInputPort("abstract_state").FixValue(self.context, abstract_state)
+
+    def report(self, state, active=None, message=""):
+        status = ControllerStatus(state, active.step, active.name, message) if active else ControllerStatus(state)
+        self.planner.GetInputPort("controller_status").FixValue(self.context, status)
+
+    def active(self) -> ActiveAction:
+        return self.planner.GetOutputPort("active_action").Eval(self.context)
+
+    def tick(self) -> ActiveAction:
+        self.simulator.AdvanceTo(self.context.get_time() + PERIOD)
+        return self.active()
+
+
+# The scene as the translator sees it at each stage of Table 1 (tool_1 hooks left at the back; tool_2
+# is a straight stick).
+def seen(cube=CUBE_LEFT, dx=0.0, dy=0.0, held="tool_1"):
+    tools = (tool("tool_1", **HOOK_LEFT_BACK, dx=dx, dy=dy), tool("tool_2", **STICK))
+    return abstract_state_of(record(cube=cube, tools=tools, held=held))
+
+
+ON_TABLE = seen(held=None)
+GRIPPED = seen()
+POSITIONED = seen(dx=0.04, dy=0.2375)
+PULLED = seen(cube=CUBE_OUT, dx=-0.14, dy=0.2375)          # the hook still on the cube's back face
+MOVED_AWAY = seen(cube=CUBE_OUT, dx=-0.14, dy=0.10)
+RELEASED = seen(cube=CUBE_OUT, dx=-0.14, dy=0.10, held=None)
+
+
+def test_waits_for_objects_before_planning():
+    harness = Harness()
+    assert harness.active().plan_status == "waiting"
+    assert harness.tick().plan_status == "waiting"
+    harness.observe((lit("gripper_empty"),))                   # a record with nothing in it
+    assert harness.tick().plan_status == "waiting"
+
+
+def test_plans_table_1():
+    harness = Harness()
+    harness.observe(ON_TABLE)
+    active = harness.tick()
+    assert tuple(str(a) for a in active.plan) == TABLE_1
+    assert (active.name, active.args, active.index, active.step, active.plan_status) == (
+        "find_tool", ("tool_1",), 0, 1, "running")
+
+
+def test_stage_states_are_what_the_effects_need():
+    assert lit("touching", "tool_1_hook_1", "cube", "back") in POSITIONED
+    assert {lit("out_of_tube", "cube", "tube"), lit("touching", "tool_1_hook_1", "cube", "back")} <= set(PULLED)
+    assert lit("away_from", "tool_1", "cube") in MOVED_AWAY and lit("gripping", "tool_1") in MOVED_AWAY
+    assert lit("gripper_empty") in RELEASED
+
+
+def test_advances_on_add_effects_and_on_controller_done():
+    harness = Harness()
+    harness.observe(ON_TABLE)
+    find = harness.tick()
+    assert harness.tick() == find                              # above_tool is not perceived: it waits
+    harness.report("done", find)                               # ... for the controller
+    grip = harness.tick()
+    assert (grip.name, grip.index, grip.step) == ("grip_tool", 1, 2)
+    names = []
+    for observed in (GRIPPED, POSITIONED, PULLED, MOVED_AWAY, RELEASED):  # each action's add effects
+        harness.observe(observed)
+        names.append(harness.tick().name)
+    assert names == ["position_tool", "pull_cube", "move_tool_away", "ungrip_tool", ""]
+    final = harness.active()
+    assert final.plan_status == "complete" and final.index == 6
+    assert harness.tick() == final
+
+
+def test_observed_effects_wait_while_the_controller_still_runs_the_action():
+    harness = Harness()
+    harness.observe(GRIPPED)
+    position = harness.tick()
+    assert position.name == "position_tool"
+    harness.report("running", position)
+    harness.observe(POSITIONED)                                # over the target, not yet lowered into it
+    assert harness.tick() == position
+    harness.report("done", position)
+    assert harness.tick().name == "pull_cube"
+
+
+def test_done_for_another_step_is_ignored():
+    harness = Harness()
+    harness.observe(ON_TABLE)
+    find = harness.tick()
+    harness.report("done", ActiveAction(name="find_tool", args=("tool_1",), step=find.step + 5))
+    assert harness.tick() == find
+
+
+def test_replans_when_an_action_fails():
+    harness = Harness()
+    harness.observe(GRIPPED)                                   # already holding tool_1
+    position = harness.tick()
+    assert position.name == "position_tool" and position.step == 1
+    harness.report("failed", position, "IK found no solution")
+    replanned = harness.tick()
+    assert replanned.name == "position_tool" and replanned.step == 2 and replanned.index == 0
+    assert replanned.reason == "position_tool(tool_1, tool_1_hook_1, cube, tube) failed: IK found no solution"
+    assert harness.tick() == replanned                         # the old step's failure is not counted twice
+
+
+def test_gives_up_after_max_replans():
+    harness = Harness(max_replans=2)
+    harness.observe(GRIPPED)
+    active = harness.tick()
+    for _ in range(2):
+        harness.report("failed", active)
+        active = harness.tick()
+        assert active.plan_status == "running"
+    harness.report("failed", active, "collision")
+    failed = harness.tick()
+    assert failed.plan_status == "failed" and failed.name == ""
+    assert failed.reason.endswith("failed: collision; gave up after 2 replans")
+
+
+def test_no_plan_without_a_tool_with_reason():
+    harness = Harness()
+    harness.observe(abstract_state_of(record(tools=())))
+    active = harness.tick()
+    assert (active.plan_status, active.reason, active.name) == ("no_plan", "no_tool", "")
+
+
+def test_no_plan_when_no_tool_satisfies_the_tool_pose():
+    harness = Harness()
+    harness.observe(abstract_state_of(record(tools=(tool("tool_2", **STICK),))))
+    assert harness.tick().reason == "no_tool_satisfies(tool_pose)"
+
+
+def test_goal_naming_an_unknown_object_is_an_error():
+    harness = Harness(goal=Term("out_of_tube", ("cube_9", "tube")))
+    harness.observe(ON_TABLE)
+    with pytest.raises(PrologError, match="cube_9"):
+        harness.tick()
+
+
+def test_wrong_values_on_the_ports_are_refused():
+    harness = Harness()
+    harness.observe(["in_tube(cube, tube)"])
+    with pytest.raises(TypeError, match="abstract_state must be a tuple of Term"):
+        harness.tick()
+    harness = Harness()
+    harness.planner.GetInputPort("controller_status").FixValue(harness.context, "done")
+    with pytest.raises(TypeError, match="controller_status must be a ControllerStatus"):
+        harness.tick()
+
+
+def test_controller_status_is_checked():
+    with pytest.raises(ValueError, match="state must be one of"):
+        ControllerStatus("finished")
+
+
+def test_active_action_has_no_direct_feedthrough():
+    planner = PrologPlanner()
+    assert not planner.HasDirectFeedthrough(0, 0) and not planner.HasDirectFeedthrough(1, 0)
+
+
+def test_translator_and_planner_close_the_loop_without_an_algebraic_loop():
+    builder = DiagramBuilder()
+    translator = builder.AddSystem(Translator())
+    planner = builder.AddSystem(PrologPlanner(period=PERIOD))
+    builder.Connect(translator.GetOutputPort("abstract_state"), planner.GetInputPort("abstract_state"))
+    builder.Connect(planner.GetOutputPort("active_action"), translator.GetInputPort("active_action"))
+    builder.ExportInput(translator.GetInputPort("primitive_states"), "primitive_states")
+    builder.ExportInput(planner.GetInputPort("controller_status"), "controller_status")
+    builder.ExportOutput(translator.GetOutputPort("primitive_goal"), "primitive_goal")
+    diagram = builder.Build()
+    context = diagram.CreateDefaultContext()
+    diagram.GetInputPort("primitive_states").FixValue(context, record(tools=(tool("tool_1", **HOOK_LEFT_BACK),),
+                                                                      held="tool_1"))
+    diagram.GetInputPort("controller_status").FixValue(context, ControllerStatus())
+    Simulator(diagram, context).AdvanceTo(PERIOD)
+    goal = diagram.GetOutputPort("primitive_goal").Eval(context)
+    assert goal.solved and goal.action == lit("position_tool", "tool_1", "tool_1_hook_1", "cube", "tube")
+
+
+def test_next_progress_without_a_simulator():
+    plan = make_plan(GRIPPED, Term("out_of_tube", ("cube", "tube")))
+    assert plan.found and len(plan.plan) == 4
+    running = next_progress(PlanProgress(), GRIPPED, ControllerStatus(), lambda s: plan, max_replans=1)
+    assert (running.status, running.index, running.step) == ("running", 0, 1)
+    assert next_progress(running, POSITIONED, ControllerStatus(), lambda s: PlanResult(False), 1).index == 1
+
+
+def test_make_plan_reports_the_reason():
+    assert make_plan(abstract_state_of(record(tools=())), Term("out_of_tube", ("cube", "tube"))) == PlanResult(
+        found=False, reason="no_tool")
+

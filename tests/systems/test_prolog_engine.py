@@ -1,0 +1,113 @@
+"""The process-wide Prolog engine: values as terms, errors as exceptions, loading files."""
+
+import math
+
+import pytest
+
+from systems.messages import Term
+from systems.prolog_engine import PROLOG_DIR, PrologError, PrologLoadError, Var, engine
+
+
+def test_one_engine_per_process():
+    assert engine() is engine()
+
+
+def test_values_round_trip_as_terms():
+    value = [1, -2, 0.25, "tool_1", [], ["a", ["b"]], Term("box", (0.6, -0.11, 0.89, 0.01)),
+             Term("in_tube", ("cube", "tube")), "héllo"]
+    assert engine().once("user:=", Var("X"), value) == {"X": value}
+
+
+@pytest.mark.parametrize("text", ["it's a 'quoted' atom", "foo), halt, (bar", "Upper", "a b", "", "[]"])
+def test_strings_are_atoms_never_source_text(text):
+    found = engine().once("user:atom_length", text, Var("N"))
+    assert found == {"N": len(text)}
+
+
+def test_named_variables_are_shared_within_a_call():
+    found = engine().once("user:=", Term("f", (Var("A"), Var("A"))), Term("f", (1, Var("B"))))
+    assert found == {"A": 1, "B": 1}
+
+
+def test_anonymous_variables_are_fresh():
+    assert engine().once("user:=", Term("f", (Var("_"), Var("_"))), Term("f", (1, 2))) == {}
+
+
+def test_failure_is_none_and_solutions_are_all():
+    assert engine().once("lists:member", 4, [1, 2, 3]) is None
+    assert engine().solutions("lists:member", Var("X"), [1, 2, 3]) == [{"X": 1}, {"X": 2}, {"X": 3}]
+    assert engine().solutions("lists:member", Var("X"), [1, 2, 3], limit=2) == [{"X": 1}, {"X": 2}]
+
+
+@pytest.mark.parametrize("value, error", [(True, TypeError), (None, TypeError), (math.nan, ValueError),
+                                          (math.inf, ValueError), (2**70, OverflowError), ({"a": 1}, TypeError)])
+def test_values_without_a_prolog_form_are_refused(value, error):
+    with pytest.raises(error):
+        engine().once("user:=", Var("X"), value)
+
+
+def test_prolog_exception_becomes_prolog_error_with_its_message():
+    with pytest.raises(PrologError, match="not sufficiently instantiated") as raised:
+        engine().once("user:atom_length", Var("A"), Var("N"))
+    assert raised.value.term.name == "error"
+    assert raised.value.term.args[0] == "instantiation_error"
+
+
+def test_unknown_predicate_is_named():
+    with pytest.raises(PrologError, match="no_such_module:no_such_predicate/1"):
+        engine().once("no_such_module:no_such_predicate", 1)
+
+
+def test_predicate_must_name_its_module():
+    with pytest.raises(ValueError, match="module:name"):
+        engine().once("atom_length", "a", Var("N"))
+
+
+def test_loading_twice_is_harmless(tmp_path):
+    source = tmp_path / "facts_twice.pl"
+    source.write_text(":- module(facts_twice, [fact/1]).\n:- dynamic fact/1.\nfact(1).\n")
+    engine().load(source)
+    engine().once("user:assertz", Term(":", ("facts_twice", Term("fact", (2,)))))
+    engine().load(source)
+    assert engine().solutions("facts_twice:fact", Var("X")) == [{"X": 1}, {"X": 2}]
+
+
+def test_syntax_error_names_file_and_line(tmp_path):
+    source = tmp_path / "broken.pl"
+    source.write_text("ok(1).\nok(2).\nbroken(X :- .\nok(3).\n")
+    with pytest.raises(PrologLoadError, match="Syntax error") as raised:
+        engine().load(source)
+    assert raised.value.path == str(source)
+    assert raised.value.line == 3
+    assert str(raised.value).startswith(f"{source}:3:")
+
+
+def test_a_fixed_file_loads_after_an_error(tmp_path):
+    source = tmp_path / "fixed_later.pl"
+    source.write_text("fixed_later(1).\nfixed_later(X :- .\n")
+    with pytest.raises(PrologLoadError):
+        engine().load(source)
+    with pytest.raises(PrologLoadError):  # still broken: the error is reported again, not skipped
+        engine().load(source)
+    source.write_text("fixed_later(1).\nfixed_later(2).\n")
+    engine().load(source)
+    assert engine().solutions("user:fixed_later", Var("X")) == [{"X": 1}, {"X": 2}]
+
+
+def test_error_in_a_directive_names_file_and_line(tmp_path):
+    source = tmp_path / "bad_directive.pl"
+    source.write_text("bad_directive(1).\n:- atom_length(_, _).\n")
+    with pytest.raises(PrologLoadError, match="not sufficiently instantiated") as raised:
+        engine().load(source)
+    assert (raised.value.path, raised.value.line) == (str(source), 2)
+
+
+def test_missing_file_is_named(tmp_path):
+    with pytest.raises(PrologLoadError, match="no_such_file.pl"):
+        engine().load(tmp_path / "no_such_file.pl")
+
+
+def test_project_files_are_found_beside_the_package():
+    assert (PROLOG_DIR / "world.pl").is_file()
+    engine().load_project_file("world")
+    assert engine().once("world:tolerance", Var("T")) == {"T": 0.005}

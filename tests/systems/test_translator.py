@@ -1,0 +1,211 @@
+"""The translator: literals from records built here, the solver's primitive goal, the Drake system.
+
+Geometry (metres, W): the tube's outer box is x 0.60..0.90, y -0.12..0.02 and its free floor
+x 0.60..0.89, y -0.11..0.01. The cube (0.05 side) sits 0.08 behind the mouth (x 0.68..0.73) against
+the left (y -0.04..0.01) or the right wall (y -0.11..-0.06). The tools lie on the table: handles
+0.30 x 0.02 along x, hooks 0.05-0.06 long across and 0.02-0.03 wide.
+"""
+
+import pytest
+
+from systems.messages import (
+    ActiveAction,
+    Box2,
+    DetectedObject,
+    PrimitiveGoal,
+    PrimitiveStateError,
+    PrimitiveStates,
+    Term,
+)
+from systems.prolog_engine import PrologError
+from systems.translator import Translator, abstract_state_of, primitive_goal_of
+
+from support.records import (
+    CUBE_DEEP,
+    CUBE_OUT,
+    CUBE_RIGHT,
+    HOOK_LEFT_BACK,
+    HOOK_RIGHT_BACK,
+    POSITION,
+    lit,
+    record,
+    tool,
+)
+
+# --- abstract_state_of ----------------------------------------------------------------------------
+
+def test_state_is_a_sorted_tuple_of_ground_literals():
+    state = abstract_state_of(record())
+    assert isinstance(state, tuple)
+    assert list(state) == sorted(state, key=lambda t: (t.name, t.args))
+    assert all(isinstance(t, Term) and all(isinstance(a, str) for a in t.args) for t in state)
+    assert len(set(state)) == len(state)
+
+
+def test_cube_in_the_tube_on_the_left():
+    state = abstract_state_of(record())
+    for expected in (lit("in_tube", "cube", "tube"), lit("in_tube_side", "cube", "tube", "left"),
+                     lit("in_tube_depth", "cube", "tube", "shallow"), lit("gripper_empty"),
+                     lit("cube", "cube"), lit("tube", "tube")):
+        assert expected in state
+    assert lit("out_of_tube", "cube", "tube") not in state
+
+
+def test_cube_on_the_right_and_deep():
+    assert lit("in_tube_side", "cube", "tube", "right") in abstract_state_of(record(cube=CUBE_RIGHT))
+    assert lit("in_tube_depth", "cube", "tube", "deep") in abstract_state_of(record(cube=CUBE_DEEP))
+
+
+def test_cube_out_of_the_tube():
+    state = abstract_state_of(record(cube=CUBE_OUT))
+    assert lit("out_of_tube", "cube", "tube") in state
+    assert not [t for t in state if t.name in ("in_tube", "in_tube_side", "in_tube_depth")]
+
+
+def test_tool_set_structure():
+    state = abstract_state_of(record())
+    structure = {t for t in state if t.name in ("attached_end", "attached_side")}
+    assert structure == {
+        lit("attached_end", "tool_1_handle", "tool_1_hook_1", "back"),
+        lit("attached_side", "tool_1_handle", "tool_1_hook_1", "left"),
+        lit("attached_end", "tool_2_handle", "tool_2_hook_1", "back"),
+        lit("attached_side", "tool_2_handle", "tool_2_hook_1", "right"),
+        lit("attached_end", "tool_3_handle", "tool_3_hook_1", "back"),
+        lit("attached_side", "tool_3_handle", "tool_3_hook_1", "left"),
+        lit("attached_end", "tool_3_handle", "tool_3_hook_2", "back"),
+        lit("attached_side", "tool_3_handle", "tool_3_hook_2", "right"),
+        lit("attached_end", "tool_5_handle", "tool_5_hook_1", "front"),
+        lit("attached_side", "tool_5_handle", "tool_5_hook_1", "left"),
+    }
+    assert lit("handle", "tool_4", "tool_4_handle") in state
+    assert not [t for t in state if t.name == "hook" and t.args[0] == "tool_4"]
+    assert lit("part_of", "tool_3_hook_2", "tool_3") in state
+
+
+def test_sizes():
+    state = abstract_state_of(record())
+    assert lit("wider", "tool_1_hook_1", "tool_1_handle") in state       # 0.03 against 0.02
+    assert lit("narrower", "tool_1_handle", "tube") in state
+    assert lit("longer", "tool_1_handle", "tube") in state               # 0.30 against 0.29
+    assert lit("fits_across", "tool_1_hook_1", "tube") in state
+    assert lit("narrower", "tool_2_hook_1", "tool_2_handle") not in state  # both 0.02
+
+
+def test_gripping_comes_from_held_tool():
+    state = abstract_state_of(record(held="tool_2"))
+    assert lit("gripping", "tool_2") in state
+    assert lit("gripper_empty") not in state
+
+
+def test_positioned_tool_touches_the_cube_back():
+    positioned = tool("tool_1", **HOOK_LEFT_BACK, dx=0.04, dy=0.2375)
+    state = abstract_state_of(record(tools=(positioned,), held="tool_1"))
+    assert lit("touching", "tool_1_hook_1", "cube", "back") in state
+    assert lit("in_free_space", "tool_1_handle", "tube") in state
+    assert lit("away_from", "tool_1", "cube") not in state
+
+
+def test_invalid_record_gives_the_empty_state():
+    assert abstract_state_of(PrimitiveStates(valid=False, reason="too dark")) == ()
+
+
+def test_non_record_is_refused_by_name():
+    with pytest.raises(TypeError, match="PrimitiveStates record, got dict"):
+        abstract_state_of({"objects": []})
+
+
+def test_malformed_record_cannot_be_built():
+    with pytest.raises(PrimitiveStateError, match="held_tool 'tool_9'"):
+        record(held="tool_9")
+    with pytest.raises(PrimitiveStateError, match="handle of tool tool_1"):
+        DetectedObject("tool", "tool_1", Box2(0.4, -0.3, 0.7, -0.2))
+
+
+# --- primitive_goal_of -------------------------------------------------------------------------
+
+def test_goal_for_the_cube_on_the_left():
+    goal = primitive_goal_of(record(tools=(tool("tool_1", **HOOK_LEFT_BACK),), held="tool_1"), POSITION)
+    assert goal.solved and goal.step == 3 and goal.dropped == ()
+    assert goal.action == lit("position_tool", "tool_1", "tool_1_hook_1", "cube", "tube")
+    assert goal.dx == pytest.approx(0.04) and goal.dy == pytest.approx(0.2375)
+    assert goal.target_handle.x_max == pytest.approx(0.76)
+    assert goal.target_handle.y_max == pytest.approx(-0.0625)
+
+
+def test_goal_for_the_cube_on_the_right():
+    action = ActiveAction(name="position_tool", args=("tool_2", "tool_2_hook_1", "cube", "tube"), step=7,
+                          plan_status="running")
+    goal = primitive_goal_of(record(cube=CUBE_RIGHT, tools=(tool("tool_2", **HOOK_RIGHT_BACK),), held="tool_2"),
+                             action)
+    assert goal.solved and goal.step == 7
+    assert goal.dx == pytest.approx(0.04) and goal.dy == pytest.approx(0.3825)
+
+
+def test_reaching_the_goal_makes_the_tool_pose_hold():
+    goal = primitive_goal_of(record(tools=(tool("tool_1", **HOOK_LEFT_BACK),), held="tool_1"), POSITION)
+    moved = tool("tool_1", **HOOK_LEFT_BACK, dx=goal.dx, dy=goal.dy)
+    assert lit("touching", "tool_1_hook_1", "cube", "back") in abstract_state_of(record(tools=(moved,),
+                                                                                        held="tool_1"))
+
+
+def test_unreachable_constraint_is_dropped_and_reported():
+    goal = primitive_goal_of(record(cube=CUBE_DEEP, tools=(tool("tool_1", **HOOK_LEFT_BACK),), held="tool_1"),
+                             POSITION)
+    assert goal.solved
+    assert goal.dropped == (lit("touching", "tool_1_hook_1", "cube", "back"),)
+
+
+def test_no_pose_when_the_tool_is_not_held():
+    goal = primitive_goal_of(record(), POSITION)
+    assert not goal.solved and goal.reason == "preconditions_false"
+
+
+def test_no_goal_for_other_actions():
+    pull = ActiveAction(name="pull_cube", args=("tool_1", "tool_1_hook_1", "cube", "tube"), plan_status="running")
+    assert primitive_goal_of(record(held="tool_1"), pull) == PrimitiveGoal()
+
+
+def test_unknown_object_in_the_action_is_named():
+    action = ActiveAction(name="position_tool", args=("tool_9", "tool_1_hook_1", "cube", "tube"),
+                          plan_status="running")
+    with pytest.raises(PrologError, match="tool_9"):
+        primitive_goal_of(record(held="tool_1"), action)
+
+
+# --- the Drake system -----------------------------------------------------------------------
+
+def test_translator_system_outputs():
+    translator = Translator()
+    context = translator.CreateDefaultContext()
+    translator.get_input_port(0).FixValue(context, record(tools=(tool("tool_1", **HOOK_LEFT_BACK),), held="tool_1"))
+    translator.GetInputPort("active_action").FixValue(context, POSITION)
+    state = translator.GetOutputPort("abstract_state").Eval(context)
+    assert lit("gripping", "tool_1") in state
+    goal = translator.GetOutputPort("primitive_goal").Eval(context)
+    assert goal.solved and goal.dx == pytest.approx(0.04)
+
+
+def test_translator_on_an_empty_record():
+    translator = Translator()
+    context = translator.CreateDefaultContext()
+    translator.get_input_port(0).FixValue(context, PrimitiveStates())
+    translator.get_input_port(1).FixValue(context, ActiveAction())
+    assert translator.GetOutputPort("abstract_state").Eval(context) == (lit("gripper_empty"),)
+    assert translator.GetOutputPort("primitive_goal").Eval(context) == PrimitiveGoal()
+
+
+def test_translator_refuses_a_non_record_on_its_port():
+    translator = Translator()
+    context = translator.CreateDefaultContext()
+    translator.get_input_port(0).FixValue(context, "cube in tube")
+    with pytest.raises(TypeError, match="PrimitiveStates record, got str"):
+        translator.GetOutputPort("abstract_state").Eval(context)
+
+
+def test_translator_refuses_a_non_action_on_its_port():
+    translator = Translator()
+    context = translator.CreateDefaultContext()
+    translator.get_input_port(0).FixValue(context, record(held="tool_1"))
+    translator.GetInputPort("active_action").FixValue(context, ("position_tool", "tool_1"))
+    with pytest.raises(TypeError, match="ActiveAction, got tuple"):
+        translator.GetOutputPort("primitive_goal").Eval(context)
