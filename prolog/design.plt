@@ -1,0 +1,256 @@
+/*  Tests of design.pl. Run alone with: swipl -q -g run_tests -t halt prolog/design.plt
+
+    The scene is the default scenario's: a tube 0.25 deep and 0.12 wide inside, the 0.05 cube against
+    one wall, its front face 0.08 behind the mouth. The limits are Baxter's: the gripper opens 0.0417,
+    the design keeps 0.008 of it for the fingertips, and 0.12 of handle in front of the mouth for the
+    grasp (GRASP_OFFSET 0.10, the fingers and a gap); parts 0.015 thick and at least 0.01 wide; 0.003
+    from walls and cube; 0.002 of margin over the perception tolerance.
+
+    The designs are checked against the literals' definitions: the designed tool, built as boxes
+    (here, independently of design.pl) and placed where the design says, is put in world.pl, which
+    evaluates every literal of the clause; and the constraint solver (solver.pl) must then place it
+    with no literal dropped.
+*/
+:- use_module(design).
+:- use_module(world).
+:- use_module(solver).
+:- use_module(actions).
+:- use_module(learner).
+:- use_module(library(plunit)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+
+limits(limits(0.041666, 0.008, 0.12, 0.015, 0.01, 0.003, 0.002)).
+
+scene(Side, scene(0.25, 0.12, 0.05, Side, 0.08)).
+
+% version_space(+Hs, +Hg, -VersionSpace): the version space of a learned clause; Hs and Hg are lists
+% of body literals over the head's variables, as learner:read_hypothesis_file/2 gives them.
+version_space(Head, Hs, Hg, version_space(clause(Head, Hs, Types), Hg, [], [])) :-
+    Head = tool_pose(H, K, C, T),
+    Types = [H-handle, K-hook, C-cube, T-tube].
+
+% The paper's clause (section 3) as learning might leave it: h_g holds the hook on the cube's side;
+% h_s adds the back end, the hook narrower than the handle and where the tool was put.
+learned_clause(VS) :-
+    Head = tool_pose(H, K, C, T),
+    Side = [in_tube_side(C, T, S), attached_side(H, K, S)],
+    append(Side, [attached_end(H, K, back), narrower(K, H), touching(K, C, back),
+                  in_free_space(H, T), in_tube(C, T)], Hs),
+    version_space(Head, Hs, Side, VS).
+
+design(VS, Scene, Result) :-
+    limits(Limits),
+    design_tool(VS, Scene, Limits, Result).
+
+% The designed tool, built as world.pl's boxes: the handle centred at placement(X, Y); a hook's
+% centre At from the handle's back end, sticking out Length from the edge on its side.
+tool_object(tool(L, W, _, Hooks), placement(X, Y), tool(tool, Box, Handle, HookBoxes)) :-
+    HX0 is X - L / 2, HX1 is X + L / 2, HY0 is Y - W / 2, HY1 is Y + W / 2,
+    Handle = box(HX0, HY0, HX1, HY1),
+    maplist(hook_box(Handle), Hooks, HookBoxes),
+    foldl(enclose, HookBoxes, Handle, Box).
+
+hook_box(box(_, HY0, HX1, HY1), hook(Side, At, Length, Width), box(X0, Y0, X1, Y1)) :-
+    X0 is HX1 - At - Width / 2, X1 is HX1 - At + Width / 2,
+    (   Side == left -> Y0 = HY1, Y1 is HY1 + Length ; Y1 = HY0, Y0 is HY0 - Length ).
+
+enclose(box(A0, B0, A1, B1), box(C0, D0, C1, D1), box(E0, F0, E1, F1)) :-
+    E0 is min(A0, C0), F0 is min(B0, D0), E1 is max(A1, C1), F1 is max(B1, D1).
+
+% The tube (walls 0.012 thick) and the cube in the tube's frame, mouth at x = 0, axis at y = 0.
+scene_objects(scene(Length, Width, Size, Side, Depth), [Tube, cube(cube, box(Depth, CY0, CX1, CY1))]) :-
+    Half is Width / 2, Outer is Half + 0.012, Back is Length + 0.012,
+    Right is -Half, OuterRight is -Outer,
+    Tube = tube(tube, box(0, OuterRight, Back, Outer), box(0, Right, Length, Half)),
+    CX1 is Depth + Size,
+    (   Side == left -> CY1 = Half, CY0 is Half - Size ; CY0 = Right, CY1 is CY0 + Size ).
+
+% in_world(+Scene, +Tool, +Placement): the world holds the scene and the held tool there.
+in_world(Scene, Tool, Placement) :-
+    scene_objects(Scene, Objects),
+    tool_object(Tool, Placement, ToolObject),
+    append(Objects, [ToolObject], All),
+    replace_objects(All, [tool]).
+
+% every_literal_holds(+VS): every body literal of h_s holds in the world, the head being the tool's.
+every_literal_holds(version_space(clause(Head, Hs, _), _, _, _)) :-
+    copy_term(Head-Hs, tool_pose(tool_handle, tool_hook_1, cube, tube)-Literals),
+    forall(member(L, Literals), assertion(holds(L))).
+
+:- begin_tests(design).
+
+test(the_design_satisfies_every_literal_in_world_terms) :-
+    learned_clause(VS),
+    forall(member(Side, [left, right]),
+           ( scene(Side, Scene),
+             design(VS, Scene, design(Tool, _, Placement, _)),
+             in_world(Scene, Tool, Placement),
+             every_literal_holds(VS) )).
+
+test(the_design_meets_the_tube_and_the_gripper) :-
+    learned_clause(VS),
+    scene(left, Scene),
+    design(VS, Scene, design(Tool, _, Placement, _)),
+    Tool = tool(_, W, _, _),
+    tool_object(Tool, Placement, tool(_, box(_, Y0, X1, Y1), box(HX0, _, _, HY1), [box(KX0, _, _, _)])),
+    limits(limits(Opening, FingerMargin, Outside, _, _, Clearance, _)),
+    assertion(W =< Opening - FingerMargin),
+    assertion(Y0 >= -0.06 + Clearance - 1.0e-9),           % between the walls, with the clearance
+    assertion(Y1 =< 0.06 - Clearance + 1.0e-9),
+    assertion(X1 =< 0.25 - Clearance),                     % before the back wall
+    assertion(HY1 =< 0.01 - Clearance + 1.0e-9),           % beside the cube (y 0.01..0.06)
+    assertion(KX0 >= 0.13 - 1.0e-9),                       % the hook behind it (x 0.08..0.13)
+    assertion(HX0 =< -Outside + 1.0e-9).                   % the grasp in front of the mouth
+
+test(the_solver_places_the_designed_tool_keeping_every_literal) :-
+    learned_clause(VS),
+    VS = version_space(clause(Head, Hs, _), _, _, _),
+    scene(right, Scene),
+    design(VS, Scene, design(Tool, _, _, _)),
+    in_world(Scene, Tool, placement(-0.40, -0.30)),       % held, in front of the tube
+    setup_call_cleanup(
+        set_tool_pose_hypothesis([Head|Hs]),
+        position_goal(position_tool(tool, tool_hook_1, cube, tube), pose(Dx, Dy, Dropped)),
+        reset_tool_pose_hypothesis),
+    assertion(Dropped == []),
+    X is -0.40 + Dx, Y is -0.30 + Dy,
+    in_world(Scene, Tool, placement(X, Y)),
+    every_literal_holds(VS).
+
+test(cube_against_the_left_wall_gives_a_left_hook) :-
+    learned_clause(VS),
+    scene(left, Scene),
+    design(VS, Scene, design(tool(_, _, _, [hook(Side, _, _, _)]), _, _, _)),
+    Side == left.
+
+test(cube_against_the_right_wall_gives_a_right_hook) :-
+    learned_clause(VS),
+    scene(right, Scene),
+    design(VS, Scene, design(tool(_, _, _, [hook(Side, _, _, _)]), _, _, _)),
+    Side == right.
+
+% Least material: the hook flush with the back end, every part at its least width but the handle,
+% which the learned narrower(hook, handle) makes wider than the hook by the tolerance and the margin;
+% the handle just long enough to reach behind the cube from the grasp; the hook across the cube.
+test(the_design_has_the_least_material) :-
+    learned_clause(VS),
+    scene(left, Scene),
+    design(VS, Scene, design(Tool, _, _, Minimality)),
+    assertion(Tool == tool(0.26, 0.017, 0.015, [hook(left, 0.005, 0.05, 0.01)])),
+    assertion(Minimality == least).
+
+% Each dimension 1 mm smaller breaks the constraint that set it; the design itself fits.
+test(a_smaller_tool_violates_a_constraint) :-
+    learned_clause(VS),
+    scene(left, Scene),
+    limits(Limits),
+    design(VS, Scene, design(Tool, _, _, _)),
+    assertion(check_tool(VS, Scene, Limits, Tool, fits(_))),
+    Tool = tool(L, W, Th, [hook(S, At, K, V)]),
+    L1 is L - 0.001, W1 is W - 0.001, K1 is K - 0.001, V1 is V - 0.001, At1 is V1 / 2,
+    forall(member(Smaller-Broken,
+                  [ tool(L1, W, Th, [hook(S, At, K, V)])-grip_outside_tube,
+                    tool(L, W1, Th, [hook(S, At, K, V)])-assumed(narrower(hook, handle)),
+                    tool(L, W, Th, [hook(S, At, K1, V)])-hook_spans_cube,
+                    tool(L, W, Th, [hook(S, At1, K, V1)])-least_width(hook) ]),
+           ( check_tool(VS, Scene, Limits, Smaller, no_design(conflict(Names))),
+             assertion(memberchk(Broken, Names)) )).
+
+test(an_untested_literal_is_imposed_and_reported_as_an_assumption) :-
+    learned_clause(VS),
+    scene(left, Scene),
+    design(VS, Scene, design(tool(_, W, _, [hook(_, _, _, V)]), Assumptions, _, _)),
+    assertion(Assumptions == [attached_end(handle, hook, back), narrower(hook, handle),
+                              touching(hook, cube, back), in_free_space(handle, tube)]),
+    tolerance(T),
+    assertion(V < W - T).
+
+test(a_tested_literal_is_no_assumption) :-
+    Head = tool_pose(H, K, _, _),
+    version_space(Head, [narrower(K, H)], [narrower(K, H)], VS),
+    scene(left, Scene),
+    design(VS, Scene, design(_, Assumptions, _, _)),
+    Assumptions == [].
+
+test(without_the_literal_the_handle_is_as_narrow_as_it_may_be) :-
+    version_space(tool_pose(_, _, _, _), [], [], VS),
+    scene(left, Scene),
+    design(VS, Scene, design(tool(_, W, _, [hook(_, At, _, V)]), [], _, least)),
+    assertion(W == 0.01),
+    assertion(At =:= V / 2).                               % the design's choice of end: the back
+
+test(a_middle_hook_is_in_the_middle_as_world_judges_it) :-
+    Head = tool_pose(H, K, C, _),
+    version_space(Head, [attached_end(H, K, middle), touching(K, C, back)], [attached_end(H, K, middle)], VS),
+    scene(left, Scene),
+    design(VS, Scene, design(Tool, _, Placement, _)),
+    in_world(Scene, Tool, Placement),
+    every_literal_holds(VS).
+
+% The gap between the cube and the far wall, 0.015, less the clearance on each side, leaves less
+% than the narrowest handle.
+test(a_tube_too_narrow_for_any_handle_names_the_conflict) :-
+    learned_clause(VS),
+    design(VS, scene(0.25, 0.065, 0.05, left, 0.08), Result),
+    assertion(Result == no_design(conflict([least_width(handle), between_walls, beside_cube]))).
+
+% The handle fits beside the cube, but handle and hook together do not fit across the tube.
+test(a_learned_size_relation_that_cannot_hold_names_the_literal) :-
+    Head = tool_pose(_, K, _, T),
+    version_space(Head, [fits_across(K, T)], [fits_across(K, T)], VS),
+    design_tool(VS, scene(0.25, 0.065, 0.05, left, 0.08),
+                limits(0.041666, 0.008, 0.12, 0.015, 0.01, 0.002, 0.002), Result),
+    assertion(Result = no_design(conflict(Names))),
+    assertion(memberchk(learned(fits_across(hook, tube)), Names)).
+
+test(a_hook_on_the_wall_side_cannot_reach_behind_the_cube) :-
+    Head = tool_pose(H, K, _, _),
+    version_space(Head, [attached_side(H, K, right)], [attached_side(H, K, right)], VS),
+    scene(left, Scene),
+    design(VS, Scene, no_design(conflict(Names))),
+    assertion(memberchk(learned(attached_side(handle, hook, right)), Names)),
+    assertion(memberchk(hook_spans_cube, Names)).
+
+test(a_front_hook_cannot_reach_behind_the_cube_from_the_grasp) :-
+    Head = tool_pose(H, K, _, _),
+    version_space(Head, [attached_end(H, K, front)], [attached_end(H, K, front)], VS),
+    scene(left, Scene),
+    design(VS, Scene, Result),
+    assertion(Result == no_design(conflict([hook_behind_cube, grip_outside_tube,
+                                            learned(attached_end(handle, hook, front))]))).
+
+test(a_configuration_the_clause_excludes_is_named) :-
+    Head = tool_pose(_, _, C, T),
+    version_space(Head, [in_tube_side(C, T, left)], [in_tube_side(C, T, left)], VS),
+    scene(right, Scene),
+    design(VS, Scene, Result),
+    assertion(Result == no_design(configuration_fails(learned(in_tube_side(cube, tube, left))))).
+
+test(a_bad_limit_names_the_field, [error(domain_error(non_negative, clearance = -0.001))]) :-
+    learned_clause(VS),
+    scene(left, Scene),
+    design_tool(VS, Scene, limits(0.041666, 0.008, 0.12, 0.015, 0.01, -0.001, 0.002), _).
+
+test(a_cube_outside_the_tube_names_the_field, [error(domain_error(inside_the_tube, cube_depth = 0.22))]) :-
+    learned_clause(VS),
+    design(VS, scene(0.25, 0.12, 0.05, left, 0.22), _).
+
+test(a_literal_the_design_does_not_know_is_named, [error(domain_error(tool_pose_literal, gripping(handle)))]) :-
+    Head = tool_pose(H, _, _, _),
+    version_space(Head, [gripping(H)], [], VS),
+    scene(left, Scene),
+    design(VS, Scene, _).
+
+test(the_hypothesis_file_gives_the_same_design) :-
+    learned_clause(VS),
+    scene(right, Scene),
+    limits(Limits),
+    tmp_file_stream(text, File, Stream), close(Stream),
+    write_hypothesis_file(File, VS, 'a test'),
+    design_from_file(File, Scene, Limits, FromFile),
+    delete_file(File),
+    design(VS, Scene, Direct),
+    FromFile == Direct.
+
+:- end_tests(design).
