@@ -33,16 +33,19 @@
     literals (in_tube, in_tube_side, in_tube_depth, out_of_tube) are evaluated on the configuration
     first; they bind Side and Depth. A value the configuration leaves unbound (an end, a side, a face)
     is tried over its values (ends back, middle, front; sides the cube's first; faces back, front,
-    left, right) and the least material wins, the earlier on a tie.
+    left, right) and the least material wins, the earlier on a tie; if no choice works, the first
+    choice's conflict is reported. check_tool/5 posts the given tool first, as given(tool).
 
     THE OBJECTIVE. The volume Thickness * (HandleLength * HandleWidth + Length * Width) is bilinear.
     The widths go first, each at its least value (HandleWidth, then Width); the volume is then linear
     and clpr minimises it; the hook then goes as far back as it may (At least), and the placement to
-    the middle of the room left. The result says `least` when every one of the four dimensions equals
-    its own infimum over all feasible designs: the volume grows with each, so no design uses less
-    material. (Every constraint above bounds a dimension below or ties two of them so that narrower
-    parts never need longer ones, so this is the usual case.) Otherwise it says `widths_first`: the
-    least material among the designs with the narrowest parts. Dimensions are rounded to micrometres.
+    the middle of the room left. Why that is the minimum is checked, not assumed: the result says
+    `least` when each of the four dimensions equals its own infimum over all feasible designs (found
+    by clpr's inf/2 beforehand); the volume grows with every dimension, so then no feasible design uses
+    less material. It is so whenever narrower parts never need longer ones, as with every constraint
+    above (a narrower hook only shortens the handle's reach). Otherwise the result says `widths_first`:
+    the least material among the designs with the narrowest parts. Dimensions are rounded to
+    micrometres, far inside every margin.
 
     CONFLICTS. When the constraints cannot hold together, they are posted in the order above until one
     fails; of that prefix, each constraint in turn is left out if the rest still conflict. What remains
@@ -275,7 +278,8 @@ given_tool(tool(L, W, _, [hook(Side, At, K, V)]), Vars,
     Vars = v(Length, Width, HookLength, HookWidth, _, Q, _, _, _, _),
     side_form(Side, Vars, Form).
 
-% side_form(Side, Vars, Form): the hook's root is the handle's edge on Side.
+% side_form(Side, Vars, Form): the hook's root is the handle's edge on Side, which puts the hook's
+% centre W/2 + K/2 to that side of the handle's, far beyond the tolerance (the hook spans the cube).
 side_form(left, v(_, W, _, _, _, _, _, Yc, KY0, _), [KY0 = Yc + W / 2]).
 side_form(right, v(_, W, _, _, _, _, _, Yc, _, KY1), [KY1 = Yc - W / 2]).
 
@@ -335,10 +339,8 @@ literal_constraint(Model, Named, c(Named, Constraints)) :-
 meaning(attached_end(handle, hook, End), model(Vars, _, _, Clearly, Within), Constraints) :-
     Vars = v(L, _, _, _, P, Q, _, _, _, _),
     end_meaning(End, L, P, Q, Clearly, Within, Constraints).
-meaning(attached_side(handle, hook, Side), model(Vars, _, _, Clearly, _), [Centre|Form]) :-
-    Vars = v(_, _, _, _, _, _, _, Yc, KY0, KY1),
-    side_form(Side, Vars, Form),
-    (   Side == left -> Centre = (KY0 + KY1 >= 2 * (Yc + Clearly)) ; Centre = (KY0 + KY1 =< 2 * (Yc - Clearly)) ).
+meaning(attached_side(handle, hook, Side), model(Vars, _, _, _, _), Form) :-
+    side_form(Side, Vars, Form).
 meaning(narrower(A, B), Model, [WA =< WB - D]) :- sizes(A, B, Model, D, _, WA, _, WB).
 meaning(wider(A, B), Model, [WB =< WA - D]) :- sizes(A, B, Model, D, _, WA, _, WB).
 meaning(longer(A, B), Model, [LB =< LA - D]) :- sizes(A, B, Model, D, LA, _, LB, _).
@@ -435,7 +437,10 @@ found(Tool, Named, Limits, Vars, Definitions, Constraints, found(Volume, Design)
     maplist(micrometres, [L0, W0, K0, V0, (P0 + Q0) / 2], [L, W, K, V, At]),
     arg(4, Limits, Thickness),
     Volume is Thickness * (L * W + K * V),
-    (   maplist([D, I]>>(D =< I + 1.0e-6), [L, W, K, V], Infima) -> Minimality = least ; Minimality = widths_first ),
+    (   maplist([D, I]>>(D =< I + 1.0e-6), [L, W, K, V], Infima)
+    ->  Minimality = least
+    ;   Minimality = widths_first
+    ),
     once(( member(N, Named), named_literal(N, attached_side(handle, hook, Side)) )),
     findall(A, member(assumed(A), Named), Assumptions).
 
@@ -466,8 +471,8 @@ middle(X) :-
     ;   {X = 0}
     ).
 
-% micrometres(Expression, Value): rounded far inside every margin, so the tool format reads well.
-% Expression's value is fixed by the constraints; clpr may hold it without binding its variables.
+% micrometres(Expression, Value): Value is Expression's, fixed by the constraints (clpr may hold it
+% without binding its variables), to the micrometre, so the tool format reads well.
 micrometres(Expression, Value) :-
     {X = Expression},
     (   number(X) -> Exact = X ; inf(X, Exact) ),

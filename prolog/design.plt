@@ -157,6 +157,15 @@ test(a_smaller_tool_violates_a_constraint) :-
            ( check_tool(VS, Scene, Limits, Smaller, no_design(conflict(Names))),
              assertion(memberchk(Broken, Names)) )).
 
+% A hook 0.012 from the back end (its back face 0.007 from it) is not at the back end for world.pl.
+test(a_tool_that_breaks_a_learned_literal_does_not_fit) :-
+    learned_clause(VS),
+    scene(left, Scene),
+    limits(Limits),
+    check_tool(VS, Scene, Limits, tool(0.27, 0.017, 0.015, [hook(left, 0.012, 0.05, 0.01)]), Result),
+    Result = no_design(conflict(Names)),
+    assertion(memberchk(assumed(attached_end(handle, hook, back)), Names)).
+
 test(an_untested_literal_is_imposed_and_reported_as_an_assumption) :-
     learned_clause(VS),
     scene(left, Scene),
@@ -195,14 +204,23 @@ test(a_tube_too_narrow_for_any_handle_names_the_conflict) :-
     design(VS, scene(0.25, 0.065, 0.05, left, 0.08), Result),
     assertion(Result == no_design(conflict([least_width(handle), between_walls, beside_cube]))).
 
-% The handle fits beside the cube, but handle and hook together do not fit across the tube.
+% The handle fits beside the cube, but handle and hook together do not fit across the tube. The
+% clause leaves the side free: the conflict reported is that of the hook on the cube's side.
 test(a_learned_size_relation_that_cannot_hold_names_the_literal) :-
     Head = tool_pose(_, K, _, T),
     version_space(Head, [fits_across(K, T)], [fits_across(K, T)], VS),
-    design_tool(VS, scene(0.25, 0.065, 0.05, left, 0.08),
+    design_tool(VS, scene(0.25, 0.065, 0.05, right, 0.08),
                 limits(0.041666, 0.008, 0.12, 0.015, 0.01, 0.002, 0.002), Result),
-    assertion(Result = no_design(conflict(Names))),
+    Result = no_design(conflict(Names)),
     assertion(memberchk(learned(fits_across(hook, tube)), Names)).
+
+% The cube's back face 0.24 behind the mouth: a hook 0.01 wide behind it passes the back wall's
+% clearance (0.247).
+test(a_cube_at_the_back_wall_leaves_no_room_for_the_hook) :-
+    learned_clause(VS),
+    design(VS, scene(0.25, 0.12, 0.05, left, 0.19), Result),
+    assertion(Result == no_design(conflict([least_width(hook), hook_on_handle, hook_behind_cube,
+                                            before_back_wall]))).
 
 test(a_hook_on_the_wall_side_cannot_reach_behind_the_cube) :-
     Head = tool_pose(H, K, _, _),
@@ -220,12 +238,27 @@ test(a_front_hook_cannot_reach_behind_the_cube_from_the_grasp) :-
     assertion(Result == no_design(conflict([hook_behind_cube, grip_outside_tube,
                                             learned(attached_end(handle, hook, front))]))).
 
+% The cube on the right, and deep (its centre 0.175 behind the mouth, the free space's middle 0.125).
 test(a_configuration_the_clause_excludes_is_named) :-
     Head = tool_pose(_, _, C, T),
-    version_space(Head, [in_tube_side(C, T, left)], [in_tube_side(C, T, left)], VS),
-    scene(right, Scene),
-    design(VS, Scene, Result),
-    assertion(Result == no_design(configuration_fails(learned(in_tube_side(cube, tube, left))))).
+    version_space(Head, [in_tube_side(C, T, left), in_tube_depth(C, T, shallow)],
+                  [in_tube_side(C, T, left)], VS),
+    design(VS, scene(0.25, 0.12, 0.05, right, 0.08), Right),
+    assertion(Right == no_design(configuration_fails(learned(in_tube_side(cube, tube, left))))),
+    design(VS, scene(0.25, 0.12, 0.05, left, 0.15), Deep),
+    assertion(Deep == no_design(configuration_fails(assumed(in_tube_depth(cube, tube, shallow))))),
+    design(VS, scene(0.25, 0.12, 0.05, left, 0.08), Shallow),
+    assertion(Shallow = design(_, [], _, least)).
+
+% Parts at least 0.03 wide: a handle wider than the hook by the tolerance and the margin is wider
+% than the gripper can hold.
+test(a_handle_the_gripper_cannot_hold_names_the_conflict) :-
+    Head = tool_pose(H, K, _, _),
+    version_space(Head, [narrower(K, H)], [narrower(K, H)], VS),
+    scene(left, Scene),
+    design_tool(VS, Scene, limits(0.041666, 0.008, 0.12, 0.015, 0.03, 0.003, 0.002), Result),
+    assertion(Result == no_design(conflict([least_width(hook), gripper_holds(handle),
+                                            learned(narrower(hook, handle))]))).
 
 test(a_bad_limit_names_the_field, [error(domain_error(non_negative, clearance = -0.001))]) :-
     learned_clause(VS),
@@ -236,7 +269,8 @@ test(a_cube_outside_the_tube_names_the_field, [error(domain_error(inside_the_tub
     learned_clause(VS),
     design(VS, scene(0.25, 0.12, 0.05, left, 0.22), _).
 
-test(a_literal_the_design_does_not_know_is_named, [error(domain_error(tool_pose_literal, gripping(handle)))]) :-
+test(a_literal_the_design_does_not_know_is_named,
+     [error(domain_error(tool_pose_literal, gripping(handle)))]) :-
     Head = tool_pose(H, _, _, _),
     version_space(Head, [gripping(H)], [], VS),
     scene(left, Scene),
