@@ -13,9 +13,9 @@
         clause(Head, Body, Types)
 
     - Head is the literal tool_pose(Handle, Hook, Cube, Tube) (any predicate works: nothing here
-      knows a literal's name).
-    - Body is a list of literals. Its order counts: it is the order of the demonstration's
-      preconditions, the order a clause is printed in, and the tie-break order of the reduction.
+      knows a literal's name, but for the placement literals world.pl names, see DESIGN).
+    - Body is a list of literals. Its order is the order of the demonstration's preconditions
+      (standard order, learner.pl sorts states) and the order a clause is printed in.
     - Types is the clause's typing, a list of Term-Type pairs. An example lists its objects, e.g.
       [tool_1_handle-handle, tool_1_hook_1-hook, cube-cube, tube-tube, tool_1-tool]. A term the
       typing does not list is an attribute value (left, back, deep, ...) of type `value`; a typing
@@ -55,15 +55,31 @@
       generalisation, h_g is the new h_s literals that generalise old h_g literals; an h_g literal
       whose generalisation was dropped is dropped too. The followed h_g may accept a negative
       again, so update_version_space/4 re-runs the reduction after every success.
-    - Negative-based reduction is greedy set cover: repeatedly add the h_s literal that rejects
-      the most still-accepted negatives while h_g still accepts every positive; ties go to the
-      earliest literal in h_s. When no single literal rejects any of them (their variables
-      interact, e.g. in_tube_side(Cube, Tube, Side) and attached_side(Handle, Hook, Side)), the
-      unit is a component of h_s: literals linked through variables other than the head's,
-      tried in h_s order. Then a pruning pass, from the last literal to the first, drops every
-      literal h_g can lose without accepting a negative it rejected. The result is irredundant
-      (no literal can go) but, greedy, not necessarily of minimum size. A negative that h_s itself
-      covers cannot be rejected and is left accepted.
+    - Conditions and placement. h_s holds two kinds of literals: conditions (structural and
+      relational literals and the cube's situation: attached_end, narrower, in_tube_side, ...),
+      which hold or not when a tool is chosen, and placement literals
+      (world:tool_placement_literal/1: touching/3, in_free_space/2, away_from/2), which the
+      constraint solver makes true by moving the tool. h_g is reduced over the conditions only:
+      a placement literal is never added to h_g, even when it alone would reject a negative (the
+      solver's failure to reach a placement is no evidence about the tool). Placement literals
+      stay in h_s, where the solver finds them, and count in the ranking like any other.
+    - Negative-based reduction finds a minimum h_g: the fewest conditions of h_s that reject
+      every negative the greedy reduction below rejects, while accepting every positive. It is
+      an exact search by size (iterative deepening over the subsets of the conditions, smallest
+      first), so a unit that only rejects together, such as in_tube_side(Cube, Tube, Side) and
+      attached_side(Handle, Hook, Side), is found as a subset of two. Ties between minimum sets
+      go to the set that keeps the most literals of the given h_g, then to the smallest by the
+      standard order of its sorted literals written canonically (a head variable as v(I), its
+      argument position in the head; any other variable as t(Type)); h_s's order plays no part.
+      The search stops at exact_search_budget/1 candidate sets and then returns the greedy h_g.
+    - The greedy reduction (the upper bound of the search, and its fallback) is set cover:
+      repeatedly add the condition that rejects the most still-accepted negatives while h_g
+      still accepts every positive; when no single one rejects any of them, the unit is a
+      component of the conditions (literals linked through variables other than the head's).
+      Then a pruning pass drops every literal h_g can lose without accepting a negative it
+      rejected. It is irredundant but not always of minimum size; its ties follow h_s order,
+      which is why the exact search decides. A negative that the conditions of h_s cannot
+      reject is left accepted.
     - Coverage is typed theta-subsumption with the head bound first. The matcher splits the
       literals into components that share no unbound variable, solves each on its own, and
       within one branches first on the literal with the fewest matches, so the cost stays
@@ -83,7 +99,9 @@
             hg_clause/3,                % +Hs, +Hg, -HgClause
             covers/2,                   % +Clause, +Example
             count_covered/3,            % +Hs, +Example, -N
+            match_hypothesis/5,         % +Hs, +Hg, +Example, -Score, -Unmatched
             rank_tools/4,               % +Hs, +Hg, +Candidates, -Ranked
+            condition_literal/1,        % +Literal
             init_version_space/2,       % +Demonstration, -VersionSpace
             update_version_space/4,     % +VersionSpace0, +Outcome, +Example, -VersionSpace
             portray_hypothesis/2,       % +Stream, +Clause
@@ -95,6 +113,7 @@
 :- use_module(library(pairs)).
 :- use_module(library(ordsets)).
 :- use_module(library(occurs)).
+:- use_module(world, [tool_placement_literal/1]).
 
                  /*******************************
                  *            TYPES             *
@@ -512,19 +531,35 @@ count_covered(clause(Head, Body, Types), Example, N) :-
                  *        TOOL RANKING          *
                  *******************************/
 
-%!  rank_tools(+Hs, +Hg, +Candidates, -Ranked) is det.
+%!  match_hypothesis(+Hs, +Hg, +Example, -Score, -Unmatched) is semidet.
 %
-%   Ranked are the Candidates (ground examples, one per tool and hook) that satisfy all of h_g,
-%   as Score-Candidate, Score being the number of h_s literals they satisfy along with h_g under
-%   one substitution; best first, ties by the standard order of the candidate's head (its tool
-%   and hook ids), then by input order. Candidates failing h_g are left out.
-rank_tools(Hs, Hg, Candidates, Ranked) :-
+%   The ground Example satisfies all of h_g (a sub-list of Hs's body); Score is the largest
+%   number of h_s's body literals it satisfies along with h_g under one substitution, and
+%   Unmatched are the h_s literals (the same terms, in h_s's order) that the first such
+%   substitution leaves unmatched. Fails when Example does not satisfy h_g.
+match_hypothesis(Hs, Hg, Example, Score, Unmatched) :-
     Hs = clause(Head, Body, Types),
     hg_positions(Hg, Body, Positions),
     numbered(Body, 1, IBody),
     maplist(position_flag(Positions), IBody, Lits),
+    best_cover(clause(Head, Lits, Types), Example, Score, Map),
+    pairs_keys(Map, Matched),
+    exclude(matched_at(Matched), IBody, Left),
+    pairs_values(Left, Unmatched).
+
+%   matched_at(+Matched, +I-L): position I is one of Matched.
+matched_at(Matched, I-_) :-
+    memberchk(I, Matched).
+
+%!  rank_tools(+Hs, +Hg, +Candidates, -Ranked) is det.
+%
+%   Ranked are the Candidates (ground examples, one per tool and hook) that satisfy all of h_g,
+%   as Score-Candidate, Score as for match_hypothesis/5; best first, ties by the standard order
+%   of the candidate's head (its tool and hook ids), then by input order. Candidates failing
+%   h_g are left out.
+rank_tools(Hs, Hg, Candidates, Ranked) :-
     numbered(Candidates, 1, ICandidates),
-    foldl(rank_key(clause(Head, Lits, Types)), ICandidates, Keyed, []),
+    foldl(rank_key(Hs, Hg), ICandidates, Keyed, []),
     keysort(Keyed, Sorted),
     pairs_values(Sorted, Ranked).
 
@@ -536,15 +571,21 @@ position_flag(Positions, I-L, lit(Flag, I, L)) :-
     ;   Flag = may
     ).
 
-%   rank_key(+Pattern, +I-Candidate, -Keyed, ?Tail): Keyed, ending in Tail, holds the sort key
+%   rank_key(+Hs, +Hg, +I-Candidate, -Keyed, ?Tail): Keyed, ending in Tail, holds the sort key
 %   k(-Score, Head, I) of Candidate with Score-Candidate, when Candidate satisfies h_g.
-rank_key(Pattern, I-Candidate, Keyed, Tail) :-
-    (   best_cover(Pattern, Candidate, Score, _)
+rank_key(Hs, Hg, I-Candidate, Keyed, Tail) :-
+    (   match_hypothesis(Hs, Hg, Candidate, Score, _)
     ->  Candidate = clause(Head, _, _),
         NegScore is -Score,
         Keyed = [k(NegScore, Head, I)-(Score-Candidate)|Tail]
     ;   Keyed = Tail
     ).
+
+%!  condition_literal(+Literal) is semidet.
+%
+%   Literal is a condition, not a placement literal (see DESIGN): h_g is made of conditions.
+condition_literal(Literal) :-
+    \+ tool_placement_literal(Literal).
 
                  /*******************************
                  *  NEGATIVE-BASED REDUCTION    *
@@ -552,15 +593,27 @@ rank_key(Pattern, I-Candidate, Keyed, Tail) :-
 
 %!  specialise_hg(+Hs, +Hg, +Negatives, +Positives, -NewHg) is det.
 %
-%   NewHg is Hg specialised with literals of h_s so that it rejects every negative example that
-%   h_s rejects while accepting every positive, then pruned to be irredundant (see DESIGN).
-%   Hg must be a sub-list of Hs's body (the same terms); NewHg is one too, in h_s's order.
+%   NewHg is a minimum set of conditions of h_s that rejects every negative example the
+%   conditions can reject while accepting every positive, Hg deciding ties (see DESIGN). Hg
+%   must be a sub-list of Hs's body (the same terms); NewHg is one too, in h_s's order.
 specialise_hg(Hs, Hg, Negatives, Positives, NewHg) :-
     Hs = clause(_, Body, _),
-    hg_positions(Hg, Body, Ps0),
-    grow_hg(Hs, Ps0, Negatives, Positives, Ps1),
-    prune_hg(Hs, Ps1, Negatives, Ps),
+    hg_positions(Hg, Body, Old),
+    numbered(Body, 1, IBody),
+    include(indexed_condition, IBody, IConditions),
+    pairs_keys(IConditions, Conditions),
+    ord_intersection(Old, Conditions, Ps0),
+    greedy_hg(Hs, Conditions, Ps0, Negatives, Positives, Greedy),
+    exclude(accepts(Hs, Greedy), Negatives, Rejected),
+    (   minimum_hg(Hs, Conditions, Old, Rejected, Positives, Greedy, Ps)
+    ->  true
+    ;   Ps = Greedy
+    ),
     positions_literals(Ps, Body, NewHg).
+
+%   indexed_condition(+I-L): L is a condition.
+indexed_condition(_-L) :-
+    condition_literal(L).
 
 %   hg_positions(+Hg, +Body, -Positions): Positions is the ordset of the positions in Body of the
 %   literals of Hg; throws a domain error when a literal of Hg is not (==) in Body.
@@ -597,50 +650,144 @@ rejected_count(Hs, Positions, Examples, N) :-
     exclude(accepts(Hs, Positions), Examples, Rejected),
     length(Rejected, N).
 
-%   grow_hg(+Hs, +Ps0, +Negatives, +Positives, -Ps): Ps extends the h_g positions Ps0, one best
-%   step at a time, until no accepted negative can be rejected.
-grow_hg(Hs, Ps0, Negatives, Positives, Ps) :-
+%   separates(+Hs, +Positives, +Negatives, +Positions): h_g made of the literals at Positions
+%   rejects every one of Negatives and accepts every one of Positives.
+separates(Hs, Positives, Negatives, Positions) :-
+    \+ ( member(N, Negatives), accepts(Hs, Positions, N) ),
+    forall(member(P, Positives), accepts(Hs, Positions, P)).
+
+                 /*******************************
+                 *    MINIMUM REDUCTION         *
+                 *******************************/
+
+%!  exact_search_budget(-Sets) is det.
+%
+%   The most candidate sets the exact search examines, summed over its sizes. With the 10 to 15
+%   conditions of a tool-pose h_s this reaches every h_g of up to 4 literals; a size whose
+%   subsets would exceed it is not started, and the greedy h_g is taken instead.
+exact_search_budget(3000).
+
+%   minimum_hg(+Hs, +Conditions, +Old, +Rejected, +Positives, +Greedy, -Ps) is semidet: Ps are
+%   the positions of a minimum set of Conditions that rejects the Rejected negatives and accepts
+%   the Positives, the best by hg_preference/4; fails when the budget runs out first. The
+%   greedy h_g, a solution, bounds the sizes searched.
+minimum_hg(Hs, Conditions, Old, Rejected, Positives, Greedy, Ps) :-
+    exact_search_budget(Budget),
+    length(Conditions, N),
+    length(Greedy, Max),
+    minimum_of_size(0, Max, N, Budget, Hs, Conditions, Rejected, Positives, Found),
+    map_list_to_pairs(hg_preference(Hs, Old), Found, Keyed),
+    keysort(Keyed, [_-Ps|_]).
+
+%   minimum_of_size(+K, +Max, +N, +Budget, +Hs, +Conditions, +Rejected, +Positives, -Found):
+%   Found are the separating K-subsets of Conditions for the smallest K from K up to Max that
+%   has any; fails when the subsets of a size would take the budget below zero.
+minimum_of_size(K, Max, N, Budget, Hs, Conditions, Rejected, Positives, Found) :-
+    K =< Max,
+    binomial(N, K, Cost),
+    Cost =< Budget,
+    findall(S, ( subset_of_size(K, Conditions, S),
+                 separates(Hs, Positives, Rejected, S) ), Found0),
+    (   Found0 \== []
+    ->  Found = Found0
+    ;   K1 is K + 1,
+        Budget1 is Budget - Cost,
+        minimum_of_size(K1, Max, N, Budget1, Hs, Conditions, Rejected, Positives, Found)
+    ).
+
+%   subset_of_size(+K, +Set, -Subset): Subset is a K-element subset of the ordset Set, an ordset.
+subset_of_size(0, _, []) :- !.
+subset_of_size(K, [X|Xs], [X|S]) :-
+    K1 is K - 1,
+    subset_of_size(K1, Xs, S).
+subset_of_size(K, [_|Xs], S) :-
+    subset_of_size(K, Xs, S).
+
+%   binomial(+N, +K, -C): C is N choose K (0 when K > N).
+binomial(_, 0, 1) :- !.
+binomial(N, K, 0) :- K > N, !.
+binomial(N, K, C) :-
+    N1 is N - 1,
+    K1 is K - 1,
+    binomial(N1, K1, C1),
+    C is C1 * N // K.
+
+%   hg_preference(+Hs, +Old, +Ps, -Key): Key orders the minimum sets Ps (see DESIGN): the fewest
+%   of the Old positions dropped, then the standard order of the canonical literals.
+hg_preference(Hs, Old, Ps, k(Dropped, Canonical)) :-
+    ord_subtract(Old, Ps, Lost),
+    length(Lost, Dropped),
+    Hs = clause(Head, Body, Types),
+    positions_literals(Ps, Body, Literals),
+    maplist(canonical_literal(Head, Types), Literals, Canonical0),
+    msort(Canonical0, Canonical).
+
+%   canonical_literal(+Head, +Types, +L, -C): C is L with each variable written by its role, not
+%   its place: v(I) for the head's I-th argument, t(Type) for any other.
+canonical_literal(Head, Types, L, C) :-
+    Head =.. [_|HeadArgs],
+    L =.. [P|Args],
+    maplist(canonical_argument(HeadArgs, Types), Args, CArgs),
+    C =.. [P|CArgs].
+
+canonical_argument(HeadArgs, Types, A, C) :-
+    (   nonvar(A)
+    ->  C = A
+    ;   nth1(I, HeadArgs, H),
+        H == A
+    ->  C = v(I)
+    ;   type_of(A, Types, Type),
+        C = t(Type)
+    ).
+
+                 /*******************************
+                 *      GREEDY REDUCTION        *
+                 *******************************/
+
+%   greedy_hg(+Hs, +Conditions, +Ps0, +Negatives, +Positives, -Ps): Ps are the positions of the
+%   greedy h_g: Ps0 grown by the best steps of Conditions, then pruned.
+greedy_hg(Hs, Conditions, Ps0, Negatives, Positives, Ps) :-
+    grow_hg(Hs, Conditions, Ps0, Negatives, Positives, Ps1),
+    prune_hg(Hs, Ps1, Negatives, Ps).
+
+%   grow_hg(+Hs, +Conditions, +Ps0, +Negatives, +Positives, -Ps): Ps extends the h_g positions
+%   Ps0, one best step of Conditions at a time, until no accepted negative can be rejected.
+grow_hg(Hs, Conditions, Ps0, Negatives, Positives, Ps) :-
     include(accepts(Hs, Ps0), Negatives, Accepted),
     (   Accepted \== [],
-        best_step(Hs, Ps0, Accepted, Positives, Step)
+        best_step(Hs, Conditions, Ps0, Accepted, Positives, Step)
     ->  ord_union(Ps0, Step, Ps1),
-        grow_hg(Hs, Ps1, Negatives, Positives, Ps)
+        grow_hg(Hs, Conditions, Ps1, Negatives, Positives, Ps)
     ;   Ps = Ps0
     ).
 
-%   best_step(+Hs, +Ps0, +Accepted, +Positives, -Step): Step is the set of h_s positions to add
-%   to h_g: the single literal rejecting most of the Accepted negatives or, when no single one
-%   rejects any, the best component; fails when neither rejects one.
-best_step(Hs, Ps0, Accepted, Positives, Step) :-
-    single_steps(Hs, Ps0, Singles),
-    component_steps(Hs, Ps0, Components),
+%   best_step(+Hs, +Conditions, +Ps0, +Accepted, +Positives, -Step): Step is the set of positions
+%   to add to h_g: the single condition rejecting most of the Accepted negatives or, when no
+%   single one rejects any, the best component; fails when neither rejects one.
+best_step(Hs, Conditions, Ps0, Accepted, Positives, Step) :-
+    ord_subtract(Conditions, Ps0, Free),
+    maplist(singleton_set, Free, Singles),
+    component_steps(Hs, Conditions, Ps0, Components),
     (   best_of(Singles, Hs, Ps0, Accepted, Positives, Step)
     ->  true
     ;   best_of(Components, Hs, Ps0, Accepted, Positives, Step)
     ).
 
-%   single_steps(+Hs, +Ps0, -Steps): Steps are [P] for each h_s position P not in Ps0, in order.
-single_steps(clause(_, Body, _), Ps0, Steps) :-
-    length(Body, N),
-    numlist(1, N, All),
-    ord_subtract(All, Ps0, Free),
-    maplist(singleton_set, Free, Steps).
-
 %   singleton_set(+P, -Set): Set is [P].
 singleton_set(P, [P]).
 
-%   component_steps(+Hs, +Ps0, -Steps): Steps are the components of Hs's body (positions of
-%   literals linked through non-head variables) less Ps0, those with two or more positions left,
-%   in order of their first position.
-component_steps(clause(Head, Body, _), Ps0, Steps) :-
+%   component_steps(+Hs, +Conditions, +Ps0, -Steps): Steps are the components of the Conditions
+%   (positions of literals linked through non-head variables) less Ps0, those with two or more
+%   positions left, in order of their first position.
+component_steps(clause(Head, Body, _), Conditions, Ps0, Steps) :-
     term_variables(Head, HeadVars),
-    maplist(non_head_variables(HeadVars), Body, VarLists),
-    numbered(VarLists, 1, IVarLists),
+    positions_literals(Conditions, Body, Literals),
+    maplist(non_head_variables(HeadVars), Literals, VarLists),
+    pairs_keys_values(IVarLists, Conditions, VarLists),
     maplist(component(VarLists, IVarLists), IVarLists, Components0),
     sort(Components0, Components),
     maplist(ord_subtract_from(Ps0), Components, Left),
     include(two_or_more, Left, Steps).
-
 %   non_head_variables(+HeadVars, +L, -Vars): Vars are L's variables that are not in HeadVars.
 non_head_variables(HeadVars, L, Vars) :-
     term_variables(L, LVars),
