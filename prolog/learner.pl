@@ -1,8 +1,10 @@
 /*  learner.pl -- from observed abstract states to the examples of the ILP core (ilp.pl), and from
     the version space to the experiments of Algorithm 2.
 
-    A trace is the list of abstract states the robot observed during a trial, each a sorted list of
-    ground literals (world:abstract_state/1), in time order.
+    A trace is the list of abstract states the robot observed during a trial, each a list of ground
+    literals (world:abstract_state/1), in time order. A state may come in any order (the translator
+    sorts by name, not by Prolog's standard order): every predicate here that takes a state sorts it
+    first, so set operations, examples and candidates do not depend on the order it came in.
 
     - The demonstration is segmented by explaining each change between consecutive states by the
       effects of an action the robot already knows (known_action/1: the actions of Table 1 that do
@@ -11,10 +13,33 @@
       true just before it are its preconditions.
     - An example is clause(tool_pose(Handle, Hook, Cube, Tube), Body, Types) (ilp.pl): Body is the
       literals of a state about the tool's handle, one of its hooks, the cube and the tube only (type
-      literals left out: they are the typing), in the state's order; Types types every object and
+      literals left out: they are the typing), in standard order; Types types every object and
       gives each attribute value its kind (side, end, depth).
     - An experiment's hypothesis is h_g's conditions (what must hold before the tool is placed) with
       h_s's placement literals (where the tool must be put: the constraint solver's goal).
+    - Experiments test the version space (Mitchell; Brown & Sammut). The Python loop offers
+      configurations, each Config-Candidates: Config a ground term naming where the cube would be,
+      Candidates from candidates/2 on the state predicted for it; the first is the current one.
+      A candidate that satisfies h_g but violates conditions of h_s (those its best substitution,
+      match_hypothesis/5's, leaves unmatched) tests them: a success generalises them away, a failure
+      puts one in h_g. choose_experiment/6 picks, by the longest run of consecutive successes so
+      far and K:
+        exploit               the paper's selection in the current configuration: all of h_g, most
+                              of h_s (select_tool/4), until a run of K successes has been seen;
+        test                  from then on, the test that violates the fewest conditions (one
+                              gives clean credit), in the current configuration if it can, then
+                              the earliest option, then by tool and hook. Before then, a test in
+                              the current configuration that scores as high as the exploit choice
+                              (no loss: the paper's ranking is indifferent between them). A failed
+                              test does not send learning back to exploiting: it only made h_g
+                              more specific;
+        beyond_version_space  no untried candidate of the current configuration satisfies h_g, and
+                              no test is due: the candidate that covers most of h_s. This is how a
+                              success in a new situation (the cube against the other wall) is
+                              found, which no test can find: h_g rejects every candidate there.
+      converged/3 says when h_s and h_g agree on every candidate offered, and why each condition
+      of h_s left out of h_g cannot be tested.
+    - Everything here is pure: the version space is an argument; nothing is asserted.
 */
 :- module(learner, [
     known_action/1,
@@ -24,6 +49,8 @@
     candidates/2,
     experiment_hypothesis/3,
     select_tool/4,
+    choose_experiment/6,
+    converged/3,
     hypothesis_text/2,
     write_hypothesis_file/3,
     read_hypothesis_file/2
@@ -52,20 +79,24 @@ tool_action_preconditions(Trace, Goal, Before) :-
 %!  tool_action_model(+Trace, +Goal, -Action) is semidet.
 %   The new action the demonstration shows: Action = action(tool_action, Pre, Add, Delete) for the first
 %   change of Trace that makes Goal true and that no known action explains; Pre is the state before it,
-%   Add and Delete what the change added and removed.
-tool_action_model([Before, After|_], Goal, action(tool_action, Before, Added, Deleted)) :-
+%   Add and Delete what the change added and removed, all sorted.
+tool_action_model(Trace, Goal, Action) :-
+    maplist(sort, Trace, States),
+    new_action(States, Goal, Action).
+
+new_action([Before, After|_], Goal, action(tool_action, Before, Added, Deleted)) :-
     memberchk(Goal, After),
     \+ memberchk(Goal, Before),
     \+ explained(Before, After),
     !,
     ord_subtract(After, Before, Added),
     ord_subtract(Before, After, Deleted).
-tool_action_model([_|Trace], Goal, Action) :-
-    tool_action_model(Trace, Goal, Action).
+new_action([_|States], Goal, Action) :-
+    new_action(States, Goal, Action).
 
-% explained(Before, After): a known action's add effects appear, and its delete effects vanish, in
-% the change from Before to After. Only the effects are matched: some preconditions (above_tool/1)
-% are not perceived.
+% explained(+Before, +After): a known action's add effects appear, and its delete effects vanish, in
+% the change from Before to After, two sorted states. Only the effects are matched: some
+% preconditions (above_tool/1) are not perceived.
 explained(Before, After) :-
     ord_subtract(After, Before, Added),
     ord_subtract(Before, After, Deleted),
@@ -83,9 +114,10 @@ subset_of([L|Ls], State) :-
     subset_of(Ls, State).
 
 %!  example(+State, +Tool, +Hook, -Example, -Found) is det.
-%   Example is the ground clause for Tool used with Hook in State (Found = true), or Found = false
-%   when State has no cube in a tube, or Hook is not a hook of Tool.
-example(State, Tool, Hook, clause(tool_pose(Handle, Hook, Cube, Tube), Body, Types), true) :-
+%   Example is the ground clause for Tool used with Hook in State (Found = true), its body in standard
+%   order, or Found = false when State has no cube in a tube, or Hook is not a hook of Tool.
+example(State0, Tool, Hook, clause(tool_pose(Handle, Hook, Cube, Tube), Body, Types), true) :-
+    sort(State0, State),
     memberchk(handle(Tool, Handle), State),
     memberchk(hook(Tool, Hook), State),
     (   memberchk(in_tube(Cube, Tube), State)
@@ -123,8 +155,9 @@ value_kind(shallow, depth).
 value_kind(deep, depth).
 
 %!  candidates(+State, -Candidates) is det.
-%   One example per tool and hook of State, in the state's order: the tools the robot could try.
-candidates(State, Candidates) :-
+%   One Tool-Hook-Example per tool and hook of State, in standard order: the tools the robot could try.
+candidates(State0, Candidates) :-
+    sort(State0, State),
     findall(Tool-Hook, ( member(tool(Tool), State), member(hook(Tool, Hook), State) ), Pairs),
     findall(Tool-Hook-Example,
             ( member(Tool-Hook, Pairs), example(State, Tool, Hook, Example, true) ),
@@ -133,12 +166,12 @@ candidates(State, Candidates) :-
 %!  experiment_hypothesis(+VersionSpace, +How, -Hypothesis) is det.
 %   The tool_pose clause an experiment runs with, as [Head|Body]: the conditions of h_g (what the
 %   version space says must hold) and h_s's placement literals about the head's objects (where to put
-%   the tool). An experiment beyond the version space (How, select_tool/4) tests a tool that h_g
-%   rejects, so it runs with the placement alone.
+%   the tool). An experiment beyond the version space (How = beyond_version_space) tests a tool that
+%   h_g rejects, so it runs with the placement alone; any other How (exploit, test) keeps h_g.
 experiment_hypothesis(version_space(clause(Head, HsBody, _), Hg, _, _), How, [Head|Body]) :-
-    (   How == version_space
-    ->  exclude(tool_placement_literal, Hg, Conditions)
-    ;   Conditions = []
+    (   How == beyond_version_space
+    ->  Conditions = []
+    ;   Conditions = Hg
     ),
     include(placement_of(Head), HsBody, Placement),
     append(Conditions, Placement, Body).
@@ -153,16 +186,15 @@ placement_of(Head, Literal) :-
 
 %!  select_tool(+VersionSpace, +Candidates, +Tried, -Choice) is semidet.
 %   The paper's tool selection: of the Candidates (Tool-Hook-Example, candidates/2) not in Tried (the
-%   Tool-Hook pairs that already failed in this configuration), the one that satisfies all of h_g's
-%   conditions and most of h_s: Choice = choice(Tool, Hook, Example, Score, version_space). When none
+%   Tool-Hook pairs that already failed in this configuration), the one that satisfies all of h_g and
+%   most of h_s (ilp:rank_tools/4): Choice = choice(Tool, Hook, Example, Score, exploit). When none
 %   satisfies h_g, the version space has no tool to offer, and the experiment tests the candidate
 %   that covers most of h_s: How = beyond_version_space. Fails when no candidate is left.
 select_tool(version_space(Hs, Hg, _, _), Candidates, Tried, choice(Tool, Hook, Example, Score, How)) :-
-    exclude(tool_placement_literal, Hg, Conditions),
     exclude(tried(Tried), Candidates, Fresh),
     findall(E, member(_-_-E, Fresh), Examples),
-    (   rank_tools(Hs, Conditions, Examples, [Score-Example|_])
-    ->  How = version_space
+    (   rank_tools(Hs, Hg, Examples, [Score-Example|_])
+    ->  How = exploit
     ;   rank_tools(Hs, [], Examples, [Score-Example|_]),
         How = beyond_version_space
     ),
@@ -170,6 +202,101 @@ select_tool(version_space(Hs, Hg, _, _), Candidates, Tried, choice(Tool, Hook, E
 
 tried(Tried, Tool-Hook-_) :-
     memberchk(Tool-Hook, Tried).
+
+%!  choose_experiment(+VersionSpace, +Options, +Tried, +Successes, +K, -Experiment) is semidet.
+%   The next experiment of Algorithm 2 (see the module comment). Options is a non-empty list of
+%   Config-Candidates, the current configuration first; Tried lists Config-Tool-Hook for each
+%   candidate that failed (or could not be carried out) in Config; Successes is the longest run of
+%   consecutive successes so far, and tests are due once it reaches K.
+%   Experiment = experiment(Config, Tool, Hook, Example, Score, How, Tested): How is exploit, test
+%   or beyond_version_space; Score is the candidate's h_s score (match_hypothesis/5, with h_g unless
+%   How = beyond_version_space); Tested are the texts of the conditions of h_s it violates, written
+%   with h_s's variable names, e.g. "attached_end(Handle, Hook, back)".
+%   Fails when the current configuration has no untried candidate and no test is due.
+choose_experiment(VS, Options, Tried, Successes, K, Experiment) :-
+    VS = version_space(Hs, Hg, _, _),
+    Options = [Here-HereCandidates|_],
+    tests(Hs, Hg, Options, Tried, Tests),
+    Experiment = experiment(Config, Tool, Hook, Example, Score, How, Tested),
+    (   Successes >= K,
+        Tests = [test(Config, Tool, Hook, Example, Score, Tested)|_]
+    ->  How = test
+    ;   findall(T-H, member(Here-T-H, Tried), TriedHere),
+        select_tool(VS, HereCandidates, TriedHere, choice(T0, H0, E0, S0, How0)),
+        (   How0 == exploit,
+            member(test(Here, Tool, Hook, Example, S0, Tested), Tests)
+        ->  Config = Here, Score = S0, How = test
+        ;   % an exploit violates nothing (it would be a test at no loss), a candidate beyond
+            % the version space may violate h_g's conditions too
+            Config = Here, Tool = T0, Hook = H0, Example = E0, Score = S0, How = How0,
+            violated_conditions(Hs, [], E0, Violated),
+            literal_texts(Hs, Violated, Tested)
+        )
+    ).
+
+% tests(+Hs, +Hg, +Options, +Tried, -Tests): every untried candidate of the Options that satisfies h_g
+% and violates a condition of h_s, as test(Config, Tool, Hook, Example, Score, Tested), Tested the texts
+% of the violated conditions; best first: fewest violated conditions, then the earliest option, then
+% by tool and hook.
+tests(Hs, Hg, Options, Tried, Tests) :-
+    findall(k(N, I, Tool, Hook)-test(Config, Tool, Hook, Example, Score, Tested),
+            ( nth1(I, Options, Config-Candidates),
+              member(Tool-Hook-Example, Candidates),
+              \+ memberchk(Config-Tool-Hook, Tried),
+              match_hypothesis(Hs, Hg, Example, Score, Unmatched),
+              include(condition_literal, Unmatched, Violated),
+              length(Violated, N),
+              N > 0,
+              literal_texts(Hs, Violated, Tested) ),
+            Keyed),
+    keysort(Keyed, Sorted),
+    pairs_values(Sorted, Tests).
+
+% violated_conditions(+Hs, +Hg, +Example, -Violated): the conditions of h_s that Example's best
+% substitution with h_g leaves unmatched ([] if Example does not satisfy h_g: no such substitution).
+violated_conditions(Hs, Hg, Example, Violated) :-
+    (   match_hypothesis(Hs, Hg, Example, _, Unmatched)
+    ->  include(condition_literal, Unmatched, Violated)
+    ;   Violated = []
+    ).
+
+%!  converged(+VersionSpace, +Options, -Untested) is semidet.
+%   h_s and h_g agree on every candidate of every option (Config-Candidates, as for
+%   choose_experiment/6): none satisfies h_g while violating a condition of h_s. Untested then lists,
+%   for each condition of h_s not in h_g, untested(Text, Reason): Reason is no_candidate_violates
+%   (every candidate at hand satisfies it) or violating_it_also_violates_hg (the candidates that
+%   violate it, under the substitution that covers most of h_s, all fail h_g). Fails otherwise.
+converged(version_space(Hs, Hg, _, _), Options, Untested) :-
+    findall(E, ( member(_-Candidates, Options), member(_-_-E, Candidates) ), Examples),
+    \+ ( member(E, Examples),
+         violated_conditions(Hs, Hg, E, [_|_]) ),
+    Hs = clause(_, Body, _),
+    include(open_condition(Hg), Body, Open),
+    maplist(untested(Hs, Examples), Open, Untested).
+
+% open_condition(+Hg, +L): L is a condition of h_s that h_g leaves out.
+open_condition(Hg, L) :-
+    condition_literal(L),
+    \+ ( member(G, Hg), G == L ).
+
+untested(Hs, Examples, L, untested(Text, Reason)) :-
+    (   member(E, Examples),
+        match_hypothesis(Hs, [], E, _, Unmatched),
+        member(U, Unmatched),
+        U == L
+    ->  Reason = violating_it_also_violates_hg
+    ;   Reason = no_candidate_violates
+    ),
+    literal_texts(Hs, [L], [Text]).
+
+% literal_texts(+Hs, +Literals, -Texts): each literal of h_s written with h_s's variable names.
+literal_texts(Hs, Literals, Texts) :-
+    hypothesis_variable_names(Hs, Bindings),
+    maplist(literal_text(Bindings), Literals, Texts).
+
+literal_text(Bindings, Literal, Text) :-
+    with_output_to(string(Text),
+                   write_term(Literal, [variable_names(Bindings), quoted(true), spacing(next_argument)])).
 
 %!  hypothesis_text(+Clause, -Text) is det.
 %   Text is Clause written as readable Prolog.

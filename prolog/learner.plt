@@ -1,8 +1,13 @@
 /*  Tests of learner.pl: segmenting a demonstration, examples, candidates, experiments, tool choice,
-    and the hypothesis file. Run alone with: swipl -q -g run_tests -t halt prolog/learner.plt
+    experiments that test the version space, convergence, and the hypothesis file.
+    Run alone with: swipl -q -g run_tests -t halt prolog/learner.plt
+
+    States are given in the translator's order (systems/translator.py sorts literals by name, then
+    arguments), which is not Prolog's standard order: learner.pl must not depend on it.
 */
 :- use_module(learner).
 :- use_module(ilp).
+:- use_module(oracle_learning).
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 
@@ -21,7 +26,15 @@ state(Added, Deleted, State) :-
     structure(S0),
     subtract(S0, Deleted, S1),
     append(S1, Added, S2),
-    sort(S2, State).
+    translator_order(S2, State).
+
+% translator_order(+Literals, -State): the literals as the translator sends them, sorted by name and
+% then by arguments (a literal with no arguments, gripper_empty, among the g's).
+translator_order(Literals, State) :-
+    findall(Name-Args-L, ( member(L, Literals), L =.. [Name|Args] ), Keyed),
+    msort(Keyed, Sorted),
+    pairs_values(Sorted, State0),
+    list_to_set(State0, State).
 
 % The demonstration as the robot saw it at rest: on the table, gripped, placed, pulled, let go.
 demonstration([S0, S1, S2, S3, S4]) :-
@@ -37,14 +50,39 @@ demonstration([S0, S1, S2, S3, S4]) :-
 test(segment_finds_the_state_before_the_unexplained_pull) :-
     demonstration(Trace),
     tool_action_preconditions(Trace, out_of_tube(cube, tube), Before),
-    nth1(3, Trace, Before).
+    nth1(3, Trace, Placed),
+    msort(Placed, Before).
+
+test(the_fixture_is_not_in_standard_order) :-
+    demonstration([S0|_]),
+    msort(S0, Sorted),
+    assertion(Sorted \== S0).
 
 test(the_new_action_model_holds_the_change_no_known_action_explains) :-
     demonstration(Trace),
-    tool_action_model(Trace, out_of_tube(cube, tube), action(tool_action, _, Add, Delete)),
-    memberchk(out_of_tube(cube, tube), Add),
-    memberchk(in_tube(cube, tube), Delete),
-    memberchk(touching(tool_1_hook_1, cube, back), Delete).
+    tool_action_model(Trace, out_of_tube(cube, tube), action(tool_action, Pre, Add, Delete)),
+    assertion(Add == [out_of_tube(cube, tube)]),
+    assertion(Delete == [in_free_space(tool_1_handle, tube), in_tube(cube, tube),
+                         in_tube_side(cube, tube, left), touching(tool_1_hook_1, cube, back)]),
+    nth1(3, Trace, Placed),
+    msort(Placed, Sorted),
+    assertion(Pre == Sorted).
+
+test(the_new_action_model_does_not_depend_on_the_order_of_states) :-
+    demonstration(Trace),
+    maplist(reverse, Trace, Reversed),
+    tool_action_model(Trace, out_of_tube(cube, tube), Action1),
+    tool_action_model(Reversed, out_of_tube(cube, tube), Action2),
+    assertion(Action1 == Action2).
+
+test(examples_do_not_depend_on_the_order_of_states) :-
+    demonstration([_, _, Placed|_]),
+    reverse(Placed, Reversed),
+    example(Placed, tool_1, tool_1_hook_1, E1, true),
+    example(Reversed, tool_1, tool_1_hook_1, E2, true),
+    assertion(E1 == E2),
+    E1 = clause(_, Body, _),
+    assertion(msort(Body, Body)).
 
 test(segment_fails_when_the_goal_is_never_seen, [fail]) :-
     demonstration([S0, S1, S2|_]),
@@ -87,7 +125,7 @@ test(experiment_takes_hg_conditions_and_hs_placement) :-
     member(Side, HsBody), Side = attached_side(_, _, left), !,
     VS = version_space(clause(H, HsBody, T), [Side], [], []),
     VS0 = version_space(clause(H, _, T), _, _, _),
-    experiment_hypothesis(VS, version_space, [Head|Body]),
+    experiment_hypothesis(VS, exploit, [Head|Body]),
     Head = tool_pose(_, _, _, _),
     Body = [First|Placement],
     First == Side,
@@ -103,7 +141,7 @@ test(select_tool_prefers_the_tool_most_like_the_demonstration) :-
     init_version_space(Demo, VS),
     candidates(S0, Candidates),
     select_tool(VS, Candidates, [], choice(Tool, Hook, _, _, How)),
-    Tool-Hook-How == tool_1-tool_1_hook_1-version_space.
+    Tool-Hook-How == tool_1-tool_1_hook_1-exploit.
 
 test(select_tool_skips_what_failed_here) :-
     demonstration([S0, _, Placed|_]),
@@ -130,6 +168,200 @@ test(select_tool_fails_when_every_candidate_was_tried, [fail]) :-
     init_version_space(Demo, VS),
     candidates(S0, Candidates),
     select_tool(VS, Candidates, [tool_1-tool_1_hook_1, tool_2-tool_2_hook_1], _).
+
+% Tools for the experiments, each with one hook: tool_N(End, Side, Width), Width the hook's width
+% against the handle's.
+scene_tool(tool_1, back, left, narrower).       % the teacher's tool
+scene_tool(tool_2, back, right, wider).
+scene_tool(tool_3, front, left, narrower).
+scene_tool(tool_4, back, left, wider).
+scene_tool(tool_5, front, left, wider).
+
+% tool_literals(+Tool, -Literals): the literals of Tool lying on the table.
+tool_literals(Tool, [ tool(Tool), handle(Tool, Handle), hook(Tool, Hook), part_of(Handle, Tool),
+                      part_of(Hook, Tool), attached_end(Handle, Hook, End),
+                      attached_side(Handle, Hook, Side), Width ]) :-
+    scene_tool(Tool, End, Side, W),
+    atom_concat(Tool, '_handle', Handle),
+    atom_concat(Tool, '_hook_1', Hook),
+    Width =.. [W, Hook, Handle].
+
+% config_state(+Config, +Tools, -State): the state of config(Side, Depth) with Tools on the table, in
+% the translator's order.
+config_state(config(Side, Depth), Tools, State) :-
+    maplist(tool_literals, Tools, ToolLiterals),
+    append([[cube(cube), tube(tube), gripper_empty, in_tube(cube, tube),
+             in_tube_side(cube, tube, Side), in_tube_depth(cube, tube, Depth)]|ToolLiterals], Literals),
+    translator_order(Literals, State).
+
+% option(+Config, +Tools, -Option): Config-Candidates for the Tools.
+option(Config, Tools, Config-Candidates) :-
+    config_state(Config, Tools, State),
+    candidates(State, Candidates).
+
+% scene_vs(-VS): the version space after the teacher's demonstration with tool_1, the cube against
+% the left wall at a shallow depth, the hook touching its back.
+scene_vs(VS) :-
+    config_state(config(left, shallow), [tool_1], S0),
+    append(S0, [touching(tool_1_hook_1, cube, back), in_free_space(tool_1_handle, tube)], Placed),
+    example(Placed, tool_1, tool_1_hook_1, Demo, true),
+    init_version_space(Demo, VS).
+
+% learned(+Trials, +VS0, -VS): VS0 updated by each Outcome-Config-Tool (the table's example) in turn.
+learned([], VS, VS).
+learned([Outcome-Config-Tool|Trials], VS0, VS) :-
+    config_state(Config, [Tool], State),
+    atom_concat(Tool, '_hook_1', Hook),
+    example(State, Tool, Hook, Example, true),
+    update_version_space(VS0, Outcome, Example, VS1),
+    learned(Trials, VS1, VS).
+
+% chosen(+Experiment, -Summary): Config-Tool-How-Tested of an experiment.
+chosen(experiment(Config, Tool, _, _, _, How, Tested), Config-Tool-How-Tested).
+
+all_tools([tool_1, tool_2, tool_3, tool_4, tool_5]).
+
+test(exploit_the_demonstration_while_successes_are_few) :-
+    scene_vs(VS),
+    all_tools(Tools),
+    option(config(left, shallow), Tools, Here),
+    choose_experiment(VS, [Here], [], 0, 3, E),
+    chosen(E, Chosen),
+    assertion(Chosen == config(left, shallow)-tool_1-exploit-[]).
+
+test(after_k_successes_test_one_literal) :-
+    % tool_3 (hook at the front) and tool_4 (a wide hook) each violate one condition of h_s; tool_5
+    % both, tool_2 the side too
+    scene_vs(VS),
+    all_tools(Tools),
+    option(config(left, shallow), Tools, Here),
+    choose_experiment(VS, [Here], [], 3, 3, E),
+    chosen(E, Chosen),
+    assertion(Chosen == config(left, shallow)-tool_3-test-["attached_end(Handle, Hook, back)"]).
+
+test(a_test_prefers_one_literal_to_the_current_configuration) :-
+    % in the current configuration every test violates two conditions (the side and the depth)
+    scene_vs(VS),
+    option(config(right, deep), [tool_1, tool_3], Here),
+    option(config(left, shallow), [tool_1, tool_3], There),
+    choose_experiment(VS, [Here, There], [], 3, 3, E),
+    chosen(E, Chosen),
+    assertion(Chosen == config(left, shallow)-tool_3-test-["attached_end(Handle, Hook, back)"]).
+
+test(a_test_prefers_the_current_configuration) :-
+    scene_vs(VS),
+    option(config(left, deep), [tool_1, tool_3], Here),
+    option(config(left, shallow), [tool_1, tool_3], There),
+    choose_experiment(VS, [Here, There], [], 3, 3, E1),
+    chosen(E1, Chosen1),
+    assertion(Chosen1 == config(left, deep)-tool_1-test-["in_tube_depth(Cube, Tube, shallow)"]),
+    choose_experiment(VS, [There, Here], [], 3, 3, E2),
+    chosen(E2, Chosen2),
+    assertion(Chosen2 == config(left, shallow)-tool_3-test-["attached_end(Handle, Hook, back)"]).
+
+test(a_test_at_no_loss_comes_early) :-
+    % the cube moved to the right: the paper's choice, tool_1, violates the cube's side, and so
+    % tests it, before any run of successes
+    scene_vs(VS),
+    all_tools(Tools),
+    option(config(right, shallow), Tools, Here),
+    choose_experiment(VS, [Here], [], 0, 3, E),
+    chosen(E, Chosen),
+    assertion(Chosen == config(right, shallow)-tool_1-test-["in_tube_side(Cube, Tube, left)"]).
+
+test(beyond_the_version_space_when_the_current_configuration_has_nothing_in_it) :-
+    scene_vs(VS0),
+    learned([negative-config(right, shallow)-tool_1], VS0, VS),
+    VS = version_space(_, Hg, _, _),
+    assertion(Hg = [in_tube_side(_, _, left)]),
+    all_tools(Tools),
+    option(config(right, shallow), Tools, Here),
+    option(config(left, shallow), Tools, There),
+    Tried = [config(right, shallow)-tool_1-tool_1_hook_1],
+    choose_experiment(VS, [Here, There], Tried, 0, 3, E1),
+    E1 = experiment(config(right, shallow), Tool, _, _, _, beyond_version_space, Tested),
+    assertion(Tool == tool_3),                  % tool_3 keeps the hook's side; tool_2, tool_4 not
+    assertion(memberchk("in_tube_side(Cube, Tube, left)", Tested)),
+    % after K successes, a test elsewhere comes first
+    choose_experiment(VS, [Here, There], Tried, 3, 3, E2),
+    chosen(E2, Chosen2),
+    assertion(Chosen2 == config(left, shallow)-tool_3-test-["attached_end(Handle, Hook, back)"]).
+
+test(what_failed_in_a_configuration_is_not_tried_there_again) :-
+    scene_vs(VS),
+    option(config(left, shallow), [tool_1, tool_3], Here),
+    option(config(left, deep), [tool_1, tool_3], There),
+    choose_experiment(VS, [Here, There], [config(left, shallow)-tool_3-tool_3_hook_1], 3, 3, E),
+    chosen(E, Chosen),
+    assertion(Chosen == config(left, deep)-tool_1-test-["in_tube_depth(Cube, Tube, shallow)"]).
+
+test(no_experiment_when_everything_here_was_tried, [fail]) :-
+    scene_vs(VS),
+    option(config(left, shallow), [tool_1], Here),
+    choose_experiment(VS, [Here], [config(left, shallow)-tool_1-tool_1_hook_1], 3, 3, _).
+
+test(not_converged_while_a_candidate_tests_h_s, [fail]) :-
+    scene_vs(VS),
+    option(config(left, shallow), [tool_1, tool_4], Here),
+    converged(VS, [Here], _).
+
+test(converged_with_the_reasons_why_the_rest_is_untested) :-
+    % tool_3 failed: its hook's end is in h_g. tool_5 is wide, but at the front too: h_g rejects it,
+    % and no tool at hand is wide at the back, so `narrower` cannot be tested.
+    scene_vs(VS0),
+    learned([negative-config(left, shallow)-tool_3], VS0, VS),
+    option(config(left, shallow), [tool_1, tool_3, tool_5], Here),
+    converged(VS, [Here], Untested),
+    assertion(Untested == [ untested("in_tube(Cube, Tube)", no_candidate_violates),
+                            untested("narrower(Hook, Handle)", violating_it_also_violates_hg),
+                            untested("attached_side(Handle, Hook, left)", no_candidate_violates),
+                            untested("in_tube_depth(Cube, Tube, shallow)", no_candidate_violates),
+                            untested("in_tube_side(Cube, Tube, left)", no_candidate_violates) ]),
+    % tool_4, at hand in another configuration, can test it
+    option(config(left, deep), [tool_1, tool_4], There),
+    assertion(\+ converged(VS, [Here, There], _)).
+
+% Algorithm 2 against the physics oracle (oracle_learning.pl), seeds 0-19, K = 3.
+
+target_hg("tool_pose(Handle, Hook, Cube, Tube) :-\n    attached_end(Handle, Hook, back),\n    \c
+           attached_side(Handle, Hook, Side),\n    in_tube_side(Cube, Tube, Side).\n").
+
+median_of(Numbers, Median) :-
+    msort(Numbers, Sorted),
+    length(Sorted, N),
+    I is (N + 1) // 2,
+    nth1(I, Sorted, Median).
+
+test(the_default_scene_converges_to_the_physics_in_few_trials) :-
+    numlist(0, 19, Seeds),
+    maplist([Seed, T-Hg]>>learning_run(default_scene, Seed, 3, run(T, true, Hg, _, _)), Seeds, Runs),
+    target_hg(Target),
+    assertion(forall(member(_-Hg, Runs), Hg == Target)),
+    pairs_keys(Runs, Trials),
+    median_of(Trials, Median),
+    assertion(Median =< 10).
+
+test(layouts_of_both_tool_sets_converge_to_what_they_can_show) :-
+    % a layout without a hook at the front cannot show that the hook goes at the back; one whose
+    % only front hook is wide, with narrow hooks at the back, cannot tell the end from the width:
+    % then the end is listed as untested
+    numlist(0, 19, Seeds),
+    maplist([Seed, T-(Hg-U)]>>learning_run(tool_sets, Seed, 3, run(T, true, Hg, U, _)), Seeds, Runs),
+    SidePair = "attached_side(Handle, Hook, Side),\n    in_tube_side(Cube, Tube, Side)",
+    forall(member(_-(Hg-U), Runs),
+           ( assertion(sub_string(Hg, _, _, _, SidePair)),
+             (   sub_string(Hg, _, _, _, "attached_end(Handle, Hook, back)")
+             ->  true
+             ;   assertion(memberchk(untested("attached_end(Handle, Hook, back)", _), U))
+             ) )),
+    pairs_keys(Runs, Trials),
+    median_of(Trials, Median),
+    assertion(Median =< 10).
+
+test(a_learning_run_is_deterministic) :-
+    learning_run(tool_sets, 7, 3, Run1),
+    learning_run(tool_sets, 7, 3, Run2),
+    assertion(Run1 == Run2).
 
 test(hypothesis_file_round_trip) :-
     demonstration([_, _, Placed|_]),
