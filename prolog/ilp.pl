@@ -113,7 +113,7 @@
 :- use_module(library(pairs)).
 :- use_module(library(ordsets)).
 :- use_module(library(occurs)).
-:- use_module(world, [tool_placement_literal/1]).
+:- use_module(vocabulary, [tool_placement_literal/1]).
 
                  /*******************************
                  *            TYPES             *
