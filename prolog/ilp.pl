@@ -58,7 +58,7 @@
     - Conditions and placement. h_s holds two kinds of literals: conditions (structural and
       relational literals and the cube's situation: attached_end, narrower, in_tube_side, ...),
       which hold or not when a tool is chosen, and placement literals
-      (world:tool_placement_literal/1: touching/3, in_free_space/2, away_from/2), which the
+      (vocabulary:tool_placement_literal/1: touching/3, in_free_space/2, away_from/2), which the
       constraint solver makes true by moving the tool. h_g is reduced over the conditions only:
       a placement literal is never added to h_g, even when it alone would reject a negative (the
       solver's failure to reach a placement is no evidence about the tool). Placement literals
