@@ -1,48 +1,64 @@
-/*  Tests of the action models and the replaceable tool-pose hypothesis.
+/*  Tests of the action models and the tool-pose hypothesis they take.
     Run alone: swipl -q -g run_tests -t halt prolog/actions.plt
 */
 :- use_module(actions).
 :- use_module(world).
 :- use_module(library(plunit)).
+:- use_module(library(lists)).
 
 default_hypothesis([tool_pose(H, K, C, T), attached_end(H, K, back), in_tube_side(C, T, S),
                     attached_side(H, K, S), touching(K, C, back)]).
 
-restore_default :-
-    default_hypothesis(Hypothesis),
-    set_tool_pose_hypothesis(Hypothesis).
-
 % The tube, the cube against its left wall, and tool_1 (hook on the left at the back end) placed with
-% its hook on the cube's back face, held by the gripper.
-positioned_world :-
-    replace_objects([tube(tube, box(0.60, -0.12, 0.90, 0.02), box(0.60, -0.11, 0.89, 0.01)),
-                     cube(cube, box(0.68, -0.04, 0.73, 0.01)),
-                     tool(tool_1, box(0.46, -0.0825, 0.76, -0.0125), box(0.46, -0.0825, 0.76, -0.0625),
-                          [box(0.73, -0.0625, 0.76, -0.0125)])],
-                    [tool_1]).
+% its hook on the cube's back face, held by the gripper; in the tube's frame, the tube at the origin.
+positioned_state(State) :-
+    abstract_state(world([tube(tube, pose(0.0, 0.0, 0.0), box(0.0, -0.07, 0.30, 0.07), box(0.0, -0.06, 0.29, 0.06)),
+                          cube(cube, pose(0.105, 0.035, 0.0), box(-0.025, -0.025, 0.025, 0.025)),
+                          tool(tool_1, pose(0.01, -0.0225, 0.0), box(-0.15, -0.01, 0.15, 0.01),
+                               [box(0.12, 0.01, 0.15, 0.06)])],
+                         [tool_1], gripper(0.041666, 0.003)),
+                   State).
 
-:- begin_tests(loaded_hypothesis).
+% holds_in(+State, +Hypothesis, ?Handle, ?Hook, ?Cube, ?Tube): the whole hypothesis holds in State.
+holds_in(State, Hypothesis, Handle, Hook, Cube, Tube) :-
+    tool_pose_split(Hypothesis, Handle, Hook, Cube, Tube, Conditions, Placement),
+    append(Conditions, Placement, Body),
+    forall(member(L, Body), memberchk(L, State)).
+
+:- begin_tests(default_hypothesis).
 
 test(default_is_the_papers) :-
-    tool_pose_hypothesis(Clause),
+    default_tool_pose_hypothesis(Clause),
     assertion(Clause =@= (tool_pose(H, K, C, T) :- attached_end(H, K, back), in_tube_side(C, T, S),
                                                   attached_side(H, K, S), touching(K, C, back))).
 
-:- end_tests(loaded_hypothesis).
+test(both_forms_split_alike) :-
+    default_tool_pose_hypothesis(Clause),
+    default_hypothesis(List),
+    tool_pose_split(Clause, h, k, c, t, C1, P1),
+    tool_pose_split(List, h, k, c, t, C2, P2),
+    assertion(C1-P1 =@= C2-P2),
+    assertion(P1 == [touching(k, c, back)]).
 
-:- begin_tests(action_models, [setup(restore_default)]).
+:- end_tests(default_hypothesis).
+
+:- begin_tests(action_models).
 
 test(find_tool,
      [true(Model =@= [[in_tube(_, _), tool(t), gripper_empty], [above_tool(t)], [above_tool(_)], []])]) :-
-    action(find_tool(t), Pre, Add, Del, Constraints),
+    default_hypothesis(Hyp),
+    action(Hyp, find_tool(t), Pre, Add, Del, Constraints),
     Model = [Pre, Add, Del, Constraints].
 
-test(grip_tool, [true(Model == [[above_tool(t), gripper_empty], [gripping(t)], [gripper_empty], []])]) :-
-    action(grip_tool(t), Pre, Add, Del, Constraints),
+test(grip_tool_needs_a_graspable_tool,
+     [true(Model == [[above_tool(t), gripper_empty, graspable(t)], [gripping(t)], [gripper_empty], []])]) :-
+    default_hypothesis(Hyp),
+    action(Hyp, grip_tool(t), Pre, Add, Del, Constraints),
     Model = [Pre, Add, Del, Constraints].
 
 test(position_tool) :-
-    action(position_tool(t, k, c, u), Pre, Add, Del, Constraints),
+    default_hypothesis(Hyp),
+    action(Hyp, position_tool(t, k, c, u), Pre, Add, Del, Constraints),
     assertion(Pre =@= [gripping(t), handle(t, H), hook(t, k), in_tube(c, u),
                        attached_end(H, k, back), in_tube_side(c, u, S), attached_side(H, k, S)]),
     assertion(Add == [touching(k, c, back)]),
@@ -51,7 +67,8 @@ test(position_tool) :-
     assertion(Constraints == [between_walls(t, u), before_back_wall(t, u), beside(Handle, c, u)]).
 
 test(pull_cube) :-
-    action(pull_cube(t, k, c, u), Pre, Add, Del, Constraints),
+    default_hypothesis(Hyp),
+    action(Hyp, pull_cube(t, k, c, u), Pre, Add, Del, Constraints),
     assertion(Pre =@= [gripping(t), handle(t, H), hook(t, k), in_tube(c, u),
                        attached_end(H, k, back), in_tube_side(c, u, S), attached_side(H, k, S),
                        touching(k, c, back)]),
@@ -62,58 +79,71 @@ test(pull_cube) :-
 
 test(move_tool_away,
      [true(Model =@= [[gripping(t), cube(c)], [away_from(t, c)], [touching(_, c, _)], []])]) :-
-    action(move_tool_away(t, c), Pre, Add, Del, Constraints),
+    default_hypothesis(Hyp),
+    action(Hyp, move_tool_away(t, c), Pre, Add, Del, Constraints),
     Model = [Pre, Add, Del, Constraints].
 
 test(ungrip_tool,
      [true(Model =@= [[gripping(t), cube(C), away_from(t, C)], [gripper_empty], [gripping(t)], []])]) :-
-    action(ungrip_tool(t), Pre, Add, Del, Constraints),
+    default_hypothesis(Hyp),
+    action(Hyp, ungrip_tool(t), Pre, Add, Del, Constraints),
     Model = [Pre, Add, Del, Constraints].
 
 test(six_actions,
      [true(Names == [find_tool, grip_tool, position_tool, pull_cube, move_tool_away, ungrip_tool])]) :-
-    findall(Name, (action(Action, _, _, _, _), functor(Action, Name, _)), Names).
+    default_hypothesis(Hyp),
+    findall(Name, (action(Hyp, Action, _, _, _, _), functor(Action, Name, _)), Names).
 
 :- end_tests(action_models).
 
-:- begin_tests(tool_pose_hypothesis, [setup(restore_default)]).
+:- begin_tests(tool_pose_hypothesis).
 
 test(holds_in_the_world) :-
-    positioned_world,
-    assertion(tool_pose(tool_1_handle, tool_1_hook_1, cube, tube)).
+    positioned_state(State),
+    default_hypothesis(Hyp),
+    assertion(holds_in(State, Hyp, tool_1_handle, tool_1_hook_1, cube, tube)).
 
-test(replace_with_clause, [cleanup(restore_default)]) :-
-    set_tool_pose_hypothesis((tool_pose(H, K, _, T) :- attached_end(H, K, back), in_free_space(H, T))),
-    tool_pose_split(h, k, c, t, Conditions, Placement),
+test(another_clause_changes_position_tool) :-
+    Hyp = (tool_pose(H, K, _, T) :- attached_end(H, K, back), in_free_space(H, T)),
+    tool_pose_split(Hyp, h, k, c, t, Conditions, Placement),
     assertion(Conditions == [attached_end(h, k, back)]),
     assertion(Placement == [in_free_space(h, t)]),
-    action(position_tool(tool, k, c, t), Pre, Add, _, _),
+    action(Hyp, position_tool(tool, k, c, t), Pre, Add, _, _),
     Pre = [gripping(tool), handle(tool, Handle)|_],
     assertion(Add == [in_free_space(Handle, t)]).
 
-test(replace_with_list_changes_pull_cube, [cleanup(restore_default)]) :-
-    set_tool_pose_hypothesis([tool_pose(H, K, C, _), attached_side(H, K, left), touching(K, C, front)]),
-    action(pull_cube(t, k, c, u), Pre, _, _, _),
+test(another_list_changes_pull_cube) :-
+    Hyp = [tool_pose(H, K, C, _), attached_side(H, K, left), touching(K, C, front)],
+    action(Hyp, pull_cube(t, k, c, u), Pre, _, _, _),
     assertion(Pre =@= [gripping(t), handle(t, H2), hook(t, k), in_tube(c, u),
                        attached_side(H2, k, left), touching(k, c, front)]).
 
-test(empty_body, [cleanup(restore_default)]) :-
-    set_tool_pose_hypothesis([tool_pose(_, _, _, _)]),
-    tool_pose_split(h, k, c, t, Conditions, Placement),
+% Two hypotheses side by side: each call uses its own; neither is stored anywhere.
+test(each_call_uses_its_own_hypothesis) :-
+    default_hypothesis(Default),
+    Other = [tool_pose(H, K, C, _), attached_side(H, K, right), touching(K, C, front)],
+    action(Other, position_tool(t, k, c, u), _, AddOther, _, _),
+    action(Default, position_tool(t, k, c, u), _, AddDefault, _, _),
+    action(Other, position_tool(t, k, c, u), _, AddOtherAgain, _, _),
+    assertion(AddOther == [touching(k, c, front)]),
+    assertion(AddDefault == [touching(k, c, back)]),
+    assertion(AddOtherAgain == AddOther),
+    assertion(var(H)).                                   % the hypothesis itself is not bound by a call
+
+test(empty_body) :-
+    tool_pose_split([tool_pose(_, _, _, _)], h, k, c, t, Conditions, Placement),
     assertion(Conditions-Placement == []-[]).
 
 test(rejects_non_world_literal, [error(domain_error(world_literal, flies(_)))]) :-
-    set_tool_pose_hypothesis([tool_pose(H, _, _, _), flies(H)]).
-
-test(rejected_hypothesis_keeps_the_old_one) :-
-    catch(set_tool_pose_hypothesis([tool_pose(H, _, _, _), flies(H)]), _, true),
-    tool_pose_split(_, _, _, _, Conditions, _),
-    assertion(length(Conditions, 3)).
+    action([tool_pose(H, _, _, _), flies(H)], position_tool(t, k, c, u), _, _, _, _).
 
 test(rejects_wrong_head, [error(type_error(tool_pose_head, pose(_)))]) :-
-    set_tool_pose_hypothesis((pose(_) :- true)).
+    tool_pose_split((pose(_) :- true), _, _, _, _, _, _).
 
 test(rejects_non_hypothesis, [error(type_error(tool_pose_hypothesis, 42))]) :-
-    set_tool_pose_hypothesis(42).
+    tool_pose_split(42, _, _, _, _, _, _).
+
+test(needs_a_hypothesis, [error(instantiation_error)]) :-
+    action(_, pull_cube(t, k, c, u), _, _, _, _).
 
 :- end_tests(tool_pose_hypothesis).

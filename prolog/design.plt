@@ -66,17 +66,18 @@ scene_objects(scene(Length, Width, Size, Side, Depth), [Tube, cube(cube, box(Dep
     CX1 is Depth + Size,
     (   Side == left -> CY1 = Half, CY0 is Half - Size ; CY0 = Right, CY1 is CY0 + Size ).
 
-% in_world(+Scene, +Tool, +Placement): the world holds the scene and the held tool there.
-in_world(Scene, Tool, Placement) :-
+% in_world(+Scene, +Tool, +Placement, -World): the world of the scene and the held tool there (its boxes
+% in W made world.pl's object terms by aligned_object/2; the gripper as in limits/1).
+in_world(Scene, Tool, Placement, world(Aligned, [tool], gripper(0.041666, 0.003))) :-
     scene_objects(Scene, Objects),
     tool_object(Tool, Placement, ToolObject),
     append(Objects, [ToolObject], All),
-    replace_objects(All, [tool]).
+    maplist(aligned_object, All, Aligned).
 
-% every_literal_holds(+VS): every body literal of h_s holds in the world, the head being the tool's.
-every_literal_holds(version_space(clause(Head, Hs, _), _, _, _)) :-
+% every_literal_holds(+World, +VS): every body literal of h_s holds in World, the head being the tool's.
+every_literal_holds(World, version_space(clause(Head, Hs, _), _, _, _)) :-
     copy_term(Head-Hs, tool_pose(tool_handle, tool_hook_1, cube, tube)-Literals),
-    forall(member(L, Literals), assertion(holds(L))).
+    forall(member(L, Literals), assertion(holds(World, L))).
 
 :- begin_tests(design).
 
@@ -85,8 +86,8 @@ test(the_design_satisfies_every_literal_in_world_terms) :-
     forall(member(Side, [left, right]),
            ( scene(Side, Scene),
              design(VS, Scene, design(Tool, _, Placement, _)),
-             in_world(Scene, Tool, Placement),
-             every_literal_holds(VS) )).
+             in_world(Scene, Tool, Placement, World),
+             every_literal_holds(World, VS) )).
 
 test(the_design_meets_the_tube_and_the_gripper) :-
     learned_clause(VS),
@@ -108,15 +109,12 @@ test(the_solver_places_the_designed_tool_keeping_every_literal) :-
     VS = version_space(clause(Head, Hs, _), _, _, _),
     scene(right, Scene),
     design(VS, Scene, design(Tool, _, _, _)),
-    in_world(Scene, Tool, placement(-0.40, -0.30)),       % held, in front of the tube
-    setup_call_cleanup(
-        set_tool_pose_hypothesis([Head|Hs]),
-        position_goal(position_tool(tool, tool_hook_1, cube, tube), pose(Dx, Dy, Dropped)),
-        reset_tool_pose_hypothesis),
+    in_world(Scene, Tool, placement(-0.40, -0.30), Held),  % held, in front of the tube
+    % the tube's frame is W here: the solver's pose is the handle's centre, aligned with the tube
+    position_goal([Head|Hs], Held, position_tool(tool, tool_hook_1, cube, tube), pose(X, Y, Dropped)),
     assertion(Dropped == []),
-    X is -0.40 + Dx, Y is -0.30 + Dy,
-    in_world(Scene, Tool, placement(X, Y)),
-    every_literal_holds(VS).
+    in_world(Scene, Tool, placement(X, Y), Placed),
+    every_literal_holds(Placed, VS).
 
 test(cube_against_the_left_wall_gives_a_left_hook) :-
     learned_clause(VS),
@@ -194,8 +192,8 @@ test(a_middle_hook_is_in_the_middle_as_world_judges_it) :-
     version_space(Head, [attached_end(H, K, middle), touching(K, C, back)], [attached_end(H, K, middle)], VS),
     scene(left, Scene),
     design(VS, Scene, design(Tool, _, Placement, _)),
-    in_world(Scene, Tool, Placement),
-    every_literal_holds(VS).
+    in_world(Scene, Tool, Placement, World),
+    every_literal_holds(World, VS).
 
 % The gap between the cube and the far wall, 0.015, less the clearance on each side, leaves less
 % than the narrowest handle.

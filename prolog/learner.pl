@@ -101,7 +101,8 @@ explained(Before, After) :-
     ord_subtract(After, Before, Added),
     ord_subtract(Before, After, Deleted),
     known_action(Name),
-    action(Action, _, Add, Delete, _),
+    default_tool_pose_hypothesis(Any),          % the known actions do not use the hypothesis
+    action(Any, Action, _, Add, Delete, _),
     functor(Action, Name, _),
     Add \== [],
     subset_of(Add, Added),

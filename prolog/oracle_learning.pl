@@ -126,8 +126,9 @@ other_kind_depth(Depth, Depth2) :-
 
 depth_kind(Depth, Kind) :-
     scene_objects([], config(left, Depth), Objects),
-    replace_objects(Objects, []),
-    in_tube_depth(cube, tube, Kind).
+    box_world(Objects, [], World),
+    holds(World, in_tube_depth(cube, tube, Kind)),
+    !.
 
 % oracle(+Shapes, +Config, +Tool, +Hook, -Outcome): what the physics does (see the module comment).
 oracle(Shapes, Config, Tool, Hook, Outcome) :-
@@ -209,8 +210,8 @@ tool_hook_number(Tool, Hook, N) :-
 % table_state(+Shapes, +Config, -State): the abstract state with every tool on the table.
 table_state(Shapes, Config, State) :-
     scene_objects(Shapes, Config, Objects),
-    replace_objects(Objects, []),
-    abstract_state(State).
+    box_world(Objects, [], World),
+    abstract_state(World, State).
 
 % placed_example(+Shapes, +Config, +Tool, +HookNumber, -Example): the example of Tool's hook placed
 % against the cube's back face, the handle along the cube's open side, the tool held.
@@ -222,10 +223,16 @@ placed_example(Shapes, Config, Tool, HookNumber, Example) :-
     Config = config(Side, _),
     placement(Side, Cube, Handle, Hook, Dx, Dy),
     maplist(moved(Dx, Dy), [Box, Handle|Hooks], [Box1, Handle1|Hooks1]),
-    replace_objects([tool(Tool, Box1, Handle1, Hooks1)|Objects1], [Tool]),
-    abstract_state(State),
+    box_world([tool(Tool, Box1, Handle1, Hooks1)|Objects1], [Tool], World),
+    abstract_state(World, State),
     format(atom(HookId), '~w_hook_~d', [Tool, HookNumber]),
     example(State, Tool, HookId, Example, true).
+
+% box_world(+Objects, +Held, -World): the world of objects given by their boxes in W (world.pl's
+% aligned_object/2), with Baxter's gripper (systems/baxter_names.py: it opens 0.041666, the fingertips
+% overlap by 0.003).
+box_world(Objects, Held, world(Aligned, Held, gripper(0.041666, 0.003))) :-
+    maplist(aligned_object, Objects, Aligned).
 
 placement(Side, box(_, CY0, CX1, CY1), box(_, HY0, _, HY1), box(KX0, _, _, _), Dx, Dy) :-
     Dx is CX1 - KX0,

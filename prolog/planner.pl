@@ -1,17 +1,22 @@
 /*  The planner: breadth-first forward search over the STRIPS models of actions.pl.
 
-    A state is a sorted list of ground literals, the abstract state (world:abstract_state/1), with the
-    type literals (tool/1, handle/2, ...) in it. Search never revisits a state, so it finds a shortest
-    plan and, as the reachable states are finite, ends with an answer either way. Preconditions are
-    matched against the state alone: the tool-pose conditions must hold in it for the chosen tool, the
-    placement literals only become true through position_tool's effects.
+    A state is a list of ground literals, the abstract state (world:abstract_state/2), with the type
+    literals (tool/1, handle/2, ...) in it. Search never revisits a state, so it finds a shortest plan
+    and, as the reachable states are finite, ends with an answer either way. Preconditions are matched
+    against the state alone: the tool-pose conditions must hold in it for the chosen tool, the placement
+    literals only become true through position_tool's effects.
+
+    No action makes or unmakes what an object is or how a tool is made (the type and structure literals
+    of vocabulary.pl), so the search carries those once, beside the few literals actions change.
 
     Every task ends with the gripper empty: the robot puts the tool down after using it (Table 1 ends
     with ungrip_tool), so that literal is added to the goal asked for.
+
+    Every call takes the tool_pose hypothesis the tool-use actions use (actions.pl).
 */
 :- module(planner, [
-    plan/3,
-    planned_effects/3
+    plan/4,
+    planned_effects/4
 ]).
 
 :- use_module(library(apply)).
@@ -19,29 +24,32 @@
 :- use_module(library(lists)).
 :- use_module(library(ordsets)).
 :- use_module(actions).
-:- use_module(vocabulary, [qualitative_value/1, typed_object/2]).
+:- use_module(vocabulary, [literal_kind/2, qualitative_value/1, typed_object/2]).
 
 %!  max_plan_length(-Length) is det.
 %   The longest plan searched for: a guard, well above Table 1's six actions.
 max_plan_length(12).
 
-%!  plan(+State, +Goal, -Result) is det.
+%!  plan(+Hypothesis, +State, +Goal, -Result) is det.
 %   Result is plan(Actions), a shortest sequence of ground actions that takes State to one where the
 %   goal literal (or list of literals) Goal holds and the gripper is empty, or no_plan(Reason):
 %       no_tool                        the state has no tool;
 %       nothing_in_tube                no cube is in a tube;
 %       no_tool_satisfies(tool_pose)   no tool, hook, cube and tube meet the hypothesis' conditions;
+%       not_graspable(Tools)           the tools that meet them (sorted) are too wide for the gripper;
 %       no_plan_within(Length)         anything else.
 %   Goal must be ground and name only objects of State; otherwise an error names the literal.
-plan(State0, Goal, Result) :-
+plan(Hypothesis, State0, Goal, Result) :-
     must_be(list, State0),
     goal_literals(Goal, Literals),
     sort(State0, State),
     maplist(check_goal_literal(State), Literals),
     sort([gripper_empty|Literals], TaskGoal),
-    (   search(State, TaskGoal, Actions)
+    tool_pose_split(Hypothesis, _, _, _, _, _, _),            % a malformed hypothesis is an error here
+    split_state(State, Static, Fluents),
+    (   search(Hypothesis, Static, Fluents, TaskGoal, Actions)
     ->  Result = plan(Actions)
-    ;   no_plan_reason(State, Reason),
+    ;   no_plan_reason(Hypothesis, State, Reason),
         Result = no_plan(Reason)
     ).
 
@@ -69,22 +77,34 @@ state_object(State, Id) :-
     typed_object(Literal, Id),
     !.
 
-% transition(State, Action, Added, Next): Action's preconditions hold in State; Added are its (ground)
-% add effects and Next the state it leads to: the literals matching a delete pattern removed, then the
-% add effects added.
-transition(State, Action, Added, Next) :-
-    action(Action, Pre, Add, Delete, _),
-    satisfied(Pre, State),
+% split_state(State, Static, Fluents): the sorted State's literals no action changes, and the others.
+split_state(State, Static, Fluents) :-
+    partition(static_literal, State, Static, Fluents).
+
+static_literal(Literal) :-
+    literal_kind(Literal, Kind),
+    !,
+    ( Kind == type ; Kind == structure ).
+
+% transition(Hypothesis, Static, Fluents, Action, Added, Next): Action's preconditions hold in the state
+% Static + Fluents; Added are its (ground) add effects and Next the fluents it leads to: those matching a
+% delete pattern removed, then the add effects added.
+transition(Hypothesis, Static, Fluents, Action, Added, Next) :-
+    action(Hypothesis, Action, Pre, Add, Delete, _),
+    satisfied(Pre, Static, Fluents),
     must_be_ground_effects(Action, Add),
-    exclude(matches_any(Delete), State, Kept),
+    exclude(matches_any(Delete), Fluents, Kept),
     sort(Add, Added),
     ord_union(Kept, Added, Next).
 
-% satisfied(Literals, State): every literal unifies with one of State, under one binding.
-satisfied([], _).
-satisfied([Literal|Literals], State) :-
-    member(Literal, State),
-    satisfied(Literals, State).
+% satisfied(Literals, Static, Fluents): every literal unifies with one of the state, under one binding.
+satisfied([], _, _).
+satisfied([Literal|Literals], Static, Fluents) :-
+    (   static_literal(Literal)
+    ->  member(Literal, Static)
+    ;   member(Literal, Fluents)
+    ),
+    satisfied(Literals, Static, Fluents).
 
 % must_be_ground_effects(Action, Add): the action and its add effects are ground, or a domain error
 % names them (a hypothesis with a placement variable no condition binds).
@@ -100,31 +120,37 @@ matches_any(Patterns, Literal) :-
     \+ Pattern \= Literal,
     !.
 
-% search(State, Goal, Actions): breadth first, one layer of states per plan length.
-search(State, Goal, Actions) :-
-    list_to_assoc([State-seen], Seen),
-    breadth_first([State-[]], Goal, Seen, 0, Reversed),
+% search(Hypothesis, Static, Fluents, Goal, Actions): breadth first, one layer of states per plan length.
+search(Hypothesis, Static, Fluents, Goal, Actions) :-
+    list_to_assoc([Fluents-seen], Seen),
+    breadth_first([Fluents-[]], search(Hypothesis, Static, Goal), Seen, 0, Reversed),
     reverse(Reversed, Actions).
 
-breadth_first(Layer, Goal, _, _, Reversed) :-
-    member(State-Reversed, Layer),
-    ord_subset(Goal, State),
+breadth_first(Layer, search(_, Static, Goal), _, _, Reversed) :-
+    member(Fluents-Reversed, Layer),
+    goal_holds(Goal, Static, Fluents),
     !.
-breadth_first(Layer, Goal, Seen0, Length, Reversed) :-
+breadth_first(Layer, Search, Seen0, Length, Reversed) :-
     Layer \== [],
     max_plan_length(Max),
     Length < Max,
-    expand_layer(Layer, Seen0, Seen, Next),
+    expand_layer(Layer, Search, Seen0, Seen, Next),
     Length1 is Length + 1,
-    breadth_first(Next, Goal, Seen, Length1, Reversed).
+    breadth_first(Next, Search, Seen, Length1, Reversed).
 
-% expand_layer(Layer, Seen0, Seen, Next): Next holds every state one action away from Layer that was
-% not seen before, with its reversed plan.
-expand_layer([], Seen, Seen, []).
-expand_layer([State-Reversed|Layer], Seen0, Seen, Next) :-
-    findall(Action-Succ, transition(State, Action, _, Succ), Moves),
+goal_holds([], _, _).
+goal_holds([Literal|Literals], Static, Fluents) :-
+    (   memberchk(Literal, Fluents) -> true ; memberchk(Literal, Static) ),
+    goal_holds(Literals, Static, Fluents).
+
+% expand_layer(Layer, Search, Seen0, Seen, Next): Next holds every state one action away from Layer that
+% was not seen before, with its reversed plan.
+expand_layer([], _, Seen, Seen, []).
+expand_layer([Fluents-Reversed|Layer], Search, Seen0, Seen, Next) :-
+    Search = search(Hypothesis, Static, _),
+    findall(Action-Succ, transition(Hypothesis, Static, Fluents, Action, _, Succ), Moves),
     foldl(keep_unseen(Reversed), Moves, Seen0-Next, Seen1-Rest),
-    expand_layer(Layer, Seen1, Seen, Rest).
+    expand_layer(Layer, Search, Seen1, Seen, Rest).
 
 % keep_unseen(Reversed, Action-State, Seen0-Next, Seen-Rest): a state not seen before joins the next
 % layer, with its plan.
@@ -135,39 +161,44 @@ keep_unseen(Reversed, Action-State, Seen0-Next, Seen-Rest) :-
         Next = [State-[Action|Reversed]|Rest]
     ).
 
-% no_plan_reason(State, Reason): why no plan exists, first cause first.
-no_plan_reason(State, no_tool) :-
+% no_plan_reason(Hypothesis, State, Reason): why no plan exists, first cause first.
+no_plan_reason(_, State, no_tool) :-
     \+ memberchk(tool(_), State),
     !.
-no_plan_reason(State, nothing_in_tube) :-
+no_plan_reason(_, State, nothing_in_tube) :-
     \+ memberchk(in_tube(_, _), State),
     !.
-no_plan_reason(State, no_tool_satisfies(tool_pose)) :-
-    \+ tool_meets_conditions(State),
-    !.
-no_plan_reason(_, no_plan_within(Max)) :-
-    max_plan_length(Max).
+no_plan_reason(Hypothesis, State, Reason) :-
+    setof(Tool, meets_conditions(Hypothesis, State, Tool), Tools),
+    !,
+    (   memberchk(gripping(_), State) ; member(Tool, Tools), memberchk(graspable(Tool), State)
+    ->  max_plan_length(Max),
+        Reason = no_plan_within(Max)
+    ;   Reason = not_graspable(Tools)
+    ).
+no_plan_reason(_, _, no_tool_satisfies(tool_pose)).
 
-% tool_meets_conditions(State): some tool's handle and hook, with a cube in a tube, meet the
-% conditions of the tool-pose hypothesis in State.
-tool_meets_conditions(State) :-
+% meets_conditions(Hypothesis, State, Tool): Tool's handle and a hook of it, with a cube in a tube, meet
+% the conditions of the tool-pose hypothesis in State.
+meets_conditions(Hypothesis, State, Tool) :-
     member(in_tube(Cube, Tube), State),
     member(handle(Tool, Handle), State),
     member(hook(Tool, Hook), State),
-    tool_pose_split(Handle, Hook, Cube, Tube, Conditions, _),
-    satisfied(Conditions, State),
-    !.
+    tool_pose_split(Hypothesis, Handle, Hook, Cube, Tube, Conditions, _),
+    split_state(State, Static, Fluents),
+    satisfied(Conditions, Static, Fluents).
 
-%!  planned_effects(+State, +Actions, -Effects) is det.
+%!  planned_effects(+Hypothesis, +State, +Actions, -Effects) is det.
 %   Effects lists, for each action of the plan Actions executed from State, its ground add effects:
 %   what the planner expects to observe once the action is done.
-planned_effects(State0, Actions, Effects) :-
+planned_effects(Hypothesis, State0, Actions, Effects) :-
     sort(State0, State),
-    foldl(planned_effect, Actions, Effects, State, _).
+    split_state(State, Static, Fluents),
+    foldl(planned_effect(Hypothesis, Static), Actions, Effects, Fluents, _).
 
-% planned_effect(Action, Added, State, Next): Action applies in State, adding Added and leading to Next.
-planned_effect(Action, Added, State, Next) :-
-    (   transition(State, Action, Added, Next)
+% planned_effect(Hypothesis, Static, Action, Added, Fluents, Next): Action applies, adding Added.
+planned_effect(Hypothesis, Static, Action, Added, Fluents, Next) :-
+    (   transition(Hypothesis, Static, Fluents, Action, Added, Next)
     ->  true
     ;   domain_error(applicable_action, Action)
     ).

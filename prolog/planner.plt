@@ -9,19 +9,23 @@
 default_hypothesis([tool_pose(H, K, C, T), attached_end(H, K, back), in_tube_side(C, T, S),
                     attached_side(H, K, S), touching(K, C, back)]).
 
-restore_default :-
+% plan(+State, +Goal, -Result), planned_effects(+State, +Plan, -Effects): with the default hypothesis.
+plan(State, Goal, Result) :-
     default_hypothesis(Hypothesis),
-    set_tool_pose_hypothesis(Hypothesis).
+    plan(Hypothesis, State, Goal, Result).
+planned_effects(State, Plan, Effects) :-
+    default_hypothesis(Hypothesis),
+    planned_effects(Hypothesis, State, Plan, Effects).
 
 % The cube in the tube against its left wall; tool_1 is a straight stick, tool_2 has a hook on the
 % left at the back end; both lie on the table.
 scene_literals([cube(cube), tube(tube), in_tube(cube, tube), in_tube_side(cube, tube, left),
                 in_tube_depth(cube, tube, shallow)]).
 stick_literals([tool(tool_1), part_of(tool_1_handle, tool_1), handle(tool_1, tool_1_handle),
-                away_from(tool_1, cube)]).
+                away_from(tool_1, cube), graspable(tool_1)]).
 hook_tool_literals(Side,
                [tool(tool_2), part_of(tool_2_handle, tool_2), part_of(tool_2_hook_1, tool_2),
-                handle(tool_2, tool_2_handle), hook(tool_2, tool_2_hook_1),
+                handle(tool_2, tool_2_handle), hook(tool_2, tool_2_hook_1), graspable(tool_2),
                 attached_end(tool_2_handle, tool_2_hook_1, back),
                 attached_side(tool_2_handle, tool_2_hook_1, Side), away_from(tool_2, cube)]).
 
@@ -32,7 +36,7 @@ start_state(HookSide, State) :-
 table_1([find_tool(tool_2), grip_tool(tool_2), position_tool(tool_2, tool_2_hook_1, cube, tube),
          pull_cube(tool_2, tool_2_hook_1, cube, tube), move_tool_away(tool_2, cube), ungrip_tool(tool_2)]).
 
-:- begin_tests(planner, [setup(restore_default)]).
+:- begin_tests(planner).
 
 test(table_1, [true(Result == plan(Plan))]) :-
     start_state(left, State),
@@ -73,10 +77,66 @@ test(after_pulling_put_the_tool_down,
           touching(tool_2_hook_1, cube, back)],
          out_of_tube(cube, tube), Result).
 
-test(hypothesis_decides_the_tool, [true(Result = plan([find_tool(tool_2)|_])), cleanup(restore_default)]) :-
-    set_tool_pose_hypothesis([tool_pose(H, K, C, _), attached_side(H, K, right), touching(K, C, back)]),
+test(hypothesis_decides_the_tool, [true(Result = plan([find_tool(tool_2)|_]))]) :-
     start_state(right, State),
+    plan([tool_pose(H, K, C, _), attached_side(H, K, right), touching(K, C, back)], State,
+         out_of_tube(cube, tube), Result).
+
+% Two hypotheses in turn, each call with its own: neither leaves anything behind for the other.
+test(each_plan_uses_its_own_hypothesis) :-
+    start_state(right, State),
+    Right = [tool_pose(H, K, C, _), attached_side(H, K, right), touching(K, C, back)],
+    plan(Right, State, out_of_tube(cube, tube), RightResult),
+    plan(State, out_of_tube(cube, tube), DefaultResult),
+    plan(Right, State, out_of_tube(cube, tube), RightAgain),
+    assertion(RightResult = plan([find_tool(tool_2)|_])),
+    assertion(DefaultResult == no_plan(no_tool_satisfies(tool_pose))),
+    assertion(RightAgain == RightResult).
+
+% A tool too wide for the gripper is never planned with, and the reason names it.
+test(a_tool_too_wide_to_grip_is_not_planned_with, [true(Result == no_plan(not_graspable([tool_2])))]) :-
+    start_state(left, State0),
+    selectchk(graspable(tool_2), State0, State),
     plan(State, out_of_tube(cube, tube), Result).
+
+test(a_held_tool_needs_no_grip, [true(Result = plan([position_tool(tool_2, tool_2_hook_1, cube, tube)|_]))]) :-
+    start_state(left, State0),
+    subtract(State0, [graspable(tool_2), gripper_empty], State1),
+    plan([gripping(tool_2)|State1], out_of_tube(cube, tube), Result).
+
+% tool_3, a copy of tool_2 that the gripper can hold, is used when tool_2 (first otherwise) is too wide.
+test(the_other_tool_is_gripped_when_the_first_cannot_be) :-
+    start_state(left, State0),
+    hook_tool_literals(left, Hook2),
+    maplist(renamed_tool, Hook2, Hook3),
+    append(State0, Hook3, State),
+    plan(State, out_of_tube(cube, tube), First),
+    assertion(First = plan([find_tool(tool_2)|_])),
+    selectchk(graspable(tool_2), State, Wide2),
+    plan(Wide2, out_of_tube(cube, tube), Result),
+    assertion(Result = plan([find_tool(tool_3), grip_tool(tool_3)|_])).
+
+renamed_tool(Literal, Renamed) :-
+    Literal =.. [Name|Args],
+    maplist(renamed_atom, Args, Args3),
+    Renamed =.. [Name|Args3].
+renamed_atom(A, B) :- atom(A), sub_atom(A, 0, _, After, tool_2), !, sub_atom(A, _, After, 0, Rest),
+    atom_concat(tool_3, Rest, B).
+renamed_atom(A, A).
+
+test(a_malformed_hypothesis_is_an_error, [error(type_error(tool_pose_hypothesis, 42))]) :-
+    start_state(left, State),
+    plan(42, State, out_of_tube(cube, tube), _).
+
+% The search carries the type and structure literals aside: no action of Table 1 adds or deletes one.
+test(actions_change_no_static_literal) :-
+    default_hypothesis(Hyp),
+    forall(( action(Hyp, position_tool(t, k, c, u), _, Add, Del, _)
+           ; action(Hyp, pull_cube(t, k, c, u), _, Add, Del, _)
+           ; member(A, [find_tool(t), grip_tool(t), move_tool_away(t, c), ungrip_tool(t)]),
+             action(Hyp, A, _, Add, Del, _) ),
+           forall(( member(L, Add) ; member(L, Del) ),
+                  assertion(\+ ( vocabulary:literal_kind(L, Kind), memberchk(Kind, [type, structure]) )))).
 
 test(planned_effects, [true(Effects == [[above_tool(tool_2)], [gripping(tool_2)],
                                          [touching(tool_2_hook_1, cube, back)], [out_of_tube(cube, tube)],

@@ -1,14 +1,16 @@
 /*  The constraint solver: the primitive goal of position_tool (section 4.3, Fig. 2a).
 
     The placement literals of the tool-pose hypothesis and the action's constraints become linear
-    constraints, in library(clpr), on the translation (Dx, Dy) of the held tool in W. They are posted
-    one literal at a time: the action's physical limits first (the tube's walls), then the placement
-    literals. A literal whose constraints cannot hold together with those already posted, or that has
-    no numeric form, is left out and reported ("the unsolved constraints are ignored"). Each of Dx and
-    Dy is then set to the middle of the interval the kept constraints leave it (the bound, if only one
-    side is bounded; 0, if neither is), the choice with the most room on either side.
+    constraints, in library(clpr), on where the held tool's frame T goes in the tube's frame U: at
+    (X, Y), T's axes along U's (the handle along the tube's axis, its back end towards the back wall).
+    They are posted one literal at a time: the action's physical limits first (the tube's walls), then
+    the placement literals. A literal whose constraints cannot hold together with those already posted,
+    or that has no numeric form, is left out and reported ("the unsolved constraints are ignored"). Each
+    of X and Y is then set to the middle of the interval the kept constraints leave it (the bound, if
+    only one side is bounded; where the tool is now, if neither is), the choice with the most room on
+    either side.
 
-    Numeric forms, with every part's box moved by (Dx, Dy):
+    Numeric forms, with every part's box (in T) moved to (X, Y) in U, the cube's and the tube's boxes in U:
       touching(Part, Cube, back)    the part's front face on the cube's back face (x), the two
                                     overlapping across (y) by at least the tolerance; likewise for
                                     the front, left and right faces;
@@ -20,8 +22,8 @@
                                     wall the cube is against), not across it.
 */
 :- module(solver, [
-    position_goal/2,
-    solve_placement/2
+    position_goal/4,
+    solve_placement/4
 ]).
 
 :- use_module(library(apply)).
@@ -30,21 +32,25 @@
 :- use_module(world).
 :- use_module(actions).
 
-%!  position_goal(+Action, -Pose) is det.
-%   Pose is the primitive goal of Action, position_tool(Tool, Hook, Cube, Tube), in the current world:
-%       pose(Dx, Dy, Dropped)   move the held tool by (Dx, Dy) metres in W; Dropped lists the
-%                               constraint literals that were left out;
+%!  position_goal(+Hypothesis, +World, +Action, -Pose) is det.
+%   Pose is the primitive goal of Action, position_tool(Tool, Hook, Cube, Tube), in World (world.pl's
+%   term), with the tool_pose Hypothesis (actions.pl):
+%       pose(X, Y, Dropped)     put the held tool's frame T at (X, Y) in Tube's frame, aligned with it;
+%                               Dropped lists the constraint literals that were left out;
 %       no_pose(Why)            nothing to move to: Why is preconditions_false (the action's
 %                               preconditions do not hold in the world) or dropped(Literals), when
 %                               not one constraint could be kept.
 %   An error names an argument of Action that is not an object of the world.
-position_goal(Action, Pose) :-
+position_goal(Hypothesis, World, Action, Pose) :-
     must_be_position_action(Action),
-    forall(arg(_, Action, Id), must_be_known_object(Id)),
-    action(Action, Pre, Placement, _, Constraints),
-    (   holds_all(Pre)
+    Action = position_tool(Tool, _, _, Tube),
+    world_view(World, Tube, View),
+    forall(arg(_, Action, Id), must_be_known_object(View, Id)),
+    view_state(View, State),
+    action(Hypothesis, Action, Pre, Placement, _, Constraints),
+    (   holds_all(Pre, State)
     ->  append(Constraints, Placement, Literals),
-        solve_placement(Literals, Pose)
+        solve_placement(View, Tool, Literals, Pose)
     ;   Pose = no_pose(preconditions_false)
     ).
 
@@ -55,34 +61,41 @@ must_be_position_action(Action) :-
     ;   domain_error(position_tool_action, Action)
     ).
 
-% holds_all(Literals): the literals hold in the world, under one binding.
-holds_all([]).
-holds_all([Literal|Literals]) :-
-    world:Literal,
-    holds_all(Literals).
-
-%!  solve_placement(+Literals, -Pose) is det.
-%   Pose is pose(Dx, Dy, Dropped) or no_pose(dropped(Literals)), as for position_goal/2, for the
-%   constraint literals Literals, posted in their order, on the current world's boxes.
-solve_placement(Literals, Pose) :-
-    post_literals(Literals, Dx, Dy, Kept, Dropped),
-    (   Kept == []
-    ->  Pose = no_pose(dropped(Dropped))
-    ;   settle(Dx),
-        settle(Dy),
-        Pose = pose(Dx, Dy, Dropped)
+must_be_known_object(View, Id) :-
+    (   known_object(View, Id)
+    ->  true
+    ;   existence_error(object, Id)
     ).
 
-% post_literals(Literals, Dx, Dy, Kept, Dropped): posts each literal whose constraints are consistent
+% holds_all(Literals, State): the literals hold in the state, under one binding.
+holds_all([], _).
+holds_all([Literal|Literals], State) :-
+    member(Literal, State),
+    holds_all(Literals, State).
+
+%!  solve_placement(+View, +Tool, +Literals, -Pose) is det.
+%   Pose is pose(X, Y, Dropped) or no_pose(dropped(Literals)), as for position_goal/4, for the constraint
+%   literals Literals, posted in their order, on the boxes of View (world:world_view/3) when Tool moves.
+solve_placement(View, Tool, Literals, Pose) :-
+    post_literals(Literals, View, X-Y, Kept, Dropped),
+    (   Kept == []
+    ->  Pose = no_pose(dropped(Dropped))
+    ;   tool_frame_pose(View, Tool, pose(X0, Y0, _)),
+        settle(X, X0),
+        settle(Y, Y0),
+        Pose = pose(X, Y, Dropped)
+    ).
+
+% post_literals(Literals, View, At, Kept, Dropped): posts each literal whose constraints are consistent
 % with those posted before it; the others are Dropped.
 post_literals([], _, _, [], []).
-post_literals([Literal|Literals], Dx, Dy, Kept, Dropped) :-
-    (   constraints_of(Literal, Dx, Dy, Constraints),
+post_literals([Literal|Literals], View, At, Kept, Dropped) :-
+    (   constraints_of(Literal, View, At, Constraints),
         post_all(Constraints)
     ->  Kept = [Literal|Kept1], Dropped = Dropped1
     ;   Kept = Kept1, Dropped = [Literal|Dropped1]
     ),
-    post_literals(Literals, Dx, Dy, Kept1, Dropped1).
+    post_literals(Literals, View, At, Kept1, Dropped1).
 
 % post_all(Constraints): every constraint posted to clpr.
 post_all([]).
@@ -90,40 +103,41 @@ post_all([Constraint|Constraints]) :-
     { Constraint },
     post_all(Constraints).
 
-% settle(V): fixes V at the middle of its feasible interval (see the module comment).
-settle(V) :-
+% settle(V, Now): fixes V at the middle of its feasible interval (see the module comment); Now is where
+% it is, the choice when neither side is bounded.
+settle(V, Now) :-
     (   inf(V, Low)
     ->  (   sup(V, High) -> Value is (Low + High) / 2 ; Value = Low )
-    ;   (   sup(V, High) -> Value = High ; Value = 0.0 )
+    ;   (   sup(V, High) -> Value = High ; Value = Now )
     ),
     { V = Value }.
 
-% moved(Id, Dx, Dy, Box): Box is Id's box translated by (Dx, Dy), as clpr expressions.
-moved(Id, Dx, Dy, box(X0 + Dx, Y0 + Dy, X1 + Dx, Y1 + Dy)) :-
-    box(Id, X0, Y0, X1, Y1).
+% moved(View, Id, X-Y, Box): the box of a tool or a part (in T) with T at (X, Y), as clpr expressions.
+moved(View, Id, X-Y, box(X0 + X, Y0 + Y, X1 + X, Y1 + Y)) :-
+    tool_frame_box(View, Id, box(X0, Y0, X1, Y1)).
 
-% constraints_of(Literal, Dx, Dy, Constraints): the linear constraints that make Literal hold once
-% the held tool is moved by (Dx, Dy). Fails for a literal with no numeric form.
-constraints_of(touching(Part, Cube, Face), Dx, Dy, Constraints) :-
-    moved(Part, Dx, Dy, PartBox),
-    box(Cube, CX0, CY0, CX1, CY1),
+% constraints_of(Literal, View, At, Constraints): the linear constraints that make Literal hold once the
+% held tool is at At. Fails for a literal with no numeric form.
+constraints_of(touching(Part, Cube, Face), View, At, Constraints) :-
+    moved(View, Part, At, PartBox),
+    frame_box(View, Cube, CubeBox),
     tolerance(T),
-    face_constraints(Face, PartBox, box(CX0, CY0, CX1, CY1), T, Constraints).
-constraints_of(in_free_space(Part, Tube), Dx, Dy,
-               [PY0 >= FY0, PY1 =< FY1, PX1 >= FX0 + T, PX1 =< FX1]) :-
-    moved(Part, Dx, Dy, box(_, PY0, PX1, PY1)),
-    free_space(Tube, FX0, FY0, FX1, FY1),
+    face_constraints(Face, PartBox, CubeBox, T, Constraints).
+constraints_of(in_free_space(Part, Tube), View, At, [PY0 >= FY0, PY1 =< FY1, PX1 >= FX0 + T, PX1 =< FX1]) :-
+    moved(View, Part, At, box(_, PY0, PX1, PY1)),
+    free_space_box(View, Tube, box(FX0, FY0, FX1, FY1)),
     tolerance(T).
-constraints_of(between_walls(Tool, Tube), Dx, Dy, [Y0 >= FY0, Y1 =< FY1]) :-
-    moved(Tool, Dx, Dy, box(_, Y0, _, Y1)),
-    free_space(Tube, _, FY0, _, FY1).
-constraints_of(before_back_wall(Tool, Tube), Dx, Dy, [X1 =< FX1]) :-
-    moved(Tool, Dx, Dy, box(_, _, X1, _)),
-    free_space(Tube, _, _, FX1, _).
-constraints_of(beside(Handle, Cube, Tube), Dx, Dy, [Constraint]) :-
-    in_tube_side(Cube, Tube, Side),
-    moved(Handle, Dx, Dy, box(_, HY0, _, HY1)),
-    box(Cube, _, CY0, _, CY1),
+constraints_of(between_walls(Tool, Tube), View, At, [Y0 >= FY0, Y1 =< FY1]) :-
+    moved(View, Tool, At, box(_, Y0, _, Y1)),
+    free_space_box(View, Tube, box(_, FY0, _, FY1)).
+constraints_of(before_back_wall(Tool, Tube), View, At, [X1 =< FX1]) :-
+    moved(View, Tool, At, box(_, _, X1, _)),
+    free_space_box(View, Tube, box(_, _, FX1, _)).
+constraints_of(beside(Handle, Cube, Tube), View, At, [Constraint]) :-
+    view_state(View, State),
+    memberchk(in_tube_side(Cube, Tube, Side), State),
+    moved(View, Handle, At, box(_, HY0, _, HY1)),
+    frame_box(View, Cube, box(_, CY0, _, CY1)),
     beside_constraint(Side, HY0, HY1, CY0, CY1, Constraint).
 
 % face_constraints(Face, PartBox, CubeBox, Tolerance, Constraints): the part against the cube's Face.

@@ -1,126 +1,180 @@
-/*  Tests of the constraint solver on hand-written primitive states.
+/*  Tests of the constraint solver on hand-written worlds.
     Run alone: swipl -q -g run_tests -t halt prolog/solver.plt
 
-    The tube's free floor is x 0.60..0.89, y -0.11..0.01; the cube (0.05 side) sits against the left
-    (y -0.04..0.01) or the right wall (y -0.11..-0.06), 0.08 behind the mouth (x 0.68..0.73), or deep
-    against the back (x 0.83..0.88). The held tool lies on the table, its hook 0.03 wide, 0.05 long.
+    In the tube's frame U (metres): the free floor is x 0..0.29, y -0.06..0.06; the cube (0.05 side)
+    sits against the left (y 0.01..0.06) or the right wall (y -0.06..-0.01), 0.08 behind the mouth
+    (x 0.08..0.13), or deep against the back (x 0.23..0.28). The held tool's handle is 0.30 x 0.02 in its
+    frame T, its hook 0.03 wide and 0.05 long at the back end. The solver's pose is where T goes in U,
+    aligned with it. The tube stands at X_WU = (0.60, -0.05, 0) unless a test turns it.
 */
 :- use_module(solver).
 :- use_module(world).
 :- use_module(actions).
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
-
-tube_object(tube(tube, box(0.60, -0.12, 0.90, 0.02), box(0.60, -0.11, 0.89, 0.01))).
-
-cube_object(left, cube(cube, box(0.68, -0.04, 0.73, 0.01))).
-cube_object(right, cube(cube, box(0.68, -0.11, 0.73, -0.06))).
-cube_object(deep, cube(cube, box(0.83, -0.04, 0.88, 0.01))).
-
-% tool_1 has its hook on the left at the back end, tool_2 on the right.
-tool_object(left, tool(tool_1, box(0.42, -0.32, 0.72, -0.25), box(0.42, -0.32, 0.72, -0.30),
-                       [box(0.69, -0.30, 0.72, -0.25)])).
-tool_object(right, tool(tool_2, box(0.42, -0.47, 0.72, -0.40), box(0.42, -0.42, 0.72, -0.40),
-                        [box(0.69, -0.47, 0.72, -0.42)])).
-% tool_3: hooks 0.06 long on both sides, 0.14 across: wider than the tube.
-tool_object(wide_t, tool(tool_3, box(0.42, -0.52, 0.72, -0.38), box(0.42, -0.46, 0.72, -0.44),
-                         [box(0.69, -0.44, 0.72, -0.38), box(0.69, -0.52, 0.72, -0.46)])).
-
-% world(+CubePlace, +ToolName, +Held): the tube, the cube and one tool.
-world(CubePlace, ToolName, Held) :-
-    tube_object(Tube), cube_object(CubePlace, Cube), tool_object(ToolName, Tool),
-    replace_objects([Tube, Cube, Tool], Held).
+:- use_module(library(apply)).
 
 default_hypothesis([tool_pose(H, K, C, T), attached_end(H, K, back), in_tube_side(C, T, S),
                     attached_side(H, K, S), touching(K, C, back)]).
 
-restore_default :-
-    default_hypothesis(Hypothesis),
-    set_tool_pose_hypothesis(Hypothesis).
+tube_object(tube(tube, pose(0.0, 0.0, 0.0), box(0.0, -0.07, 0.30, 0.07), box(0.0, -0.06, 0.29, 0.06))).
+
+cube_object(Place, cube(cube, Pose, box(-0.025, -0.025, 0.025, 0.025))) :- cube_at(Place, Pose).
+cube_at(left, pose(0.105, 0.035, 0.0)).
+cube_at(right, pose(0.105, -0.035, 0.0)).
+cube_at(deep, pose(0.255, 0.035, 0.0)).
+
+% tool_object(Name, Pose, Tool): tool_1 has its hook on the left at the back end, tool_2 on the right;
+% tool_3 hooks 0.06 long on both sides, 0.14 across: wider than the tube.
+tool_object(left, Pose, tool(tool_1, Pose, box(-0.15, -0.01, 0.15, 0.01), [box(0.12, 0.01, 0.15, 0.06)])).
+tool_object(right, Pose, tool(tool_2, Pose, box(-0.15, -0.01, 0.15, 0.01), [box(0.12, -0.06, 0.15, -0.01)])).
+tool_object(wide_t, Pose, tool(tool_3, Pose, box(-0.15, -0.01, 0.15, 0.01),
+                               [box(0.12, 0.01, 0.15, 0.07), box(0.12, -0.07, 0.15, -0.01)])).
+
+% On the table in front of the tube, in U.
+table_pose(pose(-0.30, -0.25, 0.0)).
+
+% placed(+X_WU, +Object, -ObjectW): an object of U's scene with U at X_WU.
+placed(pose(X, Y, Yaw), Object, Placed) :-
+    Object =.. [Kind, Id, pose(OX, OY, OYaw)|Boxes],
+    WX is X + cos(Yaw) * OX - sin(Yaw) * OY,
+    WY is Y + sin(Yaw) * OX + cos(Yaw) * OY,
+    WYaw is Yaw + OYaw,
+    Placed =.. [Kind, Id, pose(WX, WY, WYaw)|Boxes].
+
+world_at(X_WU, Objects, Held, world(Placed, Held, gripper(0.041666, 0.003))) :-
+    maplist(placed(X_WU), Objects, Placed).
+
+% world(+CubePlace, +ToolName, +Held, -World): the tube, the cube and one tool on the table.
+world(CubePlace, ToolName, Held, World) :-
+    table_pose(Pose),
+    scene(pose(0.60, -0.05, 0.0), CubePlace, ToolName, Pose, Held, World).
+
+scene(X_WU, CubePlace, ToolName, ToolPose, Held, World) :-
+    tube_object(Tube), cube_object(CubePlace, Cube), tool_object(ToolName, ToolPose, Tool),
+    world_at(X_WU, [Tube, Cube, Tool], Held, World).
+
+goal(World, Action, Pose) :-
+    default_hypothesis(Hyp),
+    position_goal(Hyp, World, Action, Pose).
+
+view(World, View) :- world_view(World, tube, View).
 
 close_to(Expected, Actual) :- abs(Expected - Actual) < 1.0e-6.
 
-% moved_tool(+ToolName, +Dx, +Dy, -Tool): the tool's object term after moving it by (Dx, Dy).
-moved_tool(ToolName, Dx, Dy, tool(Id, Box, Handle, Hooks)) :-
-    tool_object(ToolName, tool(Id, Box0, Handle0, Hooks0)),
-    maplist(shifted(Dx, Dy), [Box0, Handle0|Hooks0], [Box, Handle|Hooks]).
+:- begin_tests(solver).
 
-shifted(Dx, Dy, box(X0, Y0, X1, Y1), box(A0, B0, A1, B1)) :-
-    A0 is X0 + Dx, A1 is X1 + Dx, B0 is Y0 + Dy, B1 is Y1 + Dy.
-
-:- begin_tests(solver, [setup(restore_default)]).
-
-% The hook's front face goes to the cube's back face x 0.73 (Dx 0.04); across, the handle may lie
-% from the cube's side (Dy <= 0.26) down to where the hook still overlaps the cube by the tolerance
-% (Dy >= 0.215): the middle is 0.2375.
+% The hook's front face goes to the cube's back face x 0.13 (X 0.01); across, the handle may lie from
+% the cube's side (Y <= 0) down to where the hook still overlaps the cube by the tolerance (Y >= -0.045):
+% the middle is -0.0225.
 test(cube_on_the_left) :-
-    world(left, left, [tool_1]),
-    position_goal(position_tool(tool_1, tool_1_hook_1, cube, tube), pose(Dx, Dy, Dropped)),
-    assertion(close_to(0.04, Dx)),
-    assertion(close_to(0.2375, Dy)),
+    world(left, left, [tool_1], World),
+    goal(World, position_tool(tool_1, tool_1_hook_1, cube, tube), pose(X, Y, Dropped)),
+    assertion(close_to(0.01, X)),
+    assertion(close_to(-0.0225, Y)),
     assertion(Dropped == []).
 
-% Right: the handle above the cube (Dy >= 0.36), the hook over it (Dy <= 0.405).
+% Right: the handle beside the cube (Y >= 0), the hook over it (Y <= 0.045).
 test(cube_on_the_right) :-
-    world(right, right, [tool_2]),
-    position_goal(position_tool(tool_2, tool_2_hook_1, cube, tube), pose(Dx, Dy, Dropped)),
-    assertion(close_to(0.04, Dx)),
-    assertion(close_to(0.3825, Dy)),
+    world(right, right, [tool_2], World),
+    goal(World, position_tool(tool_2, tool_2_hook_1, cube, tube), pose(X, Y, Dropped)),
+    assertion(close_to(0.01, X)),
+    assertion(close_to(0.0225, Y)),
     assertion(Dropped == []).
 
 test(the_pose_makes_the_placement_hold) :-
-    world(left, left, [tool_1]),
-    position_goal(position_tool(tool_1, tool_1_hook_1, cube, tube), pose(Dx, Dy, [])),
-    tube_object(Tube), cube_object(left, Cube), moved_tool(left, Dx, Dy, Moved),
-    replace_objects([Tube, Cube, Moved], [tool_1]),
-    assertion(touching(tool_1_hook_1, cube, back)),
-    assertion(in_free_space(tool_1_handle, tube)),
-    assertion(in_free_space(tool_1_hook_1, tube)),
-    assertion(tool_pose(tool_1_handle, tool_1_hook_1, cube, tube)).
+    world(left, left, [tool_1], World),
+    goal(World, position_tool(tool_1, tool_1_hook_1, cube, tube), pose(X, Y, [])),
+    scene(pose(0.60, -0.05, 0.0), left, left, pose(X, Y, 0.0), [tool_1], Moved),
+    abstract_state(Moved, State),
+    assertion(memberchk(touching(tool_1_hook_1, cube, back), State)),
+    assertion(memberchk(in_free_space(tool_1_handle, tube), State)),
+    assertion(memberchk(in_free_space(tool_1_hook_1, tube), State)).
 
-% Deep in the tube the hook (0.03 wide) cannot reach behind the cube (back face at 0.88) without
-% passing the back wall (0.89): touching is dropped and reported; the walls still hold.
+% The tube turned by 30 degrees, the tool held at another yaw: the pose in U is the same, and the tool
+% put there (X_WT = X_WU X_UT, the tube's yaw) has its hook against the cube's back face in U.
+test(a_tube_at_30_degrees) :-
+    Yaw is pi / 6,
+    X_WU = pose(0.60, -0.05, Yaw),
+    scene(X_WU, left, left, pose(-0.25, -0.20, 0.4), [tool_1], World),
+    goal(World, position_tool(tool_1, tool_1_hook_1, cube, tube), pose(X, Y, Dropped)),
+    assertion(Dropped == []),
+    assertion(close_to(0.01, X)),
+    assertion(close_to(-0.0225, Y)),
+    scene(X_WU, left, left, pose(X, Y, 0.0), [tool_1], Moved),
+    Moved = world(Placed, _, _),
+    memberchk(tool(tool_1, pose(_, _, ToolYaw), _, _), Placed),
+    assertion(close_to(Yaw, ToolYaw)),
+    abstract_state(Moved, State),
+    default_hypothesis([tool_pose(tool_1_handle, tool_1_hook_1, cube, tube)|Body]),
+    forall(member(L, Body), assertion(memberchk(L, State))),
+    assertion(memberchk(in_free_space(tool_1_handle, tube), State)).
+
+% Deep in the tube the hook (0.03 wide) cannot reach behind the cube (back face at 0.28) without
+% passing the back wall (0.29): touching is dropped and reported; the walls still hold.
 test(unsatisfiable_constraint_is_dropped) :-
-    world(deep, left, [tool_1]),
-    position_goal(position_tool(tool_1, tool_1_hook_1, cube, tube), pose(Dx, Dy, Dropped)),
+    world(deep, left, [tool_1], World),
+    goal(World, position_tool(tool_1, tool_1_hook_1, cube, tube), pose(X, Y, Dropped)),
     assertion(Dropped == [touching(tool_1_hook_1, cube, back)]),
-    assertion(close_to(0.17, Dx)),                         % up to the back wall
-    assertion(close_to(0.235, Dy)).                        % middle of the walls and the cube's side
+    assertion(close_to(0.14, X)),                          % up to the back wall
+    assertion(close_to(-0.025, Y)).                        % middle of the walls and the cube's side
 
 test(no_constraint_can_hold) :-
-    world(left, wide_t, []),
-    solve_placement([between_walls(tool_3, tube)], Pose),
+    world(left, wide_t, [], World),
+    view(World, View),
+    solve_placement(View, tool_3, [between_walls(tool_3, tube)], Pose),
     assertion(Pose == no_pose(dropped([between_walls(tool_3, tube)]))).
 
 test(literal_without_numeric_form_is_dropped) :-
-    world(left, left, [tool_1]),
-    solve_placement([before_back_wall(tool_1, tube), away_from(tool_1, cube)], pose(Dx, _, Dropped)),
+    world(left, left, [tool_1], World),
+    view(World, View),
+    solve_placement(View, tool_1, [before_back_wall(tool_1, tube), away_from(tool_1, cube)], pose(X, _, Dropped)),
     assertion(Dropped == [away_from(tool_1, cube)]),
-    assertion(close_to(0.17, Dx)).
+    assertion(close_to(0.14, X)).
 
-test(learned_placement_literal_is_solved, [cleanup(restore_default)]) :-
-    set_tool_pose_hypothesis([tool_pose(H, K, C, T), attached_end(H, K, back), in_free_space(H, T),
-                              touching(K, C, back)]),
-    world(left, left, [tool_1]),
-    position_goal(position_tool(tool_1, tool_1_hook_1, cube, tube), pose(Dx, Dy, Dropped)),
+test(unbounded_stays_where_it_is) :-
+    world(left, left, [tool_1], World),
+    view(World, View),
+    solve_placement(View, tool_1, [before_back_wall(tool_1, tube)], pose(_, Y, [])),
+    table_pose(pose(_, Y0, _)),
+    assertion(close_to(Y0, Y)).
+
+test(learned_placement_literal_is_solved) :-
+    world(left, left, [tool_1], World),
+    position_goal([tool_pose(H, K, C, T), attached_end(H, K, back), in_free_space(H, T), touching(K, C, back)],
+                  World, position_tool(tool_1, tool_1_hook_1, cube, tube), pose(X, Y, Dropped)),
     assertion(Dropped == []),
-    assertion(close_to(0.04, Dx)),
-    assertion(close_to(0.2375, Dy)).
+    assertion(close_to(0.01, X)),
+    assertion(close_to(-0.0225, Y)).
+
+% Two hypotheses, each call with its own: touching the back or the front of the cube.
+test(each_goal_uses_its_own_hypothesis) :-
+    world(left, left, [tool_1], World),
+    Action = position_tool(tool_1, tool_1_hook_1, cube, tube),
+    Front = [tool_pose(H, K, C, _), attached_end(H, K, back), touching(K, C, front)],
+    position_goal(Front, World, Action, pose(XFront, _, [])),
+    goal(World, Action, pose(XBack, _, [])),
+    assertion(close_to(-0.07, XFront)),                    % the hook's back face (T x 0.15) on x 0.08
+    assertion(close_to(0.01, XBack)).
 
 test(preconditions_false_without_the_tool_in_hand, [true(Pose == no_pose(preconditions_false))]) :-
-    world(left, left, []),
-    position_goal(position_tool(tool_1, tool_1_hook_1, cube, tube), Pose).
+    world(left, left, [], World),
+    goal(World, position_tool(tool_1, tool_1_hook_1, cube, tube), Pose).
 
 test(wrong_side_hook_fails_the_conditions, [true(Pose == no_pose(preconditions_false))]) :-
-    world(left, right, [tool_2]),
-    position_goal(position_tool(tool_2, tool_2_hook_1, cube, tube), Pose).
+    world(left, right, [tool_2], World),
+    goal(World, position_tool(tool_2, tool_2_hook_1, cube, tube), Pose).
 
 test(unknown_object, [error(existence_error(object, tool_9))]) :-
-    world(left, left, [tool_1]),
-    position_goal(position_tool(tool_9, tool_1_hook_1, cube, tube), _).
+    world(left, left, [tool_1], World),
+    goal(World, position_tool(tool_9, tool_1_hook_1, cube, tube), _).
+
+test(unknown_tube, [error(existence_error(tube, tube_9))]) :-
+    world(left, left, [tool_1], World),
+    goal(World, position_tool(tool_1, tool_1_hook_1, cube, tube_9), _).
 
 test(not_a_position_action, [error(domain_error(position_tool_action, pull_cube(tool_1, k, cube, tube)))]) :-
-    world(left, left, [tool_1]),
-    position_goal(pull_cube(tool_1, k, cube, tube), _).
+    world(left, left, [tool_1], World),
+    goal(World, pull_cube(tool_1, k, cube, tube), _).
 
 :- end_tests(solver).

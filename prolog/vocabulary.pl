@@ -9,7 +9,7 @@
       type        what an object is: the typing of an example, never a condition of a hypothesis;
       situation   where the cube is relative to the tube;
       structure   how a tool is made: which end and side of its handle a hook is on, the parts' sizes against
-                  each other and against the tube;
+                  each other and against the tube, and whether its handle fits between the gripper's fingertips;
       placement   where a tool's parts are relative to the cube and the tube: what moving the tool makes true
                   (position_tool's effects), so the constraint solver's business;
       gripper     what the robot holds.
@@ -45,6 +45,7 @@ literal_kind(wider(_, _), structure).
 literal_kind(longer(_, _), structure).
 literal_kind(shorter(_, _), structure).
 literal_kind(fits_across(_, _), structure).
+literal_kind(graspable(_), structure).
 literal_kind(touching(_, _, _), placement).
 literal_kind(in_free_space(_, _), placement).
 literal_kind(away_from(_, _), placement).

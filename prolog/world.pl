@@ -1,33 +1,47 @@
-/*  The world model: primitive states in, abstract state out.
+/*  The world model: primitive states in, abstract state out (section 3 of the paper).
 
-    Perception's record (systems/primitive_states.py) is asserted here as facts, replaced as a whole at
-    each update by replace_objects/2. The abstract state is derived from those facts as ground literals
-    (section 3 of the paper). Conventions (docs/conventions.md): W frame, metres; the tube's axis is x and
-    its mouth is at its minimum x; back = +x, front = -x, left = +y, right = -y.
+    A world is a term, perception's record as the translator passes it, never asserted facts:
+
+        world(Objects, HeldTools, gripper(MaxOpening, Margin))
+
+    Objects, each with its pose X_WO = pose(X, Y, Yaw) in the table plane (metres, radians about W's z) and
+    its boxes box(Xmin, Ymin, Xmax, Ymax) in its own frame O (docs/conventions.md):
+        cube(Id, Pose, Extent)                O at the cube's centre;
+        tube(Id, Pose, Outer, Free)           O at the middle of the mouth, +x along the axis into the tube;
+                                              Outer its footprint, Free its inner floor;
+        tool(Id, Pose, Handle, Hooks)         the tool's frame T: +x along the handle towards its back end,
+                                              +y its left; Hooks a list of boxes.
+    HeldTools is [] or [Tool], the tool in the gripper. The gripper's fingertips are at most MaxOpening -
+    Margin apart (its joints' full opening less the fingertips' overlap).
+
+    Structural literals compare boxes in the tool's own frame (a tube's in the tube's), so they hold at any
+    pose. Situation and placement literals compare boxes in the tube's frame U (the first tube of the record;
+    W if there is none): the corners of every object and part are mapped into U and bounded, so back (+x),
+    front, left (+y), right and depth are relative to the tube's axis at any yaw. The parts of a tool are
+    named here: <Tool>_handle and <Tool>_hook_<N>, N = 1, 2, ... in the record's order.
 
     Every numeric comparison goes through the perception tolerance, stated once in tolerance/1. The literals
     the abstract state can hold, and the words they take, are prolog/vocabulary.pl's.
 */
 :- module(world, [
     tolerance/1,
-    replace_objects/2,
-    abstract_state/1,
-    holds/1,
-    known_object/1,
-    must_be_known_object/1,
-    % primitive facts
-    cube/1, tube/1, tool/1, part_of/2, handle/2, hook/2, box/5, free_space/5,
-    % derived literals
-    in_tube/2, in_tube_side/3, in_tube_depth/3, depth_in_tube/3, out_of_tube/2,
-    attached_end/3, attached_side/3,
-    narrower/2, wider/2, longer/2, shorter/2, fits_across/2,
-    touching/3, in_free_space/2, away_from/2,
-    gripping/1, gripper_empty/0
+    abstract_state/2,
+    holds/2,
+    world_view/3,
+    view_state/2,
+    known_object/2,
+    frame_box/3,
+    tool_frame_box/3,
+    free_space_box/3,
+    tool_frame_pose/3,
+    aligned_object/2
 ]).
 
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module(vocabulary).
+
+:- set_prolog_flag(optimise, true).    % arithmetic compiled in line: the world is recomputed at every look
 
 %!  tolerance(-Metres) is det.
 %   How far apart two perceived coordinates may be and still count as the same place. Every
@@ -36,55 +50,132 @@ tolerance(0.005).
 
 
 /* ---------------------------------------------------------------------------------------------
-   Primitive facts
+   The world term and its view in the tube's frame
    --------------------------------------------------------------------------------------------- */
 
-%   cube(Cube): Cube is the cube to retrieve.
-%   tube(Tube): Tube is the tube the cube lies in.
-%   tool(Tool): Tool is a candidate tool lying in the scene.
-%   part_of(Part, Tool): Part (a handle or a hook) belongs to Tool.
-%   handle(Tool, Handle): Handle is Tool's handle, named <Tool>_handle.
-%   hook(Tool, Hook): Hook is one of Tool's hooks, named <Tool>_hook_<N>, N = 1, 2, ... in record order.
-%   box(Id, Xmin, Ymin, Xmax, Ymax): the axis-aligned footprint of an object or part, metres in W.
-%   free_space(Tube, Xmin, Ymin, Xmax, Ymax): the inner floor area between the tube's walls.
-%   held(Tool): the gripper holds Tool (the record's held_tool).
-:- dynamic cube/1, tube/1, tool/1, part_of/2, handle/2, hook/2, box/5, free_space/5, held/1.
+%   A view is the world compiled once for the literals:
+%       view(Cubes, Tubes, Tools, Held, Grip)
+%   Cubes   [cube(Id, Box)], Box in U;
+%   Tubes   [tube(Id, Outer, Free, OwnFree)], Outer and Free in U, OwnFree in the tube's own frame;
+%   Tools   [tool(Id, PoseU, Box, OwnBox, Parts)], PoseU X_UT, Box in U and OwnBox in T bounding every
+%           part; Parts [part(Name, Role, OwnBox, Box)], Role handle or hook, the handle first;
+%   Held    [] or [Tool]; Grip the widest handle the fingertips close on (MaxOpening - Margin).
 
-%!  replace_objects(+Objects, +HeldTools) is det.
-%   Replaces every primitive fact by those of Objects, the record's objects, each one of
-%       cube(Id, box(Xmin, Ymin, Xmax, Ymax))
-%       tube(Id, Box, FreeSpaceBox)
-%       tool(Id, Box, HandleBox, HookBoxes)
-%   HeldTools is [] or [Tool], the tool in the gripper. A hook is given by its box alone: where it is
-%   attached (attached_end/3, attached_side/3) is derived from the boxes. The whole input is checked
-%   before anything is retracted, so a malformed record leaves the previous world in place.
-replace_objects(Objects, HeldTools) :-
+%!  world_view(+World, ?Tube, -View) is det.
+%   View is World in the frame of Tube (unbound: the first tube of the record, or W if it has none).
+%   A malformed World raises an error that names the part at fault.
+world_view(World, Tube, view(Cubes, Tubes, Tools, Held, Grip)) :-
+    check_world(World),
+    World = world(Objects, Held, gripper(Opening, Margin)),
+    Grip is Opening - Margin,
+    frame_of(Objects, Tube, Frame),
+    view_objects(Objects, Frame, Cubes-Tubes-Tools).
+
+% frame_of(Objects, Tube, Frame): Frame is inverse(Cos, Sin, X, Y, Yaw) of Tube's pose X_WU.
+frame_of(Objects, Tube, inverse(C, S, X, Y, Yaw)) :-
+    (   memberchk(tube(Tube, pose(X, Y, Yaw), _, _), Objects)
+    ->  true
+    ;   var(Tube)
+    ->  X = 0.0, Y = 0.0, Yaw = 0.0
+    ;   existence_error(tube, Tube)
+    ),
+    C is cos(Yaw), S is sin(Yaw).
+
+% view_objects(Objects, Frame, Cubes-Tubes-Tools): the view's entries, in the record's order.
+view_objects([], _, []-[]-[]).
+view_objects([Object|Objects], Frame, Entries) :-
+    view_object(Object, Frame, Entries, Rest),
+    view_objects(Objects, Frame, Rest).
+
+% view_object(Object, Frame, Cubes-Tubes-Tools, Rest): the view's entry for Object, in front of Rest.
+view_object(cube(Id, Pose, Extent), Frame, [cube(Id, Box)|Cs]-Us-Ts, Cs-Us-Ts) :-
+    in_frame(Frame, Pose, Inverse),
+    mapped_box(Inverse, Extent, Box).
+view_object(tube(Id, Pose, Outer, Free), Frame, Cs-[tube(Id, OuterU, FreeU, Free)|Us]-Ts, Cs-Us-Ts) :-
+    in_frame(Frame, Pose, Inverse),
+    mapped_box(Inverse, Outer, OuterU),
+    mapped_box(Inverse, Free, FreeU).
+view_object(tool(Id, Pose, Handle, Hooks), Frame, Cs-Us-[tool(Id, PoseU, Box, OwnBox, Parts)|Ts], Cs-Us-Ts) :-
+    in_frame(Frame, Pose, Inverse),
+    Inverse = pose_in(_, _, X, Y, Yaw),
+    PoseU = pose(X, Y, Yaw),
+    atom_concat(Id, '_handle', HandleName),
+    mapped_box(Inverse, Handle, HandleU),
+    foldl(hook_part(Id, Inverse), Hooks, Parts1, 1, _),
+    Parts = [part(HandleName, handle, Handle, HandleU)|Parts1],
+    foldl(enclose_part, Parts1, Handle-HandleU, OwnBox-Box).
+
+hook_part(Tool, Inverse, Own, part(Name, hook, Own, Box), N, N1) :-
+    atomic_list_concat([Tool, '_hook_', N], Name),
+    mapped_box(Inverse, Own, Box),
+    N1 is N + 1.
+
+enclose_part(part(_, _, Own, Box), Own0-Box0, Own1-Box1) :-
+    enclosing(Own, Own0, Own1),
+    enclosing(Box, Box0, Box1).
+
+enclosing(box(A0, B0, A1, B1), box(C0, D0, C1, D1), box(E0, F0, E1, F1)) :-
+    E0 is min(A0, C0), F0 is min(B0, D0), E1 is max(A1, C1), F1 is max(B1, D1).
+
+% in_frame(Frame, X_WO, X_UO): the object's pose in U, as pose_in(Cos, Sin, X, Y, Yaw).
+in_frame(inverse(C, S, FX, FY, FYaw), pose(X, Y, Yaw), pose_in(OC, OS, UX, UY, UYaw)) :-
+    DX is X - FX, DY is Y - FY,
+    UX is C * DX + S * DY,
+    UY is C * DY - S * DX,
+    UYaw is Yaw - FYaw,
+    OC is cos(UYaw), OS is sin(UYaw).
+
+% mapped_box(X_UO, Box_O, Box_U): the box around the rectangle Box_O once mapped into U (exact for an
+% object aligned with U; the bound of its corners otherwise).
+mapped_box(pose_in(C, S, X, Y, _), box(X0, Y0, X1, Y1), box(UX0, UY0, UX1, UY1)) :-
+    UX0 is X + min(C * X0, C * X1) + min(-S * Y0, -S * Y1),
+    UX1 is X + max(C * X0, C * X1) + max(-S * Y0, -S * Y1),
+    UY0 is Y + min(S * X0, S * X1) + min(C * Y0, C * Y1),
+    UY1 is Y + max(S * X0, S * X1) + max(C * Y0, C * Y1).
+
+% check_world(World): World is a world term (see the module comment), or an error names what is wrong.
+check_world(World) :-
+    (   compound(World), World = world(Objects, Held, Gripper)
+    ->  true
+    ;   type_error(world(objects, held_tools, gripper), World)
+    ),
     must_be(list, Objects),
-    must_be(list, HeldTools),
+    must_be(list, Held),
     maplist(check_object_term, Objects),
-    check_held_tools(HeldTools, Objects),
-    forget_primitive_facts,
-    maplist(assert_object, Objects),
-    forall(member(Tool, HeldTools), assertz(held(Tool))).
+    check_unique_ids(Objects),
+    check_held_tools(Held, Objects),
+    (   Gripper = gripper(Opening, Margin), number(Opening), number(Margin), Margin < Opening
+    ->  true
+    ;   type_error(gripper(max_opening, margin), Gripper)
+    ).
 
-% check_object_term(Term): Term is an object term of replace_objects/2, or a type error names it.
 check_object_term(Term) :-
     (   object_term(Term)
     ->  true
     ;   type_error(object_term, Term)
     ).
 
-% object_term(Term): Term has the shape of a cube, tube or tool of replace_objects/2.
-object_term(cube(Id, Box)) :- atom(Id), box_term(Box).
-object_term(tube(Id, Box, Free)) :- atom(Id), box_term(Box), box_term(Free).
-object_term(tool(Id, Box, Handle, Hooks)) :-
-    atom(Id), box_term(Box), box_term(Handle), is_list(Hooks), maplist(box_term, Hooks).
+% object_term(Term): Term has the shape of a cube, tube or tool of the module comment.
+object_term(cube(Id, Pose, Box)) :- atom(Id), pose_term(Pose), box_term(Box).
+object_term(tube(Id, Pose, Outer, Free)) :- atom(Id), pose_term(Pose), box_term(Outer), box_term(Free).
+object_term(tool(Id, Pose, Handle, Hooks)) :-
+    atom(Id), pose_term(Pose), box_term(Handle), is_list(Hooks), maplist(box_term, Hooks).
+
+pose_term(pose(X, Y, Yaw)) :- number(X), number(Y), number(Yaw).
 
 % box_term(Box): Box is box(Xmin, Ymin, Xmax, Ymax) of numbers, min below max.
 box_term(box(X0, Y0, X1, Y1)) :-
-    maplist(number, [X0, Y0, X1, Y1]),
+    number(X0), number(Y0), number(X1), number(Y1),
     X0 < X1,
     Y0 < Y1.
+
+check_unique_ids(Objects) :-
+    maplist(arg(1), Objects, Ids),
+    msort(Ids, Sorted),
+    (   append(_, [Id, Id|_], Sorted)
+    ->  domain_error(unique_object_ids, Id)
+    ;   true
+    ).
 
 % check_held_tools(HeldTools, Objects): at most one tool is held, and it is one of Objects.
 check_held_tools(HeldTools, Objects) :-
@@ -99,54 +190,63 @@ must_be_listed_tool(Tool, Objects) :-
     ;   existence_error(tool, Tool)
     ).
 
-% forget_primitive_facts: the world is empty.
-forget_primitive_facts :-
-    retractall(cube(_)), retractall(tube(_)), retractall(tool(_)),
-    retractall(part_of(_, _)), retractall(handle(_, _)), retractall(hook(_, _)),
-    retractall(box(_, _, _, _, _)), retractall(free_space(_, _, _, _, _)), retractall(held(_)).
+%!  aligned_object(+Boxes, -Object) is det.
+%   Object is the object term of an object lying square to W (yaw 0) that Boxes gives by its boxes in W:
+%   cube(Id, Box), tube(Id, Box, FreeBox) or tool(Id, Outline, HandleBox, HookBoxes) (the outline is the
+%   parts' and is not needed). For scenes written in W's coordinates (the design's tests, the learning
+%   oracle).
+aligned_object(cube(Id, Box), cube(Id, pose(X, Y, 0.0), Extent)) :-
+    centred(Box, X, Y, Extent).
+aligned_object(tube(Id, box(X0, Y0, X1, Y1), Free), tube(Id, pose(X0, Y, 0.0), Outer, FreeU)) :-
+    Y is (Y0 + Y1) / 2,
+    shifted(X0, Y, box(X0, Y0, X1, Y1), Outer),
+    shifted(X0, Y, Free, FreeU).
+aligned_object(tool(Id, _, Handle, Hooks), tool(Id, pose(X, Y, 0.0), HandleT, HooksT)) :-
+    centred(Handle, X, Y, HandleT),
+    maplist(shifted(X, Y), Hooks, HooksT).
 
-% assert_object(Term): the facts of one object term; a tool's parts are named here.
-assert_object(cube(Id, Box)) :-
-    assertz(cube(Id)),
-    assert_box(Id, Box).
-assert_object(tube(Id, Box, box(X0, Y0, X1, Y1))) :-
-    assertz(tube(Id)),
-    assert_box(Id, Box),
-    assertz(free_space(Id, X0, Y0, X1, Y1)).
-assert_object(tool(Id, Box, HandleBox, HookBoxes)) :-
-    assertz(tool(Id)),
-    assert_box(Id, Box),
-    atom_concat(Id, '_handle', Handle),
-    assert_part(Id, Handle, HandleBox),
-    assertz(handle(Id, Handle)),
-    foldl(assert_hook(Id), HookBoxes, 1, _).
+centred(Box, X, Y, Centred) :-
+    Box = box(X0, Y0, X1, Y1),
+    X is (X0 + X1) / 2, Y is (Y0 + Y1) / 2,
+    shifted(X, Y, Box, Centred).
 
-% assert_hook(Tool, Box, N, N1): Tool's N-th hook, <Tool>_hook_<N>, has Box.
-assert_hook(Tool, Box, N, N1) :-
-    format(atom(Hook), '~w_hook_~d', [Tool, N]),
-    assert_part(Tool, Hook, Box),
-    assertz(hook(Tool, Hook)),
-    N1 is N + 1.
+shifted(X, Y, box(X0, Y0, X1, Y1), box(A0, B0, A1, B1)) :-
+    A0 is X0 - X, B0 is Y0 - Y, A1 is X1 - X, B1 is Y1 - Y.
 
-% assert_part(Tool, Part, Box): Part of Tool has Box.
-assert_part(Tool, Part, Box) :-
-    assertz(part_of(Part, Tool)),
-    assert_box(Part, Box).
+%!  known_object(+View, ?Id) is nondet.
+%   Id names something of the view: a cube, a tube, a tool or a tool's part.
+known_object(view(Cubes, _, _, _, _), Id) :- member(cube(Id, _), Cubes).
+known_object(view(_, Tubes, _, _, _), Id) :- member(tube(Id, _, _, _), Tubes).
+known_object(view(_, _, Tools, _, _), Id) :- member(tool(Id, _, _, _, _), Tools).
+known_object(View, Id) :- part(View, _, Id, _, _, _).
 
-% assert_box(Id, Box): Id's footprint is Box.
-assert_box(Id, box(X0, Y0, X1, Y1)) :-
-    assertz(box(Id, X0, Y0, X1, Y1)).
+%!  frame_box(+View, +Id, -Box) is semidet.
+%   Box is the cube's, a tool's or a part's box in the view's frame U.
+frame_box(view(Cubes, _, _, _, _), Id, Box) :- memberchk(cube(Id, Box), Cubes), !.
+frame_box(view(_, _, Tools, _, _), Id, Box) :- memberchk(tool(Id, _, Box, _, _), Tools), !.
+frame_box(View, Id, Box) :- part(View, _, Id, _, _, Box), !.
 
-%!  known_object(?Id) is nondet.
-%   Id names something in the current world: a cube, a tube, a tool or a tool's part.
-known_object(Id) :- cube(Id).
-known_object(Id) :- tube(Id).
-known_object(Id) :- tool(Id).
-known_object(Id) :- part_of(Id, _).
+%!  tool_frame_box(+View, +Id, -Box) is semidet.
+%   Box is a tool's (all its parts') or a part's box in the tool's own frame T.
+tool_frame_box(view(_, _, Tools, _, _), Id, Box) :- memberchk(tool(Id, _, _, Box, _), Tools), !.
+tool_frame_box(View, Id, Box) :- part(View, _, Id, _, Box, _), !.
+
+%!  tool_frame_pose(+View, +Tool, -Pose) is semidet.
+%   Pose is pose(X, Y, Yaw), the tool's frame T in the view's frame U.
+tool_frame_pose(view(_, _, Tools, _, _), Tool, Pose) :- memberchk(tool(Tool, Pose, _, _, _), Tools).
+
+%!  free_space_box(+View, +Tube, -Box) is semidet.
+%   Box is the tube's free space in the view's frame U.
+free_space_box(view(_, Tubes, _, _, _), Tube, Box) :- memberchk(tube(Tube, _, Box, _), Tubes).
+
+% part(View, Tool, Part, Role, OwnBox, Box): Part of Tool, its Role, its box in T and in U.
+part(view(_, _, Tools, _, _), Tool, Part, Role, Own, Box) :-
+    member(tool(Tool, _, _, _, Parts), Tools),
+    member(part(Part, Role, Own, Box), Parts).
 
 
 /* ---------------------------------------------------------------------------------------------
-   Tolerant comparisons and box geometry
+   Tolerant comparisons
    --------------------------------------------------------------------------------------------- */
 
 % clearly_less(A, B): A is less than B by more than the tolerance.
@@ -161,133 +261,130 @@ about_equal(A, B) :- tolerance(T), abs(A - B) =< T.
 % overlapping(A0, A1, B0, B1): the intervals [A0, A1] and [B0, B1] share more than the tolerance.
 overlapping(A0, A1, B0, B1) :- clearly_less(max(A0, B0), min(A1, B1)).
 
-% within(A0, A1, B0, B1): the interval [A0, A1] lies inside [B0, B1], allowing for the tolerance.
-within(A0, A1, B0, B1) :- at_most(B0, A0), at_most(A1, B1).
-
-% centre_x(Id, X), centre_y(Id, Y): the centre of Id's box.
-centre_x(Id, X) :- box(Id, X0, _, X1, _), X is (X0 + X1) / 2.
-centre_y(Id, Y) :- box(Id, _, Y0, _, Y1), Y is (Y0 + Y1) / 2.
-
-% length_of(Thing, L): a handle's length runs along x, a hook sticks out across it (along y),
-% a tube's length is its free space along x.
-length_of(Thing, L) :- handle(_, Thing), box(Thing, X0, _, X1, _), L is X1 - X0.
-length_of(Thing, L) :- hook(_, Thing), box(Thing, _, Y0, _, Y1), L is Y1 - Y0.
-length_of(Thing, L) :- tube(Thing), free_space(Thing, X0, _, X1, _), L is X1 - X0.
-
-% width_of(Thing, W): the extent across the length: y for a handle, x for a hook, y of a tube's free space.
-width_of(Thing, W) :- handle(_, Thing), box(Thing, _, Y0, _, Y1), W is Y1 - Y0.
-width_of(Thing, W) :- hook(_, Thing), box(Thing, X0, _, X1, _), W is X1 - X0.
-width_of(Thing, W) :- tube(Thing), free_space(Thing, _, Y0, _, Y1), W is Y1 - Y0.
-
 
 /* ---------------------------------------------------------------------------------------------
-   The cube and the tube
+   The literals
    --------------------------------------------------------------------------------------------- */
 
-%   The cube's situation is judged against the tube's outer box: its mouth is the box's minimum x and
-%   its axis the box's middle in y. (The free space is for what fits between the walls.)
+%!  view_state(+View, -Literals) is det.
+%   Literals is the sorted list of every ground literal that holds in View.
+view_state(View, Literals) :-
+    findall(Literal, literal(View, Literal), All),
+    sort(All, Literals).
 
-%   in_tube(Cube, Tube): the cube's centre lies within the tube.
-in_tube(Cube, Tube) :-
-    cube(Cube), tube(Tube),
-    centre_x(Cube, X), centre_y(Cube, Y),
-    box(Tube, TX0, TY0, TX1, TY1),
-    X >= TX0, X =< TX1, Y >= TY0, Y =< TY1.
+%!  abstract_state(+World, -Literals) is det.
+%   Literals is the sorted list of every ground literal that holds in World.
+abstract_state(World, Literals) :-
+    world_view(World, _, View),
+    view_state(View, Literals).
 
-%   in_tube_side(Cube, Tube, Side): the cube, in the tube, lies left (+y) or right (-y) of its axis.
-in_tube_side(Cube, Tube, Side) :-
-    in_tube(Cube, Tube),
-    centre_y(Cube, Y),
-    centre_y(Tube, Axis),
+% literal(View, Literal): Literal holds in View; one clause (or two) per literal of the vocabulary.
+literal(view(Cubes, _, _, _, _), cube(C)) :- member(cube(C, _), Cubes).
+literal(view(_, Tubes, _, _, _), tube(U)) :- member(tube(U, _, _, _), Tubes).
+literal(view(_, _, Tools, _, _), tool(T)) :- member(tool(T, _, _, _, _), Tools).
+literal(View, part_of(P, T)) :- part(View, T, P, _, _, _).
+literal(View, handle(T, H)) :- part(View, T, H, handle, _, _).
+literal(View, hook(T, K)) :- part(View, T, K, hook, _, _).
+
+%   The cube's situation is judged by its centre against the tube's outer box: the mouth is the box's
+%   minimum x and the axis its middle in y. (The free space is for what fits between the walls.)
+literal(view(Cubes, Tubes, _, _, _), Literal) :-
+    member(cube(C, box(CX0, CY0, CX1, CY1)), Cubes),
+    member(tube(U, box(UX0, UY0, UX1, UY1), _, _), Tubes),
+    X is (CX0 + CX1) / 2, Y is (CY0 + CY1) / 2,
+    (   X >= UX0, X =< UX1, Y >= UY0, Y =< UY1
+    ->  in_tube_literal(C, U, X, Y, UX0, UY0, UX1, UY1, Literal)
+    ;   clearly_less(X, UX0),
+        Literal = out_of_tube(C, U)
+    ).
+
+literal(View, Literal) :-
+    View = view(_, _, Tools, _, _),
+    member(tool(_, _, _, _, [part(H, handle, Handle, _)|Hooks]), Tools),
+    member(part(K, hook, Hook, _), Hooks),
+    hook_literal(H, Handle, K, Hook, Literal).
+literal(View, Literal) :- size_literal(View, Literal).
+literal(view(_, Tubes, Tools, _, _), fits_across(K, U)) :-
+    member(tool(_, _, _, _, [part(_, handle, box(_, HY0, _, HY1), _)|Hooks]), Tools),
+    member(part(K, hook, box(_, KY0, _, KY1), _), Hooks),
+    member(tube(U, _, _, box(_, FY0, _, FY1)), Tubes),
+    clearly_less(KY1 - KY0 + HY1 - HY0, FY1 - FY0).
+literal(view(_, _, Tools, _, Grip), graspable(T)) :-
+    member(tool(T, _, _, _, [part(_, handle, box(_, HY0, _, HY1), _)|_]), Tools),
+    clearly_less(HY1 - HY0, Grip).
+
+literal(View, touching(P, C, Face)) :-
+    View = view(Cubes, _, _, _, _),
+    part(View, _, P, _, _, PartBox),
+    member(cube(C, CubeBox), Cubes),
+    face_contact(Face, PartBox, CubeBox).
+literal(View, in_free_space(P, U)) :-
+    View = view(_, Tubes, _, _, _),
+    part(View, _, P, _, _, box(_, PY0, PX1, PY1)),
+    member(tube(U, _, box(FX0, FY0, FX1, FY1), _), Tubes),
+    at_most(FY0, PY0), at_most(PY1, FY1),
+    clearly_less(FX0, PX1),
+    at_most(PX1, FX1).
+literal(view(Cubes, _, Tools, _, _), away_from(T, C)) :-
+    member(tool(T, _, _, _, Parts), Tools),
+    member(cube(C, CubeBox), Cubes),
+    forall(member(part(_, _, _, PartBox), Parts), apart(PartBox, CubeBox)).
+
+literal(view(_, _, _, Held, _), gripping(T)) :- member(T, Held).
+literal(view(_, _, _, [], _), gripper_empty).
+
+%   in_tube(Cube, Tube): the cube's centre (X, Y) lies within the tube's box;
+%   in_tube_side(Cube, Tube, Side): it lies left (+y) or right (-y) of the tube's axis;
+%   in_tube_depth(Cube, Tube, Depth): in the tube's front half (shallow) or its back half (deep).
+in_tube_literal(C, U, _, _, _, _, _, _, in_tube(C, U)).
+in_tube_literal(C, U, _, Y, _, UY0, _, UY1, in_tube_side(C, U, Side)) :-
+    Axis is (UY0 + UY1) / 2,
     (   clearly_less(Axis, Y) -> Side = left
     ;   clearly_less(Y, Axis) -> Side = right
     ).
+in_tube_literal(C, U, X, _, UX0, _, UX1, _, in_tube_depth(C, U, Depth)) :-
+    (   clearly_less(X, (UX0 + UX1) / 2) -> Depth = shallow ; Depth = deep ).
 
-%   depth_in_tube(Cube, Tube, Depth): the cube, in the tube, has its front face Depth metres behind the
-%   mouth. A number for the constraint solver and the learner, so not part of the abstract state.
-depth_in_tube(Cube, Tube, Depth) :-
-    in_tube(Cube, Tube),
-    box(Cube, CX0, _, _, _),
-    box(Tube, Mouth, _, _, _),
-    Depth is CX0 - Mouth.
-
-%   in_tube_depth(Cube, Tube, Depth): the cube, in the tube, lies in its front half (shallow) or its
-%   back half (deep), judged by the cube's centre.
-in_tube_depth(Cube, Tube, Depth) :-
-    in_tube(Cube, Tube),
-    centre_x(Cube, X),
-    centre_x(Tube, Middle),
-    (   clearly_less(X, Middle) -> Depth = shallow ; Depth = deep ).
-
-%   out_of_tube(Cube, Tube): the cube's centre is in front of the tube's mouth.
-out_of_tube(Cube, Tube) :-
-    cube(Cube), tube(Tube),
-    centre_x(Cube, X),
-    box(Tube, Mouth, _, _, _),
-    clearly_less(X, Mouth).
-
-
-/* ---------------------------------------------------------------------------------------------
-   Structural properties of tools
-   --------------------------------------------------------------------------------------------- */
-
-%   attached_end(Handle, Hook, End): Hook is fixed to Handle's back end (+x), its front end (-x), or in
-%   between (middle), judged by where the hook's box meets the handle's ends.
-attached_end(Handle, Hook, End) :-
-    handle(Tool, Handle), hook(Tool, Hook),
-    box(Handle, HX0, _, HX1, _),
-    box(Hook, KX0, _, KX1, _),
+%   attached_end(Handle, Hook, End): Hook is fixed to Handle's back end (+x of T), its front end (-x), or
+%   in between (middle), judged by where the hook's box meets the handle's ends.
+%   attached_side(Handle, Hook, Side): Hook sticks out of Handle to the left (+y of T) or the right (-y).
+hook_literal(H, box(HX0, _, HX1, _), K, box(KX0, _, KX1, _), attached_end(H, K, End)) :-
     (   at_most(HX1, KX1) -> End = back
     ;   at_most(KX0, HX0) -> End = front
     ;   End = middle
     ).
-
-%   attached_side(Handle, Hook, Side): Hook sticks out of Handle to the left (+y) or the right (-y).
-attached_side(Handle, Hook, Side) :-
-    handle(Tool, Handle), hook(Tool, Hook),
-    centre_y(Handle, HY), centre_y(Hook, KY),
+hook_literal(H, box(_, HY0, _, HY1), K, box(_, KY0, _, KY1), attached_side(H, K, Side)) :-
+    HY is (HY0 + HY1) / 2, KY is (KY0 + KY1) / 2,
     (   clearly_less(HY, KY) -> Side = left
     ;   clearly_less(KY, HY) -> Side = right
     ).
 
-% compared(A, B): A and B are sized against each other: two parts of one tool, or a part and a tube.
-compared(A, B) :- part_of(A, Tool), part_of(B, Tool), A \== B.
-compared(A, B) :- part_of(A, _), tube(B).
+%   narrower(A, B), wider(A, B), longer(A, B), shorter(A, B): A against B, two parts of one tool or a
+%   part and a tube's free space. A handle's length runs along T's x, a hook's sticks out across it
+%   (along T's y); a width is the extent across the length; a tube's length runs along its axis.
+size_literal(view(_, Tubes, Tools, _, _), Literal) :-
+    member(tool(_, _, _, _, Parts), Tools),
+    member(part(A, RoleA, BoxA, _), Parts),
+    length_width(RoleA, BoxA, LA, WA),
+    (   member(part(B, RoleB, BoxB, _), Parts),
+        B \== A,
+        length_width(RoleB, BoxB, LB, WB)
+    ;   member(tube(B, _, _, Free), Tubes),
+        length_width(tube, Free, LB, WB)
+    ),
+    compared(A, B, LA, WA, LB, WB, Literal).
 
-%   narrower(A, B): A is narrower than B (a part against a part of the same tool, or against the tube's
-%   free width).
-narrower(A, B) :- compared(A, B), width_of(A, WA), width_of(B, WB), clearly_less(WA, WB).
+length_width(handle, box(X0, Y0, X1, Y1), L, W) :- L is X1 - X0, W is Y1 - Y0.
+length_width(hook, box(X0, Y0, X1, Y1), L, W) :- L is Y1 - Y0, W is X1 - X0.
+length_width(tube, box(X0, Y0, X1, Y1), L, W) :- L is X1 - X0, W is Y1 - Y0.
 
-%   wider(A, B): A is wider than B.
-wider(A, B) :- compared(A, B), width_of(A, WA), width_of(B, WB), clearly_less(WB, WA).
+compared(A, B, _, WA, _, WB, narrower(A, B)) :- clearly_less(WA, WB).
+compared(A, B, _, WA, _, WB, wider(A, B)) :- clearly_less(WB, WA).
+compared(A, B, LA, _, LB, _, longer(A, B)) :- clearly_less(LB, LA).
+compared(A, B, LA, _, LB, _, shorter(A, B)) :- clearly_less(LA, LB).
 
-%   longer(A, B): A is longer than B; against a tube, longer than its free length (deeper than the tube).
-longer(A, B) :- compared(A, B), length_of(A, LA), length_of(B, LB), clearly_less(LB, LA).
-
-%   shorter(A, B): A is shorter than B.
-shorter(A, B) :- compared(A, B), length_of(A, LA), length_of(B, LB), clearly_less(LA, LB).
-
-%   fits_across(Hook, Tube): the hook together with its handle's width spans less than the tube's free
-%   width, so the handle and that hook can lie side by side between the tube's walls.
-fits_across(Hook, Tube) :-
-    hook(Tool, Hook), handle(Tool, Handle), tube(Tube),
-    length_of(Hook, L), width_of(Handle, W), width_of(Tube, TW),
-    clearly_less(L + W, TW).
-
-
-/* ---------------------------------------------------------------------------------------------
-   Spatial properties: where the tool is
-   --------------------------------------------------------------------------------------------- */
-
-%   touching(Part, Cube, Face): a part of a tool lies against the cube's Face (back, front, left or
-%   right): their facing sides meet within the tolerance and they overlap along that face.
-touching(Part, Cube, Face) :-
-    part_of(Part, _), cube(Cube),
-    box(Part, PX0, PY0, PX1, PY1),
-    box(Cube, CX0, CY0, CX1, CY1),
-    face_contact(Face, box(PX0, PY0, PX1, PY1), box(CX0, CY0, CX1, CY1)).
-
-% face_contact(Face, PartBox, CubeBox): the part's box meets the cube's box at the cube's Face.
+%   touching(Part, Cube, Face): a part of a tool lies against the cube's Face (back, front, left or right
+%   in U): their facing sides meet within the tolerance and they overlap along that face.
 face_contact(back, box(PX0, PY0, _, PY1), box(_, CY0, CX1, CY1)) :-
     about_equal(PX0, CX1), overlapping(PY0, PY1, CY0, CY1).
 face_contact(front, box(_, PY0, PX1, PY1), box(CX0, CY0, _, CY1)) :-
@@ -297,57 +394,39 @@ face_contact(left, box(PX0, PY0, PX1, _), box(CX0, _, CX1, CY1)) :-
 face_contact(right, box(PX0, _, PX1, PY1), box(CX0, CY0, CX1, _)) :-
     about_equal(PY1, CY0), overlapping(PX0, PX1, CX0, CX1).
 
-%   in_free_space(Part, Tube): a part of a tool is in the tube's free space: between its side walls,
-%   with its back end past the mouth and not beyond the back wall.
-in_free_space(Part, Tube) :-
-    part_of(Part, _), tube(Tube),
-    box(Part, _, PY0, PX1, PY1),
-    free_space(Tube, FX0, FY0, FX1, FY1),
-    within(PY0, PY1, FY0, FY1),
-    clearly_less(FX0, PX1),
-    at_most(PX1, FX1).
+%   in_free_space(Part, Tube) (above): a part of a tool is between the tube's side walls, its back end
+%   past the mouth and not beyond the back wall.
+%   away_from(Tool, Cube) (above): every part of the tool is apart from the cube:
+% apart(A, B): the boxes are separated by more than the tolerance along x or along y.
+apart(box(AX0, AY0, AX1, AY1), box(BX0, BY0, BX1, BY1)) :-
+    (   clearly_less(AX1, BX0) -> true
+    ;   clearly_less(BX1, AX0) -> true
+    ;   clearly_less(AY1, BY0) -> true
+    ;   clearly_less(BY1, AY0)
+    ).
 
-%   away_from(Tool, Cube): no part of the tool is within the tolerance of the cube.
-away_from(Tool, Cube) :-
-    tool(Tool), cube(Cube),
-    forall(part_of(Part, Tool), apart(Part, Cube)).
+%   graspable(Tool) (above): the tool's handle is narrower, by more than the tolerance, than the gap
+%   between the fingertips when the gripper is fully open.
+%   gripping(Tool): the gripper holds Tool; gripper_empty: it holds nothing.
 
-% apart(A, B): the boxes of A and B are separated by more than the tolerance along x or along y.
-apart(A, B) :-
-    box(A, AX0, AY0, AX1, AY1),
-    box(B, BX0, BY0, BX1, BY1),
-    (   clearly_less(AX1, BX0) ; clearly_less(BX1, AX0)
-    ;   clearly_less(AY1, BY0) ; clearly_less(BY1, AY0)
-    ),
-    !.
-
-%   gripping(Tool): the robot's gripper holds Tool.
-gripping(Tool) :- held(Tool).
-
-%   gripper_empty: the robot's gripper holds nothing.
-gripper_empty :- \+ held(_).
 
 /* ---------------------------------------------------------------------------------------------
-   The abstract state
+   One literal
    --------------------------------------------------------------------------------------------- */
 
-%!  abstract_state(-Literals) is det.
-%   Literals is the sorted list of every ground literal that holds in the current world.
-abstract_state(Literals) :-
-    findall(Literal, (world_literal(Literal), call(Literal)), All),
-    sort(All, Literals).
-
-%!  holds(+Literal) is semidet.
-%   Literal holds in the current world. Raises an error if Literal is not a world literal or names an
-%   object the world does not know, rather than quietly failing.
-holds(Literal) :-
+%!  holds(+World, ?Literal) is nondet.
+%   Literal holds in World. Raises an error if Literal is not a world literal or names an object the
+%   world does not know, rather than quietly failing.
+holds(World, Literal) :-
     must_be(callable, Literal),
     (   world_literal(Literal)
     ->  true
     ;   domain_error(world_literal, Literal)
     ),
-    forall(object_argument(Literal, Id), must_be_known_object(Id)),
-    call(Literal).
+    world_view(World, _, View),
+    forall(object_argument(Literal, Id), must_be_known_object(View, Id)),
+    view_state(View, State),
+    member(Literal, State).
 
 % object_argument(Literal, Id): Id, an argument of Literal, must name an object (it is not a value
 % such as back or left).
@@ -357,10 +436,8 @@ object_argument(Literal, Id) :-
     atom(Id),
     \+ qualitative_value(Id).
 
-%!  must_be_known_object(+Id) is det.
-%   Id names an object of the current world, or an existence error names it.
-must_be_known_object(Id) :-
-    (   known_object(Id)
+must_be_known_object(View, Id) :-
+    (   known_object(View, Id)
     ->  true
     ;   existence_error(object, Id)
     ).

@@ -1,260 +1,392 @@
-/*  Tests of the world model on hand-written primitive states.
+/*  Tests of the world model on hand-written worlds.
     Run alone: swipl -q -g run_tests -t halt prolog/world.plt
 
-    Geometry (metres, W): the tube's outer box is x 0.60..0.90, y -0.12..0.02; its free floor is
-    x 0.60..0.89, y -0.11..0.01. The cube (0.05 side) sits against the left or right inner wall,
-    0.08 behind the mouth. The tools lie on the table, handles 0.30 x 0.02 along x.
+    Scenes are written in the tube's frame U (metres): the tube's mouth at the origin, its axis along x;
+    its outer box x 0..0.30, y -0.07..0.07, its free floor x 0..0.29, y -0.06..0.06. The cube (0.05 side)
+    sits against the left (y 0.01..0.06) or right inner wall (y -0.06..-0.01), its front face 0.08 behind
+    the mouth. The tools lie on the table in front of the tube, their handles 0.30 x 0.02 in T. A scene
+    is put into W by a pose X_WU, so the same scene can be tried with the tube at any place and yaw.
 */
 :- use_module(world).
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
+:- use_module(library(apply)).
 
-tube_object(tube(tube, box(0.60, -0.12, 0.90, 0.02), box(0.60, -0.11, 0.89, 0.01))).
+gripper(gripper(0.041666, 0.003)).
 
-cube_object(left, cube(cube, box(0.68, -0.04, 0.73, 0.01))).
-cube_object(right, cube(cube, box(0.68, -0.11, 0.73, -0.06))).
-cube_object(deep, cube(cube, box(0.83, -0.04, 0.88, 0.01))).
-cube_object(outside, cube(cube, box(0.50, -0.04, 0.55, 0.01))).
+tube_object(tube(tube, pose(0.0, 0.0, 0.0), box(0.0, -0.07, 0.30, 0.07), box(0.0, -0.06, 0.29, 0.06))).
 
-% The tool set, lying on the table.
-tool_object(hook_left_back,                       % tool_1: hook on the left at the back end
-    tool(tool_1, box(0.42, -0.30, 0.72, -0.23), box(0.42, -0.30, 0.72, -0.28),
-         [box(0.69, -0.28, 0.72, -0.23)])).
-tool_object(hook_right_back,                      % tool_2: hook on the right at the back end
-    tool(tool_2, box(0.42, -0.40, 0.72, -0.32), box(0.42, -0.34, 0.72, -0.32),
-         [box(0.70, -0.40, 0.72, -0.34)])).
-tool_object(t_back,                               % tool_3: hooks on both sides at the back end
-    tool(tool_3, box(0.42, -0.52, 0.72, -0.40), box(0.42, -0.47, 0.72, -0.45),
-         [box(0.69, -0.45, 0.72, -0.40), box(0.69, -0.52, 0.72, -0.47)])).
-tool_object(stick,                                % tool_4: a straight stick
-    tool(tool_4, box(0.42, -0.56, 0.72, -0.54), box(0.42, -0.56, 0.72, -0.54), [])).
-tool_object(hook_left_front,                      % tool_5: hook on the left at the front end
-    tool(tool_5, box(0.42, -0.66, 0.72, -0.59), box(0.42, -0.66, 0.72, -0.64),
-         [box(0.42, -0.64, 0.45, -0.59)])).
+cube_at(left, pose(0.105, 0.035, 0.0)).
+cube_at(right, pose(0.105, -0.035, 0.0)).
+cube_at(deep, pose(0.255, 0.035, 0.0)).
+cube_at(outside, pose(-0.075, 0.035, 0.0)).
+
+cube_object(Place, cube(cube, Pose, box(-0.025, -0.025, 0.025, 0.025))) :- cube_at(Place, Pose).
+
+handle_box(box(-0.15, -0.01, 0.15, 0.01)).
+
+% tool_shape(Name, Id, Hooks): the tool set, hooks in T.
+tool_shape(hook_left_back, tool_1, [box(0.12, 0.01, 0.15, 0.06)]).      % 0.03 wide, 0.05 long
+tool_shape(hook_right_back, tool_2, [box(0.13, -0.07, 0.15, -0.01)]).   % 0.02 wide, 0.06 long
+tool_shape(t_back, tool_3, [box(0.12, 0.01, 0.15, 0.06), box(0.12, -0.06, 0.15, -0.01)]).
+tool_shape(stick, tool_4, []).
+tool_shape(hook_left_front, tool_5, [box(-0.15, 0.01, -0.12, 0.06)]).
+
+% tool_object(+Name, +Pose, -Tool): the tool of that shape with T at Pose.
+tool_object(Name, Pose, tool(Id, Pose, Handle, Hooks)) :-
+    tool_shape(Name, Id, Hooks),
+    handle_box(Handle).
+
+% The tool set on the table, tool_N's T at (-0.03, -0.25 - 0.12 (N - 1)) in U.
+table_tools(Tools) :-
+    findall(Tool, ( nth1(N, [hook_left_back, hook_right_back, t_back, stick, hook_left_front], Name),
+                    Y is -0.25 - 0.12 * (N - 1),
+                    tool_object(Name, pose(-0.03, Y, 0.0), Tool) ),
+            Tools).
 
 % tool_1 moved into the tube: its hook's front face on the cube's (left) back face.
-positioned_tool_1(
-    tool(tool_1, box(0.46, -0.0825, 0.76, -0.0125), box(0.46, -0.0825, 0.76, -0.0625),
-         [box(0.73, -0.0625, 0.76, -0.0125)])).
+positioned_tool_1(Tool) :- tool_object(hook_left_back, pose(0.01, -0.0225, 0.0), Tool).
 
-all_tools(Tools) :- findall(T, tool_object(_, T), Tools).
+% placed(+X_WU, +Object, -ObjectW): the object of a scene in U, with U at X_WU.
+placed(pose(X, Y, Yaw), Object, Placed) :-
+    Object =.. [Kind, Id, pose(OX, OY, OYaw)|Boxes],
+    WX is X + cos(Yaw) * OX - sin(Yaw) * OY,
+    WY is Y + sin(Yaw) * OX + cos(Yaw) * OY,
+    WYaw is Yaw + OYaw,
+    Placed =.. [Kind, Id, pose(WX, WY, WYaw)|Boxes].
 
-% scene(+CubePlace, +Held): the tube, the cube at CubePlace and every tool on the table.
-scene(CubePlace, Held) :-
-    tube_object(Tube), cube_object(CubePlace, Cube), all_tools(Tools),
-    replace_objects([Tube, Cube|Tools], Held).
+% world_of(+Objects, +Held, -World), world_at(+X_WU, +Objects, +Held, -World): the world of a scene.
+world_of(Objects, Held, World) :- world_at(pose(0.60, -0.05, 0.0), Objects, Held, World).
+world_at(X_WU, Objects, Held, world(Placed, Held, Gripper)) :-
+    maplist(placed(X_WU), Objects, Placed),
+    gripper(Gripper).
 
-positioned_scene :-
-    tube_object(Tube), cube_object(left, Cube), positioned_tool_1(Tool),
-    replace_objects([Tube, Cube, Tool], [tool_1]).
+% scene(+CubePlace, +Held, -World): the tube, the cube at CubePlace and every tool on the table.
+scene(CubePlace, Held, World) :-
+    scene_objects(CubePlace, Objects),
+    world_of(Objects, Held, World).
 
-:- begin_tests(world_facts).
+scene_objects(CubePlace, [Tube, Cube|Tools]) :-
+    tube_object(Tube), cube_object(CubePlace, Cube), table_tools(Tools).
+
+positioned_objects([Tube, Cube, Tool]) :-
+    tube_object(Tube), cube_object(left, Cube), positioned_tool_1(Tool).
+
+positioned_scene(World) :-
+    positioned_objects(Objects),
+    world_of(Objects, [tool_1], World).
+
+state(World, State) :- abstract_state(World, State).
+
+% The poses of U in W the rotation tests put the scenes at: 0, 30, -45, 90 and 180 degrees about
+% different points.
+tube_pose(pose(0.60, -0.05, 0.0)).
+tube_pose(pose(0.35, 0.40, Yaw)) :- Yaw is pi / 6.
+tube_pose(pose(-0.20, 0.10, Yaw)) :- Yaw is -pi / 4.
+tube_pose(pose(0.50, 0.55, Yaw)) :- Yaw is pi / 2.
+tube_pose(pose(1.10, -0.30, Yaw)) :- Yaw is pi.
+
+:- begin_tests(world_term).
 
 test(parts_are_named_by_the_world_model) :-
-    scene(left, []),
-    assertion(handle(tool_1, tool_1_handle)),
-    assertion(hook(tool_3, tool_3_hook_1)),
-    assertion(hook(tool_3, tool_3_hook_2)),
-    assertion(part_of(tool_3_hook_2, tool_3)),
-    assertion(\+ hook(tool_4, _)),
-    assertion(cube(cube)), assertion(tube(tube)), assertion(tool(tool_5)).
+    scene(left, [], World),
+    state(World, State),
+    forall(member(L, [handle(tool_1, tool_1_handle), hook(tool_3, tool_3_hook_1), hook(tool_3, tool_3_hook_2),
+                      part_of(tool_3_hook_2, tool_3), cube(cube), tube(tube), tool(tool_5)]),
+           assertion(memberchk(L, State))),
+    assertion(\+ memberchk(hook(tool_4, _), State)).
 
-test(replace_is_whole) :-
-    scene(left, []),
-    tube_object(Tube), cube_object(left, Cube),
-    replace_objects([Tube, Cube], []),
-    assertion(\+ tool(_)),
-    assertion(\+ box(tool_1_handle, _, _, _, _)).
+test(malformed_object, [error(type_error(object_term, cube(cube, pose(0, 0, 0), box(1, 0, 0, 1))))]) :-
+    gripper(G),
+    abstract_state(world([cube(cube, pose(0, 0, 0), box(1, 0, 0, 1))], [], G), _).
 
-test(malformed_object_keeps_previous_world, [error(type_error(object_term, cube(cube, box(1, 0, 0, 1))))]) :-
-    scene(left, []),
-    catch(replace_objects([cube(cube, box(1, 0, 0, 1))], []), E, (assertion(tool(tool_1)), throw(E))).
+test(pose_must_be_numbers, [error(type_error(object_term, _))]) :-
+    gripper(G),
+    abstract_state(world([cube(cube, pose(0, zero, 0), box(-1, -1, 1, 1))], [], G), _).
 
 test(held_tool_must_be_a_tool, [error(existence_error(tool, tool_9))]) :-
     tube_object(Tube),
-    replace_objects([Tube], [tool_9]).
+    world_of([Tube], [tool_9], World),
+    abstract_state(World, _).
 
-:- end_tests(world_facts).
+test(one_held_tool_at_most, [error(domain_error(at_most_one_held_tool, [tool_1, tool_2]))]) :-
+    scene(left, [tool_1, tool_2], World),
+    abstract_state(World, _).
+
+test(ids_are_unique, [error(domain_error(unique_object_ids, tube))]) :-
+    tube_object(Tube),
+    world_of([Tube, Tube], [], World),
+    abstract_state(World, _).
+
+test(gripper_is_two_numbers, [error(type_error(gripper(max_opening, margin), gripper(wide)))]) :-
+    abstract_state(world([], [], gripper(wide)), _).
+
+test(not_a_world, [error(type_error(world(objects, held_tools, gripper), [tube]))]) :-
+    abstract_state([tube], _).
+
+test(empty_world, [true(State == [gripper_empty])]) :-
+    gripper(G),
+    abstract_state(world([], [], G), State).
+
+:- end_tests(world_term).
 
 :- begin_tests(cube_and_tube).
 
 test(in_tube) :-
-    scene(left, []),
-    assertion(in_tube(cube, tube)),
-    assertion(\+ out_of_tube(cube, tube)).
+    scene(left, [], World),
+    state(World, State),
+    assertion(memberchk(in_tube(cube, tube), State)),
+    assertion(\+ memberchk(out_of_tube(cube, tube), State)).
 
 test(out_of_tube) :-
-    scene(outside, []),
-    assertion(out_of_tube(cube, tube)),
-    assertion(\+ in_tube(cube, tube)),
-    assertion(\+ in_tube_side(cube, tube, _)).
+    scene(outside, [], World),
+    state(World, State),
+    assertion(memberchk(out_of_tube(cube, tube), State)),
+    assertion(\+ memberchk(in_tube(cube, tube), State)),
+    assertion(\+ memberchk(in_tube_side(cube, tube, _), State)).
 
-test(side_left, [true(Side == left)]) :-
-    scene(left, []),
-    in_tube_side(cube, tube, Side).
+test(side_left, [nondet, true(Side == left)]) :-
+    scene(left, [], World),
+    holds(World, in_tube_side(cube, tube, Side)).
 
-test(side_right, [true(Side == right)]) :-
-    scene(right, []),
-    in_tube_side(cube, tube, Side).
+test(side_right, [nondet, true(Side == right)]) :-
+    scene(right, [], World),
+    holds(World, in_tube_side(cube, tube, Side)).
 
-test(depth_shallow_with_number, [true(Quality-Depth =@= shallow-0.08)]) :-
-    scene(left, []),
-    in_tube_depth(cube, tube, Quality),
-    depth_in_tube(cube, tube, Depth0),
-    Depth is round(Depth0 * 1000) / 1000.
+test(depth_shallow, [nondet, true(Depth == shallow)]) :-
+    scene(left, [], World),
+    holds(World, in_tube_depth(cube, tube, Depth)).
 
-test(depth_deep, [true(Quality == deep)]) :-
-    scene(deep, []),
-    in_tube_depth(cube, tube, Quality).
+test(depth_deep, [nondet, true(Depth == deep)]) :-
+    scene(deep, [], World),
+    holds(World, in_tube_depth(cube, tube, Depth)).
 
 test(situation_is_judged_against_the_tube_box) :-
     % a free space that leaves out the cube's strip does not change where the cube is
     cube_object(left, Cube),
-    replace_objects([tube(tube, box(0.60, -0.12, 0.90, 0.02), box(0.60, -0.11, 0.89, -0.04)), Cube], []),
-    assertion(in_tube(cube, tube)),
-    assertion(in_tube_side(cube, tube, left)).
+    world_of([tube(tube, pose(0.0, 0.0, 0.0), box(0.0, -0.07, 0.30, 0.07), box(0.0, -0.06, 0.29, 0.01)), Cube],
+             [], World),
+    state(World, State),
+    assertion(memberchk(in_tube(cube, tube), State)),
+    assertion(memberchk(in_tube_side(cube, tube, left), State)).
 
 :- end_tests(cube_and_tube).
 
 :- begin_tests(structure).
 
 test(attached_end_back) :-
-    scene(left, []),
-    assertion(attached_end(tool_1_handle, tool_1_hook_1, back)),
-    assertion(\+ attached_end(tool_1_handle, tool_1_hook_1, front)).
+    scene(left, [], World),
+    assertion(holds(World, attached_end(tool_1_handle, tool_1_hook_1, back))),
+    assertion(\+ holds(World, attached_end(tool_1_handle, tool_1_hook_1, front))).
 
-test(attached_end_front, [true(End == front)]) :-
-    scene(left, []),
-    attached_end(tool_5_handle, tool_5_hook_1, End).
+test(attached_end_front, [nondet, true(End == front)]) :-
+    scene(left, [], World),
+    holds(World, attached_end(tool_5_handle, tool_5_hook_1, End)).
 
-test(attached_end_middle, [true(End == middle)]) :-
-    replace_objects([tool(tool_1, box(0.42, -0.30, 0.72, -0.23), box(0.42, -0.30, 0.72, -0.28),
-                          [box(0.55, -0.28, 0.58, -0.23)])], []),
-    attached_end(tool_1_handle, tool_1_hook_1, End).
+test(attached_end_middle, [nondet, true(End == middle)]) :-
+    handle_box(Handle),
+    world_of([tool(tool_1, pose(0.0, -0.3, 0.0), Handle, [box(-0.015, 0.01, 0.015, 0.06)])], [], World),
+    holds(World, attached_end(tool_1_handle, tool_1_hook_1, End)).
 
-test(attached_side, [true(Sides == [left-left, right-right, t1-left, t2-right])]) :-
-    scene(left, []),
-    attached_side(tool_1_handle, tool_1_hook_1, S1),
-    attached_side(tool_2_handle, tool_2_hook_1, S2),
-    attached_side(tool_3_handle, tool_3_hook_1, T1),
-    attached_side(tool_3_handle, tool_3_hook_2, T2),
+test(attached_side, [nondet, true(Sides == [left-left, right-right, t1-left, t2-right])]) :-
+    scene(left, [], World),
+    holds(World, attached_side(tool_1_handle, tool_1_hook_1, S1)),
+    holds(World, attached_side(tool_2_handle, tool_2_hook_1, S2)),
+    holds(World, attached_side(tool_3_handle, tool_3_hook_1, T1)),
+    holds(World, attached_side(tool_3_handle, tool_3_hook_2, T2)),
     Sides = [S1-left, S2-right, t1-T1, t2-T2].
 
 test(no_hook_no_structure, [fail]) :-
-    scene(left, []),
-    attached_end(tool_4_handle, _, _).
+    scene(left, [], World),
+    holds(World, attached_end(tool_4_handle, _, _)).
 
 test(widths) :-
-    scene(left, []),
-    assertion(wider(tool_1_hook_1, tool_1_handle)),        % 0.03 against 0.02
-    assertion(narrower(tool_1_handle, tool_1_hook_1)),
-    assertion(\+ wider(tool_2_hook_1, tool_2_handle)),     % 0.02 against 0.02: the same
-    assertion(\+ narrower(tool_2_hook_1, tool_2_handle)),
-    assertion(narrower(tool_1_handle, tube)),              % 0.02 against the free width 0.12
-    assertion(\+ wider(tool_1_handle, tube)),
-    assertion(\+ narrower(tool_1_handle, tool_2_handle)).  % parts of different tools are not compared
+    scene(left, [], World),
+    state(World, S),
+    assertion(memberchk(wider(tool_1_hook_1, tool_1_handle), S)),        % 0.03 against 0.02
+    assertion(memberchk(narrower(tool_1_handle, tool_1_hook_1), S)),
+    assertion(\+ memberchk(wider(tool_2_hook_1, tool_2_handle), S)),     % 0.02 against 0.02: the same
+    assertion(\+ memberchk(narrower(tool_2_hook_1, tool_2_handle), S)),
+    assertion(memberchk(narrower(tool_1_handle, tube), S)),              % 0.02 against the free width 0.12
+    assertion(\+ memberchk(wider(tool_1_handle, tube), S)),
+    assertion(\+ memberchk(narrower(tool_1_handle, tool_2_handle), S)).  % parts of different tools
 
 test(lengths) :-
-    scene(left, []),
-    assertion(longer(tool_1_handle, tool_1_hook_1)),
-    assertion(shorter(tool_1_hook_1, tool_1_handle)),
-    assertion(longer(tool_1_handle, tube)),                % 0.30 against the free length 0.29
-    assertion(shorter(tool_1_hook_1, tube)),
-    assertion(\+ longer(tool_3_hook_1, tool_3_hook_2)).    % both 0.05
+    scene(left, [], World),
+    state(World, S),
+    assertion(memberchk(longer(tool_1_handle, tool_1_hook_1), S)),
+    assertion(memberchk(shorter(tool_1_hook_1, tool_1_handle), S)),
+    assertion(memberchk(longer(tool_1_handle, tube), S)),                % 0.30 against the free length 0.29
+    assertion(memberchk(shorter(tool_1_hook_1, tube), S)),
+    assertion(\+ memberchk(longer(tool_3_hook_1, tool_3_hook_2), S)).    % both 0.05
 
 test(fits_across) :-
-    scene(left, []),
-    assertion(fits_across(tool_1_hook_1, tube)),           % 0.05 + 0.02 against 0.12
-    tube_object(Tube),
-    replace_objects([Tube, tool(tool_1, box(0.42, -0.30, 0.72, -0.18), box(0.42, -0.30, 0.72, -0.28),
-                                [box(0.69, -0.28, 0.72, -0.18)])], []),
-    assertion(\+ fits_across(tool_1_hook_1, tube)).        % 0.10 + 0.02 against 0.12: no room
+    scene(left, [], World),
+    assertion(holds(World, fits_across(tool_1_hook_1, tube))),           % 0.05 + 0.02 against 0.12
+    tube_object(Tube), handle_box(Handle),
+    world_of([Tube, tool(tool_1, pose(0.0, -0.3, 0.0), Handle, [box(0.12, 0.01, 0.15, 0.11)])], [], Wide),
+    assertion(\+ holds(Wide, fits_across(tool_1_hook_1, tube))).         % 0.10 + 0.02: no room
+
+% The fingertips are 0.041666 - 0.003 = 0.038666 apart at most; a handle must be narrower by more than
+% the tolerance.
+test(graspable_by_the_handle_width) :-
+    Widths = [0.02-true, 0.03-true, 0.034-false, 0.045-false],
+    forall(member(W-Expected, Widths),
+           ( HalfW is W / 2, MinusHalfW is -HalfW,
+             world_of([tool(tool_1, pose(0.0, -0.3, 0.0), box(-0.15, MinusHalfW, 0.15, HalfW), [])], [], World),
+             state(World, State),
+             ( memberchk(graspable(tool_1), State) -> Found = true ; Found = false ),
+             assertion(Found-W == Expected-W) )).
+
+test(graspable_by_the_gripper_given) :-
+    handle_box(Handle),
+    Tool = tool(tool_1, pose(0.0, -0.3, 0.0), Handle, []),
+    abstract_state(world([Tool], [], gripper(0.041666, 0.003)), Wide),
+    abstract_state(world([Tool], [], gripper(0.02, 0.003)), Narrow),
+    assertion(memberchk(graspable(tool_1), Wide)),
+    assertion(\+ memberchk(graspable(tool_1), Narrow)).
 
 :- end_tests(structure).
 
 :- begin_tests(spatial).
 
 test(touching_back_when_positioned) :-
-    positioned_scene,
-    assertion(touching(tool_1_hook_1, cube, back)),
-    assertion(\+ touching(tool_1_hook_1, cube, front)),
-    assertion(\+ touching(tool_1_handle, cube, _)).
+    positioned_scene(World),
+    state(World, S),
+    assertion(memberchk(touching(tool_1_hook_1, cube, back), S)),
+    assertion(\+ memberchk(touching(tool_1_hook_1, cube, front), S)),
+    assertion(\+ memberchk(touching(tool_1_handle, cube, _), S)).
 
 test(not_touching_on_the_table) :-
-    scene(left, []),
-    assertion(\+ touching(_, cube, _)).
+    scene(left, [], World),
+    state(World, S),
+    assertion(\+ memberchk(touching(_, cube, _), S)).
 
 test(not_touching_one_centimetre_behind) :-
     tube_object(Tube), cube_object(left, Cube),
-    replace_objects([Tube, Cube,
-                     tool(tool_1, box(0.47, -0.0825, 0.77, -0.0125), box(0.47, -0.0825, 0.77, -0.0625),
-                          [box(0.74, -0.0625, 0.77, -0.0125)])], [tool_1]),
-    assertion(\+ touching(tool_1_hook_1, cube, back)).
+    tool_object(hook_left_back, pose(0.02, -0.0225, 0.0), Tool),
+    world_of([Tube, Cube, Tool], [tool_1], World),
+    assertion(\+ holds(World, touching(tool_1_hook_1, cube, back))).
 
 test(touching_needs_overlap_across) :-
     tube_object(Tube), cube_object(right, Cube),       % the hook is behind the left half, the cube right
     positioned_tool_1(Tool),
-    replace_objects([Tube, Cube, Tool], [tool_1]),
-    assertion(\+ touching(tool_1_hook_1, cube, back)).
+    world_of([Tube, Cube, Tool], [tool_1], World),
+    assertion(\+ holds(World, touching(tool_1_hook_1, cube, back))).
+
+test(touching_the_side_faces) :-
+    tube_object(Tube), cube_object(left, Cube),
+    tool_object(stick, pose(0.105, 0.0, 0.0), Tool),       % the handle's left edge on the cube's right face
+    world_of([Tube, Cube, Tool], [], World),
+    assertion(holds(World, touching(tool_4_handle, cube, right))).
 
 test(in_free_space) :-
-    positioned_scene,
-    assertion(in_free_space(tool_1_handle, tube)),
-    assertion(in_free_space(tool_1_hook_1, tube)),
-    scene(left, []),
-    assertion(\+ in_free_space(tool_1_handle, tube)).
+    positioned_scene(World),
+    assertion(holds(World, in_free_space(tool_1_handle, tube))),
+    assertion(holds(World, in_free_space(tool_1_hook_1, tube))),
+    scene(left, [], OnTable),
+    assertion(\+ holds(OnTable, in_free_space(tool_1_handle, tube))).
 
 test(away_from) :-
-    scene(left, []),
-    assertion(away_from(tool_1, cube)),
-    positioned_scene,
-    assertion(\+ away_from(tool_1, cube)).
+    scene(left, [], World),
+    assertion(holds(World, away_from(tool_1, cube))),
+    positioned_scene(Positioned),
+    assertion(\+ holds(Positioned, away_from(tool_1, cube))).
 
 test(gripping) :-
-    scene(left, [tool_2]),
-    assertion(gripping(tool_2)),
-    assertion(\+ gripping(tool_1)),
-    assertion(\+ gripper_empty),
-    scene(left, []),
-    assertion(gripper_empty),
-    assertion(\+ gripping(_)).
+    scene(left, [tool_2], World),
+    state(World, S),
+    assertion(memberchk(gripping(tool_2), S)),
+    assertion(\+ memberchk(gripping(tool_1), S)),
+    assertion(\+ memberchk(gripper_empty, S)),
+    scene(left, [], Empty),
+    state(Empty, S0),
+    assertion(memberchk(gripper_empty, S0)),
+    assertion(\+ memberchk(gripping(_), S0)).
 
 :- end_tests(spatial).
+
+:- begin_tests(tube_frame).
+
+% Every relation is the tube's: the same scene, put anywhere at any yaw, has the same abstract state.
+test(the_same_state_at_every_pose_of_the_scene) :-
+    scene_objects(left, Table), positioned_objects(Positioned), scene_objects(right, Right),
+    scene_objects(deep, Deep), scene_objects(outside, Out),
+    forall(member(Objects-Held, [Table-[], Positioned-[tool_1], Right-[tool_2], Deep-[], Out-[]]),
+           ( findall(State, ( tube_pose(X_WU), world_at(X_WU, Objects, Held, World), state(World, State) ),
+                     [First|Others]),
+             length(Others, 4),
+             forall(member(Other, Others), assertion(Other == First)) )).
+
+test(the_tube_at_90_degrees_keeps_left_and_back) :-
+    positioned_objects(Objects),
+    world_at(pose(0.50, 0.55, 1.5707963267948966), Objects, [tool_1], World),
+    World = world(Placed, _, _),
+    memberchk(cube(cube, pose(CX, CY, _), _), Placed),
+    assertion(abs(CX - 0.465) < 1.0e-9),               % left of the axis is -x of W, depth along +y
+    assertion(abs(CY - 0.655) < 1.0e-9),
+    state(World, S),
+    assertion(memberchk(in_tube_side(cube, tube, left), S)),
+    assertion(memberchk(touching(tool_1_hook_1, cube, back), S)).
+
+% A tool's own structure does not depend on its yaw; where it is, is judged in the tube's frame.
+test(a_rotated_tool_keeps_its_hook_end_and_side) :-
+    tube_object(Tube), cube_object(left, Cube),
+    forall(member(Degrees, [0, 37, 90, -120, 180]),
+           ( Yaw is Degrees * pi / 180,
+             tool_object(hook_left_back, pose(-0.2, -0.3, Yaw), Tool),
+             world_of([Tube, Cube, Tool], [], World),
+             state(World, S),
+             assertion(memberchk(attached_end(tool_1_handle, tool_1_hook_1, back), S)),
+             assertion(memberchk(attached_side(tool_1_handle, tool_1_hook_1, left), S)),
+             assertion(memberchk(wider(tool_1_hook_1, tool_1_handle), S)),
+             assertion(memberchk(away_from(tool_1, cube), S)) )).
+
+test(a_tool_at_a_right_angle_to_the_tube_is_not_in_it) :-
+    tube_object(Tube), cube_object(left, Cube),
+    tool_object(stick, pose(0.20, 0.0, 1.5707963267948966), Tool),   % across the tube, over the walls
+    world_of([Tube, Cube, Tool], [tool_4], World),
+    assertion(\+ holds(World, in_free_space(tool_4_handle, tube))).
+
+:- end_tests(tube_frame).
 
 :- begin_tests(abstract_state).
 
 test(sorted_ground_and_complete) :-
-    scene(left, []),
-    abstract_state(State),
+    scene(left, [], World),
+    state(World, State),
     assertion(ground(State)),
     assertion(msort(State, State)),
     assertion(sort(State, State)),
     forall(member(L, [in_tube(cube, tube), in_tube_side(cube, tube, left), in_tube_depth(cube, tube, shallow),
                       attached_end(tool_1_handle, tool_1_hook_1, back),
-                      attached_side(tool_1_handle, tool_1_hook_1, left), gripper_empty,
+                      attached_side(tool_1_handle, tool_1_hook_1, left), gripper_empty, graspable(tool_1),
                       away_from(tool_1, cube), handle(tool_1, tool_1_handle), tool(tool_4)]),
            assertion(memberchk(L, State))),
     assertion(\+ memberchk(touching(_, _, _), State)),
-    assertion(\+ memberchk(depth_in_tube(_, _, _), State)).
+    forall(member(L, State), assertion(vocabulary:world_literal(L))).
 
 test(positioned_state) :-
-    positioned_scene,
-    abstract_state(State),
+    positioned_scene(World),
+    state(World, State),
     assertion(memberchk(touching(tool_1_hook_1, cube, back), State)),
     assertion(memberchk(gripping(tool_1), State)),
     assertion(memberchk(in_free_space(tool_1_handle, tube), State)).
 
 test(holds) :-
-    scene(left, []),
-    assertion(holds(in_tube(cube, tube))),
-    assertion(\+ holds(out_of_tube(cube, tube))).
+    scene(left, [], World),
+    assertion(holds(World, in_tube(cube, tube))),
+    assertion(\+ holds(World, out_of_tube(cube, tube))).
 
 test(holds_unknown_object, [error(existence_error(object, cube_9))]) :-
-    scene(left, []),
-    holds(in_tube(cube_9, tube)).
+    scene(left, [], World),
+    holds(World, in_tube(cube_9, tube)).
 
 test(holds_not_a_literal, [error(domain_error(world_literal, flying(cube)))]) :-
-    scene(left, []),
-    holds(flying(cube)).
+    scene(left, [], World),
+    holds(World, flying(cube)).
+
+test(tolerance_is_stated_once, [true(T == 0.005)]) :-
+    tolerance(T).
 
 :- end_tests(abstract_state).
