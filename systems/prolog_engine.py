@@ -78,8 +78,6 @@ _PL_new_functor_sz = _c("PL_new_functor_sz", _functor_t, _atom_t, _size)
 _PL_put_variable = _c("PL_put_variable", _int, _term_t)
 _PL_put_term = _c("PL_put_term", _int, _term_t, _term_t)
 _PL_put_chars = _c("PL_put_chars", _int, _term_t, _int, _size, ctypes.c_char_p)
-_PL_put_int64 = _c("PL_put_int64", _int, _term_t, ctypes.c_int64)
-_PL_put_float = _c("PL_put_float", _int, _term_t, ctypes.c_double)
 _PL_put_nil = _c("PL_put_nil", _int, _term_t)
 _PL_cons_list = _c("PL_cons_list", _int, _term_t, _term_t, _term_t)
 _PL_cons_functor_v = _c("PL_cons_functor_v", _int, _term_t, _functor_t, _term_t)
@@ -94,6 +92,8 @@ _PL_get_name_arity_sz = _c("PL_get_name_arity_sz", _int, _term_t, ctypes.POINTER
 _PL_get_arg_sz = _c("PL_get_arg_sz", _int, _size, _term_t, _term_t)
 _PL_get_list = _c("PL_get_list", _int, _term_t, _term_t, _term_t)
 _PL_put_atom = _c("PL_put_atom", _int, _term_t, _atom_t)
+_PL_get_atom = _c("PL_get_atom", _int, _term_t, ctypes.POINTER(_atom_t))
+_PL_register_atom = _c("PL_register_atom", None, _atom_t)
 _PL_predicate = _c("PL_predicate", _pointer, ctypes.c_char_p, _int, ctypes.c_char_p)
 _PL_open_query = _c("PL_open_query", _pointer, _pointer, _int, _pointer, _term_t)
 _PL_next_solution = _c("PL_next_solution", _int, _pointer)
@@ -118,67 +118,112 @@ class _Ref:
     handle: int
 
 
+# PL_unify_term() builds a whole term from one flat specification: a type tag, then its data (SWI-Prolog.h).
+_PL_unify_term = _swi._lib["PL_unify_term"]  # a variadic function: no argtypes, each argument a ctypes value
+_PL_unify_term.restype = _int
+_T_VARIABLE, _T_FLOAT, _T_TERM, _T_ATOM, _T_FUNCTOR, _T_LIST, _T_INT64, _T_NUTF8_CHARS = 1, 5, 7, 2, 11, 12, 27, 28
+_MAX_SPEC = 1023  # ctypes passes at most 1024 arguments, the term reference being one
+_MAX_CACHED = 4096  # atoms and functors kept (registered) for reuse; more are made afresh each time
+
+
 class _Writer:
-    """Puts Python values into term references, sharing named variables within one call."""
+    """Puts Python values into term references, sharing named variables within one call.
+
+    A value is compiled into PL_unify_term's specification and built in one foreign call; a value whose
+    specification is too long for one call is built from its elements. Atoms and functors are made once
+    and kept: the vocabulary, object ids and words recur at every look."""
+
+    atoms: dict[str, ctypes.c_size_t] = {}
+    functors: dict[tuple[str, int], ctypes.c_size_t] = {}
 
     def __init__(self):
         self.variables: dict[str, int] = {}
 
     def put(self, ref: int, value: object) -> None:
-        if isinstance(value, bool) or value is None:
-            raise TypeError(f"{value!r} has no Prolog form; pass an atom such as 'true' or 'none'")
-        if isinstance(value, str):
-            text = value.encode("utf-8")
-            _ok(_PL_put_chars(ref, _PL_ATOM | _REP_UTF8, len(text), text), value)
-        elif isinstance(value, int):
-            if not -2**63 <= value < 2**63:
-                raise OverflowError(f"integer {value} does not fit a Prolog int64")
-            _ok(_PL_put_int64(ref, value), value)
-        elif isinstance(value, float):
+        spec: list = []
+        self._compile(value, spec)
+        if len(spec) <= _MAX_SPEC:
+            _ok(_PL_unify_term(_term_t(ref), *spec), value)
+        elif isinstance(value, list | tuple):
+            _PL_put_nil(ref)
+            for item in reversed(value):
+                head = _PL_new_term_ref()
+                self.put(head, item)
+                _ok(_PL_cons_list(ref, head, ref), value)
+        else:
+            args = _PL_new_term_refs(len(value.args))
+            for i, arg in enumerate(value.args):
+                self.put(args + i, arg)
+            _ok(_PL_cons_functor_v(ref, self._functor(value.name, len(value.args)).value, args), value)
+
+    def _compile(self, value: object, spec: list) -> None:
+        kind = type(value)
+        if kind is float:
             if not math.isfinite(value):
                 raise ValueError(f"{value!r} is not a finite number")
-            _ok(_PL_put_float(ref, value), value)
-        elif isinstance(value, list | tuple):
-            self._put_list(ref, value)
-        elif isinstance(value, Term):
-            self._put_term(ref, value)
-        elif isinstance(value, Var):
-            self._put_variable(ref, value.name)
-        elif isinstance(value, _Ref):
-            _ok(_PL_put_term(ref, value.handle), value)
+            spec += (_T_FLOAT, ctypes.c_double(value))
+        elif kind is str:
+            spec += self._atom(value)
+        elif kind is Term:
+            if not isinstance(value.name, str) or not value.name:
+                raise TypeError(f"a Term's name must be a non-empty str, got {value.name!r}")
+            if not value.args:
+                self._compile(value.name, spec)
+                return
+            spec += (_T_FUNCTOR, self._functor(value.name, len(value.args)))
+            for arg in value.args:
+                self._compile(arg, spec)
+        elif kind is list or kind is tuple:
+            spec += (_T_LIST, len(value))
+            for item in value:
+                self._compile(item, spec)
+        elif kind is Var:
+            if value.name == "_":
+                spec.append(_T_VARIABLE)
+            else:
+                spec += (_T_TERM, _term_t(self._variable(value.name)))
+        elif kind is int:
+            if not -2**63 <= value < 2**63:
+                raise OverflowError(f"integer {value} does not fit a Prolog int64")
+            spec += (_T_INT64, ctypes.c_int64(value))
+        elif kind is _Ref:
+            spec += (_T_TERM, _term_t(value.handle))
+        elif isinstance(value, bool) or value is None:
+            raise TypeError(f"{value!r} has no Prolog form; pass an atom such as 'true' or 'none'")
         else:
-            raise TypeError(f"{value!r} of type {type(value).__name__} has no Prolog form")
+            raise TypeError(f"{value!r} of type {kind.__name__} has no Prolog form")
 
-    def _put_list(self, ref: int, items) -> None:
-        _PL_put_nil(ref)
-        for item in reversed(items):
-            head = _PL_new_term_ref()
-            self.put(head, item)
-            _ok(_PL_cons_list(ref, head, ref), items)
+    def _atom(self, text: str) -> tuple:
+        atom = self.atoms.get(text)
+        if atom is not None:
+            return (_T_ATOM, atom)
+        data = text.encode("utf-8")
+        if len(self.atoms) >= _MAX_CACHED:
+            return (_T_NUTF8_CHARS, _size(len(data)), data)
+        ref = _PL_new_term_ref()
+        _ok(_PL_put_chars(ref, _PL_ATOM | _REP_UTF8, len(data), data), text)
+        atom = _atom_t()
+        _PL_get_atom(ref, ctypes.byref(atom))
+        _PL_register_atom(atom)  # kept for good, so its handle stays valid in the cache
+        self.atoms[text] = atom
+        return (_T_ATOM, atom)
 
-    def _put_term(self, ref: int, term: Term) -> None:
-        if not isinstance(term.name, str) or not term.name:
-            raise TypeError(f"a Term's name must be a non-empty str, got {term.name!r}")
-        if not term.args:
-            self.put(ref, term.name)
-            return
-        args = _PL_new_term_refs(len(term.args))
-        for i, arg in enumerate(term.args):
-            self.put(args + i, arg)
-        name = _PL_new_atom(term.name.encode("utf-8"))
-        functor = _PL_new_functor_sz(name, len(term.args))
-        _PL_unregister_atom(name)  # the functor keeps its name alive
-        _ok(_PL_cons_functor_v(ref, functor, args), term)
+    def _functor(self, name: str, arity: int) -> ctypes.c_size_t:
+        functor = self.functors.get((name, arity))
+        if functor is None:
+            atom = _PL_new_atom(name.encode("utf-8"))
+            functor = _functor_t(_PL_new_functor_sz(atom, arity))  # the functor keeps its name alive
+            _PL_unregister_atom(atom)
+            if len(self.functors) < _MAX_CACHED:
+                self.functors[(name, arity)] = functor
+        return functor
 
-    def _put_variable(self, ref: int, name: str) -> None:
-        if name == "_":
-            _PL_put_variable(ref)
-            return
+    def _variable(self, name: str) -> int:
         if name not in self.variables:
             variable = _PL_new_term_ref()
             _PL_put_variable(variable)
             self.variables[name] = variable
-        _ok(_PL_put_term(ref, self.variables[name]), name)
+        return self.variables[name]
 
 
 def _ok(status: int, value: object) -> None:
@@ -270,6 +315,23 @@ _HELPER_CLAUSES = (
                               load_files(File, [if(If)]),
                               nb_setval(prolog_engine_collecting, false)),
            findall(error(Message, Location, Text), retract(load_error(Message, Location, Text)), Errors)""",
+    # literal_set_text(+Goal, -Text): call(Goal, Literals) gives a list of literals whose arguments are atoms;
+    # Text has them sorted by name, then arguments, without duplicates, each as its name and arguments joined by
+    # the unit separator (U+1F), and the literals joined by the record separator (U+1E).
+    """literal_set_text(Goal, Text) :-
+           call(Goal, Literals),
+           must_be(list, Literals),
+           maplist(literal_fields, Literals, Keyed),
+           sort(Keyed, Sorted),
+           maplist(fields_line, Sorted, Lines),
+           atomic_list_concat(Lines, '\\x1e\\', Text)""",
+    """fields_line(Fields, Line) :- atomic_list_concat(Fields, '\\x1f\\', Line)""",
+    """literal_fields(Literal, Fields) :-
+           (   atom(Literal) -> Fields = [Literal]
+           ;   compound(Literal), compound_name_arguments(Literal, _, Args), maplist(atom, Args)
+           ->  Literal =.. Fields
+           ;   type_error(literal_of_atoms, Literal)
+           )""",
 )
 _MESSAGE_HOOK = Term(":-", (Term("message_hook", (Var("M"), "error", Var("L"))),
                             Term(":", ("prolog_engine", Term("collect_load_error", (Var("M"), Var("L")))))))
@@ -348,12 +410,38 @@ class PrologEngine:
         finally:
             _PL_discard_foreign_frame(frame)
 
+    def literals(self, predicate: str, *args: object) -> tuple[Term, ...]:
+        """The literals that module:name(args..., Literals) gives, a list of atoms and compounds of atoms, as a
+        tuple of Terms sorted by name then arguments, without duplicates. They come back as one text, not term by
+        term (see literal_set_text): the fast way for a whole abstract state. Raises PrologError if the call
+        fails."""
+        module, _, name = predicate.rpartition(":")
+        goal = Term(":", (module, Term(name, args)))
+        found = self.once("prolog_engine:literal_set_text", goal, Var("Text"))
+        if found is None:
+            raise PrologError(f"{predicate}/{len(args) + 1} failed")
+        text = found["Text"]
+        return tuple(_literal(line) for line in text.split("\x1e")) if text else ()
+
     def _error_from_record(self, record: int) -> PrologError:
         ref = _PL_new_term_ref()
         _PL_recorded(record, ref)
         _PL_erase(record)
         text = self.once("prolog_engine:message_text", _Ref(ref), Var("Text"))["Text"]
         return PrologError(text.strip(), _read(ref))
+
+
+_LITERALS: dict[str, Term] = {}  # the Term of each literal's text, made once (literals recur at every look)
+
+
+def _literal(line: str) -> Term:
+    term = _LITERALS.get(line)
+    if term is None:
+        name, *args = line.split("\x1f")
+        term = Term(name, tuple(args))
+        if len(_LITERALS) < _MAX_CACHED * 4:
+            _LITERALS[line] = term
+    return term
 
 
 def _conjunction(*goals: Term) -> Term:
