@@ -95,6 +95,7 @@ qualitative_value(Value) :- value_kind(Value, _).
 object_kind(cube).
 object_kind(tube).
 object_kind(tool).
+object_kind(unknown).  % a shape perception cannot place in a class: it has no literals
 
 %!  task_goal(?Goal) is det.
 %   The task: the cube out of the tube.

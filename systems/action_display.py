@@ -8,7 +8,7 @@ ungrip_tool grey; white while planning, bright green when the plan is complete, 
 
 from pydrake.common.value import AbstractValue
 from pydrake.geometry import Box, Meshcat, Rgba, Sphere
-from pydrake.math import RigidTransform
+from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import EventStatus, LeafSystem
 
 from systems.messages import ActiveAction, PrimitiveGoal
@@ -50,10 +50,12 @@ class ActionDisplay(LeafSystem):
         color = marker_color(active)
         self._meshcat.SetProperty(MARKER, "color", [color.r(), color.g(), color.b(), color.a()], t)
         goal = self._goal.Eval(context)
-        shown = goal.solved and goal.target_handle is not None and active.name == "position_tool"
+        shown = goal.solved and goal.tool_pose is not None and active.name == "position_tool"
         if shown:
-            box = goal.target_handle
+            box, X_WT = goal.handle, goal.tool_pose
             self._meshcat.SetObject(PLANNED_POSE, Box(box.width_x, box.width_y, 0.015), Rgba(0.2, 0.4, 1.0, 0.35))
-            self._meshcat.SetTransform(PLANNED_POSE, RigidTransform([*box.center, self._table_z + 0.02]), t)
+            p_WH = X_WT.apply(box.center)
+            self._meshcat.SetTransform(PLANNED_POSE, RigidTransform(RotationMatrix.MakeZRotation(X_WT.yaw),
+                                                                    [*p_WH, self._table_z + 0.02]), t)
         self._meshcat.SetProperty(PLANNED_POSE, "visible", bool(shown), t)
         return EventStatus.Succeeded()

@@ -120,7 +120,8 @@ def _find_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -> 
         tools = {t.id: t for t in o.states.of_kind("tool")}
         if tool_id not in tools:
             return _fail(state, f"perception does not see tool {tool_id}")
-        xy = grasp_point(tools[tool_id].handle)
+        tool = tools[tool_id]
+        xy = tuple(float(v) for v in tool.pose.apply(grasp_point(tool.handle)))
         state = _grip(replace(state, target_xy=xy), "open", "start")
         return _move(state, (*xy, s.table_z + s.hover_height), "to_hover", straight=False)
     if state.phase == "to_hover" and _arrived(state, o.arm):
@@ -156,7 +157,12 @@ def _position_tool(state: BehaviourState, o: Observations, s: BehaviourSettings)
             return state  # the translator has not solved for this activation yet
         if not o.goal.solved:
             return _fail(state, f"no pose for the tool: {o.goal.reason}")
-        target = (o.arm.p_WG[0] + o.goal.dx, o.arm.p_WG[1] + o.goal.dy)
+        try:
+            tool = o.states.by_id(o.active.args[0])
+        except KeyError as error:
+            return _fail(state, f"perception lost the tool: {error}")
+        # The held tool moves with the gripper: the gripper goes as far as the tool must.
+        target = (o.arm.p_WG[0] + o.goal.tool_pose.x - tool.pose.x, o.arm.p_WG[1] + o.goal.tool_pose.y - tool.pose.y)
         state = replace(state, target_xy=target)
         return _move(state, (*o.arm.p_WG[:2], s.table_z + s.transport_height), "lift", speed=0.2)
     if state.phase == "lift" and _arrived(state, o.arm):
@@ -177,7 +183,7 @@ def _pull_cube(state: BehaviourState, o: Observations, s: BehaviourSettings) -> 
             return _fail(state, f"perception lost an object of the pull: {error}")
         # Until the held tool's back end is out: the hook behind the cube brings the cube out before it. (The
         # tool's place comes from the grasp, which the arm does not hide; the cube's, from the global camera.)
-        distance = tool.box.x_max - tube.box.x_min + s.pull_margin
+        distance = tool.world_box().x_max - tube.pose.x + s.pull_margin
         p = o.arm.p_WG
         return _move(state, (p[0] - distance, p[1], p[2]), "pulling", speed=s.pull_speed_fraction)
     if state.phase == "pulling" and _arrived(state, o.arm):

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from pydrake.common.value import AbstractValue
-from pydrake.math import RigidTransform
+from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import BasicVector, LeafSystem
 from pydrake.trajectories import PiecewisePolynomial
 
@@ -103,9 +103,9 @@ class IkController(LeafSystem):
         tubes = self._seen.Eval(context).of_kind("tube")
         if tubes:
             X_WTube = self._tube.EvalPoseInWorld(self._plant_context)
-            box = tubes[0].box
-            p_WTube = [box.x_min, box.center[1], X_WTube.translation()[2]]  # the middle of its mouth
-            self._plant.SetFreeBodyPose(self._plant_context, self._tube, RigidTransform(X_WTube.rotation(), p_WTube))
+            pose = tubes[0].pose  # the middle of its mouth, x along its axis
+            self._plant.SetFreeBodyPose(self._plant_context, self._tube, RigidTransform(
+                RotationMatrix.MakeZRotation(pose.yaw), [pose.x, pose.y, X_WTube.translation()[2]]))
         q = self._plant.GetPositions(self._plant_context).copy()
         q[self._baxter_rows] = self._state.Eval(context)[:len(BAXTER_JOINTS)]
         return q

@@ -5,12 +5,12 @@ paper's `/abs_action`), the translator's primitive goal, and the goals and statu
 controllers. The records are frozen dataclasses so that a Drake AbstractValue holding them can be shared and
 copied safely.
 
-Primitive states: every object is an axis-aligned box in the table plane of the world frame W, given by its
-minimum and maximum corner points (X_min, Y_min, X_max, Y_max) in metres, as in section 4.2 of the paper. A tool
-also carries its parts: the handle's box and each hook's box, with the end of the handle the hook is at and the
-side it sticks out to. The tube carries its inner free space. Conventions (docs/conventions.md): the tube's axis
-is W's x axis, its open end faces the robot (-x); "back" is +x (deeper into the tube), "front" is -x; "left" is
-+y, "right" is -y, as seen by the robot looking along +x.
+Primitive states: every object has its own frame in the table plane, its pose in the world frame W, and the
+rectangle of its footprint in that frame, whose corners are the paper's (X_min, Y_min, X_max, Y_max) when the
+object lies square to W (section 4.2). A tool also carries its parts in its own frame: the handle's box and each
+hook's box, with the end of the handle the hook is at and the side it sticks out to. The tube carries its inner
+free space. Frames and words are in docs/conventions.md: a tool's +x runs along its handle to its back end, the
+tube's +x along its axis into it; "left" is +y of the frame.
 
 The same words on the Prolog side are in prolog/vocabulary.pl; tests/systems/test_messages.py checks that the
 two agree.
@@ -21,8 +21,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+import numpy as np
+
 # The vocabulary: kinds of objects, the words of hooks, cubes and plans.
-OBJECT_KINDS = ("cube", "tube", "tool")
+OBJECT_KINDS = ("cube", "tube", "tool", "unknown")  # unknown: a shape perception cannot place in a class
 SIDES = ("left", "right")  # a hook's side of its handle; the tube's wall a cube is against
 HOOK_ENDS = ("back", "front", "middle")
 DEPTHS = ("shallow", "deep")  # the half of the tube a cube lies in
@@ -104,8 +106,56 @@ class Box2:
 
 
 @dataclass(frozen=True)
+class Pose2:
+    """A frame O in the table plane, X_WO: its origin (x, y) in W and its yaw (radians, counter-clockwise about
+    W's z)."""
+
+    x: float
+    y: float
+    yaw: float = 0.0
+
+    def __post_init__(self):
+        for name in ("x", "y", "yaw"):
+            _check_finite("Pose2", name, getattr(self, name))
+
+    def apply(self, points) -> np.ndarray:
+        """Points of O (N x 2, or one point) in W."""
+        p = np.asarray(points, dtype=float)
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        rotated = p @ np.array([[c, s], [-s, c]])
+        return rotated + (self.x, self.y)
+
+    def inverse(self) -> Pose2:
+        """X_OW."""
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        return Pose2(-(c * self.x + s * self.y), s * self.x - c * self.y, -self.yaw)
+
+    def compose(self, other: Pose2) -> Pose2:
+        """X_WA.compose(X_AB) = X_WB."""
+        x, y = self.apply((other.x, other.y))
+        return Pose2(float(x), float(y), wrap_angle(self.yaw + other.yaw))
+
+
+def wrap_angle(angle: float) -> float:
+    """The angle in (-pi, pi]."""
+    wrapped = math.remainder(angle, 2 * math.pi)
+    return math.pi if wrapped == -math.pi else wrapped
+
+
+def box_corners(box: Box2) -> np.ndarray:
+    """The four corners (4 x 2) of a box, counter-clockwise from its min corner."""
+    return np.array([[box.x_min, box.y_min], [box.x_max, box.y_min], [box.x_max, box.y_max], [box.x_min, box.y_max]])
+
+
+def bounding_box(points) -> Box2:
+    p = np.asarray(points, dtype=float).reshape(-1, 2)
+    return Box2(float(p[:, 0].min()), float(p[:, 1].min()), float(p[:, 0].max()), float(p[:, 1].max()))
+
+
+@dataclass(frozen=True)
 class Hook:
-    """One hook of a tool: its box, the end of the handle it is attached to, and the side it points to."""
+    """One hook of a tool: its box in the tool's own frame T, the end of the handle it is attached to, and the
+    side it points to (left = +y of T)."""
 
     box: Box2
     end: str
@@ -122,14 +172,19 @@ class Hook:
 
 @dataclass(frozen=True)
 class DetectedObject:
-    """One detected object. `handle` and `hooks` are set for tools only; `free_space` for the tube only."""
+    """One detected object: its frame O in the table plane (`pose`, X_WO) and its footprint's rectangle in O
+    (`extent`). Tools carry their `handle` and `hooks` (boxes in the tool's frame T); the tube its `free_space`
+    (its inner floor, in the tube's frame); an unknown shape its `outline` (the footprint's polygon, in W). The
+    frames of each kind are in docs/conventions.md."""
 
     kind: str
     id: str
-    box: Box2
+    pose: Pose2
+    extent: Box2
     handle: Box2 | None = None
     hooks: tuple[Hook, ...] = ()
     free_space: Box2 | None = None
+    outline: tuple[tuple[float, float], ...] = ()
 
     def __post_init__(self):
         if self.kind not in OBJECT_KINDS:
@@ -137,8 +192,10 @@ class DetectedObject:
         if not isinstance(self.id, str) or not self.id or not self.id.isidentifier() or self.id != self.id.lower():
             raise PrimitiveStateError(
                 f"DetectedObject.id must be a lower-case identifier (it becomes a Prolog atom), got {self.id!r}")
-        if not isinstance(self.box, Box2):
-            raise PrimitiveStateError(f"DetectedObject.box of {self.id} must be a Box2, got {self.box!r}")
+        if not isinstance(self.pose, Pose2):
+            raise PrimitiveStateError(f"DetectedObject.pose of {self.id} must be a Pose2, got {self.pose!r}")
+        if not isinstance(self.extent, Box2):
+            raise PrimitiveStateError(f"DetectedObject.extent of {self.id} must be a Box2, got {self.extent!r}")
         if self.kind == "tool":
             if not isinstance(self.handle, Box2):
                 raise PrimitiveStateError(f"DetectedObject.handle of tool {self.id} must be a Box2, "
@@ -152,6 +209,41 @@ class DetectedObject:
         if self.kind == "tube" and not isinstance(self.free_space, Box2):
             raise PrimitiveStateError(f"DetectedObject.free_space of tube {self.id} must be a Box2, "
                                       f"got {self.free_space!r}")
+
+    @classmethod
+    def square_to_world(cls, kind: str, id: str, box: Box2, handle: Box2 | None = None,
+                        hooks: tuple[Hook, ...] = (), free_space: Box2 | None = None) -> DetectedObject:
+        """An object that lies square to W (yaw 0), from its boxes in W, the paper's corner points: its frame is at
+        a tool's handle's centre, at the middle of the tube's mouth, or at the cube's centre."""
+        if kind == "tool":
+            origin = handle.center
+        elif kind == "tube":
+            origin = (box.x_min, box.center[1])
+        else:
+            origin = box.center
+
+        def local(b: Box2) -> Box2:
+            return Box2(b.x_min - origin[0], b.y_min - origin[1], b.x_max - origin[0], b.y_max - origin[1])
+
+        return cls(kind, id, Pose2(*origin), local(box), handle=None if handle is None else local(handle),
+                   hooks=tuple(Hook(local(h.box), h.end, h.side) for h in hooks),
+                   free_space=None if free_space is None else local(free_space))
+
+    def corners(self) -> np.ndarray:
+        """The footprint's rectangle's four corners (4 x 2) in W."""
+        return self.pose.apply(box_corners(self.extent))
+
+    def world_box(self) -> Box2:
+        """The axis-aligned box in W around the footprint."""
+        return bounding_box(self.corners())
+
+    def part_in_world(self, box: Box2) -> Box2:
+        """The axis-aligned box in W around a box of the object's own frame (a handle, a hook, the free space)."""
+        return bounding_box(self.pose.apply(box_corners(box)))
+
+    def hook_at(self, hook: Hook) -> float:
+        """Where a hook is along the handle: the distance of its centre from the handle's back end."""
+        return self.handle.x_max - hook.box.center[0]
 
 
 @dataclass(frozen=True)
@@ -232,16 +324,15 @@ class ControllerStatus:
 class PrimitiveGoal:
     """The numeric goal of the active position_tool action, from the constraint solver.
 
-    `step` is the ActiveAction.step it was computed for (0: no goal). When `solved`, the held tool must
-    move by (`dx`, `dy`) metres in W, which puts its handle at `target_handle`; `dropped` lists the
-    constraint literals the solver had to leave out. Otherwise `reason` says why there is no pose."""
+    `step` is the ActiveAction.step it was computed for (0: no goal). When `solved`, the held tool's frame T
+    must go to `tool_pose` (X_WT); `handle` is its handle's box in T; `dropped` lists the constraint literals the
+    solver had to leave out. Otherwise `reason` says why there is no pose."""
 
     step: int = 0
     action: Term | None = None
     solved: bool = False
-    dx: float = 0.0
-    dy: float = 0.0
-    target_handle: Box2 | None = None
+    tool_pose: Pose2 | None = None
+    handle: Box2 | None = None
     dropped: tuple[Term, ...] = ()
     reason: str = "no tool-use action is active"
 

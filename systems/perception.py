@@ -28,6 +28,7 @@ an empty record flagged invalid with the reason.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -40,7 +41,7 @@ from pydrake.systems.framework import EventStatus, LeafSystem
 from pydrake.systems.sensors import ImageRgba8U
 
 from systems.baxter_names import FINGER_JOINTS, FINGERTIP_OVERLAP, GRIPPER_FRAME, WRIST_CAMERA_FRAME
-from systems.messages import Box2, DetectedObject, Hook, PrimitiveStates
+from systems.messages import Box2, DetectedObject, Hook, Pose2, PrimitiveStates
 from systems.tool_geometry import grasp_height
 
 # Algorithm 1, steps 2 to 4. The Canny thresholds are grey levels of the smoothed image (L1 Sobel gradient);
@@ -735,13 +736,7 @@ NO_GRASP = None
 
 def moved_tool(tool: DetectedObject, handle_center: tuple[float, float]) -> DetectedObject:
     """The same tool, translated so that its handle is centred at `handle_center`."""
-    dx, dy = (handle_center[0] - tool.handle.center[0], handle_center[1] - tool.handle.center[1])
-
-    def shift(box: Box2) -> Box2:
-        return Box2(box.x_min + dx, box.y_min + dy, box.x_max + dx, box.y_max + dy)
-
-    hooks = tuple(Hook(shift(h.box), h.end, h.side) for h in tool.hooks)
-    return DetectedObject("tool", tool.id, shift(tool.box), handle=shift(tool.handle), hooks=hooks)
+    return dataclasses.replace(tool, pose=Pose2(handle_center[0], handle_center[1], tool.pose.yaw))
 
 
 def follow_grasp(record: PrimitiveStates, grasp: Grasp | None, handle: HandleView | None, p_WG: np.ndarray,
@@ -759,11 +754,11 @@ def follow_grasp(record: PrimitiveStates, grasp: Grasp | None, handle: HandleVie
         band = handle.box
         tools = [o for o in record.of_kind("tool")
                  if abs(o.handle.width_y - band.width_y) < GRIP_TOLERANCE and abs(gap - band.width_y) < GRIP_TOLERANCE
-                 and o.handle.x_min < p_WG[0] < o.handle.x_max]
+                 and o.part_in_world(o.handle).x_min < p_WG[0] < o.part_in_world(o.handle).x_max]
         if not tools:
             return None
-        tool = min(tools, key=lambda o: abs(o.handle.center[1] - band.center[1]))
-        grasp = Grasp(tool.id, (tool.handle.center[0] - p_WG[0], tool.handle.center[1] - p_WG[1]))
+        tool = min(tools, key=lambda o: abs(o.pose.y - band.center[1]))
+        grasp = Grasp(tool.id, (tool.pose.x - p_WG[0], tool.pose.y - p_WG[1]))
     else:
         return None
     if handle is None:
@@ -784,12 +779,11 @@ MIN_BRIGHTNESS = 60.0  # median grey level below which an image is too dark to b
 
 
 def to_object(detection: Detection, object_id: str) -> DetectedObject:
-    if detection.kind == "tool":
-        return DetectedObject("tool", object_id, detection.box, handle=detection.parts.handle,
-                              hooks=detection.parts.hooks)
-    if detection.kind == "tube":
-        return DetectedObject("tube", object_id, detection.box, free_space=detection.free_space)
-    return DetectedObject(detection.kind, object_id, detection.box)
+    """The record's object for a detection (its frame and its boxes in that frame)."""
+    parts = detection.parts
+    return DetectedObject.square_to_world(detection.kind, object_id, detection.box,
+                                          handle=None if parts is None else parts.handle,
+                                          hooks=() if parts is None else parts.hooks, free_space=detection.free_space)
 
 
 def _distance(a: Box2, b: Box2) -> float:
@@ -804,7 +798,7 @@ def assign_ids(previous: tuple[DetectedObject, ...], view: View) -> list[tuple[D
     labelled = [(d, d.kind) for d in view.detections if d.kind != "tool"]
     tools = view.of_kind("tool")
     old_tools = [o for o in previous if o.kind == "tool"]
-    pairs = sorted((_distance(d.box, o.box), k, o.id) for k, d in enumerate(tools) for o in old_tools)
+    pairs = sorted((_distance(d.box, o.world_box()), k, o.id) for k, d in enumerate(tools) for o in old_tools)
     ids: dict[int, str] = {}
     for distance, k, object_id in pairs:
         if distance < MATCH_DISTANCE and k not in ids and object_id not in ids.values():

@@ -15,7 +15,7 @@ def grasp_height(thickness: float) -> float:
 
 
 def grasp_point(handle: Box2) -> tuple[float, float]:
-    """The point of the handle's centre line where the fingers close, in W. Only the handle's front end and
-    centre line matter, so a handle seen in part (the wrist camera's view, cut by the gripper) gives the same
-    point as the whole handle."""
+    """The point of the handle's centre line where the fingers close, in the frame of the handle's box (the tool's
+    own, or W for a handle seen square to W). Only the handle's front end and centre line matter, so a handle seen
+    in part (the wrist camera's view, cut by the gripper) gives the same point as the whole handle."""
     return handle.x_min + GRASP_OFFSET, handle.center[1]

@@ -15,7 +15,7 @@ from __future__ import annotations
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 
-from systems.messages import ActiveAction, Box2, DetectedObject, PrimitiveGoal, PrimitiveStates, Term
+from systems.messages import ActiveAction, Box2, DetectedObject, Pose2, PrimitiveGoal, PrimitiveStates, Term
 from systems.prolog_engine import PrologEngine, Var, engine
 
 ABSTRACT_LAYER_FILES = ("world", "actions", "solver")
@@ -48,11 +48,11 @@ def object_term(obj: DetectedObject) -> Term:
     """The world model's term for one detected object (see world:replace_objects/2). Hooks go as boxes:
     the world model derives their end and side from the geometry."""
     if obj.kind == "cube":
-        return Term("cube", (obj.id, _box_term(obj.box)))
+        return Term("cube", (obj.id, _box_term(obj.world_box())))
     if obj.kind == "tube":
-        return Term("tube", (obj.id, _box_term(obj.box), _box_term(obj.free_space)))
-    return Term("tool", (obj.id, _box_term(obj.box), _box_term(obj.handle),
-                         [_box_term(hook.box) for hook in obj.hooks]))
+        return Term("tube", (obj.id, _box_term(obj.world_box()), _box_term(obj.part_in_world(obj.free_space))))
+    return Term("tool", (obj.id, _box_term(obj.world_box()), _box_term(obj.part_in_world(obj.handle)),
+                         [_box_term(obj.part_in_world(hook.box)) for hook in obj.hooks]))
 
 
 def _checked_record(states: object) -> PrimitiveStates:
@@ -65,7 +65,7 @@ def _checked_record(states: object) -> PrimitiveStates:
 def load_world(prolog: PrologEngine, states: PrimitiveStates) -> None:
     """Replaces the world model's primitive facts by those of the record."""
     held = [states.held_tool] if states.held_tool is not None else []
-    prolog.once("world:replace_objects", [object_term(o) for o in states.objects], held)
+    prolog.once("world:replace_objects", [object_term(o) for o in states.objects if o.kind != "unknown"], held)
 
 
 def literal_of(value: object) -> Term:
@@ -105,9 +105,9 @@ def primitive_goal_of(states: PrimitiveStates, action: ActiveAction) -> Primitiv
         dropped = tuple(literal_of(v) for v in why.args[0]) if isinstance(why, Term) else ()
         return PrimitiveGoal(step=action.step, action=action.term, dropped=dropped, reason=str(why))
     dx, dy, dropped = pose.args
-    handle = states.by_id(action.args[0]).handle
-    target = Box2(handle.x_min + dx, handle.y_min + dy, handle.x_max + dx, handle.y_max + dy)
-    return PrimitiveGoal(step=action.step, action=action.term, solved=True, dx=dx, dy=dy, target_handle=target,
+    tool = states.by_id(action.args[0])
+    target = Pose2(tool.pose.x + dx, tool.pose.y + dy, tool.pose.yaw)
+    return PrimitiveGoal(step=action.step, action=action.term, solved=True, tool_pose=target, handle=tool.handle,
                          dropped=tuple(literal_of(v) for v in dropped), reason="")
 
 

@@ -176,7 +176,9 @@ class EpisodeRun:
         if active.name == "position_tool" and (self._pose_goal is None or self._pose_goal["step"] != active.step):
             goal = self._output(self._translator, "primitive_goal", context)
             if goal.step == active.step:
-                self._pose_goal = {"step": goal.step, "solved": goal.solved, "dx": goal.dx, "dy": goal.dy,
+                target = goal.tool_pose
+                self._pose_goal = {"step": goal.step, "solved": goal.solved,
+                                   "tool_pose": None if target is None else [target.x, target.y, target.yaw],
                                    "dropped": [str(t) for t in goal.dropped], "reason": goal.reason}
         if active.plan_status in FINAL_STATUSES:
             return EventStatus.ReachedTermination(self._planner, f"the plan ended: {active.plan_status}")

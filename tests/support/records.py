@@ -8,11 +8,12 @@ the left (y -0.04..0.01) or the right wall (y -0.11..-0.06). The tools lie on th
 
 from systems.messages import ActiveAction, Box2, DetectedObject, Hook, PrimitiveStates, Term
 
-TUBE = DetectedObject("tube", "tube", Box2(0.60, -0.12, 0.90, 0.02), free_space=Box2(0.60, -0.11, 0.89, 0.01))
-CUBE_LEFT = DetectedObject("cube", "cube", Box2(0.68, -0.04, 0.73, 0.01))
-CUBE_RIGHT = DetectedObject("cube", "cube", Box2(0.68, -0.11, 0.73, -0.06))
-CUBE_DEEP = DetectedObject("cube", "cube", Box2(0.83, -0.04, 0.88, 0.01))
-CUBE_OUT = DetectedObject("cube", "cube", Box2(0.50, -0.04, 0.55, 0.01))
+TUBE = DetectedObject.square_to_world("tube", "tube", Box2(0.60, -0.12, 0.90, 0.02),
+                                      free_space=Box2(0.60, -0.11, 0.89, 0.01))
+CUBE_LEFT = DetectedObject.square_to_world("cube", "cube", Box2(0.68, -0.04, 0.73, 0.01))
+CUBE_RIGHT = DetectedObject.square_to_world("cube", "cube", Box2(0.68, -0.11, 0.73, -0.06))
+CUBE_DEEP = DetectedObject.square_to_world("cube", "cube", Box2(0.83, -0.04, 0.88, 0.01))
+CUBE_OUT = DetectedObject.square_to_world("cube", "cube", Box2(0.50, -0.04, 0.55, 0.01))
 
 
 def tool(tool_id, handle, hooks=(), dx=0.0, dy=0.0):
@@ -22,8 +23,8 @@ def tool(tool_id, handle, hooks=(), dx=0.0, dy=0.0):
     boxes = [moved(handle)] + [moved(box) for box, _, _ in hooks]
     outline = Box2(min(b.x_min for b in boxes), min(b.y_min for b in boxes),
                    max(b.x_max for b in boxes), max(b.y_max for b in boxes))
-    return DetectedObject("tool", tool_id, outline, handle=boxes[0],
-                          hooks=tuple(Hook(moved(box), end, side) for box, end, side in hooks))
+    return DetectedObject.square_to_world("tool", tool_id, outline, handle=boxes[0],
+                                          hooks=tuple(Hook(moved(box), end, side) for box, end, side in hooks))
 
 
 HOOK_LEFT_BACK = dict(handle=(0.42, -0.32, 0.72, -0.30), hooks=[((0.69, -0.30, 0.72, -0.25), "back", "left")])

@@ -14,6 +14,7 @@ from systems.messages import (
     DetectedObject,
     GripperStatus,
     Hook,
+    Pose2,
     PrimitiveGoal,
     PrimitiveStates,
     ServoStatus,
@@ -21,10 +22,12 @@ from systems.messages import (
 from systems.tool_geometry import grasp_point
 
 SETTINGS = BehaviourSettings()
-TOOL = DetectedObject("tool", "tool_1", Box2(0.40, -0.31, 0.70, -0.24), handle=Box2(0.40, -0.31, 0.70, -0.29),
-                      hooks=(Hook(Box2(0.688, -0.29, 0.70, -0.24), "back", "left"),))
-CUBE = DetectedObject("cube", "cube", Box2(0.63, -0.11, 0.68, -0.06))
-TUBE = DetectedObject("tube", "tube", Box2(0.55, -0.192, 0.812, -0.048), free_space=Box2(0.55, -0.18, 0.80, -0.06))
+TOOL = DetectedObject.square_to_world("tool", "tool_1", Box2(0.40, -0.31, 0.70, -0.24),
+                                      handle=Box2(0.40, -0.31, 0.70, -0.29),
+                                      hooks=(Hook(Box2(0.688, -0.29, 0.70, -0.24), "back", "left"),))
+CUBE = DetectedObject.square_to_world("cube", "cube", Box2(0.63, -0.11, 0.68, -0.06))
+TUBE = DetectedObject.square_to_world("tube", "tube", Box2(0.55, -0.192, 0.812, -0.048),
+                                      free_space=Box2(0.55, -0.18, 0.80, -0.06))
 STATES = PrimitiveStates(0.0, (TOOL, CUBE, TUBE))
 HERE = (0.48, -0.30, 0.07)
 STILL_HERE, NO_GRIPPER, NO_SERVO, NO_GOAL = ArmStatus(p_WG=HERE), GripperStatus(), ServoStatus(), PrimitiveGoal()
@@ -48,7 +51,7 @@ def test_find_tool_hovers_servos_then_descends():
     assert state.report == ControllerStatus("running", 1, "find_tool")
     assert state.gripper_goal.command == "open"
     assert not state.arm_goal.straight
-    grasp = grasp_point(TOOL.handle)
+    grasp = tuple(TOOL.pose.apply(grasp_point(TOOL.handle)))
     assert state.arm_goal.p_WG == pytest.approx((*grasp, SETTINGS.table_z + SETTINGS.hover_height))
     state = next_behaviour(state, observe(find, arm=arrive(state)), SETTINGS)
     assert state.phase == "servo" and state.servo_request.tool == "tool_1"
@@ -93,7 +96,8 @@ def test_position_tool_waits_for_the_solver_then_lifts_carries_and_lowers():
     position = action("position_tool", 3, "tool_1", "tool_1_hook_1", "cube", "tube")
     state = next_behaviour(BehaviourState(), observe(position, goal=PrimitiveGoal(step=2)), SETTINGS)
     assert state.phase == "start" and state.arm_goal.goal_id == 0  # nothing moves without a pose
-    goal = PrimitiveGoal(step=3, solved=True, dx=-0.003, dy=0.175, reason="")
+    # The tool's frame (its handle's centre, 0.55, -0.30) is to move by (-0.003, 0.175).
+    goal = PrimitiveGoal(step=3, solved=True, tool_pose=Pose2(0.547, -0.125), reason="")
     state = next_behaviour(state, observe(position, goal=goal), SETTINGS)
     transport = SETTINGS.table_z + SETTINGS.transport_height
     assert state.phase == "lift" and state.arm_goal.p_WG == pytest.approx((0.48, -0.30, transport))
@@ -115,7 +119,7 @@ def test_position_tool_fails_without_a_pose():
 def test_pull_cube_pulls_until_the_tool_and_the_cube_before_its_hook_are_past_the_mouth():
     pull = action("pull_cube", 4, "tool_1", "tool_1_hook_1", "cube", "tube")
     state = next_behaviour(BehaviourState(), observe(pull), SETTINGS)
-    distance = TOOL.box.x_max - TUBE.box.x_min + SETTINGS.pull_margin
+    distance = TOOL.world_box().x_max - TUBE.pose.x + SETTINGS.pull_margin
     assert state.arm_goal.straight
     assert state.arm_goal.p_WG == pytest.approx((HERE[0] - distance, HERE[1], HERE[2]))
 

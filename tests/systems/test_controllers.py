@@ -144,8 +144,8 @@ def test_ik_keeps_the_gripper_out_of_the_tube_where_perception_saw_it(scenario):
     wall_y = tube.center_y + tube.inner_width / 2 + tube.wall_thickness / 2
     in_the_wall = ArmGoal(4, (tube.mouth_x + 0.10, wall_y, scenario.table.top_z + 0.03))
     over_the_wall = ArmGoal(5, (tube.mouth_x + 0.10, wall_y, scenario.table.top_z + 0.10))
-    seen = PrimitiveStates(0.0, (DetectedObject("tube", "tube", Box2(*tube_footprint(tube)),
-                                                free_space=Box2(*tube_inner(tube))),))
+    seen = PrimitiveStates(0.0, (DetectedObject.square_to_world("tube", "tube", Box2(*tube_footprint(tube)),
+                                                                free_space=Box2(*tube_inner(tube))),))
     world, plant = MakeIkWorld(scenario)
     for goal, record, expected in ((in_the_wall, PrimitiveStates(), "moving"), (in_the_wall, seen, "failed"),
                                    (over_the_wall, seen, "moving")):

@@ -241,9 +241,10 @@ def test_the_default_scene_with_ids_numbered_from_the_robots_left(perception_gro
     for object_id, name in zip(["tool_1", "tool_2", "tool_3", "tool_4", "tool_5"],
                                ["tool_a", "tool_b", "tool_c", "tool_d", "tool_e"], strict=True):
         assert hooks_of(record, object_id) == sorted((e, s) for e, s, _ in truth["tools"][name]["hooks"])
-        assert corner_error(record.by_id(object_id).box, truth["tools"][name]["box"]) < 0.005
+        assert corner_error(record.by_id(object_id).world_box(), truth["tools"][name]["box"]) < 0.005
     # The free space is the floor between the walls, the cube in it notwithstanding.
-    assert corner_error(record.by_id("tube").free_space, truth["free_space"]) < 0.005
+    tube = record.by_id("tube")
+    assert corner_error(tube.part_in_world(tube.free_space), truth["free_space"]) < 0.005
 
 
 def test_the_cube_pulled_out_of_the_tube_is_found_on_the_table(perception_ground_truth):
@@ -254,8 +255,8 @@ def test_the_cube_pulled_out_of_the_tube_is_found_on_the_table(perception_ground
     rig.move_body("cube", [tube.mouth_x - 0.06, tube.center_y + 0.02, rig.scenario.table.top_z + size / 2])
     after = rig.look()
     truth = rig.truth(perception_ground_truth)
-    assert corner_error(after.by_id("cube").box, truth["cube"]) < 0.005
-    assert after.by_id("cube").box.x_max < after.by_id("tube").box.x_min
+    assert corner_error(after.by_id("cube").world_box(), truth["cube"]) < 0.005
+    assert after.by_id("cube").world_box().x_max < after.by_id("tube").world_box().x_min
     assert after.by_id("tube") == before.by_id("tube")
 
 
@@ -276,7 +277,7 @@ def test_recoloured_and_renamed_tools_are_detected_the_same(perception_ground_tr
         record = rig.look()
         truth = rig.truth(perception_ground_truth)["tools"]
         for object_id, placement in zip([o.id for o in record.of_kind("tool")], scenario.tools, strict=True):
-            assert corner_error(record.by_id(object_id).box, truth[placement.name]["box"]) < 0.003
+            assert corner_error(record.by_id(object_id).world_box(), truth[placement.name]["box"]) < 0.003
         records.append(record)
     green, other = records
     assert [o.id for o in other.objects] == [o.id for o in green.objects]
@@ -291,8 +292,8 @@ def test_detection_holds_at_half_the_light(perception_ground_truth):
     truth = rig.truth(perception_ground_truth)
     assert record.valid
     assert [o.kind for o in record.objects] == ["cube", "tube"] + ["tool"] * 5
-    assert corner_error(record.by_id("cube").box, truth["cube"]) < 0.005
-    assert corner_error(record.by_id("tube").box, truth["tube"]) < 0.005
+    assert corner_error(record.by_id("cube").world_box(), truth["cube"]) < 0.005
+    assert corner_error(record.by_id("tube").world_box(), truth["tube"]) < 0.005
 
 
 @pytest.mark.parametrize("intensity", [0.1, 0.25])
@@ -335,7 +336,7 @@ def test_ids_stay_with_their_tools_when_they_move():
     rig.move_body(placement.name, [placement.x + 0.02, placement.y - 0.01, rig.scenario.table.top_z])
     after = rig.look()
     assert [o.id for o in after.objects] == [o.id for o in before.objects]
-    moved = np.array(after.by_id("tool_2").box.corners()) - before.by_id("tool_2").box.corners()
+    moved = np.array(after.by_id("tool_2").world_box().corners()) - before.by_id("tool_2").world_box().corners()
     np.testing.assert_allclose(moved, [0.02, -0.01, 0.02, -0.01], atol=0.0015)
     assert after.by_id("tool_1") == before.by_id("tool_1")
 
@@ -352,9 +353,12 @@ def test_the_wrist_camera_over_a_tool_gives_its_box(perception_ground_truth, rec
     rgb = rig.station.GetOutputPort("wrist_camera.rgb_image").Eval(rig.station_context).data[:, :, :3]
     seen = detect_objects(rgb, camera_model(rig.scenario.wrist_camera), X_WC, scene_knowledge(rig.scenario))
     tool = record.by_id("tool_1")
-    assert tool.box in [d.box for d in seen.of_kind("tool")]  # the record took the wrist camera's box
-    errors = [corner_error(tool.box, truth["box"]), corner_error(tool.handle, truth["handle"])]
-    errors += [corner_error(h.box, b) for h, (_, _, b) in zip(tool.hooks, truth["hooks"], strict=True)]
+    # The record took the wrist camera's box.
+    assert min(corner_error(tool.world_box(), d.box) for d in seen.of_kind("tool")) < 1e-9
+    errors = [corner_error(tool.world_box(), truth["box"]),
+              corner_error(tool.part_in_world(tool.handle), truth["handle"])]
+    errors += [corner_error(tool.part_in_world(h.box), b) for h, (_, _, b) in zip(tool.hooks, truth["hooks"],
+                                                                                     strict=True)]
     record_property("wrist_corner_error_mm", round(1000 * max(errors), 2))
     print(f"wrist camera over a tool: corner error max {1000 * max(errors):.2f} mm")
     assert max(errors) < 0.003
@@ -375,14 +379,16 @@ def test_a_tool_held_in_the_gripper_is_still_detected_from_the_wrist_camera(perc
     rig.move_body(placement.name, [placement.x, placement.y, rig.scenario.table.top_z + lift])
     record = rig.look()
     assert record.held_tool == "tool_1"
-    error = corner_error(record.by_id("tool_1").box, rig.truth(perception_ground_truth)["tools"][placement.name]["box"])
+    truth = rig.truth(perception_ground_truth)["tools"][placement.name]["box"]
+    error = corner_error(record.by_id("tool_1").world_box(), truth)
     # 1 cm: the behaviours place the hook by this box; the detector's errors are a few millimetres.
     assert error < 0.01
     # Carried 6 cm to the right and 3 cm forward, the tool goes with the gripper.
     rig.put_gripper(grasp_x + 0.03, placement.y - 0.06, 0.0065 + lift)
     rig.move_body(placement.name, [placement.x + 0.03, placement.y - 0.06, rig.scenario.table.top_z + lift])
     record = rig.look()
-    moved = corner_error(record.by_id("tool_1").box, rig.truth(perception_ground_truth)["tools"][placement.name]["box"])
+    truth = rig.truth(perception_ground_truth)["tools"][placement.name]["box"]
+    moved = corner_error(record.by_id("tool_1").world_box(), truth)
     record_property("held_tool_corner_error_mm", [round(1000 * error, 2), round(1000 * moved, 2)])
     print(f"held tool: corner error {1000 * error:.2f} mm, after carrying it {1000 * moved:.2f} mm")
     assert record.held_tool == "tool_1" and moved < 0.01

@@ -52,12 +52,13 @@ def compare(record, truth) -> tuple[list[str], list[float]]:
         problems.append(f"found {kinds}, expected a cube, a tube and {len(truth['tools'])} tools")
     for kind in ("cube", "tube"):
         if kind in kinds:
-            errors.append(corner_error(record.by_id(kind).box, truth[kind]))
+            errors.append(corner_error(record.by_id(kind).world_box(), truth[kind]))
     if "tube" in kinds:
-        errors.append(corner_error(record.by_id("tube").free_space, truth["free_space"]))
+        tube = record.by_id("tube")
+        errors.append(corner_error(tube.part_in_world(tube.free_space), truth["free_space"]))
     for name, tool in truth["tools"].items():
         center = np.mean(np.reshape(tool["box"], (2, 2)), axis=0)
-        found = [o for o in record.of_kind("tool") if np.linalg.norm(np.array(o.box.center) - center) < 0.03]
+        found = [o for o in record.of_kind("tool") if np.linalg.norm(np.array(o.world_box().center) - center) < 0.03]
         if len(found) != 1:
             problems.append(f"{name}: {len(found)} detections near its centre {center.round(3).tolist()}")
             continue
@@ -66,9 +67,10 @@ def compare(record, truth) -> tuple[list[str], list[float]]:
         if hooks != sorted((end, side) for end, side, _ in tool["hooks"]):
             problems.append(f"{name}: hooks {hooks}, expected {[(e, s) for e, s, _ in tool['hooks']]}")
             continue
-        errors += [corner_error(detected.box, tool["box"]), corner_error(detected.handle, tool["handle"])]
-        errors += [corner_error(next(h.box for h in detected.hooks if (h.end, h.side) == (end, side)), box)
-                   for end, side, box in tool["hooks"]]
+        errors += [corner_error(detected.world_box(), tool["box"]),
+                   corner_error(detected.part_in_world(detected.handle), tool["handle"])]
+        by_place = {(h.end, h.side): detected.part_in_world(h.box) for h in detected.hooks}
+        errors += [corner_error(by_place[(end, side)], box) for end, side, box in tool["hooks"]]
     return problems, errors
 
 

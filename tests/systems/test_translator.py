@@ -12,10 +12,13 @@ from systems.messages import (
     ActiveAction,
     Box2,
     DetectedObject,
+    Pose2,
     PrimitiveGoal,
     PrimitiveStateError,
     PrimitiveStates,
     Term,
+    bounding_box,
+    box_corners,
 )
 from systems.prolog_engine import PrologError
 from systems.translator import Translator, abstract_state_of, primitive_goal_of
@@ -118,7 +121,7 @@ def test_malformed_record_cannot_be_built():
     with pytest.raises(PrimitiveStateError, match="held_tool 'tool_9'"):
         record(held="tool_9")
     with pytest.raises(PrimitiveStateError, match="handle of tool tool_1"):
-        DetectedObject("tool", "tool_1", Box2(0.4, -0.3, 0.7, -0.2))
+        DetectedObject("tool", "tool_1", Pose2(0.55, -0.25), Box2(-0.15, -0.05, 0.15, 0.05))
 
 
 # --- primitive_goal_of -------------------------------------------------------------------------
@@ -127,9 +130,11 @@ def test_goal_for_the_cube_on_the_left():
     goal = primitive_goal_of(record(tools=(tool("tool_1", **HOOK_LEFT_BACK),), held="tool_1"), POSITION)
     assert goal.solved and goal.step == 3 and goal.dropped == ()
     assert goal.action == lit("position_tool", "tool_1", "tool_1_hook_1", "cube", "tube")
-    assert goal.dx == pytest.approx(0.04) and goal.dy == pytest.approx(0.2375)
-    assert goal.target_handle.x_max == pytest.approx(0.76)
-    assert goal.target_handle.y_max == pytest.approx(-0.0625)
+    # The handle's centre (0.57, -0.31) moves by (0.04, 0.2375): its back end to x 0.76, its left side to -0.0625.
+    assert goal.tool_pose.x - 0.57 == pytest.approx(0.04) and goal.tool_pose.y + 0.31 == pytest.approx(0.2375)
+    target_handle = bounding_box(goal.tool_pose.apply(box_corners(goal.handle)))
+    assert target_handle.x_max == pytest.approx(0.76)
+    assert target_handle.y_max == pytest.approx(-0.0625)
 
 
 def test_goal_for_the_cube_on_the_right():
@@ -138,12 +143,13 @@ def test_goal_for_the_cube_on_the_right():
     goal = primitive_goal_of(record(cube=CUBE_RIGHT, tools=(tool("tool_2", **HOOK_RIGHT_BACK),), held="tool_2"),
                              action)
     assert goal.solved and goal.step == 7
-    assert goal.dx == pytest.approx(0.04) and goal.dy == pytest.approx(0.3825)
+    # The handle's centre is at (0.57, -0.41).
+    assert goal.tool_pose.x - 0.57 == pytest.approx(0.04) and goal.tool_pose.y + 0.41 == pytest.approx(0.3825)
 
 
 def test_reaching_the_goal_makes_the_tool_pose_hold():
     goal = primitive_goal_of(record(tools=(tool("tool_1", **HOOK_LEFT_BACK),), held="tool_1"), POSITION)
-    moved = tool("tool_1", **HOOK_LEFT_BACK, dx=goal.dx, dy=goal.dy)
+    moved = tool("tool_1", **HOOK_LEFT_BACK, dx=goal.tool_pose.x - 0.57, dy=goal.tool_pose.y + 0.31)
     assert lit("touching", "tool_1_hook_1", "cube", "back") in abstract_state_of(record(tools=(moved,),
                                                                                         held="tool_1"))
 
@@ -182,7 +188,7 @@ def test_translator_system_outputs():
     state = translator.GetOutputPort("abstract_state").Eval(context)
     assert lit("gripping", "tool_1") in state
     goal = translator.GetOutputPort("primitive_goal").Eval(context)
-    assert goal.solved and goal.dx == pytest.approx(0.04)
+    assert goal.solved and goal.tool_pose.x - 0.57 == pytest.approx(0.04)  # the handle's centre moves by 0.04
 
 
 def test_translator_on_an_empty_record():

@@ -108,7 +108,7 @@ def test_an_unreachable_goal_is_an_error_outcome():
 def test_meshcat_shows_the_active_action_and_the_planned_tool_pose():
     from pydrake.geometry import Meshcat, MeshcatParams
 
-    from diagrams.meshcat_display import MARKER, PLANNED_POSE
+    from systems.action_display import MARKER, PLANNED_POSE
 
     meshcat = Meshcat(MeshcatParams(host="localhost"))
     scenario = default_scenario()
