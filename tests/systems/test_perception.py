@@ -354,7 +354,7 @@ def test_the_wrist_camera_over_a_tool_gives_its_box(perception_ground_truth, rec
     seen = detect_objects(rgb, camera_model(rig.scenario.wrist_camera), X_WC, scene_knowledge(rig.scenario))
     tool = record.by_id("tool_1")
     # The record took the wrist camera's box.
-    assert min(corner_error(tool.world_box(), d.box) for d in seen.of_kind("tool")) < 1e-9
+    assert min(corner_error(tool.world_box(), d.box.corners()) for d in seen.of_kind("tool")) < 1e-9
     errors = [corner_error(tool.world_box(), truth["box"]),
               corner_error(tool.part_in_world(tool.handle), truth["handle"])]
     errors += [corner_error(tool.part_in_world(h.box), b) for h, (_, _, b) in zip(tool.hooks, truth["hooks"],
