@@ -194,11 +194,15 @@ def run_one_episode(scenario, args, meshcat):
 
 
 def check_writable(flag: str, directory: Path | None) -> None:
+    """The folder exists or can be made, before anything runs."""
     if directory is None:
         return
     if directory.exists() and not directory.is_dir():
         raise UsageError(f"{flag}: {str(directory)!r} is not a directory")
-    directory.mkdir(parents=True, exist_ok=True)
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise UsageError(f"{flag}: cannot make the folder {str(directory)!r}: {error.strerror}") from None
 
 
 def command_learn(args) -> int:
@@ -207,8 +211,7 @@ def command_learn(args) -> int:
 
     scenario = LoadScenario(args.scenario)
     out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise UsageError(f"--out: {str(out)!r} is not a directory")
+    check_writable("--out", out)
     settings = LearningSettings(consecutive_successes=args.successes, max_trials=args.trials)
     start = time.perf_counter()
     result = LearningRun(scenario, Path(args.scenario), args.seed, out, settings, record=args.record).run()

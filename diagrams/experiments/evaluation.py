@@ -5,10 +5,9 @@ from collections.abc import Callable
 from pathlib import Path
 
 from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice
-from diagrams.experiments.learning import LearningError, VersionSpace, prolog
+from diagrams.experiments.learning import LearningError, VersionSpace
 from diagrams.experiments.randomize import randomized_scenario
 from diagrams.scenario import Scenario
-from systems.prolog_engine import Var
 
 
 def version_space_chooser(space: VersionSpace):
@@ -29,7 +28,7 @@ def evaluate(hypothesis_file: Path, scenario: Scenario, episodes: int, seed: int
     path = Path(hypothesis_file)
     if not path.is_file():
         raise LearningError(f"--hypothesis: {str(path)!r} does not exist")
-    space = VersionSpace(prolog().once("learner:read_hypothesis_file", str(path), Var("VS"))["VS"])
+    space = VersionSpace.from_file(path)
     rows = []
     for k in range(episodes):
         configuration = randomized_scenario(scenario, seed * 1000 + k)

@@ -28,7 +28,7 @@ from diagrams.experiments.results import file_digest, from_json, to_json, write_
 from diagrams.experiments.teacher import tool_chooser
 from diagrams.scenario import Scenario, ScenarioError
 from systems.messages import TASK_GOAL, Term
-from systems.prolog_engine import Var
+from systems.prolog_engine import PrologError, Var
 from systems.translator import abstract_layer
 
 CUBE_DEPTHS = (0.04, 0.12)  # the range the cube is moved in after a success, metres from the mouth
@@ -72,6 +72,19 @@ class VersionSpace:
     @classmethod
     def from_demonstration(cls, example) -> "VersionSpace":
         return cls(prolog().once("ilp:init_version_space", example, Var("VS"))["VS"])
+
+    @classmethod
+    def from_file(cls, path: Path) -> "VersionSpace":
+        """The version space of a hypothesis.pl that `tooluse learn` wrote; a file Prolog cannot read is a
+        LearningError naming the file, the line and the column."""
+        try:
+            return cls(prolog().once("learner:read_hypothesis_file", str(path), Var("VS"))["VS"])
+        except PrologError as error:
+            if error.term == Term("error", (Term("existence_error", ("learned_hypothesis", str(path))),
+                                            error.term.args[1])):
+                raise LearningError(f"--hypothesis: {str(path)!r} holds no learned/2 fact: it is not a hypothesis "
+                                    f"file written by tooluse learn") from None
+            raise LearningError(f"--hypothesis: {error.message}") from None
 
     def updated(self, label: str, example) -> "VersionSpace":
         result = prolog().once("ilp:update_version_space", self.term, label, example, Var("VS"))

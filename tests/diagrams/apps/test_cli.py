@@ -64,3 +64,26 @@ def test_a_bad_scenario_is_reported_by_field(tmp_path):
     result = tooluse("simulate", "--scenario", str(bad), "--duration", "0.1")
     assert result.returncode == 2
     assert "cube.depth" in result.stderr and "Traceback" not in result.stderr
+
+
+@pytest.mark.parametrize("text, words", [
+    ("learned(clause(tool_pose(A, B, C, D), [attached_end(A, B, back)], [])\n",
+     ["hypothesis.pl:1:", "Syntax error"]),
+    ("nothing(here).\n", ["holds no learned/2 fact", "not a hypothesis file"]),
+])
+def test_a_bad_hypothesis_file_is_one_line_naming_the_file(tmp_path, text, words):
+    path = tmp_path / "hypothesis.pl"
+    path.write_text(text)
+    result = tooluse("evaluate", "--hypothesis", str(path), "--episodes", "1")
+    assert result.returncode == 2 and "Traceback" not in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+    for word in words:
+        assert word in result.stderr
+
+
+def test_a_learn_folder_that_cannot_be_made_is_one_line(tmp_path):
+    (tmp_path / "a_file").write_text("")
+    result = tooluse("learn", "--out", str(tmp_path / "a_file" / "run"), "--trials", "1")
+    assert result.returncode == 2 and "Traceback" not in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+    assert "--out" in result.stderr and "cannot make the folder" in result.stderr
