@@ -25,7 +25,7 @@ from systems.ik_controller import IkController
 from systems.perception import ObjectDetector
 from systems.planner import PrologPlanner
 from systems.tool_geometry import grasp_height
-from systems.translator import Translator, use_tool_pose_hypothesis
+from systems.translator import Translator
 from systems.visual_servo import VisualServo
 
 
@@ -56,16 +56,15 @@ def MakeObjectDetector(scenario: Scenario, fk_plant: MultibodyPlant | None = Non
 
 def MakeToolUseDiagram(scenario: Scenario, tool: str | None = None, hypothesis=None,
                        meshcat: Meshcat | None = None) -> Diagram:
-    """`tool` is the perception id of the tool to use (None: any the planner finds; the planner's `set_tool`
-    chooses it later in a context); `hypothesis` the tool_pose clause of the action models, as [Head | Body]
+    """`tool` is the perception id of the tool to use (None: any the planner finds; the planner's `set_choice`
+    chooses it later in a context); `hypothesis` the tool_pose clause the planner plans with, as [Head | Body]
     Terms with Vars (None: the paper's default)."""
-    use_tool_pose_hypothesis(hypothesis)
     fk_plant = MakeFkPlant()
     builder = DiagramBuilder()
     station = builder.AddNamedSystem("station", MakeStation(scenario, meshcat))
     detector = builder.AddNamedSystem("object_detector", MakeObjectDetector(scenario, fk_plant))
     translator = builder.AddNamedSystem("translator", Translator())
-    planner = builder.AddNamedSystem("planner", PrologPlanner(tool=tool))
+    planner = builder.AddNamedSystem("planner", PrologPlanner(tool=tool, hypothesis=hypothesis))
     behaviours = builder.AddNamedSystem("behaviours", Behaviours(behaviour_settings(scenario)))
     ik_world, ik_plant = MakeIkWorld(scenario)
     ik = builder.AddNamedSystem("ik_controller", IkController(ik_world, ik_plant, scenario.right_arm_posture))

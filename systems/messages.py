@@ -290,7 +290,8 @@ class ActiveAction:
 
     `name` and `args` give the action ('' and () when none is active), `index` its place in `plan`,
     `step` the number of this activation (0 before any), `plan_status` one of PLAN_STATUSES and
-    `reason` why there is no plan or why it failed."""
+    `reason` why there is no plan or why it failed. `hypothesis` is the tool_pose clause the plan was made with
+    (a Prolog term of Terms and Vars; None before any plan), so that the solver places the tool by the same."""
 
     name: str = ""
     args: tuple[str, ...] = ()
@@ -299,6 +300,7 @@ class ActiveAction:
     plan_status: str = "waiting"
     reason: str = ""
     plan: tuple[Term, ...] = ()
+    hypothesis: object = None
 
     @property
     def term(self) -> Term:

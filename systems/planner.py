@@ -20,6 +20,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from functools import cache
 
 from pydrake.common.value import AbstractValue, Value
 from pydrake.systems.framework import LeafSystem
@@ -30,7 +31,8 @@ from systems.prolog_engine import Var, engine
 
 @dataclass(frozen=True)
 class PlanProgress:
-    """The planner's abstract state: the plan, each action's expected add effects, the active index."""
+    """The planner's abstract state: the plan, each action's expected add effects, the active index, and the
+    hypothesis the plan was made with."""
 
     plan: tuple[Term, ...] = ()
     effects: tuple[tuple[Term, ...], ...] = ()
@@ -39,38 +41,62 @@ class PlanProgress:
     status: str = "waiting"
     reason: str = ""
     replans: int = 0
+    hypothesis: object = None
 
 
 @dataclass(frozen=True)
 class PlanResult:
-    """A plan with each action's expected add effects, or no plan and the reason."""
+    """A plan with each action's expected add effects, or no plan and the reason; `hypothesis` is the tool_pose
+    clause it was made with."""
 
     found: bool
     plan: tuple[Term, ...] = ()
     effects: tuple[tuple[Term, ...], ...] = ()
     reason: str = ""
+    hypothesis: object = None
 
 
-def make_plan(abstract_state: tuple[Term, ...], goal: Term) -> PlanResult:
-    """Plans from `abstract_state` to `goal` with prolog/planner.pl (raises PrologError if the goal names
-    an object the state does not have)."""
+@dataclass(frozen=True)
+class PlannerChoice:
+    """What a planner plans with: `tool` and `hook` (perception's ids; None: any) and the tool_pose `hypothesis`
+    (a clause or [Head | Body] list of Terms and Vars)."""
+
+    tool: str | None = None
+    hook: str | None = None
+    hypothesis: object = None
+
+
+@cache
+def default_hypothesis() -> Term:
+    """The paper's tool_pose clause (actions:default_tool_pose_hypothesis/1), as a Term with Vars (read once)."""
+    prolog = engine()
+    prolog.load_project_file("actions")
+    return prolog.once("actions:default_tool_pose_hypothesis", Var("Clause"))["Clause"]
+
+
+def make_plan(abstract_state: tuple[Term, ...], goal: Term, hypothesis: object) -> PlanResult:
+    """Plans from `abstract_state` to `goal` with prolog/planner.pl and the tool_pose `hypothesis` (raises
+    PrologError if the goal names an object the state does not have, or the hypothesis is malformed)."""
     prolog = engine()
     prolog.load_project_file("planner")
     state = list(abstract_state)
-    result = prolog.once("planner:plan", state, goal, Var("Result"))["Result"]
+    result = prolog.once("planner:plan", hypothesis, state, goal, Var("Result"))["Result"]
     if result.name == "no_plan":
-        return PlanResult(found=False, reason=str(result.args[0]))
+        return PlanResult(found=False, reason=str(result.args[0]), hypothesis=hypothesis)
     actions = result.args[0]
-    effects = prolog.once("planner:planned_effects", state, actions, Var("Effects"))["Effects"]
+    effects = prolog.once("planner:planned_effects", hypothesis, state, actions, Var("Effects"))["Effects"]
     return PlanResult(found=True, plan=tuple(_action_term(a) for a in actions),
-                      effects=tuple(tuple(_action_term(e) for e in added) for added in effects))
+                      effects=tuple(tuple(_action_term(e) for e in added) for added in effects), hypothesis=hypothesis)
 
 
-def restricted_to_tool(abstract_state: tuple[Term, ...], tool: str) -> tuple[Term, ...]:
-    """The abstract state with every other tool, and each literal about it or its parts, left out: what the
-    robot attends to once a tool has been chosen for it (by the teacher, or by the learner's ranking)."""
+def restricted_to_choice(abstract_state: tuple[Term, ...], tool: str, hook: str | None = None) -> tuple[Term, ...]:
+    """The abstract state with every other tool, and each literal about it or its parts, left out, and, when
+    `hook` is given, each literal about the tool's other hooks: what the robot attends to once a tool (and the
+    hook to use it by) has been chosen for it, by the teacher or by the learner."""
     others = {t.args[0] for t in abstract_state if t.name == "tool" and t.args[0] != tool}
     others |= {t.args[0] for t in abstract_state if t.name == "part_of" and t.args[1] in others}
+    if hook is not None:
+        others |= {t.args[1] for t in abstract_state if t.name == "hook" and t.args[0] == tool and t.args[1] != hook}
     return tuple(t for t in abstract_state if not others.intersection(a for a in t.args if isinstance(a, str)))
 
 
@@ -84,7 +110,7 @@ def _planned(progress: PlanProgress, result: PlanResult, replans: int, why: str 
         return replace(progress, status="no_plan", reason=reason, replans=replans)
     status = "running" if result.plan else "complete"
     return PlanProgress(plan=result.plan, effects=result.effects, index=0, step=progress.step + 1,
-                        status=status, reason=why, replans=replans)
+                        status=status, reason=why, replans=replans, hypothesis=result.hypothesis)
 
 
 def _sees_objects(observed: tuple[Term, ...]) -> bool:
@@ -120,22 +146,24 @@ def active_action_of(progress: PlanProgress) -> ActiveAction:
     """What the planner publishes for its state."""
     if progress.status != "running":
         return ActiveAction(index=progress.index, step=progress.step, plan_status=progress.status,
-                            reason=progress.reason, plan=progress.plan)
+                            reason=progress.reason, plan=progress.plan, hypothesis=progress.hypothesis)
     action = progress.plan[progress.index]
     return ActiveAction(name=action.name, args=tuple(action.args), index=progress.index, step=progress.step,
-                        plan_status="running", reason=progress.reason, plan=progress.plan)
+                        plan_status="running", reason=progress.reason, plan=progress.plan,
+                        hypothesis=progress.hypothesis)
 
 
 class PrologPlanner(LeafSystem):
     """Inputs `abstract_state` (tuple of Term, from the Translator) and `controller_status`
-    (ControllerStatus); output `active_action` (ActiveAction), computed from the abstract state only
-    (no direct feedthrough). Updates every `period` seconds.
+    (ControllerStatus); output `active_action` (ActiveAction, which carries the hypothesis its plan was made
+    with), computed from the abstract state only (no direct feedthrough). Updates every `period` seconds.
 
-    The tool to plan with is a parameter of the context (None: any tool): `tool` is its default, and
-    `set_tool` chooses it in a context, e.g. once the first look has shown which tools there are."""
+    What it plans with is a parameter of the context, a PlannerChoice: the tool and the hook it is held to
+    (None: any) and the tool_pose hypothesis. `tool`, `hook` and `hypothesis` (None: the paper's default) are
+    its default; `set_choice` sets it in a context, e.g. once the first look has shown which tools there are."""
 
     def __init__(self, goal: Term = TASK_GOAL, period: float = 0.05, max_replans: int = 3,
-                 tool: str | None = None):
+                 tool: str | None = None, hook: str | None = None, hypothesis: object = None):
         super().__init__()
         if not isinstance(goal, Term):
             raise TypeError(f"goal must be a Term, got {goal!r}")
@@ -144,7 +172,8 @@ class PrologPlanner(LeafSystem):
         engine().load_project_file("planner")
         self._goal = goal
         self._max_replans = max_replans
-        self._tool = self.DeclareAbstractParameter(Value[object](tool))  # a perception id, or None
+        self._hypothesis = default_hypothesis() if hypothesis is None else hypothesis
+        self._choice = self.DeclareAbstractParameter(Value[object](PlannerChoice(tool, hook, self._hypothesis)))
         self._observed = self.DeclareAbstractInputPort("abstract_state", AbstractValue.Make(()))
         self._controller = self.DeclareAbstractInputPort("controller_status",
                                                          AbstractValue.Make(ControllerStatus()))
@@ -162,16 +191,20 @@ class PrologPlanner(LeafSystem):
         if not isinstance(controller, ControllerStatus):
             raise TypeError(f"controller_status must be a ControllerStatus, got {controller!r:.200}")
         progress = context.get_abstract_state(self._progress).get_value()
-        tool = context.get_abstract_parameter(self._tool).get_value()
-        if tool is not None:
-            observed = restricted_to_tool(observed, tool)
-        updated = next_progress(progress, observed, controller, lambda s: make_plan(s, self._goal),
-                                self._max_replans)
+        choice = context.get_abstract_parameter(self._choice).get_value()
+        if choice.tool is not None:
+            observed = restricted_to_choice(observed, choice.tool, choice.hook)
+        updated = next_progress(progress, observed, controller,
+                                lambda s: make_plan(s, self._goal, choice.hypothesis), self._max_replans)
         state.get_mutable_abstract_state(self._progress).set_value(updated)
 
-    def set_tool(self, context, tool: str | None) -> None:
-        """Plans, in `context` (this system's), only with `tool`, a perception id (None: with any tool)."""
-        context.get_mutable_abstract_parameter(self._tool).set_value(tool)
+    def set_choice(self, context, tool: str | None, hook: str | None = None, hypothesis: object = None) -> None:
+        """Plans, in `context` (this system's), only with `tool` and, if given, its `hook` (perception's ids; None:
+        with any), by the tool_pose `hypothesis` (None: this planner's own)."""
+        if hook is not None and tool is None:
+            raise ValueError(f"a hook ({hook!r}) is chosen with its tool, got tool None")
+        choice = PlannerChoice(tool, hook, self._hypothesis if hypothesis is None else hypothesis)
+        context.get_mutable_abstract_parameter(self._choice).set_value(choice)
 
     def _calc_active_action(self, context, output) -> None:
         output.set_value(active_action_of(context.get_abstract_state(self._progress).get_value()))

@@ -1,13 +1,14 @@
 """The translator (the paper's /translator node, section 4.1): primitive states in, abstract state and
 primitive goal out.
 
-`abstract_state_of(states)` asserts perception's record in the Prolog world model (prolog/world.pl) and
-returns the ground literals that hold, as a sorted tuple of `Term`s, e.g.
-Term('attached_side', ('tool_1_handle', 'tool_1_hook_1', 'left')). `primitive_goal_of(states, action)`
-runs the constraint solver (prolog/solver.pl) for the active position_tool action and returns where the
-held tool must go. `Translator` is the Drake system around both; its outputs are computed in output
-callbacks from its inputs, so it has direct feedthrough and the planner's discrete state breaks the
-translator -> planner -> translator cycle.
+`abstract_state_of(states)` passes perception's record to the Prolog world model (prolog/world.pl) as one world
+term and returns the ground literals that hold, as a sorted tuple of `Term`s, e.g.
+Term('attached_side', ('tool_1_handle', 'tool_1_hook_1', 'left')). `primitive_goal_of(states, action)` runs the
+constraint solver (prolog/solver.pl) for the active position_tool action, with the tool_pose hypothesis its plan
+was made with, and returns where the held tool's frame must go: the solver's pose in the tube's frame turned
+into W. `Translator` is the Drake system around both; its outputs are computed in output callbacks from its
+inputs, so it has direct feedthrough and the planner's discrete state breaks the translator -> planner ->
+translator cycle.
 """
 
 from __future__ import annotations
@@ -15,11 +16,15 @@ from __future__ import annotations
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 
+from systems.baxter_names import FINGERTIP_OVERLAP, GRIPPER_MAX_OPENING
 from systems.messages import ActiveAction, Box2, DetectedObject, Pose2, PrimitiveGoal, PrimitiveStates, Term
 from systems.prolog_engine import PrologEngine, Var, engine
 
 ABSTRACT_LAYER_FILES = ("world", "actions", "solver")
 POSITION_ACTION = "position_tool"
+# The gripper the world model judges graspable/1 by: its joints' full opening and the fingertips' overlap, the
+# gap between the fingertips being the difference (metres).
+BAXTER_GRIPPER = (GRIPPER_MAX_OPENING, FINGERTIP_OVERLAP)
 
 
 def abstract_layer() -> PrologEngine:
@@ -30,29 +35,32 @@ def abstract_layer() -> PrologEngine:
     return prolog
 
 
-def use_tool_pose_hypothesis(hypothesis) -> None:
-    """The action models use the tool_pose clause `hypothesis` ([Head | Body] Terms with Vars; None: the paper's
-    default) from now on."""
-    prolog = abstract_layer()
-    if hypothesis is None:
-        prolog.once("actions:reset_tool_pose_hypothesis")
-    else:
-        prolog.once("actions:set_tool_pose_hypothesis", list(hypothesis))
+def _box(box: Box2) -> Term:
+    return Term("box", (box.x_min, box.y_min, box.x_max, box.y_max))
 
 
-def _box_term(box: Box2) -> Term:
-    return Term("box", box.corners())
+def _pose(pose: Pose2) -> Term:
+    return Term("pose", (pose.x, pose.y, pose.yaw))
 
 
-def object_term(obj: DetectedObject) -> Term:
-    """The world model's term for one detected object (see world:replace_objects/2). Hooks go as boxes:
-    the world model derives their end and side from the geometry."""
+def object_term(obj: DetectedObject) -> Term | None:
+    """The world model's term for one detected object, its boxes in its own frame (see prolog/world.pl); None
+    for an unknown shape, which has no literals. Hooks go as boxes: the world model derives their end and side
+    from the geometry."""
     if obj.kind == "cube":
-        return Term("cube", (obj.id, _box_term(obj.world_box())))
+        return Term("cube", (obj.id, _pose(obj.pose), _box(obj.extent)))
     if obj.kind == "tube":
-        return Term("tube", (obj.id, _box_term(obj.world_box()), _box_term(obj.part_in_world(obj.free_space))))
-    return Term("tool", (obj.id, _box_term(obj.world_box()), _box_term(obj.part_in_world(obj.handle)),
-                         [_box_term(obj.part_in_world(hook.box)) for hook in obj.hooks]))
+        return Term("tube", (obj.id, _pose(obj.pose), _box(obj.extent), _box(obj.free_space)))
+    if obj.kind == "tool":
+        return Term("tool", (obj.id, _pose(obj.pose), _box(obj.handle), [_box(hook.box) for hook in obj.hooks]))
+    return None
+
+
+def world_term(states: PrimitiveStates, gripper: tuple[float, float] = BAXTER_GRIPPER) -> Term:
+    """world(Objects, HeldTools, gripper(MaxOpening, Margin)) of prolog/world.pl for the record."""
+    objects = [term for term in map(object_term, states.objects) if term is not None]
+    held = [states.held_tool] if states.held_tool is not None else []
+    return Term("world", (objects, held, Term("gripper", gripper)))
 
 
 def _checked_record(states: object) -> PrimitiveStates:
@@ -60,12 +68,6 @@ def _checked_record(states: object) -> PrimitiveStates:
         raise TypeError(f"primitive_states must be a PrimitiveStates record, got {type(states).__name__}: "
                         f"{states!r:.200}")
     return states
-
-
-def load_world(prolog: PrologEngine, states: PrimitiveStates) -> None:
-    """Replaces the world model's primitive facts by those of the record."""
-    held = [states.held_tool] if states.held_tool is not None else []
-    prolog.once("world:replace_objects", [object_term(o) for o in states.objects if o.kind != "unknown"], held)
 
 
 def literal_of(value: object) -> Term:
@@ -76,20 +78,19 @@ def literal_of(value: object) -> Term:
     return term
 
 
-def abstract_state_of(states: PrimitiveStates) -> tuple[Term, ...]:
+def abstract_state_of(states: PrimitiveStates, gripper: tuple[float, float] = BAXTER_GRIPPER) -> tuple[Term, ...]:
     """Every ground literal that holds in the record, sorted by name then arguments. An invalid record
     (perception cannot be trusted) gives the empty state."""
     states = _checked_record(states)
     if not states.valid:
         return ()
-    prolog = abstract_layer()
-    load_world(prolog, states)
-    literals = prolog.once("world:abstract_state", Var("Literals"))["Literals"]
-    return tuple(sorted((literal_of(v) for v in literals), key=lambda t: (t.name, t.args)))
+    return abstract_layer().literals("world:abstract_state", world_term(states, gripper))
 
 
-def primitive_goal_of(states: PrimitiveStates, action: ActiveAction) -> PrimitiveGoal:
-    """The solver's pose for `action` when it is a running position_tool, else an unsolved goal."""
+def primitive_goal_of(states: PrimitiveStates, action: ActiveAction,
+                      gripper: tuple[float, float] = BAXTER_GRIPPER) -> PrimitiveGoal:
+    """The solver's pose for `action` when it is a running position_tool, else an unsolved goal. The solver uses
+    the tool_pose hypothesis the action carries, the one its plan was made with."""
     states = _checked_record(states)
     if not isinstance(action, ActiveAction):
         raise TypeError(f"active_action must be an ActiveAction, got {type(action).__name__}: {action!r:.200}")
@@ -97,27 +98,31 @@ def primitive_goal_of(states: PrimitiveStates, action: ActiveAction) -> Primitiv
         return PrimitiveGoal()
     if not states.valid:
         return PrimitiveGoal(step=action.step, action=action.term, reason=f"perception: {states.reason}")
-    prolog = abstract_layer()
-    load_world(prolog, states)
-    pose = prolog.once("solver:position_goal", action.term, Var("Pose"))["Pose"]
+    if action.hypothesis is None:
+        return PrimitiveGoal(step=action.step, action=action.term, reason="the action carries no tool_pose hypothesis")
+    pose = abstract_layer().once("solver:position_goal", action.hypothesis, world_term(states, gripper),
+                                 action.term, Var("Pose"))["Pose"]
     if pose.name == "no_pose":
         why = pose.args[0]
         dropped = tuple(literal_of(v) for v in why.args[0]) if isinstance(why, Term) else ()
         return PrimitiveGoal(step=action.step, action=action.term, dropped=dropped, reason=str(why))
-    dx, dy, dropped = pose.args
-    tool = states.by_id(action.args[0])
-    target = Pose2(tool.pose.x + dx, tool.pose.y + dy, tool.pose.yaw)
-    return PrimitiveGoal(step=action.step, action=action.term, solved=True, tool_pose=target, handle=tool.handle,
+    x, y, dropped = pose.args
+    tool, tube = states.by_id(action.args[0]), states.by_id(action.args[3])
+    # The solver's pose is T's in the tube's frame, aligned with it: X_WT = X_WTube X_TubeT.
+    return PrimitiveGoal(step=action.step, action=action.term, solved=True,
+                         tool_pose=tube.pose.compose(Pose2(float(x), float(y))), handle=tool.handle,
                          dropped=tuple(literal_of(v) for v in dropped), reason="")
 
 
 class Translator(LeafSystem):
     """Input `primitive_states` (PrimitiveStates) and `active_action` (ActiveAction); outputs
-    `abstract_state` (tuple of Term, see abstract_state_of) and `primitive_goal` (PrimitiveGoal)."""
+    `abstract_state` (tuple of Term, see abstract_state_of) and `primitive_goal` (PrimitiveGoal). `gripper` is
+    (max opening, fingertip overlap) in metres, which graspable/1 judges a handle's width by."""
 
-    def __init__(self):
+    def __init__(self, gripper: tuple[float, float] = BAXTER_GRIPPER):
         super().__init__()
         abstract_layer()
+        self._gripper = tuple(float(v) for v in gripper)
         self._states = self.DeclareAbstractInputPort("primitive_states", AbstractValue.Make(PrimitiveStates()))
         self._action = self.DeclareAbstractInputPort("active_action", AbstractValue.Make(ActiveAction()))
         self.DeclareAbstractOutputPort(
@@ -129,7 +134,7 @@ class Translator(LeafSystem):
                                    self.input_port_ticket(self._action.get_index())})
 
     def _calc_abstract_state(self, context, output) -> None:
-        output.set_value(abstract_state_of(self._states.Eval(context)))
+        output.set_value(abstract_state_of(self._states.Eval(context), self._gripper))
 
     def _calc_primitive_goal(self, context, output) -> None:
-        output.set_value(primitive_goal_of(self._states.Eval(context), self._action.Eval(context)))
+        output.set_value(primitive_goal_of(self._states.Eval(context), self._action.Eval(context), self._gripper))

@@ -23,7 +23,6 @@ from diagrams.scenario import Scenario
 from diagrams.tool_use import MakeToolUseDiagram
 from systems.baxter_names import BAXTER_JOINTS
 from systems.messages import ActiveAction, PrimitiveStates, Term
-from systems.translator import use_tool_pose_hypothesis
 
 CHECK_EVERY = 0.05  # simulated seconds between two looks of the monitor (the planner's period)
 SETTLE_TIME = 0.5  # simulated after the plan ends, so the cube is at rest when it is judged
@@ -33,11 +32,13 @@ FINAL_STATUSES = ("complete", "failed", "no_plan")
 
 @dc.dataclass(frozen=True)
 class Choice:
-    """The tool an episode uses: `tool` is a perception id; `hypothesis`, when given, the tool_pose clause the
-    action models use in this episode ([Head | Body] Terms with Vars)."""
+    """The tool an episode uses: `tool` is a perception id; `hook`, when given, the hook of it the planner is held
+    to; `hypothesis`, when given, the tool_pose clause the planner uses in this episode ([Head | Body] Terms with
+    Vars)."""
 
     tool: str
     hypothesis: list | None = None
+    hook: str | None = None
 
 
 class NoChoice(Exception):
@@ -151,9 +152,8 @@ class EpisodeRun:
         if self.choose is None:
             return
         self.choice = self.choose(states, abstract)
-        self._planner.set_tool(self._planner.GetMyMutableContextFromRoot(self.context), self.choice.tool)
-        if self.choice.hypothesis is not None:
-            use_tool_pose_hypothesis(self.choice.hypothesis)
+        self._planner.set_choice(self._planner.GetMyMutableContextFromRoot(self.context), self.choice.tool,
+                                 self.choice.hook, self.choice.hypothesis)
 
     def _check(self, context) -> EventStatus:
         """The monitor: every CHECK_EVERY seconds, what the robot sees and which action runs; the simulation

@@ -6,7 +6,10 @@ the left (y -0.04..0.01) or the right wall (y -0.11..-0.06). The tools lie on th
 0.30 x 0.02 along x, hooks 0.05-0.06 long across and 0.02-0.03 wide.
 """
 
-from systems.messages import ActiveAction, Box2, DetectedObject, Hook, PrimitiveStates, Term
+from dataclasses import replace
+
+from systems.messages import ActiveAction, Box2, DetectedObject, Hook, Pose2, PrimitiveStates, Term
+from systems.planner import default_hypothesis
 
 TUBE = DetectedObject.square_to_world("tube", "tube", Box2(0.60, -0.12, 0.90, 0.02),
                                       free_space=Box2(0.60, -0.11, 0.89, 0.01))
@@ -49,5 +52,12 @@ def lit(name, *args):
     return Term(name, args)
 
 
+HYPOTHESIS = default_hypothesis()  # the paper's tool_pose clause
 POSITION = ActiveAction(name="position_tool", args=("tool_1", "tool_1_hook_1", "cube", "tube"), index=2, step=3,
-                        plan_status="running")
+                        plan_status="running", hypothesis=HYPOTHESIS)
+
+
+def moved_rigidly(states: PrimitiveStates, X_WS: Pose2) -> PrimitiveStates:
+    """The record with the whole scene moved by X_WS: each object's frame X_WO becomes X_WS X_WO (its boxes stay
+    in its own frame)."""
+    return replace(states, objects=tuple(replace(o, pose=X_WS.compose(o.pose)) for o in states.objects))

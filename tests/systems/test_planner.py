@@ -5,11 +5,29 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
 from systems.messages import ActiveAction, ControllerStatus, Term
-from systems.planner import PlanProgress, PlanResult, PrologPlanner, make_plan, next_progress
-from systems.prolog_engine import PrologError
+from systems.planner import (
+    PlanProgress,
+    PlanResult,
+    PrologPlanner,
+    make_plan,
+    next_progress,
+    restricted_to_choice,
+)
+from systems.prolog_engine import PrologError, Var
 from systems.translator import Translator, abstract_state_of
 
-from support.records import CUBE_LEFT, CUBE_OUT, HOOK_LEFT_BACK, STICK, record, tool
+from support.records import (
+    CUBE_LEFT,
+    CUBE_OUT,
+    CUBE_RIGHT,
+    HOOK_LEFT_BACK,
+    HOOK_RIGHT_BACK,
+    HYPOTHESIS,
+    STICK,
+    T_BACK,
+    record,
+    tool,
+)
 
 PERIOD = 0.05
 TABLE_1 = ("find_tool(tool_1)", "grip_tool(tool_1)", "position_tool(tool_1, tool_1_hook_1, cube, tube)",
@@ -209,7 +227,7 @@ def test_translator_and_planner_close_the_loop_without_an_algebraic_loop():
 
 
 def test_next_progress_without_a_simulator():
-    plan = make_plan(GRIPPED, Term("out_of_tube", ("cube", "tube")))
+    plan = make_plan(GRIPPED, Term("out_of_tube", ("cube", "tube")), HYPOTHESIS)
     assert plan.found and len(plan.plan) == 4
     running = next_progress(PlanProgress(), GRIPPED, ControllerStatus(), lambda s: plan, max_replans=1)
     assert (running.status, running.index, running.step) == ("running", 0, 1)
@@ -217,6 +235,85 @@ def test_next_progress_without_a_simulator():
 
 
 def test_make_plan_reports_the_reason():
-    assert make_plan(abstract_state_of(record(tools=())), Term("out_of_tube", ("cube", "tube"))) == PlanResult(
-        found=False, reason="no_tool")
+    assert make_plan(abstract_state_of(record(tools=())), Term("out_of_tube", ("cube", "tube")),
+                     HYPOTHESIS) == PlanResult(found=False, reason="no_tool", hypothesis=HYPOTHESIS)
+
+
+def test_a_tool_too_wide_to_grip_is_never_planned_with():
+    wide = tool("tool_1", handle=(0.42, -0.34, 0.72, -0.30), hooks=HOOK_LEFT_BACK["hooks"])  # 0.04 across
+    result = make_plan(abstract_state_of(record(tools=(wide,))), Term("out_of_tube", ("cube", "tube")), HYPOTHESIS)
+    assert result == PlanResult(found=False, reason="not_graspable([tool_1])", hypothesis=HYPOTHESIS)
+
+
+# --- the hypothesis and the choice: arguments, never global ---------------------------------------
+
+def right_side_hypothesis():
+    """A clause that wants the hook on the right, whatever side the cube is on."""
+    H, K, C = Var("H"), Var("K"), Var("C")
+    return [Term("tool_pose", (H, K, C, Var("T"))), Term("attached_side", (H, K, "right")),
+            Term("touching", (K, C, "back"))]
+
+
+def test_two_planners_in_one_process_each_plan_with_their_own_hypothesis():
+    both = (tool("tool_1", **HOOK_LEFT_BACK), tool("tool_2", **HOOK_RIGHT_BACK))
+    observed = abstract_state_of(record(tools=both))
+    default, right = Harness(), Harness(hypothesis=right_side_hypothesis())
+    for harness in (default, right, default):                 # built and stepped in turn, in one process
+        harness.observe(observed)
+    assert default.tick().args == ("tool_1",)
+    assert right.tick().args == ("tool_2",)
+    assert default.tick().args == ("tool_1",)
+    assert right.active().hypothesis == right_side_hypothesis()
+    assert default.active().hypothesis == HYPOTHESIS
+
+
+def test_the_choice_set_in_a_context_holds_the_planner_to_it():
+    both = (tool("tool_1", **HOOK_LEFT_BACK), tool("tool_2", **HOOK_RIGHT_BACK))
+    harness = Harness()
+    harness.planner.set_choice(harness.context, "tool_2", None, right_side_hypothesis())
+    harness.observe(abstract_state_of(record(tools=both)))
+    active = harness.tick()
+    assert active.args == ("tool_2",) and active.hypothesis == right_side_hypothesis()
+    other = Harness()                                          # another context keeps the default
+    other.observe(abstract_state_of(record(tools=both)))
+    assert other.tick().args == ("tool_1",)
+
+
+def test_a_chosen_tool_without_a_hypothesis_keeps_the_planner_s_own():
+    harness = Harness(hypothesis=right_side_hypothesis())
+    harness.planner.set_choice(harness.context, "tool_2")
+    harness.observe(abstract_state_of(record(tools=(tool("tool_2", **HOOK_RIGHT_BACK),))))
+    assert harness.tick().hypothesis == right_side_hypothesis()
+
+
+def test_a_hook_needs_its_tool():
+    harness = Harness()
+    with pytest.raises(ValueError, match="hook"):
+        harness.planner.set_choice(harness.context, None, "tool_1_hook_1")
+
+
+# tool_3 has a hook on the left (tool_3_hook_1) and one on the right (tool_3_hook_2), both at the back end.
+def test_with_a_two_hook_tool_the_plan_uses_the_pinned_hook_only():
+    t_tool = (tool("tool_3", **T_BACK),)
+    for cube, hook in ((CUBE_LEFT, "tool_3_hook_1"), (CUBE_RIGHT, "tool_3_hook_2")):
+        harness = Harness()
+        harness.planner.set_choice(harness.context, "tool_3", hook)
+        harness.observe(abstract_state_of(record(cube=cube, tools=t_tool)))
+        plan = harness.tick().plan
+        assert [str(a) for a in plan if a.name in ("position_tool", "pull_cube")] == [
+            f"position_tool(tool_3, {hook}, cube, tube)", f"pull_cube(tool_3, {hook}, cube, tube)"]
+    # The hook on the wrong side pinned: no plan, although the other hook would do.
+    harness = Harness()
+    harness.planner.set_choice(harness.context, "tool_3", "tool_3_hook_2")
+    harness.observe(abstract_state_of(record(cube=CUBE_LEFT, tools=t_tool)))
+    assert harness.tick().reason == "no_tool_satisfies(tool_pose)"
+
+
+def test_restricted_to_choice_leaves_out_the_other_tools_and_hooks():
+    state = abstract_state_of(record())
+    kept = restricted_to_choice(state, "tool_3", "tool_3_hook_2")
+    mentioned = {a for t in kept for a in t.args}
+    assert {"tool_3", "tool_3_handle", "tool_3_hook_2", "cube", "tube"} <= mentioned
+    assert not mentioned & {"tool_1", "tool_2", "tool_3_hook_1", "tool_4_handle"}
+    assert set(restricted_to_choice(state, "tool_3")) >= {t for t in state if "tool_3_hook_1" in t.args}
 

@@ -6,6 +6,9 @@ the left (y -0.04..0.01) or the right wall (y -0.11..-0.06). The tools lie on th
 0.30 x 0.02 along x, hooks 0.05-0.06 long across and 0.02-0.03 wide.
 """
 
+import math
+from dataclasses import replace
+
 import pytest
 
 from systems.messages import (
@@ -20,7 +23,7 @@ from systems.messages import (
     bounding_box,
     box_corners,
 )
-from systems.prolog_engine import PrologError
+from systems.prolog_engine import PrologError, Var
 from systems.translator import Translator, abstract_state_of, primitive_goal_of
 
 from support.records import (
@@ -29,8 +32,10 @@ from support.records import (
     CUBE_RIGHT,
     HOOK_LEFT_BACK,
     HOOK_RIGHT_BACK,
+    HYPOTHESIS,
     POSITION,
     lit,
+    moved_rigidly,
     record,
     tool,
 )
@@ -124,6 +129,41 @@ def test_malformed_record_cannot_be_built():
         DetectedObject("tool", "tool_1", Pose2(0.55, -0.25), Box2(-0.15, -0.05, 0.15, 0.05))
 
 
+def test_unknown_shapes_have_no_literals():
+    blob = DetectedObject("unknown", "unknown_1", Pose2(0.3, 0.2, 0.4), Box2(-0.05, -0.02, 0.05, 0.02))
+    with_blob = PrimitiveStates(time=1.0, objects=record().objects + (blob,))
+    assert abstract_state_of(with_blob) == abstract_state_of(record())
+
+
+def test_a_handle_wider_than_the_gripper_opens_is_not_graspable():
+    wide = tool("tool_2", handle=(0.42, -0.44, 0.72, -0.40))           # 0.04 across: the fingertips open 0.0387
+    state = abstract_state_of(record(tools=(tool("tool_1", **HOOK_LEFT_BACK), wide)))
+    assert lit("graspable", "tool_1") in state
+    assert lit("graspable", "tool_2") not in state
+    assert lit("tool", "tool_2") in state                                 # a valid world: it is there, unusable
+    assert lit("graspable", "tool_1") not in abstract_state_of(record(), gripper=(0.02, 0.003))
+
+
+# The whole scene moved rigidly: turned by each yaw about some point, the tube's axis with it.
+SCENE_MOTIONS = [Pose2(0.0, 0.0, math.radians(d)) for d in (0, 30, -45, 90, 180)] + [Pose2(0.31, -0.2, 0.7)]
+
+
+@pytest.mark.parametrize("X_WS", SCENE_MOTIONS)
+def test_relations_are_the_tube_s_at_every_yaw(X_WS):
+    positioned = tool("tool_1", **HOOK_LEFT_BACK, dx=0.04, dy=0.2375)
+    for scene in (record(), record(cube=CUBE_RIGHT, held="tool_2"), record(cube=CUBE_DEEP),
+                  record(cube=CUBE_OUT), record(tools=(positioned,), held="tool_1")):
+        assert abstract_state_of(moved_rigidly(scene, X_WS)) == abstract_state_of(scene)
+
+
+def test_a_rotated_tool_keeps_its_hook_end_and_side():
+    for degrees in (0, 30, 90, -135, 180):
+        turned = replace(tool("tool_1", **HOOK_LEFT_BACK), pose=Pose2(0.3, -0.4, math.radians(degrees)))
+        state = abstract_state_of(record(tools=(turned,)))
+        assert lit("attached_end", "tool_1_handle", "tool_1_hook_1", "back") in state
+        assert lit("attached_side", "tool_1_handle", "tool_1_hook_1", "left") in state
+
+
 # --- primitive_goal_of -------------------------------------------------------------------------
 
 def test_goal_for_the_cube_on_the_left():
@@ -139,7 +179,7 @@ def test_goal_for_the_cube_on_the_left():
 
 def test_goal_for_the_cube_on_the_right():
     action = ActiveAction(name="position_tool", args=("tool_2", "tool_2_hook_1", "cube", "tube"), step=7,
-                          plan_status="running")
+                          plan_status="running", hypothesis=HYPOTHESIS)
     goal = primitive_goal_of(record(cube=CUBE_RIGHT, tools=(tool("tool_2", **HOOK_RIGHT_BACK),), held="tool_2"),
                              action)
     assert goal.solved and goal.step == 7
@@ -171,9 +211,45 @@ def test_no_goal_for_other_actions():
     assert primitive_goal_of(record(held="tool_1"), pull) == PrimitiveGoal()
 
 
+@pytest.mark.parametrize("degrees", [30, -45, 90])
+def test_goal_in_a_turned_tube_puts_the_hook_on_the_cube_s_back_face(degrees):
+    X_WS = Pose2(0.2, -0.1, math.radians(degrees))
+    held = tool("tool_1", **HOOK_LEFT_BACK)
+    scene = moved_rigidly(record(tools=(held,), held="tool_1"), X_WS)
+    tube = scene.by_id("tube")
+    goal = primitive_goal_of(scene, POSITION)
+    assert goal.solved and goal.dropped == ()
+    assert goal.tool_pose.yaw == pytest.approx(tube.pose.yaw)          # the handle along the tube's axis
+    # The same place in the tube's frame as with the tube square to W: T 0.01 behind the mouth, 0.0225 right.
+    X_UT = tube.pose.inverse().compose(goal.tool_pose)
+    assert (X_UT.x, X_UT.y, X_UT.yaw) == pytest.approx((0.01, -0.0225, 0.0), abs=1e-9)
+    placed = replace(scene, objects=tuple(replace(o, pose=goal.tool_pose) if o.id == "tool_1" else o
+                                          for o in scene.objects))
+    state = abstract_state_of(placed)
+    assert lit("touching", "tool_1_hook_1", "cube", "back") in state
+    assert lit("in_free_space", "tool_1_handle", "tube") in state
+
+
+def test_the_goal_uses_the_hypothesis_the_action_carries():
+    scene = record(tools=(tool("tool_1", **HOOK_LEFT_BACK),), held="tool_1")
+    front = [Term("tool_pose", (Var("H"), Var("K"), Var("C"), Var("T"))),
+             Term("attached_end", (Var("H"), Var("K"), "back")), Term("touching", (Var("K"), Var("C"), "front"))]
+    at_front = primitive_goal_of(scene, replace(POSITION, hypothesis=front))
+    at_back = primitive_goal_of(scene, POSITION)
+    # The hook's back face (T x 0.15) on the cube's front face (x 0.68), or its front face (0.12) on the back (0.73).
+    assert at_front.tool_pose.x == pytest.approx(0.68 - 0.15)
+    assert at_back.tool_pose.x == pytest.approx(0.73 - 0.12)
+
+
+def test_no_goal_without_a_hypothesis():
+    goal = primitive_goal_of(record(tools=(tool("tool_1", **HOOK_LEFT_BACK),), held="tool_1"),
+                             replace(POSITION, hypothesis=None))
+    assert not goal.solved and goal.reason == "the action carries no tool_pose hypothesis"
+
+
 def test_unknown_object_in_the_action_is_named():
     action = ActiveAction(name="position_tool", args=("tool_9", "tool_1_hook_1", "cube", "tube"),
-                          plan_status="running")
+                          plan_status="running", hypothesis=HYPOTHESIS)
     with pytest.raises(PrologError, match="tool_9"):
         primitive_goal_of(record(held="tool_1"), action)
 
