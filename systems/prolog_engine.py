@@ -70,6 +70,8 @@ _int = ctypes.c_int
 _size = ctypes.c_size_t
 _PL_open_foreign_frame = _c("PL_open_foreign_frame", _fid_t)
 _PL_discard_foreign_frame = _c("PL_discard_foreign_frame", None, _fid_t)
+_PL_mark_string_buffers = _c("PL_mark_string_buffers", None, ctypes.POINTER(ctypes.c_size_t))
+_PL_release_string_buffers_from_mark = _c("PL_release_string_buffers_from_mark", None, ctypes.c_size_t)
 _PL_new_term_ref = _c("PL_new_term_ref", _term_t)
 _PL_new_term_refs = _c("PL_new_term_refs", _term_t, _int)
 _PL_new_atom = _c("PL_new_atom", _atom_t, ctypes.c_char_p)
@@ -387,6 +389,10 @@ class PrologEngine:
         if not module or not name:
             raise ValueError(f"predicate must be given as 'module:name', got {predicate!r}")
         _attach_thread()
+        # Reading text stacks SWI-Prolog's string buffers, which only a release frees: without it a long-lived
+        # process ends in "Too many stacked strings" (after some 350,000 atoms read).
+        strings = ctypes.c_size_t()
+        _PL_mark_string_buffers(ctypes.byref(strings))
         frame = _PL_open_foreign_frame()
         try:
             writer = _Writer()
@@ -409,6 +415,7 @@ class PrologEngine:
             return found
         finally:
             _PL_discard_foreign_frame(frame)
+            _PL_release_string_buffers_from_mark(strings)
 
     def literals(self, predicate: str, *args: object) -> tuple[Term, ...]:
         """The literals that module:name(args..., Literals) gives, a list of atoms and compounds of atoms, as a

@@ -1,6 +1,8 @@
 """The process-wide Prolog engine: values as terms, errors as exceptions, loading files."""
 
 import math
+import subprocess
+import sys
 
 import pytest
 
@@ -111,3 +113,15 @@ def test_project_files_are_found_beside_the_package():
     assert (PROLOG_DIR / "world.pl").is_file()
     engine().load_project_file("world")
     assert engine().once("world:tolerance", Var("T")) == {"T": 0.005}
+
+
+def test_a_long_lived_process_reads_any_number_of_atoms():
+    # Each atom read stacks a string buffer in SWI-Prolog; unreleased, 2**20 of them end the process with
+    # "Too many stacked strings" (a learning run reads that many). Run apart: that end is a fatal error.
+    program = ("from systems.prolog_engine import Var, engine\n"
+               "atoms = [f'a{i}' for i in range(1000)]\n"
+               "for _ in range(1100):\n"
+               "    assert engine().once('user:=', Var('X'), atoms)['X'] == atoms\n")
+    run = subprocess.run([sys.executable, "-c", program], capture_output=True, text=True, timeout=120,
+                         cwd=PROLOG_DIR.parent)
+    assert run.returncode == 0, run.stderr[-500:]
