@@ -58,7 +58,8 @@ tolerance(0.005).
 %   Cubes   [cube(Id, Box)], Box in U;
 %   Tubes   [tube(Id, Outer, Free, OwnFree)], Outer and Free in U, OwnFree in the tube's own frame;
 %   Tools   [tool(Id, PoseU, Box, OwnBox, Parts)], PoseU X_UT, Box in U and OwnBox in T bounding every
-%           part; Parts [part(Name, Role, OwnBox, Box)], Role handle or hook, the handle first;
+%           part; Parts [part(Name, Role, OwnBox, Box, size(Length, Width))], Role handle or hook, the
+%           handle first (the sizes of size_literal/2);
 %   Held    [] or [Tool]; Grip the widest handle the fingertips close on (MaxOpening - Margin).
 
 %!  world_view(+World, ?Tube, -View) is det.
@@ -102,15 +103,17 @@ view_object(tool(Id, Pose, Handle, Hooks), Frame, Cs-Us-[tool(Id, PoseU, Box, Ow
     atom_concat(Id, '_handle', HandleName),
     mapped_box(Inverse, Handle, HandleU),
     foldl(hook_part(Id, Inverse), Hooks, Parts1, 1, _),
-    Parts = [part(HandleName, handle, Handle, HandleU)|Parts1],
+    part_size(handle, Handle, HandleSize),
+    Parts = [part(HandleName, handle, Handle, HandleU, HandleSize)|Parts1],
     foldl(enclose_part, Parts1, Handle-HandleU, OwnBox-Box).
 
-hook_part(Tool, Inverse, Own, part(Name, hook, Own, Box), N, N1) :-
+hook_part(Tool, Inverse, Own, part(Name, hook, Own, Box, Size), N, N1) :-
     atomic_list_concat([Tool, '_hook_', N], Name),
     mapped_box(Inverse, Own, Box),
+    part_size(hook, Own, Size),
     N1 is N + 1.
 
-enclose_part(part(_, _, Own, Box), Own0-Box0, Own1-Box1) :-
+enclose_part(part(_, _, Own, Box, _), Own0-Box0, Own1-Box1) :-
     enclosing(Own, Own0, Own1),
     enclosing(Box, Box0, Box1).
 
@@ -242,24 +245,24 @@ free_space_box(view(_, Tubes, _, _, _), Tube, Box) :- memberchk(tube(Tube, _, Bo
 % part(View, Tool, Part, Role, OwnBox, Box): Part of Tool, its Role, its box in T and in U.
 part(view(_, _, Tools, _, _), Tool, Part, Role, Own, Box) :-
     member(tool(Tool, _, _, _, Parts), Tools),
-    member(part(Part, Role, Own, Box), Parts).
+    member(part(Part, Role, Own, Box, _), Parts).
 
 
 /* ---------------------------------------------------------------------------------------------
    Tolerant comparisons
    --------------------------------------------------------------------------------------------- */
 
-% clearly_less(A, B): A is less than B by more than the tolerance.
-clearly_less(A, B) :- tolerance(T), A < B - T.
-
-% at_most(A, B): A is not more than B, allowing for the tolerance.
-at_most(A, B) :- tolerance(T), A =< B + T.
-
-% about_equal(A, B): A and B are the same within the tolerance.
-about_equal(A, B) :- tolerance(T), abs(A - B) =< T.
-
+% The comparisons, compiled with the tolerance in line (the world is judged anew at every look):
+% clearly_less(A, B): A is less than B by more than the tolerance;
+% at_most(A, B): A is not more than B, allowing for the tolerance;
+% about_equal(A, B): A and B are the same within the tolerance;
 % overlapping(A0, A1, B0, B1): the intervals [A0, A1] and [B0, B1] share more than the tolerance.
-overlapping(A0, A1, B0, B1) :- clearly_less(max(A0, B0), min(A1, B1)).
+term_expansion(tolerant_comparisons, [(clearly_less(A, B) :- A < B - T),
+                                      (at_most(C, D) :- C =< D + T),
+                                      (about_equal(E, F) :- abs(E - F) =< T),
+                                      (overlapping(A0, A1, B0, B1) :- max(A0, B0) < min(A1, B1) - T)]) :-
+    tolerance(T).
+tolerant_comparisons.
 
 
 /* ---------------------------------------------------------------------------------------------
@@ -300,17 +303,17 @@ literal(view(Cubes, Tubes, _, _, _), Literal) :-
 
 literal(View, Literal) :-
     View = view(_, _, Tools, _, _),
-    member(tool(_, _, _, _, [part(H, handle, Handle, _)|Hooks]), Tools),
-    member(part(K, hook, Hook, _), Hooks),
+    member(tool(_, _, _, _, [part(H, handle, Handle, _, _)|Hooks]), Tools),
+    member(part(K, hook, Hook, _, _), Hooks),
     hook_literal(H, Handle, K, Hook, Literal).
 literal(View, Literal) :- size_literal(View, Literal).
 literal(view(_, Tubes, Tools, _, _), fits_across(K, U)) :-
-    member(tool(_, _, _, _, [part(_, handle, box(_, HY0, _, HY1), _)|Hooks]), Tools),
-    member(part(K, hook, box(_, KY0, _, KY1), _), Hooks),
+    member(tool(_, _, _, _, [part(_, handle, box(_, HY0, _, HY1), _, _)|Hooks]), Tools),
+    member(part(K, hook, box(_, KY0, _, KY1), _, _), Hooks),
     member(tube(U, _, _, box(_, FY0, _, FY1)), Tubes),
     clearly_less(KY1 - KY0 + HY1 - HY0, FY1 - FY0).
 literal(view(_, _, Tools, _, Grip), graspable(T)) :-
-    member(tool(T, _, _, _, [part(_, handle, box(_, HY0, _, HY1), _)|_]), Tools),
+    member(tool(T, _, _, _, [part(_, handle, box(_, HY0, _, HY1), _, _)|_]), Tools),
     clearly_less(HY1 - HY0, Grip).
 
 literal(View, touching(P, C, Face)) :-
@@ -328,7 +331,7 @@ literal(View, in_free_space(P, U)) :-
 literal(view(Cubes, _, Tools, _, _), away_from(T, C)) :-
     member(tool(T, _, _, _, Parts), Tools),
     member(cube(C, CubeBox), Cubes),
-    forall(member(part(_, _, _, PartBox), Parts), apart(PartBox, CubeBox)).
+    forall(member(part(_, _, _, PartBox, _), Parts), apart(PartBox, CubeBox)).
 
 literal(view(_, _, _, Held, _), gripping(T)) :- member(T, Held).
 literal(view(_, _, _, [], _), gripper_empty).
@@ -364,24 +367,26 @@ hook_literal(H, box(_, HY0, _, HY1), K, box(_, KY0, _, KY1), attached_side(H, K,
 %   (along T's y); a width is the extent across the length; a tube's length runs along its axis.
 size_literal(view(_, Tubes, Tools, _, _), Literal) :-
     member(tool(_, _, _, _, Parts), Tools),
-    member(part(A, RoleA, BoxA, _), Parts),
-    length_width(RoleA, BoxA, LA, WA),
-    (   member(part(B, RoleB, BoxB, _), Parts),
-        B \== A,
-        length_width(RoleB, BoxB, LB, WB)
+    member(part(A, _, _, _, SizeA), Parts),
+    (   member(part(B, _, _, _, SizeB), Parts),
+        B \== A
     ;   member(tube(B, _, _, Free), Tubes),
-        length_width(tube, Free, LB, WB)
+        part_size(tube, Free, SizeB)
     ),
-    compared(A, B, LA, WA, LB, WB, Literal).
+    compared(A, B, SizeA, SizeB, Literal).
 
-length_width(handle, box(X0, Y0, X1, Y1), L, W) :- L is X1 - X0, W is Y1 - Y0.
-length_width(hook, box(X0, Y0, X1, Y1), L, W) :- L is Y1 - Y0, W is X1 - X0.
-length_width(tube, box(X0, Y0, X1, Y1), L, W) :- L is X1 - X0, W is Y1 - Y0.
+part_size(handle, box(X0, Y0, X1, Y1), size(L, W)) :- L is X1 - X0, W is Y1 - Y0.
+part_size(hook, box(X0, Y0, X1, Y1), size(L, W)) :- L is Y1 - Y0, W is X1 - X0.
+part_size(tube, box(X0, Y0, X1, Y1), size(L, W)) :- L is X1 - X0, W is Y1 - Y0.
 
-compared(A, B, _, WA, _, WB, narrower(A, B)) :- clearly_less(WA, WB).
-compared(A, B, _, WA, _, WB, wider(A, B)) :- clearly_less(WB, WA).
-compared(A, B, LA, _, LB, _, longer(A, B)) :- clearly_less(LB, LA).
-compared(A, B, LA, _, LB, _, shorter(A, B)) :- clearly_less(LA, LB).
+compared(A, B, size(_, WA), size(_, WB), Literal) :-
+    (   clearly_less(WA, WB) -> Literal = narrower(A, B)
+    ;   clearly_less(WB, WA) -> Literal = wider(A, B)
+    ).
+compared(A, B, size(LA, _), size(LB, _), Literal) :-
+    (   clearly_less(LB, LA) -> Literal = longer(A, B)
+    ;   clearly_less(LA, LB) -> Literal = shorter(A, B)
+    ).
 
 %   touching(Part, Cube, Face): a part of a tool lies against the cube's Face (back, front, left or right
 %   in U): their facing sides meet within the tolerance and they overlap along that face.

@@ -160,21 +160,20 @@ class _Writer:
 
     def _compile(self, value: object, spec: list) -> None:
         kind = type(value)
-        if kind is float:
-            if not math.isfinite(value):
-                raise ValueError(f"{value!r} is not a finite number")
-            spec += (_T_FLOAT, ctypes.c_double(value))
-        elif kind is str:
-            spec += self._atom(value)
-        elif kind is Term:
+        if kind is Term:
             if not isinstance(value.name, str) or not value.name:
                 raise TypeError(f"a Term's name must be a non-empty str, got {value.name!r}")
             if not value.args:
-                self._compile(value.name, spec)
+                spec += self._atom(value.name)
                 return
             spec += (_T_FUNCTOR, self._functor(value.name, len(value.args)))
             for arg in value.args:
-                self._compile(arg, spec)
+                if type(arg) is float and math.isfinite(arg):  # the most common argument, put in line
+                    spec += (_T_FLOAT, ctypes.c_double(arg))
+                else:
+                    self._compile(arg, spec)
+        elif kind is str:
+            spec += self._atom(value)
         elif kind is list or kind is tuple:
             spec += (_T_LIST, len(value))
             for item in value:
@@ -184,14 +183,24 @@ class _Writer:
                 spec.append(_T_VARIABLE)
             else:
                 spec += (_T_TERM, _term_t(self._variable(value.name)))
-        elif kind is int:
-            if not -2**63 <= value < 2**63:
-                raise OverflowError(f"integer {value} does not fit a Prolog int64")
-            spec += (_T_INT64, ctypes.c_int64(value))
         elif kind is _Ref:
             spec += (_T_TERM, _term_t(value.handle))
         elif isinstance(value, bool) or value is None:
             raise TypeError(f"{value!r} has no Prolog form; pass an atom such as 'true' or 'none'")
+        elif isinstance(value, float):
+            if not math.isfinite(value):
+                raise ValueError(f"{value!r} is not a finite number")
+            spec += (_T_FLOAT, ctypes.c_double(value))
+        elif isinstance(value, int):
+            if not -2**63 <= value < 2**63:
+                raise OverflowError(f"integer {value} does not fit a Prolog int64")
+            spec += (_T_INT64, ctypes.c_int64(value))
+        elif isinstance(value, str):  # a subclass of str, Term, list or tuple: as its base
+            self._compile(str(value), spec)
+        elif isinstance(value, Term):
+            self._compile(Term(value.name, value.args), spec)
+        elif isinstance(value, list | tuple):
+            self._compile(list(value), spec)
         else:
             raise TypeError(f"{value!r} of type {kind.__name__} has no Prolog form")
 
@@ -317,23 +326,26 @@ _HELPER_CLAUSES = (
                               load_files(File, [if(If)]),
                               nb_setval(prolog_engine_collecting, false)),
            findall(error(Message, Location, Text), retract(load_error(Message, Location, Text)), Errors)""",
-    # literal_set_text(+Goal, -Text): call(Goal, Literals) gives a list of literals whose arguments are atoms;
-    # Text has them sorted by name, then arguments, without duplicates, each as its name and arguments joined by
-    # the unit separator (U+1F), and the literals joined by the record separator (U+1E).
+    # literal_set_text(+Goal, -Text): call(Goal, Literals) gives a list of literals whose arguments are atoms; in
+    # Text each literal is its name and arguments, each argument after a unit separator (U+1F), and the literal
+    # ends with a record separator (U+1E).
     """literal_set_text(Goal, Text) :-
            call(Goal, Literals),
            must_be(list, Literals),
-           maplist(literal_fields, Literals, Keyed),
-           sort(Keyed, Sorted),
-           maplist(fields_line, Sorted, Lines),
-           atomic_list_concat(Lines, '\\x1e\\', Text)""",
-    """fields_line(Fields, Line) :- atomic_list_concat(Fields, '\\x1f\\', Line)""",
-    """literal_fields(Literal, Fields) :-
-           (   atom(Literal) -> Fields = [Literal]
-           ;   compound(Literal), compound_name_arguments(Literal, _, Args), maplist(atom, Args)
-           ->  Literal =.. Fields
+           literal_texts(Literals, Parts),
+           atomic_list_concat(Parts, Text)""",
+    """literal_texts([], [])""",
+    """literal_texts([Literal|Literals], Parts) :-
+           (   atom(Literal) -> Parts = [Literal, '\\x1e\\'|Rest]
+           ;   compound(Literal), compound_name_arguments(Literal, Name, Args)
+           ->  Parts = [Name|ArgParts], argument_texts(Args, Literal, ArgParts, ['\\x1e\\'|Rest])
            ;   type_error(literal_of_atoms, Literal)
-           )""",
+           ),
+           literal_texts(Literals, Rest)""",
+    """argument_texts([], _, Tail, Tail)""",
+    """argument_texts([Arg|Args], Literal, ['\\x1f\\', Arg|Parts], Tail) :-
+           (   atom(Arg) -> true ; type_error(literal_of_atoms, Literal) ),
+           argument_texts(Args, Literal, Parts, Tail)""",
 )
 _MESSAGE_HOOK = Term(":-", (Term("message_hook", (Var("M"), "error", Var("L"))),
                             Term(":", ("prolog_engine", Term("collect_load_error", (Var("M"), Var("L")))))))
@@ -345,15 +357,15 @@ class PrologEngine:
     def __init__(self):
         self._loaded_files: set[Path] = set()
         self._failed_files: set[Path] = set()
+        self._project_files: set[str] = set()
         if self.once("prolog_engine:current_predicate", Term("/", ("load_checked", 3))) is None:
             self._install_helpers()
 
     def _install_helpers(self) -> None:
         self.once("prolog_engine:dynamic", Term("/", ("load_error", 3)))
         for source in _HELPER_CLAUSES:
-            clause = Var("Clause")
-            self.once("prolog_engine:call", _conjunction(Term("term_string", (clause, source)),
-                                                         Term("assertz", (clause,))))
+            clause = Var("Clause")  # left unbound by forall/2: a clause need not have a Python form
+            self.once("prolog_engine:forall", Term("term_string", (clause, source)), Term("assertz", (clause,)))
         self.once("user:assertz", _MESSAGE_HOOK)
 
     def load(self, path: str | Path) -> None:
@@ -375,8 +387,10 @@ class PrologEngine:
         self._loaded_files.add(file)
 
     def load_project_file(self, name: str) -> None:
-        """Loads prolog/<name>.pl of this repository."""
-        self.load(PROLOG_DIR / f"{name}.pl")
+        """Loads prolog/<name>.pl of this repository (at once if it is loaded: the systems ask at every update)."""
+        if name not in self._project_files:
+            self.load(PROLOG_DIR / f"{name}.pl")
+            self._project_files.add(name)
 
     def once(self, predicate: str, *args: object) -> dict[str, object] | None:
         """The first solution of module:name(args...), as {variable name: value}, or None if it fails."""
@@ -423,19 +437,22 @@ class PrologEngine:
         term (see literal_set_text): the fast way for a whole abstract state. Raises PrologError if the call
         fails."""
         module, _, name = predicate.rpartition(":")
-        goal = Term(":", (module, Term(name, args)))
-        found = self.once("prolog_engine:literal_set_text", goal, Var("Text"))
+        found = self.once("prolog_engine:literal_set_text", Term(":", (module, Term(name, args))), Var("Text"))
         if found is None:
             raise PrologError(f"{predicate}/{len(args) + 1} failed")
-        text = found["Text"]
-        return tuple(_literal(line) for line in text.split("\x1e")) if text else ()
+        # The separators sort below every character of an atom, so the lines sort as (name, arguments) would.
+        return tuple(_literal(line) for line in sorted(set(found["Text"].split("\x1e")[:-1])))
 
     def _error_from_record(self, record: int) -> PrologError:
         ref = _PL_new_term_ref()
         _PL_recorded(record, ref)
         _PL_erase(record)
         text = self.once("prolog_engine:message_text", _Ref(ref), Var("Text"))["Text"]
-        return PrologError(text.strip(), _read(ref))
+        try:
+            term = _read(ref)
+        except PrologError:  # a term with no Python form (a partial list): the message says it all
+            term = None
+        return PrologError(text.strip(), term)
 
 
 _LITERALS: dict[str, Term] = {}  # the Term of each literal's text, made once (literals recur at every look)
@@ -449,13 +466,6 @@ def _literal(line: str) -> Term:
         if len(_LITERALS) < _MAX_CACHED * 4:
             _LITERALS[line] = term
     return term
-
-
-def _conjunction(*goals: Term) -> Term:
-    conjunction = goals[-1]
-    for goal in reversed(goals[:-1]):
-        conjunction = Term(",", (goal, conjunction))
-    return conjunction
 
 
 def _load_error(path: str, errors: list) -> PrologLoadError:

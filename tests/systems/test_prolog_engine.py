@@ -3,7 +3,9 @@
 import math
 import subprocess
 import sys
+from collections import namedtuple
 
+import numpy as np
 import pytest
 
 from systems.messages import Term
@@ -125,3 +127,32 @@ def test_a_long_lived_process_reads_any_number_of_atoms():
     run = subprocess.run([sys.executable, "-c", program], capture_output=True, text=True, timeout=120,
                          cwd=PROLOG_DIR.parent)
     assert run.returncode == 0, run.stderr[-500:]
+
+
+def test_a_value_too_long_for_one_foreign_call_is_built_in_parts():
+    value = [Term("in_tube", (f"cube_{i}", "tube")) for i in range(600)] + [[0.5] * 700]
+    assert engine().once("user:=", Var("X"), value) == {"X": value}
+
+
+def test_subclasses_go_as_their_base_types():
+    Pair = namedtuple("Pair", "first second")
+    found = engine().once("user:=", Var("X"), [np.float64(0.25), Pair(1, "a"), np.int64(3).item()])
+    assert found == {"X": [0.25, [1, "a"], 3]}
+
+
+def test_literals_come_back_sorted_by_name_then_arguments_without_duplicates():
+    literals = [Term("b", ("x",)), "gripper_empty", Term("a", ("z", "y")), Term("a", ("z",)), Term("b", ("x",)),
+                Term("a_b", ("c",))]
+    found = engine().literals("lists:append", literals, [])
+    assert found == (Term("a", ("z",)), Term("a", ("z", "y")), Term("a_b", ("c",)), Term("b", ("x",)),
+                     Term("gripper_empty"))
+    assert engine().literals("lists:append", [], []) == ()
+
+
+def test_literals_must_have_atoms_for_arguments():
+    with pytest.raises(PrologError, match="literal_of_atoms"):
+        engine().literals("lists:append", [Term("at", ("cube", 0.5))], [])
+    with pytest.raises(PrologError, match="Type error: `list' expected"):
+        engine().literals("lists:append", [Term("a", ("b",))], Term("not_a_list", ("x",)))
+    with pytest.raises(PrologError, match="lists:nth0/3 failed"):
+        engine().literals("lists:nth0", 5, ["a"])
