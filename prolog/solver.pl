@@ -50,7 +50,7 @@ position_goal(Hypothesis, World, Action, Pose) :-
     action(Hypothesis, Action, Pre, Placement, _, Constraints),
     (   holds_all(Pre, State)
     ->  append(Constraints, Placement, Literals),
-        solve_placement(View, Tool, Literals, Pose)
+        placement(View-State, Tool, Literals, Pose)
     ;   Pose = no_pose(preconditions_false)
     ).
 
@@ -77,25 +77,31 @@ holds_all([Literal|Literals], State) :-
 %   Pose is pose(X, Y, Dropped) or no_pose(dropped(Literals)), as for position_goal/4, for the constraint
 %   literals Literals, posted in their order, on the boxes of View (world:world_view/3) when Tool moves.
 solve_placement(View, Tool, Literals, Pose) :-
-    post_literals(Literals, View, X-Y, Kept, Dropped),
+    view_state(View, State),
+    placement(View-State, Tool, Literals, Pose).
+
+% placement(Scene, Tool, Literals, Pose): solve_placement/4 in Scene, the view and its abstract state.
+placement(Scene, Tool, Literals, Pose) :-
+    post_literals(Literals, Scene, X-Y, Kept, Dropped),
     (   Kept == []
     ->  Pose = no_pose(dropped(Dropped))
-    ;   tool_frame_pose(View, Tool, pose(X0, Y0, _)),
+    ;   Scene = View-_,
+        tool_frame_pose(View, Tool, pose(X0, Y0, _)),
         settle(X, X0),
         settle(Y, Y0),
         Pose = pose(X, Y, Dropped)
     ).
 
-% post_literals(Literals, View, At, Kept, Dropped): posts each literal whose constraints are consistent
+% post_literals(Literals, Scene, At, Kept, Dropped): posts each literal whose constraints are consistent
 % with those posted before it; the others are Dropped.
 post_literals([], _, _, [], []).
-post_literals([Literal|Literals], View, At, Kept, Dropped) :-
-    (   constraints_of(Literal, View, At, Constraints),
+post_literals([Literal|Literals], Scene, At, Kept, Dropped) :-
+    (   constraints_of(Literal, Scene, At, Constraints),
         post_all(Constraints)
     ->  Kept = [Literal|Kept1], Dropped = Dropped1
     ;   Kept = Kept1, Dropped = [Literal|Dropped1]
     ),
-    post_literals(Literals, View, At, Kept1, Dropped1).
+    post_literals(Literals, Scene, At, Kept1, Dropped1).
 
 % post_all(Constraints): every constraint posted to clpr.
 post_all([]).
@@ -116,25 +122,24 @@ settle(V, Now) :-
 moved(View, Id, X-Y, box(X0 + X, Y0 + Y, X1 + X, Y1 + Y)) :-
     tool_frame_box(View, Id, box(X0, Y0, X1, Y1)).
 
-% constraints_of(Literal, View, At, Constraints): the linear constraints that make Literal hold once the
-% held tool is at At. Fails for a literal with no numeric form.
-constraints_of(touching(Part, Cube, Face), View, At, Constraints) :-
+% constraints_of(Literal, View-State, At, Constraints): the linear constraints that make Literal hold once
+% the held tool is at At. Fails for a literal with no numeric form.
+constraints_of(touching(Part, Cube, Face), View-_, At, Constraints) :-
     moved(View, Part, At, PartBox),
     frame_box(View, Cube, CubeBox),
     tolerance(T),
     face_constraints(Face, PartBox, CubeBox, T, Constraints).
-constraints_of(in_free_space(Part, Tube), View, At, [PY0 >= FY0, PY1 =< FY1, PX1 >= FX0 + T, PX1 =< FX1]) :-
+constraints_of(in_free_space(Part, Tube), View-_, At, [PY0 >= FY0, PY1 =< FY1, PX1 >= FX0 + T, PX1 =< FX1]) :-
     moved(View, Part, At, box(_, PY0, PX1, PY1)),
     free_space_box(View, Tube, box(FX0, FY0, FX1, FY1)),
     tolerance(T).
-constraints_of(between_walls(Tool, Tube), View, At, [Y0 >= FY0, Y1 =< FY1]) :-
+constraints_of(between_walls(Tool, Tube), View-_, At, [Y0 >= FY0, Y1 =< FY1]) :-
     moved(View, Tool, At, box(_, Y0, _, Y1)),
     free_space_box(View, Tube, box(_, FY0, _, FY1)).
-constraints_of(before_back_wall(Tool, Tube), View, At, [X1 =< FX1]) :-
+constraints_of(before_back_wall(Tool, Tube), View-_, At, [X1 =< FX1]) :-
     moved(View, Tool, At, box(_, _, X1, _)),
     free_space_box(View, Tube, box(_, _, FX1, _)).
-constraints_of(beside(Handle, Cube, Tube), View, At, [Constraint]) :-
-    view_state(View, State),
+constraints_of(beside(Handle, Cube, Tube), View-State, At, [Constraint]) :-
     memberchk(in_tube_side(Cube, Tube, Side), State),
     moved(View, Handle, At, box(_, HY0, _, HY1)),
     frame_box(View, Cube, box(_, CY0, _, CY1)),

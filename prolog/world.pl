@@ -38,6 +38,7 @@
 ]).
 
 :- use_module(library(apply)).
+:- use_module(library(apply_macros)).  % maplist/foldl compiled to plain recursion: no meta-calls per object
 :- use_module(library(lists)).
 :- use_module(vocabulary).
 
@@ -56,7 +57,7 @@ tolerance(0.005).
 %   A view is the world compiled once for the literals:
 %       view(Cubes, Tubes, Tools, Held, Grip)
 %   Cubes   [cube(Id, Box)], Box in U;
-%   Tubes   [tube(Id, Outer, Free, OwnFree)], Outer and Free in U, OwnFree in the tube's own frame;
+%   Tubes   [tube(Id, Outer, Free, size(Length, Width))], Outer and Free in U, the size the free space's;
 %   Tools   [tool(Id, PoseU, Box, OwnBox, Parts)], PoseU X_UT, Box in U and OwnBox in T bounding every
 %           part; Parts [part(Name, Role, OwnBox, Box, size(Length, Width))], Role handle or hook, the
 %           handle first (the sizes of size_literal/2);
@@ -92,10 +93,11 @@ view_objects([Object|Objects], Frame, Entries) :-
 view_object(cube(Id, Pose, Extent), Frame, [cube(Id, Box)|Cs]-Us-Ts, Cs-Us-Ts) :-
     in_frame(Frame, Pose, Inverse),
     mapped_box(Inverse, Extent, Box).
-view_object(tube(Id, Pose, Outer, Free), Frame, Cs-[tube(Id, OuterU, FreeU, Free)|Us]-Ts, Cs-Us-Ts) :-
+view_object(tube(Id, Pose, Outer, Free), Frame, Cs-[tube(Id, OuterU, FreeU, Size)|Us]-Ts, Cs-Us-Ts) :-
     in_frame(Frame, Pose, Inverse),
     mapped_box(Inverse, Outer, OuterU),
-    mapped_box(Inverse, Free, FreeU).
+    mapped_box(Inverse, Free, FreeU),
+    part_size(tube, Free, Size).
 view_object(tool(Id, Pose, Handle, Hooks), Frame, Cs-Us-[tool(Id, PoseU, Box, OwnBox, Parts)|Ts], Cs-Us-Ts) :-
     in_frame(Frame, Pose, Inverse),
     Inverse = pose_in(_, _, X, Y, Yaw),
@@ -272,7 +274,7 @@ tolerant_comparisons.
 %!  view_state(+View, -Literals) is det.
 %   Literals is the sorted list of every ground literal that holds in View.
 view_state(View, Literals) :-
-    findall(Literal, literal(View, Literal), All),
+    phrase(state(View), All),
     sort(All, Literals).
 
 %!  abstract_state(+World, -Literals) is det.
@@ -281,115 +283,125 @@ abstract_state(World, Literals) :-
     world_view(World, _, View),
     view_state(View, Literals).
 
-% literal(View, Literal): Literal holds in View; one clause (or two) per literal of the vocabulary.
-literal(view(Cubes, _, _, _, _), cube(C)) :- member(cube(C, _), Cubes).
-literal(view(_, Tubes, _, _, _), tube(U)) :- member(tube(U, _, _, _), Tubes).
-literal(view(_, _, Tools, _, _), tool(T)) :- member(tool(T, _, _, _, _), Tools).
-literal(View, part_of(P, T)) :- part(View, T, P, _, _, _).
-literal(View, handle(T, H)) :- part(View, T, H, handle, _, _).
-literal(View, hook(T, K)) :- part(View, T, K, hook, _, _).
+% state(View): the literals, object by object (written as a grammar so that none is built twice).
+state(view(Cubes, Tubes, Tools, Held, Grip)) -->
+    gripper_literals(Held),
+    foldl(tube_literals, Tubes),
+    foldl(cube_literals(Tubes), Cubes),
+    foldl(tool_literals(Cubes, Tubes, Grip), Tools).
 
-%   The cube's situation is judged by its centre against the tube's outer box: the mouth is the box's
-%   minimum x and the axis its middle in y. (The free space is for what fits between the walls.)
-literal(view(Cubes, Tubes, _, _, _), Literal) :-
-    member(cube(C, box(CX0, CY0, CX1, CY1)), Cubes),
-    member(tube(U, box(UX0, UY0, UX1, UY1), _, _), Tubes),
-    X is (CX0 + CX1) / 2, Y is (CY0 + CY1) / 2,
-    (   X >= UX0, X =< UX1, Y >= UY0, Y =< UY1
-    ->  in_tube_literal(C, U, X, Y, UX0, UY0, UX1, UY1, Literal)
-    ;   clearly_less(X, UX0),
-        Literal = out_of_tube(C, U)
-    ).
+%   gripping(Tool): the gripper holds Tool; gripper_empty: it holds nothing.
+gripper_literals([]) --> [gripper_empty].
+gripper_literals([Tool]) --> [gripping(Tool)].
 
-literal(View, Literal) :-
-    View = view(_, _, Tools, _, _),
-    member(tool(_, _, _, _, [part(H, handle, Handle, _, _)|Hooks]), Tools),
-    member(part(K, hook, Hook, _, _), Hooks),
-    hook_literal(H, Handle, K, Hook, Literal).
-literal(View, Literal) :- size_literal(View, Literal).
-literal(view(_, Tubes, Tools, _, _), fits_across(K, U)) :-
-    member(tool(_, _, _, _, [part(_, handle, box(_, HY0, _, HY1), _, _)|Hooks]), Tools),
-    member(part(K, hook, box(_, KY0, _, KY1), _, _), Hooks),
-    member(tube(U, _, _, box(_, FY0, _, FY1)), Tubes),
-    clearly_less(KY1 - KY0 + HY1 - HY0, FY1 - FY0).
-literal(view(_, _, Tools, _, Grip), graspable(T)) :-
-    member(tool(T, _, _, _, [part(_, handle, box(_, HY0, _, HY1), _, _)|_]), Tools),
-    clearly_less(HY1 - HY0, Grip).
+tube_literals(tube(U, _, _, _)) --> [tube(U)].
 
-literal(View, touching(P, C, Face)) :-
-    View = view(Cubes, _, _, _, _),
-    part(View, _, P, _, _, PartBox),
-    member(cube(C, CubeBox), Cubes),
-    face_contact(Face, PartBox, CubeBox).
-literal(View, in_free_space(P, U)) :-
-    View = view(_, Tubes, _, _, _),
-    part(View, _, P, _, _, box(_, PY0, PX1, PY1)),
-    member(tube(U, _, box(FX0, FY0, FX1, FY1), _), Tubes),
-    at_most(FY0, PY0), at_most(PY1, FY1),
-    clearly_less(FX0, PX1),
-    at_most(PX1, FX1).
-literal(view(Cubes, _, Tools, _, _), away_from(T, C)) :-
-    member(tool(T, _, _, _, Parts), Tools),
-    member(cube(C, CubeBox), Cubes),
-    forall(member(part(_, _, _, PartBox, _), Parts), apart(PartBox, CubeBox)).
+%   The cube's situation is judged by its centre (X, Y) against the tube's outer box: the mouth is the
+%   box's minimum x and the axis its middle in y. (The free space is for what fits between the walls.)
+cube_literals(Tubes, cube(C, box(CX0, CY0, CX1, CY1))) -->
+    [cube(C)],
+    { X is (CX0 + CX1) / 2, Y is (CY0 + CY1) / 2 },
+    foldl(situation(C, X, Y), Tubes).
 
-literal(view(_, _, _, Held, _), gripping(T)) :- member(T, Held).
-literal(view(_, _, _, [], _), gripper_empty).
-
-%   in_tube(Cube, Tube): the cube's centre (X, Y) lies within the tube's box;
+%   in_tube(Cube, Tube): the cube's centre lies within the tube's box;
 %   in_tube_side(Cube, Tube, Side): it lies left (+y) or right (-y) of the tube's axis;
-%   in_tube_depth(Cube, Tube, Depth): in the tube's front half (shallow) or its back half (deep).
-in_tube_literal(C, U, _, _, _, _, _, _, in_tube(C, U)).
-in_tube_literal(C, U, _, Y, _, UY0, _, UY1, in_tube_side(C, U, Side)) :-
-    Axis is (UY0 + UY1) / 2,
-    (   clearly_less(Axis, Y) -> Side = left
-    ;   clearly_less(Y, Axis) -> Side = right
+%   in_tube_depth(Cube, Tube, Depth): in the tube's front half (shallow) or its back half (deep);
+%   out_of_tube(Cube, Tube): the cube's centre is in front of the tube's mouth.
+situation(C, X, Y, tube(U, box(UX0, UY0, UX1, UY1), _, _)) -->
+    (   { X >= UX0, X =< UX1, Y >= UY0, Y =< UY1 }
+    ->  { Axis is (UY0 + UY1) / 2, Middle is (UX0 + UX1) / 2 },
+        [in_tube(C, U)],
+        (   { clearly_less(Axis, Y) } -> [in_tube_side(C, U, left)]
+        ;   { clearly_less(Y, Axis) } -> [in_tube_side(C, U, right)]
+        ;   []
+        ),
+        (   { clearly_less(X, Middle) } -> [in_tube_depth(C, U, shallow)] ; [in_tube_depth(C, U, deep)] )
+    ;   { clearly_less(X, UX0) }
+    ->  [out_of_tube(C, U)]
+    ;   []
     ).
-in_tube_literal(C, U, X, _, UX0, _, UX1, _, in_tube_depth(C, U, Depth)) :-
-    (   clearly_less(X, (UX0 + UX1) / 2) -> Depth = shallow ; Depth = deep ).
+
+% tool_literals(Cubes, Tubes, Grip, Tool): what the tool and its parts are, how it is made, where it is.
+tool_literals(Cubes, Tubes, Grip, tool(T, _, _, _, Parts)) -->
+    { Parts = [part(H, handle, Handle, _, HandleSize)|Hooks] },
+    [tool(T)],
+    graspable(T, HandleSize, Grip),
+    foldl(part_literals(T), Parts),
+    foldl(hook_literals(H, Handle, HandleSize, Tubes), Hooks),
+    foldl(size_literals(Parts, Tubes), Parts),
+    foldl(placement_literals(Cubes, Tubes), Parts),
+    foldl(away_from(T, Parts), Cubes).
+
+part_literals(T, part(P, Role, _, _, _)) -->
+    [part_of(P, T)],
+    (   { Role == handle } -> [handle(T, P)] ; [hook(T, P)] ).
+
+%   graspable(Tool): the tool's handle is narrower, by more than the tolerance, than the gap between the
+%   fingertips when the gripper is fully open.
+graspable(T, size(_, Width), Grip) -->
+    (   { clearly_less(Width, Grip) } -> [graspable(T)] ; [] ).
 
 %   attached_end(Handle, Hook, End): Hook is fixed to Handle's back end (+x of T), its front end (-x), or
 %   in between (middle), judged by where the hook's box meets the handle's ends.
 %   attached_side(Handle, Hook, Side): Hook sticks out of Handle to the left (+y of T) or the right (-y).
-hook_literal(H, box(HX0, _, HX1, _), K, box(KX0, _, KX1, _), attached_end(H, K, End)) :-
-    (   at_most(HX1, KX1) -> End = back
-    ;   at_most(KX0, HX0) -> End = front
-    ;   End = middle
-    ).
-hook_literal(H, box(_, HY0, _, HY1), K, box(_, KY0, _, KY1), attached_side(H, K, Side)) :-
-    HY is (HY0 + HY1) / 2, KY is (KY0 + KY1) / 2,
-    (   clearly_less(HY, KY) -> Side = left
-    ;   clearly_less(KY, HY) -> Side = right
-    ).
+%   fits_across(Hook, Tube): the hook together with its handle's width spans less than the tube's free
+%   width, so the handle and that hook can lie side by side between the tube's walls.
+hook_literals(H, box(HX0, HY0, HX1, HY1), size(_, HandleWidth), Tubes,
+              part(K, hook, box(KX0, KY0, KX1, KY1), _, size(Length, _))) -->
+    (   { at_most(HX1, KX1) } -> [attached_end(H, K, back)]
+    ;   { at_most(KX0, HX0) } -> [attached_end(H, K, front)]
+    ;   [attached_end(H, K, middle)]
+    ),
+    { HY is (HY0 + HY1) / 2, KY is (KY0 + KY1) / 2 },
+    (   { clearly_less(HY, KY) } -> [attached_side(H, K, left)]
+    ;   { clearly_less(KY, HY) } -> [attached_side(H, K, right)]
+    ;   []
+    ),
+    foldl(fits_across(K, Length + HandleWidth), Tubes).
+
+fits_across(K, Span, tube(U, _, _, size(_, Width))) -->
+    (   { clearly_less(Span, Width) } -> [fits_across(K, U)] ; [] ).
 
 %   narrower(A, B), wider(A, B), longer(A, B), shorter(A, B): A against B, two parts of one tool or a
 %   part and a tube's free space. A handle's length runs along T's x, a hook's sticks out across it
 %   (along T's y); a width is the extent across the length; a tube's length runs along its axis.
-size_literal(view(_, Tubes, Tools, _, _), Literal) :-
-    member(tool(_, _, _, _, Parts), Tools),
-    member(part(A, _, _, _, SizeA), Parts),
-    (   member(part(B, _, _, _, SizeB), Parts),
-        B \== A
-    ;   member(tube(B, _, _, Free), Tubes),
-        part_size(tube, Free, SizeB)
+size_literals(Parts, Tubes, part(A, _, _, _, SizeA)) -->
+    foldl(compared_part(A, SizeA), Parts),
+    foldl(compared_tube(A, SizeA), Tubes).
+
+compared_part(A, SizeA, part(B, _, _, _, SizeB)) -->
+    (   { A == B } -> [] ; compared(A, B, SizeA, SizeB) ).
+
+compared_tube(A, SizeA, tube(U, _, _, SizeU)) --> compared(A, U, SizeA, SizeU).
+
+compared(A, B, size(LA, WA), size(LB, WB)) -->
+    (   { clearly_less(WA, WB) } -> [narrower(A, B)]
+    ;   { clearly_less(WB, WA) } -> [wider(A, B)]
+    ;   []
     ),
-    compared(A, B, SizeA, SizeB, Literal).
+    (   { clearly_less(LB, LA) } -> [longer(A, B)]
+    ;   { clearly_less(LA, LB) } -> [shorter(A, B)]
+    ;   []
+    ).
 
 part_size(handle, box(X0, Y0, X1, Y1), size(L, W)) :- L is X1 - X0, W is Y1 - Y0.
 part_size(hook, box(X0, Y0, X1, Y1), size(L, W)) :- L is Y1 - Y0, W is X1 - X0.
 part_size(tube, box(X0, Y0, X1, Y1), size(L, W)) :- L is X1 - X0, W is Y1 - Y0.
 
-compared(A, B, size(_, WA), size(_, WB), Literal) :-
-    (   clearly_less(WA, WB) -> Literal = narrower(A, B)
-    ;   clearly_less(WB, WA) -> Literal = wider(A, B)
-    ).
-compared(A, B, size(LA, _), size(LB, _), Literal) :-
-    (   clearly_less(LB, LA) -> Literal = longer(A, B)
-    ;   clearly_less(LA, LB) -> Literal = shorter(A, B)
-    ).
-
 %   touching(Part, Cube, Face): a part of a tool lies against the cube's Face (back, front, left or right
 %   in U): their facing sides meet within the tolerance and they overlap along that face.
+%   in_free_space(Part, Tube): a part of a tool is between the tube's side walls, its back end past the
+%   mouth and not beyond the back wall.
+placement_literals(Cubes, Tubes, part(P, _, _, Box, _)) -->
+    foldl(touching(P, Box), Cubes),
+    foldl(in_free_space(P, Box), Tubes).
+
+touching(P, PartBox, cube(C, CubeBox)) -->
+    foldl(face(P, PartBox, C, CubeBox), [back, front, left, right]).
+
+face(P, PartBox, C, CubeBox, Face) -->
+    (   { face_contact(Face, PartBox, CubeBox) } -> [touching(P, C, Face)] ; [] ).
+
 face_contact(back, box(PX0, PY0, _, PY1), box(_, CY0, CX1, CY1)) :-
     about_equal(PX0, CX1), overlapping(PY0, PY1, CY0, CY1).
 face_contact(front, box(_, PY0, PX1, PY1), box(CX0, CY0, _, CY1)) :-
@@ -399,20 +411,23 @@ face_contact(left, box(PX0, PY0, PX1, _), box(CX0, _, CX1, CY1)) :-
 face_contact(right, box(PX0, _, PX1, PY1), box(CX0, CY0, CX1, _)) :-
     about_equal(PY1, CY0), overlapping(PX0, PX1, CX0, CX1).
 
-%   in_free_space(Part, Tube) (above): a part of a tool is between the tube's side walls, its back end
-%   past the mouth and not beyond the back wall.
-%   away_from(Tool, Cube) (above): every part of the tool is apart from the cube:
-% apart(A, B): the boxes are separated by more than the tolerance along x or along y.
+in_free_space(P, box(_, PY0, PX1, PY1), tube(U, _, box(FX0, FY0, FX1, FY1), _)) -->
+    (   { at_most(FY0, PY0), at_most(PY1, FY1), clearly_less(FX0, PX1), at_most(PX1, FX1) }
+    ->  [in_free_space(P, U)]
+    ;   []
+    ).
+
+%   away_from(Tool, Cube): every part of the tool is apart from the cube: their boxes are separated by
+%   more than the tolerance along x or along y.
+away_from(T, Parts, cube(C, CubeBox)) -->
+    (   { forall(member(part(_, _, _, Box, _), Parts), apart(Box, CubeBox)) } -> [away_from(T, C)] ; [] ).
+
 apart(box(AX0, AY0, AX1, AY1), box(BX0, BY0, BX1, BY1)) :-
     (   clearly_less(AX1, BX0) -> true
     ;   clearly_less(BX1, AX0) -> true
     ;   clearly_less(AY1, BY0) -> true
     ;   clearly_less(BY1, AY0)
     ).
-
-%   graspable(Tool) (above): the tool's handle is narrower, by more than the tolerance, than the gap
-%   between the fingertips when the gripper is fully open.
-%   gripping(Tool): the gripper holds Tool; gripper_empty: it holds nothing.
 
 
 /* ---------------------------------------------------------------------------------------------

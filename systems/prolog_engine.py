@@ -123,6 +123,7 @@ class _Ref:
 # PL_unify_term() builds a whole term from one flat specification: a type tag, then its data (SWI-Prolog.h).
 _PL_unify_term = _swi._lib["PL_unify_term"]  # a variadic function: no argtypes, each argument a ctypes value
 _PL_unify_term.restype = _int
+_double = ctypes.c_double
 _T_VARIABLE, _T_FLOAT, _T_TERM, _T_ATOM, _T_FUNCTOR, _T_LIST, _T_INT64, _T_NUTF8_CHARS = 1, 5, 7, 2, 11, 12, 27, 28
 _MAX_SPEC = 1023  # ctypes passes at most 1024 arguments, the term reference being one
 _MAX_CACHED = 4096  # atoms and functors kept (registered) for reuse; more are made afresh each time
@@ -166,10 +167,12 @@ class _Writer:
             if not value.args:
                 spec += self._atom(value.name)
                 return
-            spec += (_T_FUNCTOR, self._functor(value.name, len(value.args)))
-            for arg in value.args:
-                if type(arg) is float and math.isfinite(arg):  # the most common argument, put in line
-                    spec += (_T_FLOAT, ctypes.c_double(arg))
+            args = value.args
+            functor = self.functors.get((value.name, len(args))) or self._functor(value.name, len(args))
+            spec += (_T_FUNCTOR, functor)
+            for arg in args:
+                if type(arg) is float and arg - arg == 0.0:  # the most common argument (finite), put in line
+                    spec += (_T_FLOAT, _double(arg))
                 else:
                     self._compile(arg, spec)
         elif kind is str:
@@ -413,7 +416,10 @@ class PrologEngine:
             refs = _PL_new_term_refs(len(args))
             for i, arg in enumerate(args):
                 writer.put(refs + i, arg)
-            handle = _PL_predicate(name.encode("utf-8"), len(args), module.encode("utf-8"))
+            handle = _PREDICATES.get((predicate, len(args)))
+            if handle is None:  # a predicate handle is for good: made once
+                handle = _PREDICATES[(predicate, len(args))] = _PL_predicate(name.encode("utf-8"), len(args),
+                                                                            module.encode("utf-8"))
             query = _PL_open_query(None, _PL_Q_NODEBUG | _PL_Q_CATCH_EXCEPTION, handle, refs)
             found, error = [], None
             try:
@@ -441,7 +447,8 @@ class PrologEngine:
         if found is None:
             raise PrologError(f"{predicate}/{len(args) + 1} failed")
         # The separators sort below every character of an atom, so the lines sort as (name, arguments) would.
-        return tuple(_literal(line) for line in sorted(set(found["Text"].split("\x1e")[:-1])))
+        known = _LITERALS.get
+        return tuple([known(line) or _literal(line) for line in sorted(set(found["Text"].split("\x1e")[:-1]))])
 
     def _error_from_record(self, record: int) -> PrologError:
         ref = _PL_new_term_ref()
@@ -456,15 +463,14 @@ class PrologEngine:
 
 
 _LITERALS: dict[str, Term] = {}  # the Term of each literal's text, made once (literals recur at every look)
+_PREDICATES: dict[tuple[str, int], int] = {}
 
 
 def _literal(line: str) -> Term:
-    term = _LITERALS.get(line)
-    if term is None:
-        name, *args = line.split("\x1f")
-        term = Term(name, tuple(args))
-        if len(_LITERALS) < _MAX_CACHED * 4:
-            _LITERALS[line] = term
+    name, *args = line.split("\x1f")
+    term = Term(name, tuple(args))
+    if len(_LITERALS) < _MAX_CACHED * 4:
+        _LITERALS[line] = term
     return term
 
 
