@@ -38,7 +38,6 @@
 ]).
 
 :- use_module(library(apply)).
-:- use_module(library(apply_macros)).  % maplist/foldl compiled to plain recursion: no meta-calls per object
 :- use_module(library(lists)).
 :- use_module(vocabulary).
 
@@ -366,11 +365,13 @@ fits_across(K, Span, tube(U, _, _, size(_, Width))) -->
 %   part and a tube's free space. A handle's length runs along T's x, a hook's sticks out across it
 %   (along T's y); a width is the extent across the length; a tube's length runs along its axis.
 size_literals(Parts, Tubes, part(A, _, _, _, SizeA)) -->
-    foldl(compared_part(A, SizeA), Parts),
+    compared_parts(Parts, A, SizeA),
     foldl(compared_tube(A, SizeA), Tubes).
 
-compared_part(A, SizeA, part(B, _, _, _, SizeB)) -->
-    (   { A == B } -> [] ; compared(A, B, SizeA, SizeB) ).
+compared_parts([], _, _) --> [].
+compared_parts([part(B, _, _, _, SizeB)|Parts], A, SizeA) -->     % the innermost loop: no meta-call
+    (   { A == B } -> [] ; compared(A, B, SizeA, SizeB) ),
+    compared_parts(Parts, A, SizeA).
 
 compared_tube(A, SizeA, tube(U, _, _, SizeU)) --> compared(A, U, SizeA, SizeU).
 
@@ -397,9 +398,12 @@ placement_literals(Cubes, Tubes, part(P, _, _, Box, _)) -->
     foldl(in_free_space(P, Box), Tubes).
 
 touching(P, PartBox, cube(C, CubeBox)) -->
-    foldl(face(P, PartBox, C, CubeBox), [back, front, left, right]).
+    face(back, P, PartBox, C, CubeBox),
+    face(front, P, PartBox, C, CubeBox),
+    face(left, P, PartBox, C, CubeBox),
+    face(right, P, PartBox, C, CubeBox).
 
-face(P, PartBox, C, CubeBox, Face) -->
+face(Face, P, PartBox, C, CubeBox) -->
     (   { face_contact(Face, PartBox, CubeBox) } -> [touching(P, C, Face)] ; [] ).
 
 face_contact(back, box(PX0, PY0, _, PY1), box(_, CY0, CX1, CY1)) :-
