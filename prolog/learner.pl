@@ -2,7 +2,7 @@
     the version space to the experiments of Algorithm 2.
 
     A trace is the list of abstract states the robot observed during a trial, each a list of ground
-    literals (world:abstract_state/1), in time order. A state may come in any order (the translator
+    literals (world:abstract_state/2), in time order. A state may come in any order (the translator
     sorts by name, not by Prolog's standard order): every predicate here that takes a state sorts it
     first, so set operations, examples and candidates do not depend on the order it came in.
 

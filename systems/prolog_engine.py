@@ -336,7 +336,7 @@ _HELPER_CLAUSES = (
            call(Goal, Literals),
            must_be(list, Literals),
            literal_texts(Literals, Parts),
-           atomic_list_concat(Parts, Text)""",
+           atomics_to_string(Parts, Text)""",
     """literal_texts([], [])""",
     """literal_texts([Literal|Literals], Parts) :-
            (   atom(Literal) -> Parts = [Literal, '\\x1e\\'|Rest]

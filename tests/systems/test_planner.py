@@ -207,23 +207,44 @@ def test_active_action_has_no_direct_feedthrough():
     assert not planner.HasDirectFeedthrough(0, 0) and not planner.HasDirectFeedthrough(1, 0)
 
 
-def test_translator_and_planner_close_the_loop_without_an_algebraic_loop():
+def abstract_layer_diagram(hypothesis=None):
+    """A Translator and a PrologPlanner in one Diagram, closing the loop; the record and the controller's status
+    are inputs, the primitive goal the output."""
     builder = DiagramBuilder()
     translator = builder.AddSystem(Translator())
-    planner = builder.AddSystem(PrologPlanner(period=PERIOD))
+    planner = builder.AddSystem(PrologPlanner(period=PERIOD, hypothesis=hypothesis))
     builder.Connect(translator.GetOutputPort("abstract_state"), planner.GetInputPort("abstract_state"))
     builder.Connect(planner.GetOutputPort("active_action"), translator.GetInputPort("active_action"))
     builder.ExportInput(translator.GetInputPort("primitive_states"), "primitive_states")
     builder.ExportInput(planner.GetInputPort("controller_status"), "controller_status")
     builder.ExportOutput(translator.GetOutputPort("primitive_goal"), "primitive_goal")
-    diagram = builder.Build()
+    return builder.Build()
+
+
+def primitive_goal_after_a_look(diagram):
     context = diagram.CreateDefaultContext()
     diagram.GetInputPort("primitive_states").FixValue(context, record(tools=(tool("tool_1", **HOOK_LEFT_BACK),),
                                                                       held="tool_1"))
     diagram.GetInputPort("controller_status").FixValue(context, ControllerStatus())
     Simulator(diagram, context).AdvanceTo(PERIOD)
-    goal = diagram.GetOutputPort("primitive_goal").Eval(context)
+    return diagram.GetOutputPort("primitive_goal").Eval(context)
+
+
+def test_translator_and_planner_close_the_loop_without_an_algebraic_loop():
+    goal = primitive_goal_after_a_look(abstract_layer_diagram())
     assert goal.solved and goal.action == lit("position_tool", "tool_1", "tool_1_hook_1", "cube", "tube")
+
+
+def test_two_diagrams_in_one_process_plan_and_place_with_their_own_hypotheses():
+    H, K, C = Var("H"), Var("K"), Var("C")
+    front = [Term("tool_pose", (H, K, C, Var("T"))), Term("attached_end", (H, K, "back")),
+             Term("touching", (K, C, "front"))]
+    at_back, at_front = abstract_layer_diagram(), abstract_layer_diagram(front)   # both built before either runs
+    back_goal, front_goal = primitive_goal_after_a_look(at_back), primitive_goal_after_a_look(at_front)
+    # The hook's front face (T x 0.12) on the cube's back face (W x 0.73), or its back face (0.15) on the front (0.68).
+    assert back_goal.solved and back_goal.tool_pose.x == pytest.approx(0.73 - 0.12)
+    assert front_goal.solved and front_goal.tool_pose.x == pytest.approx(0.68 - 0.15)
+    assert primitive_goal_after_a_look(at_back).tool_pose == back_goal.tool_pose
 
 
 def test_next_progress_without_a_simulator():
