@@ -39,6 +39,7 @@
 
 :- use_module(library(apply)).
 :- use_module(library(lists)).
+:- use_module(library(yall)).
 :- use_module(vocabulary).
 
 :- set_prolog_flag(optimise, true).    % arithmetic compiled in line: the world is recomputed at every look
@@ -57,9 +58,9 @@ tolerance(0.005).
 %       view(Cubes, Tubes, Tools, Held, Grip)
 %   Cubes   [cube(Id, Box)], Box in U;
 %   Tubes   [tube(Id, Outer, Free, size(Length, Width))], Outer and Free in U, the size the free space's;
-%   Tools   [tool(Id, PoseU, Box, OwnBox, Parts)], PoseU X_UT, Box in U and OwnBox in T bounding every
-%           part; Parts [part(Name, Role, OwnBox, Box, size(Length, Width))], Role handle or hook, the
-%           handle first (the sizes of size_literal/2);
+%   Tools   [tool(Id, PoseU, Parts)], PoseU X_UT; Parts [part(Name, Role, OwnBox, Box, size(Length,
+%           Width))], Role handle or hook, the handle first, OwnBox in T and Box in U (the sizes the size
+%           literals compare);
 %   Held    [] or [Tool]; Grip the widest handle the fingertips close on (MaxOpening - Margin).
 
 %!  world_view(+World, ?Tube, -View) is det.
@@ -97,29 +98,24 @@ view_object(tube(Id, Pose, Outer, Free), Frame, Cs-[tube(Id, OuterU, FreeU, Size
     mapped_box(Inverse, Outer, OuterU),
     mapped_box(Inverse, Free, FreeU),
     part_size(tube, Free, Size).
-view_object(tool(Id, Pose, Handle, Hooks), Frame, Cs-Us-[tool(Id, PoseU, Box, OwnBox, Parts)|Ts], Cs-Us-Ts) :-
+view_object(tool(Id, Pose, Handle, Hooks), Frame, Cs-Us-[tool(Id, PoseU, Parts)|Ts], Cs-Us-Ts) :-
     in_frame(Frame, Pose, Inverse),
     Inverse = pose_in(_, _, X, Y, Yaw),
     PoseU = pose(X, Y, Yaw),
     atom_concat(Id, '_handle', HandleName),
     mapped_box(Inverse, Handle, HandleU),
-    foldl(hook_part(Id, Inverse), Hooks, Parts1, 1, _),
     part_size(handle, Handle, HandleSize),
-    Parts = [part(HandleName, handle, Handle, HandleU, HandleSize)|Parts1],
-    foldl(enclose_part, Parts1, Handle-HandleU, OwnBox-Box).
+    hook_parts(Hooks, 1, Id, Inverse, HookParts),
+    Parts = [part(HandleName, handle, Handle, HandleU, HandleSize)|HookParts].
 
-hook_part(Tool, Inverse, Own, part(Name, hook, Own, Box, Size), N, N1) :-
+% hook_parts(Hooks, N, Tool, X_UT, Parts): the parts of the hooks from the N-th on.
+hook_parts([], _, _, _, []).
+hook_parts([Own|Hooks], N, Tool, Inverse, [part(Name, hook, Own, Box, Size)|Parts]) :-
     atomic_list_concat([Tool, '_hook_', N], Name),
     mapped_box(Inverse, Own, Box),
     part_size(hook, Own, Size),
-    N1 is N + 1.
-
-enclose_part(part(_, _, Own, Box, _), Own0-Box0, Own1-Box1) :-
-    enclosing(Own, Own0, Own1),
-    enclosing(Box, Box0, Box1).
-
-enclosing(box(A0, B0, A1, B1), box(C0, D0, C1, D1), box(E0, F0, E1, F1)) :-
-    E0 is min(A0, C0), F0 is min(B0, D0), E1 is max(A1, C1), F1 is max(B1, D1).
+    N1 is N + 1,
+    hook_parts(Hooks, N1, Tool, Inverse, Parts).
 
 % in_frame(Frame, X_WO, X_UO): the object's pose in U, as pose_in(Cos, Sin, X, Y, Yaw).
 in_frame(inverse(C, S, FX, FY, FYaw), pose(X, Y, Yaw), pose_in(OC, OS, UX, UY, UYaw)) :-
@@ -221,23 +217,28 @@ shifted(X, Y, box(X0, Y0, X1, Y1), box(A0, B0, A1, B1)) :-
 %   Id names something of the view: a cube, a tube, a tool or a tool's part.
 known_object(view(Cubes, _, _, _, _), Id) :- member(cube(Id, _), Cubes).
 known_object(view(_, Tubes, _, _, _), Id) :- member(tube(Id, _, _, _), Tubes).
-known_object(view(_, _, Tools, _, _), Id) :- member(tool(Id, _, _, _, _), Tools).
+known_object(view(_, _, Tools, _, _), Id) :- member(tool(Id, _, _), Tools).
 known_object(View, Id) :- part(View, _, Id, _, _, _).
 
 %!  frame_box(+View, +Id, -Box) is semidet.
-%   Box is the cube's, a tool's or a part's box in the view's frame U.
+%   Box is the cube's or a part's box in the view's frame U.
 frame_box(view(Cubes, _, _, _, _), Id, Box) :- memberchk(cube(Id, Box), Cubes), !.
-frame_box(view(_, _, Tools, _, _), Id, Box) :- memberchk(tool(Id, _, Box, _, _), Tools), !.
 frame_box(View, Id, Box) :- part(View, _, Id, _, _, Box), !.
 
 %!  tool_frame_box(+View, +Id, -Box) is semidet.
-%   Box is a tool's (all its parts') or a part's box in the tool's own frame T.
-tool_frame_box(view(_, _, Tools, _, _), Id, Box) :- memberchk(tool(Id, _, _, Box, _), Tools), !.
+%   Box is a tool's (around all its parts) or a part's box in the tool's own frame T.
+tool_frame_box(view(_, _, Tools, _, _), Id, Box) :-
+    memberchk(tool(Id, _, [part(_, _, Handle, _, _)|Hooks]), Tools),
+    !,
+    foldl([part(_, _, Own, _, _), B0, B]>>enclosing(Own, B0, B), Hooks, Handle, Box).
 tool_frame_box(View, Id, Box) :- part(View, _, Id, _, Box, _), !.
+
+enclosing(box(A0, B0, A1, B1), box(C0, D0, C1, D1), box(E0, F0, E1, F1)) :-
+    E0 is min(A0, C0), F0 is min(B0, D0), E1 is max(A1, C1), F1 is max(B1, D1).
 
 %!  tool_frame_pose(+View, +Tool, -Pose) is semidet.
 %   Pose is pose(X, Y, Yaw), the tool's frame T in the view's frame U.
-tool_frame_pose(view(_, _, Tools, _, _), Tool, Pose) :- memberchk(tool(Tool, Pose, _, _, _), Tools).
+tool_frame_pose(view(_, _, Tools, _, _), Tool, Pose) :- memberchk(tool(Tool, Pose, _), Tools).
 
 %!  free_space_box(+View, +Tube, -Box) is semidet.
 %   Box is the tube's free space in the view's frame U.
@@ -245,7 +246,7 @@ free_space_box(view(_, Tubes, _, _, _), Tube, Box) :- memberchk(tube(Tube, _, Bo
 
 % part(View, Tool, Part, Role, OwnBox, Box): Part of Tool, its Role, its box in T and in U.
 part(view(_, _, Tools, _, _), Tool, Part, Role, Own, Box) :-
-    member(tool(Tool, _, _, _, Parts), Tools),
+    member(tool(Tool, _, Parts), Tools),
     member(part(Part, Role, Own, Box, _), Parts).
 
 
@@ -253,17 +254,16 @@ part(view(_, _, Tools, _, _), Tool, Part, Role, Own, Box) :-
    Tolerant comparisons
    --------------------------------------------------------------------------------------------- */
 
-% The comparisons, compiled with the tolerance in line (the world is judged anew at every look):
-% clearly_less(A, B): A is less than B by more than the tolerance;
-% at_most(A, B): A is not more than B, allowing for the tolerance;
-% about_equal(A, B): A and B are the same within the tolerance;
-% overlapping(A0, A1, B0, B1): the intervals [A0, A1] and [B0, B1] share more than the tolerance.
-term_expansion(tolerant_comparisons, [(clearly_less(A, B) :- A < B - T),
-                                      (at_most(C, D) :- C =< D + T),
-                                      (about_equal(E, F) :- abs(E - F) =< T),
-                                      (overlapping(A0, A1, B0, B1) :- max(A0, B0) < min(A1, B1) - T)]) :-
-    tolerance(T).
-tolerant_comparisons.
+% The tolerant comparisons, expanded in line wherever this module uses them (the world is judged anew at
+% every look), with the tolerance of tolerance/1:
+%   clearly_less(A, B): A is less than B by more than the tolerance;
+%   at_most(A, B): A is not more than B, allowing for the tolerance;
+%   about_equal(A, B): A and B are the same within the tolerance;
+%   overlapping(A0, A1, B0, B1): the intervals [A0, A1] and [B0, B1] share more than the tolerance.
+goal_expansion(clearly_less(A, B), A < B - T) :- tolerance(T).
+goal_expansion(at_most(A, B), A =< B + T) :- tolerance(T).
+goal_expansion(about_equal(A, B), abs(A - B) =< T) :- tolerance(T).
+goal_expansion(overlapping(A0, A1, B0, B1), max(A0, B0) < min(A1, B1) - T) :- tolerance(T).
 
 
 /* ---------------------------------------------------------------------------------------------
@@ -282,31 +282,36 @@ abstract_state(World, Literals) :-
     world_view(World, _, View),
     view_state(View, Literals).
 
-% state(View): the literals, object by object (written as a grammar so that none is built twice).
+% state(View): the literals, object by object: a grammar, so that none is built twice, its loops written
+% out as recursions over the lists (the world is judged anew at every look).
 state(view(Cubes, Tubes, Tools, Held, Grip)) -->
     gripper_literals(Held),
-    foldl(tube_literals, Tubes),
-    foldl(cube_literals(Tubes), Cubes),
-    foldl(tool_literals(Cubes, Tubes, Grip), Tools).
+    tube_literals(Tubes),
+    cube_literals(Cubes, Tubes),
+    tool_literals(Tools, Cubes, Tubes, Grip).
 
 %   gripping(Tool): the gripper holds Tool; gripper_empty: it holds nothing.
 gripper_literals([]) --> [gripper_empty].
 gripper_literals([Tool]) --> [gripping(Tool)].
 
-tube_literals(tube(U, _, _, _)) --> [tube(U)].
+tube_literals([]) --> [].
+tube_literals([tube(U, _, _, _)|Tubes]) --> [tube(U)], tube_literals(Tubes).
 
 %   The cube's situation is judged by its centre (X, Y) against the tube's outer box: the mouth is the
 %   box's minimum x and the axis its middle in y. (The free space is for what fits between the walls.)
-cube_literals(Tubes, cube(C, box(CX0, CY0, CX1, CY1))) -->
+cube_literals([], _) --> [].
+cube_literals([cube(C, box(CX0, CY0, CX1, CY1))|Cubes], Tubes) -->
     [cube(C)],
     { X is (CX0 + CX1) / 2, Y is (CY0 + CY1) / 2 },
-    foldl(situation(C, X, Y), Tubes).
+    situation(Tubes, C, X, Y),
+    cube_literals(Cubes, Tubes).
 
 %   in_tube(Cube, Tube): the cube's centre lies within the tube's box;
 %   in_tube_side(Cube, Tube, Side): it lies left (+y) or right (-y) of the tube's axis;
 %   in_tube_depth(Cube, Tube, Depth): in the tube's front half (shallow) or its back half (deep);
 %   out_of_tube(Cube, Tube): the cube's centre is in front of the tube's mouth.
-situation(C, X, Y, tube(U, box(UX0, UY0, UX1, UY1), _, _)) -->
+situation([], _, _, _) --> [].
+situation([tube(U, box(UX0, UY0, UX1, UY1), _, _)|Tubes], C, X, Y) -->
     (   { X >= UX0, X =< UX1, Y >= UY0, Y =< UY1 }
     ->  { Axis is (UY0 + UY1) / 2, Middle is (UX0 + UX1) / 2 },
         [in_tube(C, U)],
@@ -318,22 +323,27 @@ situation(C, X, Y, tube(U, box(UX0, UY0, UX1, UY1), _, _)) -->
     ;   { clearly_less(X, UX0) }
     ->  [out_of_tube(C, U)]
     ;   []
-    ).
+    ),
+    situation(Tubes, C, X, Y).
 
 % tool_literals(Cubes, Tubes, Grip, Tool): what the tool and its parts are, how it is made, where it is.
-tool_literals(Cubes, Tubes, Grip, tool(T, _, _, _, Parts)) -->
+tool_literals([], _, _, _) --> [].
+tool_literals([tool(T, _, Parts)|Tools], Cubes, Tubes, Grip) -->
     { Parts = [part(H, handle, Handle, _, HandleSize)|Hooks] },
     [tool(T)],
     graspable(T, HandleSize, Grip),
-    foldl(part_literals(T), Parts),
-    foldl(hook_literals(H, Handle, HandleSize, Tubes), Hooks),
-    foldl(size_literals(Parts, Tubes), Parts),
-    foldl(placement_literals(Cubes, Tubes), Parts),
-    foldl(away_from(T, Parts), Cubes).
+    part_literals(Parts, T),
+    hook_literals(Hooks, H, Handle, HandleSize, Tubes),
+    size_literals(Parts, Parts, Tubes),
+    placement_literals(Parts, Cubes, Tubes),
+    away_from(Cubes, T, Parts),
+    tool_literals(Tools, Cubes, Tubes, Grip).
 
-part_literals(T, part(P, Role, _, _, _)) -->
+part_literals([], _) --> [].
+part_literals([part(P, Role, _, _, _)|Parts], T) -->
     [part_of(P, T)],
-    (   { Role == handle } -> [handle(T, P)] ; [hook(T, P)] ).
+    (   { Role == handle } -> [handle(T, P)] ; [hook(T, P)] ),
+    part_literals(Parts, T).
 
 %   graspable(Tool): the tool's handle is narrower, by more than the tolerance, than the gap between the
 %   fingertips when the gripper is fully open.
@@ -345,8 +355,9 @@ graspable(T, size(_, Width), Grip) -->
 %   attached_side(Handle, Hook, Side): Hook sticks out of Handle to the left (+y of T) or the right (-y).
 %   fits_across(Hook, Tube): the hook together with its handle's width spans less than the tube's free
 %   width, so the handle and that hook can lie side by side between the tube's walls.
-hook_literals(H, box(HX0, HY0, HX1, HY1), size(_, HandleWidth), Tubes,
-              part(K, hook, box(KX0, KY0, KX1, KY1), _, size(Length, _))) -->
+hook_literals([], _, _, _, _) --> [].
+hook_literals([part(K, hook, box(KX0, KY0, KX1, KY1), _, size(Length, _))|Hooks],
+              H, box(HX0, HY0, HX1, HY1), size(_, HandleWidth), Tubes) -->
     (   { at_most(HX1, KX1) } -> [attached_end(H, K, back)]
     ;   { at_most(KX0, HX0) } -> [attached_end(H, K, front)]
     ;   [attached_end(H, K, middle)]
@@ -356,24 +367,32 @@ hook_literals(H, box(HX0, HY0, HX1, HY1), size(_, HandleWidth), Tubes,
     ;   { clearly_less(KY, HY) } -> [attached_side(H, K, right)]
     ;   []
     ),
-    foldl(fits_across(K, Length + HandleWidth), Tubes).
+    fits_across(Tubes, K, Length + HandleWidth),
+    hook_literals(Hooks, H, box(HX0, HY0, HX1, HY1), size(_, HandleWidth), Tubes).
 
-fits_across(K, Span, tube(U, _, _, size(_, Width))) -->
-    (   { clearly_less(Span, Width) } -> [fits_across(K, U)] ; [] ).
+fits_across([], _, _) --> [].
+fits_across([tube(U, _, _, size(_, Width))|Tubes], K, Span) -->
+    (   { clearly_less(Span, Width) } -> [fits_across(K, U)] ; [] ),
+    fits_across(Tubes, K, Span).
 
 %   narrower(A, B), wider(A, B), longer(A, B), shorter(A, B): A against B, two parts of one tool or a
 %   part and a tube's free space. A handle's length runs along T's x, a hook's sticks out across it
 %   (along T's y); a width is the extent across the length; a tube's length runs along its axis.
-size_literals(Parts, Tubes, part(A, _, _, _, SizeA)) -->
-    compared_parts(Parts, A, SizeA),
-    foldl(compared_tube(A, SizeA), Tubes).
+size_literals([], _, _) --> [].
+size_literals([part(A, _, _, _, SizeA)|Parts], All, Tubes) -->
+    compared_parts(All, A, SizeA),
+    compared_tubes(Tubes, A, SizeA),
+    size_literals(Parts, All, Tubes).
 
 compared_parts([], _, _) --> [].
-compared_parts([part(B, _, _, _, SizeB)|Parts], A, SizeA) -->     % the innermost loop: no meta-call
+compared_parts([part(B, _, _, _, SizeB)|Parts], A, SizeA) -->
     (   { A == B } -> [] ; compared(A, B, SizeA, SizeB) ),
     compared_parts(Parts, A, SizeA).
 
-compared_tube(A, SizeA, tube(U, _, _, SizeU)) --> compared(A, U, SizeA, SizeU).
+compared_tubes([], _, _) --> [].
+compared_tubes([tube(U, _, _, SizeU)|Tubes], A, SizeA) -->
+    compared(A, U, SizeA, SizeU),
+    compared_tubes(Tubes, A, SizeA).
 
 compared(A, B, size(LA, WA), size(LB, WB)) -->
     (   { clearly_less(WA, WB) } -> [narrower(A, B)]
@@ -393,15 +412,19 @@ part_size(tube, box(X0, Y0, X1, Y1), size(L, W)) :- L is X1 - X0, W is Y1 - Y0.
 %   in U): their facing sides meet within the tolerance and they overlap along that face.
 %   in_free_space(Part, Tube): a part of a tool is between the tube's side walls, its back end past the
 %   mouth and not beyond the back wall.
-placement_literals(Cubes, Tubes, part(P, _, _, Box, _)) -->
-    foldl(touching(P, Box), Cubes),
-    foldl(in_free_space(P, Box), Tubes).
+placement_literals([], _, _) --> [].
+placement_literals([part(P, _, _, Box, _)|Parts], Cubes, Tubes) -->
+    touching(Cubes, P, Box),
+    in_free_space(Tubes, P, Box),
+    placement_literals(Parts, Cubes, Tubes).
 
-touching(P, PartBox, cube(C, CubeBox)) -->
+touching([], _, _) --> [].
+touching([cube(C, CubeBox)|Cubes], P, PartBox) -->
     face(back, P, PartBox, C, CubeBox),
     face(front, P, PartBox, C, CubeBox),
     face(left, P, PartBox, C, CubeBox),
-    face(right, P, PartBox, C, CubeBox).
+    face(right, P, PartBox, C, CubeBox),
+    touching(Cubes, P, PartBox).
 
 face(Face, P, PartBox, C, CubeBox) -->
     (   { face_contact(Face, PartBox, CubeBox) } -> [touching(P, C, Face)] ; [] ).
@@ -415,16 +438,25 @@ face_contact(left, box(PX0, PY0, PX1, _), box(CX0, _, CX1, CY1)) :-
 face_contact(right, box(PX0, _, PX1, PY1), box(CX0, CY0, CX1, _)) :-
     about_equal(PY1, CY0), overlapping(PX0, PX1, CX0, CX1).
 
-in_free_space(P, box(_, PY0, PX1, PY1), tube(U, _, box(FX0, FY0, FX1, FY1), _)) -->
+in_free_space([], _, _) --> [].
+in_free_space([tube(U, _, box(FX0, FY0, FX1, FY1), _)|Tubes], P, box(PX0, PY0, PX1, PY1)) -->
     (   { at_most(FY0, PY0), at_most(PY1, FY1), clearly_less(FX0, PX1), at_most(PX1, FX1) }
     ->  [in_free_space(P, U)]
     ;   []
-    ).
+    ),
+    in_free_space(Tubes, P, box(PX0, PY0, PX1, PY1)).
 
 %   away_from(Tool, Cube): every part of the tool is apart from the cube: their boxes are separated by
 %   more than the tolerance along x or along y.
-away_from(T, Parts, cube(C, CubeBox)) -->
-    (   { forall(member(part(_, _, _, Box, _), Parts), apart(Box, CubeBox)) } -> [away_from(T, C)] ; [] ).
+away_from([], _, _) --> [].
+away_from([cube(C, CubeBox)|Cubes], T, Parts) -->
+    (   { all_apart(Parts, CubeBox) } -> [away_from(T, C)] ; [] ),
+    away_from(Cubes, T, Parts).
+
+all_apart([], _).
+all_apart([part(_, _, _, Box, _)|Parts], CubeBox) :-
+    apart(Box, CubeBox),
+    all_apart(Parts, CubeBox).
 
 apart(box(AX0, AY0, AX1, AY1), box(BX0, BY0, BX1, BY1)) :-
     (   clearly_less(AX1, BX0) -> true

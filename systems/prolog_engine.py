@@ -170,9 +170,11 @@ class _Writer:
             args = value.args
             functor = self.functors.get((value.name, len(args))) or self._functor(value.name, len(args))
             spec += (_T_FUNCTOR, functor)
-            for arg in args:
-                if type(arg) is float and arg - arg == 0.0:  # the most common argument (finite), put in line
+            for arg in args:  # the commonest arguments, finite floats and known atoms, are put in line
+                if type(arg) is float and arg - arg == 0.0:
                     spec += (_T_FLOAT, _double(arg))
+                elif type(arg) is str and arg in self.atoms:
+                    spec += (_T_ATOM, self.atoms[arg])
                 else:
                     self._compile(arg, spec)
         elif kind is str:
@@ -447,8 +449,10 @@ class PrologEngine:
         if found is None:
             raise PrologError(f"{predicate}/{len(args) + 1} failed")
         # The separators sort below every character of an atom, so the lines sort as (name, arguments) would.
+        lines = found["Text"].split("\x1e")
+        lines.pop()  # after the last separator
         known = _LITERALS.get
-        return tuple([known(line) or _literal(line) for line in sorted(set(found["Text"].split("\x1e")[:-1]))])
+        return tuple([known(line) or _literal(line) for line in sorted(set(lines))])
 
     def _error_from_record(self, record: int) -> PrologError:
         ref = _PL_new_term_ref()
