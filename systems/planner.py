@@ -173,7 +173,7 @@ class PrologPlanner(LeafSystem):
         self._goal = goal
         self._max_replans = max_replans
         self._hypothesis = default_hypothesis() if hypothesis is None else hypothesis
-        self._choice = self.DeclareAbstractParameter(Value[object](PlannerChoice(tool, hook, self._hypothesis)))
+        self._choice = self.DeclareAbstractParameter(Value[object](self._chosen(tool, hook, hypothesis)))
         self._observed = self.DeclareAbstractInputPort("abstract_state", AbstractValue.Make(()))
         self._controller = self.DeclareAbstractInputPort("controller_status",
                                                          AbstractValue.Make(ControllerStatus()))
@@ -201,10 +201,12 @@ class PrologPlanner(LeafSystem):
     def set_choice(self, context, tool: str | None, hook: str | None = None, hypothesis: object = None) -> None:
         """Plans, in `context` (this system's), only with `tool` and, if given, its `hook` (perception's ids; None:
         with any), by the tool_pose `hypothesis` (None: this planner's own)."""
+        context.get_mutable_abstract_parameter(self._choice).set_value(self._chosen(tool, hook, hypothesis))
+
+    def _chosen(self, tool: str | None, hook: str | None, hypothesis: object) -> PlannerChoice:
         if hook is not None and tool is None:
             raise ValueError(f"a hook ({hook!r}) is chosen with its tool, got tool None")
-        choice = PlannerChoice(tool, hook, self._hypothesis if hypothesis is None else hypothesis)
-        context.get_mutable_abstract_parameter(self._choice).set_value(choice)
+        return PlannerChoice(tool, hook, self._hypothesis if hypothesis is None else hypothesis)
 
     def _calc_active_action(self, context, output) -> None:
         output.set_value(active_action_of(context.get_abstract_state(self._progress).get_value()))

@@ -7,6 +7,9 @@ or tuple a Prolog list, a `Term` a compound term (an atom if it has no arguments
 variable, shared by name within one call. Going back, atoms and strings become `str`, numbers `int`
 or `float`, lists `list`, compounds `Term`, unbound variables `Var`.
 
+`literals` brings a whole list of ground literals back as one text of separated fields, not term by term: the
+fast way for an abstract state (the text is data, read by splitting it, never as Prolog source).
+
 A Prolog exception becomes a `PrologError` carrying Prolog's own message and the error term. Loading a
 file collects the errors SWI-Prolog prints (it only prints syntax errors, then carries on) and raises
 them as a `PrologLoadError` naming the file and the line.
@@ -409,7 +412,7 @@ class PrologEngine:
             raise ValueError(f"predicate must be given as 'module:name', got {predicate!r}")
         _attach_thread()
         # Reading text stacks SWI-Prolog's string buffers, which only a release frees: without it a long-lived
-        # process ends in "Too many stacked strings" (after some 350,000 atoms read).
+        # process ends in "Too many stacked strings" (after 2**20 atoms read).
         strings = ctypes.c_size_t()
         _PL_mark_string_buffers(ctypes.byref(strings))
         frame = _PL_open_foreign_frame()
@@ -445,6 +448,8 @@ class PrologEngine:
         term (see literal_set_text): the fast way for a whole abstract state. Raises PrologError if the call
         fails."""
         module, _, name = predicate.rpartition(":")
+        if not module or not name:
+            raise ValueError(f"predicate must be given as 'module:name', got {predicate!r}")
         found = self.once("prolog_engine:literal_set_text", Term(":", (module, Term(name, args))), Var("Text"))
         if found is None:
             raise PrologError(f"{predicate}/{len(args) + 1} failed")

@@ -311,6 +311,8 @@ def test_a_hook_needs_its_tool():
     harness = Harness()
     with pytest.raises(ValueError, match="hook"):
         harness.planner.set_choice(harness.context, None, "tool_1_hook_1")
+    with pytest.raises(ValueError, match="hook"):
+        PrologPlanner(hook="tool_1_hook_1")
 
 
 # tool_3 has a hook on the left (tool_3_hook_1) and one on the right (tool_3_hook_2), both at the back end.
