@@ -7,6 +7,7 @@ the front). Every repeat times a new input: a tool or the cube moved by a few mi
 computes every literal again and the solver solves again; the plan is made from that record's abstract state.
 """
 
+import math
 import statistics
 import time
 from collections.abc import Callable
@@ -43,15 +44,20 @@ def bench_record(held_tool: str | None = None) -> PrimitiveStates:
     return PrimitiveStates(time=0.0, objects=(tube, cube) + tuple(_tool(*t) for t in _TOOLS), held_tool=held_tool)
 
 
+_GOLDEN = (math.sqrt(5) - 1) / 2
+
+
 def nudged(states: PrimitiveStates, repeat: int) -> PrimitiveStates:
-    """The record with one object moved: the cube or one of the tools in turn, by 1 to 3 mm along x and y,
-    a different nudge at each repeat."""
+    """The record with one object moved: the cube or one of the tools in turn, by 1 to 3 mm in a direction of
+    its own, a different nudge at every repeat (the golden ratio's multiples never repeat)."""
     movable = [i for i, o in enumerate(states.objects) if o.kind != "tube"]
     index = movable[repeat % len(movable)]
-    step = 0.001 * (1 + repeat % 3) * (-1) ** (repeat // len(movable))
+    step = 0.001 + 0.002 * (repeat * _GOLDEN % 1.0)
+    direction = 2 * math.pi * (repeat * _GOLDEN**2 % 1.0)
     objects = list(states.objects)
     pose = objects[index].pose
-    objects[index] = replace(objects[index], pose=Pose2(pose.x + step, pose.y - step, pose.yaw))
+    objects[index] = replace(objects[index], pose=Pose2(pose.x + step * math.cos(direction),
+                                                        pose.y + step * math.sin(direction), pose.yaw))
     return replace(states, time=states.time + repeat, objects=tuple(objects))
 
 
