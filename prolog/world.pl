@@ -326,7 +326,7 @@ situation([tube(U, box(UX0, UY0, UX1, UY1), _, _)|Tubes], C, X, Y) -->
     ),
     situation(Tubes, C, X, Y).
 
-% tool_literals(Cubes, Tubes, Grip, Tool): what the tool and its parts are, how it is made, where it is.
+% tool_literals(Tools, Cubes, Tubes, Grip): what each tool and its parts are, how it is made, where it is.
 tool_literals([], _, _, _) --> [].
 tool_literals([tool(T, _, Parts)|Tools], Cubes, Tubes, Grip) -->
     { Parts = [part(H, handle, Handle, _, HandleSize)|Hooks] },
