@@ -112,6 +112,23 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--out", metavar="JSON", help="also write the figures to this JSON file")
     bench.add_argument("--only", nargs="+", choices=BENCH_PARTS, metavar="PART",
                        help=f"measure only these parts ({', '.join(BENCH_PARTS)})")
+
+    design = commands.add_parser(
+        "design", help="design, print and test the tool the learned hypothesis asks for when none is at hand",
+        description="Look at the scenario's table and select a tool by the learned version space (DIR/hypothesis.pl). "
+                    "When a tool there satisfies h_g, say which and design nothing (exit status 3). Otherwise design "
+                    "the least-material tool that satisfies the learned clause in the tube and with the cube as "
+                    "perception measured them (prolog/design.pl), write it out as tool.yaml (tool-set format), "
+                    "tool.stl (millimetres) and design.png, place it on the table where the right arm can take it "
+                    "and run one episode with it, physics judging: outcome.json and design.json, with --record "
+                    "replay.html. Exit status 0 when the printed tool took the cube out, 1 when it did not, 2 for "
+                    "an error (bad flags or files, or constraints that cannot hold together, named).")
+    design.add_argument("--hypothesis", required=True, metavar="FILE", help="a hypothesis.pl written by learn")
+    design.add_argument("--scenario", required=True, metavar="FILE", help="scenario YAML file")
+    design.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    design.add_argument("--record", action="store_true", help="also write the test episode's Meshcat replay")
+    design.add_argument("--duration", type=positive_float("--duration"), default=60.0, metavar="T",
+                        help="time limit of the test episode in simulated seconds (default 60)")
     return parser
 
 
@@ -251,8 +268,27 @@ def command_bench(args) -> int:
     return 0
 
 
+def command_design(args) -> int:
+    from diagrams.experiments.design import DesignRun
+
+    check_writable("--out", Path(args.out))
+    report = DesignRun(Path(args.hypothesis), Path(args.scenario), Path(args.out), args.record, args.duration).run()
+    print(f"perceived {report.scene}")
+    if report.status == "not_needed":
+        print(f"nothing to design: {report.satisfying} on the table satisfies h_g")
+        return 3
+    tool, outcome = report.tool, report.outcome
+    print(f"designed: handle {1000 * tool.handle_length:.1f} x {1000 * tool.handle_width:.1f} mm, hook on the "
+          f"{tool.hook_side} at the back {1000 * tool.hook_length:.1f} x {1000 * tool.hook_width:.1f} mm, "
+          f"{1000 * tool.thickness:.0f} mm thick ({tool.minimality}); assumed: {', '.join(tool.assumptions) or 'none'}")
+    print(f"printed at ({report.place[0]:.2f}, {report.place[1]:.2f}); episode: {outcome.result} ({outcome.reason})")
+    for path in report.files:
+        print(f"wrote {path}")
+    return 0 if outcome.result == "success" else 1
+
+
 COMMANDS = {"simulate": command_simulate, "learn": command_learn, "evaluate": command_evaluate,
-            "bench": command_bench}
+            "bench": command_bench, "design": command_design}
 
 
 def main(argv=None) -> int:

@@ -1,0 +1,23 @@
+# The robot must design its tool (issue 13, `tooluse design`), mirrored: the cube lies against the tube's LEFT wall
+# and only right hooks lie on the table, so no tool satisfies the learned h_g (the hook on the cube's side).
+seed: 0
+plant_config:
+  time_step: 0.002
+  discrete_contact_approximation: sap
+  contact_model: hydroelastic_with_fallback
+tube:
+  mouth_x: 0.60
+  center_y: -0.12
+  inner_length: 0.25
+  inner_width: 0.12
+cube:
+  side: left
+  depth: 0.08
+  size: 0.05
+tool_sets:
+  - package://tooluse/tools/wide_hooks.yaml
+  - package://tooluse/tools/narrow_hooks.yaml
+tools:
+  - {name: tool_a, shape: narrow_hook_right_back, x: 0.60, y: -0.30, color: [0.16, 0.42, 0.24, 1.0]}
+  - {name: tool_b, shape: hook_right_back, x: 0.60, y: -0.46, color: [0.55, 0.20, 0.55, 1.0]}
+teacher_tool: tool_a
