@@ -15,6 +15,9 @@ from pydrake.trajectories import PiecewisePolynomial
 
 from systems.baxter_names import GRIPPER_FRAME, RIGHT_ARM_JOINTS
 
+# How far from the seed the second attempt of an IK solve starts, radians on each arm joint.
+RETRY_OFFSET = 1e-4
+
 # The gripper pointing straight down with its fingers closing along W's y axis (across a handle along x).
 R_WG_DOWN = RotationMatrix(RollPitchYaw(0.0, np.pi, 0.0))
 
@@ -56,6 +59,12 @@ def solve_gripper_pose(plant: MultibodyPlant, q_full_seed: np.ndarray, X_WG: Rig
     prog.AddQuadraticErrorCost(np.eye(len(arm)), q_full_seed[arm], q[arm])
     prog.SetInitialGuess(q, q_full_seed)
     result = Solve(prog)
+    if not result.is_success():
+        # SNOPT now and then calls a goal next to the seed infeasible when it starts at the seed (seen lifting a
+        # tool 2 cm: kInfeasibleConstraints, while a start 1e-4 rad away solves it); the goal and cost stay.
+        guess = q_full_seed.copy()
+        guess[arm] += RETRY_OFFSET
+        result = Solve(prog, guess)
     if not result.is_success():
         return IkResult(False, q_full_seed[arm].copy(),
                         f"no joint angles put {GRIPPER_FRAME} at p_WG {np.round(p, 4).tolist()} "
