@@ -269,11 +269,11 @@ def command_bench(args) -> int:
 
 
 def command_design(args) -> int:
-    from diagrams.experiments.design import DesignRun
+    from diagrams.experiments.design import DesignRun, scene_text
 
     check_writable("--out", Path(args.out))
     report = DesignRun(Path(args.hypothesis), Path(args.scenario), Path(args.out), args.record, args.duration).run()
-    print(f"perceived {report.scene}")
+    print(f"perceived: {scene_text(report.scene)}")
     if report.status == "not_needed":
         print(f"nothing to design: {report.satisfying} on the table satisfies h_g")
         return 3

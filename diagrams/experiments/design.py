@@ -152,6 +152,12 @@ def perceived_scene(states: PrimitiveStates) -> Term:
     return Term("scene", (free.width_x, free.width_y, size, side, depth))
 
 
+def scene_text(scene: Term) -> str:
+    length, width, size, side, depth = scene.args
+    return (f"tube free space {1000 * length:.1f} x {1000 * width:.1f} mm, cube {1000 * size:.1f} mm against the "
+            f"{side} wall {1000 * depth:.1f} mm deep")
+
+
 CONSTRAINT_MEANINGS = {
     "least_width": "every part at least {min_width} mm wide",
     "hook_on_handle": "the hook along the handle, at most half as wide as the handle is long",
@@ -182,10 +188,9 @@ def constraint_text(name, limits: Term) -> str:
 def no_design_message(why: Term, scene: Term, limits: Term) -> str:
     if why.name == "conflict":
         names = "; ".join(constraint_text(n, limits) for n in why.args[0])
-        return f"no tool can be designed for {scene}: these constraints cannot hold together: {names}"
+        return f"no tool can be designed for the {scene_text(scene)}: these constraints cannot hold together: {names}"
     if why.name == "configuration_fails":
-        return (f"the learned clause says nothing for this configuration ({scene}): {why.args[0]} does not hold "
-                f"in it")
+        return f"the learned clause says nothing for the {scene_text(scene)}: {why.args[0]} does not hold there"
     return f"no tool can be designed: {why}"
 
 
@@ -352,8 +357,8 @@ class DesignRun:
         shape = tool.shape()
         shape_name = f"designed_hook_{tool.hook_side}_back"
         tool_set = self.out / "tool.yaml"
-        write_tool_set(tool_set, shape_name, shape, f"The tool tooluse design made for {scene} from "
-                                                    f"{self.scenario_path.name}.")
+        write_tool_set(tool_set, shape_name, shape, f"The tool tooluse design made for the {scene_text(scene)} "
+                                                    f"({self.scenario_path.name}).")
         place = free_place(self.scenario, shape)
         printed = printed_scenario(self.scenario_path, self.scenario, tool_set, shape_name, place)
         files = [tool_set, self.out / "tool.stl", self.out / "design.png"]
