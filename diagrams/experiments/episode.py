@@ -33,10 +33,12 @@ FINAL_STATUSES = ("complete", "failed", "no_plan")
 
 @dc.dataclass(frozen=True)
 class Choice:
-    """The tool an episode uses: `tool` is a perception id; `hypothesis`, when given, the tool_pose clause the
-    action models use in this episode ([Head | Body] Terms with Vars)."""
+    """The tool an episode uses: `tool` is a perception id; `hook`, when given, the one of its hooks the tool
+    pose must use; `hypothesis`, when given, the tool_pose clause the action models use in this episode
+    ([Head | Body] Terms with Vars)."""
 
     tool: str
+    hook: str | None = None
     hypothesis: list | None = None
 
 
@@ -208,3 +210,13 @@ class EpisodeRun:
                        [str(t) for t in self.before_pull], self._pose_goal,
                        cube_start.tolist(), cube_end.tolist(), drag, self.context.get_time(),
                        time.perf_counter() - wall)
+
+
+def look(scenario: Scenario) -> PrimitiveStates:
+    """What the robot sees of the scenario before anything moves: its detector's first record."""
+    def just_look(states, abstract) -> Choice:
+        raise NoChoice("only looking")
+
+    run = EpisodeRun(scenario, choose=just_look)
+    run.run()
+    return run.first_look[0]

@@ -17,7 +17,7 @@ def version_space_chooser(space: VersionSpace):
         choice = space.select_tool(abstract, []) if states.valid else None
         if choice is None:
             raise NoChoice(states.reason or "no tool to select")
-        return Choice(choice.args[0], space.experiment_hypothesis())
+        return Choice(choice.args[0], choice.args[1], space.experiment_hypothesis())
     return choose
 
 

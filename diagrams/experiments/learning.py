@@ -22,17 +22,19 @@ from pathlib import Path
 
 import numpy as np
 
-from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice
-from diagrams.experiments.randomize import with_cube
+from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice, look
+from diagrams.experiments.randomize import randomized_scenario, with_cube
 from diagrams.experiments.results import file_digest, from_json, to_json, write_atomically
 from diagrams.experiments.teacher import tool_chooser
 from diagrams.scenario import Scenario, ScenarioError
-from systems.messages import TASK_GOAL, Term
+from systems.messages import SIDES, TASK_GOAL, Pose2, PrimitiveStates, Term
 from systems.prolog_engine import PrologError, Var
-from systems.translator import abstract_layer
+from systems.translator import abstract_layer, abstract_state_of
 
-CUBE_DEPTHS = (0.04, 0.12)  # the range the cube is moved in after a success, metres from the mouth
-RESULT_VERSION = 1
+# Where the experimenter can put the cube (metres from the mouth to its front face): a shallow place and a deep
+# one (its centre in the tube's back half), each drawn from the seed within these ranges, against either wall.
+CONFIGURATION_DEPTHS = {"shallow": (0.04, 0.09), "deep": (0.11, 0.125)}
+RESULT_VERSION = 2
 
 
 class LearningError(ScenarioError):
@@ -99,8 +101,21 @@ class VersionSpace:
     def hg_clause(self):
         return prolog().once("ilp:hg_clause", self.hs, self.term.args[1], Var("C"))["C"]
 
-    def experiment_hypothesis(self, how: str = "version_space") -> list:
+    def experiment_hypothesis(self, how: str = "exploit") -> list:
         return prolog().once("learner:experiment_hypothesis", self.term, how, Var("H"))["H"]
+
+    def choose_experiment(self, options: list, tried: list, successes: int, k: int):
+        """learner:choose_experiment/6: experiment(Config, Tool, Hook, Example, Score, How, Tested), or None."""
+        result = prolog().once("learner:choose_experiment", self.term, options, tried, successes, k, Var("E"))
+        return None if result is None else result["E"]
+
+    def converged(self, options: list) -> list[dict] | None:
+        """When h_s and h_g agree on every candidate of the options, the conditions of h_s that learning never
+        tested, each with the reason it could not be tested; None while the version space can still shrink."""
+        result = prolog().once("learner:converged", self.term, options, Var("U"))
+        if result is None:
+            return None
+        return [{"literal": u.args[0], "reason": u.args[1]} for u in result["U"]]
 
     def select_tool(self, state, tried: list[tuple[str, str]]):
         candidates = prolog().once("learner:candidates", list(state), Var("Cs"))["Cs"]
@@ -164,13 +179,51 @@ def example_of(state, tool: str, hook: str):
     return result["E"]
 
 
-def cube_after(seed: int, successes: int, first_side: str) -> tuple[str, float]:
-    """Where the cube is put after the `successes`-th success: against the other wall than before (the
-    demonstration's cube is against `first_side`), at a seeded random depth."""
-    other = {"left": "right", "right": "left"}[first_side]
-    side = other if successes % 2 else first_side
-    depth = round(float(np.random.default_rng([seed, successes]).uniform(*CUBE_DEPTHS)), 3)
-    return side, depth
+def configuration_depths(seed: int) -> dict[str, float]:
+    """The seed's shallow and deep places for the cube (see CONFIGURATION_DEPTHS)."""
+    rng = np.random.default_rng([seed, 1])
+    return {name: round(float(rng.uniform(*bounds)), 3) for name, bounds in CONFIGURATION_DEPTHS.items()}
+
+
+def learning_layout(scenario: Scenario, seed: int) -> Scenario:
+    """The world a seed learns in: seed 0 is the scenario as written (the paper's experiment); any other seed
+    draws the whole layout (the tube, the tools' places and so perception's ids and order, the cube's side),
+    with the cube at the seed's shallow place for the teacher's demonstration."""
+    if seed == 0:
+        return scenario
+    layout = randomized_scenario(scenario, seed)
+    return with_cube(layout, layout.cube.side, configuration_depths(seed)["shallow"])
+
+
+def next_configuration(seed: int, side: str, depth: float) -> tuple[str, float]:
+    """Where the experimenter puts the cube after a success at (side, depth), as Algorithm 2's generate_experiment:
+    against the other wall, at the seed's deep place if it was shallow and its shallow place if it was deep."""
+    depths = configuration_depths(seed)
+    deep = depth >= CONFIGURATION_DEPTHS["deep"][0]
+    return {"left": "right", "right": "left"}[side], depths["shallow" if deep else "deep"]
+
+
+def configurations(seed: int, current: tuple[str, float]) -> list[tuple[str, float]]:
+    """The cube's places the experimenter can set up, the current one first: against either wall, at the seed's
+    shallow and deep places."""
+    depths = configuration_depths(seed).values()
+    return [current] + [(side, depth) for side in SIDES for depth in depths if (side, depth) != current]
+
+
+def imagined_record(record: PrimitiveStates, side: str, depth: float) -> PrimitiveStates:
+    """What the robot expects to see with the cube put against the `side` wall, `depth` behind the mouth: the
+    record with its cube moved there, in the tube as perception measured it."""
+    tube, cube = record.by_id("tube"), record.by_id("cube")
+    size = cube.extent.width_x
+    free = tube.free_space
+    y = free.y_max - size / 2 if side == "left" else free.y_min + size / 2
+    x, y = tube.pose.apply((depth + size / 2, y))
+    moved = dc.replace(cube, pose=Pose2(float(x), float(y), tube.pose.yaw))
+    return dc.replace(record, objects=tuple(moved if o.id == "cube" else o for o in record.objects))
+
+
+def configuration_term(side: str, depth: float) -> Term:
+    return Term("config", (side, depth))
 
 
 def trailing_repeats(trials: list[dict]) -> int:
@@ -198,7 +251,9 @@ class LearningRun:
                  settings: LearningSettings = LearningSettings(), record: bool = False,
                  progress: Callable[[str], None] = print):
         self.scenario, self.seed, self.out, self.settings = scenario, seed, Path(out_dir), settings
+        self.layout = learning_layout(scenario, seed)
         self.record, self.progress = record, progress
+        self._look: PrimitiveStates | None = None  # the last first look: the scene in the current configuration
         self.identity = {"scenario": str(scenario_path), "scenario_sha256": file_digest(Path(scenario_path)),
                          "seed": seed, "settings": dc.asdict(settings), "version": RESULT_VERSION}
         self.result_path = self.out / "result.json"
@@ -253,7 +308,12 @@ class LearningRun:
             if trial["label"] in ("positive", "negative"):
                 space = space.updated(trial["label"], from_json(trial["example"]))
         while not self._finished(result):
-            trial, space = self._trial(result, space)
+            options = self._options(result)
+            untested = space.converged(options)
+            if untested is not None:
+                result["converged"] = {"untested": untested}
+                break
+            trial, space = self._trial(result, space, options)
             result["trials"].append(trial)
             result["summary"] = self._summary(result)
             self._save(result)  # before anything else, so that an interruption loses no finished trial
@@ -268,9 +328,10 @@ class LearningRun:
         return result
 
     def _demonstrate(self) -> dict:
-        scenario = self.scenario
+        scenario = self.layout
         run, outcome = self._episode(scenario, tool_chooser(scenario, None), "trial_00_demonstration")
         tool = run.choice.tool
+        self._look = run.first_look[0]
         if outcome.result != "success":
             raise LearningError(f"the teacher's demonstration with {scenario.teacher_tool} did not succeed: "
                                 f"{outcome.result} ({outcome.reason})")
@@ -287,59 +348,87 @@ class LearningRun:
 
     def _finished(self, result: dict) -> bool:
         trials = [t for t in result["trials"] if t["label"] != "repeat"]
-        return (self._consecutive(result) >= self.settings.consecutive_successes
-                or len(trials) >= self.settings.max_trials or bool(result.get("stopped")))
+        return bool(result.get("converged") or result.get("stopped")) or len(trials) >= self.settings.max_trials
 
     @staticmethod
-    def _consecutive(result: dict) -> int:
-        count = 0
-        for trial in reversed([t for t in result["trials"] if t["label"] in ("positive", "negative")]):
-            if trial["label"] != "positive":
-                break
-            count += 1
-        return count
+    def _longest_run(result: dict) -> int:
+        """The longest run of consecutive successes among the trials' examples."""
+        longest = run = 0
+        for trial in (t for t in result["trials"] if t["label"] in ("positive", "negative")):
+            run = run + 1 if trial["label"] == "positive" else 0
+            longest = max(longest, run)
+        return longest
 
-    def _configuration(self, result: dict) -> tuple[str, float]:
-        successes = 1 + sum(t["label"] == "positive" for t in result["trials"])  # the demonstration was one
-        return cube_after(self.seed, successes, self.scenario.cube.side)
+    def _current(self, result: dict) -> tuple[str, float]:
+        """The cube's place for the next trial: where the last trial had it, moved on after a success (the
+        demonstration is one)."""
+        last = result["trials"][-1] if result["trials"] else result["demonstration"]
+        side, depth = last["cube"]["side"], last["cube"]["depth"]
+        if last["outcome"] == "success":
+            return next_configuration(self.seed, side, depth)
+        return side, depth
 
-    def _trial(self, result: dict, space: VersionSpace):
+    def _options(self, result: dict) -> list[Term]:
+        """Config-Candidates for every place the cube can be put, the current one first: the abstract state the
+        robot expects there, from its last look at the scene with the cube put in that place (a fresh look when
+        there is none, as after a resume)."""
+        current = self._current(result)
+        if self._look is None:
+            self._look = look(with_cube(self.layout, *current))
+        options = []
+        for side, depth in configurations(self.seed, current):
+            record = imagined_record(self._look, side, depth)
+            candidates = prolog().once("learner:candidates", list(abstract_state_of(record)), Var("Cs"))["Cs"]
+            options.append(Term("-", (configuration_term(side, depth), candidates)))
+        return options
+
+    def _trial(self, result: dict, space: VersionSpace, options: list[Term]):
         index = 1 + sum(t["label"] != "repeat" for t in result["trials"])
-        side, depth = self._configuration(result)
-        scenario = with_cube(self.scenario, side, depth)
-        here = [t for t in result["trials"] if t["cube"] == {"side": side, "depth": depth}]
-        # A tool that failed here, or could not be carried out even when repeated, is not tried here again.
-        tried = [(t["tool"], t["hook"]) for t in here if t["label"] in ("negative", "none") and t["tool"]]
+        # A tool that failed in a configuration, or could not be carried out there even when repeated, is not
+        # tried there again.
+        tried = [Term("-", (Term("-", (configuration_term(t["cube"]["side"], t["cube"]["depth"]), t["tool"])),
+                            t["hook"]))
+                 for t in result["trials"] if t["label"] in ("negative", "none") and t["tool"]]
         repeats = trailing_repeats(result["trials"])
+        experiment = space.choose_experiment(options, tried, self._longest_run(result),
+                                             self.settings.consecutive_successes)
+        side, depth = self._current(result)
         record = {"trial": index, "cube": {"side": side, "depth": depth}, "tool": None, "hook": None}
-        selected = []
-
-        def choose(states, abstract) -> Choice:
-            """Algorithm 2's select_tool, on the trial's own first look."""
-            if not states.valid:
-                raise NoChoice(f"perception: {states.reason}")
-            choice = space.select_tool(abstract, tried)
-            if choice is None:
-                raise NoChoice("no tool is left to try in this configuration")
-            selected.append(choice)
-            return Choice(choice.args[0], space.experiment_hypothesis(choice.args[4]))
-
-        run, outcome = self._episode(scenario, choose, f"trial_{index:02d}")
-        if not selected:
-            result["stopped"] = outcome.reason
+        if experiment is None:
+            result["stopped"] = "no tool is left to try in this configuration"
             return {**record, "label": "none", "outcome": "error", "reason": result["stopped"],
                     **space.summary()}, space
-        tool, hook, _, score, how = selected[0].args
-        abstract = run.first_look[1]
-        record.update(tool=tool, hook=hook, score=score, selection=how, pose=outcome.pose,
-                      outcome=outcome.result, reason=outcome.reason, plan=[a.name for a in outcome.actions],
-                      cube_end=outcome.cube_end, simulated_s=outcome.simulated_s)
+        config, tool, hook, _, score, how, tested = experiment.args
+        side, depth = config.args
+        record.update(cube={"side": side, "depth": depth}, tool=tool, hook=hook, score=score, selection=how,
+                      tested=list(tested))
+
+        def choose(states, abstract) -> Choice:
+            """The experiment's tool and hook, as the trial's own first look shows them."""
+            if not states.valid:
+                raise NoChoice(f"perception: {states.reason}")
+            if Term("hook", (tool, hook)) not in abstract:
+                raise NoChoice(f"perception does not see {tool} with its hook {hook}")
+            return Choice(tool, hook, space.experiment_hypothesis(how))
+
+        run, outcome = self._episode(with_cube(self.layout, side, depth), choose, f"trial_{index:02d}")
+        if run.first_look is not None:
+            self._look = run.first_look[0]
+        if run.choice is None:
+            return {**record, "label": "none", "outcome": "error", "reason": outcome.reason,
+                    **space.summary()}, space
+        # The example is the hook's that the tool was placed with (the planner is held to the chosen one).
+        used = next((a.args[1] for a in outcome.actions if a.name == "position_tool"), hook)
+        record.update(hook_used=used, pose=outcome.pose, outcome=outcome.result, reason=outcome.reason,
+                      plan=[a.name for a in outcome.actions], cube_end=outcome.cube_end,
+                      simulated_s=outcome.simulated_s)
         if outcome.pose is not None and not outcome.pose["solved"]:
             result["stopped"] = f"no pose for the tool: {outcome.pose['reason']}"  # Algorithm 2, line 8
         if outcome.result == "success":
-            example, label = example_of(tool_action_preconditions(run.trace) or run.before_pull, tool, hook), "positive"
+            example = example_of(tool_action_preconditions(run.trace) or run.before_pull, tool, used)
+            label = "positive"
         elif outcome.result == "failure":
-            example, label = example_of(run.before_pull or abstract, tool, hook), "negative"
+            example, label = example_of(run.before_pull or run.first_look[1], tool, used), "negative"
         else:
             example, label = None, ("repeat" if repeats < self.settings.max_repeats else "none")
         if example is not None:
@@ -351,9 +440,10 @@ class LearningRun:
 
     def _summary(self, result: dict) -> dict:
         trials = [t for t in result["trials"] if t["label"] != "repeat"]
-        converged = self._consecutive(result) >= self.settings.consecutive_successes
+        converged = "converged" in result
         last = result["trials"][-1] if result["trials"] else result["demonstration"]
-        return {"converged": converged, "trials": len(trials),
+        return {"converged": converged, "untested": result["converged"]["untested"] if converged else None,
+                "trials": len(trials),
                 "trials_to_convergence": len(trials) if converged else None,
                 "examples": 1 + sum(t["label"] in ("positive", "negative") for t in result["trials"]),
                 "initial_hs_size": result["demonstration"]["hs_size"], "final_hs_size": last["hs_size"],

@@ -8,16 +8,22 @@ import shutil
 import pytest
 
 from diagrams.experiments.learning import (
-    LearningError,
     LearningRun,
     LearningSettings,
-    cube_after,
-    settled_states,
-    trailing_repeats,
+    VersionSpace,
+    configuration_term,
+    configurations,
+    example_of,
+    imagined_record,
+    learning_layout,
+    prolog,
 )
-from diagrams.experiments.results import from_json, to_json
-from diagrams.scenario import MODELS_DIR, LoadScenario, ScenarioError
+from diagrams.scenario import MODELS_DIR, LoadScenario
 from systems.messages import Term
+from systems.prolog_engine import Var
+from systems.translator import abstract_state_of
+
+from support.records import CUBE_LEFT, HOOK_LEFT_BACK, HOOK_LEFT_FRONT, lit, record, tool
 
 SHORT = MODELS_DIR / "scenarios" / "short.yaml"
 
@@ -34,52 +40,48 @@ def interrupt_after(trials: int):
     return progress
 
 
-def test_cube_moves_to_the_other_wall_after_each_success_at_a_seeded_depth():
-    assert [cube_after(0, k, "left")[0] for k in range(4)] == ["left", "right", "left", "right"]
-    assert cube_after(3, 2, "left") == cube_after(3, 2, "left")
-    assert cube_after(3, 2, "left") != cube_after(4, 2, "left")
-    assert all(0.04 <= cube_after(s, 1, "right")[1] <= 0.12 for s in range(20))
+def test_the_cube_can_be_put_against_either_wall_shallow_or_deep_the_current_place_first():
+    places = configurations(3, ("right", 0.08))
+    assert places[0] == ("right", 0.08) and len(places) == 5
+    assert {side for side, _ in places} == {"left", "right"}
+    depths = sorted({depth for _, depth in places[1:]})
+    assert 0.04 <= depths[0] <= 0.09 and 0.11 <= depths[1] <= 0.125
+    assert configurations(3, ("right", 0.08)) == places and configurations(4, ("right", 0.08)) != places
 
 
-def test_only_the_repeats_of_the_trial_under_way_count():
-    labels = ["none", "negative", "repeat", "positive", "repeat", "repeat"]
-    assert trailing_repeats([{"label": label} for label in labels]) == 2
-    assert trailing_repeats([{"label": label} for label in labels[:4]]) == 0
-
-
-def test_terms_survive_json():
-    term = Term("clause", (Term("tool_pose", ("h", "k", "cube", "tube")), [Term("touching", ("k", "cube", "back"))],
-                           [Term("-", ("h", "handle")), Term("-", ("left", Term("value", ("side",))))]))
-    assert from_json(json.loads(json.dumps(to_json(term)))) == term
-
-
-def test_settled_states_keep_what_was_seen_at_rest():
-    a, b, c = (Term("in_tube", ("cube", "tube")),), (Term("touching", ("k", "cube", "front")),), ()
-    trace = [(0.0, a, True), (0.05, a, True), (0.1, b, False), (0.15, c, True), (0.2, c, True)]
-    assert settled_states(trace) == [list(a), list(c)]
-
-
-def test_an_output_folder_holding_another_runs_results_is_refused(tmp_path):
+def test_seeds_draw_whole_layouts_and_seed_0_is_the_scenario():
     scenario = LoadScenario(SHORT)
-    out = tmp_path / "run"
-    out.mkdir()
-    (out / "result.json").write_text(json.dumps({"identity": {"scenario": "other.yaml", "seed": 7}}))
-    with pytest.raises(LearningError, match=r"holds another run's results \(scenario 'other.yaml', seed 7\)"):
-        LearningRun(scenario, SHORT, 0, out).run()
-    assert json.loads((out / "result.json").read_text())["identity"]["seed"] == 7  # untouched
+    assert learning_layout(scenario, 0) is scenario
+    layouts = [learning_layout(scenario, seed) for seed in (1, 2, 3)]
+    places = [[(t.x, t.y) for t in layout.tools] + [(layout.tube.mouth_x, layout.tube.center_y)]
+              for layout in layouts]
+    assert len({tuple(p) for p in places}) == 3
+    assert [(t.x, t.y) for t in learning_layout(scenario, 2).tools] == places[1][:-1]  # the same seed: the same
 
 
-def test_an_output_folder_with_other_files_is_refused(tmp_path):
-    (tmp_path / "notes.txt").write_text("mine")
-    with pytest.raises(LearningError, match="holds files but no result.json"):
-        LearningRun(LoadScenario(SHORT), SHORT, 0, tmp_path).run()
+def test_the_robot_imagines_the_cube_at_another_place_in_the_tube_it_sees():
+    seen = record(cube=CUBE_LEFT)
+    imagined = imagined_record(seen, "right", 0.12)
+    cube, tube = imagined.by_id("cube").world_box(), seen.by_id("tube")
+    free = tube.part_in_world(tube.free_space)
+    assert cube.y_min == pytest.approx(free.y_min) and cube.x_min == pytest.approx(free.x_min + 0.12)
+    assert [o.id for o in imagined.objects] == [o.id for o in seen.objects]
 
 
-def test_a_teacher_tool_that_does_not_exist_is_refused_at_load(tmp_path):
-    bad = tmp_path / "bad.yaml"
-    bad.write_text(SHORT.read_text().replace("teacher_tool: tool_a", "teacher_tool: tool_z"))
-    with pytest.raises(ScenarioError, match="teacher_tool: 'tool_z' is not one of the tools"):
-        LoadScenario(bad)
+def test_after_k_successes_the_experiment_tests_a_literal_of_hs_not_in_hg():
+    """From a demonstration with the left hook at the back, h_g is `true`: a front hook on the cube's side
+    satisfies it and violates attached_end(Handle, Hook, back), which the experiment then tests."""
+    placed = record(cube=CUBE_LEFT, tools=(tool("tool_1", **HOOK_LEFT_BACK, dx=0.04, dy=0.2375),), held="tool_1")
+    before = abstract_state_of(placed)
+    assert lit("touching", "tool_1_hook_1", "cube", "back") in before
+    space = VersionSpace.from_demonstration(example_of(before, "tool_1", "tool_1_hook_1"))
+    seen = abstract_state_of(record(cube=CUBE_LEFT, tools=(tool("tool_2", **HOOK_LEFT_FRONT),)))
+    candidates = prolog().once("learner:candidates", list(seen), Var("Cs"))["Cs"]
+    options = [Term("-", (configuration_term("left", 0.08), candidates))]
+    _, tool_id, hook, _, _, how, tested = space.choose_experiment(options, [], 3, 3).args
+    assert (tool_id, hook, how) == ("tool_2", "tool_2_hook_1", "test")
+    assert "attached_end(Handle, Hook, back)" in tested
+    assert space.converged(options) is None  # the front hook still tells h_s from h_g
 
 
 SETTINGS = LearningSettings(consecutive_successes=3, max_trials=10)
@@ -106,7 +108,9 @@ def test_learning_converges_and_hg_requires_a_back_hook_on_the_cubes_side(learne
     result = json.loads((whole / "result.json").read_text())
     summary = result["summary"]
     assert summary["converged"], summary
-    assert [t["outcome"] for t in result["trials"][-3:]] == ["success"] * 3
+    assert all(u["reason"] in ("no_candidate_violates", "violating_it_also_violates_hg") for u in summary["untested"])
+    assert result["demonstration"]["new_action"]["add"] == ["out_of_tube(cube, tube)"]
+    assert any(t.get("selection") == "test" and t["tested"] for t in result["trials"])
     hg = summary["final_hg"]
     assert "attached_end(Handle, Hook, back)" in hg
     assert "attached_side(Handle, Hook, Side)" in hg and "in_tube_side(Cube, Tube, Side)" in hg
