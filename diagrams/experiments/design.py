@@ -20,7 +20,7 @@ import numpy as np
 from pydrake.geometry import Meshcat
 from pydrake.math import RigidTransform
 
-from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice, Outcome
+from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice, Outcome, look
 from diagrams.experiments.learning import VersionSpace, prolog
 from diagrams.experiments.teacher import ToolChoiceError, teacher_tool_id
 from diagrams.experiments.tool_files import plot_design, write_stl, write_tool_set
@@ -34,6 +34,7 @@ from systems.perception import plane_to_pixels
 from systems.prolog_engine import PrologError, Var
 from systems.scene_geometry import tool_footprint, tube_footprint
 from systems.tool_geometry import GRASP_OFFSET, grasp_height, grasp_point
+from systems.translator import abstract_state_of
 
 # The design's limits beyond the robot's own facts (design.pl's limits/7).
 FINGER_CLEARANCE = 0.006  # the open fingertips clear the handle by 3 mm a side as they come down around it
@@ -115,10 +116,7 @@ def design_prolog():
 def read_version_space(path: Path) -> VersionSpace:
     if not path.is_file():
         raise DesignError(f"--hypothesis: {str(path)!r} does not exist")
-    try:
-        return VersionSpace(prolog().once("learner:read_hypothesis_file", str(path), Var("VS"))["VS"])
-    except PrologError as error:
-        raise DesignError(f"--hypothesis: {str(path)!r} is not a learned hypothesis: {error.message}") from None
+    return VersionSpace.from_file(path)
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -332,20 +330,14 @@ class DesignRun:
         self.scenario = LoadScenario(self.scenario_path)
         self.out, self.record, self.time_limit = Path(out), record, time_limit
 
-    def look(self) -> tuple[PrimitiveStates, Term | None]:
-        """The first look of an episode in the scenario and the version space's selection in it (None when the
-        table has no tool with a hook)."""
-        selected = []
-
-        def select(states, abstract) -> Choice:
-            selected.append(self.space.select_tool(abstract, []) if states.valid else None)
-            raise NoChoice("the design run only looks")
-        run = EpisodeRun(self.scenario, choose=select)
-        run.run(time_limit=1.0)
-        return run.first_look[0], selected[0] if selected else None
+    def first_look(self) -> tuple[PrimitiveStates, Term | None]:
+        """The first look at the scenario and the version space's selection in it (None when the table has no
+        tool with a hook, or perception cannot be trusted)."""
+        states = look(self.scenario)
+        return states, self.space.select_tool(abstract_state_of(states), []) if states.valid else None
 
     def run(self) -> DesignReport:
-        states, selection = self.look()
+        states, selection = self.first_look()
         scene = perceived_scene(states)
         limits = design_limits(scene_knowledge(self.scenario).tool_thickness)
         if selection is not None and selection.args[4] == "exploit":
@@ -381,7 +373,7 @@ class DesignRun:
         def point_at_printed(states, abstract) -> Choice:
             if not states.valid:
                 raise NoChoice(f"perception: {states.reason}")
-            return Choice(teacher_tool_id(printed, PRINTED_TOOL, states), self.space.experiment_hypothesis())
+            return Choice(teacher_tool_id(printed, PRINTED_TOOL, states), hypothesis=self.space.experiment_hypothesis())
         self._meshcat = None
         if self.record:
             from pydrake.geometry import MeshcatParams
