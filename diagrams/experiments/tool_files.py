@@ -51,8 +51,8 @@ def plot_design(path: Path, tool, scene: Term) -> None:
         alone.add_patch(Rectangle((-y1 * MM, x0 * MM), (y1 - y0) * MM, (x1 - x0) * MM, color="tab:orange"))
     half_l, half_w = shape.handle_length / 2 * MM, shape.handle_width / 2 * MM
     hook = parts[1][1]
-    side = 1 if tool.hook_side == "left" else -1
-    far = -side * (half_w + 8)  # dimension lines on the side away from the hook
+    side = 1 if tool.hook_side == "left" else -1  # the hook is drawn towards -side, the robot's left being left
+    far = side * (half_w + 8)  # the handle's dimension on the side away from the hook
     _dimension(alone, (far, -half_l), (far, half_l), f"{shape.handle_length * MM:.1f}", vertical=True)
     _dimension(alone, (-half_w, -half_l - 8), (half_w, -half_l - 8), f"{shape.handle_width * MM:.1f}")
     _dimension(alone, (-hook[3] * MM, half_l + 8), (-hook[1] * MM, half_l + 8), f"{tool.hook_length * MM:.1f}")
@@ -60,7 +60,7 @@ def plot_design(path: Path, tool, scene: Term) -> None:
     _dimension(alone, (tip, hook[0] * MM), (tip, hook[2] * MM), f"{tool.hook_width * MM:.1f}", vertical=True)
     grasp = -half_l + GRASP_OFFSET * MM
     alone.plot([0.0], [grasp], "k+", ms=10)
-    alone.text(side * (half_w + 4), grasp, "grasp", fontsize=8, ha="right" if side > 0 else "left", va="center")
+    alone.text(-side * (half_w + 4), grasp, "grasp", fontsize=8, ha="left" if side < 0 else "right", va="center")
     alone.set_title(f"designed tool, {shape.thickness * MM:.0f} mm thick, {shape.mass * 1000:.0f} g of PLA\n"
                     f"dimensions in mm; back end up, robot below", fontsize=9)
     _frame(alone, [(-half_w - tool.hook_length * MM - 30, half_w + tool.hook_length * MM + 30),
