@@ -17,7 +17,7 @@ import math
 from pathlib import Path
 
 import numpy as np
-from pydrake.geometry import Meshcat
+from pydrake.geometry import Meshcat, MeshcatParams
 from pydrake.math import RigidTransform
 
 from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice, Outcome, look
@@ -356,7 +356,8 @@ class DesignRun:
         files = [tool_set, self.out / "tool.stl", self.out / "design.png"]
         write_stl(files[1], shape)
         plot_design(files[2], tool, scene)
-        outcome = self._test(printed)
+        meshcat = Meshcat(MeshcatParams(host="localhost")) if self.record else None
+        outcome = self._test(printed, meshcat)
         files.append(self.out / "outcome.json")
         outcome.write(files[-1])
         report = DesignReport("designed", scene, limits, tool=tool, place=place, outcome=outcome, files=files)
@@ -364,21 +365,17 @@ class DesignRun:
         files[-1].write_text(json.dumps(design_record(report), indent=1) + "\n")
         if self.record:
             files.append(self.out / "replay.html")
-            files[-1].write_text(self._meshcat.StaticHtml())
+            files[-1].write_text(meshcat.StaticHtml())
         return report
 
-    def _test(self, printed: Scenario) -> Outcome:
+    def _test(self, printed: Scenario, meshcat: Meshcat | None) -> Outcome:
         """One episode with the printed tool: the teacher points at it; the action models hold the version
         space's experiment hypothesis."""
         def point_at_printed(states, abstract) -> Choice:
             if not states.valid:
                 raise NoChoice(f"perception: {states.reason}")
             return Choice(teacher_tool_id(printed, PRINTED_TOOL, states), hypothesis=self.space.experiment_hypothesis())
-        self._meshcat = None
-        if self.record:
-            from pydrake.geometry import MeshcatParams
-            self._meshcat = Meshcat(MeshcatParams(host="localhost"))
-        return EpisodeRun(printed, choose=point_at_printed, meshcat=self._meshcat).run(time_limit=self.time_limit)
+        return EpisodeRun(printed, choose=point_at_printed, meshcat=meshcat).run(time_limit=self.time_limit)
 
 
 def design_record(report: DesignReport) -> dict:
