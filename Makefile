@@ -4,9 +4,11 @@
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
-# SWI-Prolog for the abstract layer; the X/EGL/Mesa runtime that Drake's headless RenderEngineVtk loads.
+# SWI-Prolog for the abstract layer; the X/EGL/Mesa runtime that Drake's headless RenderEngineVtk loads;
+# Chromium and its driver for the browser tests of the report page and the Meshcat replay.
 APT_PACKAGES := swi-prolog-nox libx11-6 libsm6 libxt6 libglib2.0-0 libgomp1 \
-                libegl1 libgl1 libopengl0 libegl-mesa0 libgl1-mesa-dri libglx-mesa0
+                libegl1 libgl1 libopengl0 libegl-mesa0 libgl1-mesa-dri libglx-mesa0 \
+                chromium chromium-driver
 SCENARIO ?= models/scenarios/default.yaml
 SEED ?= 0
 OUT ?= runs/learn-seed$(SEED)
@@ -15,7 +17,7 @@ OUT ?= runs/learn-seed$(SEED)
 
 setup: $(VENV)/.installed
 
-.apt-stamp:
+.apt-stamp: Makefile
 	@missing=""; for p in $(APT_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
 	if [ -n "$$missing" ]; then \
 	  echo "apt-get install:$$missing"; \
