@@ -19,6 +19,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import EventStatus
 
 from diagrams.experiments.judge import TUBE_DRAG_LIMIT, judge
+from diagrams.experiments.overlay import rgb_of
 from diagrams.scenario import Scenario
 from diagrams.tool_use import MakeToolUseDiagram
 from systems.baxter_names import BAXTER_JOINTS
@@ -111,6 +112,7 @@ class EpisodeRun:
         self.trace: list[tuple[float, tuple, bool]] = []
         self.before_pull: tuple = ()  # the abstract state when the pull began
         self.first_look: tuple[PrimitiveStates, tuple] | None = None  # the record and abstract state chosen from
+        self.first_image: np.ndarray | None = None  # the global camera's pixels that the first look saw
 
     def _pose(self, name: str) -> np.ndarray:
         context = self._plant.GetMyContextFromRoot(self.context)
@@ -128,7 +130,10 @@ class EpisodeRun:
         self._next_check = CHECK_EVERY
         if self.meshcat is not None:
             self.meshcat.StartRecording()
-        # The detector looks at t = 0; the planner plans from that look at its first update after it.
+        # The detector looks at t = 0 and the planner plans from that look at its first update after it. At
+        # t = 0 the camera's image is the one that look sees.
+        if self.context.get_time() == 0.0:
+            self.first_image = rgb_of(self._output(self._station, "global_camera.rgb_image"))
         self.simulator.AdvanceTo(min(CHECK_EVERY, time_limit))
         self._check(self.context)
         try:

@@ -11,7 +11,9 @@ trial is repeated, at most twice. Learning stops after K consecutive successes o
 
 Everything a run learns is in DIR/result.json, rewritten atomically after each trial: a run interrupted and
 started again with the same DIR replays the recorded examples into the version space and goes on after the
-last finished trial.
+last finished trial. Beside it, each attempt (attempt_name) leaves NAME_selection.png, the global camera's
+image of the first look that the tool was chosen from, marked with what perception reported (the paper's
+Fig. 4), and with --record NAME.html, its Meshcat replay.
 """
 
 import dataclasses as dc
@@ -23,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice
+from diagrams.experiments.overlay import write_global_overlay
 from diagrams.experiments.randomize import with_cube
 from diagrams.experiments.results import file_digest, from_json, to_json, write_atomically
 from diagrams.experiments.teacher import tool_chooser
@@ -33,6 +36,13 @@ from systems.translator import abstract_layer
 
 CUBE_DEPTHS = (0.04, 0.12)  # the range the cube is moved in after a success, metres from the mouth
 RESULT_VERSION = 1
+DEMONSTRATION = "trial_00_demonstration"  # the demonstration's files in DIR (see attempt_name)
+
+
+def attempt_name(trial: int, repeat: int = 0) -> str:
+    """The name of an attempt's files in DIR: trial_NN, and trial_NN_repeat_R for the R-th repeat of trial NN
+    after an execution error."""
+    return f"trial_{trial:02d}" + (f"_repeat_{repeat}" if repeat else "")
 
 
 class LearningError(ScenarioError):
@@ -221,6 +231,9 @@ class LearningRun:
             meshcat = Meshcat(MeshcatParams(host="localhost"))
         run = EpisodeRun(scenario, choose=choose, meshcat=meshcat)
         outcome = run.run(time_limit=self.settings.episode_time_limit)
+        if run.first_image is not None and run.first_look is not None:
+            write_global_overlay(self.out / f"{name}_selection.png", run.first_image, run.first_look[0].objects,
+                                 scenario, run.choice.tool if run.choice is not None else None)
         if meshcat is not None and run.choice is not None:
             (self.out / f"{name}.html").write_text(meshcat.StaticHtml())
         return run, outcome
@@ -256,7 +269,7 @@ class LearningRun:
 
     def _demonstrate(self) -> dict:
         scenario = self.scenario
-        run, outcome = self._episode(scenario, tool_chooser(scenario, None), "trial_00_demonstration")
+        run, outcome = self._episode(scenario, tool_chooser(scenario, None), DEMONSTRATION)
         tool = run.choice.tool
         if outcome.result != "success":
             raise LearningError(f"the teacher's demonstration with {scenario.teacher_tool} did not succeed: "
@@ -311,7 +324,7 @@ class LearningRun:
             selected.append(choice)
             return Choice(choice.args[0], space.experiment_hypothesis(choice.args[4]))
 
-        run, outcome = self._episode(scenario, choose, f"trial_{index:02d}")
+        run, outcome = self._episode(scenario, choose, attempt_name(index, repeats))
         if not selected:
             result["stopped"] = outcome.reason
             return {**record, "label": "none", "outcome": "error", "reason": result["stopped"],
