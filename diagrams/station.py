@@ -183,6 +183,18 @@ def hold_posture(system, context, scenario: Scenario) -> None:
     system.GetInputPort("gripper.position_command").FixValue(context, [scenario.gripper_opening])
 
 
+VIEWER_OFFSET = np.array([-0.5, -0.7, 0.95])  # from the point Meshcat's camera looks at to the camera
+
+
+def viewer_camera(scenario: Scenario) -> tuple[np.ndarray, np.ndarray]:
+    """Where Meshcat's camera starts and the point it looks at: the table between the tube and the tools, seen
+    from the robot's side, above and behind its right arm, close enough that the table fills the view."""
+    x0, y0, x1, y1 = tube_footprint(scenario.tube)
+    ys = [y0, y1, *(tool.y for tool in scenario.tools)]
+    p_WTarget = np.array([(x0 + x1) / 2 - 0.05, (min(ys) + max(ys)) / 2, scenario.table.top_z])
+    return p_WTarget + VIEWER_OFFSET, p_WTarget
+
+
 def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(scenario.plant_config, builder)
@@ -220,6 +232,7 @@ def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     if meshcat is not None:
         MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat,
                                        MeshcatVisualizerParams(role=Role.kIllustration, prefix="illustration"))
+        meshcat.SetCameraPose(*viewer_camera(scenario))
     diagram = builder.Build()
     diagram.set_name("station")
     return diagram

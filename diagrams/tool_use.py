@@ -17,8 +17,9 @@ from diagrams.station import (
     camera_model,
     global_camera_pose,
     scene_knowledge,
+    viewer_camera,
 )
-from systems.action_display import ActionDisplay
+from systems.action_display import ActionDisplay, sign_pose
 from systems.behaviours import Behaviours, BehaviourSettings
 from systems.gripper_controller import GripperController
 from systems.ik_controller import IkController
@@ -27,6 +28,8 @@ from systems.planner import PrologPlanner
 from systems.tool_geometry import grasp_height
 from systems.translator import Translator, use_tool_pose_hypothesis
 from systems.visual_servo import VisualServo
+
+SIGN_OFFSET = [0.25, 0.0, 0.35]  # from the point Meshcat's camera looks at to the sign with the action's name
 
 
 def behaviour_settings(scenario: Scenario) -> BehaviourSettings:
@@ -96,7 +99,9 @@ def MakeToolUseDiagram(scenario: Scenario, tool: str | None = None, hypothesis=N
     connect(ik.GetOutputPort("right_arm.desired_state"), station.GetInputPort("right_arm.desired_state"))
     connect(gripper.GetOutputPort("gripper.position_command"), station.GetInputPort("gripper.position_command"))
     if meshcat is not None:
-        display = builder.AddNamedSystem("action_display", ActionDisplay(meshcat, scenario.table.top_z))
+        p_WViewer, p_WTarget = viewer_camera(scenario)
+        X_WSign = sign_pose(p_WTarget + SIGN_OFFSET, p_WViewer)
+        display = builder.AddNamedSystem("action_display", ActionDisplay(meshcat, scenario.table.top_z, X_WSign))
         connect(planner.GetOutputPort("active_action"), display.GetInputPort("active_action"))
         connect(translator.GetOutputPort("primitive_goal"), display.GetInputPort("primitive_goal"))
     diagram = builder.Build()
