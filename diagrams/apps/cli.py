@@ -74,8 +74,9 @@ def build_parser() -> argparse.ArgumentParser:
         description="The teacher demonstrates with the scenario's teacher_tool; then Baxter learns the tool_pose "
                     "hypothesis by trial and error, every trial a full simulated episode judged by physics, until "
                     "K consecutive successes or N trials. Prints a line per trial; writes DIR/result.json (every "
-                    "trial, h_s and h_g after it, the summary), DIR/hypothesis.pl and DIR/learning_curve.png. Run "
-                    "again with the same DIR, it resumes after the last finished trial.")
+                    "trial, h_s and h_g after it, the summary), DIR/hypothesis.pl, DIR/learning_curve.png, each "
+                    "trial's first look DIR/trial_NN_selection.png and the page DIR/report.html. Run again with the "
+                    "same DIR, it resumes after the last finished trial.")
     learn.add_argument("--scenario", default=DEFAULT_SCENARIO, metavar="FILE", help="scenario YAML file")
     learn.add_argument("--seed", type=non_negative_int("--seed"), default=0, metavar="N",
                        help="seed of the cube's positions (default 0)")
@@ -90,14 +91,23 @@ def build_parser() -> argparse.ArgumentParser:
         "evaluate", help="run a learned hypothesis on fresh configurations and report its success rate",
         description="Run the hypothesis of a learning run (DIR/hypothesis.pl) on M fresh configurations: the cube, "
                     "the tube and the tools placed at random (seeded); each episode selects its tool by the "
-                    "learned version space. Prints each episode and the success rate.")
+                    "learned version space. Prints each episode and the success rate; writes DIR/evaluation.json "
+                    "and the page DIR/report.html.")
     evaluate.add_argument("--hypothesis", required=True, metavar="FILE", help="a hypothesis.pl written by learn")
     evaluate.add_argument("--scenario", default=DEFAULT_SCENARIO, metavar="FILE", help="scenario YAML file")
     evaluate.add_argument("--episodes", type=non_negative_int("--episodes"), default=10, metavar="M",
                           help="how many configurations (default 10)")
     evaluate.add_argument("--seed", type=non_negative_int("--seed"), default=0, metavar="N",
                           help="seed of the configurations")
-    evaluate.add_argument("--out", metavar="JSON", help="also write the results to this JSON file")
+    evaluate.add_argument("--out", metavar="DIR",
+                          help="output folder (default: evaluation-seedN beside the hypothesis file)")
+
+    report = commands.add_parser(
+        "report", help="rebuild the report page DIR/report.html of a run",
+        description="Rebuild DIR/report.html, one self-contained page, from what DIR holds: a learning run's "
+                    "result.json (a row per trial, the learning curve, the final hypothesis, links to the replays), "
+                    "an evaluation's evaluation.json, or a multi-seed run's summary.json (and each seed's page).")
+    report.add_argument("dir", metavar="DIR", help="the folder of a learning run, an evaluation or a multi-seed run")
 
     bench = commands.add_parser(
         "bench", help="measure speed: simulation, perception, abstract layer, one teacher episode",
@@ -220,6 +230,14 @@ def command_learn(args) -> int:
           f"h_g {summary['final_hg_size']} literals; {time.perf_counter() - start:.0f} s wall")
     print(f"final h_g: {summary['final_hg']}")
     print(f"wrote {out / 'result.json'}, {out / 'hypothesis.pl'}, {out / 'learning_curve.png'}")
+    return write_report_of(out)
+
+
+def write_report_of(directory: Path) -> int:
+    from diagrams.apps.report import write_report
+
+    for page in write_report(directory):
+        print(f"wrote {page}")
     return 0
 
 
@@ -228,12 +246,19 @@ def command_evaluate(args) -> int:
     from diagrams.scenario import LoadScenario
 
     scenario = LoadScenario(args.scenario)
+    out = Path(args.out) if args.out else Path(args.hypothesis).parent / f"evaluation-seed{args.seed}"
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out: {str(out)!r} is not a directory")
     report = evaluate(Path(args.hypothesis), scenario, args.episodes, args.seed)
     print(f"success rate {report['successes']}/{args.episodes} ({100 * report['success_rate']:.0f} %)")
-    if args.out:
-        Path(args.out).write_text(json.dumps(report, indent=1) + "\n")
-        print(f"wrote {args.out}")
-    return 0
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "evaluation.json").write_text(json.dumps(report, indent=1) + "\n")
+    print(f"wrote {out / 'evaluation.json'}")
+    return write_report_of(out)
+
+
+def command_report(args) -> int:
+    return write_report_of(Path(args.dir))
 
 
 def command_bench(args) -> int:
@@ -252,16 +277,17 @@ def command_bench(args) -> int:
 
 
 COMMANDS = {"simulate": command_simulate, "learn": command_learn, "evaluate": command_evaluate,
-            "bench": command_bench}
+            "report": command_report, "bench": command_bench}
 
 
 def main(argv=None) -> int:
+    from diagrams.apps.report import ReportError
     from diagrams.scenario import ScenarioError
 
     args = build_parser().parse_args(argv)
     try:
         return COMMANDS[args.command](args)
-    except (ScenarioError, UsageError) as error:
+    except (ScenarioError, UsageError, ReportError) as error:
         print(f"tooluse {args.command}: error: {error}", file=sys.stderr)
         return 2
 

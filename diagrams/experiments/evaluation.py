@@ -38,8 +38,9 @@ def evaluate(hypothesis_file: Path, scenario: Scenario, episodes: int, seed: int
             row = {"episode": k, "cube": configuration.cube.side, "tool": None, "outcome": "error",
                    "reason": outcome.reason}
         else:
+            hook = next((a.args[1] for a in outcome.actions if a.name == "position_tool"), None)  # the one placed
             row = {"episode": k, "cube": configuration.cube.side, "depth": configuration.cube.depth,
-                   "tool": outcome.tool, "outcome": outcome.result, "reason": outcome.reason}
+                   "tool": outcome.tool, "hook": hook, "outcome": outcome.result, "reason": outcome.reason}
         rows.append(row)
         progress(f"episode {k + 1}/{episodes}: cube {row['cube']:<5} tool {row['tool']}  {row['outcome']} "
                  f"({row['reason']})")
