@@ -13,16 +13,17 @@ def tooluse(*args, cwd=None):
 
 
 @pytest.mark.parametrize("args", [["--help"], ["simulate", "--help"], ["learn", "--help"], ["evaluate", "--help"],
-                                  ["bench", "--help"]])
+                                  ["report", "--help"], ["bench", "--help"]])
 def test_help_is_complete(args):
     result = tooluse(*args)
     assert result.returncode == 0
     assert "usage: tooluse" in result.stdout
-    expected = {"--help": ["simulate", "learn", "evaluate", "bench"],
+    expected = {"--help": ["simulate", "learn", "evaluate", "report", "bench"],
                 "simulate": ["--scenario", "--tool", "--duration", "--hold", "--out", "--meshcat", "--record",
                              "--snapshot"],
                 "learn": ["--scenario", "--seed", "--out", "--record", "--successes", "--trials"],
-                "evaluate": ["--hypothesis", "--scenario", "--episodes", "--seed"],
+                "evaluate": ["--hypothesis", "--scenario", "--episodes", "--seed", "--out"],
+                "report": ["DIR", "result.json", "summary.json"],
                 "bench": ["--scenario", "--duration", "--out", "--only"]}
     for word in expected[args[0]]:
         assert word in result.stdout

@@ -7,7 +7,9 @@ from pydrake.math import RigidTransform
 from diagrams.experiments.episode import EpisodeRun
 from diagrams.experiments.randomize import with_cube
 from diagrams.experiments.teacher import tool_chooser
-from systems.messages import Term
+from diagrams.station import camera_model, global_camera_pose, scene_knowledge
+from systems.messages import PrimitiveStates, Term
+from systems.perception import detect_objects, world_record
 from systems.prolog_engine import Var
 
 from support.stations import default_scenario
@@ -108,10 +110,26 @@ def test_an_unreachable_goal_is_an_error_outcome():
 def test_meshcat_shows_the_active_action_and_the_planned_tool_pose():
     from pydrake.geometry import Meshcat, MeshcatParams
 
-    from diagrams.meshcat_display import MARKER, PLANNED_POSE
+    from systems.action_display import PLANNED_POSE, SIGNS
 
     meshcat = Meshcat(MeshcatParams(host="localhost"))
     scenario = default_scenario()
     run = EpisodeRun(scenario, choose=tool_chooser(scenario, "tool_a"), meshcat=meshcat)
     run.simulator.AdvanceTo(0.3)
-    assert meshcat.HasPath(MARKER) and meshcat.HasPath(PLANNED_POSE)
+    assert meshcat.HasPath(f"{SIGNS}/find_tool") and meshcat.HasPath(PLANNED_POSE)
+
+
+def test_the_first_image_is_what_the_first_look_saw():
+    """The image the learner's report shows beside a choice: detected again, it gives the record the choice was
+    made from, tool by tool (the wrist camera, which also looked at t = 0, sees no tool whole from home)."""
+    scenario = default_scenario()
+    run = EpisodeRun(scenario, choose=tool_chooser(scenario, "tool_a"))
+    run.run(time_limit=0.1)
+    knowledge = scene_knowledge(scenario)
+    view = detect_objects(run.first_image, camera_model(scenario.global_camera),
+                          global_camera_pose(scenario.global_camera), knowledge)
+    again = world_record(PrimitiveStates(valid=False, reason="nothing seen yet"), view, 0.0)
+    looked = run.first_look[0]
+    assert [(o.id, o.box, o.hooks) for o in again.of_kind("tool")] == \
+        [(o.id, o.box, o.hooks) for o in looked.of_kind("tool")]
+    assert len(looked.of_kind("tool")) == len(scenario.tools)

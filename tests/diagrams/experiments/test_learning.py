@@ -5,9 +5,12 @@ is interrupted after its third trial and run again."""
 import json
 import shutil
 
+import cv2
 import pytest
 
+from diagrams.apps.report import attempts
 from diagrams.experiments.learning import (
+    DEMONSTRATION,
     LearningError,
     LearningRun,
     LearningSettings,
@@ -113,6 +116,16 @@ def test_learning_converges_and_hg_requires_a_back_hook_on_the_cubes_side(learne
     assert summary["final_hs_size"] < summary["initial_hs_size"]
     assert (whole / "hypothesis.pl").read_text().count("tool_pose") >= 2
     assert (whole / "learning_curve.png").stat().st_size > 10_000
+
+
+def test_each_attempt_leaves_the_first_look_it_chose_from(learned):
+    whole, resumed = learned
+    result = json.loads((whole / "result.json").read_text())
+    names = [DEMONSTRATION] + [name for name, _ in attempts(result)]
+    for folder in (whole, resumed):
+        for name in names:
+            image = cv2.imread(str(folder / f"{name}_selection.png"))
+            assert image is not None and image.shape == (600, 800, 3), (folder, name)
 
 
 def test_a_run_interrupted_after_its_third_trial_ends_with_the_same_result(learned):
