@@ -181,7 +181,7 @@ def demonstration_row(directory: Path, demonstration: dict) -> str:
         action = ("<details><summary>the new action it shows</summary>"
                   + "".join(f"<p><b>{part}</b></p>{literal_diff(new_action.get(part, []), new_action.get(part, []))}"
                             for part in ("pre", "add", "delete")) + "</details>")
-    return row("0<br><span class=\"label\">demonstration</span>", configuration(cube),
+    return row(DEMONSTRATION, "0<br><span class=\"label\">demonstration</span>", configuration(cube),
                choice_cell(directory, DEMONSTRATION, demonstration.get("tool"), None, "the teacher's tool"),
                "<p>the teacher's</p>", outcome_cell(demonstration.get("outcome"), "demonstration", "", [])
                + action,
@@ -195,17 +195,19 @@ def trial_row(directory: Path, name: str, trial: dict, previous: dict) -> str:
         number += f'<br><span class="label">{esc(name.removeprefix(first + "_").replace("_", " "))}</span>'
     how = ", ".join(f"{k} {trial[k]}" for k in ("selection", "score") if trial.get(k) is not None)
     extra = {k: v for k, v in trial.items() if k not in KNOWN_TRIAL_FIELDS}
-    return row(number, configuration(trial.get("cube", {})),
+    return row(name, number, configuration(trial.get("cube", {})),
                choice_cell(directory, name, trial.get("tool"), trial.get("hook"), how),
                pose_cell(trial.get("pose")),
                outcome_cell(trial.get("outcome"), trial.get("label"), trial.get("reason", ""), trial.get("plan", [])),
                hypothesis_cell(previous, trial), key_values(extra) if extra else "")
 
 
-def row(number, *cells) -> str:
+def row(name: str, number, *cells) -> str:
+    """A trial's row, its id the attempt's name (report.html#trial_03 links to it)."""
     *shown, extra = cells
     more = f'<tr class="more"><td></td><td colspan="5">{extra}</td></tr>' if extra else ""
-    return f"<tr><td class=\"number\">{number}</td>{''.join(f'<td>{cell}</td>' for cell in shown)}</tr>{more}"
+    return (f'<tr id="{name}"><td class="number">{number}</td>{"".join(f"<td>{cell}</td>" for cell in shown)}</tr>'
+            + more)
 
 
 def configuration(cube: dict) -> str:
@@ -351,7 +353,8 @@ table.trials td:last-child { min-width: 22em; }
 thead th { background: #eee; position: sticky; top: 0; }
 table.facts th { background: #f6f6f6; font-weight: 600; }
 td.number { font-weight: 600; text-align: center; }
-img.look { width: 380px; display: block; border: 1px solid #999; }
+tr[id] { scroll-margin-top: 3.5em; }
+img.look { width: 460px; display: block; border: 1px solid #999; }
 img.figure { max-width: 100%; }
 ul.literals { list-style: none; margin: 0.2em 0; padding: 0; font: 12px/1.35 ui-monospace, monospace; }
 li.kept { color: #555; }

@@ -1,7 +1,7 @@
 """Headless Chromium for the browser tests: Debian's chromium driven by its chromedriver through selenium, offline
 (no network is there), with a fresh profile. Run as a script, it takes a screenshot of a page:
 
-    .venv/bin/python tests/support/browser.py PAGE.html OUT.png [WIDTH HEIGHT]
+    .venv/bin/python tests/support/browser.py PAGE.html[#ID] OUT.png [WIDTH HEIGHT]
 """
 
 import contextlib
@@ -42,8 +42,8 @@ def headless_chromium(width: int = 1400, height: int = 1000):
             driver.quit()
 
 
-def open_page(driver, path: Path) -> None:
-    driver.get(Path(path).resolve().as_uri())
+def open_page(driver, path: Path, fragment: str = "") -> None:
+    driver.get(Path(path).resolve().as_uri() + (f"#{fragment}" if fragment else ""))
 
 
 def console_errors(driver) -> list[str]:
@@ -71,8 +71,9 @@ def wait_for(condition, timeout: float = 20.0, every: float = 0.25):
 
 if __name__ == "__main__":
     page, out, *size = sys.argv[1:]
+    path, _, fragment = page.partition("#")
     with headless_chromium(*(int(s) for s in size)) as browser:
-        open_page(browser, Path(page))
+        open_page(browser, Path(path), fragment)
         time.sleep(2)
         browser.save_screenshot(out)
         for message in console_errors(browser):

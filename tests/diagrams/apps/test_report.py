@@ -6,6 +6,7 @@ models/scenarios/short.yaml (seed 0, --trials 6); the browser tests add one real
 its fourth trial (the cube against the left wall, tool_1)."""
 
 import json
+import re
 import shutil
 import subprocess
 import sys
@@ -42,7 +43,7 @@ def learning_dir(tmp_path: Path, edit=None) -> Path:
 def rows(page: str) -> list[str]:
     """The trial rows of a learning page, the demonstration's first."""
     body = page.split('<table class="trials">', 1)[1].split("<tbody>", 1)[1].split("</tbody>", 1)[0]
-    return body.split('<tr><td class="number">')[1:]
+    return re.split(r'<tr id="trial_\w+"><td class="number">', body)[1:]
 
 
 def test_literals_are_read_from_the_prolog_text():
