@@ -271,7 +271,8 @@ def evaluation_page(directory: Path, evaluation: dict) -> str:
     columns = list(EPISODE_COLUMNS) + [k for k in dict.fromkeys(k for e in episodes for k in e)
                                        if k not in EPISODE_COLUMNS]
     head = "".join(f"<th>{esc(c)}</th>" for c in columns)
-    rows = "".join("<tr>" + "".join(f'<td class="{esc(c)} {esc(str(e.get("outcome", "")))}">{cell(e.get(c))}</td>'
+    rows = "".join("<tr>" + "".join(f'<td class="{esc(c)} {esc(str(e.get("outcome", "")))}">'
+                                    f'{metres(e[c]).lstrip("+") if c == "depth" and c in e else cell(e.get(c))}</td>'
                                     for c in columns) + "</tr>" for e in episodes)
     successes, rate = evaluation.get("successes"), evaluation.get("success_rate")
     extra = {k: v for k, v in evaluation.items() if k not in KNOWN_EVALUATION_FIELDS}
