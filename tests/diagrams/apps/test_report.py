@@ -79,6 +79,21 @@ def test_a_learning_page_has_a_row_per_trial_with_what_each_changed(tmp_path):
     assert "<script" not in page and "http" not in page  # nothing to load
 
 
+def test_a_repeated_trial_has_a_row_per_attempt_named_as_the_learning_loop_names_its_files(tmp_path):
+    def edit(result):
+        third = result["trials"][2]
+        result["trials"].insert(2, {**third, "label": "repeat", "outcome": "error", "reason": "the tool slipped"})
+
+    directory = learning_dir(tmp_path, edit)
+    (directory / "trial_03_repeat_1_selection.png").write_bytes(
+        cv2.imencode(".png", np.zeros((6, 8, 3), np.uint8))[1].tobytes())
+    page = write_report(directory)[-1].read_text()
+    assert '<tr id="trial_03">' in page and '<tr id="trial_03_repeat_1">' in page
+    repeat = page.split('<tr id="trial_03_repeat_1">', 1)[1].split("<tr id=", 1)[0]
+    assert "repeat 1" in repeat and "success" in repeat and 'alt="trial_03_repeat_1: the first look' in repeat
+    assert "the tool slipped" in page.split('<tr id="trial_03">', 1)[1].split("<tr id=", 1)[0]
+
+
 def test_fields_the_page_does_not_know_are_shown_as_they_are(tmp_path):
     def edit(result):
         result["trials"][0]["tested_literal"] = "attached_end(Handle, Hook, back)"
