@@ -8,6 +8,7 @@ cameras and the light. `LoadScenario` checks it as a whole (diagrams/scenario_ch
 
 
 import dataclasses as dc
+import importlib.resources
 import typing
 from pathlib import Path
 
@@ -19,7 +20,7 @@ from pydrake.systems.sensors import CameraConfig
 from diagrams.scenario_checks import ScenarioError, check_scenario
 from systems.baxter_names import WRIST_CAMERA_FRAME
 
-MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
+MODELS_DIR = Path(importlib.resources.files("tooluse.models"))  # models/, installed as package data
 PACKAGE_NAME = "tooluse"
 RENDERER = "vtk"  # the cameras' render engine: Drake's VTK, headless
 
@@ -171,7 +172,8 @@ class Scenario:
 
 
 def resolve_path(uri_or_path: str, relative_to: Path) -> Path:
-    """package://tooluse/... is models/...; anything else is a path relative to the scenario file."""
+    """package://tooluse/... is a file of models/ (package data); anything else is a path, taken relative to
+    `relative_to` (a tool set's to its scenario file) when it is relative."""
     prefix = f"package://{PACKAGE_NAME}/"
     if uri_or_path.startswith(prefix):
         return MODELS_DIR / uri_or_path[len(prefix):]
@@ -180,8 +182,9 @@ def resolve_path(uri_or_path: str, relative_to: Path) -> Path:
 
 
 def LoadScenario(filename: str | Path, overrides: dict | None = None) -> Scenario:
-    """Reads, resolves and checks a scenario file. Every problem is a ScenarioError naming field and value."""
-    path = Path(filename)
+    """Reads, resolves and checks a scenario file (a path, or package://tooluse/scenarios/...). Every problem is
+    a ScenarioError naming field and value."""
+    path = resolve_path(str(filename), Path())
     if not path.is_file():
         raise ScenarioError(f"scenario file {str(path)!r} does not exist")
     scenario = _yaml_load(path, Scenario)

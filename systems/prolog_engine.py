@@ -15,6 +15,7 @@ them as a `PrologLoadError` naming the file and the line.
 from __future__ import annotations
 
 import ctypes
+import importlib.resources
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,7 +24,7 @@ from pyswip import core as _swi  # importing pyswip starts the process's SWI-Pro
 
 from systems.messages import Term
 
-PROLOG_DIR = Path(__file__).resolve().parent.parent / "prolog"
+PROLOG_DIR = Path(importlib.resources.files("tooluse.prolog"))  # prolog/, installed as package data
 
 
 class PrologError(RuntimeError):
@@ -311,7 +312,7 @@ class PrologEngine:
         self._loaded_files.add(file)
 
     def load_project_file(self, name: str) -> None:
-        """Loads prolog/<name>.pl of this repository."""
+        """Loads the project's Prolog module prolog/<name>.pl."""
         self.load(PROLOG_DIR / f"{name}.pl")
 
     def once(self, predicate: str, *args: object) -> dict[str, object] | None:
