@@ -1,6 +1,7 @@
 """Speed measurements behind `tooluse bench`. Figures are measured and reported, never asserted."""
 
 import time
+from collections.abc import Callable
 
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
@@ -51,19 +52,23 @@ def bench_episode(scenario: Scenario) -> dict:
             "actions": {a.name: round(a.end - a.start, 3) for a in outcome.actions}}
 
 
-def run_benchmarks(scenario: Scenario, duration: float, parts: list[str]) -> dict:
+def run_benchmarks(scenario: Scenario, duration: float, parts: list[str],
+                   done: Callable[[str], None] = lambda part: None) -> dict:
+    """The figures of the parts asked for; `done(part)` is called as each part is measured."""
     from diagrams.apps.bench_abstract import bench_abstract_layer
     from diagrams.apps.bench_perception import bench_perception
+    from diagrams.apps.bench_workers import bench_workers
 
+    measures = {"station": ("station", lambda: bench_station(scenario, duration)),
+                "perception": ("perception", lambda: bench_perception(scenario)),
+                "abstract": ("abstract_layer", bench_abstract_layer),
+                "episode": ("episode", lambda: bench_episode(scenario)),
+                "workers": ("workers", lambda: bench_workers(scenario, duration))}
     figures = {}
-    if "station" in parts:
-        figures["station"] = bench_station(scenario, duration)
-    if "perception" in parts:
-        figures["perception"] = bench_perception(scenario)
-    if "abstract" in parts:
-        figures["abstract_layer"] = bench_abstract_layer()
-    if "episode" in parts:
-        figures["episode"] = bench_episode(scenario)
+    for part in (p for p in measures if p in parts):
+        key, measure = measures[part]
+        figures[key] = measure()
+        done(part)
     return figures
 
 
@@ -84,4 +89,7 @@ def report_lines(figures: dict) -> list[str]:
     if episode:
         lines.append(f"teacher episode: {episode['result']}, {episode['simulated_s']:.2f} s simulated in "
                      f"{episode['wall_s']:.1f} s wall -> real-time factor {episode['real_time_factor']:.3f}")
+    for row in figures.get("workers", {}).values():
+        lines.append(f"workers {row['workers']}: {row['episodes']} episodes of at most {row['time_limit_s']:g} s "
+                     f"simulated in {row['wall_s']:.1f} s wall -> {row['episodes_per_minute']:.2f} episodes/minute")
     return lines

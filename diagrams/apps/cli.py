@@ -6,8 +6,10 @@ import sys
 import time
 from pathlib import Path
 
-BENCH_PARTS = ("station", "perception", "abstract", "episode")
-DEFAULT_SCENARIO = str(Path(__file__).resolve().parents[2] / "models" / "scenarios" / "default.yaml")
+from diagrams.apps.progress import Progress
+
+BENCH_PARTS = ("station", "perception", "abstract", "episode", "workers")
+DEFAULT_SCENARIO = "package://tooluse/scenarios/default.yaml"  # models/scenarios/default.yaml, installed with tooluse
 
 
 class UsageError(Exception):
@@ -38,6 +40,43 @@ def non_negative_int(flag: str):
     return parse
 
 
+def positive_int(flag: str):
+    def parse(text: str) -> int:
+        value = non_negative_int(flag)(text)
+        if value == 0:
+            raise argparse.ArgumentTypeError(f"{flag} must be at least 1, got {text!r}")
+        return value
+    return parse
+
+
+def seed_range(text: str) -> list[int]:
+    """A-B (both included) or a single seed N."""
+    first, dash, last = text.partition("-")
+    try:
+        seeds = list(range(int(first), int(last if dash else first) + 1))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--seeds must be A-B (for example 0-19) or N, got {text!r}") from None
+    if int(first) < 0 or not seeds:
+        raise argparse.ArgumentTypeError(f"--seeds must be A-B with 0 <= A <= B, got {text!r}")
+    return seeds
+
+
+def host_port(text: str) -> str:
+    host, colon, port = text.rpartition(":")
+    if not colon or not host or not port.isdigit() or not 0 < int(port) < 65536:
+        raise argparse.ArgumentTypeError(f"--address must be HOST:PORT (a Ray head's address), got {text!r}")
+    return text
+
+
+def add_worker_flags(parser, runs: str) -> None:
+    parser.add_argument("--workers", type=positive_int("--workers"), default=None, metavar="N",
+                        help=f"run {runs} on N worker processes with Ray (default 1: one after the other in this "
+                             f"process, without Ray; with --address, default: every CPU of the cluster)")
+    parser.add_argument("--address", type=host_port, default=None, metavar="HOST:PORT",
+                        help="join the Ray cluster whose head listens at HOST:PORT (`ray start --head`) instead of "
+                             "starting Ray on this machine")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="tooluse",
@@ -52,7 +91,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "the plant: has the cube left the tube?) and the actions with their timings, and writes "
                     "outcome.json into --out. With --hold, only the station runs, the arms holding their posture.")
     simulate.add_argument("--scenario", default=DEFAULT_SCENARIO, metavar="FILE",
-                          help="scenario YAML file (default: models/scenarios/default.yaml)")
+                          help=f"scenario YAML file (default: {DEFAULT_SCENARIO}, the paper's experiment)")
     simulate.add_argument("--tool", metavar="ID",
                           help="the tool to use: a tool name of the scenario (e.g. tool_b) or a perception id "
                                "(tool_1, ...); default: the scenario's teacher_tool")
@@ -75,37 +114,54 @@ def build_parser() -> argparse.ArgumentParser:
                     "hypothesis by trial and error, every trial a full simulated episode judged by physics, until "
                     "K consecutive successes or N trials. Prints a line per trial; writes DIR/result.json (every "
                     "trial, h_s and h_g after it, the summary), DIR/hypothesis.pl and DIR/learning_curve.png. Run "
-                    "again with the same DIR, it resumes after the last finished trial.")
+                    "again with the same DIR, it resumes after the last finished trial. With --seeds A-B, one "
+                    "learning run per seed, each in DIR/seed-NN/, on --workers processes; then DIR/summary.json "
+                    "(per seed: trials to convergence, final h_s and h_g, wall time; their distribution) and "
+                    "DIR/trials_histogram.png.")
     learn.add_argument("--scenario", default=DEFAULT_SCENARIO, metavar="FILE", help="scenario YAML file")
-    learn.add_argument("--seed", type=non_negative_int("--seed"), default=0, metavar="N",
+    seeds = learn.add_mutually_exclusive_group()
+    seeds.add_argument("--seed", type=non_negative_int("--seed"), default=0, metavar="N",
                        help="seed of the cube's positions (default 0)")
+    seeds.add_argument("--seeds", type=seed_range, default=None, metavar="A-B",
+                       help="learn every seed from A to B, one whole learning run per seed")
     learn.add_argument("--out", required=True, metavar="DIR", help="output folder (new, empty, or this run's)")
     learn.add_argument("--record", action="store_true", help="also write each trial's Meshcat HTML replay into DIR")
     learn.add_argument("--successes", type=non_negative_int("--successes"), default=3, metavar="K",
                        help="consecutive successes that end learning (default 3)")
     learn.add_argument("--trials", type=non_negative_int("--trials"), default=20, metavar="N",
                        help="the most trials (default 20)")
+    add_worker_flags(learn, "the seeds' learning runs")
 
     evaluate = commands.add_parser(
         "evaluate", help="run a learned hypothesis on fresh configurations and report its success rate",
         description="Run the hypothesis of a learning run (DIR/hypothesis.pl) on M fresh configurations: the cube, "
                     "the tube and the tools placed at random (seeded); each episode selects its tool by the "
-                    "learned version space. Prints each episode and the success rate.")
+                    "learned version space. Prints each episode (the tool, its shape and hook, the cube, the outcome "
+                    "and why) and the success rate with its Wilson 95 % interval, failures (the plan ran, physics "
+                    "said no) apart from errors (execution went wrong). Episode k's configuration comes from seed "
+                    "* 1000 + k, so the results are the same for any --workers.")
     evaluate.add_argument("--hypothesis", required=True, metavar="FILE", help="a hypothesis.pl written by learn")
     evaluate.add_argument("--scenario", default=DEFAULT_SCENARIO, metavar="FILE", help="scenario YAML file")
     evaluate.add_argument("--episodes", type=non_negative_int("--episodes"), default=10, metavar="M",
                           help="how many configurations (default 10)")
     evaluate.add_argument("--seed", type=non_negative_int("--seed"), default=0, metavar="N",
                           help="seed of the configurations")
-    evaluate.add_argument("--out", metavar="JSON", help="also write the results to this JSON file")
+    evaluate.add_argument("--duration", type=positive_float("--duration"), default=60.0, metavar="T",
+                          help="time limit of each episode in simulated seconds (default 60)")
+    evaluate.add_argument("--out", metavar="JSON",
+                          help="also write the report to this JSON file (no paths, no wall times: the same for "
+                               "the same hypothesis, scenario and seed)")
+    add_worker_flags(evaluate, "the episodes")
 
     bench = commands.add_parser(
         "bench", help="measure speed: simulation, perception, abstract layer, one teacher episode",
         description="Measure speed (figures are reported, never asserted): the real-time factor of the station "
                     "simulated for --duration seconds with both cameras rendered at their scenario rates and "
                     "without cameras; milliseconds per frame of detection alone and of rendering plus detection, "
-                    "per camera; microseconds per translator update, plan and primitive goal; and the wall time "
-                    "and real-time factor of one teacher episode. Prints a table and, with --out, writes JSON.")
+                    "per camera; microseconds per translator update, plan and primitive goal; the wall time "
+                    "and real-time factor of one teacher episode; and episodes per minute of a short batch of "
+                    "episodes (the teacher's tool on random layouts, at most --duration simulated seconds each) "
+                    "in this process and on 2 Ray workers. Prints a table and, with --out, writes JSON.")
     bench.add_argument("--scenario", default=DEFAULT_SCENARIO, metavar="FILE", help="scenario YAML file")
     bench.add_argument("--duration", type=positive_float("--duration"), default=10.0, metavar="T",
                        help="simulated seconds per measurement (default: 10)")
@@ -201,17 +257,47 @@ def check_writable(flag: str, directory: Path | None) -> None:
     directory.mkdir(parents=True, exist_ok=True)
 
 
+def scenario_path(text: str) -> Path:
+    """The scenario file a --scenario names: a path, or package://tooluse/scenarios/..."""
+    from diagrams.scenario import resolve_path
+
+    return resolve_path(text, Path())
+
+
+def check_workers_flags(args) -> None:
+    if args.seeds is None and (args.workers is not None or args.address is not None):
+        raise UsageError("--workers and --address run several seeds' learning runs: give --seeds A-B")
+
+
+def trials_done(out: Path) -> int:
+    """How many trials (repeats not counted) the run in `out` has finished, from its result.json."""
+    try:
+        return json.loads((out / "result.json").read_text()).get("summary", {}).get("trials", 0)
+    except (OSError, json.JSONDecodeError):
+        return 0
+
+
 def command_learn(args) -> int:
     from diagrams.experiments.learning import LearningRun, LearningSettings
     from diagrams.scenario import LoadScenario
 
-    scenario = LoadScenario(args.scenario)
+    check_workers_flags(args)
+    path = scenario_path(args.scenario)
+    scenario = LoadScenario(path)
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise UsageError(f"--out: {str(out)!r} is not a directory")
     settings = LearningSettings(consecutive_successes=args.successes, max_trials=args.trials)
+    if args.seeds is not None:
+        return learn_seeds(args, path, out, settings)
     start = time.perf_counter()
-    result = LearningRun(scenario, Path(args.scenario), args.seed, out, settings, record=args.record).run()
+    with Progress(settings.max_trials, "trial", "trials (at most)") as bar:
+        def progress(line: str) -> None:
+            bar.line(line)
+            if bar.bar is not None:
+                bar.reach(trials_done(out))
+
+        result = LearningRun(scenario, path, args.seed, out, settings, record=args.record, progress=progress).run()
     summary = result["summary"]
     state = (f"converged after {summary['trials_to_convergence']} trials" if summary["converged"]
              else f"did not converge in {summary['trials']} trials" + (f" ({summary['stopped']})"
@@ -223,13 +309,50 @@ def command_learn(args) -> int:
     return 0
 
 
+def learn_seeds(args, path: Path, out: Path, settings) -> int:
+    from diagrams.experiments.parallel import Workers
+    from diagrams.experiments.seeds import learn_seeds
+
+    start = time.perf_counter()
+    with Workers(args.workers, args.address) as workers, Progress(len(args.seeds), "seed", "seeds") as bar:
+        summary = learn_seeds(path, args.seeds, out, settings, workers, progress=bar.line,
+                              seed_done=lambda seed: bar.advance(), record=args.record)
+    for run in summary["seeds"]:
+        state = (f"converged after {run['trials_to_convergence']} trials" if run["converged"]
+                 else f"did not converge in {run['trials']} trials")
+        print(f"seed {run['seed']:2d}: {state}; |h_s| {run['final_hs_size']}, |h_g| {run['final_hg_size']}; "
+              f"{run['wall_s']:.0f} s wall")
+    d = summary["trials_to_convergence"]
+    if d["converged"]:
+        print(f"trials to convergence over the {d['converged']} of {d['seeds']} seeds that converged: median "
+              f"{d['median']:g}, quartiles {d['q1']:g}-{d['q3']:g}, min {d['min']}, max {d['max']}")
+    else:
+        print(f"none of the {d['seeds']} seeds converged")
+    print(f"{len(args.seeds)} seeds in {time.perf_counter() - start:.0f} s wall; wrote {out / 'summary.json'}, "
+          f"{out / 'trials_histogram.png'} and a folder per seed")
+    return 0
+
+
 def command_evaluate(args) -> int:
     from diagrams.experiments.evaluation import evaluate
-    from diagrams.scenario import LoadScenario
+    from diagrams.experiments.parallel import Workers
 
-    scenario = LoadScenario(args.scenario)
-    report = evaluate(Path(args.hypothesis), scenario, args.episodes, args.seed)
-    print(f"success rate {report['successes']}/{args.episodes} ({100 * report['success_rate']:.0f} %)")
+    path = scenario_path(args.scenario)
+    start = time.perf_counter()
+    with Workers(args.workers, args.address) as workers, Progress(args.episodes, "episode", "episodes") as bar:
+        def progress(line: str) -> None:
+            bar.line(line)
+            bar.advance()
+
+        report = evaluate(Path(args.hypothesis), path, args.episodes, args.seed, workers, progress=progress,
+                          time_limit=args.duration)
+        count = workers.limit if workers.uses_ray else 1
+    wall = time.perf_counter() - start
+    low, high = report["success_rate_wilson95"]
+    print(f"success rate {report['successes']}/{args.episodes} ({100 * report['success_rate']:.0f} %, Wilson 95 % "
+          f"interval {100 * low:.0f}-{100 * high:.0f} %); {report['failures']} failures (the plan ran, physics said "
+          f"no), {report['errors']} errors (execution went wrong)")
+    print(f"{args.episodes} episodes in {wall:.0f} s wall on {count} worker{'s' if count > 1 else ''}")
     if args.out:
         Path(args.out).write_text(json.dumps(report, indent=1) + "\n")
         print(f"wrote {args.out}")
@@ -240,9 +363,12 @@ def command_bench(args) -> int:
     from diagrams.apps.bench import report_lines, run_benchmarks
     from diagrams.scenario import LoadScenario
 
-    scenario = LoadScenario(args.scenario)
+    path = scenario_path(args.scenario)
+    scenario = LoadScenario(path)
     parts = args.only or list(BENCH_PARTS)
-    figures = {"scenario": str(args.scenario), **run_benchmarks(scenario, args.duration, parts)}
+    with Progress(len(parts), "part", "bench") as bar:
+        figures = {"scenario": path.name, **run_benchmarks(scenario, args.duration, parts,
+                                                             done=lambda part: bar.advance())}
     for line in report_lines(figures):
         print(line)
     if args.out:
@@ -256,12 +382,13 @@ COMMANDS = {"simulate": command_simulate, "learn": command_learn, "evaluate": co
 
 
 def main(argv=None) -> int:
+    from diagrams.experiments.parallel import WorkersError
     from diagrams.scenario import ScenarioError
 
     args = build_parser().parse_args(argv)
     try:
         return COMMANDS[args.command](args)
-    except (ScenarioError, UsageError) as error:
+    except (ScenarioError, UsageError, WorkersError) as error:
         print(f"tooluse {args.command}: error: {error}", file=sys.stderr)
         return 2
 

@@ -1,48 +1,103 @@
 """Evaluation of a learned hypothesis on fresh random configurations: each episode selects its tool by the
-learned version space and its pose by the constraint solver, and physics judges it."""
+learned version space and its pose by the constraint solver, and physics judges it.
 
+Episode k runs configuration seed * 1000 + k (diagrams/experiments/randomize.py), whichever worker runs it and
+whenever, so the report is the same for any number of workers (diagrams/experiments/parallel.py). Per episode
+it gives the tool the version space chose (perception's id), the tool's shape (the scenario's name for it, read
+for the report only: the robot is never told it) and the hook, the cube's side and depth, the outcome and the
+reason. Over all episodes: the successes; the failures, where the plan ran and physics said no (the model was
+wrong); the errors, where the episode could not be carried out (no tool to choose, no plan, an IK failure, a
+lost detection, the time limit); and the success rate over all episodes with its Wilson 95 % interval. The
+report holds no path and no wall time, so the same hypothesis, scenario and seed give the same file, bit for bit.
+"""
+
+import math
 from collections.abc import Callable
 from pathlib import Path
+from statistics import NormalDist
 
 from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice
 from diagrams.experiments.learning import LearningError, VersionSpace, prolog
+from diagrams.experiments.parallel import Workers, scenario_from_text, scenario_text
 from diagrams.experiments.randomize import randomized_scenario
-from diagrams.scenario import Scenario
+from diagrams.experiments.results import file_digest
+from diagrams.experiments.teacher import scenario_tool_of
+from diagrams.scenario import LoadScenario
 from systems.prolog_engine import Var
 
+Z_95 = NormalDist().inv_cdf(0.975)  # 1.95996...
+OUTCOMES = ("success", "failure", "error")
 
-def version_space_chooser(space: VersionSpace):
+
+def wilson_interval(successes: int, trials: int, z: float = Z_95) -> tuple[float, float]:
+    """Wilson's score interval for a binomial proportion (Wilson 1927): unlike p +- z sqrt(p(1-p)/n) it stays in
+    [0, 1] and is not empty at 0 or n successes. (0, 1) when there are no trials."""
+    if trials == 0:
+        return 0.0, 1.0
+    p, n = successes / trials, trials
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def layout_seed(seed: int, episode: int) -> int:
+    return seed * 1000 + episode
+
+
+def version_space_chooser(space: VersionSpace, chosen: list):
     """The choice of the version space's highest-ranked tool in the first look, with h_g's conditions and h_s's
-    placement as the tool_pose hypothesis."""
+    placement as the tool_pose hypothesis; the choice (tool, hook, ...) is appended to `chosen`."""
     def choose(states, abstract) -> Choice:
         choice = space.select_tool(abstract, []) if states.valid else None
         if choice is None:
             raise NoChoice(states.reason or "no tool to select")
+        chosen.append(choice)
         return Choice(choice.args[0], space.experiment_hypothesis())
     return choose
 
 
-def evaluate(hypothesis_file: Path, scenario: Scenario, episodes: int, seed: int,
+def evaluation_episode(space_term, scenario_yaml: str, seed: int, episode: int, time_limit: float) -> dict:
+    """One episode of the evaluation: its configuration, run and judged; the report's row for it. A pure function
+    of its arguments, so that it can run in any worker, and again if a worker dies."""
+    configuration = randomized_scenario(scenario_from_text(scenario_yaml), layout_seed(seed, episode))
+    chosen = []
+    run = EpisodeRun(configuration, choose=version_space_chooser(VersionSpace(space_term), chosen))
+    outcome = run.run(time_limit)
+    placement = scenario_tool_of(configuration, outcome.tool, run.first_look[0]) if outcome.tool else None
+    return {"episode": episode, "layout_seed": layout_seed(seed, episode), "tool": outcome.tool,
+            "shape": placement.shape if placement else None, "hook": chosen[0].args[1] if chosen else None,
+            "cube": {"side": configuration.cube.side, "depth": configuration.cube.depth},
+            "outcome": outcome.result, "reason": outcome.reason}
+
+
+def episode_line(row: dict, episodes: int) -> str:
+    cube = row["cube"]
+    return (f"episode {row['episode'] + 1:3d}/{episodes}: tool {row['tool'] or '-'} ({row['shape'] or '-'}, hook "
+            f"{row['hook'] or '-'})  cube {cube['side']:<5} {cube['depth']:.3f} m  {row['outcome']:<7} "
+            f"({row['reason']})")
+
+
+def summarize(rows: list[dict]) -> dict:
+    """The totals of a report: successes, failures (the model was wrong) and errors (execution went wrong), the
+    success rate over all episodes and its Wilson 95 % interval."""
+    counts = {outcome: sum(r["outcome"] == outcome for r in rows) for outcome in OUTCOMES}
+    low, high = wilson_interval(counts["success"], len(rows))
+    return {"successes": counts["success"], "failures": counts["failure"], "errors": counts["error"],
+            "success_rate": counts["success"] / len(rows) if rows else 0.0, "success_rate_wilson95": [low, high]}
+
+
+def evaluate(hypothesis_file: Path, scenario_file: Path, episodes: int, seed: int, workers: Workers | None = None,
              progress: Callable[[str], None] = print, time_limit: float = 60.0) -> dict:
-    """Runs the learned model on `episodes` fresh configurations (the cube, the tube and the tools placed at
-    random, seeded): each selects its tool by the version space and its pose by the constraint solver."""
+    """Runs the learned model on `episodes` fresh configurations of the scenario (the cube, the tube and the tools
+    placed at random, seeded), on `workers` (default: one after the other in this process); the report."""
     path = Path(hypothesis_file)
     if not path.is_file():
         raise LearningError(f"--hypothesis: {str(path)!r} does not exist")
+    text = scenario_text(LoadScenario(scenario_file))
     space = VersionSpace(prolog().once("learner:read_hypothesis_file", str(path), Var("VS"))["VS"])
-    rows = []
-    for k in range(episodes):
-        configuration = randomized_scenario(scenario, seed * 1000 + k)
-        outcome = EpisodeRun(configuration, choose=version_space_chooser(space)).run(time_limit)
-        if outcome.tool is None:
-            row = {"episode": k, "cube": configuration.cube.side, "tool": None, "outcome": "error",
-                   "reason": outcome.reason}
-        else:
-            row = {"episode": k, "cube": configuration.cube.side, "depth": configuration.cube.depth,
-                   "tool": outcome.tool, "outcome": outcome.result, "reason": outcome.reason}
-        rows.append(row)
-        progress(f"episode {k + 1}/{episodes}: cube {row['cube']:<5} tool {row['tool']}  {row['outcome']} "
-                 f"({row['reason']})")
-    successes = sum(r["outcome"] == "success" for r in rows)
-    return {"hypothesis": str(path), "episodes": rows, "successes": successes,
-            "success_rate": successes / episodes if episodes else 0.0}
+    rows = (workers or Workers(1)).map(evaluation_episode,
+                                       [(space.term, text, seed, k, time_limit) for k in range(episodes)],
+                                       done=lambda k, row: progress(episode_line(row, episodes)))
+    return {"hypothesis": path.name, "hypothesis_sha256": file_digest(path), "scenario": Path(scenario_file).name,
+            "scenario_sha256": file_digest(Path(scenario_file)), "seed": seed, "time_limit_s": time_limit,
+            "episodes": rows, **summarize(rows)}

@@ -186,7 +186,8 @@ class LearningRun:
                  progress: Callable[[str], None] = print):
         self.scenario, self.seed, self.out, self.settings = scenario, seed, Path(out_dir), settings
         self.record, self.progress = record, progress
-        self.identity = {"scenario": str(scenario_path), "scenario_sha256": file_digest(Path(scenario_path)),
+        # The scenario by its file's name and content, never its path: result.json is the same wherever it runs.
+        self.identity = {"scenario": Path(scenario_path).name, "scenario_sha256": file_digest(Path(scenario_path)),
                          "seed": seed, "settings": dc.asdict(settings), "version": RESULT_VERSION}
         self.result_path = self.out / "result.json"
 

@@ -32,3 +32,26 @@ def plot_learning_curve(result: dict, path: Path) -> None:
     figure.tight_layout()
     figure.savefig(path, dpi=100)
     plt.close(figure)
+
+
+def plot_trials_histogram(summary: dict, path: Path) -> None:
+    """How many seeds converged after each number of trials, and how many did not converge."""
+    runs = summary["seeds"]
+    converged = [r["trials_to_convergence"] for r in runs if r["converged"]]
+    figure, axes = plt.subplots(figsize=(7, 4))
+    top = max(converged + [summary["settings"]["max_trials"]])
+    axes.hist(converged, bins=[k - 0.5 for k in range(top + 2)], color="tab:blue", edgecolor="white",
+              label="converged")
+    not_converged = len(runs) - len(converged)
+    if not_converged:
+        axes.bar([top + 2], [not_converged], width=0.9, color="tab:grey", label="did not converge")
+    distribution = summary["trials_to_convergence"]
+    median = "" if distribution["median"] is None else f", median {distribution['median']:g}"
+    axes.set_title(f"Trials to convergence over {len(runs)} seeds ({len(converged)} converged{median})")
+    axes.set_xlabel("trials to convergence (repeats not counted)")
+    axes.set_ylabel("seeds")
+    axes.yaxis.get_major_locator().set_params(integer=True)
+    axes.legend(fontsize=8)
+    figure.tight_layout()
+    figure.savefig(path, dpi=100)
+    plt.close(figure)

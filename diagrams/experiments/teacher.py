@@ -14,6 +14,12 @@ class ToolChoiceError(ScenarioError):
     """A tool to use that names no tool of the scenario and no tool perception sees."""
 
 
+def _lies_under(placement, tool) -> bool:
+    """Whether a detected tool's handle holds the point where a tool of the scenario lies."""
+    box = tool.handle
+    return box.x_min <= placement.x <= box.x_max and box.y_min - 0.01 <= placement.y <= box.y_max + 0.01
+
+
 def teacher_tool_id(scenario: Scenario, name: str, states: PrimitiveStates) -> str:
     """The perception id of the scenario's tool `name`: the detected tool whose handle holds the point where
     that tool lies."""
@@ -21,10 +27,16 @@ def teacher_tool_id(scenario: Scenario, name: str, states: PrimitiveStates) -> s
     if placement is None:
         raise ToolChoiceError(f"{name!r} is not one of the tools {[t.name for t in scenario.tools]}")
     for tool in states.of_kind("tool"):
-        box = tool.handle
-        if box.x_min <= placement.x <= box.x_max and box.y_min - 0.01 <= placement.y <= box.y_max + 0.01:
+        if _lies_under(placement, tool):
             return tool.id
     raise ToolChoiceError(f"perception sees no tool where {name!r} lies ({placement.x}, {placement.y})")
+
+
+def scenario_tool_of(scenario: Scenario, tool_id: str, states: PrimitiveStates):
+    """The scenario's placement of the tool perception calls `tool_id` (None if none lies under it): what a
+    person would name, for reports only; the robot never learns it."""
+    tool = next((t for t in states.of_kind("tool") if t.id == tool_id), None)
+    return next((p for p in scenario.tools if tool is not None and _lies_under(p, tool)), None)
 
 
 def tool_chooser(scenario: Scenario, name: str | None) -> Chooser:
