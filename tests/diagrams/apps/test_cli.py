@@ -21,9 +21,11 @@ def test_help_is_complete(args):
     expected = {"--help": ["simulate", "learn", "evaluate", "bench"],
                 "simulate": ["--scenario", "--tool", "--duration", "--hold", "--out", "--meshcat", "--record",
                              "--snapshot"],
-                "learn": ["--scenario", "--seed", "--out", "--record", "--successes", "--trials"],
-                "evaluate": ["--hypothesis", "--scenario", "--episodes", "--seed"],
-                "bench": ["--scenario", "--duration", "--out", "--only"]}
+                "learn": ["--scenario", "--seed", "--seeds", "--out", "--record", "--successes", "--trials",
+                          "--workers", "--address"],
+                "evaluate": ["--hypothesis", "--scenario", "--episodes", "--seed", "--duration", "--out", "--workers",
+                             "--address"],
+                "bench": ["--scenario", "--duration", "--out", "--only", "workers"]}
     for word in expected[args[0]]:
         assert word in result.stdout
 
@@ -49,6 +51,12 @@ def test_simulate_hold_writes_snapshots_and_a_replay(tmp_path):
     (["learn", "--out", "/tmp/x", "--seed", "-3"], ["--seed", "-3"]),
     (["learn"], ["--out"]),
     (["evaluate", "--hypothesis", "no_such.pl", "--episodes", "1"], ["--hypothesis", "no_such.pl"]),
+    (["evaluate", "--hypothesis", "no_such.pl", "--workers", "2"], ["--hypothesis", "no_such.pl"]),
+    (["evaluate", "--hypothesis", "h.pl", "--workers", "0"], ["--workers", "'0'"]),
+    (["evaluate", "--hypothesis", "h.pl", "--address", "somewhere"], ["--address", "HOST:PORT", "'somewhere'"]),
+    (["learn", "--out", "/tmp/x", "--seeds", "5-2"], ["--seeds", "'5-2'"]),
+    (["learn", "--out", "/tmp/x", "--seeds", "0-3", "--seed", "1"], ["--seed", "not allowed"]),
+    (["learn", "--out", "/tmp/tooluse-cli-test-learn", "--workers", "2"], ["--workers", "--seeds A-B"]),
 ])
 def test_bad_flags_give_a_clear_error_without_a_traceback(args, words):
     result = tooluse(*args)
