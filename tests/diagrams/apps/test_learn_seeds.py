@@ -5,6 +5,7 @@ it; the multi-seed run writes each seed's folder, summary.json and the histogram
 scenario."""
 
 import json
+import shutil
 import subprocess
 import sys
 
@@ -83,3 +84,25 @@ def test_a_multi_seed_learn_writes_every_seed_a_summary_and_a_histogram(runs):
     for seed in (0, 1):
         assert sum(line.startswith(f"seed {seed:2d}: trial") for line in stdout.splitlines()) == 1
         assert sum(line.startswith(f"seed {seed:2d}: demonstration") for line in stdout.splitlines()) == 1
+
+
+def test_a_multi_seed_learn_in_one_process_resumes_a_finished_seed(runs, tmp_path):
+    single, _, _, _ = runs
+    out = tmp_path / "seeds"
+    shutil.copytree(single, out / "seed-01")
+    stdout = finished(learn("--scenario", str(SHORT), "--seeds", "1", "--out", str(out), cwd=tmp_path))
+    assert "seed  1: resuming after trial 1" in stdout
+    assert (out / "seed-01" / "result.json").read_bytes() == (single / "result.json").read_bytes()
+    (run,) = json.loads((out / "summary.json").read_text())["seeds"]
+    assert run["final_hg"] == json.loads((single / "result.json").read_text())["summary"]["final_hg"]
+
+
+def test_a_seed_folder_of_another_run_is_refused_before_anything_runs(runs, tmp_path):
+    single, _, _, _ = runs
+    out = tmp_path / "seeds"
+    shutil.copytree(single, out / "seed-02")  # seed 1's results where seed 2's belong
+    result = learn("--scenario", str(SHORT), "--seeds", "2", "--workers", "2", "--out", str(out), cwd=tmp_path)
+    stdout, stderr = result.communicate(timeout=300)
+    assert result.returncode == 2 and "Traceback" not in stderr
+    assert "seed-02" in stderr and "holds another run's results" in stderr and "seed 1" in stderr
+    assert not (out / "summary.json").exists()
