@@ -1,7 +1,6 @@
 """The processes a test started, found by their parent ids (never by name across the machine): so that a test
 ends only what it started."""
 
-import os
 from pathlib import Path
 
 
@@ -32,15 +31,8 @@ def command_line(pid: int) -> str:
 
 
 def alive(pid: int) -> bool:
+    """Whether the process runs (a zombie, dead but not yet reaped by its parent, does not)."""
     try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    return Path(f"/proc/{pid}").exists() and "(Z)" not in _state(pid)
-
-
-def _state(pid: int) -> str:
-    try:
-        return "(" + Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] + ")"
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
     except (OSError, IndexError):
-        return "(Z)"
+        return False
