@@ -264,7 +264,8 @@ class LearningRun:
         self.layout = learning_layout(scenario, seed)
         self.record, self.progress = record, progress
         self._look: PrimitiveStates | None = None  # the last first look: the scene in the current configuration
-        self.identity = {"scenario": str(scenario_path), "scenario_sha256": file_digest(Path(scenario_path)),
+        # The scenario by its file's name and content, never its path: result.json is the same wherever it runs.
+        self.identity = {"scenario": Path(scenario_path).name, "scenario_sha256": file_digest(Path(scenario_path)),
                          "seed": seed, "settings": dc.asdict(settings), "version": RESULT_VERSION}
         self.result_path = self.out / "result.json"
 
