@@ -18,6 +18,7 @@ them as a `PrologLoadError` naming the file and the line.
 from __future__ import annotations
 
 import ctypes
+import importlib.resources
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,7 +27,7 @@ from pyswip import core as _swi  # importing pyswip starts the process's SWI-Pro
 
 from systems.messages import Term
 
-PROLOG_DIR = Path(__file__).resolve().parent.parent / "prolog"
+PROLOG_DIR = Path(importlib.resources.files("tooluse.prolog"))  # prolog/, installed as package data
 
 
 class PrologError(RuntimeError):

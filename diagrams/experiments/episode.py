@@ -19,6 +19,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import EventStatus
 
 from diagrams.experiments.judge import TUBE_DRAG_LIMIT, judge
+from diagrams.experiments.overlay import rgb_of
 from diagrams.scenario import Scenario
 from diagrams.tool_use import MakeToolUseDiagram
 from systems.baxter_names import BAXTER_JOINTS
@@ -32,13 +33,13 @@ FINAL_STATUSES = ("complete", "failed", "no_plan")
 
 @dc.dataclass(frozen=True)
 class Choice:
-    """The tool an episode uses: `tool` is a perception id; `hook`, when given, the hook of it the planner is held
-    to; `hypothesis`, when given, the tool_pose clause the planner uses in this episode ([Head | Body] Terms with
-    Vars)."""
+    """The tool an episode uses: `tool` is a perception id; `hook`, when given, the one of its hooks the planner is
+    held to; `hypothesis`, when given, the tool_pose clause the planner uses in this episode ([Head | Body] Terms
+    with Vars)."""
 
     tool: str
-    hypothesis: list | None = None
     hook: str | None = None
+    hypothesis: list | None = None
 
 
 class NoChoice(Exception):
@@ -112,6 +113,7 @@ class EpisodeRun:
         self.trace: list[tuple[float, tuple, bool]] = []
         self.before_pull: tuple = ()  # the abstract state when the pull began
         self.first_look: tuple[PrimitiveStates, tuple] | None = None  # the record and abstract state chosen from
+        self.first_image: np.ndarray | None = None  # the global camera's pixels that the first look saw
 
     def _pose(self, name: str) -> np.ndarray:
         context = self._plant.GetMyContextFromRoot(self.context)
@@ -129,7 +131,10 @@ class EpisodeRun:
         self._next_check = CHECK_EVERY
         if self.meshcat is not None:
             self.meshcat.StartRecording()
-        # The detector looks at t = 0; the planner plans from that look at its first update after it.
+        # The detector looks at t = 0 and the planner plans from that look at its first update after it. At
+        # t = 0 the camera's image is the one that look sees.
+        if self.context.get_time() == 0.0:
+            self.first_image = rgb_of(self._output(self._station, "global_camera.rgb_image"))
         self.simulator.AdvanceTo(min(CHECK_EVERY, time_limit))
         self._check(self.context)
         try:
@@ -208,3 +213,13 @@ class EpisodeRun:
                        [str(t) for t in self.before_pull], self._pose_goal,
                        cube_start.tolist(), cube_end.tolist(), drag, self.context.get_time(),
                        time.perf_counter() - wall)
+
+
+def look(scenario: Scenario) -> PrimitiveStates:
+    """What the robot sees of the scenario before anything moves: its detector's first record."""
+    def just_look(states, abstract) -> Choice:
+        raise NoChoice("only looking")
+
+    run = EpisodeRun(scenario, choose=just_look)
+    run.run()
+    return run.first_look[0]
