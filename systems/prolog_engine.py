@@ -396,7 +396,7 @@ class PrologEngine:
         self._loaded_files.add(file)
 
     def load_project_file(self, name: str) -> None:
-        """Loads prolog/<name>.pl of this repository (at once if it is loaded: the systems ask at every update)."""
+        """Loads the project's Prolog module prolog/<name>.pl (at once if it is loaded: systems ask at every update)."""
         if name not in self._project_files:
             self.load(PROLOG_DIR / f"{name}.pl")
             self._project_files.add(name)
