@@ -142,9 +142,12 @@ about(Objects, Literal) :-
 
 %!  candidates(+State, -Candidates) is det.
 %   One Tool-Hook-Example per tool and hook of State, in standard order: the tools the robot could try.
+%   A tool the gripper cannot hold (no graspable/1 in State) is none: trying it would teach nothing of
+%   the tool pose, so it is never an example.
 candidates(State0, Candidates) :-
     sort(State0, State),
-    findall(Tool-Hook, ( member(tool(Tool), State), member(hook(Tool, Hook), State) ), Pairs),
+    findall(Tool-Hook, ( member(tool(Tool), State), memberchk(graspable(Tool), State),
+                         member(hook(Tool, Hook), State) ), Pairs),
     findall(Tool-Hook-Example,
             ( member(Tool-Hook, Pairs), example(State, Tool, Hook, Example, true) ),
             Candidates).

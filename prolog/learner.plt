@@ -15,7 +15,8 @@
 % tool_2 with a hook on the right at the back.
 structure([ attached_end(tool_1_handle, tool_1_hook_1, back), attached_end(tool_2_handle, tool_2_hook_1, back),
             attached_side(tool_1_handle, tool_1_hook_1, left), attached_side(tool_2_handle, tool_2_hook_1, right),
-            cube(cube), gripper_empty, handle(tool_1, tool_1_handle), handle(tool_2, tool_2_handle),
+            cube(cube), graspable(tool_1), graspable(tool_2), gripper_empty,
+            handle(tool_1, tool_1_handle), handle(tool_2, tool_2_handle),
             hook(tool_1, tool_1_hook_1), hook(tool_2, tool_2_hook_1), in_tube(cube, tube),
             in_tube_side(cube, tube, left), narrower(tool_1_hook_1, tool_1_handle),
             part_of(tool_1_handle, tool_1), part_of(tool_1_hook_1, tool_1),
@@ -135,6 +136,13 @@ test(experiment_takes_hg_conditions_and_hs_placement) :-
     experiment_hypothesis(VS, beyond_version_space, [_|Beyond]),
     \+ memberchk(Side, Beyond).
 
+test(a_tool_the_gripper_cannot_hold_is_no_candidate) :-
+    demonstration([S0|_]),
+    subtract(S0, [graspable(tool_2)], S),
+    candidates(S, Candidates),
+    findall(T, member(T-_-_, Candidates), Tools),
+    Tools == [tool_1].
+
 test(select_tool_prefers_the_tool_most_like_the_demonstration) :-
     demonstration([S0, _, Placed|_]),
     example(Placed, tool_1, tool_1_hook_1, Demo, true),
@@ -178,7 +186,7 @@ scene_tool(tool_4, back, left, wider).
 scene_tool(tool_5, front, left, wider).
 
 % tool_literals(+Tool, -Literals): the literals of Tool lying on the table.
-tool_literals(Tool, [ tool(Tool), handle(Tool, Handle), hook(Tool, Hook), part_of(Handle, Tool),
+tool_literals(Tool, [ tool(Tool), graspable(Tool), handle(Tool, Handle), hook(Tool, Hook), part_of(Handle, Tool),
                       part_of(Hook, Tool), attached_end(Handle, Hook, End),
                       attached_side(Handle, Hook, Side), Width ]) :-
     scene_tool(Tool, End, Side, W),

@@ -130,6 +130,6 @@ def test_the_first_image_is_what_the_first_look_saw():
                           global_camera_pose(scenario.global_camera), knowledge)
     again = world_record(PrimitiveStates(valid=False, reason="nothing seen yet"), view, 0.0)
     looked = run.first_look[0]
-    assert [(o.id, o.box, o.hooks) for o in again.of_kind("tool")] == \
-        [(o.id, o.box, o.hooks) for o in looked.of_kind("tool")]
+    assert [(o.id, o.pose, o.extent, o.hooks) for o in again.of_kind("tool")] == \
+        [(o.id, o.pose, o.extent, o.hooks) for o in looked.of_kind("tool")]
     assert len(looked.of_kind("tool")) == len(scenario.tools)
