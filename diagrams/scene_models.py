@@ -1,11 +1,16 @@
 """SDFormat models of the table, the tube, the cube and the tools, generated from the scenario's parameters.
 
 Each object is one body made of boxes. The table is rigid; everything that moves is a compliant hydroelastic
-body so that flat faces rest and slide on patches, not on single points.
+body so that flat faces rest and slide on patches, not on single points: the fingers on a handle, a hook
+against the cube, the cube on the tube's floor, a tool on the tube. What moves rests on the table on the
+corners of its boxes instead (`corner_points`): point contact of small spheres, which for a box on a flat top
+is exact (a box meets a plane first at a corner) and costs a few contact points instead of a hydroelastic
+patch of tens of polygons per box; the station keeps the boxes off the table and the corners on it only.
 """
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 from diagrams.scenario import Cube, Table, ToolShape, Tube, tool_parts
@@ -14,6 +19,11 @@ from diagrams.scenario import Cube, Table, ToolShape, Tube, tool_parts
 COMPLIANT_MODULUS = 5.0e6
 DISSIPATION = 5.0
 FRICTION_OBJECTS = 0.4
+# The corner points' sphere radius (m), inside the box, and their point-contact stiffness (N/m), and the
+# table's: stiff enough that SAP treats the contact as near-rigid (objects sink well under 0.1 mm).
+CORNER_RADIUS = 0.0005
+POINT_STIFFNESS = 1.0e6
+CORNER_TAG = "_corner"  # in the names of the corner points' collision geometries
 TABLE_SIZE_Z = 0.70
 
 
@@ -29,17 +39,35 @@ def _fmt(values) -> str:
     return " ".join(f"{v:.9g}" for v in values)
 
 
+def _contact_xml(contact: str, friction: float) -> str:
+    return (f"<drake:proximity_properties>{contact}"
+            f"<drake:hunt_crossley_dissipation>{DISSIPATION:g}</drake:hunt_crossley_dissipation>"
+            f"<drake:mu_dynamic>{friction:g}</drake:mu_dynamic><drake:mu_static>{friction:g}</drake:mu_static>"
+            f"</drake:proximity_properties>")
+
+
 def _box_xml(part: BoxPart, compliant: bool, friction: float) -> str:
     hydro = (f"<drake:compliant_hydroelastic/><drake:hydroelastic_modulus>{COMPLIANT_MODULUS:g}"
-             f"</drake:hydroelastic_modulus>" if compliant else "<drake:rigid_hydroelastic/>")
+             f"</drake:hydroelastic_modulus>" if compliant else
+             f"<drake:rigid_hydroelastic/><drake:point_contact_stiffness>{POINT_STIFFNESS:g}"
+             f"</drake:point_contact_stiffness>")
     pose = f"<pose>{_fmt(part.center)} 0 0 0</pose>"
     geometry = f"<geometry><box><size>{_fmt(part.size)}</size></box></geometry>"
     return (f"<visual name='{part.name}_visual'>{pose}{geometry}"
             f"<material><diffuse>{_fmt(part.color)}</diffuse></material></visual>"
-            f"<collision name='{part.name}'>{pose}{geometry}<drake:proximity_properties>{hydro}"
-            f"<drake:hunt_crossley_dissipation>{DISSIPATION:g}</drake:hunt_crossley_dissipation>"
-            f"<drake:mu_dynamic>{friction:g}</drake:mu_dynamic><drake:mu_static>{friction:g}</drake:mu_static>"
-            f"</drake:proximity_properties></collision>")
+            f"<collision name='{part.name}'>{pose}{geometry}{_contact_xml(hydro, friction)}</collision>")
+
+
+def _corners_xml(part: BoxPart, friction: float) -> str:
+    """A box's eight corner points: spheres just inside its corners, touching its faces."""
+    inset = [size / 2 - CORNER_RADIUS for size in part.size]
+    contact = _contact_xml(f"<drake:point_contact_stiffness>{POINT_STIFFNESS:g}</drake:point_contact_stiffness>",
+                           friction)
+    corners = [[c + sign * d for c, sign, d in zip(part.center, signs, inset, strict=True)]
+               for signs in itertools.product((-1, 1), repeat=3)]
+    return "".join(f"<collision name='{part.name}{CORNER_TAG}{k}'><pose>{_fmt(p)} 0 0 0</pose>"
+                   f"<geometry><sphere><radius>{CORNER_RADIUS:g}</radius></sphere></geometry>{contact}</collision>"
+                   for k, p in enumerate(corners))
 
 
 def _inertia_xml(mass: float, parts: list[BoxPart]) -> str:
@@ -63,9 +91,12 @@ def _inertia_xml(mass: float, parts: list[BoxPart]) -> str:
             f"<iyy>{iyy:.9g}</iyy><iyz>{iyz:.9g}</iyz><izz>{izz:.9g}</izz></inertia></inertial>")
 
 
-def _model_sdf(name: str, parts: list[BoxPart], mass: float | None, compliant: bool, friction: float) -> str:
+def _model_sdf(name: str, parts: list[BoxPart], mass: float | None, compliant: bool, friction: float,
+               corner_points: bool = False) -> str:
     inertial = _inertia_xml(mass, parts) if mass is not None else ""
     boxes = "".join(_box_xml(p, compliant, friction) for p in parts)
+    if corner_points:
+        boxes += "".join(_corners_xml(p, friction) for p in parts)
     return (f"<?xml version='1.0'?><sdf version='1.9' xmlns:drake='http://drake.mit.edu'>"
             f"<model name='{name}'><link name='{name}'>{inertial}{boxes}</link></model></sdf>")
 
@@ -91,14 +122,15 @@ def tube_parts(tube: Tube) -> list[BoxPart]:
     ]
 
 
-def tube_sdf(tube: Tube) -> str:
-    return _model_sdf("tube", tube_parts(tube), tube.mass, compliant=True, friction=FRICTION_OBJECTS)
+def tube_sdf(tube: Tube, corner_points: bool = True) -> str:
+    return _model_sdf("tube", tube_parts(tube), tube.mass, compliant=True, friction=FRICTION_OBJECTS,
+                      corner_points=corner_points)
 
 
 def cube_sdf(cube: Cube) -> str:
     """The cube; its body origin is its centre."""
     part = BoxPart("cube", (cube.size,) * 3, (0.0, 0.0, 0.0), tuple(cube.color))
-    return _model_sdf("cube", [part], cube.mass, compliant=True, friction=FRICTION_OBJECTS)
+    return _model_sdf("cube", [part], cube.mass, compliant=True, friction=FRICTION_OBJECTS, corner_points=True)
 
 
 def tool_sdf(name: str, shape: ToolShape, color: list[float]) -> str:
@@ -107,4 +139,4 @@ def tool_sdf(name: str, shape: ToolShape, color: list[float]) -> str:
     parts = [BoxPart(part_name, (x1 - x0, y1 - y0, thickness), ((x0 + x1) / 2, (y0 + y1) / 2, thickness / 2),
                      tuple(color))
              for part_name, (x0, y0, x1, y1) in tool_parts(shape)]
-    return _model_sdf(name, parts, shape.mass, compliant=True, friction=FRICTION_OBJECTS)
+    return _model_sdf(name, parts, shape.mass, compliant=True, friction=FRICTION_OBJECTS, corner_points=True)

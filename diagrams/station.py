@@ -77,6 +77,22 @@ def add_scene_objects(plant: MultibodyPlant, scenario: Scenario) -> None:
                                      RigidTransform([placement.x, placement.y, table.top_z]))
 
 
+def rest_on_corner_points(plant: MultibodyPlant, scene_graph, bodies: list[str]) -> None:
+    """The free `bodies` touch the table with their corner points only, and everything else with their boxes
+    only (diagrams.scene_models): the cheap point contact where they rest, hydroelastic where they are used."""
+    inspector = scene_graph.model_inspector()
+    table = plant.GetCollisionGeometriesForBody(plant.GetBodyByName("table"))
+    corners, boxes = [], []
+    for name in bodies:
+        for geometry in plant.GetCollisionGeometriesForBody(plant.GetBodyByName(name)):
+            (corners if scene_models.CORNER_TAG in inspector.GetName(geometry) else boxes).append(geometry)
+    others = [g for g in inspector.GetAllGeometryIds(Role.kProximity) if g not in table]
+    scene_graph.collision_filter_manager().Apply(
+        CollisionFilterDeclaration()
+        .ExcludeBetween(GeometrySet(corners), GeometrySet(others))
+        .ExcludeBetween(GeometrySet(boxes), GeometrySet(table)))
+
+
 def set_pd_gains(plant: MultibodyPlant, scenario: Scenario) -> None:
     c = scenario.controller
     gains = dict(zip(RIGHT_ARM_JOINTS, zip(c.arm_kp, c.arm_kd, strict=True), strict=True))
@@ -176,7 +192,7 @@ def MakeIkWorld(scenario: Scenario) -> tuple[Diagram, MultibodyPlant]:
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
     add_baxter(plant)
     add_table(plant, scenario.table)
-    Parser(plant).AddModelsFromString(scene_models.tube_sdf(scenario.tube), "sdf")
+    Parser(plant).AddModelsFromString(scene_models.tube_sdf(scenario.tube, corner_points=False), "sdf")
     tube = plant.GetBodyByName("tube")
     plant.SetDefaultFloatingBaseBodyPose(tube, RigidTransform([IK_TUBE_AWAY, 0.0, scenario.table.top_z]))
     plant.Finalize()
@@ -202,6 +218,7 @@ def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     add_scene_objects(plant, scenario)
     set_pd_gains(plant, scenario)
     plant.Finalize()
+    rest_on_corner_points(plant, scene_graph, ["tube", "cube"] + [t.name for t in scenario.tools])
     q0 = dict(zip(RIGHT_ARM_JOINTS, scenario.right_arm_posture, strict=True))
     q0.update(zip(LEFT_ARM_JOINTS, scenario.left_arm_posture, strict=True))
     q0.update(zip(FINGER_JOINTS, [scenario.gripper_opening / 2, -scenario.gripper_opening / 2], strict=True))
