@@ -10,8 +10,8 @@ Exported ports (Drake naming):
            wrist_camera.rgb_image    ImageRgba8U from the right hand camera
            global_camera.rgb_image   ImageRgba8U from the camera above the table
            contact_results           the plant's contact results
-The arms are driven by the plant's own PD-controlled actuators with gravity compensation fed forward; the left
-arm holds the scenario's tucked posture. Rendered images are computed only when a downstream system asks.
+The arms are driven by the plant's own PD-controlled actuators; Baxter's weight is compensated (gravity is off
+for its bodies); the left arm holds the scenario's tucked posture. Rendered images are computed only when a downstream system asks.
 """
 
 from __future__ import annotations
@@ -130,24 +130,6 @@ class BaxterCommand(LeafSystem):
         output.SetFromVector(np.concatenate([q, v]))
 
 
-class GravityCompensation(LeafSystem):
-    """Feeds forward the torques that hold Baxter's joints against gravity at the measured configuration."""
-
-    def __init__(self, plant: MultibodyPlant, baxter):
-        super().__init__()
-        self._plant = plant
-        self._plant_context = plant.CreateDefaultContext()
-        self._state = self.DeclareVectorInputPort("plant_state", plant.num_multibody_states())
-        self._dofs = [plant.get_joint_actuator(i).joint().velocity_start()
-                      for i in plant.GetJointActuatorIndices(baxter)]
-        self.DeclareVectorOutputPort("actuation", len(self._dofs), self._calc)
-
-    def _calc(self, context, output: BasicVector) -> None:
-        self._plant.SetPositionsAndVelocities(self._plant_context, self._state.Eval(context))
-        tau_g = self._plant.CalcGravityGeneralizedForces(self._plant_context)
-        output.SetFromVector(-tau_g[self._dofs])
-
-
 def make_renderer_params(scenario: Scenario) -> RenderEngineVtkParams:
     light = scenario.light
     return RenderEngineVtkParams(
@@ -217,6 +199,9 @@ def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     baxter = add_baxter(plant)
     add_scene_objects(plant, scenario)
     set_pd_gains(plant, scenario)
+    # Baxter compensates its own weight exactly (as its controller does), so its PD actuators carry only the
+    # load and the motion; the objects keep their weight.
+    plant.set_gravity_enabled(baxter, False)
     plant.Finalize()
     rest_on_corner_points(plant, scene_graph, ["tube", "cube"] + [t.name for t in scenario.tools])
     q0 = dict(zip(RIGHT_ARM_JOINTS, scenario.right_arm_posture, strict=True))
@@ -227,9 +212,6 @@ def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
 
     command = builder.AddNamedSystem("baxter_command", BaxterCommand(plant, baxter, scenario.left_arm_posture))
     builder.Connect(command.get_output_port(), plant.get_desired_state_input_port(baxter))
-    gravity = builder.AddNamedSystem("gravity_compensation", GravityCompensation(plant, baxter))
-    builder.Connect(plant.get_state_output_port(), gravity.get_input_port())
-    builder.Connect(gravity.get_output_port(), plant.get_actuation_input_port(baxter))
 
     scene_graph.AddRenderer(RENDERER, MakeRenderEngineVtk(make_renderer_params(scenario)))
     hand_camera = plant.GetFrameByName(WRIST_CAMERA_FRAME)
