@@ -11,7 +11,8 @@ Exported ports (Drake naming):
            global_camera.rgb_image   ImageRgba8U from the camera above the table
            contact_results           the plant's contact results
 The arms are driven by the plant's own PD-controlled actuators; Baxter's weight is compensated (gravity is off
-for its bodies); the left arm holds the scenario's tucked posture. Rendered images are computed only when a downstream system asks.
+for its bodies); the left arm holds the scenario's tucked posture. Rendered images are computed only when a
+downstream system asks.
 """
 
 from __future__ import annotations
@@ -37,11 +38,12 @@ from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlant, AddMultibodyPlantSceneGraph, MultibodyPlant
 from pydrake.multibody.tree import JointActuatorIndex, PdControllerGains
-from pydrake.systems.framework import BasicVector, Diagram, DiagramBuilder, LeafSystem
+from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.primitives import AffineSystem, Multiplexer, Saturation
 from pydrake.systems.sensors import CameraInfo, RgbdSensor
 
 from diagrams import scene_models
-from diagrams.scenario import MODELS_DIR, PACKAGE_NAME, Camera, Scenario, cube_center
+from diagrams.scenario import GRIPPER_MAX_OPENING, MODELS_DIR, PACKAGE_NAME, Camera, Scenario, cube_center
 from systems.baxter_names import FINGER_JOINTS, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS, WRIST_CAMERA_FRAME
 
 RENDERER = "vtk"
@@ -104,30 +106,20 @@ def set_pd_gains(plant: MultibodyPlant, scenario: Scenario) -> None:
         actuator.set_controller_gains(PdControllerGains(p=kp, d=kd))
 
 
-class BaxterCommand(LeafSystem):
-    """Assembles the desired state of Baxter's PD actuators (in actuator order) from the right arm's desired
-    state, the gripper opening, and the left arm's fixed tucked posture."""
-
-    def __init__(self, plant: MultibodyPlant, baxter, left_posture):
-        super().__init__()
-        self._right = self.DeclareVectorInputPort("right_arm.desired_state", 14)
-        self._gripper = self.DeclareVectorInputPort("gripper.position_command", 1)
-        names = [plant.get_joint_actuator(i).joint().name() for i in plant.GetJointActuatorIndices(baxter)]
-        self._right_rows = [names.index(j) for j in RIGHT_ARM_JOINTS]
-        self._left_rows = [names.index(j) for j in LEFT_ARM_JOINTS]
-        self._finger_rows = [names.index(j) for j in FINGER_JOINTS]
-        self._left_posture = np.asarray(left_posture, dtype=float)
-        self._nu = len(names)
-        self.DeclareVectorOutputPort("desired_state", 2 * self._nu, self._calc)
-
-    def _calc(self, context, output: BasicVector) -> None:
-        right = self._right.Eval(context)
-        opening = float(np.clip(self._gripper.Eval(context)[0], 0.0, 2 * 0.020833))
-        q, v = np.zeros(self._nu), np.zeros(self._nu)
-        q[self._right_rows], v[self._right_rows] = right[:7], right[7:]
-        q[self._left_rows] = self._left_posture
-        q[self._finger_rows] = [opening / 2, -opening / 2]
-        output.SetFromVector(np.concatenate([q, v]))
+def desired_state_map(plant: MultibodyPlant, baxter, left_posture) -> tuple[np.ndarray, np.ndarray]:
+    """(D, y0) such that D @ [right arm q(7), v(7), gripper opening] + y0 is the desired state of Baxter's PD
+    actuators, in actuator order: the right arm as given, each finger at half the opening (the right one
+    mirrored), the left arm at rest in its tucked posture."""
+    names = [plant.get_joint_actuator(i).joint().name() for i in plant.GetJointActuatorIndices(baxter)]
+    nu = len(names)
+    D, y0 = np.zeros((2 * nu, 15)), np.zeros(2 * nu)
+    for k, joint in enumerate(RIGHT_ARM_JOINTS):
+        D[names.index(joint), k] = D[nu + names.index(joint), 7 + k] = 1.0
+    for joint, sign in zip(FINGER_JOINTS, (0.5, -0.5), strict=True):
+        D[names.index(joint), 14] = sign
+    for joint, q in zip(LEFT_ARM_JOINTS, left_posture, strict=True):
+        y0[names.index(joint)] = q
+    return D, y0
 
 
 def make_renderer_params(scenario: Scenario) -> RenderEngineVtkParams:
@@ -210,7 +202,13 @@ def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     for joint_name, q in q0.items():
         plant.GetJointByName(joint_name).set_default_positions([q])
 
-    command = builder.AddNamedSystem("baxter_command", BaxterCommand(plant, baxter, scenario.left_arm_posture))
+    # Baxter's desired state from the two inputs, in C++ systems: they are evaluated at every step.
+    gripper_limit = builder.AddNamedSystem("gripper_limit", Saturation([0.0], [GRIPPER_MAX_OPENING]))
+    inputs = builder.AddNamedSystem("baxter_inputs", Multiplexer([14, 1]))
+    D, y0 = desired_state_map(plant, baxter, scenario.left_arm_posture)
+    command = builder.AddNamedSystem("baxter_command", AffineSystem(D=D, y0=y0))
+    builder.Connect(gripper_limit.get_output_port(), inputs.get_input_port(1))
+    builder.Connect(inputs.get_output_port(), command.get_input_port())
     builder.Connect(command.get_output_port(), plant.get_desired_state_input_port(baxter))
 
     scene_graph.AddRenderer(RENDERER, MakeRenderEngineVtk(make_renderer_params(scenario)))
@@ -225,8 +223,8 @@ def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     for sensor in (wrist, glob):
         builder.Connect(scene_graph.get_query_output_port(), sensor.query_object_input_port())
 
-    builder.ExportInput(command.GetInputPort("right_arm.desired_state"), "right_arm.desired_state")
-    builder.ExportInput(command.GetInputPort("gripper.position_command"), "gripper.position_command")
+    builder.ExportInput(inputs.get_input_port(0), "right_arm.desired_state")
+    builder.ExportInput(gripper_limit.get_input_port(), "gripper.position_command")
     builder.ExportOutput(plant.get_state_output_port(baxter), "baxter.state")
     builder.ExportOutput(plant.get_state_output_port(), "plant.state")
     builder.ExportOutput(plant.get_body_poses_output_port(), "body_poses")

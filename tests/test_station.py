@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 from pydrake.trajectories import PiecewisePolynomial
 
-from diagrams.station import MakeStation
+from diagrams.station import MakeStation, desired_state_map
 from systems.arm_kinematics import joint_trajectory, right_arm_indices, right_arm_velocity_limits
-from systems.baxter_names import GRIPPER_FRAME
+from systems.baxter_names import FINGER_JOINTS, GRIPPER_FRAME, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS
 
 from station_helpers import commanded_station, concatenate, default_scenario, gripper_goals, hold, station_at_rest
 
@@ -117,3 +117,18 @@ def test_same_scenario_and_seed_give_a_bit_identical_state_log():
 def test_station_exports_its_inputs(port):
     station = MakeStation(default_scenario())
     assert station.HasInputPort(port)
+
+
+def test_desired_state_puts_the_right_arm_the_fingers_and_the_tucked_left_arm_in_actuator_order():
+    scenario = default_scenario()
+    plant = MakeStation(scenario).GetSubsystemByName("plant")
+    baxter = plant.GetModelInstanceByName("baxter")
+    D, y0 = desired_state_map(plant, baxter, scenario.left_arm_posture)
+    right_q, right_v, opening = np.arange(1.0, 8.0), np.arange(11.0, 18.0), 0.03
+    desired = D @ np.concatenate([right_q, right_v, [opening]]) + y0
+    names = [plant.get_joint_actuator(i).joint().name() for i in plant.GetJointActuatorIndices(baxter)]
+    q, v = dict(zip(names, desired[:len(names)], strict=True)), dict(zip(names, desired[len(names):], strict=True))
+    assert [q[j] for j in RIGHT_ARM_JOINTS] == list(right_q) and [v[j] for j in RIGHT_ARM_JOINTS] == list(right_v)
+    assert [q[j] for j in FINGER_JOINTS] == [opening / 2, -opening / 2]
+    assert [q[j] for j in LEFT_ARM_JOINTS] == scenario.left_arm_posture
+    assert not any(v[j] for j in LEFT_ARM_JOINTS + FINGER_JOINTS)
