@@ -33,6 +33,7 @@ from pydrake.geometry import (
     RenderCameraCore,
     RenderEngineVtkParams,
     Role,
+    SceneGraph,
 )
 from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.parsing import Parser
@@ -40,6 +41,7 @@ from pydrake.multibody.plant import AddMultibodyPlant, AddMultibodyPlantSceneGra
 from pydrake.multibody.tree import JointActuatorIndex, PdControllerGains
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import AffineSystem, Multiplexer, Saturation
+from pydrake.systems.rendering import MultibodyPositionToGeometryPose
 from pydrake.systems.sensors import CameraInfo, RgbdSensor
 
 from diagrams import scene_models
@@ -185,6 +187,25 @@ def hold_posture(system, context, scenario: Scenario) -> None:
     system.GetInputPort("gripper.position_command").FixValue(context, [scenario.gripper_opening])
 
 
+def add_camera_scene(builder: DiagramBuilder, scenario: Scenario, plant: MultibodyPlant):
+    """The cameras' own SceneGraph with the renderer, showing a copy of the plant's models posed from the plant's
+    state. It takes the poses only when a camera renders; a renderer in the plant's own SceneGraph would have
+    them pushed at every step of the plant (a quarter of a step's cost), whether anyone looks or not.
+    Returns the copy (never simulated, only read for its frames) and the SceneGraph."""
+    scene_graph = builder.AddNamedSystem("camera_scene_graph", SceneGraph())
+    scene_graph.AddRenderer(RENDERER, MakeRenderEngineVtk(make_renderer_params(scenario)))
+    copy = MultibodyPlant(0.0)
+    copy.RegisterAsSourceForSceneGraph(scene_graph)
+    add_baxter(copy)
+    add_scene_objects(copy, scenario)
+    copy.Finalize()
+    poses = builder.AddNamedSystem("camera_scene_poses",
+                                   MultibodyPositionToGeometryPose(copy, input_multibody_state=True))
+    builder.Connect(plant.get_state_output_port(), poses.get_input_port())
+    builder.Connect(poses.get_output_port(), scene_graph.get_source_pose_port(copy.get_source_id()))
+    return copy, scene_graph
+
+
 def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(scenario.plant_config, builder)
@@ -211,17 +232,17 @@ def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     builder.Connect(inputs.get_output_port(), command.get_input_port())
     builder.Connect(command.get_output_port(), plant.get_desired_state_input_port(baxter))
 
-    scene_graph.AddRenderer(RENDERER, MakeRenderEngineVtk(make_renderer_params(scenario)))
-    hand_camera = plant.GetFrameByName(WRIST_CAMERA_FRAME)
+    camera_plant, camera_scene_graph = add_camera_scene(builder, scenario, plant)
+    hand_camera = camera_plant.GetFrameByName(WRIST_CAMERA_FRAME)
     hand_body = hand_camera.body()
     wrist = builder.AddSystem(make_rgbd_sensor(
-        scenario.wrist_camera, plant.GetBodyFrameIdOrThrow(hand_body.index()),
+        scenario.wrist_camera, camera_plant.GetBodyFrameIdOrThrow(hand_body.index()),
         hand_camera.GetFixedPoseInBodyFrame(), "wrist_camera"))
     glob = builder.AddSystem(make_rgbd_sensor(
-        scenario.global_camera, scene_graph.world_frame_id(), global_camera_pose(scenario.global_camera),
+        scenario.global_camera, camera_scene_graph.world_frame_id(), global_camera_pose(scenario.global_camera),
         "global_camera"))
     for sensor in (wrist, glob):
-        builder.Connect(scene_graph.get_query_output_port(), sensor.query_object_input_port())
+        builder.Connect(camera_scene_graph.get_query_output_port(), sensor.query_object_input_port())
 
     builder.ExportInput(inputs.get_input_port(0), "right_arm.desired_state")
     builder.ExportInput(gripper_limit.get_input_port(), "gripper.position_command")
