@@ -1,10 +1,11 @@
 """SDFormat models of the table, the tube, the cube and the tools, generated from the scenario's parameters.
 
-Each object is one body made of boxes. The table is rigid; everything that moves is a compliant hydroelastic
-body so that flat faces rest and slide on patches, not on single points: the fingers on a handle, a hook
-against the cube, the cube on the tube's floor, a tool on the tube. What moves rests on the table on the
-corners of its boxes instead (`corner_points`): point contact of small spheres, which for a box on a flat top
-is exact (a box meets a plane first at a corner) and costs a few contact points instead of a hydroelastic
+Each object is one body made of boxes. The table and the tube are rigid; the cube and the tools are compliant
+hydroelastic bodies, so that flat faces rest and slide on patches, not on single points: the cube on the tube's
+floor and against its walls, a tool on the tube (compliant against rigid, the cheaper hydroelastic pair), the
+fingers on a handle and a hook against the cube (compliant against compliant). What moves rests on the table on
+the corners of its boxes instead (`corner_points`): point contact of small spheres, which for a box on a flat
+top is exact (a box meets a plane first at a corner) and costs a few contact points instead of a hydroelastic
 patch of tens of polygons per box; the station keeps the boxes off the table and the corners on it only.
 """
 
@@ -123,7 +124,7 @@ def tube_parts(tube: Tube) -> list[BoxPart]:
 
 
 def tube_sdf(tube: Tube, corner_points: bool = True) -> str:
-    return _model_sdf("tube", tube_parts(tube), tube.mass, compliant=True, friction=FRICTION_OBJECTS,
+    return _model_sdf("tube", tube_parts(tube), tube.mass, compliant=False, friction=FRICTION_OBJECTS,
                       corner_points=corner_points)
 
 
