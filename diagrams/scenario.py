@@ -158,7 +158,7 @@ class Controller:
 class Scenario:
     seed: int = 0
     plant_config: MultibodyPlantConfig = dc.field(default_factory=lambda: MultibodyPlantConfig(
-        time_step=0.002, discrete_contact_approximation="sap", contact_model="hydroelastic_with_fallback"))
+        time_step=0.005, discrete_contact_approximation="sap", contact_model="hydroelastic_with_fallback"))
     table: Table = dc.field(default_factory=Table)
     tube: Tube = dc.field(default_factory=Tube)
     cube: Cube = dc.field(default_factory=Cube)

@@ -2,7 +2,7 @@
 # a narrow tube; the cube starts against the tube's left inner wall. The teacher demonstrates with tool_a.
 seed: 0
 plant_config:
-  time_step: 0.002
+  time_step: 0.005
   discrete_contact_approximation: sap
   contact_model: hydroelastic_with_fallback
 tube:

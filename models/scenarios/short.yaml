@@ -3,7 +3,7 @@
 # hook on the right at the back. Learning must find that the hook goes at the back, on the cube's side.
 seed: 0
 plant_config:
-  time_step: 0.002
+  time_step: 0.005
   discrete_contact_approximation: sap
   contact_model: hydroelastic_with_fallback
 tube:
