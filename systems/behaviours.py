@@ -38,8 +38,15 @@ class BehaviourSettings:
     transport_height: float = 0.1065  # the tool's bottom 10 cm up: above the tube's walls
     place_height: float = 0.0145  # the tool's bottom 2 mm above the tube's floor plate
     pull_margin: float = 0.02  # pull until the tool's back end is this far past the mouth
-    pull_speed_fraction: float = 0.15
+    # Peak joint speeds of the moves as fractions of the joint limits: fast where the arm moves free of the
+    # scene, slow where the gripper or the tool comes to what it touches.
+    reach_speed_fraction: float = 0.8  # from anywhere to hover over a tool
+    descend_speed_fraction: float = 0.4  # straight down around the handle
+    lift_speed_fraction: float = 0.4  # straight up, holding the tool: off the table, out of the tube
     carry_speed_fraction: float = 0.25
+    lower_speed_fraction: float = 0.2  # into the tube
+    servo_speed_fraction: float = 0.2
+    pull_speed_fraction: float = 0.15
 
 
 @dataclass(frozen=True)
@@ -80,7 +87,7 @@ def _done(state: BehaviourState) -> BehaviourState:
     return replace(_report(state, "done"), phase="done")
 
 
-def _move(state: BehaviourState, p_WG, phase: str, straight: bool = True, speed: float = 0.4) -> BehaviourState:
+def _move(state: BehaviourState, p_WG, phase: str, speed: float, straight: bool = True) -> BehaviourState:
     goal = ArmGoal(state.next_id, tuple(float(v) for v in p_WG), straight, speed)
     return replace(state, arm_goal=goal, next_id=state.next_id + 1, phase=phase)
 
@@ -114,7 +121,7 @@ def _find_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -> 
             return _fail(state, f"perception does not see tool {tool_id}")
         xy = grasp_point(tools[tool_id].handle)
         state = _grip(replace(state, target_xy=xy), "open", "start")
-        return _move(state, (*xy, s.table_z + s.hover_height), "to_hover", straight=False)
+        return _move(state, (*xy, s.table_z + s.hover_height), "to_hover", s.reach_speed_fraction, straight=False)
     if state.phase == "to_hover" and _arrived(state, o.arm):
         request = ServoRequest(state.next_id, tool_id, state.target_xy)
         return replace(state, servo_request=request, next_id=state.next_id + 1, phase="servo", servo_corrections=0)
@@ -122,10 +129,10 @@ def _find_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -> 
         if o.servo.state == "lost":
             return _fail(state, f"visual servoing lost tool {tool_id}: {o.servo.reason}")
         if o.servo.state == "centred":
-            return _move(state, (*o.arm.p_WG[:2], s.table_z + s.grasp_height), "descend", speed=0.2)
+            return _move(state, (*o.arm.p_WG[:2], s.table_z + s.grasp_height), "descend", s.descend_speed_fraction)
         if o.servo.correction_id > state.servo_corrections:
             state = replace(state, servo_corrections=o.servo.correction_id)
-            return _move(state, (*o.servo.target_xy, s.table_z + s.hover_height), "servo", speed=0.2)
+            return _move(state, (*o.servo.target_xy, s.table_z + s.hover_height), "servo", s.servo_speed_fraction)
     if state.phase == "descend" and _arrived(state, o.arm):
         return _done(state)
     return state
@@ -150,11 +157,11 @@ def _position_tool(state: BehaviourState, o: Observations, s: BehaviourSettings)
             return _fail(state, f"no pose for the tool: {o.goal.reason}")
         target = (o.arm.p_WG[0] + o.goal.dx, o.arm.p_WG[1] + o.goal.dy)
         state = replace(state, target_xy=target)
-        return _move(state, (*o.arm.p_WG[:2], s.table_z + s.transport_height), "lift", speed=0.2)
+        return _move(state, (*o.arm.p_WG[:2], s.table_z + s.transport_height), "lift", s.lift_speed_fraction)
     if state.phase == "lift" and _arrived(state, o.arm):
-        return _move(state, (*state.target_xy, s.table_z + s.transport_height), "carry", speed=s.carry_speed_fraction)
+        return _move(state, (*state.target_xy, s.table_z + s.transport_height), "carry", s.carry_speed_fraction)
     if state.phase == "carry" and _arrived(state, o.arm):
-        return _move(state, (*state.target_xy, s.table_z + s.place_height), "lower", speed=0.2)
+        return _move(state, (*state.target_xy, s.table_z + s.place_height), "lower", s.lower_speed_fraction)
     if state.phase == "lower" and _arrived(state, o.arm):
         return _done(state)
     return state
@@ -171,7 +178,7 @@ def _pull_cube(state: BehaviourState, o: Observations, s: BehaviourSettings) -> 
         # tool's place comes from the grasp, which the arm does not hide; the cube's, from the global camera.)
         distance = tool.box.x_max - tube.box.x_min + s.pull_margin
         p = o.arm.p_WG
-        return _move(state, (p[0] - distance, p[1], p[2]), "pulling", speed=s.pull_speed_fraction)
+        return _move(state, (p[0] - distance, p[1], p[2]), "pulling", s.pull_speed_fraction)
     if state.phase == "pulling" and _arrived(state, o.arm):
         return _done(state)
     return state
@@ -179,7 +186,7 @@ def _pull_cube(state: BehaviourState, o: Observations, s: BehaviourSettings) -> 
 
 def _move_tool_away(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
     if state.phase == "start":
-        return _move(state, (*o.arm.p_WG[:2], s.table_z + s.transport_height), "lifting", speed=0.2)
+        return _move(state, (*o.arm.p_WG[:2], s.table_z + s.transport_height), "lifting", s.lift_speed_fraction)
     if state.phase == "lifting" and _arrived(state, o.arm):
         return _done(state)
     return state
