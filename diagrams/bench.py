@@ -1,11 +1,18 @@
 """Speed measurements behind `tooluse bench`. Figures are measured and reported, never asserted."""
 
+import concurrent.futures
+import multiprocessing
+import resource
 import time
 
+import numpy as np
 from pydrake.common.value import AbstractValue
+from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, EventStatus, LeafSystem
+from pydrake.systems.primitives import TrajectorySource
 from pydrake.systems.sensors import ImageRgba8U
+from pydrake.trajectories import PiecewisePolynomial
 
 from diagrams.scenario import Scenario
 from diagrams.station import MakeStation, hold_posture
@@ -58,14 +65,82 @@ def bench_station(scenario: Scenario, duration: float) -> dict:
     return rows
 
 
+class StationInputLog:
+    """The station's two inputs at every step of its plant, read from a simulator's monitor (chained to any
+    monitor it has). The monitor sees the context the next step starts from, so these are exactly what the
+    plant reads at its steps (times k * time_step, as Drake schedules them; other systems' events fall between,
+    some an ulp away). Reading them costs nothing more: they are cached for the plant's step."""
+
+    def __init__(self, simulator: Simulator, station, time_step: float):
+        self._station = station
+        self._time_step = time_step
+        self._chained = simulator.get_monitor()
+        self.times: list[float] = []
+        self.arm: list[np.ndarray] = []
+        self.gripper: list[np.ndarray] = []
+        simulator.set_monitor(self._record)
+
+    def _record(self, root_context):
+        t = root_context.get_time()
+        if t == round(t / self._time_step) * self._time_step and not (self.times and t == self.times[-1]):
+            context = self._station.GetMyContextFromRoot(root_context)
+            self.times.append(t)
+            self.arm.append(self._station.GetInputPort("right_arm.desired_state").Eval(context).copy())
+            self.gripper.append(self._station.GetInputPort("gripper.position_command").Eval(context).copy())
+        return self._chained(root_context) if self._chained is not None else EventStatus.Succeeded()
+
+
+def replay_plant_alone(scenario: Scenario, log: StationInputLog, duration: float) -> tuple[float, np.ndarray]:
+    """The station alone, cameras unread, driven by the inputs an episode gave it (held from step to step):
+    the same scene and the same plant steps without the rest of the diagram. Returns the wall time of
+    `duration` simulated seconds and the plant's final state."""
+    builder = DiagramBuilder()
+    station = builder.AddNamedSystem("station", MakeStation(scenario))
+    for port, values in (("right_arm.desired_state", log.arm), ("gripper.position_command", log.gripper)):
+        source = builder.AddSystem(TrajectorySource(PiecewisePolynomial.ZeroOrderHold(
+            log.times, np.column_stack(values))))
+        builder.Connect(source.get_output_port(), station.GetInputPort(port))
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    simulator.Initialize()
+    start = time.perf_counter()
+    simulator.AdvanceTo(duration)
+    wall = time.perf_counter() - start
+    state = station.GetOutputPort("plant.state").Eval(station.GetMyContextFromRoot(simulator.get_context()))
+    return wall, state.copy()
+
+
 def bench_episode(scenario: Scenario) -> dict:
-    """Wall time and real-time factor of one teacher episode of the whole diagram."""
+    """One teacher episode of the whole diagram, then the plant alone replaying the inputs the episode gave the
+    station: real-time factors of both on the same scene in the same run, and their ratio. `plant_replayed`
+    says whether the replay ended in the episode's final plant state bit for bit."""
     from diagrams.tool_use import EpisodeRun, resolve_tool
 
-    outcome = EpisodeRun(scenario, tool=resolve_tool(scenario, None)).run()
+    run = EpisodeRun(scenario, tool=resolve_tool(scenario, None))
+    log = StationInputLog(run.simulator, run.diagram.GetSubsystemByName("station"), scenario.plant_config.time_step)
+    outcome = run.run()
+    station = run.diagram.GetSubsystemByName("station")
+    final = station.GetOutputPort("plant.state").Eval(station.GetMyContextFromRoot(run.context)).copy()
+    plant_wall, replayed = replay_plant_alone(scenario, log, outcome.simulated_s)
+    diagram_rtf, plant_rtf = outcome.simulated_s / outcome.wall_s, outcome.simulated_s / plant_wall
     return {"result": outcome.result, "simulated_s": outcome.simulated_s, "wall_s": outcome.wall_s,
-            "real_time_factor": outcome.simulated_s / outcome.wall_s,
+            "real_time_factor": diagram_rtf, "plant_alone_wall_s": plant_wall,
+            "plant_alone_real_time_factor": plant_rtf, "diagram_to_plant_ratio": diagram_rtf / plant_rtf,
+            "plant_replayed": bool(np.array_equal(final, replayed)),
             "actions": {a.name: round(a.end - a.start, 3) for a in outcome.actions}}
+
+
+def _bench_episode_from_yaml(scenario_yaml: str) -> dict:
+    return bench_episode(yaml_load_typed(schema=Scenario, data=scenario_yaml))
+
+
+def bench_episode_process(scenario: Scenario) -> dict:
+    """bench_episode in a process of its own, so that its peak resident memory is that of one episode process
+    (the bench's own process has built and rendered other stations before)."""
+    with concurrent.futures.ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("spawn")) as pool:
+        figures = pool.submit(_bench_episode_from_yaml, yaml_dump_typed(scenario)).result()
+    figures["peak_memory_mb"] = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+    return figures
 
 
 def run_benchmarks(scenario: Scenario, duration: float, parts: list[str]) -> dict:
@@ -80,7 +155,7 @@ def run_benchmarks(scenario: Scenario, duration: float, parts: list[str]) -> dic
     if "abstract" in parts:
         figures["abstract_layer"] = bench_abstract_layer()
     if "episode" in parts:
-        figures["episode"] = bench_episode(scenario)
+        figures["episode"] = bench_episode_process(scenario)
     return figures
 
 
@@ -101,4 +176,8 @@ def report_lines(figures: dict) -> list[str]:
     if episode:
         lines.append(f"teacher episode: {episode['result']}, {episode['simulated_s']:.2f} s simulated in "
                      f"{episode['wall_s']:.1f} s wall -> real-time factor {episode['real_time_factor']:.3f}")
+        lines.append(f"plant alone on the episode's inputs: {episode['plant_alone_wall_s']:.1f} s wall -> real-time "
+                     f"factor {episode['plant_alone_real_time_factor']:.3f}; whole diagram / plant alone "
+                     f"{episode['diagram_to_plant_ratio']:.2f} (same final plant state: {episode['plant_replayed']})")
+        lines.append(f"peak resident memory of the episode process: {episode['peak_memory_mb']:.0f} MB")
     return lines

@@ -105,7 +105,9 @@ def build_parser() -> argparse.ArgumentParser:
                     "simulated for --duration seconds with both cameras rendered at their scenario rates and "
                     "without cameras; milliseconds per frame of detection alone and of rendering plus detection, "
                     "per camera; microseconds per translator update, plan and primitive goal; and the wall time "
-                    "and real-time factor of one teacher episode. Prints a table and, with --out, writes JSON.")
+                    "and real-time factor of one teacher episode in a process of its own, of the plant alone "
+                    "replaying the episode's station inputs (same scene, same plant steps), their ratio, and the "
+                    "episode process's peak resident memory. Prints a table and, with --out, writes JSON.")
     bench.add_argument("--scenario", default=DEFAULT_SCENARIO, metavar="FILE", help="scenario YAML file")
     bench.add_argument("--duration", type=positive_float("--duration"), default=10.0, metavar="T",
                        help="simulated seconds per measurement (default: 10)")
