@@ -121,6 +121,7 @@ def bench_episode(scenario: Scenario) -> dict:
     outcome = run.run()
     station = run.diagram.GetSubsystemByName("station")
     final = station.GetOutputPort("plant.state").Eval(station.GetMyContextFromRoot(run.context)).copy()
+    run.close()
     plant_wall, replayed = replay_plant_alone(scenario, log, outcome.simulated_s)
     diagram_rtf, plant_rtf = outcome.simulated_s / outcome.wall_s, outcome.simulated_s / plant_wall
     return {"result": outcome.result, "simulated_s": outcome.simulated_s, "wall_s": outcome.wall_s,

@@ -253,6 +253,7 @@ class LearningRun:
         outcome = run.run(time_limit=self.settings.episode_time_limit)
         if meshcat is not None:
             (self.out / f"{name}.html").write_text(meshcat.StaticHtml())
+        run.close()
         return run, outcome
 
     # -- Algorithm 2 --------------------------------------------------------------------------------------
@@ -391,7 +392,9 @@ def evaluate(hypothesis_file: Path, scenario: Scenario, episodes: int, seed: int
                    "reason": states.reason or "no tool to select"}
         else:
             tool = choice.args[0]
-            outcome = EpisodeRun(configuration, tool=tool, hypothesis=space.experiment_hypothesis()).run(time_limit)
+            run = EpisodeRun(configuration, tool=tool, hypothesis=space.experiment_hypothesis())
+            outcome = run.run(time_limit)
+            run.close()
             row = {"episode": k, "cube": configuration.cube.side, "depth": configuration.cube.depth, "tool": tool,
                    "outcome": outcome.result, "reason": outcome.reason}
         rows.append(row)

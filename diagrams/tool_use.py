@@ -225,9 +225,34 @@ class EpisodeRun:
                        time.perf_counter() - wall)
 
 
+    def close(self) -> None:
+        """Frees the diagram and its simulator; what the episode recorded (trace, before_pull) stays."""
+        release_python_systems(self.diagram)
+        self.diagram = self.simulator = self.context = None
+        self._plant = self._planner = self._translator = self._station = None
+
+
+def release_python_systems(diagram: Diagram) -> None:
+    """Lets a diagram that is done with be freed. pydrake 1.51 (Python 3.11) never collects a Diagram that holds
+    systems written in Python: the reference cycles between them, the diagram and its builder pass through
+    attributes its garbage collector does not see, so every episode's diagram, with its plants, scene graphs and
+    renderer, would stay in memory for good (40 to 100 MB each). Emptying the Python systems' attributes breaks
+    those cycles; the diagram must not be used afterwards."""
+    systems = [diagram]
+    while systems:
+        system = systems.pop()
+        if isinstance(system, Diagram):
+            systems.extend(system.GetSystems())
+        elif not type(system).__module__.startswith("pydrake."):
+            system.__dict__.clear()
+
+
 def run_episode(scenario: Scenario, tool: str | None = None, hypothesis=None, time_limit: float = 90.0,
                 meshcat: Meshcat | None = None) -> Outcome:
-    return EpisodeRun(scenario, tool, hypothesis, meshcat).run(time_limit)
+    run = EpisodeRun(scenario, tool, hypothesis, meshcat)
+    outcome = run.run(time_limit)
+    run.close()
+    return outcome
 
 
 def observe_scene(scenario: Scenario):
@@ -244,6 +269,8 @@ def observe_scene(scenario: Scenario):
     hold_posture(station, station.GetMyMutableContextFromRoot(context), scenario)
     simulator.AdvanceTo(1e-3)
     states = detector.GetOutputPort("primitive_states").Eval(detector.GetMyContextFromRoot(context))
+    del simulator, context
+    release_python_systems(diagram)
     return states, abstract_state_of(states)
 
 
