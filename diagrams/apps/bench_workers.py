@@ -17,7 +17,10 @@ WORKER_COUNTS = (1, 2)
 
 def teacher_episode(scenario_yaml: str, layout: int, time_limit: float) -> str:
     configuration = randomized_scenario(scenario_from_text(scenario_yaml), layout)
-    return EpisodeRun(configuration, choose=tool_chooser(configuration, None)).run(time_limit).result
+    run = EpisodeRun(configuration, choose=tool_chooser(configuration, None))
+    result = run.run(time_limit).result
+    run.close()
+    return result
 
 
 def bench_workers(scenario: Scenario, duration: float, episodes: int = EPISODES) -> dict:

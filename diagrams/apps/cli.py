@@ -169,7 +169,9 @@ def build_parser() -> argparse.ArgumentParser:
                     "simulated for --duration seconds with both cameras rendered at their scenario rates and "
                     "without cameras; milliseconds per frame of detection alone and of rendering plus detection, "
                     "per camera; microseconds per translator update, plan and primitive goal; the wall time "
-                    "and real-time factor of one teacher episode; and episodes per minute of a short batch of "
+                    "and real-time factor of one teacher episode in a process of its own, of the plant alone replaying "
+                    "its station inputs (same scene, same plant steps), their ratio, and the episode process's peak "
+                    "resident memory; and episodes per minute of a short batch of "
                     "episodes (the teacher's tool on random layouts, at most --duration simulated seconds each) "
                     "in this process and on 2 Ray workers. Prints a table and, with --out, writes JSON.")
     bench.add_argument("--scenario", default=DEFAULT_SCENARIO, metavar="FILE", help="scenario YAML file")

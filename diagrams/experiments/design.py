@@ -375,7 +375,10 @@ class DesignRun:
             if not states.valid:
                 raise NoChoice(f"perception: {states.reason}")
             return Choice(teacher_tool_id(printed, PRINTED_TOOL, states), hypothesis=self.space.experiment_hypothesis())
-        return EpisodeRun(printed, choose=point_at_printed, meshcat=meshcat).run(time_limit=self.time_limit)
+        run = EpisodeRun(printed, choose=point_at_printed, meshcat=meshcat)
+        outcome = run.run(time_limit=self.time_limit)
+        run.close()
+        return outcome
 
 
 def design_record(report: DesignReport) -> dict:

@@ -16,7 +16,7 @@ from collections.abc import Callable
 import numpy as np
 from pydrake.geometry import Meshcat
 from pydrake.systems.analysis import Simulator
-from pydrake.systems.framework import EventStatus
+from pydrake.systems.framework import Diagram, EventStatus
 
 from diagrams.experiments.judge import TUBE_DRAG_LIMIT, judge
 from diagrams.experiments.overlay import rgb_of
@@ -142,13 +142,36 @@ class EpisodeRun:
         except NoChoice as no_choice:
             return self._finish(cube_start, tube_start, wall, no_choice=str(no_choice))
         if self._active.plan_status not in FINAL_STATUSES:
-            self.simulator.set_monitor(self._check)
-            self.simulator.AdvanceTo(time_limit)
-            self.simulator.clear_monitor()
+            self._watch(time_limit)
         if self._actions and self._actions[-1].end is None:
             self._actions[-1].end = self.context.get_time()
         self.simulator.AdvanceTo(self.context.get_time() + SETTLE_TIME)
         return self._finish(cube_start, tube_start, wall, time_limit=time_limit)
+
+    def _watch(self, time_limit: float) -> None:
+        """Simulates to the time limit, or until the monitor ends the episode; a monitor already set on the
+        simulator (a bench's recorder) goes on seeing every step."""
+        other = self.simulator.get_monitor()
+
+        def monitor(context) -> EventStatus:
+            status = self._check(context)
+            if other is not None and status.severity() != EventStatus.Severity.kReachedTermination:
+                return other(context) or status
+            return status
+
+        self.simulator.set_monitor(monitor)
+        self.simulator.AdvanceTo(time_limit)
+        if other is None:
+            self.simulator.clear_monitor()
+        else:
+            self.simulator.set_monitor(other)
+
+    def close(self) -> None:
+        """Frees the diagram and its simulator; what the episode recorded (its choice, first look, trace, state
+        before the pull) stays."""
+        release_python_systems(self.diagram)
+        self.diagram = self.simulator = self.context = None
+        self._station = self._plant = self._detector = self._planner = self._translator = None
 
     def _choose(self) -> None:
         states = self._output(self._detector, "primitive_states")
@@ -215,6 +238,21 @@ class EpisodeRun:
                        time.perf_counter() - wall)
 
 
+def release_python_systems(diagram: Diagram) -> None:
+    """Lets a diagram that is done with be freed. pydrake 1.51 (Python 3.11) never collects a Diagram that holds
+    systems written in Python: the reference cycles between them, the diagram and its builder pass through
+    attributes its garbage collector does not see, so every episode's diagram, with its plants, scene graphs and
+    renderer, would stay in memory for good (40 to 100 MB each). Emptying the Python systems' attributes breaks
+    those cycles; the diagram must not be used afterwards."""
+    systems = [diagram]
+    while systems:
+        system = systems.pop()
+        if isinstance(system, Diagram):
+            systems.extend(system.GetSystems())
+        elif not type(system).__module__.startswith("pydrake."):
+            system.__dict__.clear()
+
+
 def look(scenario: Scenario) -> PrimitiveStates:
     """What the robot sees of the scenario before anything moves: its detector's first record."""
     def just_look(states, abstract) -> Choice:
@@ -222,4 +260,5 @@ def look(scenario: Scenario) -> PrimitiveStates:
 
     run = EpisodeRun(scenario, choose=just_look)
     run.run()
+    run.close()
     return run.first_look[0]

@@ -62,6 +62,7 @@ def evaluation_episode(space_term, scenario_yaml: str, seed: int, episode: int, 
     chosen = []
     run = EpisodeRun(configuration, choose=version_space_chooser(VersionSpace(space_term), chosen))
     outcome = run.run(time_limit)
+    run.close()
     placement = scenario_tool_of(configuration, outcome.tool, run.first_look[0]) if outcome.tool else None
     placed = next((a.args[1] for a in outcome.actions if a.name == "position_tool"), None)  # the hook placed
     return {"episode": episode, "layout_seed": layout_seed(seed, episode), "tool": outcome.tool,

@@ -305,6 +305,7 @@ class LearningRun:
                                  scenario, run.choice.tool if run.choice is not None else None)
         if meshcat is not None and run.choice is not None:
             (self.out / f"{name}.html").write_text(meshcat.StaticHtml())
+        run.close()
         return run, outcome
 
     # -- Algorithm 2 --------------------------------------------------------------------------------------

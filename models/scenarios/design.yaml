@@ -2,7 +2,7 @@
 # and only left hooks lie on the table, so no tool satisfies the learned h_g (the hook on the cube's side).
 seed: 0
 plant_config:
-  time_step: 0.002
+  time_step: 0.005
   discrete_contact_approximation: sap
   contact_model: hydroelastic_with_fallback
 tube:
