@@ -26,6 +26,7 @@ EPISODE_TASK = "ray::evaluation_episode"
 
 
 def evaluate_command(out: Path, *extra: str) -> list[str]:
+    """An evaluation that writes its report into the folder `out` (evaluation.json, report.html)."""
     return [sys.executable, "-m", "diagrams.apps.cli", "evaluate", "--hypothesis", str(SHORT_HYPOTHESIS),
             "--scenario", str(SHORT), "--episodes", "2", "--seed", "0", "--duration", "2", "--out", str(out), *extra]
 
@@ -43,23 +44,23 @@ def episode_lines(stdout: str) -> list[str]:
 @pytest.fixture(scope="module")
 def serial(tmp_path_factory):
     """The report and the episode lines of one worker, in this process's own way: no Ray."""
-    out = tmp_path_factory.mktemp("serial") / "report.json"
+    out = tmp_path_factory.mktemp("serial")
     result = run(evaluate_command(out))
-    report = json.loads(out.read_text())
+    report = json.loads((out / "evaluation.json").read_text())
     assert [row["episode"] for row in report["episodes"]] == [0, 1]
-    return out.read_bytes(), episode_lines(result.stdout)
+    return (out / "evaluation.json").read_bytes(), episode_lines(result.stdout)
 
 
 def test_two_workers_give_the_same_report(serial, tmp_path):
-    out = tmp_path / "report.json"
+    out = tmp_path / "evaluation"
     result = run(evaluate_command(out, "--workers", "2"))
-    assert out.read_bytes() == serial[0]
+    assert (out / "evaluation.json").read_bytes() == serial[0]
     assert episode_lines(result.stdout) == serial[1]
     assert "on 2 workers" in result.stdout
 
 
 def test_a_worker_killed_during_an_episode_has_it_run_again(serial, tmp_path):
-    out = tmp_path / "report.json"
+    out = tmp_path / "evaluation"
     driver = subprocess.Popen(evaluate_command(out, "--workers", "2"), stdout=subprocess.PIPE,
                               stderr=subprocess.PIPE, text=True)
     killed = None
@@ -76,7 +77,7 @@ def test_a_worker_killed_during_an_episode_has_it_run_again(serial, tmp_path):
     assert killed is not None, "no worker was seen running an episode"
     assert driver.returncode == 0, stderr
     # Rerun, not lost and not counted twice: the report and its lines are those of an undisturbed run.
-    assert out.read_bytes() == serial[0]
+    assert (out / "evaluation.json").read_bytes() == serial[0]
     assert episode_lines(stdout) == serial[1]
 
 
@@ -123,14 +124,14 @@ def ray_head():
 
 def test_a_ray_head_on_loopback_is_joined_with_address(serial, ray_head, tmp_path):
     address, env = ray_head
-    out = tmp_path / "report.json"
+    out = tmp_path / "evaluation"
     result = run(evaluate_command(out, "--address", address), env=env)
-    assert out.read_bytes() == serial[0]
+    assert (out / "evaluation.json").read_bytes() == serial[0]
     assert "on 2 workers" in result.stdout  # every CPU of the cluster
 
 
 def test_an_address_where_no_cluster_listens_is_a_clear_error(tmp_path):
-    result = subprocess.run(evaluate_command(tmp_path / "r.json", "--address", f"127.0.0.1:{free_port()}"),
+    result = subprocess.run(evaluate_command(tmp_path / "evaluation", "--address", f"127.0.0.1:{free_port()}"),
                             capture_output=True, text=True, timeout=120)
     assert result.returncode == 2
     assert "no Ray cluster answers there" in result.stderr and "Traceback" not in result.stderr
