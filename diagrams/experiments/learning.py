@@ -197,12 +197,15 @@ def configuration_depths(seed: int) -> dict[str, float]:
 
 def learning_layout(scenario: Scenario, seed: int) -> Scenario:
     """The world a seed learns in: seed 0 is the scenario as written (the paper's experiment); any other seed
-    draws the whole layout (the tube, the tools' places and so perception's ids and order, the cube's side),
-    with the cube at the seed's shallow place for the teacher's demonstration."""
+    draws the whole layout (the tube and the tools' places, and so perception's ids and order), with the cube at
+    the seed's shallow place. The teacher sets up its own demonstration: the cube against the wall its tool's hook
+    is on (the seed's draw when its tool has hooks on both sides)."""
     if seed == 0:
         return scenario
     layout = randomized_scenario(scenario, seed)
-    return with_cube(layout, layout.cube.side, configuration_depths(seed)["shallow"])
+    sides = {hook.side for hook in layout.shapes[layout.teacher_tool].hooks} if layout.teacher_tool else set()
+    side = sides.pop() if len(sides) == 1 and sides <= set(SIDES) else layout.cube.side
+    return with_cube(layout, side, configuration_depths(seed)["shallow"])
 
 
 def next_configuration(seed: int, side: str, depth: float) -> tuple[str, float]:
