@@ -21,8 +21,9 @@ def teacher_tool_id(scenario: Scenario, name: str, states: PrimitiveStates) -> s
     if placement is None:
         raise ToolChoiceError(f"{name!r} is not one of the tools {[t.name for t in scenario.tools]}")
     for tool in states.of_kind("tool"):
-        box = tool.handle
-        if box.x_min <= placement.x <= box.x_max and box.y_min - 0.01 <= placement.y <= box.y_max + 0.01:
+        box = tool.handle  # in the tool's frame
+        x, y = tool.pose.inverse().apply((placement.x, placement.y))
+        if box.x_min <= x <= box.x_max and box.y_min - 0.01 <= y <= box.y_max + 0.01:
             return tool.id
     raise ToolChoiceError(f"perception sees no tool where {name!r} lies ({placement.x}, {placement.y})")
 
