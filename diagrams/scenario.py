@@ -8,6 +8,7 @@ cameras and the light. `LoadScenario` checks it as a whole (diagrams/scenario_ch
 
 
 import dataclasses as dc
+import types
 import typing
 from pathlib import Path
 
@@ -26,12 +27,15 @@ RENDERER = "vtk"  # the cameras' render engine: Drake's VTK, headless
 
 @dc.dataclass
 class Hook:
-    """A hook on a tool's handle: `length` is how far it sticks out sideways from the handle's edge, `width`
-    its extent along the handle; `end` is back, front or middle; `side` is left, right or both."""
+    """A hook on a tool's handle: `length` is how far it sticks out sideways from the handle's edge (at most
+    0.15 m), `width` its extent along the handle; `side` is left, right or both. Where it is along the handle:
+    `at`, the distance of its centre from the handle's back end, or `end`, a shorthand: back or front (flush with
+    that end) or middle (centred). Neither: back."""
 
     length: float = 0.05
     width: float = 0.02
-    end: str = "back"
+    at: float | None = None
+    end: str | None = None
     side: str = "left"
 
 
@@ -56,12 +60,14 @@ class ToolSet:
 @dc.dataclass
 class ToolPlacement:
     """One tool on the table: `shape` names a tool in the scenario's tool sets; (x, y) is the centre of its
-    handle in the world; `color` is its RGBA, which says nothing about its type."""
+    handle in the world and `yaw_deg` the direction of its handle's back end (degrees counter-clockwise from W's
+    x, -180..180); `color` is its RGBA, which says nothing about its type."""
 
     name: str = ""
     shape: str = ""
     x: float = 0.5
     y: float = -0.4
+    yaw_deg: float = 0.0
     color: list[float] = dc.field(default_factory=lambda: [0.16, 0.42, 0.24, 1.0])
 
 
@@ -79,11 +85,14 @@ class Table:
 
 @dc.dataclass
 class Tube:
-    """The narrow channel: a floor plate, two side walls and a back wall, open at the end facing the robot
-    (the mouth, at x = mouth_x) and open on top. inner_length and inner_width are the free floor inside."""
+    """The narrow channel: a floor plate, two side walls and a back wall, open at one end (the mouth) and on
+    top. (mouth_x, center_y) is the middle of the mouth and `yaw_deg` the direction of the tube's axis from the
+    mouth into it (degrees counter-clockwise from W's x, -180..180; 0: the mouth faces the robot). inner_length
+    and inner_width are the free floor inside."""
 
     mouth_x: float = 0.60
     center_y: float = -0.12
+    yaw_deg: float = 0.0
     inner_length: float = 0.25
     inner_width: float = 0.12
     wall_thickness: float = 0.012
@@ -97,7 +106,7 @@ class Tube:
 @dc.dataclass
 class Cube:
     """The cube in the tube, against its `side` inner wall (left or right), its front face `depth` metres
-    behind the mouth."""
+    behind the mouth, both in the tube's frame."""
 
     side: str = "left"
     depth: float = 0.08
@@ -229,7 +238,11 @@ def _check_yaml_value(value, schema, field: str, path: Path) -> None:
             _check_yaml_value(item, fields[key], _join(field, key), path)
         return
     origin, args = typing.get_origin(schema), typing.get_args(schema)
-    if origin is list:
+    if origin is types.UnionType and type(None) in args:  # an optional field: absent, null or its type
+        if value is not None:
+            (present,) = (a for a in args if a is not type(None))
+            _check_yaml_value(value, present, field, path)
+    elif origin is list:
         if not isinstance(value, list):
             raise ScenarioError(f"{path}: {where} must be a list, got {value!r}")
         for index, item in enumerate(value):

@@ -1,5 +1,8 @@
-"""The checks of a scenario as a whole, before anything is built: sizes, colours, the cube inside the tube, the
-objects on the table and apart, the cameras. Each failure is a ScenarioError that names the field and the value.
+"""The checks of a scenario as a whole, before anything is built: sizes, angles, colours, the hooks on their
+handles, the cube inside the tube, the objects on the table and apart (their footprints as they lie, rotated), the
+cameras. Each failure is a ScenarioError that names the field and the value.
+
+The world may hold what the robot cannot use: a handle wider than the gripper opens is a valid tool.
 """
 
 from __future__ import annotations
@@ -7,11 +10,15 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from systems.baxter_names import GRIPPER_MAX_OPENING
 from systems.messages import HOOK_ENDS, SIDES
-from systems.scene_geometry import tool_footprint, tube_footprint
+from systems.scene_geometry import footprints_distance, hook_center_x, hook_sides, tool_footprint, tube_outline
 
 HOOK_SIDES = (*SIDES, "both")  # a scenario's hook may stick out to both sides at once (a T)
+MAX_HOOK_LENGTH = 0.15
+OBJECT_GAP = 0.01  # footprints closer than this are on top of each other
 CONTACT_APPROXIMATIONS = ("sap", "lagged", "similar", "tamsi")
 
 if TYPE_CHECKING:
@@ -32,6 +39,11 @@ def _positive(field: str, value: float) -> None:
 def _one_of(field: str, value: str, allowed: tuple[str, ...]) -> None:
     if value not in allowed:
         raise ScenarioError(f"{field} must be one of {list(allowed)}, got {value!r}")
+
+
+def _angle(field: str, value: float) -> None:
+    if not isinstance(value, int | float) or isinstance(value, bool) or not -180.0 <= value <= 180.0:
+        raise ScenarioError(f"{field} must be an angle in degrees from -180 to 180, got {value!r}")
 
 
 def _color(field: str, rgba: list[float]) -> None:
@@ -75,6 +87,7 @@ def _check_table(t: Table) -> None:
 def _check_tube_and_cube(tube: Tube, cube: Cube) -> None:
     for field in ("inner_length", "inner_width", "wall_thickness", "wall_height", "floor_thickness", "mass"):
         _positive(f"tube.{field}", getattr(tube, field))
+    _angle("tube.yaw_deg", tube.yaw_deg)
     for field in ("depth", "size", "mass"):
         if field == "depth" and cube.depth == 0:
             continue
@@ -102,39 +115,61 @@ def _check_tools(s: Scenario) -> None:
         if names.count(placement.name) > 1:
             raise ScenarioError(f"tools[{index}].name {placement.name!r} is used twice")
         _color(f"tools[{index}].color", placement.color)
-        shape = s.shapes[placement.name]
-        label = f"tool {placement.shape!r} (tools[{index}])"
-        for field in ("handle_length", "handle_width", "thickness", "mass"):
-            _positive(f"{label}.{field}", getattr(shape, field))
-        if shape.handle_width > 0.8 * GRIPPER_MAX_OPENING:
-            raise ScenarioError(f"{label}.handle_width {shape.handle_width!r} is too wide for the gripper "
-                                f"(opens {GRIPPER_MAX_OPENING:.4f} m)")
-        for k, hook in enumerate(shape.hooks):
-            _positive(f"{label}.hooks[{k}].length", hook.length)
-            _positive(f"{label}.hooks[{k}].width", hook.width)
-            _one_of(f"{label}.hooks[{k}].end", hook.end, HOOK_ENDS)
-            _one_of(f"{label}.hooks[{k}].side", hook.side, HOOK_SIDES)
-            if hook.width > shape.handle_length / 2:
-                raise ScenarioError(f"{label}.hooks[{k}].width {hook.width!r} is more than half the handle")
-    footprints = [("tube", tube_footprint(s.tube))]
+        _angle(f"tools[{index}].yaw_deg", placement.yaw_deg)
+        _check_shape(f"tool {placement.shape!r} (tools[{index}])", s.shapes[placement.name])
+    footprints = [("tube", [tube_outline(s.tube)])]
     footprints += [(f"tools[{i}] ({p.name})", tool_footprint(p, s.shapes[p.name])) for i, p in enumerate(s.tools)]
     t = s.table
-    for label, (x0, y0, x1, y1) in footprints:
+    for label, polygons in footprints:
+        (x0, y0), (x1, y1) = np.min(np.concatenate(polygons), axis=0), np.max(np.concatenate(polygons), axis=0)
         if x0 < t.x_min or x1 > t.x_max or y0 < t.y_min or y1 > t.y_max:
             raise ScenarioError(f"{label} at x {x0:.3f}..{x1:.3f}, y {y0:.3f}..{y1:.3f} is not on the table")
     for i, (label_a, a) in enumerate(footprints):
         for label_b, b in footprints[i + 1:]:
-            if _overlap(a, b):
-                raise ScenarioError(f"{label_b} is placed on top of {label_a}: their footprints overlap "
-                                    f"({_fmt_box(b)} and {_fmt_box(a)})")
+            if footprints_distance(a, b) < OBJECT_GAP:
+                raise ScenarioError(f"{label_b} is placed on top of {label_a}: their footprints (as they lie, "
+                                    f"rotated) overlap or are closer than {OBJECT_GAP} m ({_fmt_extent(b)} and "
+                                    f"{_fmt_extent(a)})")
 
 
-def _overlap(a, b, gap: float = 0.01) -> bool:
-    return a[0] < b[2] + gap and b[0] < a[2] + gap and a[1] < b[3] + gap and b[1] < a[3] + gap
+def _check_shape(label: str, shape) -> None:
+    """A handle with hooks that lie on it, apart from one another."""
+    for field in ("handle_length", "handle_width", "thickness", "mass"):
+        _positive(f"{label}.{field}", getattr(shape, field))
+    spans = []
+    for k, hook in enumerate(shape.hooks):
+        field = f"{label}.hooks[{k}]"
+        _positive(f"{field}.length", hook.length)
+        _positive(f"{field}.width", hook.width)
+        if hook.length > MAX_HOOK_LENGTH:
+            raise ScenarioError(f"{field}.length {hook.length!r} is longer than a hook may be ({MAX_HOOK_LENGTH} m)")
+        _one_of(f"{field}.side", hook.side, HOOK_SIDES)
+        if hook.at is not None and hook.end is not None:
+            raise ScenarioError(f"{field} gives both at ({hook.at!r}) and end ({hook.end!r}): give one")
+        if hook.end is not None:
+            _one_of(f"{field}.end", hook.end, HOOK_ENDS)
+        if hook.width > shape.handle_length / 2:
+            raise ScenarioError(f"{field}.width {hook.width!r} is more than half the handle")
+        if hook.at is not None:
+            if not isinstance(hook.at, int | float) or isinstance(hook.at, bool) or not math.isfinite(hook.at):
+                raise ScenarioError(f"{field}.at must be a number, got {hook.at!r}")
+            if not hook.width / 2 <= hook.at <= shape.handle_length - hook.width / 2:
+                raise ScenarioError(
+                    f"{field}.at {hook.at!r} puts the hook off the handle: its centre must be "
+                    f"{hook.width / 2:.4g} to {shape.handle_length - hook.width / 2:.4g} m from the handle's back "
+                    f"end (handle_length {shape.handle_length!r}, width {hook.width!r})")
+        center = hook_center_x(shape, hook)
+        for side in hook_sides(hook):
+            for j, (other_side, low, high) in spans:
+                if other_side == side and low < center + hook.width / 2 and center - hook.width / 2 < high:
+                    raise ScenarioError(f"{field} overlaps {label}.hooks[{j}] on the {side} side of the handle")
+            spans.append((k, (side, center - hook.width / 2, center + hook.width / 2)))
 
 
-def _fmt_box(b) -> str:
-    return f"x {b[0]:.3f}..{b[2]:.3f}, y {b[1]:.3f}..{b[3]:.3f}"
+def _fmt_extent(polygons) -> str:
+    points = np.concatenate(polygons)
+    (x0, y0), (x1, y1) = points.min(axis=0), points.max(axis=0)
+    return f"x {x0:.3f}..{x1:.3f}, y {y0:.3f}..{y1:.3f}"
 
 
 def _check_camera(name: str, c: CameraConfig) -> None:

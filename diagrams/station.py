@@ -34,7 +34,7 @@ from pydrake.geometry import (
     RenderEngineVtkParams,
     Role,
 )
-from pydrake.math import RigidTransform
+from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlant, AddMultibodyPlantSceneGraph, MultibodyPlant
 from pydrake.multibody.tree import JointActuatorIndex, PdControllerGains
@@ -46,8 +46,10 @@ from diagrams.scenario import MODELS_DIR, PACKAGE_NAME, Scenario, ScenarioError
 from systems.baxter_command import BaxterCommand
 from systems.baxter_names import FINGER_JOINTS, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS
 from systems.gravity_compensation import GravityCompensation
-from systems.perception import CameraModel, Knowledge
-from systems.scene_geometry import cube_center, tube_footprint
+from systems.messages import Pose2
+from systems.perception.camera import CameraModel
+from systems.perception.shapes import Knowledge
+from systems.scene_geometry import cube_pose, tool_pose, tube_extent, tube_pose
 
 
 def AddBaxter(plant: MultibodyPlant):
@@ -65,19 +67,22 @@ def AddSceneObjects(plant: MultibodyPlant, scenario: Scenario) -> None:
     AddTable(plant, table)
 
     parser.AddModelsFromString(scene_models.tube_sdf(tube), "sdf")
-    X_WTube = RigidTransform([tube.mouth_x, tube.center_y, table.top_z])
-    plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName("tube"), X_WTube)
+    plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName("tube"), table_pose(tube_pose(tube), table.top_z))
 
     parser.AddModelsFromString(scene_models.cube_sdf(cube), "sdf")
-    x, y = cube_center(tube, cube)
     z = table.top_z + tube.floor_thickness + cube.size / 2
-    plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName("cube"), RigidTransform([x, y, z]))
+    plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName("cube"), table_pose(cube_pose(tube, cube), z))
 
     for placement in scenario.tools:
         shape = scenario.shapes[placement.name]
         parser.AddModelsFromString(scene_models.tool_sdf(placement.name, shape, placement.color), "sdf")
         plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName(placement.name),
-                                     RigidTransform([placement.x, placement.y, table.top_z]))
+                                             table_pose(tool_pose(placement), table.top_z))
+
+
+def table_pose(pose: Pose2, z: float) -> RigidTransform:
+    """A body's pose from its frame in the table plane, at height z."""
+    return RigidTransform(RotationMatrix.MakeZRotation(pose.yaw), [pose.x, pose.y, z])
 
 
 def set_pd_gains(plant: MultibodyPlant, scenario: Scenario) -> None:
@@ -116,17 +121,18 @@ def global_camera_pose(config: CameraConfig) -> RigidTransform:
 
 
 def scene_knowledge(scenario: Scenario) -> Knowledge:
-    """The background knowledge perception has of the scene: the heights of the planes objects are bounded by, and
-    the sizes of the cube, the tube and the tools as far as classification needs them."""
-    tube = scenario.tube
+    """The background knowledge perception has of the scene: the heights of the planes objects are bounded by, the
+    sizes of the cube, the tube and the tools as far as classification needs them, and the table."""
+    tube, table = scenario.tube, scenario.table
     thicknesses = {shape.thickness for shape in scenario.shapes.values()}
     if len(thicknesses) > 1:
         raise ScenarioError(f"perception assumes one tool thickness, the scenario's tools have {sorted(thicknesses)}")
     thickness = thicknesses.pop() if thicknesses else 0.015
-    top = scenario.table.top_z
-    x0, y0, x1, y1 = tube_footprint(tube)
+    top = table.top_z
+    x0, y0, x1, y1 = tube_extent(tube)
     return Knowledge(top, top + tube.floor_thickness, top + tube.floor_thickness + tube.wall_height,
-                     scenario.cube.size, thickness, (x1 - x0, y1 - y0))
+                     scenario.cube.size, thickness, (x1 - x0, y1 - y0),
+                     (table.x_min, table.y_min, table.x_max, table.y_max))
 
 
 def AddCamera(builder: DiagramBuilder, plant: MultibodyPlant, scene_graph, config: CameraConfig) -> RgbdSensor:

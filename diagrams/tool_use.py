@@ -22,7 +22,7 @@ from systems.action_display import ActionDisplay
 from systems.behaviours import Behaviours, BehaviourSettings
 from systems.gripper_controller import GripperController
 from systems.ik_controller import IkController
-from systems.perception import ObjectDetector
+from systems.perception.object_detector import ObjectDetector
 from systems.planner import PrologPlanner
 from systems.tool_geometry import grasp_height
 from systems.translator import Translator, use_tool_pose_hypothesis

@@ -1,48 +1,138 @@
-"""The scene's geometry as the systems and the builders both need it: the footprints of the tube and the tools,
-the tube's inner floor and where the cube sits in it. Footprints are (x_min, y_min, x_max, y_max) in W.
+"""The scene's geometry as the systems and the builders both need it: the frames of the tube, the cube and the
+tools, their boxes in those frames, and their footprints in the world.
 
-The arguments are the scenario's plain records (diagrams/scenario.py: Tube, Cube, ToolShape, ToolPlacement) or
-anything with the same fields; nothing here imports diagrams/.
+The arguments are the scenario's plain records (diagrams/scenario.py: Tube, Cube, ToolShape, Hook,
+ToolPlacement) or anything with the same fields; nothing here imports diagrams/. Boxes are (x_min, y_min, x_max,
+y_max) in the frame their owner names; poses are Pose2 in W (docs/conventions.md): the tube's frame at the middle
+of its mouth with +x along its axis into it, the cube's at its centre, a tool's at its handle's centre with +x
+along the handle to the end the scenario calls its back.
 """
 
-def tube_footprint(tube) -> tuple[float, float, float, float]:
+import math
+
+import numpy as np
+
+from systems.messages import Box2, Pose2, bounding_box, box_corners
+
+
+def tube_pose(tube) -> Pose2:
+    return Pose2(tube.mouth_x, tube.center_y, math.radians(tube.yaw_deg))
+
+
+def tube_extent(tube) -> tuple[float, float, float, float]:
+    """The tube's outer footprint in its own frame."""
     half = tube.inner_width / 2 + tube.wall_thickness
-    return (tube.mouth_x, tube.center_y - half,
-            tube.mouth_x + tube.inner_length + tube.wall_thickness, tube.center_y + half)
+    return (0.0, -half, tube.inner_length + tube.wall_thickness, half)
+
+
+def tube_free_space(tube) -> tuple[float, float, float, float]:
+    """The tube's inner floor, between its walls, in its own frame."""
+    half = tube.inner_width / 2
+    return (0.0, -half, tube.inner_length, half)
+
+
+def tube_footprint(tube) -> tuple[float, float, float, float]:
+    """The axis-aligned box in W around the tube's outer footprint."""
+    return world_box(tube_pose(tube), tube_extent(tube))
 
 
 def tube_inner(tube) -> tuple[float, float, float, float]:
-    half = tube.inner_width / 2
-    return (tube.mouth_x, tube.center_y - half, tube.mouth_x + tube.inner_length, tube.center_y + half)
+    """The axis-aligned box in W around the tube's inner floor."""
+    return world_box(tube_pose(tube), tube_free_space(tube))
 
 
-def cube_center(tube, cube) -> tuple[float, float]:
-    """The cube's centre in the table plane, against the `side` inner wall at `depth` from the mouth."""
-    x = tube.mouth_x + cube.depth + cube.size / 2
+def cube_pose(tube, cube) -> Pose2:
+    """The cube's centre in the table plane, against the `side` inner wall at `depth` from the mouth (both in the
+    tube's frame), its faces square to the tube's."""
     offset = tube.inner_width / 2 - cube.size / 2
-    return x, tube.center_y + (offset if cube.side == "left" else -offset)
+    p_TubeCube = Pose2(cube.depth + cube.size / 2, offset if cube.side == "left" else -offset)
+    return tube_pose(tube).compose(p_TubeCube)
+
+
+def tool_pose(placement) -> Pose2:
+    return Pose2(placement.x, placement.y, math.radians(placement.yaw_deg))
+
+
+def hook_center_x(shape, hook) -> float:
+    """Where a hook's centre is along the handle, in the tool's frame: `at` from the back end (+x), or where its
+    `end` shorthand puts it: flush with the back end (also when it has neither), flush with the front end, or
+    centred."""
+    half = shape.handle_length / 2
+    if hook.at is not None:
+        return half - hook.at
+    end = hook.end or "back"
+    return {"back": half - hook.width / 2, "front": -half + hook.width / 2, "middle": 0.0}[end]
+
+
+def hook_sides(hook) -> tuple[str, ...]:
+    return ("left", "right") if hook.side == "both" else (hook.side,)
 
 
 def tool_parts(shape) -> list[tuple[str, tuple[float, float, float, float]]]:
-    """The tool's boxes in its own frame T (handle centre at the origin, x along the handle): the handle,
-    then one box per hook and side, as (name, (x_min, y_min, x_max, y_max))."""
+    """The tool's boxes in its own frame (handle centre at the origin, x along the handle): the handle, then one
+    box per hook and side, as (name, (x_min, y_min, x_max, y_max)); hook k's on `side` is named hook{k}_{side}."""
     half_l, half_w = shape.handle_length / 2, shape.handle_width / 2
     parts = [("handle", (-half_l, -half_w, half_l, half_w))]
     for k, hook in enumerate(shape.hooks):
-        if hook.end == "back":
-            x0 = half_l - hook.width
-        elif hook.end == "front":
-            x0 = -half_l
-        else:
-            x0 = -hook.width / 2
-        sides = ("left", "right") if hook.side == "both" else (hook.side,)
-        for side in sides:
+        x0 = hook_center_x(shape, hook) - hook.width / 2
+        for side in hook_sides(hook):
             y0, y1 = (half_w, half_w + hook.length) if side == "left" else (-half_w - hook.length, -half_w)
             parts.append((f"hook{k}_{side}", (x0, y0, x0 + hook.width, y1)))
     return parts
 
 
-def tool_footprint(placement, shape) -> tuple[float, float, float, float]:
-    boxes = [box for _, box in tool_parts(shape)]
-    return (placement.x + min(b[0] for b in boxes), placement.y + min(b[1] for b in boxes),
-            placement.x + max(b[2] for b in boxes), placement.y + max(b[3] for b in boxes))
+def tool_extent(shape) -> tuple[float, float, float, float]:
+    """The rectangle around the whole tool in its own frame."""
+    boxes = np.array([box for _, box in tool_parts(shape)])
+    return (float(boxes[:, 0].min()), float(boxes[:, 1].min()), float(boxes[:, 2].max()), float(boxes[:, 3].max()))
+
+
+def world_corners(pose: Pose2, box) -> np.ndarray:
+    """The four corners (4 x 2) in W of a box in the frame `pose`."""
+    return pose.apply(box_corners(Box2(*box)))
+
+
+def world_box(pose: Pose2, box) -> tuple[float, float, float, float]:
+    b = bounding_box(world_corners(pose, box))
+    return (b.x_min, b.y_min, b.x_max, b.y_max)
+
+
+def tool_footprint(placement, shape) -> list[np.ndarray]:
+    """The tool's boxes (handle and hooks) in W, each as its four corners: its footprint is their union."""
+    pose = tool_pose(placement)
+    return [world_corners(pose, box) for _, box in tool_parts(shape)]
+
+
+def tube_outline(tube) -> np.ndarray:
+    """The tube's outer footprint in W, as its four corners."""
+    return world_corners(tube_pose(tube), tube_extent(tube))
+
+
+def convex_distance(a: np.ndarray, b: np.ndarray) -> float:
+    """The distance between two convex polygons (N x 2 and M x 2 vertices, in order): 0 when they overlap."""
+    if _separated(a, b) is None:
+        return 0.0
+    return min(min(_point_to_segments(p, b) for p in a), min(_point_to_segments(p, a) for p in b))
+
+
+def _separated(a: np.ndarray, b: np.ndarray):
+    """A separating axis of two convex polygons, or None if they overlap (the separating axis theorem)."""
+    for polygon in (a, b):
+        edges = np.roll(polygon, -1, axis=0) - polygon
+        for normal in np.column_stack([edges[:, 1], -edges[:, 0]]):
+            pa, pb = a @ normal, b @ normal
+            if pa.max() <= pb.min() or pb.max() <= pa.min():
+                return normal
+    return None
+
+
+def _point_to_segments(p: np.ndarray, polygon: np.ndarray) -> float:
+    starts, ends = polygon, np.roll(polygon, -1, axis=0)
+    d = ends - starts
+    t = np.clip(np.sum((p - starts) * d, axis=1) / np.maximum(np.sum(d * d, axis=1), 1e-300), 0.0, 1.0)
+    return float(np.min(np.linalg.norm(starts + t[:, None] * d - p, axis=1)))
+
+
+def footprints_distance(a: list[np.ndarray], b: list[np.ndarray]) -> float:
+    """The distance between two footprints, each a union of convex polygons."""
+    return min(convex_distance(p, q) for p in a for q in b)

@@ -10,30 +10,17 @@ the tool. The tool may be centimetres from where the global camera saw it.
 
 from dataclasses import dataclass
 
-import cv2
 import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 from pydrake.systems.sensors import ImageRgba8U
 
 from systems.baxter_names import BAXTER_JOINTS, GRIPPER_FRAME, WRIST_CAMERA_FRAME
-from systems.messages import Box2, ServoRequest, ServoStatus
-from systems.perception import (
-    MIN_CONTOUR_PIXELS,
-    TOOL_HANDLE_WIDTH,
-    CameraModel,
-    Knowledge,
-    checked_rgb,
-    edge_map,
-    find_contours,
-    footprint_of,
-    grey_of,
-    plane_to_pixels,
-    split_tool,
-)
+from systems.messages import ServoRequest, ServoStatus
+from systems.perception.camera import CameraModel, checked_pixels, plane_to_pixels
+from systems.perception.held_tool import handle_bands
+from systems.perception.shapes import Knowledge
 from systems.tool_geometry import grasp_point
-
-FRONT_END_MARGIN = 5  # pixels: a band's front end this close to the image's border may be cut by it
 
 
 @dataclass(frozen=True)
@@ -46,32 +33,6 @@ class ServoSettings:
     still_speed: float = 0.01  # rad/s: the arm counts as still below this joint speed
 
 
-def handle_bands(rgb: np.ndarray, camera: CameraModel, X_WC, top_z: float) -> list[Box2]:
-    """The handles the wrist camera sees from above, as far as it sees them: thin bands along x in the plane of
-    the handles' top faces, whose front end (-x) is in view. The gripper's body hides the part of a handle
-    beyond it, and the image's border may cut a band, so only the front end of a band is trusted."""
-    edges = edge_map(grey_of(rgb))
-    edges[[0, -1], :] = 255  # the border closes a band that runs out of view
-    edges[:, [0, -1]] = 255
-    contours = find_contours(edges)
-    bands = []
-    for i, points in enumerate(contours.points):
-        if not contours.is_hole(i) or cv2.contourArea(points) < MIN_CONTOUR_PIXELS:
-            continue
-        footprint = footprint_of(contours.boundary(i), camera, X_WC, top_z, top_z)
-        parts = split_tool(footprint) if footprint is not None else None
-        if parts is None:
-            continue
-        band = parts.handle
-        front = plane_to_pixels([band.x_min, band.center[1]], top_z, camera, X_WC)[0]
-        in_view = FRONT_END_MARGIN <= front[0] <= camera.width - FRONT_END_MARGIN and \
-            FRONT_END_MARGIN <= front[1] <= camera.height - FRONT_END_MARGIN
-        if TOOL_HANDLE_WIDTH[0] <= band.width_y <= TOOL_HANDLE_WIDTH[1] and band.width_x > 2 * band.width_y \
-                and in_view:
-            bands.append(band)
-    return bands
-
-
 def image_error(rgb: np.ndarray, camera: CameraModel, X_WC, knowledge: Knowledge, p_WG: np.ndarray,
                 expected_xy: np.ndarray, search_radius: float):
     """(pixel error, displacement): the pixel of the grasp point of the handle nearest `expected_xy` in the
@@ -79,7 +40,9 @@ def image_error(rgb: np.ndarray, camera: CameraModel, X_WC, knowledge: Knowledge
     the same error in metres in W (the plane's known depth under the camera scales it). None when no handle
     is near enough."""
     z = knowledge.table_z + knowledge.tool_thickness
-    points = [np.array(grasp_point(band)) for band in handle_bands(rgb, camera, X_WC, z)]
+    # The bands whose front end, which the grasp point is measured from, is in view.
+    points = [band.pose.apply(grasp_point(band.box)) for band in handle_bands(rgb, camera, X_WC, knowledge, z)
+              if band.ends_in_view[0]]
     points = [p for p in points if np.linalg.norm(p - expected_xy) <= search_radius]
     if not points:
         return None
@@ -103,11 +66,16 @@ class VisualServo(LeafSystem):
         self._state = self.DeclareVectorInputPort("baxter.state", 2 * len(BAXTER_JOINTS))
         self._request = self.DeclareAbstractInputPort("servo_request", AbstractValue.Make(ServoRequest()))
         self._status = self.DeclareAbstractState(AbstractValue.Make(ServoStatus()))
+        self._looks = self.DeclareAbstractState(AbstractValue.Make(()))  # when it looked through the camera
         self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / rate, 0.0, self._update)
         self.DeclareAbstractOutputPort("servo_status", lambda: AbstractValue.Make(ServoStatus()),
                                        lambda context, output: output.set_value(
                                            context.get_abstract_state(self._status).get_value()),
                                        {self.abstract_state_ticket(self._status)})
+
+    def looks(self, context) -> tuple[float, ...]:
+        """When the servo looked through the wrist camera (simulated seconds), in this system's `context`."""
+        return context.get_abstract_state(self._looks).get_value()
 
     def _poses(self, context):
         x = self._state.Eval(context)
@@ -132,7 +100,8 @@ class VisualServo(LeafSystem):
         if status.correction_id > 0 and not (target_reached and speed < self._settings.still_speed):
             state.get_mutable_abstract_state(self._status).set_value(status)
             return  # still moving to the last correction: look again once the arm is still
-        rgb = checked_rgb(self._image.Eval(context), self._camera, "wrist_camera.rgb_image")
+        rgb = checked_pixels(self._image.Eval(context), self._camera, "wrist_camera.rgb_image")
+        state.get_mutable_abstract_state(self._looks).set_value((*self.looks(context), context.get_time()))
         measured = image_error(rgb, self._camera, X_WC, self._knowledge, p_WG,
                                np.asarray(request.p_W_expected), self._settings.search_radius)
         state.get_mutable_abstract_state(self._status).set_value(self._next(status, p_WG, measured))

@@ -10,7 +10,10 @@ from diagrams.scenario import Scenario
 from diagrams.station import MakeStation, camera_model, global_camera_pose, scene_knowledge
 from systems.arm_kinematics import R_WG_DOWN, right_arm_indices, solve_gripper_pose
 from systems.baxter_names import GRIPPER_FRAME, WRIST_CAMERA_FRAME
-from systems.perception import CameraModel, Knowledge, checked_rgb, detect_objects, held_handle
+from systems.perception.camera import CameraModel, checked_pixels
+from systems.perception.detection import detect_objects
+from systems.perception.held_tool import gripper_frame, handle_bands, held_handle, held_top_z
+from systems.perception.shapes import Knowledge
 
 WRIST_HEIGHT = 0.30  # the hand over the first tool, this high above the table, as when looking for it
 
@@ -38,13 +41,13 @@ def bench_perception(scenario: Scenario, frames: int = 20) -> dict:
             q[right_arm_indices(plant)] = result.q
             plant.SetPositions(plant_context, q)
     X_WC = plant.GetFrameByName(WRIST_CAMERA_FRAME).CalcPoseInWorld(plant_context)
-    p_WG = plant.GetFrameByName(GRIPPER_FRAME).CalcPoseInWorld(plant_context).translation()
+    X_WG = plant.GetFrameByName(GRIPPER_FRAME).CalcPoseInWorld(plant_context)
     figures["wrist_camera"] = _bench_camera(station, context, "wrist_camera", camera_model(scenario.wrist_camera),
-                                            X_WC, knowledge, p_WG, frames)
+                                            X_WC, knowledge, X_WG, frames)
     return figures
 
 
-def _bench_camera(station, context, camera: str, model: CameraModel, X_WC, knowledge: Knowledge, p_WG, frames: int):
+def _bench_camera(station, context, camera: str, model: CameraModel, X_WC, knowledge: Knowledge, X_WG, frames: int):
     plant = station.GetSubsystemByName("plant")
     plant_context = plant.GetMyMutableContextFromRoot(context)
     port = station.GetOutputPort(f"{camera}.rgb_image")
@@ -52,16 +55,17 @@ def _bench_camera(station, context, camera: str, model: CameraModel, X_WC, knowl
     X_WCube = cube.EvalPoseInWorld(plant_context)
 
     def look(rgb):
-        view = detect_objects(rgb, model, X_WC, knowledge)
-        if p_WG is not None:
-            held_handle(rgb, model, X_WC, p_WG, knowledge)
+        view = detect_objects(rgb, model, X_WC, knowledge, with_unknown=X_WG is None)
+        if X_WG is not None:
+            top = held_top_z(X_WG.translation(), knowledge)
+            held_handle(handle_bands(rgb, model, X_WC, knowledge, top), gripper_frame(X_WG))
         return view
 
     def render(k: int):
         # A change of the plant's state makes the camera render anew: the cube moves by a hair.
         plant.SetFreeBodyPose(plant_context, cube, RigidTransform(
             X_WCube.rotation(), X_WCube.translation() + [0.0, (k % 2) * 1e-5, 0.0]))
-        return checked_rgb(port.Eval(context), model, f"{camera}.rgb_image")
+        return checked_pixels(port.Eval(context), model, f"{camera}.rgb_image")
 
     rgb = render(0)
     view = look(rgb)

@@ -1,7 +1,10 @@
-"""Writes what the cameras see at one moment of a simulation, as PNG files: the raw images and, given the
-scenario, the same images with every detected object marked as in the paper's Fig. 4 (a dot at each corner of
-its box, the min corner and the max corner larger, its id and class beside it)."""
+"""Writes what the cameras see at one moment of a simulation: the raw images as PNG files and, given the
+scenario, the same images with every detected object marked as in the paper's Fig. 4 (a dot at each corner of its
+footprint's rectangle, the corner at the min of its own frame larger, the corners of its handle and hooks, its id
+and class beside it), and the record they make, `detections.json`."""
 
+import json
+import math
 from pathlib import Path
 
 import cv2
@@ -9,15 +12,11 @@ import numpy as np
 
 from diagrams.station import camera_model, global_camera_pose, scene_knowledge
 from systems.baxter_names import WRIST_CAMERA_FRAME
-from systems.perception import (
-    CameraModel,
-    Detection,
-    Knowledge,
-    assign_ids,
-    detect_objects,
-    merged_objects,
-    plane_to_pixels,
-)
+from systems.messages import DetectedObject, box_corners
+from systems.perception.camera import CameraModel, plane_to_pixels
+from systems.perception.detection import detect_objects
+from systems.perception.record import assign_ids, merged_objects
+from systems.perception.shapes import Knowledge
 
 CAMERAS = ("wrist_camera", "global_camera")
 # RGB colours of the marks.
@@ -37,7 +36,9 @@ def write_png(path: Path, rgb: np.ndarray) -> None:
 
 def write_snapshots(station, station_context, out_dir: Path, scenario=None) -> list[Path]:
     """Renders both cameras of `station` in `station_context` and writes <camera>.png into out_dir; with the
-    scenario also <camera>_detections.png, the image with the objects perception finds in it."""
+    scenario also <camera>_detections.png, the image with the objects perception finds in it, and
+    detections.json, the record of both looks (the global camera's first: its ids name what the wrist camera sees
+    too) and the ids each camera saw."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     images = {camera: rgb_of(station.GetOutputPort(f"{camera}.rgb_image").Eval(station_context)) for camera in CAMERAS}
@@ -53,37 +54,61 @@ def write_snapshots(station, station_context, out_dir: Path, scenario=None) -> l
     plant_context = station.GetSubsystemContext(plant, station_context)
     X_WWrist = plant.GetFrameByName(WRIST_CAMERA_FRAME).CalcPoseInWorld(plant_context)
     poses = {"global_camera": global_camera_pose(scenario.global_camera), "wrist_camera": X_WWrist}
-    known = ()
-    # The global camera first: the ids it gives name what the wrist camera sees too.
+    known, seen = (), {}
     for camera in ("global_camera", "wrist_camera"):
         model = camera_model(getattr(scenario, camera))
-        view = detect_objects(images[camera], model, poses[camera], knowledge)
-        marked = marked_image(images[camera], assign_ids(known, view), model, poses[camera], knowledge)
+        view = detect_objects(images[camera], model, poses[camera], knowledge,
+                              with_unknown=camera == "global_camera")
+        ids = [object_id for _, object_id in assign_ids(known, view)]
         known = merged_objects(known, view)
+        by_id = {o.id: o for o in known}
+        shown = [by_id[object_id] for object_id in ids if object_id in by_id]
+        seen[camera] = [o.id for o in shown]
         written.append(out_dir / f"{camera}_detections.png")
-        write_png(written[-1], marked)
+        write_png(written[-1], marked_image(images[camera], shown, model, poses[camera], knowledge))
+    written.append(out_dir / "detections.json")
+    written[-1].write_text(json.dumps({"objects": [object_json(o) for o in known], "seen_by": seen}, indent=1) + "\n")
     return written
 
 
-def marked_image(rgb: np.ndarray, labelled: list[tuple[Detection, str]], camera: CameraModel, X_WC,
+def object_json(o: DetectedObject) -> dict:
+    """An object of the record as JSON: its id and kind, its centre (of its footprint's rectangle) and its frame
+    in W (yaw in degrees), its rectangle in its own frame and its corners in W, and its parts in its own frame."""
+    def box(b):
+        return None if b is None else [b.x_min, b.y_min, b.x_max, b.y_max]
+
+    center = o.pose.apply(o.extent.center)
+    found = {"id": o.id, "kind": o.kind, "center": [float(center[0]), float(center[1])],
+             "pose": {"x": o.pose.x, "y": o.pose.y, "yaw_deg": math.degrees(o.pose.yaw)},
+             "extent": box(o.extent), "corners": o.corners().tolist()}
+    if o.kind == "tool":
+        found["handle"] = box(o.handle)
+        found["hooks"] = [{"side": h.side, "end": h.end, "at": o.hook_at(h), "box": box(h.box)} for h in o.hooks]
+    if o.free_space is not None:
+        found["free_space"] = box(o.free_space)
+    if o.outline:
+        found["outline"] = [list(p) for p in o.outline]
+    return found
+
+
+def marked_image(rgb: np.ndarray, objects: list[DetectedObject], camera: CameraModel, X_WC,
                  knowledge: Knowledge) -> np.ndarray:
-    """A copy of the image with each detection's corners marked where its top face is, and its id and class."""
+    """A copy of the image with each object's corners marked where its top face is, and its id and class."""
     marked = np.array(rgb, copy=True)
-    tubes = [d.box for d, _ in labelled if d.kind == "tube"]
-    for index, (detection, object_id) in enumerate(labelled):
-        z = _top_height(detection, tubes, knowledge)
-        _dots(marked, detection.box.corners(), z, camera, X_WC, 5, (MIN_CORNER, OTHER_CORNER, MAX_CORNER))
-        lines = [f"{object_id} ({detection.kind})"]
-        if detection.parts is not None:
-            for box in (detection.parts.handle, *(h.box for h in detection.parts.hooks)):
-                _dots(marked, box.corners(), z, camera, X_WC, 2, (PART_CORNER,) * 3)
-            lines += [f"hook {h.end}-{h.side}" for h in detection.parts.hooks] or ["stick"]
-        if detection.free_space is not None:
-            _dots(marked, detection.free_space.corners(), knowledge.tube_floor_z, camera, X_WC, 3,
-                  (FREE_SPACE_CORNER,) * 3)
-        # The label goes above or below the box, every other one below, so that neighbours' labels do not meet.
-        corners = plane_to_pixels([[detection.box.x_min, detection.box.y_min], [detection.box.x_max,
-                                                                                detection.box.y_max]], z, camera, X_WC)
+    tubes = [o for o in objects if o.kind == "tube"]
+    for index, o in enumerate(objects):
+        z = _top_height(o, tubes, knowledge)
+        _dots(marked, o.corners(), z, camera, X_WC, 5, (MIN_CORNER, OTHER_CORNER, MAX_CORNER, OTHER_CORNER))
+        lines = [f"{o.id} ({o.kind})"]
+        if o.kind == "tool":
+            for part in (o.handle, *(h.box for h in o.hooks)):
+                _dots(marked, o.pose.apply(box_corners(part)), z, camera, X_WC, 2, (PART_CORNER,) * 4)
+            lines += [f"hook {h.end}-{h.side} at {100 * o.hook_at(h):.1f} cm" for h in o.hooks] or ["stick"]
+        if o.free_space is not None:
+            _dots(marked, o.pose.apply(box_corners(o.free_space)), knowledge.tube_floor_z, camera, X_WC, 3,
+                  (FREE_SPACE_CORNER,) * 4)
+        # The label goes above or below the object, every other one below, so that neighbours' labels do not meet.
+        corners = plane_to_pixels(o.corners(), z, camera, X_WC)
         left, top, bottom = corners[:, 0].min(), corners[:, 1].min(), corners[:, 1].max()
         below = index % 2 == 1
         for k, line in enumerate(lines):
@@ -92,21 +117,23 @@ def marked_image(rgb: np.ndarray, labelled: list[tuple[Detection, str]], camera:
     return marked
 
 
-def _top_height(detection: Detection, tubes, knowledge: Knowledge) -> float:
-    if detection.kind == "tool":
+def _top_height(o: DetectedObject, tubes, knowledge: Knowledge) -> float:
+    if o.kind in ("tool", "unknown"):
         return knowledge.table_z + knowledge.tool_thickness
-    if detection.kind == "tube":
+    if o.kind == "tube":
         return knowledge.tube_top_z
-    x, y = detection.box.center
-    inside = any(t.x_min < x < t.x_max and t.y_min < y < t.y_max for t in tubes)
+    inside = any(_inside(t, o.pose.x, o.pose.y) for t in tubes)
     return (knowledge.tube_floor_z if inside else knowledge.table_z) + knowledge.cube_size
 
 
+def _inside(tube: DetectedObject, x: float, y: float) -> bool:
+    u, v = tube.pose.inverse().apply((x, y))
+    return tube.extent.x_min < u < tube.extent.x_max and tube.extent.y_min < v < tube.extent.y_max
+
+
 def _dots(image, corners, z, camera, X_WC, radius: int, colours) -> None:
-    """Dots at a box's corners: the min corner, the two others, the max corner."""
-    x_min, y_min, x_max, y_max = corners
-    points = plane_to_pixels([[x_min, y_min], [x_min, y_max], [x_max, y_min], [x_max, y_max]], z, camera, X_WC)
-    for (u, v), colour in zip(points, (colours[0], colours[1], colours[1], colours[2]), strict=True):
+    """Dots at the corners of a box (counter-clockwise from the min corner of its own frame)."""
+    for (u, v), colour in zip(plane_to_pixels(corners, z, camera, X_WC), colours, strict=True):
         cv2.circle(image, (int(round(u)), int(round(v))), radius, colour, thickness=-1, lineType=cv2.LINE_AA)
 
 

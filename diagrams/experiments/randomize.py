@@ -1,34 +1,46 @@
-"""Random placements of the tube, the cube and the tools: the same world with everything moved, reproducibly.
+"""Random placements of the tube, the cube and the tools: the same world with everything moved and turned,
+reproducibly.
 
 `randomized_scenario(scenario, seed)` returns a copy of the scenario (the input is never changed) with
-- the tube's mouth at a random x and its axis at a random y, within TUBE_MOUTH_X and TUBE_CENTER_Y: reachable
-  by the right arm and well inside the global camera's view;
+- the tube's mouth at a random x and y, within TUBE_MOUTH_X and TUBE_CENTER_Y, its axis turned by a random yaw
+  within TUBE_YAW_DEG of W's x: reachable by the right arm and well inside the global camera's view;
 - the cube against a random wall (left or right) at a random depth, anywhere from the mouth to the back wall;
-- every tool of the scenario (whatever its shape) at a random place on the table in TOOL_AREA, in the global
-  camera's view, TOOL_GAP from the others and TUBE_GAP from the tube, and out of the lane in front of the
-  tube's mouth (where the cube comes out).
-The draws come from numpy's Generator seeded with `seed`; a placement that `check_scenario` rejects, or with
-objects too close or out of view, is drawn again from the same generator, so a seed always gives the same
-scenario.
+- every tool of the scenario (whatever its shape) at a random place and a random yaw (any angle) on the table in
+  TOOL_AREA, in the global camera's view, TOOL_GAP from the others and TUBE_GAP from the tube, and out of the lane
+  in front of the tube's mouth (where the cube comes out); distances between the footprints as they lie, rotated.
+The draws come from numpy's Generator seeded with `seed`; a placement that `check_scenario` rejects, with objects
+too close or out of view, or that `accept` turns down (the place for what the scenario cannot check itself, such
+as whether the arm can work in the layout), is drawn again from the same generator, so a seed always gives the
+same scenario.
 `with_cube(scenario, side, depth)` is the same world with the cube moved, as after a successful trial.
 """
 
 from __future__ import annotations
 
 import copy
+from collections.abc import Callable
 
 import numpy as np
 
 from diagrams.scenario import Scenario, ScenarioError, check_scenario
 from diagrams.station import camera_model, global_camera_pose
-from systems.scene_geometry import tool_footprint, tube_footprint
+from systems.scene_geometry import (
+    footprints_distance,
+    tool_footprint,
+    tube_extent,
+    tube_outline,
+    tube_pose,
+    world_corners,
+)
 
 TUBE_MOUTH_X = (0.55, 0.65)
 TUBE_CENTER_Y = (-0.25, -0.05)
+TUBE_YAW_DEG = 45.0
 TOOL_AREA = ((0.33, 0.97), (-0.92, 0.08))  # (x range, y range) of a tool's whole footprint
 VIEW_MARGIN = 20  # pixels: every object is this far inside the global camera's image...
 VIEW_HEIGHT = 0.07  # ...from the table up to this height (the tube's walls)
 MOUTH_LANE = 0.03  # a tool keeps this far from the lane in front of the tube's mouth (sideways)
+LANE_LENGTH = 1.0  # the lane runs this far out of the mouth, past the table's edge
 # Gaps between footprints, wider than check_scenario's so that every object is seen on its own: from above, the
 # tube's walls lean out by up to a few centimetres in the global camera's perspective.
 TOOL_GAP = 0.03
@@ -45,71 +57,78 @@ def with_cube(scenario: Scenario, side: str, depth: float) -> Scenario:
     return moved
 
 
-def randomized_scenario(scenario: Scenario, seed: int) -> Scenario:
-    """A copy of the scenario with the tube, the cube and the tools placed at random (see the module's doc)."""
+def randomized_scenario(scenario: Scenario, seed: int,
+                        accept: Callable[[Scenario], bool] | None = None) -> Scenario:
+    """A copy of the scenario with the tube, the cube and the tools placed at random (see the module's doc);
+    `accept` has the last word on a layout (None: every layout that passes the checks)."""
     rng = np.random.default_rng(seed)
+    in_view = _view_check(scenario)
     for _ in range(MAX_DRAWS):
         candidate = copy.deepcopy(scenario)
         candidate.seed = int(seed)
-        if not _draw(candidate, rng):
+        if not _draw(candidate, rng, in_view):
             continue
         try:
             check_scenario(candidate)
         except ScenarioError:
             continue
-        return candidate
+        if accept is None or accept(candidate):
+            return candidate
     raise ScenarioError(f"no valid placement found in {MAX_DRAWS} draws for seed {seed}: the tools do not fit "
-                        f"in TOOL_AREA {TOOL_AREA} beside the tube")
+                        f"in TOOL_AREA {TOOL_AREA} beside the tube" + (", or none was accepted" if accept else ""))
 
 
-def _draw(s: Scenario, rng: np.random.Generator) -> bool:
+def _draw(s: Scenario, rng: np.random.Generator, in_view) -> bool:
     """Places the tube and the cube, then each tool in turn where it keeps its distances from what is already
     placed; False if a tool found no such place."""
     tube, cube = s.tube, s.cube
     tube.mouth_x = float(rng.uniform(*TUBE_MOUTH_X))
     tube.center_y = float(rng.uniform(*TUBE_CENTER_Y))
+    tube.yaw_deg = float(rng.uniform(-TUBE_YAW_DEG, TUBE_YAW_DEG))
     cube.side = str(rng.choice(["left", "right"]))
     cube.depth = float(rng.uniform(0.0, tube.inner_length - cube.size))
-    tube_box = tube_footprint(tube)
-    if not _in_view(s, tube_box):
+    outline = tube_outline(tube)
+    if not in_view([outline]):
         return False
     # The lane in front of the mouth, where the cube comes out, is kept free.
-    lane = (-np.inf, tube_box[1] - MOUTH_LANE, tube.mouth_x, tube_box[3] + MOUTH_LANE)
-    placed = [(tube_box, TUBE_GAP), (lane, 0.0)]
+    _, y0, _, y1 = tube_extent(tube)
+    lane = world_corners(tube_pose(tube), (-LANE_LENGTH, y0 - MOUTH_LANE, 0.0, y1 + MOUTH_LANE))
+    placed = [([outline], TUBE_GAP), ([lane], 0.0)]
     (x_lo, x_hi), (y_lo, y_hi) = TOOL_AREA
     for placement in s.tools:
-        x0, y0, x1, y1 = tool_footprint(placement, s.shapes[placement.name])
-        # Offsets of the footprint from the placement point (the handle's centre).
-        dx0, dy0, dx1, dy1 = x0 - placement.x, y0 - placement.y, x1 - placement.x, y1 - placement.y
+        shape = s.shapes[placement.name]
         for _ in range(PLACE_TRIES):
-            x = float(rng.uniform(x_lo - dx0, x_hi - dx1))
-            y = float(rng.uniform(y_lo - dy0, y_hi - dy1))
-            box = (x + dx0, y + dy0, x + dx1, y + dy1)
-            if _in_view(s, box) and not any(_closer_than(box, other, gap) for other, gap in placed):
+            placement.yaw_deg = float(rng.uniform(-180.0, 180.0))
+            placement.x = placement.y = 0.0
+            # The footprint's corners relative to the handle's centre, at this yaw.
+            corners = np.concatenate(tool_footprint(placement, shape))
+            (dx0, dy0), (dx1, dy1) = corners.min(axis=0), corners.max(axis=0)
+            placement.x = float(rng.uniform(x_lo - dx0, x_hi - dx1))
+            placement.y = float(rng.uniform(y_lo - dy0, y_hi - dy1))
+            footprint = tool_footprint(placement, shape)
+            if in_view(footprint) and all(footprints_distance(footprint, other) >= gap for other, gap in placed):
                 break
         else:
             return False
-        placement.x, placement.y = x, y
-        placed.append((box, TOOL_GAP))
+        placed.append((footprint, TOOL_GAP))
     return True
 
 
-def _closer_than(a, b, gap: float) -> bool:
-    return a[0] < b[2] + gap and b[0] < a[2] + gap and a[1] < b[3] + gap and b[1] < a[3] + gap
-
-
-def _in_view(s: Scenario, box) -> bool:
-    """Whether a footprint's corners, on the table and VIEW_HEIGHT above it, are in the global camera's image
-    with VIEW_MARGIN pixels to spare."""
+def _view_check(s: Scenario) -> Callable[[list[np.ndarray]], bool]:
+    """Whether a footprint's corners (polygons in the table plane), on the table and VIEW_HEIGHT above it, are in
+    the global camera's image with VIEW_MARGIN pixels to spare."""
     camera = camera_model(s.global_camera)
     X_CW = global_camera_pose(s.global_camera).inverse()
-    cx, cy = camera.cx, camera.cy
-    for z in (s.table.top_z, s.table.top_z + VIEW_HEIGHT):
-        for x, y in ((box[0], box[1]), (box[0], box[3]), (box[2], box[1]), (box[2], box[3])):
-            p_C = X_CW @ np.array([x, y, z])
-            if p_C[2] <= 0:
+
+    def in_view(polygons: list[np.ndarray]) -> bool:
+        corners = np.concatenate(polygons)
+        for z in (s.table.top_z, s.table.top_z + VIEW_HEIGHT):
+            p_C = X_CW.multiply(np.column_stack([corners, np.full(len(corners), z)]).T)
+            if np.any(p_C[2] <= 0):
                 return False
-            u, v = camera.fx * p_C[0] / p_C[2] + cx, camera.fy * p_C[1] / p_C[2] + cy
-            if not (VIEW_MARGIN <= u <= camera.width - VIEW_MARGIN and VIEW_MARGIN <= v <= camera.height - VIEW_MARGIN):
+            u, v = camera.fx * p_C[0] / p_C[2] + camera.cx, camera.fy * p_C[1] / p_C[2] + camera.cy
+            if not (np.all((VIEW_MARGIN <= u) & (u <= camera.width - VIEW_MARGIN))
+                    and np.all((VIEW_MARGIN <= v) & (v <= camera.height - VIEW_MARGIN))):
                 return False
-    return True
+        return True
+    return in_view

@@ -1,35 +1,54 @@
-"""The boxes perception should report, from the plant's body poses and the scenario's known shapes (never shown
-to the detector)."""
+"""The record perception should give, from the plant's body poses and the scenario's known shapes (never shown to
+the detector): every object as a DetectedObject, in the frames of docs/conventions.md."""
 
-from systems.scene_geometry import tool_parts
+import math
+
+from pydrake.math import RollPitchYaw
+
+from systems.messages import Box2, DetectedObject, Hook, Pose2, bounding_box, box_corners, wrap_angle
+from systems.perception.shapes import hook_end
+from systems.scene_geometry import hook_sides, tool_parts, tube_extent, tube_free_space
 
 
 def ground_truth(scenario, plant, plant_context) -> dict:
-    """{"cube": box, "tube": box, "free_space": box, "tools": {name: {"box", "handle", "hooks"}}}; boxes are
-    (x_min, y_min, x_max, y_max) in W and hooks a list of (end, side, box)."""
-    def xy(name):
-        return plant.GetBodyByName(name).EvalPoseInWorld(plant_context).translation()[:2]
+    """{"cube": DetectedObject, "tube": DetectedObject, "tools": {name: DetectedObject}}, the objects named as in the
+    scenario. A tool's frame is its body's, turned half a turn if that puts its yaw in (-pi/2, pi/2] (its back end
+    the end away from the robot); each hook's end is the third of the handle its centre is in."""
+    def pose(name) -> Pose2:
+        X = plant.GetBodyByName(name).EvalPoseInWorld(plant_context)
+        x, y, _ = X.translation()
+        return Pose2(float(x), float(y), float(RollPitchYaw(X.rotation()).yaw_angle()))
 
-    tube, half = scenario.tube, scenario.cube.size / 2
-    cube_x, cube_y = xy("cube")
-    cube = (cube_x - half, cube_y - half, cube_x + half, cube_y + half)
-    tube_x, tube_y = xy("tube")  # the middle of the mouth
-    wall = tube.inner_width / 2 + tube.wall_thickness
-    # The free space is the inner floor between the walls (docs/conventions.md).
-    free_space = (tube_x, tube_y - tube.inner_width / 2, tube_x + tube.inner_length, tube_y + tube.inner_width / 2)
-    tools = {}
-    for placement in scenario.tools:
-        shape = scenario.shapes[placement.name]
-        x, y = xy(placement.name)
-        parts = {name: (b[0] + x, b[1] + y, b[2] + x, b[3] + y) for name, b in tool_parts(shape)}
-        hooks = [(hook.end, side, parts[f"hook{k}_{side}"]) for k, hook in enumerate(shape.hooks)
-                 for side in (("left", "right") if hook.side == "both" else (hook.side,))]
-        boxes = list(parts.values())
-        tools[placement.name] = {
-            "box": (min(b[0] for b in boxes), min(b[1] for b in boxes), max(b[2] for b in boxes),
-                    max(b[3] for b in boxes)),
-            "handle": parts["handle"], "hooks": hooks}
-    return {"cube": cube, "tube": (tube_x, tube_y - wall, tube_x + tube.inner_length + tube.wall_thickness,
-                                   tube_y + wall),
-            "free_space": free_space, "tools": tools}
+    half = scenario.cube.size / 2
+    cube = pose("cube")
+    turns = math.floor((cube.yaw + math.pi / 4) / (math.pi / 2))
+    cube = DetectedObject("cube", "cube", Pose2(cube.x, cube.y, wrap_angle(cube.yaw - turns * math.pi / 2)),
+                          Box2(-half, -half, half, half))
+    tube = DetectedObject("tube", "tube", pose("tube"), Box2(*tube_extent(scenario.tube)),
+                          free_space=Box2(*tube_free_space(scenario.tube)))
+    tools = {placement.name: tool_truth(placement.name, scenario.shapes[placement.name], pose(placement.name))
+             for placement in scenario.tools}
+    return {"cube": cube, "tube": tube, "tools": tools}
 
+
+def tool_truth(name: str, shape, X_WB: Pose2, turn: bool | None = None) -> DetectedObject:
+    """The tool of shape `shape` whose body is at X_WB, in its frame T (`turn`: half a turn from the body's; None:
+    if that puts its yaw in (-pi/2, pi/2])."""
+    if turn is None:
+        turn = not -math.pi / 2 < X_WB.yaw <= math.pi / 2
+
+    def in_T(box) -> Box2:
+        b = Box2(*box)
+        return Box2(-b.x_max, -b.y_max, -b.x_min, -b.y_min) if turn else b
+
+    parts = dict(tool_parts(shape))
+    handle = in_T(parts["handle"])
+    hooks = []
+    for k, hook in enumerate(shape.hooks):
+        for side in hook_sides(hook):
+            box = in_T(parts[f"hook{k}_{side}"])
+            hooks.append(Hook(box, hook_end(handle, box.center[0]),
+                              side if not turn else ("right" if side == "left" else "left")))
+    extent = bounding_box([corner for b in (handle, *(h.box for h in hooks)) for corner in box_corners(b)])
+    pose = X_WB.compose(Pose2(0.0, 0.0, math.pi)) if turn else X_WB
+    return DetectedObject("tool", name, pose, extent, handle=handle, hooks=tuple(hooks))

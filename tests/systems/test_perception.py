@@ -4,6 +4,7 @@ placements, the annotated snapshots and the speed figures."""
 
 import copy
 import dataclasses
+import json
 
 import cv2
 import numpy as np
@@ -21,21 +22,14 @@ from diagrams.station import MakeStation, camera_model, scene_knowledge
 from diagrams.tool_use import MakeObjectDetector
 from systems.arm_kinematics import R_WG_DOWN, right_arm_indices, solve_gripper_pose
 from systems.baxter_names import FINGER_JOINTS, FINGERTIP_OVERLAP, WRIST_CAMERA_FRAME
-from systems.perception import (
-    MIN_BRIGHTNESS,
-    CameraModel,
-    Knowledge,
-    checked_rgb,
-    classify_cube,
-    detect_objects,
-    edge_map,
-    find_contours,
-    footprint_of,
-    grey_of,
-    pixels_to_plane,
-    plane_to_pixels,
-    polygon_features,
-)
+from systems.messages import Pose2, bounding_box, box_corners
+from systems.perception.camera import CameraModel, checked_pixels, pixels_to_plane, plane_to_pixels
+from systems.perception.contours import edge_map, find_contours, grey_of
+from systems.perception.detection import detect_objects
+from systems.perception.footprints import footprint_of, polygon_features
+from systems.perception.object_detector import LookLog
+from systems.perception.record import MIN_BRIGHTNESS
+from systems.perception.shapes import Knowledge, classify_cube
 
 DEFAULT_SCENARIO = MODELS_DIR / "scenarios" / "default.yaml"
 PORTS = ("global_camera.rgb_image", "wrist_camera.rgb_image", "baxter.state")
@@ -46,7 +40,17 @@ def default_scenario(**overrides):
 
 
 def corner_error(box, truth) -> float:
+    """The largest difference between the min/max corner points of two boxes (the second may be a tuple)."""
+    truth = truth.corners() if hasattr(truth, "corners") else truth
     return float(np.max(np.abs(np.array(box.corners()) - np.array(truth))))
+
+
+def in_world(o, box):
+    """The box in W around a box of an object's (or a detection's) own frame."""
+    return bounding_box(o.pose.apply(box_corners(box)))
+
+
+W = Pose2(0.0, 0.0, 0.0)  # the world frame, for footprints measured in it
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -91,7 +95,7 @@ def test_a_drawn_square_is_a_cube_like_convex_four_gon():
     faces = [i for i in range(len(contours.points)) if contours.is_hole(i)]
     assert len(faces) == 1
     top = FLAT.table_z + FLAT.cube_size
-    footprint = footprint_of(contours.boundary(faces[0]), CAMERA, X_WC_DOWN, top, top)
+    footprint = footprint_of(contours.boundary(faces[0]), CAMERA, X_WC_DOWN, top, top, W)
     features = polygon_features(footprint.outline())
     assert (features.vertices, features.convex, features.rectilinear) == (4, True, True)
     # Smoothing rounds the corners by a pixel or so: the polygon's area and perimeter are a little short.
@@ -99,10 +103,10 @@ def test_a_drawn_square_is_a_cube_like_convex_four_gon():
     assert features.perimeter == pytest.approx(0.2, rel=0.05)
     assert classify_cube(footprint, FLAT) is not None
     (cube,) = detect_objects(rgb, CAMERA, X_WC_DOWN, FLAT).of_kind("cube")
-    assert corner_error(cube.box, square) < 0.0015
+    assert corner_error(in_world(cube, cube.extent), square) < 0.0015
 
 
-def box_corners(x0, y0, x1, y1, z0, z1):
+def prism_corners(x0, y0, x1, y1, z0, z1):
     return np.array([[x, y, z] for x in (x0, x1) for y in (y0, y1) for z in (z0, z1)])
 
 
@@ -117,10 +121,10 @@ def test_the_inner_bounds_of_a_prisms_silhouette_on_its_base_and_top_planes_are_
     # A box 66 mm tall seen from 1 m: its silhouette, the hull of its eight corners, shows the side faces that
     # look towards the camera; on each side one projection is exact and the other too large.
     box = (center[0] - 0.13, center[1] - 0.07, center[0] + 0.13, center[1] + 0.07)
-    silhouette = cv2.convexHull(image_of(box_corners(*box, 0.0, 0.066)).astype(np.float32)).reshape(-1, 2)
+    silhouette = cv2.convexHull(image_of(prism_corners(*box, 0.0, 0.066)).astype(np.float32)).reshape(-1, 2)
     on_base = pixels_to_plane(silhouette - 0.5, CAMERA, X_WC_DOWN, 0.0)
     assert np.ptp(on_base[:, 0]) > box[2] - box[0] + 0.003 or np.ptp(on_base[:, 1]) > box[3] - box[1] + 0.003
-    footprint = footprint_of(silhouette - 0.5, CAMERA, X_WC_DOWN, 0.0, 0.066)
+    footprint = footprint_of(silhouette - 0.5, CAMERA, X_WC_DOWN, 0.0, 0.066, W)
     assert corner_error(footprint.box(), box) <= footprint.cell + 1e-6  # the raster's cell
 
 
@@ -129,15 +133,15 @@ def test_the_outer_bounds_of_a_floor_seen_between_walls_on_the_floor_and_top_pla
     # The floor 6 mm up, seen through the opening between walls 66 mm up: the walls hide a strip of it on the
     # sides the camera looks over, the floor's own edge bounds it on the others.
     inner = (center[0] - 0.125, center[1] - 0.06, center[0] + 0.125, center[1] + 0.06)
-    floor = image_of(box_corners(*inner, 0.006, 0.006)[::2])
-    opening = image_of(box_corners(*inner, 0.066, 0.066)[::2])
+    floor = image_of(prism_corners(*inner, 0.006, 0.006)[::2])
+    opening = image_of(prism_corners(*inner, 0.066, 0.066)[::2])
     _, visible = cv2.intersectConvexConvex(cv2.convexHull(floor.astype(np.float32)),
                                            cv2.convexHull(opening.astype(np.float32)))
     visible = visible.reshape(-1, 2)
     on_floor = pixels_to_plane(visible - 0.5, CAMERA, X_WC_DOWN, 0.006)
     if center != (0.0, 0.0):
         assert min(np.ptp(on_floor[:, 0]) - 0.25, np.ptp(on_floor[:, 1]) - 0.12) < -0.003  # partly hidden
-    footprint = footprint_of(visible - 0.5, CAMERA, X_WC_DOWN, 0.006, 0.066, combine="outer")
+    footprint = footprint_of(visible - 0.5, CAMERA, X_WC_DOWN, 0.006, 0.066, W, combine="outer")
     assert corner_error(footprint.box(), inner) <= footprint.cell + 1e-6
 
 
@@ -147,25 +151,25 @@ def test_the_outer_bounds_of_a_floor_seen_between_walls_on_the_floor_and_top_pla
 ])
 def test_an_l_shape_is_a_tool_with_one_hook_at_its_end_and_side(hook, end, side):
     (tool,) = tool_detections(drawing([HANDLE, hook]))
-    assert [(h.end, h.side) for h in tool.parts.hooks] == [(end, side)]
+    assert [(h.end, h.side) for h in tool.hooks] == [(end, side)]
     assert (tool.features.vertices, tool.features.convex) == (6, False)
-    assert corner_error(tool.parts.handle, HANDLE) < 0.0015
-    assert corner_error(tool.parts.hooks[0].box, hook) < 0.0015
+    assert corner_error(in_world(tool, tool.handle), HANDLE) < 0.0015
+    assert corner_error(in_world(tool, tool.hooks[0].box), hook) < 0.0015
 
 
 def test_a_t_shape_is_a_tool_with_two_hooks_or_a_middle_hook():
     both = [HANDLE, (0.125, 0.01, 0.15, 0.05), (0.125, -0.05, 0.15, -0.01)]
     (tool,) = tool_detections(drawing(both))
-    assert sorted((h.end, h.side) for h in tool.parts.hooks) == [("back", "left"), ("back", "right")]
+    assert sorted((h.end, h.side) for h in tool.hooks) == [("back", "left"), ("back", "right")]
     assert tool.features.vertices == 8
     (tool,) = tool_detections(drawing([HANDLE, (-0.0125, 0.01, 0.0125, 0.06)]))
-    assert [(h.end, h.side) for h in tool.parts.hooks] == [("middle", "left")]
+    assert [(h.end, h.side) for h in tool.hooks] == [("middle", "left")]
     assert tool.features.vertices == 8
 
 
 def test_a_long_thin_rectangle_is_a_stick_and_a_square_slab_is_no_tool():
     (stick,) = tool_detections(drawing([(-0.15, -0.008, 0.15, 0.008)]))
-    assert stick.parts.hooks == () and stick.features.convex and stick.features.vertices == 4
+    assert stick.hooks == () and stick.features.convex and stick.features.vertices == 4
     assert tool_detections(drawing([(-0.06, -0.06, 0.06, 0.06)])) == ()
 
 
@@ -227,8 +231,10 @@ class Rig:
         return ground_truth(self.scenario, self.plant, self.plant_context)
 
 
-def hooks_of(record, object_id):
-    return sorted((h.end, h.side) for h in record.by_id(object_id).hooks)
+def hooks_of(record, object_id=None):
+    """The (end, side) of each hook of a record's object (or of an object)."""
+    tool = record.by_id(object_id) if object_id is not None else record
+    return sorted((h.end, h.side) for h in tool.hooks)
 
 
 def test_the_default_scene_with_ids_numbered_from_the_robots_left(perception_ground_truth):
@@ -240,11 +246,12 @@ def test_the_default_scene_with_ids_numbered_from_the_robots_left(perception_gro
     # tool_a lies furthest to the robot's left (+y), tool_e furthest to its right.
     for object_id, name in zip(["tool_1", "tool_2", "tool_3", "tool_4", "tool_5"],
                                ["tool_a", "tool_b", "tool_c", "tool_d", "tool_e"], strict=True):
-        assert hooks_of(record, object_id) == sorted((e, s) for e, s, _ in truth["tools"][name]["hooks"])
-        assert corner_error(record.by_id(object_id).world_box(), truth["tools"][name]["box"]) < 0.005
+        assert hooks_of(record, object_id) == hooks_of(truth["tools"][name])
+        assert corner_error(record.by_id(object_id).world_box(), truth["tools"][name].world_box()) < 0.005
     # The free space is the floor between the walls, the cube in it notwithstanding.
     tube = record.by_id("tube")
-    assert corner_error(tube.part_in_world(tube.free_space), truth["free_space"]) < 0.005
+    free_space = truth["tube"].part_in_world(truth["tube"].free_space)
+    assert corner_error(tube.part_in_world(tube.free_space), free_space) < 0.005
 
 
 def test_the_cube_pulled_out_of_the_tube_is_found_on_the_table(perception_ground_truth):
@@ -255,7 +262,7 @@ def test_the_cube_pulled_out_of_the_tube_is_found_on_the_table(perception_ground
     rig.move_body("cube", [tube.mouth_x - 0.06, tube.center_y + 0.02, rig.scenario.table.top_z + size / 2])
     after = rig.look()
     truth = rig.truth(perception_ground_truth)
-    assert corner_error(after.by_id("cube").world_box(), truth["cube"]) < 0.005
+    assert corner_error(after.by_id("cube").world_box(), truth["cube"].world_box()) < 0.005
     assert after.by_id("cube").world_box().x_max < after.by_id("tube").world_box().x_min
     assert after.by_id("tube") == before.by_id("tube")
 
@@ -277,7 +284,7 @@ def test_recoloured_and_renamed_tools_are_detected_the_same(perception_ground_tr
         record = rig.look()
         truth = rig.truth(perception_ground_truth)["tools"]
         for object_id, placement in zip([o.id for o in record.of_kind("tool")], scenario.tools, strict=True):
-            assert corner_error(record.by_id(object_id).world_box(), truth[placement.name]["box"]) < 0.003
+            assert corner_error(record.by_id(object_id).world_box(), truth[placement.name].world_box()) < 0.003
         records.append(record)
     green, other = records
     assert [o.id for o in other.objects] == [o.id for o in green.objects]
@@ -292,8 +299,8 @@ def test_detection_holds_at_half_the_light(perception_ground_truth):
     truth = rig.truth(perception_ground_truth)
     assert record.valid
     assert [o.kind for o in record.objects] == ["cube", "tube"] + ["tool"] * 5
-    assert corner_error(record.by_id("cube").world_box(), truth["cube"]) < 0.005
-    assert corner_error(record.by_id("tube").world_box(), truth["tube"]) < 0.005
+    assert corner_error(record.by_id("cube").world_box(), truth["cube"].world_box()) < 0.005
+    assert corner_error(record.by_id("tube").world_box(), truth["tube"].world_box()) < 0.005
 
 
 @pytest.mark.parametrize("intensity", [0.1, 0.25])
@@ -311,21 +318,31 @@ def test_before_its_first_look_the_detector_says_it_has_seen_nothing():
     assert not record.valid and record.objects == () and "no image" in record.reason
 
 
-def test_the_output_copies_the_state_and_each_camera_is_looked_at_at_its_own_rate():
+def test_the_output_copies_the_state_and_each_camera_is_looked_at_at_its_rate_when_needed():
     rig = Rig(default_scenario())
     rig.fix_inputs()
     simulator = Simulator(rig.detector, rig.context)
     simulator.AdvanceTo(0.0)
     first = rig.record()
     assert first.valid and first.time == 0.0
+    simulator.AdvanceTo(0.45)
+    # The arm at home, beside the table: the wrist camera has nothing to tell and is not looked through (10 Hz).
+    assert rig.record() == first
+    assert rig.detector.looks(rig.context) == LookLog(global_camera=(0.0,))
+    # The hand low over a tool: the wrist camera is looked through at its rate.
+    placement = rig.scenario.tools[0]
+    rig.put_gripper(placement.x, placement.y, 0.30, yaw=np.pi / 2)
+    rig.fix_inputs()
+    simulator.AdvanceTo(0.75)
+    record = rig.record()
+    assert record.valid and record.time == pytest.approx(0.7)
+    looks = rig.detector.looks(rig.context)
+    assert looks.global_camera == pytest.approx((0.0, 0.5)) and looks.wrist_camera == pytest.approx((0.5, 0.6, 0.7))
+    # The output changes only with an update.
     dark = ImageRgba8U(rig.scenario.global_camera.width, rig.scenario.global_camera.height)
     rig.detector.GetInputPort("global_camera.rgb_image").FixValue(rig.context, dark)
-    assert rig.record() is first or rig.record() == first  # no look without an update
-    simulator.AdvanceTo(0.45)
-    # The wrist camera looked at 0.1 ... 0.4 s (10 Hz) and keeps what the global camera saw at 0.
-    record = rig.record()
-    assert record.valid and record.time == pytest.approx(0.4) and record.objects == first.objects
-    simulator.AdvanceTo(0.55)  # past the global camera's second look (2 Hz) at 0.5 s, at the dark image
+    assert rig.record() is record or rig.record() == record
+    simulator.AdvanceTo(1.05)  # past the global camera's look (2 Hz) at 1 s, at the dark image
     assert not rig.record().valid
 
 
@@ -354,11 +371,11 @@ def test_the_wrist_camera_over_a_tool_gives_its_box(perception_ground_truth, rec
     seen = detect_objects(rgb, camera_model(rig.scenario.wrist_camera), X_WC, scene_knowledge(rig.scenario))
     tool = record.by_id("tool_1")
     # The record took the wrist camera's box.
-    assert min(corner_error(tool.world_box(), d.box) for d in seen.of_kind("tool")) < 1e-9
-    errors = [corner_error(tool.world_box(), truth["box"]),
-              corner_error(tool.part_in_world(tool.handle), truth["handle"])]
-    errors += [corner_error(tool.part_in_world(h.box), b) for h, (_, _, b) in zip(tool.hooks, truth["hooks"],
-                                                                                     strict=True)]
+    assert min(np.max(np.abs(tool.corners() - d.corners())) for d in seen.of_kind("tool")) < 1e-9
+    errors = [corner_error(tool.world_box(), truth.world_box()),
+              corner_error(tool.part_in_world(tool.handle), truth.part_in_world(truth.handle))]
+    errors += [corner_error(tool.part_in_world(h.box), truth.part_in_world(t.box))
+               for h, t in zip(tool.hooks, truth.hooks, strict=True)]
     record_property("wrist_corner_error_mm", round(1000 * max(errors), 2))
     print(f"wrist camera over a tool: corner error max {1000 * max(errors):.2f} mm")
     assert max(errors) < 0.003
@@ -379,7 +396,7 @@ def test_a_tool_held_in_the_gripper_is_still_detected_from_the_wrist_camera(perc
     rig.move_body(placement.name, [placement.x, placement.y, rig.scenario.table.top_z + lift])
     record = rig.look()
     assert record.held_tool == "tool_1"
-    truth = rig.truth(perception_ground_truth)["tools"][placement.name]["box"]
+    truth = rig.truth(perception_ground_truth)["tools"][placement.name].world_box()
     error = corner_error(record.by_id("tool_1").world_box(), truth)
     # 1 cm: the behaviours place the hook by this box; the detector's errors are a few millimetres.
     assert error < 0.01
@@ -387,7 +404,7 @@ def test_a_tool_held_in_the_gripper_is_still_detected_from_the_wrist_camera(perc
     rig.put_gripper(grasp_x + 0.03, placement.y - 0.06, 0.0065 + lift)
     rig.move_body(placement.name, [placement.x + 0.03, placement.y - 0.06, rig.scenario.table.top_z + lift])
     record = rig.look()
-    truth = rig.truth(perception_ground_truth)["tools"][placement.name]["box"]
+    truth = rig.truth(perception_ground_truth)["tools"][placement.name].world_box()
     moved = corner_error(record.by_id("tool_1").world_box(), truth)
     record_property("held_tool_corner_error_mm", [round(1000 * error, 2), round(1000 * moved, 2)])
     print(f"held tool: corner error {1000 * error:.2f} mm, after carrying it {1000 * moved:.2f} mm")
@@ -400,9 +417,9 @@ def test_a_tool_held_in_the_gripper_is_still_detected_from_the_wrist_camera(perc
 def test_an_image_of_the_wrong_size_or_type_is_a_clear_error():
     camera = camera_model(default_scenario().global_camera)
     with pytest.raises(ValueError, match=r"global_camera.rgb_image: expected a 800x600 image .* got 640x480"):
-        checked_rgb(ImageRgba8U(640, 480), camera, "global_camera.rgb_image")
+        checked_pixels(ImageRgba8U(640, 480), camera, "global_camera.rgb_image")
     with pytest.raises(ValueError, match=r"wrist_camera.rgb_image: expected an ImageRgba8U .* got Image"):
-        checked_rgb(ImageDepth32F(800, 600), camera, "wrist_camera.rgb_image")
+        checked_pixels(ImageDepth32F(800, 600), camera, "wrist_camera.rgb_image")
     rig = Rig(default_scenario())
     # Drake itself refuses a depth image on a colour image port, naming the port and both types.
     with pytest.raises(RuntimeError, match=r"expected value of type .* for input port 'global_camera.rgb_image'"):
@@ -436,10 +453,22 @@ def test_snapshots_mark_the_detections(tmp_path):
     station = MakeStation(scenario)
     written = write_snapshots(station, station.CreateDefaultContext(), tmp_path, scenario=scenario)
     names = sorted(p.name for p in written)
-    assert names == ["global_camera.png", "global_camera_detections.png", "wrist_camera.png",
+    assert names == ["detections.json", "global_camera.png", "global_camera_detections.png", "wrist_camera.png",
                      "wrist_camera_detections.png"]
     raw, marked = (cv2.imread(str(tmp_path / n)) for n in ("global_camera.png", "global_camera_detections.png"))
     assert raw.shape == marked.shape and np.count_nonzero(np.any(raw != marked, axis=2)) > 500
+    # The record as JSON: ids, kinds, centres, yaws, extents and hooks, as the detector gives them.
+    detections = json.loads((tmp_path / "detections.json").read_text())
+    record = Rig(scenario).look()
+    assert [o["id"] for o in detections["objects"]] == [o.id for o in record.objects]
+    assert detections["seen_by"]["global_camera"] and not detections["seen_by"]["wrist_camera"]
+    for o, expected in zip(detections["objects"], record.objects, strict=True):
+        assert o["kind"] == expected.kind and o["extent"] == list(expected.extent.corners())
+        assert o["center"] == pytest.approx(expected.pose.apply(expected.extent.center))
+        assert o["pose"]["yaw_deg"] == pytest.approx(np.degrees(expected.pose.yaw))
+        if expected.kind == "tool":
+            assert [(h["side"], h["end"], h["at"]) for h in o["hooks"]] == [
+                (h.side, h.end, pytest.approx(expected.hook_at(h))) for h in expected.hooks]
     assert [p.name for p in write_snapshots(station, station.CreateDefaultContext(), tmp_path / "raw")] == [
         "wrist_camera.png", "global_camera.png"]
 

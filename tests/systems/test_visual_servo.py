@@ -6,10 +6,10 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.analysis import Simulator
 
 from diagrams.station import AddBaxter, MakeStation, camera_model, scene_knowledge
-from systems.baxter_names import GRIPPER_FRAME, WRIST_CAMERA_FRAME
+from systems.baxter_names import GRIPPER_FRAME
 from systems.messages import Box2, ServoRequest
 from systems.tool_geometry import grasp_point
-from systems.visual_servo import VisualServo, handle_bands
+from systems.visual_servo import VisualServo
 
 from support.stations import default_scenario, gripper_goals
 
@@ -68,16 +68,3 @@ def test_the_servo_says_it_lost_a_tool_that_is_not_there():
     scenario, station, context, grasp = hovering(np.zeros(2))
     status = servo_after_one_look(scenario, station, context, grasp + [0.0, 0.2])
     assert status.state == "lost" and "wrist camera" in status.reason
-
-
-def test_handle_bands_find_the_front_end_of_the_handle_under_the_hand():
-    scenario, station, context, grasp = hovering(np.zeros(2))
-    plant = station.GetSubsystemByName("plant")
-    X_WC = plant.GetFrameByName(WRIST_CAMERA_FRAME).CalcPoseInWorld(plant.GetMyContextFromRoot(context))
-    rgb = np.array(station.GetOutputPort("wrist_camera.rgb_image").Eval(context).data[:, :, :3])
-    top = scenario.table.top_z + scenario.shapes["tool_a"].thickness
-    bands = handle_bands(rgb, camera_model(scenario.wrist_camera), X_WC, top)
-    tool = scenario.tools[0]
-    nearest = min(bands, key=lambda b: abs(b.center[1] - tool.y))
-    assert nearest.x_min == pytest.approx(tool.x - 0.15, abs=2e-3)  # the front end
-    assert nearest.center[1] == pytest.approx(tool.y, abs=2e-3)

@@ -1,0 +1,155 @@
+"""The record (PrimitiveStates, the paper's /pri_states): detections become objects with ids that stay the same
+from one look to the next.
+
+The cube is `cube`, the tube `tube`; tools are `tool_1`, `tool_2`, ... and unknown shapes `unknown_1`, ..., each
+numbered when first seen (from the robot's left to its right, then front to back) and matched by place from one
+look to the next. A tool keeps its frame: seen again lying along W's y, where the back end of a first look is a
+toss-up, it keeps the end its last estimate had. An object the cameras do not see keeps its last place (the arm
+hides it, or the tool is in the tube). A silhouette of no known shape that covers a known object is that object
+joined to another or partly hidden (a tool in the tube, a tool pushed against another), not a new object.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+from pydrake.math import RigidTransform
+
+from systems.baxter_names import FINGERTIP_OVERLAP
+from systems.messages import Box2, DetectedObject, Hook, Pose2, PrimitiveStates, wrap_angle
+from systems.perception.camera import CameraModel
+from systems.perception.contours import grey_of
+from systems.perception.detection import View, brightness, detect_objects
+from systems.perception.held_tool import (
+    GRIP_TOLERANCE,
+    Grasp,
+    follow_grasp,
+    gripper_frame,
+    handle_bands,
+    held_handle,
+    held_top_z,
+)
+from systems.perception.shapes import Detection, Knowledge, hook_end
+from systems.scene_geometry import convex_distance
+
+MATCH_DISTANCE = 0.08  # a detection whose centre is within this of an object of the last record is that object
+MIN_BRIGHTNESS = 60.0  # median grey level below which an image is too dark to be trusted
+NUMBERED = ("tool", "unknown")  # the kinds whose ids are numbered
+
+
+def turned(detection):
+    """The same tool (a Detection or a DetectedObject) with its frame turned by half a turn: its back end is the
+    other end."""
+    def flip(box: Box2) -> Box2:
+        return Box2(-box.x_max, -box.y_max, -box.x_min, -box.y_min)
+
+    handle = flip(detection.handle)
+    hooks = tuple(sorted((Hook(flip(h.box), hook_end(handle, -h.box.center[0]), "right" if h.side == "left" else "left")
+                          for h in detection.hooks), key=lambda h: (-h.box.x_max, h.side)))
+    return dataclasses.replace(detection, pose=detection.pose.compose(Pose2(0.0, 0.0, math.pi)),
+                               extent=flip(detection.extent), handle=handle, hooks=hooks)
+
+
+def facing(detection: Detection, last: DetectedObject) -> Detection:
+    """A tool's detection with the frame closest to the tool's last estimate."""
+    if detection.kind == "tool" and abs(wrap_angle(detection.pose.yaw - last.pose.yaw)) > math.pi / 2:
+        return turned(detection)
+    return detection
+
+
+def _center(o) -> tuple[float, float]:
+    return tuple(o.pose.apply(o.extent.center))
+
+
+def assign_ids(previous: tuple[DetectedObject, ...], view: View) -> list[tuple[Detection, str]]:
+    """Every detection of a view with its id (the module's doc): a tool or an unknown shape takes the id of the
+    nearest object of its kind in the last record within MATCH_DISTANCE, or else a new number."""
+    labelled = [(d, d.kind) for d in view.detections if d.kind not in NUMBERED]
+    for kind in NUMBERED:
+        found = view.of_kind(kind)
+        known = [o for o in previous if o.kind == kind]
+        pairs = sorted((math.dist(_center(d), _center(o)), k, o.id) for k, d in enumerate(found) for o in known)
+        ids: dict[int, str] = {}
+        for distance, k, object_id in pairs:
+            if distance < MATCH_DISTANCE and k not in ids and object_id not in ids.values():
+                ids[k] = object_id
+        number = max((_number(o.id) for o in known), default=0)
+        for k in sorted(set(range(len(found))) - set(ids), key=lambda k: (-_center(found[k])[1],
+                                                                         _center(found[k])[0])):
+            number += 1
+            ids[k] = f"{kind}_{number}"
+        labelled += [(found[k], ids[k]) for k in range(len(found))]
+    return labelled
+
+
+def _number(object_id: str) -> int:
+    suffix = object_id.rsplit("_", 1)[-1]
+    return int(suffix) if suffix.isdigit() else 0
+
+
+def _covers_known(detection: Detection, objects) -> bool:
+    corners = detection.corners()
+    return any(o.kind != "unknown" and convex_distance(corners, o.corners()) == 0.0 for o in objects)
+
+
+def merged_objects(previous: tuple[DetectedObject, ...], view: View, keep: str | None = None) -> tuple[
+        DetectedObject, ...]:
+    """The objects of the last record updated with what a view shows (ids by `assign_ids`). The tool `keep` (the
+    one in the gripper) is left as it is."""
+    by_id = {o.id: o for o in previous}
+    for detection, object_id in assign_ids(previous, view):
+        if object_id == keep:
+            continue
+        if detection.kind == "unknown" and _covers_known(detection, by_id.values()):
+            continue
+        if object_id in by_id:
+            detection = facing(detection, by_id[object_id])
+        by_id[object_id] = detection.to_object(object_id)
+    return tuple(sorted(by_id.values(), key=_record_order))
+
+
+def _record_order(o: DetectedObject):
+    """Cube, tube, tools by number, unknown shapes by number."""
+    return (("cube", "tube", "tool", "unknown").index(o.kind), _number(o.id), o.id)
+
+
+def world_record(previous: PrimitiveStates, view: View, time: float, held: str | None = None) -> PrimitiveStates:
+    """The record after a look of the global camera, or a flagged empty one when the image cannot be trusted: too
+    dark, or (before anything is known) without the cube or the tube, which every scene has."""
+    if view.brightness < MIN_BRIGHTNESS:
+        return PrimitiveStates(time, valid=False, reason=f"too dark: the global camera's image has a median grey "
+                                                         f"level of {view.brightness:.0f}, below {MIN_BRIGHTNESS:.0f}")
+    if not previous.valid:
+        missing = [kind for kind in ("tube", "cube") if not view.of_kind(kind)]
+        if missing:
+            return PrimitiveStates(time, valid=False, reason=f"no {' and no '.join(missing)} found in the global "
+                                                             f"camera's image")
+    objects = merged_objects(previous.objects if previous.valid else (), view, keep=held)
+    return PrimitiveStates(time, objects, held_tool=held if held in {o.id for o in objects} else None)
+
+
+def wrist_record(previous: PrimitiveStates, grasp: Grasp | None, rgb: np.ndarray, camera: CameraModel,
+                 X_WC: RigidTransform, X_WG: RigidTransform, opening: float, knowledge: Knowledge,
+                 time: float) -> tuple[PrimitiveStates, Grasp | None]:
+    """The record and the grasp after a look of the wrist camera (posed at X_WC, the gripper at X_WG, the fingers'
+    joints `opening` apart): objects it sees whole replace what the global camera gave, and the tool in the gripper
+    goes where the gripper takes it (systems/perception/held_tool.py). The search for a held handle runs only while
+    the fingers are as far apart as some tool's handle is wide."""
+    objects = previous.objects
+    band = None
+    gripper = gripper_frame(X_WG)
+    if brightness(grey_of(rgb)) >= MIN_BRIGHTNESS:
+        view = detect_objects(rgb, camera, X_WC, knowledge, with_unknown=False)
+        objects = merged_objects(objects, view, keep=grasp.tool_id if grasp is not None else None)
+        gap = opening - FINGERTIP_OVERLAP
+        if any(abs(gap - o.handle.width_y) < GRIP_TOLERANCE for o in objects if o.kind == "tool"):
+            top = held_top_z(X_WG.translation(), knowledge)
+            band = held_handle(handle_bands(rgb, camera, X_WC, knowledge, top), gripper)
+    record = PrimitiveStates(time, objects)
+    grasp = follow_grasp(record, grasp, band, gripper, opening)
+    if grasp is None:
+        return record, None
+    tool = dataclasses.replace(record.by_id(grasp.tool_id), pose=gripper.compose(grasp.X_GT))
+    return PrimitiveStates(time, tuple(tool if o.id == tool.id else o for o in objects), held_tool=tool.id), grasp

@@ -1,0 +1,333 @@
+"""Shape classes (Algorithm 1, step 7): which footprint is a tool, the tube or the cube, and each one's frame and
+boxes in it (docs/conventions.md). A shape that is none of these is `unknown`, with its footprint.
+
+Shape decides the class, never colour:
+- a tool is a long rectilinear shape: a handle (the footprint's length, nearly all of its columns) and hooks, any
+  number on either side, sticking out of it sideways (a stick is a thin convex rectangle; an L, T, J, F or rake the
+  non-convex ones), its corners those of its handle and hooks;
+- the tube is a region of the tube's size that nearly fills its rectangle, with its floor seen as a hole; its
+  mouth is the end where the floor reaches the rectangle's end (a wall closes the other);
+- the cube is a square face of about the cube's size.
+What the classes need of the scene (heights, sizes, the table) is background knowledge: `Knowledge`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from systems.messages import Box2, DetectedObject, Hook, Pose2, bounding_box, box_corners, wrap_angle
+from systems.perception.footprints import POLYGON_TOLERANCE, Footprint, ShapeFeatures, polygon_features
+
+
+@dataclass(frozen=True)
+class Knowledge:
+    """Background knowledge about the scene: the heights of the planes objects are bounded by, the sizes of the
+    cube, the tube and the tools as far as classification needs them, and the table, on which every object lies."""
+
+    table_z: float
+    tube_floor_z: float  # top of the tube's floor plate: the free space, and the cube's base inside the tube
+    tube_top_z: float  # top of the tube's walls
+    cube_size: float
+    tool_thickness: float
+    tube_size: tuple[float, float] | None = None  # the tube's outer length (along its axis) and width; None: any
+    table: tuple[float, float, float, float] | None = None  # the table top (x_min, y_min, x_max, y_max) in W
+
+
+# What a tool, a tube and a cube can look like, in metres (background knowledge, loose on purpose).
+TOOL_HANDLE_WIDTH = (0.005, 0.08)
+TOOL_LENGTH = (0.10, 0.60)
+TOOL_ASPECT = 4.0  # a handle is at least this many times as long as it is wide
+TOOL_MAX_HOOK_LENGTH = 0.16
+TOOL_MISMATCH = 0.06  # the part of a tool's area its footprint may differ from its handle and hooks by
+MIN_HOOK_LENGTH = 0.008  # a hook sticks out of the handle at least this far
+TUBE_MIN_AREA = 0.01
+TUBE_SIZE_TOLERANCE = 0.01
+CUBE_SIZE_RATIO = (0.6, 1.4)
+WALL_CONTACT = 0.002  # a cube's side this close to where a wall hides the cube is against that wall
+UNKNOWN_AREA = (4e-4, 0.25)  # what is smaller is noise, what is larger no object on the table
+
+
+@dataclass(frozen=True)
+class Detection:
+    """One object found in one image, before it has an id: its kind, its frame O (`pose`, X_WO) and boxes in it,
+    as in the record (DetectedObject), and the shape features of its polygon."""
+
+    kind: str
+    pose: Pose2
+    extent: Box2
+    handle: Box2 | None = None
+    hooks: tuple[Hook, ...] = ()
+    free_space: Box2 | None = None
+    outline: tuple[tuple[float, float], ...] = ()
+    features: ShapeFeatures | None = None
+
+    def to_object(self, object_id: str) -> DetectedObject:
+        return DetectedObject(self.kind, object_id, self.pose, self.extent, handle=self.handle, hooks=self.hooks,
+                              free_space=self.free_space, outline=self.outline)
+
+    def corners(self) -> np.ndarray:
+        return self.pose.apply(box_corners(self.extent))
+
+
+def rebox(box: Box2, X_AB: Pose2) -> Box2:
+    """A box of frame A in frame B, where B is A turned by a multiple of a quarter turn (X_AB): the box around its
+    corners."""
+    return bounding_box(X_AB.inverse().apply(box_corners(box)))
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Tools.
+
+@dataclass(frozen=True)
+class ToolParts:
+    """A tool's handle and its hooks' boxes and sides, in the footprint's frame (x along the handle)."""
+
+    handle: Box2
+    hooks: tuple[tuple[Box2, str], ...]
+
+
+def split_tool(footprint: Footprint) -> ToolParts | None:
+    """A tool's footprint (x along its length), split into the handle and the hooks sticking out of it sideways.
+
+    The handle spans the tool's whole length; in most columns the footprint is just the handle, so the handle's
+    sides are the median of the columns' lowest and highest cells. A hook is a run of columns reaching at least
+    MIN_HOOK_LENGTH beyond a side; its extent along x is measured halfway out, clear of the corner where it
+    meets the handle."""
+    mask = footprint.mask
+    occupied_columns = mask.any(axis=0)
+    columns = np.flatnonzero(occupied_columns)
+    if len(columns) < 2:
+        return None
+    occupied = mask[:, columns]
+    low = np.argmax(occupied, axis=0)
+    high = mask.shape[0] - 1 - np.argmax(occupied[::-1], axis=0)
+    handle_low, handle_high = int(np.median(low)), int(np.median(high))
+    if handle_high <= handle_low:
+        return None
+    cell = footprint.cell
+    reach = int(round(MIN_HOOK_LENGTH / cell))
+    handle = Box2(float(footprint.columns_x(columns[0])), float(footprint.rows_y(handle_low)),
+                  float(footprint.columns_x(columns[-1] + 1)), float(footprint.rows_y(handle_high + 1)))
+    hooks = []
+    for side, beyond in (("left", high > handle_high + reach), ("right", low < handle_low - reach)):
+        for start, stop in _runs(beyond):
+            run = columns[start:stop]
+            if side == "left":
+                tip = int(high[start:stop].max())
+                middle_row = (handle_high + tip) // 2
+                y_min, y_max = handle.y_max, float(footprint.rows_y(tip + 1))
+            else:
+                tip = int(low[start:stop].min())
+                middle_row = (handle_low + tip) // 2
+                y_min, y_max = float(footprint.rows_y(tip)), handle.y_min
+            # The hook's columns halfway out, within its run widened by the handle's corner allowance.
+            window = slice(max(run[0] - reach, 0), min(run[-1] + reach + 1, mask.shape[1]))
+            across = np.flatnonzero(mask[middle_row, window]) + window.start
+            if len(across) == 0:
+                continue
+            x_min, x_max = float(footprint.columns_x(across.min())), float(footprint.columns_x(across.max() + 1))
+            if x_max - x_min < 2 * cell or y_max - y_min < 2 * cell:
+                continue
+            hooks.append((Box2(x_min, y_min, x_max, y_max), side))
+    return ToolParts(handle, tuple(hooks))
+
+
+def _runs(flags: np.ndarray) -> list[tuple[int, int]]:
+    """[start, stop) of every run of True."""
+    padded = np.concatenate([[False], flags, [False]]).astype(np.int8)
+    changes = np.flatnonzero(np.diff(padded))
+    return list(zip(changes[::2], changes[1::2], strict=True))
+
+
+def hook_end(handle: Box2, x: float) -> str:
+    """Which end of the handle a hook centred at x is at: the back (+x) third, the front third, or the middle."""
+    u = (x - handle.x_min) / handle.width_x
+    return "back" if u > 2 / 3 else "front" if u < 1 / 3 else "middle"
+
+
+def expected_vertices(parts: ToolParts) -> int:
+    """The corners of a handle with these hooks: four, and per hook two where it is flush with an end of the
+    handle (the hook's outer side continues the handle's end), else four."""
+    corners = 4
+    tolerance = 2 * POLYGON_TOLERANCE
+    for box, _ in parts.hooks:
+        flush = abs(box.x_max - parts.handle.x_max) < tolerance or abs(box.x_min - parts.handle.x_min) < tolerance
+        corners += 2 if flush else 4
+    return corners
+
+
+def classify_tool(footprint: Footprint) -> tuple[ToolParts, ShapeFeatures] | None:
+    """A tool is a long rectilinear shape made of a handle and hooks: the footprint, split into them, is their
+    union to within TOOL_MISMATCH of its area (what is left over is the slivers the two projections leave at inner
+    corners, and the edge's wavering). The polygon of that union is the tool's: a stick a convex rectangle, a tool
+    with hooks a non-convex polygon with the corners of its handle and hooks."""
+    parts = split_tool(footprint)
+    if parts is None:
+        return None
+    handle = parts.handle
+    if not (TOOL_HANDLE_WIDTH[0] <= handle.width_y <= TOOL_HANDLE_WIDTH[1]
+            and TOOL_LENGTH[0] <= handle.width_x <= TOOL_LENGTH[1] and handle.width_x >= TOOL_ASPECT * handle.width_y):
+        return None
+    if any(box.width_y > TOOL_MAX_HOOK_LENGTH for box, _ in parts.hooks):
+        return None
+    union = np.zeros_like(footprint.mask, np.uint8)
+    for box in (handle, *(box for box, _ in parts.hooks)):
+        c0, c1 = (int(round((x - footprint.x0) / footprint.cell)) for x in (box.x_min, box.x_max))
+        r0, r1 = (int(round((y - footprint.y0) / footprint.cell)) for y in (box.y_min, box.y_max))
+        union[r0:r1, c0:c1] = 1
+    area = handle.width_x * handle.width_y + sum(box.width_x * box.width_y for box, _ in parts.hooks)
+    mismatch = np.count_nonzero(union != footprint.mask) * footprint.cell ** 2
+    if mismatch > TOOL_MISMATCH * area:
+        return None
+    perimeter = 2 * (handle.width_x + handle.width_y) + sum(2 * box.width_y for box, _ in parts.hooks)
+    vertices = expected_vertices(parts)
+    # A simple rectilinear polygon turns four times more one way than the other: at its convex and reflex corners.
+    angles = (90.0,) * ((vertices + 4) // 2) + (270.0,) * ((vertices - 4) // 2)
+    extent = bounding_box(np.concatenate([box_corners(b) for b in (handle, *(box for box, _ in parts.hooks))]))
+    return parts, ShapeFeatures(vertices, area, perimeter, angles, not parts.hooks, extent.width_x, extent.width_y)
+
+
+def tool_detection(parts: ToolParts, frame: Pose2, features: ShapeFeatures | None = None,
+                   facing: float | None = None) -> Detection:
+    """The tool whose parts are `parts` in the frame `frame`: its frame T at the handle's centre, +x to its back
+    end, the end away from the robot (yaw in (-pi/2, pi/2]), or, given `facing`, the end nearest that direction
+    (the tool's last estimate, so that a tool along W's y keeps its frame from one look to the next)."""
+    x, y = parts.handle.center
+    yaw = frame.yaw
+    if facing is None:
+        turn = not -math.pi / 2 < wrap_angle(yaw) <= math.pi / 2
+    else:
+        turn = abs(wrap_angle(yaw - facing)) > math.pi / 2
+    X_FT = Pose2(x, y, math.pi if turn else 0.0)
+    handle = rebox(parts.handle, X_FT)
+    hooks = []
+    for box, side in parts.hooks:
+        box_T = rebox(box, X_FT)
+        hooks.append(Hook(box_T, hook_end(handle, box_T.center[0]),
+                          side if not turn else ("right" if side == "left" else "left")))
+    hooks.sort(key=lambda h: (-h.box.x_max, h.side))
+    extent = bounding_box(np.concatenate([box_corners(b) for b in (handle, *(h.box for h in hooks))]))
+    return Detection("tool", frame.compose(X_FT), extent, handle=handle, hooks=tuple(hooks), features=features)
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# The cube and the tube.
+
+def classify_cube(footprint: Footprint, knowledge: Knowledge) -> ShapeFeatures | None:
+    """A cube's top face: a convex square of about the cube's size. The top face of a small cube is a few dozen
+    pixels across, so a pixel's step along a side (where a sliver of a side face shows) is a large part of it:
+    convexity is measured as solidity, and the corners are those of the hull simplified to a tenth of a side."""
+    outline = footprint.outline(tolerance=0.1 * knowledge.cube_size, hull=True)
+    if len(outline) < 4:
+        return None
+    features = polygon_features(outline)
+    low, high = (r * knowledge.cube_size for r in CUBE_SIZE_RATIO)
+    if (features.vertices == 4 and features.rectilinear and footprint.solidity() > 0.9 and features.aspect < 1.3
+            and low <= features.width_x <= high and low <= features.width_y <= high
+            and low ** 2 <= features.area <= high ** 2 and 4 * low <= features.perimeter <= 4 * high):
+        return features
+    return None
+
+
+def cube_detection(box: Box2, frame: Pose2, features: ShapeFeatures | None = None) -> Detection:
+    """The cube whose top face is `box` in the frame `frame`: its frame at the face's centre, turned by the
+    quarter turn that puts its yaw in [-pi/4, pi/4)."""
+    x, y = box.center
+    turns = math.floor((wrap_angle(frame.yaw) + math.pi / 4) / (math.pi / 2))
+    X_FO = Pose2(x, y, -turns * math.pi / 2)
+    centred = Box2(box.x_min - x, box.y_min - y, box.x_max - x, box.y_max - y)
+    return Detection("cube", frame.compose(X_FO), rebox(centred, Pose2(0.0, 0.0, X_FO.yaw)), features=features)
+
+
+def classify_tube(footprint: Footprint, knowledge: Knowledge) -> ShapeFeatures | None:
+    """A tube's silhouette: a region that nearly fills its rectangle (its mouth is lower than its walls, so the
+    footprint has a shallow notch there, whose sides the polygon does not keep exactly: the rectangle is the
+    raster's) and is the tube's size, with the floor as a hole (checked by the caller). A tool in the tube, or the
+    arm above it, joins its silhouette: then it is no tube."""
+    box = footprint.box()
+    if box is None or footprint.area < TUBE_MIN_AREA or footprint.area < 0.9 * box.width_x * box.width_y:
+        return None
+    if knowledge.tube_size is not None and max(abs(box.width_x - knowledge.tube_size[0]),
+                                               abs(box.width_y - knowledge.tube_size[1])) > TUBE_SIZE_TOLERANCE:
+        return None
+    outline = footprint.outline()
+    return polygon_features(outline) if len(outline) >= 3 else None
+
+
+def tube_detection(outer: Box2, inner: Box2, frame: Pose2, features: ShapeFeatures | None = None) -> Detection:
+    """The tube whose outer footprint is `outer` and whose floor seen between its walls is `inner`, both in the
+    frame `frame` (x along its axis): its mouth is the end where the floor reaches the footprint's end, the other
+    is closed by the back wall. Its frame is at the middle of the mouth, +x into the tube; the free space starts
+    at the mouth."""
+    mouth_at_low = inner.x_min - outer.x_min < outer.x_max - inner.x_max
+    X_FT = Pose2(outer.x_min if mouth_at_low else outer.x_max, outer.center[1], 0.0 if mouth_at_low else math.pi)
+    extent, free = rebox(outer, X_FT), rebox(inner, X_FT)
+    return Detection("tube", frame.compose(X_FT), Box2(0.0, extent.y_min, extent.x_max, extent.y_max),
+                     free_space=Box2(0.0, free.y_min, free.x_max, free.y_max), features=features)
+
+
+def cube_behind_walls(cube: Box2, X_WF: Pose2, tube: Detection, camera_position: np.ndarray,
+                      knowledge: Knowledge) -> Box2:
+    """The cube's top face `cube` (a box in the frame X_WF, whose axes are the tube's, give or take a few degrees)
+    with each side the tube's walls hide from the camera moved out to the wall.
+
+    A wall higher than the cube hides a strip of the cube's top next to it when the camera looks over that wall:
+    the strip between the wall and where the line of sight over the wall's inner top edge meets the plane of the
+    cube's top. A side of the cube that ends at that line (within a pixel or two) is against the wall. All of
+    this is in the tube's frame, where the walls run along its axes."""
+    top = knowledge.tube_floor_z + knowledge.cube_size
+    if top >= knowledge.tube_top_z:
+        return cube
+    X_TW = tube.pose.inverse()
+    c = X_TW.apply(np.asarray(camera_position, float)[:2])
+    scale = (top - camera_position[2]) / (knowledge.tube_top_z - camera_position[2])
+
+    def sight(x: float, y: float) -> np.ndarray:
+        """Where the line of sight over the wall's edge at (x, y) of the tube's frame meets the cube's top."""
+        return c + (np.array([x, y]) - c) * scale
+
+    seen = bounding_box(X_TW.apply(X_WF.apply(box_corners(cube))))
+    inner = tube.free_space
+    x_mid, y_mid = seen.center
+    moves = [0.0, 0.0, 0.0, 0.0]  # how far each side of `seen` goes out: x_min, y_min, x_max, y_max
+    line = sight(x_mid, inner.y_min)[1]
+    if line > inner.y_min and seen.y_min < line + WALL_CONTACT:
+        moves[1] = inner.y_min - seen.y_min
+    line = sight(x_mid, inner.y_max)[1]
+    if line < inner.y_max and seen.y_max > line - WALL_CONTACT:
+        moves[3] = inner.y_max - seen.y_max
+    line = sight(inner.x_max, y_mid)[0]
+    if line < inner.x_max and seen.x_max > line - WALL_CONTACT:
+        moves[2] = inner.x_max - seen.x_max
+    # The same moves in the cube's frame, whose axes are the tube's turned by a few degrees.
+    return Box2(cube.x_min + moves[0], cube.y_min + moves[1], cube.x_max + moves[2], cube.y_max + moves[3])
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Unknown shapes.
+
+def unknown_detection(footprint: Footprint, knowledge: Knowledge) -> Detection | None:
+    """A shape that is no tool, tube or cube, lying on the table: its frame at the centre of its footprint's
+    minimum-area rectangle (x along the rectangle's longer side), that rectangle as its extent, and its
+    footprint's polygon in W. None for what is too small or too large to be an object, or not on the table."""
+    polygon = footprint.outline()
+    if len(polygon) < 3 or not UNKNOWN_AREA[0] <= footprint.area <= UNKNOWN_AREA[1]:
+        return None
+    outline_W = footprint.frame.apply(polygon)
+    if knowledge.table is not None:
+        x0, y0, x1, y1 = knowledge.table
+        if (outline_W[:, 0].min() < x0 or outline_W[:, 0].max() > x1 or outline_W[:, 1].min() < y0
+                or outline_W[:, 1].max() > y1):
+            return None
+    (cx, cy), (w, h), angle = cv2.minAreaRect(polygon.astype(np.float32))
+    if min(w, h) <= 0:
+        return None
+    yaw = math.radians(angle) if w >= h else math.radians(angle) + math.pi / 2
+    length, width = max(w, h), min(w, h)
+    pose = footprint.frame.compose(Pose2(float(cx), float(cy), wrap_angle(yaw)))
+    return Detection("unknown", pose, Box2(-length / 2, -width / 2, length / 2, width / 2),
+                     outline=tuple((float(x), float(y)) for x, y in outline_W), features=polygon_features(polygon))
