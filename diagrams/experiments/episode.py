@@ -15,6 +15,7 @@ from collections.abc import Callable
 
 import numpy as np
 from pydrake.geometry import Meshcat
+from pydrake.math import RigidTransform
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import EventStatus
 
@@ -112,16 +113,16 @@ class EpisodeRun:
         self.before_pull: tuple = ()  # the abstract state when the pull began
         self.first_look: tuple[PrimitiveStates, tuple] | None = None  # the record and abstract state chosen from
 
-    def _pose(self, name: str) -> np.ndarray:
+    def _pose(self, name: str) -> RigidTransform:
         context = self._plant.GetMyContextFromRoot(self.context)
-        return self._plant.GetBodyByName(name).EvalPoseInWorld(context).translation().copy()
+        return RigidTransform(self._plant.GetBodyByName(name).EvalPoseInWorld(context))
 
     def _output(self, system, port: str, context=None):
         return system.GetOutputPort(port).Eval(system.GetMyContextFromRoot(context or self.context))
 
     def run(self, time_limit: float = 90.0) -> Outcome:
         wall = time.perf_counter()
-        cube_start, tube_start = self._pose("cube"), self._pose("tube")
+        cube_start, tube_start = self._pose("cube").translation(), self._pose("tube")
         self._actions: list[ActionRecord] = []
         self._pose_goal = None
         self._active = ActiveAction()
@@ -190,7 +191,7 @@ class EpisodeRun:
             self.meshcat.StopRecording()
             self.meshcat.PublishRecording()
         active = self._active
-        cube_end, tube_end = self._pose("cube"), self._pose("tube")
+        cube_end, tube_end = self._pose("cube").translation(), self._pose("tube")
         success, drag = judge(cube_end, tube_start, tube_end)
         if no_choice is not None:
             result, reason = "error", no_choice

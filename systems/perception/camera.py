@@ -20,32 +20,47 @@ class CameraModel:
     cy: float
 
 
+class Projector:
+    """A camera at its pose X_WC: where the rays through pixels meet the scene's horizontal planes, and back."""
+
+    def __init__(self, camera: CameraModel, X_WC: RigidTransform):
+        self.camera, self.X_WC = camera, X_WC
+        self._R_WC = X_WC.rotation().matrix()
+        self._p_WC = X_WC.translation()
+
+    def to_plane(self, pixels: np.ndarray, z: float) -> np.ndarray:
+        """Where the rays through pixel indices (N x 2, col and row) meet the horizontal plane at height z: (N x 2)
+        x and y in W. Rays that do not go down to the plane give NaN."""
+        camera = self.camera
+        pixels = np.asarray(pixels, dtype=float).reshape(-1, 2)
+        d_W = self._R_WC[:, :2] @ np.array([(pixels[:, 0] + 0.5 - camera.cx) / camera.fx,
+                                             (pixels[:, 1] + 0.5 - camera.cy) / camera.fy]) + self._R_WC[:, 2:]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            s = (z - self._p_WC[2]) / d_W[2]
+        s = np.where(s > 0, s, np.nan)
+        return (self._p_WC[:2, None] + s * d_W[:2]).T
+
+    def to_pixels(self, xy: np.ndarray, z: float) -> np.ndarray:
+        """The image coordinates (N x 2, col and row, continuous: pixel (c, r) covers [c, c + 1)) of points of the
+        plane at height z."""
+        xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+        p_C = self._R_WC.T @ (np.column_stack([xy, np.full(len(xy), z)]) - self._p_WC).T
+        camera = self.camera
+        return np.column_stack([camera.fx * p_C[0] / p_C[2] + camera.cx, camera.fy * p_C[1] / p_C[2] + camera.cy])
+
+    def pixel_size(self, z: float) -> float:
+        """About how long a pixel is on the plane at height z, below the camera's centre (metres)."""
+        return float(abs(self._p_WC[2] - z) / self.camera.fx)
+
+
 def pixels_to_plane(pixels: np.ndarray, camera: CameraModel, X_WC: RigidTransform, z: float) -> np.ndarray:
-    """Where the rays through pixel indices (N x 2, col and row) meet the horizontal plane at height z: (N x 2)
-    x and y in W. Rays that do not go down to the plane give NaN."""
-    pixels = np.asarray(pixels, dtype=float).reshape(-1, 2)
-    d_C = np.stack([(pixels[:, 0] + 0.5 - camera.cx) / camera.fx,
-                    (pixels[:, 1] + 0.5 - camera.cy) / camera.fy, np.ones(len(pixels))])
-    d_W = X_WC.rotation().matrix() @ d_C
-    p_WC = X_WC.translation()
-    with np.errstate(divide="ignore", invalid="ignore"):
-        s = (z - p_WC[2]) / d_W[2]
-    s = np.where(s > 0, s, np.nan)
-    return (p_WC[:2, None] + s * d_W[:2]).T
+    """Projector(camera, X_WC).to_plane(pixels, z)."""
+    return Projector(camera, X_WC).to_plane(pixels, z)
 
 
 def plane_to_pixels(xy: np.ndarray, z: float, camera: CameraModel, X_WC: RigidTransform) -> np.ndarray:
-    """The image coordinates (N x 2, col and row, continuous: pixel (c, r) covers [c, c + 1)) of points of the
-    plane at height z."""
-    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
-    p_W = np.column_stack([xy, np.full(len(xy), z)])
-    p_C = X_WC.inverse().multiply(p_W.T)
-    return np.column_stack([camera.fx * p_C[0] / p_C[2] + camera.cx, camera.fy * p_C[1] / p_C[2] + camera.cy])
-
-
-def pixel_size(camera: CameraModel, X_WC: RigidTransform, z: float) -> float:
-    """About how long a pixel is on the plane at height z, below the camera's centre (metres)."""
-    return float(abs(X_WC.translation()[2] - z) / camera.fx)
+    """Projector(camera, X_WC).to_pixels(xy, z)."""
+    return Projector(camera, X_WC).to_pixels(xy, z)
 
 
 def checked_pixels(image, camera: CameraModel, port: str) -> np.ndarray:

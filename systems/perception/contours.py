@@ -35,6 +35,7 @@ class Contours:
     points: tuple[np.ndarray, ...]
     parent: np.ndarray
     depth: np.ndarray
+    areas: np.ndarray  # of the polygons of the points, in pixels
 
     def is_hole(self, i: int) -> bool:
         return bool(self.depth[i] % 2)
@@ -58,21 +59,35 @@ class Contours:
         return found
 
     def area(self, i: int) -> float:
-        return float(cv2.contourArea(self.points[i]))
+        return float(self.areas[i])
 
     def boundary(self, i: int) -> np.ndarray:
         """The boundary of what contour i encloses, through the middle of the three-pixel edges, where Canny put
-        them: a silhouette's outline is one pixel outside that, a region's one pixel inside."""
-        points = self.points[i]
-        x, y, w, h = cv2.boundingRect(points)
-        corner = np.array([x - 2, y - 2])
-        mask = np.zeros((h + 4, w + 4), np.uint8)
-        cv2.drawContours(mask, [points - corner], -1, 1, thickness=cv2.FILLED)
-        mask = (cv2.dilate if self.is_hole(i) else cv2.erode)(mask, np.ones((3, 3), np.uint8))
-        outlines, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
-        if not outlines:
-            return points
-        return max(outlines, key=cv2.contourArea).reshape(-1, 2) + corner
+        them, as a polygon (float pixel indices): a silhouette's outline is one pixel outside that, a region's one
+        pixel inside. The contour is simplified to within half a pixel, and each of its sides moved back across
+        the edge by what dilating it by the 3 x 3 square moved it: |n_x| + |n_y| pixels along its normal n."""
+        polygon = cv2.approxPolyDP(self.points[i].reshape(-1, 1, 2), 0.5, True).reshape(-1, 2).astype(float)
+        return moved_sides(polygon, outwards=self.is_hole(i)) if len(polygon) >= 3 else polygon
+
+
+def moved_sides(polygon: np.ndarray, outwards: bool) -> np.ndarray:
+    """The polygon with each side moved inwards (or outwards) by |n_x| + |n_y| pixels along its normal n: the
+    vertices where the moved sides meet."""
+    following = np.concatenate([polygon[1:], polygon[:1]])
+    directions = following - polygon
+    directions /= np.sqrt(np.einsum("ij,ij->i", directions, directions))[:, None]
+    area = float(polygon[:, 0] @ following[:, 1] - following[:, 0] @ polygon[:, 1])
+    # The normal to the left of each side points inwards when the polygon runs counter-clockwise (area > 0).
+    sign = 1.0 if (area > 0) != outwards else -1.0
+    normals = np.column_stack([-sign * directions[:, 1], sign * directions[:, 0]])
+    starts = polygon + normals * (np.abs(normals[:, 0]) + np.abs(normals[:, 1]))[:, None]
+    # Vertex k, where moved side k - 1 meets moved side k (where they are parallel, where side k starts).
+    before, u = np.concatenate([starts[-1:], starts[:-1]]), np.concatenate([directions[-1:], directions[:-1]])
+    cross = u[:, 0] * directions[:, 1] - u[:, 1] * directions[:, 0]
+    gap = starts - before
+    meet = np.abs(cross) > 1e-6
+    t = (gap[:, 0] * directions[:, 1] - gap[:, 1] * directions[:, 0]) / np.where(meet, cross, 1.0)
+    return np.where(meet[:, None], before + t[:, None] * u, starts)
 
 
 def grey_of(pixels: np.ndarray) -> np.ndarray:
@@ -93,7 +108,7 @@ def edge_map(grey: np.ndarray) -> np.ndarray:
 def find_contours(edges: np.ndarray, offset=(0, 0)) -> Contours:
     points, hierarchy = cv2.findContours(edges, cv2.RETR_TREE, cv2.CHAIN_APPROX_NONE, offset=offset)
     if hierarchy is None:
-        return Contours((), np.zeros(0, int), np.zeros(0, int))
+        return Contours((), np.zeros(0, int), np.zeros(0, int), np.zeros(0))
     parent = hierarchy[0][:, 3].astype(int)
     depth = np.zeros(len(points), int)
     for i in range(len(points)):
@@ -101,7 +116,8 @@ def find_contours(edges: np.ndarray, offset=(0, 0)) -> Contours:
         while k >= 0:
             depth[i] += 1
             k = parent[k]
-    return Contours(tuple(p.reshape(-1, 2) for p in points), parent, depth)
+    return Contours(tuple(p.reshape(-1, 2) for p in points), parent, depth,
+                    np.array([cv2.contourArea(p) for p in points]))
 
 
 def touches_border(points: np.ndarray, width: int, height: int, margin: int = 0) -> bool:
@@ -137,7 +153,7 @@ def silhouettes(contours: Contours, edges: np.ndarray) -> list[Silhouette]:
     height, width = edges.shape
     found = []
     for i, points in enumerate(contours.points):
-        if contours.is_hole(i) or cv2.contourArea(points) < MIN_CONTOUR_PIXELS:
+        if contours.is_hole(i) or contours.area(i) < MIN_CONTOUR_PIXELS:
             continue
         if not touches_border(points, width, height):
             found.append(Silhouette(contours, i))
@@ -161,5 +177,5 @@ def bays(contours: Contours, i: int, regions: list[int], edges: np.ndarray) -> l
     part = cv2.bitwise_and(edges[y0:y1, x0:x1], edges[y0:y1, x0:x1], mask=thick)
     pieces = find_contours(part, offset=(x0, y0))
     return [Silhouette(pieces, k) for k, points in enumerate(pieces.points)
-            if not pieces.is_hole(k) and cv2.contourArea(points) >= MIN_CONTOUR_PIXELS
+            if not pieces.is_hole(k) and pieces.area(k) >= MIN_CONTOUR_PIXELS
             and not touches_border(points, width, height)]

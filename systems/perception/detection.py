@@ -17,9 +17,9 @@ import numpy as np
 from pydrake.math import RigidTransform
 
 from systems.messages import Pose2, wrap_angle
-from systems.perception.camera import CameraModel, pixel_size, pixels_to_plane
-from systems.perception.contours import Silhouette, edge_map, find_contours, grey_of, silhouettes
-from systems.perception.footprints import footprint_of, object_frame
+from systems.perception.camera import CameraModel, Projector
+from systems.perception.contours import Contours, Silhouette, edge_map, find_contours, grey_of, silhouettes
+from systems.perception.footprints import Footprint, footprint_of, object_frame
 from systems.perception.shapes import (
     CUBE_SIZE_RATIO,
     TOOL_LENGTH,
@@ -30,14 +30,16 @@ from systems.perception.shapes import (
     classify_tube,
     cube_behind_walls,
     cube_detection,
+    face_box,
+    floor_box,
     tool_detection,
+    tube_box,
     tube_detection,
     unknown_detection,
 )
 
 CUBE_CLEANING = 0.3  # a cube's face is cleaned of details narrower than this part of its side
 SQUARE_TO_TUBE = math.radians(5.0)
-OUTLINE_TOLERANCE = 1.5  # pixels: an outline's straight runs, for the object's frame
 
 
 @dataclass(frozen=True)
@@ -51,22 +53,37 @@ class View:
         return tuple(d for d in self.detections if d.kind == kind)
 
 
-@dataclass(frozen=True)
 class Look:
-    """What a look through a camera needs besides the image: the camera, its pose, what is known of the scene."""
+    """What a look through a camera needs besides the image: the camera at its pose, what is known of the scene."""
 
-    camera: CameraModel
-    X_WC: RigidTransform
-    knowledge: Knowledge
+    def __init__(self, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge):
+        self.projector, self.knowledge = Projector(camera, X_WC), knowledge
 
     def on_plane(self, points: np.ndarray, z: float) -> np.ndarray | None:
         """Pixels on the plane at height z (None if some ray misses it)."""
-        xy = pixels_to_plane(points, self.camera, self.X_WC, z)
+        xy = self.projector.to_plane(points, z)
         return None if np.isnan(xy).any() else xy
 
-    def frame(self, outline: np.ndarray, z: float) -> Pose2:
-        """The frame of an object whose outline on the plane at height z is `outline`."""
-        return object_frame(outline, OUTLINE_TOLERANCE * pixel_size(self.camera, self.X_WC, z))
+    def frame(self, points: np.ndarray, polygon: np.ndarray, z: float) -> tuple[Pose2, float, float] | None:
+        """The frame of an object whose outline in the image is the contour `points` (dense) and the polygon
+        `polygon` (on the plane at height z), and its length and width (None if a ray misses the plane)."""
+        outline = self.on_plane(points, z)
+        if outline is None:
+            return None
+        return object_frame(outline, polygon)
+
+    def footprint(self, points: np.ndarray, z_low: float, z_high: float, frame: Pose2, **options) -> Footprint | None:
+        return footprint_of(points, self.projector, z_low, z_high, frame, **options)
+
+    def plane_area(self, pixels: float, z: float) -> float:
+        """About how large an area of `pixels` pixels is on the plane at height z (m^2): a quick test."""
+        return pixels * self.projector.pixel_size(z) ** 2
+
+    def plane_sides(self, points: np.ndarray, z: float) -> tuple[float, float]:
+        """About how long the sides of a contour's minimum-area rectangle are on the plane at height z (m): a quick
+        test, before its footprint."""
+        _, sides, _ = cv2.minAreaRect(points)
+        return tuple(side * self.projector.pixel_size(z) for side in sides)
 
 
 def detect_objects(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge,
@@ -80,28 +97,30 @@ def detect_objects(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, k
     for silhouette in silhouettes(find_contours(edges), edges):
         boundary = silhouette.boundary()
         outline = look.on_plane(boundary, knowledge.table_z)
-        if outline is None:
+        found = look.frame(silhouette.points, outline, knowledge.table_z) if outline is not None else None
+        if found is None:
             continue
-        if (tube := _tube_of(silhouette, boundary, outline, look)) is not None:
+        frame, length, width = found
+        if (tube := _tube_of(silhouette, boundary, frame, length, width, look)) is not None:
             tubes.append((silhouette, tube))
-        elif (tool := _tool_of(boundary, outline, look)) is not None:
+        elif (tool := _tool_of(boundary, frame, length, width, look)) is not None:
             tools.append(tool)
         else:
-            others.append((silhouette, boundary, outline))
+            others.append((silhouette, boundary, frame))
     # One tube and one cube in the scene: the likeliest of each.
     tube = max(tubes, key=lambda t: t[1].features.area, default=None)
     cubes = []
     for silhouette, inside in ([tube] if tube else []) + [(s, None) for s, _, _ in others]:
         for face in silhouette.faces():
-            if (cube := _cube_of(silhouette.contours.boundary(face), inside, look)) is not None:
+            if (cube := _cube_of(silhouette.contours, face, inside, look)) is not None:
                 cubes.append((silhouette, cube))
     size = knowledge.cube_size
     cube = min(cubes, key=lambda c: abs(c[1].extent.width_x - size) + abs(c[1].extent.width_y - size), default=None)
     detections = tools + ([cube[1]] if cube else []) + ([tube[1]] if tube else [])
     if with_unknown:
-        for silhouette, boundary, outline in others:
+        for silhouette, boundary, frame in others:
             if cube is None or silhouette is not cube[0]:
-                unknown = _unknown_of(boundary, outline, look)
+                unknown = _unknown_of(boundary, frame, look)
                 if unknown is not None:
                     detections.append(unknown)
     return View(tuple(detections), brightness(grey))
@@ -112,13 +131,8 @@ def brightness(grey: np.ndarray) -> float:
     return float(np.median(grey[::4, ::4]))
 
 
-def spans(outline: np.ndarray) -> tuple[float, float]:
-    """The longer and the shorter side of an outline's minimum-area rectangle."""
-    _, (w, h), _ = cv2.minAreaRect(outline.astype(np.float32))
-    return max(w, h), min(w, h)
-
-
-def _tube_of(silhouette: Silhouette, boundary: np.ndarray, outline: np.ndarray, look: Look) -> Detection | None:
+def _tube_of(silhouette: Silhouette, boundary: np.ndarray, frame: Pose2, length: float, width: float,
+             look: Look) -> Detection | None:
     """The tube, if the silhouette is its; its free space is the floor seen between its walls."""
     contours, knowledge = silhouette.contours, look.knowledge
     holes = contours.children(silhouette.index)
@@ -127,30 +141,26 @@ def _tube_of(silhouette: Silhouette, boundary: np.ndarray, outline: np.ndarray, 
         return None
     if knowledge.tube_size is not None:
         # On the table's plane the silhouette is larger than the tube by the walls' lean, a few centimetres.
-        (length, width), (longer, shorter) = knowledge.tube_size, spans(outline)
-        if not (length - 0.03 <= longer <= length + 0.08 and width - 0.03 <= shorter <= width + 0.08):
+        tube_length, tube_width = knowledge.tube_size
+        if not (tube_length - 0.03 <= length <= tube_length + 0.08 and tube_width - 0.03 <= width <= tube_width + 0.08):
             return None
-    frame = look.frame(outline, knowledge.table_z)
-    footprint = footprint_of(boundary, look.camera, look.X_WC, knowledge.table_z, knowledge.tube_top_z, frame)
+    footprint = look.footprint(boundary, knowledge.table_z, knowledge.tube_top_z, frame)
     features = classify_tube(footprint, knowledge) if footprint is not None else None
     if features is None:
         return None
-    inner = footprint_of(contours.boundary(floor), look.camera, look.X_WC, knowledge.tube_floor_z,
-                         knowledge.tube_top_z, frame, combine="outer")
-    outer, free = footprint.box(), inner.box() if inner is not None else None
-    if free is None:
+    inner = look.footprint(contours.boundary(floor), knowledge.tube_floor_z, knowledge.tube_top_z, frame,
+                           combine="outer")
+    if inner is None or inner.box() is None:
         return None
-    return tube_detection(outer, free, frame, features)
+    free = floor_box(inner)
+    return tube_detection(tube_box(footprint), free, frame, features)
 
 
-def _tool_of(boundary: np.ndarray, outline: np.ndarray, look: Look) -> Detection | None:
-    longer, shorter = spans(outline)
-    if not (0.5 * TOOL_LENGTH[0] <= longer <= 1.2 * TOOL_LENGTH[1] and shorter <= TOOL_LENGTH[1]):
+def _tool_of(boundary: np.ndarray, frame: Pose2, length: float, width: float, look: Look) -> Detection | None:
+    if not (0.5 * TOOL_LENGTH[0] <= length <= 1.2 * TOOL_LENGTH[1] and width <= TOOL_LENGTH[1]):
         return None
     knowledge = look.knowledge
-    top = knowledge.table_z + knowledge.tool_thickness
-    footprint = footprint_of(boundary, look.camera, look.X_WC, knowledge.table_z, top,
-                             look.frame(outline, knowledge.table_z))
+    footprint = look.footprint(boundary, knowledge.table_z, knowledge.table_z + knowledge.tool_thickness, frame)
     tool = classify_tool(footprint) if footprint is not None else None
     if tool is None:
         return None
@@ -158,21 +168,26 @@ def _tool_of(boundary: np.ndarray, outline: np.ndarray, look: Look) -> Detection
     return tool_detection(parts, footprint.frame, features)
 
 
-def _cube_of(face: np.ndarray, tube: Detection | None, look: Look) -> Detection | None:
-    """The cube, if the region `face` is its top face; in the tube (`tube`, whose silhouette holds the face) it
-    stands on the tube's floor and the walls may hide a strip of it. There, seen square to the tube (within
-    SQUARE_TO_TUBE), it is square to the tube: it lies on the tube's flat floor against a wall, and the tube's long
-    walls give its direction far better than the cube's small top face, whose sides run into the walls' dark faces
-    and shaded sides."""
+def _cube_of(contours: Contours, face: int, tube: Detection | None, look: Look) -> Detection | None:
+    """The cube, if region `face` of the contours is its top face; in the tube (`tube`, whose silhouette holds
+    the face) it stands on the tube's floor and the walls may hide a strip of it. There, seen square to the tube
+    (within SQUARE_TO_TUBE), it is square to the tube: it lies on the tube's flat floor against a wall, and the
+    tube's long walls give its direction far better than the cube's small top face, whose sides run into the
+    walls' dark faces and shaded sides."""
     knowledge = look.knowledge
     top = (knowledge.tube_floor_z if tube is not None else knowledge.table_z) + knowledge.cube_size
-    outline = look.on_plane(face, top)
-    if outline is None:
-        return None
     low, high = 0.8 * CUBE_SIZE_RATIO[0] * knowledge.cube_size, 1.2 * CUBE_SIZE_RATIO[1] * knowledge.cube_size
-    if not all(low <= span <= high for span in spans(outline)):
+    if not (low ** 2 <= look.plane_area(contours.area(face), top) <= high ** 2
+            and all(low <= side <= high for side in look.plane_sides(contours.points[face], top))):
         return None
-    frame = look.frame(outline, top)
+    points = contours.boundary(face)
+    outline = look.on_plane(points, top)
+    found = look.frame(contours.points[face], outline, top) if outline is not None else None
+    if found is None:
+        return None
+    frame, length, width = found
+    if not (low <= width and length <= high):
+        return None
     if tube is not None:
         # The cube's axes named as the tube's: x along the tube's axis.
         turns = round(wrap_angle(tube.pose.yaw - frame.yaw) / (math.pi / 2))
@@ -180,20 +195,18 @@ def _cube_of(face: np.ndarray, tube: Detection | None, look: Look) -> Detection 
         if abs(wrap_angle(yaw - tube.pose.yaw)) < SQUARE_TO_TUBE:
             yaw = tube.pose.yaw
         frame = Pose2(frame.x, frame.y, yaw)
-    footprint = footprint_of(face, look.camera, look.X_WC, top, top, frame,
-                             cleaning=CUBE_CLEANING * knowledge.cube_size)
+    footprint = look.footprint(points, top, top, frame, cleaning=CUBE_CLEANING * knowledge.cube_size)
     features = classify_cube(footprint, knowledge) if footprint is not None else None
     if features is None:
         return None
-    box = footprint.box()
+    box = face_box(footprint)
     if tube is not None:
-        box = cube_behind_walls(box, frame, tube, look.X_WC.translation(), knowledge)
+        box = cube_behind_walls(box, frame, tube, look.projector.X_WC.translation(), knowledge)
     return cube_detection(box, frame, features)
 
 
-def _unknown_of(boundary: np.ndarray, outline: np.ndarray, look: Look) -> Detection | None:
+def _unknown_of(boundary: np.ndarray, frame: Pose2, look: Look) -> Detection | None:
     """An unknown shape, taken to be as flat as the tools (its height is not known)."""
     knowledge = look.knowledge
-    footprint = footprint_of(boundary, look.camera, look.X_WC, knowledge.table_z,
-                             knowledge.table_z + knowledge.tool_thickness, look.frame(outline, knowledge.table_z))
+    footprint = look.footprint(boundary, knowledge.table_z, knowledge.table_z + knowledge.tool_thickness, frame)
     return unknown_detection(footprint, knowledge) if footprint is not None else None

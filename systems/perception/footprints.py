@@ -16,18 +16,19 @@ convexity, extents), in that frame.
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import math
 from dataclasses import dataclass
 
 import cv2
 import numpy as np
-from pydrake.math import RigidTransform
 
 from systems.messages import Box2, Pose2, wrap_angle
-from systems.perception.camera import CameraModel, pixels_to_plane
+from systems.perception.camera import Projector
 
 POLYGON_TOLERANCE = 0.002  # polygon approximation in the table plane (m)
-FOOTPRINT_CELL = 0.0005  # the raster's cell (m)
+FOOTPRINT_CELL = 0.002  # the raster's cell (m): it finds the parts, whose sides are measured on the polygons
 CLEANING = 0.005  # footprints are cleaned of details narrower than this (m)
 # A right angle within this tolerance (degrees) counts as one.
 ANGLE_TOLERANCE = 20.0
@@ -38,46 +39,51 @@ SIDE_TOLERANCE = 12.0
 # of the silhouette overlap in a sliver (about the object's height times its distance from the camera's axis over
 # the camera's height).
 CUT_CORNER = 0.015
-# A straight run of an outline within this angle (degrees) of the object's axes is one of its sides.
-AXIS_TOLERANCE = 5.0
+# An outline is straight where its chord over CHORD points either way is within AXIS_TOLERANCE (degrees) of its
+# sides' direction; a straight run of at least MIN_RUN points is (part of) a side.
+CHORD = 4
+AXIS_TOLERANCE = 10.0
+MIN_RUN = 8
 
 
 # ----------------------------------------------------------------------------------------------------------------
 # The object's frame.
 
-def axis_direction(outline: np.ndarray, tolerance: float) -> float:
-    """The direction of an outline's sides (radians, modulo a quarter turn, in [-pi/4, pi/4)): of the outline in
-    the table plane (N x 2, in order), whose straight runs are found by a polygon approximation to `tolerance`
-    (m). The runs near the sides' direction (short slanted ones are a corner cut off or the lean of a side face)
-    are fitted together with lines of one direction, each through its own points (turned by quarter turns onto
-    the others): a long run weighs more, and a run with a pixel's step in it (where a side face too thin to see
-    shades the edge) cannot tilt the others."""
-    points = np.asarray(outline, np.float64).reshape(-1, 2)
-    polygon = cv2.approxPolyDP(points.astype(np.float32), tolerance, True).reshape(-1, 2).astype(float)
-    if len(polygon) < 2:
+def axis_direction(outline: np.ndarray) -> float:
+    """The direction of an outline's sides (radians, modulo a quarter turn, in [-pi/4, pi/4)): of the outline's
+    points in the table plane (N x 2, dense and in order: every pixel of it). Where the outline runs straight, along
+    or across the sides' rough direction (the chord over CHORD points either way is within AXIS_TOLERANCE of it),
+    it is on a side; corners, cut corners and the lean of side faces are not. The straight runs are fitted
+    together with lines of one direction, each through its own points (turned by quarter turns onto the others):
+    a long run weighs more, and a run with a pixel's step in it (where a side face too thin to see shades the edge)
+    cannot tilt the others."""
+    n = len(outline)
+    if n < 2 * CHORD + MIN_RUN:
         return 0.0
-    sides = np.roll(polygon, -1, axis=0) - polygon
-    lengths = np.linalg.norm(sides, axis=1)
-    angles = np.arctan2(sides[:, 1], sides[:, 0])
-    rough = _quarter_mean(angles, lengths)
-    scatter = np.zeros((2, 2))
-    for start, side, length, angle in zip(polygon, sides, lengths, angles, strict=True):
-        if length < 4 * tolerance or abs(_quarter_offset(angle, rough)) >= math.radians(AXIS_TOLERANCE):
-            continue
-        u = side / length
-        relative = points - start
-        along, across = relative @ u, relative @ np.array([-u[1], u[0]])
-        run = points[(np.abs(across) <= tolerance) & (along > 2 * tolerance) & (along < length - 2 * tolerance)]
-        if len(run) < 5:
-            continue
-        run = run - run.mean(axis=0)
-        for _ in range(round((angle - rough) / (math.pi / 2)) % 4):
-            run = np.column_stack([run[:, 1], -run[:, 0]])  # a quarter turn clockwise
-        scatter += run.T @ run
-    if not scatter.any():
-        return rough
-    fitted = 0.5 * math.atan2(2 * scatter[0, 1], scatter[0, 0] - scatter[1, 1])
-    return rough + float(_quarter_offset(fitted, rough))
+    wrapped = np.concatenate([outline[-CHORD:], outline, outline[:CHORD]])
+    chords = wrapped[2 * CHORD:] - wrapped[:-2 * CHORD]
+    angles = np.arctan2(chords[:, 1], chords[:, 0])
+    rough = float(np.angle(np.exp(4j * angles).sum())) / 4
+    quarters = (angles - rough) / (math.pi / 2)
+    nearest = np.round(quarters)
+    straight = np.abs(quarters - nearest) < AXIS_TOLERANCE / 90.0
+    along = nearest.astype(int) % 2 == 0  # along the rough direction, or across it
+    # Runs: consecutive straight points, all along or all across.
+    label = np.where(straight, along, 2)
+    run = np.cumsum(np.concatenate([[True], label[1:] != label[:-1]]))[straight]
+    points, along = outline[straight] - outline[0], along[straight]
+    # Each run's scatter about its own mean, (s_xx - s_yy, 2 s_xy): the direction of its line at twice its angle;
+    # a run across the rough direction points the other way there, so it counts negated.
+    x, y = points[:, 0], points[:, 1]
+    count, sx, sy, sxx, syy, sxy = (np.bincount(run, w) for w in (None, x, y, x * x, y * y, x * y))
+    used = count >= MIN_RUN
+    if not used.any():
+        return float(_quarter_offset(rough, 0.0))
+    sign = np.where(np.bincount(run, along) > 0, 1.0, -1.0)[used]
+    count, sx, sy = count[used], sx[used], sy[used]
+    cosine = sign @ ((sxx[used] - sx * sx / count) - (syy[used] - sy * sy / count))
+    sine = sign @ (2 * (sxy[used] - sx * sy / count))
+    return float(_quarter_offset(rough + _quarter_offset(0.5 * math.atan2(sine, cosine), rough), 0.0))
 
 
 def _quarter_mean(angles: np.ndarray, weights: np.ndarray) -> float:
@@ -91,16 +97,18 @@ def _quarter_offset(angles, reference: float):
     return (np.asarray(angles) - reference + math.pi / 4) % (math.pi / 2) - math.pi / 4
 
 
-def object_frame(outline: np.ndarray, tolerance: float = POLYGON_TOLERANCE) -> Pose2:
-    """A frame for an object whose outline in the table plane is `outline`: its axes along the object's sides,
-    x along the longer extent, its origin at the middle of the outline's extent."""
-    points = np.asarray(outline, float).reshape(-1, 2)
-    alpha = axis_direction(points, tolerance)
+def object_frame(outline: np.ndarray, polygon: np.ndarray) -> tuple[Pose2, float, float]:
+    """A frame for an object whose outline on the table plane is `outline` (dense, in order) and `polygon` (its
+    vertices): its axes along the object's sides (`axis_direction`), x along the longer extent, its origin at the
+    middle of the polygon's extent; and the polygon's length and width along those axes."""
+    alpha = axis_direction(outline)
     c, s = math.cos(alpha), math.sin(alpha)
-    along, across = points @ (c, s), points @ (-s, c)
+    along, across = polygon @ (c, s), polygon @ (-s, c)
     middle = (along.min() + along.max()) / 2 * np.array([c, s]) + (across.min() + across.max()) / 2 * np.array([-s, c])
-    yaw = alpha if np.ptp(along) >= np.ptp(across) else alpha + math.pi / 2
-    return Pose2(float(middle[0]), float(middle[1]), wrap_angle(yaw))
+    length, width = float(np.ptp(along)), float(np.ptp(across))
+    if length >= width:
+        return Pose2(float(middle[0]), float(middle[1]), wrap_angle(alpha)), length, width
+    return Pose2(float(middle[0]), float(middle[1]), wrap_angle(alpha + math.pi / 2)), width, length
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -116,6 +124,9 @@ class Footprint:
     y0: float
     frame: Pose2
     cell: float = FOOTPRINT_CELL
+    # The polygons (in F) it is the intersection (inner) or union (outer) of: its sides, measured exactly.
+    polygons: tuple[np.ndarray, ...] = ()
+    combine: str = "inner"
 
     def columns_x(self, cols) -> np.ndarray:
         return self.x0 + np.asarray(cols, float) * self.cell
@@ -140,63 +151,92 @@ class Footprint:
         mask = cv2.copyMakeBorder(self.mask.view(np.uint8), cells, cells, cells, cells, cv2.BORDER_CONSTANT,
                                   value=0)
         mask = cv2.morphologyEx(cv2.morphologyEx(mask, cv2.MORPH_CLOSE, kernel), cv2.MORPH_OPEN, kernel)
-        return Footprint(mask[cells:-cells, cells:-cells].view(bool), self.x0, self.y0, self.frame, self.cell)
+        return dataclasses.replace(self, mask=mask[cells:-cells, cells:-cells].view(bool))
 
-    def largest_outline(self, hull: bool = False) -> np.ndarray | None:
+    def largest_outline(self) -> np.ndarray | None:
+        """The contour (in cells) of the largest region."""
         contours, _ = cv2.findContours(self.mask.view(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
-        if not contours:
-            return None
-        largest = max(contours, key=cv2.contourArea)
-        return cv2.convexHull(largest) if hull else largest
+        return max(contours, key=cv2.contourArea) if contours else None
 
-    def outline(self, tolerance: float = POLYGON_TOLERANCE, hull: bool = False) -> np.ndarray:
-        """The polygon of the largest region (or its convex hull), simplified to `tolerance`, in F (metres)."""
-        largest = self.largest_outline(hull)
-        if largest is None:
-            return np.zeros((0, 2))
-        polygon = cv2.approxPolyDP(largest, tolerance / self.cell, True).reshape(-1, 2).astype(float)
+    def polygon(self, contour: np.ndarray, tolerance: float = POLYGON_TOLERANCE) -> np.ndarray:
+        """A contour of the raster (in cells) as a polygon simplified to `tolerance`, in F (metres)."""
+        polygon = cv2.approxPolyDP(contour, tolerance / self.cell, True).reshape(-1, 2).astype(float)
         polygon = np.column_stack([self.columns_x(polygon[:, 0] + 0.5), self.rows_y(polygon[:, 1] + 0.5)])
         return square_corners(polygon, CUT_CORNER)
+
+    def outline(self, tolerance: float = POLYGON_TOLERANCE) -> np.ndarray:
+        """The polygon of the largest region, simplified to `tolerance`, in F (metres)."""
+        largest = self.largest_outline()
+        return np.zeros((0, 2)) if largest is None else self.polygon(largest, tolerance)
 
     @property
     def area(self) -> float:
         return float(np.count_nonzero(self.mask)) * self.cell ** 2
 
-    def solidity(self) -> float:
-        """The area over the area of the convex hull: 1 for a convex region."""
-        largest = self.largest_outline()
-        if largest is None:
-            return 0.0
-        return float(cv2.contourArea(largest) / max(cv2.contourArea(cv2.convexHull(largest)), 1e-9))
+    def spans(self, along: str, at, around) -> tuple[np.ndarray, np.ndarray]:
+        """Where the footprint's polygons bound it exactly, along lines of F: along y (the lines x = at) or along x
+        (y = at); on each line the stretch of the footprint that holds the coordinate `around` (one for all lines
+        or one per line), as (low, high) arrays, NaN where there is none."""
+        fixed = 0 if along == "y" else 1  # the coordinate the lines fix
+        start, step = self._sides
+        line = np.atleast_1d(np.asarray(at, float))[None, :, None]  # 1 x K x 1, against P x 1 x E sides
+        a, da = start[:, None, :, fixed], step[:, None, :, fixed]
+        crosses = (a <= line) != (a + da <= line)
+        where = start[:, None, :, 1 - fixed] + (line - a) / np.where(crosses, da, 1.0) * step[:, None, :, 1 - fixed]
+        where = np.where(crosses, where, np.nan)
+        around = np.broadcast_to(np.asarray(around, float), line.shape[1:2])[None, :, None]
+        below = where <= around
+        # Inside between the nearest crossings below and above `around` when an odd number is below it.
+        low = np.max(np.where(below, where, -np.inf), axis=2)
+        high = np.min(np.where(below | np.isnan(where), np.inf, where), axis=2)
+        inside = (np.count_nonzero(below, axis=2) % 2 == 1) & np.isfinite(high)
+        low, high = np.where(inside, low, np.nan), np.where(inside, high, np.nan)
+        if self.combine == "inner":
+            return low.max(axis=0), high.min(axis=0)
+        return low.min(axis=0), high.max(axis=0)
+
+    @functools.cached_property
+    def _sides(self) -> tuple[np.ndarray, np.ndarray]:
+        """The polygons' sides: where each starts, and where it goes (P x E x 2 each)."""
+        polygons = np.stack(self.polygons)
+        return polygons, np.roll(polygons, -1, axis=1) - polygons
 
 
 def rasterize(polygons: list[np.ndarray], combine: str, frame: Pose2, cell: float = FOOTPRINT_CELL) -> Footprint:
     """The intersection (`combine="inner"`, a solid's footprint) or the union (`"outer"`, a hole's) of polygons
     given in the frame `frame`."""
-    everything = np.concatenate(polygons)
+    # The intersection lies within any of the polygons.
+    everything = polygons[0] if combine == "inner" else np.concatenate(polygons)
     x0, y0 = everything.min(axis=0) - 2 * cell
     x1, y1 = everything.max(axis=0) + 2 * cell
     shape = (int(math.ceil((y1 - y0) / cell)) + 1, int(math.ceil((x1 - x0) / cell)) + 1)
-    mask = None
     shift = 4  # fillPoly's fixed point bits: sub-cell vertices
+    layers = []
     for polygon in polygons:
         layer = np.zeros(shape, np.uint8)
-        vertices = np.round((polygon - [x0, y0]) / cell * (1 << shift) - 0.5 * (1 << shift)).astype(np.int32)
+        vertices = np.round((polygon - (x0, y0)) * ((1 << shift) / cell) - 0.5 * (1 << shift)).astype(np.int32)
         cv2.fillPoly(layer, [vertices], 1, lineType=cv2.LINE_8, shift=shift)
-        mask = layer if mask is None else (mask & layer if combine == "inner" else mask | layer)
-    return Footprint(mask.view(bool), float(x0), float(y0), frame, cell)
+        layers.append(layer)
+    mask = layers[0]
+    for layer in layers[1:]:
+        mask = cv2.bitwise_and(mask, layer) if combine == "inner" else cv2.bitwise_or(mask, layer)
+    return Footprint(mask.view(bool), float(x0), float(y0), frame, cell, tuple(polygons), combine)
 
 
-def footprint_of(points: np.ndarray, camera: CameraModel, X_WC: RigidTransform, z_low: float, z_high: float,
-                 frame: Pose2, combine: str = "inner", cleaning: float = CLEANING) -> Footprint | None:
+def footprint_of(points: np.ndarray, projector: Projector, z_low: float, z_high: float, frame: Pose2,
+                 combine: str = "inner", cleaning: float = CLEANING, cell: float = FOOTPRINT_CELL
+                 ) -> Footprint | None:
     """The footprint, in the frame `frame`, of a prism between heights z_low and z_high whose silhouette (or, for
-    a hole, whose visible floor) is the contour `points` (pixel indices), cleaned of details narrower than
-    `cleaning`."""
-    to_frame = frame.inverse()
-    polygons = [to_frame.apply(pixels_to_plane(points, camera, X_WC, z)) for z in (z_low, z_high)]
-    if any(np.isnan(p).any() for p in polygons):
-        return None
-    return rasterize(polygons, combine, frame).cleaned(cleaning)
+    a hole, whose visible floor) is the contour `points` (pixel indices) of the camera `projector`, cleaned of
+    details narrower than `cleaning`, on a raster of `cell`."""
+    c, s = math.cos(frame.yaw), math.sin(frame.yaw)
+    polygons = []
+    for z in (z_low, z_high):
+        xy = projector.to_plane(points, z)
+        if np.isnan(xy).any():
+            return None
+        polygons.append((xy - (frame.x, frame.y)) @ np.array([[c, -s], [s, c]]))  # in the frame
+    return rasterize(polygons, combine, frame, cell).cleaned(cleaning)
 
 
 # ----------------------------------------------------------------------------------------------------------------

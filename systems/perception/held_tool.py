@@ -22,10 +22,9 @@ from pydrake.math import RigidTransform
 
 from systems.baxter_names import FINGERTIP_OVERLAP
 from systems.messages import Box2, Pose2, PrimitiveStates, wrap_angle
-from systems.perception.camera import CameraModel, plane_to_pixels
+from systems.perception.camera import CameraModel
 from systems.perception.contours import MIN_CONTOUR_PIXELS, edge_map, find_contours, grey_of
-from systems.perception.detection import Look, spans
-from systems.perception.footprints import footprint_of
+from systems.perception.detection import Look
 from systems.perception.shapes import TOOL_HANDLE_WIDTH, Knowledge, split_tool
 from systems.tool_geometry import grasp_height
 
@@ -61,12 +60,13 @@ def handle_bands(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, kno
             continue
         boundary = contours.boundary(i)
         outline = look.on_plane(boundary, top_z)
-        if outline is None:
+        found = look.frame(contours.points[i], outline, top_z) if outline is not None else None
+        if found is None:
             continue
-        longer, shorter = spans(outline)
-        if not (0.5 * TOOL_HANDLE_WIDTH[0] <= shorter and longer > 2 * shorter):
+        frame, length, width = found
+        if not (0.5 * TOOL_HANDLE_WIDTH[0] <= width and length > 2 * width):
             continue
-        footprint = footprint_of(boundary, camera, X_WC, top_z, top_z, look.frame(outline, top_z))
+        footprint = look.footprint(boundary, top_z, top_z, frame)
         parts = split_tool(footprint) if footprint is not None else None
         if parts is None:
             continue
@@ -77,7 +77,7 @@ def handle_bands(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, kno
         turn = not -math.pi / 2 < wrap_angle(footprint.frame.yaw) <= math.pi / 2
         pose = footprint.frame.compose(Pose2(x, y, math.pi if turn else 0.0))
         half_l, half_w = handle.width_x / 2, handle.width_y / 2
-        ends = plane_to_pixels(pose.apply([[-half_l, 0.0], [half_l, 0.0]]), top_z, camera, X_WC)
+        ends = look.projector.to_pixels(pose.apply([[-half_l, 0.0], [half_l, 0.0]]), top_z)
         in_view = tuple(bool(END_MARGIN <= u <= camera.width - END_MARGIN
                              and END_MARGIN <= v <= camera.height - END_MARGIN) for u, v in ends)
         bands.append(Band(pose, Box2(-half_l, -half_w, half_l, half_w), in_view))

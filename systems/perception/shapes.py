@@ -42,12 +42,17 @@ TOOL_HANDLE_WIDTH = (0.005, 0.08)
 TOOL_LENGTH = (0.10, 0.60)
 TOOL_ASPECT = 4.0  # a handle is at least this many times as long as it is wide
 TOOL_MAX_HOOK_LENGTH = 0.16
-TOOL_MISMATCH = 0.06  # the part of a tool's area its footprint may differ from its handle and hooks by
+TOOL_MISMATCH = 0.03  # the part of a tool's area its footprint may differ from its handle and hooks by...
+EDGE_BAND = 0.002  # ...further than this from their outline
 MIN_HOOK_LENGTH = 0.008  # a hook sticks out of the handle at least this far
+PLAIN_COLUMNS = 16  # the handle's sides are measured across this many of the columns that are just the handle
 TUBE_MIN_AREA = 0.01
 TUBE_SIZE_TOLERANCE = 0.01
 CUBE_SIZE_RATIO = (0.6, 1.4)
 WALL_CONTACT = 0.002  # a cube's side this close to where a wall hides the cube is against that wall
+WALL_LINES = np.array([0.002, 0.004, 0.006])  # the tube's ends are measured along its walls, this far inside
+FACE_LINES = 5
+FLOOR_LINES = 7
 UNKNOWN_AREA = (4e-4, 0.25)  # what is smaller is noise, what is larger no object on the table
 
 
@@ -96,44 +101,64 @@ def split_tool(footprint: Footprint) -> ToolParts | None:
     The handle spans the tool's whole length; in most columns the footprint is just the handle, so the handle's
     sides are the median of the columns' lowest and highest cells. A hook is a run of columns reaching at least
     MIN_HOOK_LENGTH beyond a side; its extent along x is measured halfway out, clear of the corner where it
-    meets the handle."""
+    meets the handle. The raster finds the parts; their sides are then measured on the footprint's polygons
+    (`Footprint.spans`), exactly, where the raster says they are clear of corners: the handle's sides across its
+    plain columns, its ends along its centre line, a hook's tip across its middle columns and its sides halfway
+    out."""
     mask = footprint.mask
-    occupied_columns = mask.any(axis=0)
-    columns = np.flatnonzero(occupied_columns)
+    columns = np.flatnonzero(mask.any(axis=0))
     if len(columns) < 2:
         return None
-    occupied = mask[:, columns]
-    low = np.argmax(occupied, axis=0)
-    high = mask.shape[0] - 1 - np.argmax(occupied[::-1], axis=0)
-    handle_low, handle_high = int(np.median(low)), int(np.median(high))
+    if columns[-1] - columns[0] + 1 != len(columns):
+        return None  # a gap across: no handle holds it together
+    by_column = np.ascontiguousarray(mask[:, columns[0]:columns[-1] + 1].T)  # a row per column, for speed
+    low = by_column.argmax(axis=1)
+    high = mask.shape[0] - 1 - by_column[:, ::-1].argmax(axis=1)
+    middle = len(low) // 2
+    handle_low, handle_high = int(np.partition(low, middle)[middle]), int(np.partition(high, middle)[middle])
     if handle_high <= handle_low:
         return None
-    cell = footprint.cell
+    cell, x, y = footprint.cell, footprint.columns_x, footprint.rows_y
     reach = int(round(MIN_HOOK_LENGTH / cell))
-    handle = Box2(float(footprint.columns_x(columns[0])), float(footprint.rows_y(handle_low)),
-                  float(footprint.columns_x(columns[-1] + 1)), float(footprint.rows_y(handle_high + 1)))
-    hooks = []
+    # The raster's hooks: (side, handle's side row, tip row, x_min, x_max).
+    found = []
     for side, beyond in (("left", high > handle_high + reach), ("right", low < handle_low - reach)):
         for start, stop in _runs(beyond):
             run = columns[start:stop]
-            if side == "left":
-                tip = int(high[start:stop].max())
-                middle_row = (handle_high + tip) // 2
-                y_min, y_max = handle.y_max, float(footprint.rows_y(tip + 1))
-            else:
-                tip = int(low[start:stop].min())
-                middle_row = (handle_low + tip) // 2
-                y_min, y_max = float(footprint.rows_y(tip)), handle.y_min
+            edge, tip = (handle_high + 1, int(high[start:stop].max()) + 1) if side == "left" else \
+                (handle_low, int(low[start:stop].min()))
             # The hook's columns halfway out, within its run widened by the handle's corner allowance.
             window = slice(max(run[0] - reach, 0), min(run[-1] + reach + 1, mask.shape[1]))
-            across = np.flatnonzero(mask[middle_row, window]) + window.start
-            if len(across) == 0:
-                continue
-            x_min, x_max = float(footprint.columns_x(across.min())), float(footprint.columns_x(across.max() + 1))
-            if x_max - x_min < 2 * cell or y_max - y_min < 2 * cell:
-                continue
-            hooks.append((Box2(x_min, y_min, x_max, y_max), side))
+            across = np.flatnonzero(mask[(edge + tip) // 2, window]) + window.start
+            if len(across) >= 2 and abs(tip - edge) >= 2:
+                found.append((side, y(edge), y(tip), float(x(across.min())), float(x(across.max() + 1))))
+    # Then the sides, measured exactly: across the handle's plain columns and each hook's middle half (its tip),
+    # and along the handle's centre line (its ends) and halfway out along each hook (its sides).
+    plain = columns[(np.abs(low - handle_low) <= 1) & (np.abs(high - handle_high) <= 1)]
+    plain = x(plain[np.linspace(0, len(plain) - 1, min(len(plain), PLAIN_COLUMNS)).astype(int)] + 0.5)
+    middles = [np.linspace(x0 + 0.25 * (x1 - x0), x1 - 0.25 * (x1 - x0), 3) for _, _, _, x0, x1 in found]
+    y_mid, x_mid = y((handle_low + handle_high + 1) / 2), x((columns[0] + columns[-1] + 1) / 2)
+    low_y, high_y = footprint.spans("y", np.concatenate([plain, *middles]), y_mid)
+    quarter = (y(handle_high + 1) - y(handle_low)) / 4
+    halfway = [(y_edge + y_tip) / 2 for _, y_edge, y_tip, _, _ in found]
+    low_x, high_x = footprint.spans("x", [y_mid - quarter, y_mid, y_mid + quarter, *halfway],
+                                    [x_mid] * 3 + [(x0 + x1) / 2 for *_, x0, x1 in found])
+    n = len(plain)
+    y_min, y_max = _median(low_y[:n], y(handle_low)), _median(high_y[:n], y(handle_high + 1))
+    handle = Box2(_median(low_x[:3], x(columns[0])), y_min, _median(high_x[:3], x(columns[-1] + 1)), y_max)
+    hooks = []
+    for k, (side, _, y_tip, x0, x1) in enumerate(found):
+        tips = slice(n + 3 * k, n + 3 * k + 3)
+        y0, y1 = (y_max, _median(high_y[tips], y_tip)) if side == "left" else (_median(low_y[tips], y_tip), y_min)
+        hooks.append((Box2(_median(low_x[k + 3:k + 4], x0), y0, _median(high_x[k + 3:k + 4], x1), y1), side))
     return ToolParts(handle, tuple(hooks))
+
+
+def _median(values: np.ndarray, otherwise: float) -> float:
+    """The median of the values that are numbers (the upper of the middle two of an even number; the raster's
+    estimate `otherwise` if none is)."""
+    values = values[np.isfinite(values)]
+    return float(np.partition(values, len(values) // 2)[len(values) // 2]) if len(values) else float(otherwise)
 
 
 def _runs(flags: np.ndarray) -> list[tuple[int, int]]:
@@ -162,8 +187,8 @@ def expected_vertices(parts: ToolParts) -> int:
 
 def classify_tool(footprint: Footprint) -> tuple[ToolParts, ShapeFeatures] | None:
     """A tool is a long rectilinear shape made of a handle and hooks: the footprint, split into them, is their
-    union to within TOOL_MISMATCH of its area (what is left over is the slivers the two projections leave at inner
-    corners, and the edge's wavering). The polygon of that union is the tool's: a stick a convex rectangle, a tool
+    union to within TOOL_MISMATCH of its area, beyond the edge's wavering (what is left over is the slivers the two
+    projections leave at inner corners). The polygon of that union is the tool's: a stick a convex rectangle, a tool
     with hooks a non-convex polygon with the corners of its handle and hooks."""
     parts = split_tool(footprint)
     if parts is None:
@@ -174,14 +199,8 @@ def classify_tool(footprint: Footprint) -> tuple[ToolParts, ShapeFeatures] | Non
         return None
     if any(box.width_y > TOOL_MAX_HOOK_LENGTH for box, _ in parts.hooks):
         return None
-    union = np.zeros_like(footprint.mask, np.uint8)
-    for box in (handle, *(box for box, _ in parts.hooks)):
-        c0, c1 = (int(round((x - footprint.x0) / footprint.cell)) for x in (box.x_min, box.x_max))
-        r0, r1 = (int(round((y - footprint.y0) / footprint.cell)) for y in (box.y_min, box.y_max))
-        union[r0:r1, c0:c1] = 1
     area = handle.width_x * handle.width_y + sum(box.width_x * box.width_y for box, _ in parts.hooks)
-    mismatch = np.count_nonzero(union != footprint.mask) * footprint.cell ** 2
-    if mismatch > TOOL_MISMATCH * area:
+    if _unexplained(footprint, [handle, *(box for box, _ in parts.hooks)]) > TOOL_MISMATCH * area:
         return None
     perimeter = 2 * (handle.width_x + handle.width_y) + sum(2 * box.width_y for box, _ in parts.hooks)
     vertices = expected_vertices(parts)
@@ -191,27 +210,44 @@ def classify_tool(footprint: Footprint) -> tuple[ToolParts, ShapeFeatures] | Non
     return parts, ShapeFeatures(vertices, area, perimeter, angles, not parts.hooks, extent.width_x, extent.width_y)
 
 
-def tool_detection(parts: ToolParts, frame: Pose2, features: ShapeFeatures | None = None,
-                   facing: float | None = None) -> Detection:
+def _unexplained(footprint: Footprint, boxes: list[Box2]) -> float:
+    """The area (m^2) by which a footprint and the union of boxes (in its frame) differ, more than EDGE_BAND from
+    the union's boundary (where the edge's place wavers by a pixel)."""
+    union = np.zeros_like(footprint.mask, np.uint8)
+    for box in boxes:
+        c0, c1 = (int(round((x - footprint.x0) / footprint.cell)) for x in (box.x_min, box.x_max))
+        r0, r1 = (int(round((y - footprint.y0) / footprint.cell)) for y in (box.y_min, box.y_max))
+        union[r0:r1, c0:c1] = 1
+    band = np.ones((2 * int(round(EDGE_BAND / footprint.cell)) + 1,) * 2, np.uint8)
+    mask = footprint.mask.view(np.uint8)
+    outside = cv2.countNonZero(cv2.subtract(mask, cv2.dilate(union, band)))
+    missing = cv2.countNonZero(cv2.subtract(cv2.erode(union, band, borderValue=0), mask))
+    return (outside + missing) * footprint.cell ** 2
+
+
+def tool_detection(parts: ToolParts, frame: Pose2, features: ShapeFeatures | None = None) -> Detection:
     """The tool whose parts are `parts` in the frame `frame`: its frame T at the handle's centre, +x to its back
-    end, the end away from the robot (yaw in (-pi/2, pi/2]), or, given `facing`, the end nearest that direction
-    (the tool's last estimate, so that a tool along W's y keeps its frame from one look to the next)."""
+    end, the end away from the robot (yaw in (-pi/2, pi/2])."""
     x, y = parts.handle.center
-    yaw = frame.yaw
-    if facing is None:
-        turn = not -math.pi / 2 < wrap_angle(yaw) <= math.pi / 2
-    else:
-        turn = abs(wrap_angle(yaw - facing)) > math.pi / 2
-    X_FT = Pose2(x, y, math.pi if turn else 0.0)
-    handle = rebox(parts.handle, X_FT)
+    turn = not -math.pi / 2 < wrap_angle(frame.yaw) <= math.pi / 2
+
+    def in_T(box: Box2) -> Box2:
+        if turn:
+            return Box2(x - box.x_max, y - box.y_max, x - box.x_min, y - box.y_min)
+        return Box2(box.x_min - x, box.y_min - y, box.x_max - x, box.y_max - y)
+
+    handle = in_T(parts.handle)
     hooks = []
     for box, side in parts.hooks:
-        box_T = rebox(box, X_FT)
+        box_T = in_T(box)
         hooks.append(Hook(box_T, hook_end(handle, box_T.center[0]),
                           side if not turn else ("right" if side == "left" else "left")))
     hooks.sort(key=lambda h: (-h.box.x_max, h.side))
-    extent = bounding_box(np.concatenate([box_corners(b) for b in (handle, *(h.box for h in hooks))]))
-    return Detection("tool", frame.compose(X_FT), extent, handle=handle, hooks=tuple(hooks), features=features)
+    boxes = (handle, *(h.box for h in hooks))
+    extent = Box2(min(b.x_min for b in boxes), min(b.y_min for b in boxes), max(b.x_max for b in boxes),
+                  max(b.y_max for b in boxes))
+    return Detection("tool", frame.compose(Pose2(x, y, math.pi if turn else 0.0)), extent, handle=handle,
+                     hooks=tuple(hooks), features=features)
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -221,16 +257,34 @@ def classify_cube(footprint: Footprint, knowledge: Knowledge) -> ShapeFeatures |
     """A cube's top face: a convex square of about the cube's size. The top face of a small cube is a few dozen
     pixels across, so a pixel's step along a side (where a sliver of a side face shows) is a large part of it:
     convexity is measured as solidity, and the corners are those of the hull simplified to a tenth of a side."""
-    outline = footprint.outline(tolerance=0.1 * knowledge.cube_size, hull=True)
+    largest = footprint.largest_outline()
+    if largest is None:
+        return None
+    hull = cv2.convexHull(largest)
+    solidity = cv2.contourArea(largest) / max(cv2.contourArea(hull), 1e-9)
+    outline = footprint.polygon(hull, 0.1 * knowledge.cube_size)
     if len(outline) < 4:
         return None
     features = polygon_features(outline)
     low, high = (r * knowledge.cube_size for r in CUBE_SIZE_RATIO)
-    if (features.vertices == 4 and features.rectilinear and footprint.solidity() > 0.9 and features.aspect < 1.3
+    if (features.vertices == 4 and features.rectilinear and solidity > 0.9 and features.aspect < 1.3
             and low <= features.width_x <= high and low <= features.width_y <= high
             and low ** 2 <= features.area <= high ** 2 and 4 * low <= features.perimeter <= 4 * high):
         return features
     return None
+
+
+def face_box(footprint: Footprint) -> Box2:
+    """A square face's rectangle in its footprint's frame, its sides measured on the footprint's polygons across
+    the middle half of the face each way (the median of FACE_LINES lines: a sliver of a side face along part of a
+    side does not count)."""
+    box = footprint.box()
+    across_x = np.linspace(box.x_min + 0.25 * box.width_x, box.x_max - 0.25 * box.width_x, FACE_LINES)
+    across_y = np.linspace(box.y_min + 0.25 * box.width_y, box.y_max - 0.25 * box.width_y, FACE_LINES)
+    low_y, high_y = footprint.spans("y", across_x, box.center[1])
+    low_x, high_x = footprint.spans("x", across_y, box.center[0])
+    return Box2(_median(low_x, box.x_min), _median(low_y, box.y_min), _median(high_x, box.x_max),
+                _median(high_y, box.y_max))
 
 
 def cube_detection(box: Box2, frame: Pose2, features: ShapeFeatures | None = None) -> Detection:
@@ -245,17 +299,48 @@ def cube_detection(box: Box2, frame: Pose2, features: ShapeFeatures | None = Non
 
 def classify_tube(footprint: Footprint, knowledge: Knowledge) -> ShapeFeatures | None:
     """A tube's silhouette: a region that nearly fills its rectangle (its mouth is lower than its walls, so the
-    footprint has a shallow notch there, whose sides the polygon does not keep exactly: the rectangle is the
-    raster's) and is the tube's size, with the floor as a hole (checked by the caller). A tool in the tube, or the
-    arm above it, joins its silhouette: then it is no tube."""
-    box = footprint.box()
-    if box is None or footprint.area < TUBE_MIN_AREA or footprint.area < 0.9 * box.width_x * box.width_y:
+    footprint has a shallow notch there) and is the tube's size, with the floor as a hole (checked by the caller).
+    A tool in the tube, or the arm above it, joins its silhouette: then it is no tube. Its polygon is that
+    rectangle."""
+    box, area = footprint.box(), footprint.area
+    if box is None or area < TUBE_MIN_AREA or area < 0.9 * box.width_x * box.width_y:
         return None
     if knowledge.tube_size is not None and max(abs(box.width_x - knowledge.tube_size[0]),
                                                abs(box.width_y - knowledge.tube_size[1])) > TUBE_SIZE_TOLERANCE:
         return None
-    outline = footprint.outline()
-    return polygon_features(outline) if len(outline) >= 3 else None
+    return ShapeFeatures(4, area, 2 * (box.width_x + box.width_y), (90.0,) * 4, True, box.width_x, box.width_y)
+
+
+def tube_box(footprint: Footprint) -> Box2:
+    """The tube's outer rectangle in its footprint's frame (x along its axis), its sides measured on the
+    footprint's polygons: across the middle of its length, and its ends along its walls, just inside their outer
+    faces (the mouth's floor, lower than the walls, leaves a notch in between)."""
+    box = footprint.box()
+    x_mid, y_mid = box.center
+    sides = footprint.spans("y", np.linspace(box.x_min + 0.2 * box.width_x, box.x_max - 0.2 * box.width_x, 9), y_mid)
+    walls = np.concatenate([box.y_min + WALL_LINES, box.y_max - WALL_LINES])
+    low, high = footprint.spans("x", walls, x_mid)
+    whole = high - low > 0.9 * box.width_x  # a line that a dent in the outline cuts short says nothing of the ends
+    return Box2(_median(low[whole], box.x_min), _median(sides[0], box.y_min), _median(high[whole], box.x_max),
+                _median(sides[1], box.y_max))
+
+
+def floor_box(footprint: Footprint) -> Box2:
+    """The rectangle of the tube's floor seen between its walls (a hole's footprint, in the tube's frame): its
+    sides measured on the footprint's polygons along lines across its middle, the farthest each way (the cube,
+    on the floor against a wall, cuts the lines that cross it short)."""
+    box = footprint.box()
+    across_x = np.linspace(box.x_min + 0.15 * box.width_x, box.x_max - 0.15 * box.width_x, FLOOR_LINES)
+    across_y = np.linspace(box.y_min + 0.15 * box.width_y, box.y_max - 0.15 * box.width_y, FLOOR_LINES)
+    low_y, high_y = footprint.spans("y", across_x, box.center[1])
+    low_x, high_x = footprint.spans("x", across_y, box.center[0])
+
+    def farthest(values, pick, otherwise):
+        values = values[np.isfinite(values)]
+        return float(pick(values)) if len(values) else otherwise
+
+    return Box2(farthest(low_x, np.min, box.x_min), farthest(low_y, np.min, box.y_min),
+                farthest(high_x, np.max, box.x_max), farthest(high_y, np.max, box.y_max))
 
 
 def tube_detection(outer: Box2, inner: Box2, frame: Pose2, features: ShapeFeatures | None = None) -> Detection:

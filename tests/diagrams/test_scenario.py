@@ -5,6 +5,7 @@ import textwrap
 import pytest
 
 from diagrams.scenario import MODELS_DIR, LoadScenario, ScenarioError
+from systems.baxter_names import GRIPPER_MAX_OPENING
 
 SCENARIOS = sorted((MODELS_DIR / "scenarios").glob("*.yaml"))
 
@@ -59,6 +60,18 @@ def test_a_valid_scenario_resolves_tool_shapes(tmp_path):
     ("tool_sets: [package://tooluse/tools/none.yaml]", ["tool_sets[0]", "none.yaml"]),
     ("tools: [{name: a, shape: spoon}]", ["tools[0].shape", "'spoon'"]),
     (VALID + "teacher_tool: hammer\n", ["teacher_tool", "'hammer'"]),
+    # angles
+    (VALID.replace("y: -0.35}", "y: -0.35, yaw_deg: north}"), ["tools[0].yaw_deg", "must be a number", "'north'"]),
+    (VALID.replace("y: -0.35}", "y: -0.35, yaw_deg: 200}"), ["tools[0].yaw_deg", "-180 to 180", "200"]),
+    ("tube: {yaw_deg: [1]}", ["tube.yaw_deg", "must be a number", "[1]"]),
+    ("tube: {yaw_deg: -181.5}", ["tube.yaw_deg", "-181.5"]),
+    # footprints as they lie, rotated: both along y, the two tools overlap (square to W they would not)
+    (VALID.replace("y: -0.35}", "y: -0.35, yaw_deg: 90}").replace("y: -0.55}", "y: -0.55, yaw_deg: 90}"),
+     ["tools[1] (stick)", "on top of", "tools[0] (hook)", "rotated"]),
+    # the tube turned a quarter about its mouth runs into the tool beside it
+    (VALID.replace("y: -0.35}", "y: -0.40}") + "tube: {mouth_x: 0.55, center_y: -0.12, yaw_deg: -90}\n",
+     ["tools[0] (hook)", "on top of", "tube"]),
+    (VALID.replace("x: 0.55, y: -0.35}", "x: 0.35, y: -0.35, yaw_deg: 60}"), ["tools[0] (hook)", "not on the table"]),
 ])
 def test_wrong_scenarios_fail_naming_the_field_and_value(tmp_path, text, words):
     with pytest.raises(ScenarioError) as error:
@@ -79,3 +92,50 @@ def test_tool_shape_with_a_negative_size_is_named(tmp_path):
 def test_a_missing_file_is_named(tmp_path):
     with pytest.raises(ScenarioError, match="nothing.yaml"):
         LoadScenario(tmp_path / "nothing.yaml")
+
+
+def tool_set(tmp_path, text: str):
+    tools = tmp_path / "tools.yaml"
+    tools.write_text(textwrap.dedent(text))
+    return tools
+
+
+@pytest.mark.parametrize("hooks, words", [
+    ("[{length: 0.05, width: 0.02, at: 0.31, side: left}]", ["hooks[0].at 0.31", "off the handle", "0.01 to 0.29"]),
+    ("[{length: 0.05, width: 0.02, at: 0.005, side: left}]", ["hooks[0].at 0.005", "off the handle"]),
+    ("[{length: 0.05, width: 0.02, at: far, side: left}]", ["hooks[0].at", "must be a number", "'far'"]),
+    ("[{length: 0.05, at: 0.1, end: back}]", ["hooks[0]", "both at (0.1) and end ('back')"]),
+    ("[{length: 0.05, end: top}]", ["hooks[0].end", "'top'"]),
+    ("[{length: 0.20}]", ["hooks[0].length 0.2", "longer than a hook may be (0.15 m)"]),
+    ("[{at: 0.05, side: left}, {at: 0.06, side: both}]", ["hooks[1] overlaps", "hooks[0] on the left side"]),
+])
+def test_a_hook_must_lie_on_its_handle_apart_from_the_others(tmp_path, hooks, words):
+    tools = tool_set(tmp_path, f"tools:\n  bent: {{handle_length: 0.3, hooks: {hooks}}}\n")
+    path = write(tmp_path, f"tool_sets: [{tools}]\ntools: [{{name: t, shape: bent, x: 0.55, y: -0.4}}]\n")
+    with pytest.raises(ScenarioError) as error:
+        LoadScenario(path)
+    for word in words:
+        assert word in str(error.value), str(error.value)
+
+
+def test_hooks_anywhere_on_either_side_a_handle_wider_than_the_gripper_and_turned_tools_load(tmp_path):
+    tools = tool_set(tmp_path, """
+        tools:
+          rake: {handle_length: 0.3, hooks: [{length: 0.04, width: 0.015, at: 0.02, side: both},
+                                             {length: 0.04, width: 0.015, at: 0.12, side: both}]}
+          long: {handle_length: 0.3, hooks: [{length: 0.15, width: 0.02, end: middle, side: left}]}
+          thick: {handle_length: 0.3, handle_width: 0.05}
+        """)
+    # Two tools side by side, turned 45 degrees, 7 cm apart: their boxes in W overlap, their footprints do not.
+    path = write(tmp_path, f"""
+        tool_sets: [{tools}]
+        tube: {{yaw_deg: 30}}
+        tools:
+          - {{name: rake, shape: rake, x: 0.50, y: -0.40, yaw_deg: -170}}
+          - {{name: long, shape: long, x: 0.75, y: -0.75, yaw_deg: 45}}
+          - {{name: thick, shape: thick, x: 0.80, y: -0.80, yaw_deg: 45}}
+        """)
+    scenario = LoadScenario(path)
+    assert scenario.tube.yaw_deg == 30 and [t.yaw_deg for t in scenario.tools] == [-170, 45, 45]
+    assert [h.at for h in scenario.shapes["rake"].hooks] == [0.02, 0.12]
+    assert scenario.shapes["thick"].handle_width > GRIPPER_MAX_OPENING

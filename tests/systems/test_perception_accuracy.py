@@ -133,13 +133,14 @@ def compare(record, truth, figures) -> list[str]:
 
 
 def table(figures) -> str:
-    rows = [f"{'':12s} {'corners':>8s} {'median':>8s} {'max':>8s}   {'yaw median':>10s} {'max':>6s}"]
+    rows = [f"{'':12s} {'corners':>8s} {'median':>8s} {'max':>8s} {'(worst layout)':24s} {'yaw median':>10s} "
+            f"{'max':>6s}"]
     for kind, errors in figures["corner"].items():
         mm = 1000 * np.array(errors)
-        line = f"{kind:12s} {len(mm):8d} {np.median(mm):6.2f}mm {mm.max():6.2f}mm"
+        line = f"{kind:12s} {len(mm):8d} {np.median(mm):6.2f}mm {mm.max():6.2f}mm ({figures['worst'][kind][1]})"
         if figures["yaw"].get(kind):
             degrees = np.degrees(figures["yaw"][kind])
-            line += f"   {np.median(degrees):8.3f}deg {degrees.max():5.2f}deg"
+            line = f"{line:68s} {np.median(degrees):8.3f}deg {degrees.max():5.2f}deg"
         rows.append(line)
     everything = 1000 * np.concatenate([np.array(e) for e in figures["corner"].values()])
     rows.append(f"{'all':12s} {len(everything):8d} {np.median(everything):6.2f}mm {everything.max():6.2f}mm")
@@ -152,7 +153,7 @@ def table(figures) -> str:
 def test_global_camera_sees_every_turned_object_right_over_210_random_layouts(perception_ground_truth,
                                                                              record_property):
     figures = {"corner": {k: [] for k in ("cube", "tube", "free space", "tool", "handle", "hook")},
-               "yaw": {"cube": [], "tube": [], "tool": []}, "at": []}
+               "yaw": {"cube": [], "tube": [], "tool": []}, "at": [], "worst": {}}
     problems = []
     for tool_set, count in LAYOUTS.items():
         layouts = Layouts(scenario_with_tool_set(tool_set))
@@ -160,7 +161,12 @@ def test_global_camera_sees_every_turned_object_right_over_210_random_layouts(pe
             layout = randomized_scenario(layouts.scenario, seed)
             layouts.place(layout)
             truth = perception_ground_truth(layout, layouts.plant, layouts.plant_context)
+            before = {kind: len(errors) for kind, errors in figures["corner"].items()}
             problems += [f"{tool_set} seed {seed}: {p}" for p in compare(layouts.record(), truth, figures)]
+            for kind, errors in figures["corner"].items():
+                new = errors[before[kind]:]
+                if new and max(new) > figures["worst"].get(kind, (0.0, ""))[0]:
+                    figures["worst"][kind] = (max(new), f"{tool_set} seed {seed}")
     summary = f"{sum(LAYOUTS.values())} layouts ({', '.join(LAYOUTS)}):\n" + table(figures)
     print(summary)
     record_property("accuracy", summary)
