@@ -14,7 +14,7 @@ import numpy as np
 
 from systems.baxter_names import GRIPPER_MAX_OPENING
 from systems.messages import HOOK_ENDS, SIDES
-from systems.scene_geometry import footprints_distance, hook_center_x, hook_sides, tool_footprint, tube_outline
+from systems.scene_geometry import footprints_distance, hook_center_x, hook_sides, tool_boxes, tube_outline
 
 HOOK_SIDES = (*SIDES, "both")  # a scenario's hook may stick out to both sides at once (a T)
 MAX_HOOK_LENGTH = 0.15
@@ -118,7 +118,7 @@ def _check_tools(s: Scenario) -> None:
         _angle(f"tools[{index}].yaw_deg", placement.yaw_deg)
         _check_shape(f"tool {placement.shape!r} (tools[{index}])", s.shapes[placement.name])
     footprints = [("tube", [tube_outline(s.tube)])]
-    footprints += [(f"tools[{i}] ({p.name})", tool_footprint(p, s.shapes[p.name])) for i, p in enumerate(s.tools)]
+    footprints += [(f"tools[{i}] ({p.name})", tool_boxes(p, s.shapes[p.name])) for i, p in enumerate(s.tools)]
     t = s.table
     for label, polygons in footprints:
         (x0, y0), (x1, y1) = np.min(np.concatenate(polygons), axis=0), np.max(np.concatenate(polygons), axis=0)

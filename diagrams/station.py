@@ -11,10 +11,13 @@ Exported ports (Drake naming):
            wrist_camera.rgb_image    ImageRgba8U from the right hand camera
            global_camera.rgb_image   ImageRgba8U from the camera above the table
            contact_results           the plant's contact results
-The arms are driven by the plant's own PD-controlled actuators with gravity compensation fed forward; the left
-arm holds the scenario's tucked posture. The cameras are Drake's CameraConfig made into plain RgbdSensors, so an
-image is rendered only when a downstream system asks for it (ApplyCameraConfig would add a sensor that renders
-and publishes at a fixed rate).
+The arms are driven by the plant's own PD-controlled actuators; Baxter's weight is compensated (gravity is off
+for its bodies, as its own controller compensates it); the left arm holds the scenario's tucked posture. The
+cameras are Drake's CameraConfig made into plain RgbdSensors, so an image is rendered only when a downstream
+system asks for it (ApplyCameraConfig would add a sensor that renders and publishes at a fixed rate); they render
+from a SceneGraph of their own, posed from the plant's state only then. Resting objects touch the table at their
+boxes' corner points (point contact); hydroelastic contact everywhere else (the fingers on a handle, a hook on
+the cube, the cube and the tool in the tube).
 
 The builders also give what the systems need to know of the station, as plain values: the cameras' models and
 poses and the scene's known heights and sizes (camera_model, global_camera_pose, scene_knowledge).
@@ -33,23 +36,24 @@ from pydrake.geometry import (
     MeshcatVisualizerParams,
     RenderEngineVtkParams,
     Role,
+    SceneGraph,
 )
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlant, AddMultibodyPlantSceneGraph, MultibodyPlant
 from pydrake.multibody.tree import JointActuatorIndex, PdControllerGains
 from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.primitives import AffineSystem, Multiplexer, Saturation
+from pydrake.systems.rendering import MultibodyPositionToGeometryPose
 from pydrake.systems.sensors import CameraConfig, RgbdSensor
 
 from diagrams import scene_models
 from diagrams.scenario import MODELS_DIR, PACKAGE_NAME, Scenario, ScenarioError
-from systems.baxter_command import BaxterCommand
-from systems.baxter_names import FINGER_JOINTS, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS
-from systems.gravity_compensation import GravityCompensation
+from systems.baxter_names import FINGER_JOINTS, GRIPPER_MAX_OPENING, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS
 from systems.messages import Pose2
 from systems.perception.camera import CameraModel
 from systems.perception.shapes import Knowledge
-from systems.scene_geometry import cube_pose, tool_pose, tube_extent, tube_pose
+from systems.scene_geometry import cube_pose, tool_pose, tube_extent, tube_footprint, tube_pose
 
 
 def AddBaxter(plant: MultibodyPlant):
@@ -85,6 +89,22 @@ def table_pose(pose: Pose2, z: float) -> RigidTransform:
     return RigidTransform(RotationMatrix.MakeZRotation(pose.yaw), [pose.x, pose.y, z])
 
 
+def rest_on_corner_points(plant: MultibodyPlant, scene_graph, bodies: list[str]) -> None:
+    """The free `bodies` touch the table with their corner points only, and everything else with their boxes
+    only (diagrams.scene_models): the cheap point contact where they rest, hydroelastic where they are used."""
+    inspector = scene_graph.model_inspector()
+    table = plant.GetCollisionGeometriesForBody(plant.GetBodyByName("table"))
+    corners, boxes = [], []
+    for name in bodies:
+        for geometry in plant.GetCollisionGeometriesForBody(plant.GetBodyByName(name)):
+            (corners if scene_models.CORNER_TAG in inspector.GetName(geometry) else boxes).append(geometry)
+    others = [g for g in inspector.GetAllGeometryIds(Role.kProximity) if g not in table]
+    scene_graph.collision_filter_manager().Apply(
+        CollisionFilterDeclaration()
+        .ExcludeBetween(GeometrySet(corners), GeometrySet(others))
+        .ExcludeBetween(GeometrySet(boxes), GeometrySet(table)))
+
+
 def set_pd_gains(plant: MultibodyPlant, scenario: Scenario) -> None:
     c = scenario.controller
     gains = dict(zip(RIGHT_ARM_JOINTS, zip(c.arm_kp, c.arm_kd, strict=True), strict=True))
@@ -94,6 +114,22 @@ def set_pd_gains(plant: MultibodyPlant, scenario: Scenario) -> None:
         actuator = plant.get_joint_actuator(JointActuatorIndex(i))
         kp, kd = gains[actuator.joint().name()]
         actuator.set_controller_gains(PdControllerGains(p=kp, d=kd))
+
+
+def desired_state_map(plant: MultibodyPlant, baxter, left_posture) -> tuple[np.ndarray, np.ndarray]:
+    """(D, y0) such that D @ [right arm q(7), v(7), gripper opening] + y0 is the desired state of Baxter's PD
+    actuators, in actuator order: the right arm as given, each finger at half the opening (the right one
+    mirrored), the left arm at rest in its tucked posture."""
+    names = [plant.get_joint_actuator(i).joint().name() for i in plant.GetJointActuatorIndices(baxter)]
+    nu = len(names)
+    D, y0 = np.zeros((2 * nu, 15)), np.zeros(2 * nu)
+    for k, joint in enumerate(RIGHT_ARM_JOINTS):
+        D[names.index(joint), k] = D[nu + names.index(joint), 7 + k] = 1.0
+    for joint, sign in zip(FINGER_JOINTS, (0.5, -0.5), strict=True):
+        D[names.index(joint), 14] = sign
+    for joint, q in zip(LEFT_ARM_JOINTS, left_posture, strict=True):
+        y0[names.index(joint)] = q
+    return D, y0
 
 
 def make_renderer_params(scenario: Scenario) -> RenderEngineVtkParams:
@@ -135,8 +171,29 @@ def scene_knowledge(scenario: Scenario) -> Knowledge:
                      (table.x_min, table.y_min, table.x_max, table.y_max))
 
 
+def AddCameraScene(builder: DiagramBuilder, scenario: Scenario, plant: MultibodyPlant):
+    """The cameras' own SceneGraph with the renderer, showing a copy of the plant's models posed from the plant's
+    state. It takes the poses only when a camera renders; a renderer in the plant's own SceneGraph would have
+    them pushed at every step of the plant (a quarter of a step's cost), whether anyone looks or not.
+    Returns the copy (never simulated, only read for its frames) and the SceneGraph."""
+    scene_graph = builder.AddNamedSystem("camera_scene_graph", SceneGraph())
+    for name in sorted({config.renderer_name for config in (scenario.wrist_camera, scenario.global_camera)}):
+        scene_graph.AddRenderer(name, MakeRenderEngineVtk(make_renderer_params(scenario)))
+    copy = MultibodyPlant(0.0)
+    copy.RegisterAsSourceForSceneGraph(scene_graph)
+    AddBaxter(copy)
+    AddSceneObjects(copy, scenario)
+    copy.Finalize()
+    poses = builder.AddNamedSystem("camera_scene_poses",
+                                   MultibodyPositionToGeometryPose(copy, input_multibody_state=True))
+    builder.Connect(plant.get_state_output_port(), poses.get_input_port())
+    builder.Connect(poses.get_output_port(), scene_graph.get_source_pose_port(copy.get_source_id()))
+    return copy, scene_graph
+
+
 def AddCamera(builder: DiagramBuilder, plant: MultibodyPlant, scene_graph, config: CameraConfig) -> RgbdSensor:
-    """An RgbdSensor for the camera `config`, on its base frame (the world, or a frame of the plant)."""
+    """An RgbdSensor for the camera `config`, on its base frame (the world, or a frame of `plant`), rendering from
+    `scene_graph`."""
     color, depth = config.MakeCameras()
     if config.X_PB.base_frame in (None, "", "world"):
         parent, X_PB = scene_graph.world_frame_id(), config.X_PB.GetDeterministicValue()
@@ -170,7 +227,7 @@ def MakeIkWorld(scenario: Scenario) -> tuple[Diagram, MultibodyPlant]:
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
     AddBaxter(plant)
     AddTable(plant, scenario.table)
-    Parser(plant).AddModelsFromString(scene_models.tube_sdf(scenario.tube), "sdf")
+    Parser(plant).AddModelsFromString(scene_models.tube_sdf(scenario.tube, corner_points=False), "sdf")
     tube = plant.GetBodyByName("tube")
     plant.SetDefaultFloatingBaseBodyPose(tube, RigidTransform([IK_TUBE_AWAY, 0.0, scenario.table.top_z]))
     plant.Finalize()
@@ -189,32 +246,50 @@ def hold_posture(system, context, scenario: Scenario) -> None:
     system.GetInputPort("gripper.position_command").FixValue(context, [scenario.gripper_opening])
 
 
+VIEWER_OFFSET = np.array([-0.5, -0.7, 0.95])  # from the point Meshcat's camera looks at to the camera
+
+
+def viewer_camera(scenario: Scenario) -> tuple[np.ndarray, np.ndarray]:
+    """Where Meshcat's camera starts and the point it looks at: the table between the tube and the tools, seen
+    from the robot's side, above and behind its right arm, close enough that the table fills the view."""
+    x0, y0, x1, y1 = tube_footprint(scenario.tube)
+    ys = [y0, y1, *(tool.y for tool in scenario.tools)]
+    p_WTarget = np.array([(x0 + x1) / 2 - 0.05, (min(ys) + max(ys)) / 2, scenario.table.top_z])
+    return p_WTarget + VIEWER_OFFSET, p_WTarget
+
+
 def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(scenario.plant_config, builder)
     baxter = AddBaxter(plant)
     AddSceneObjects(plant, scenario)
     set_pd_gains(plant, scenario)
+    # Baxter compensates its own weight exactly (as its controller does), so its PD actuators carry only the
+    # load and the motion; the objects keep their weight.
+    plant.set_gravity_enabled(baxter, False)
     plant.Finalize()
+    rest_on_corner_points(plant, scene_graph, ["tube", "cube"] + [t.name for t in scenario.tools])
     q0 = dict(zip(RIGHT_ARM_JOINTS, scenario.right_arm_posture, strict=True))
     q0.update(zip(LEFT_ARM_JOINTS, scenario.left_arm_posture, strict=True))
     q0.update(zip(FINGER_JOINTS, [scenario.gripper_opening / 2, -scenario.gripper_opening / 2], strict=True))
     for joint_name, q in q0.items():
         plant.GetJointByName(joint_name).set_default_positions([q])
 
-    command = builder.AddNamedSystem("baxter_command", BaxterCommand(plant, baxter, scenario.left_arm_posture))
+    # Baxter's desired state from the two inputs, in C++ systems: they are evaluated at every step.
+    gripper_limit = builder.AddNamedSystem("gripper_limit", Saturation([0.0], [GRIPPER_MAX_OPENING]))
+    inputs = builder.AddNamedSystem("baxter_inputs", Multiplexer([14, 1]))
+    D, y0 = desired_state_map(plant, baxter, scenario.left_arm_posture)
+    command = builder.AddNamedSystem("baxter_command", AffineSystem(D=D, y0=y0))
+    builder.Connect(gripper_limit.get_output_port(), inputs.get_input_port(1))
+    builder.Connect(inputs.get_output_port(), command.get_input_port())
     builder.Connect(command.get_output_port(), plant.get_desired_state_input_port(baxter))
-    gravity = builder.AddNamedSystem("gravity_compensation", GravityCompensation(plant, baxter))
-    builder.Connect(plant.get_state_output_port(), gravity.get_input_port())
-    builder.Connect(gravity.get_output_port(), plant.get_actuation_input_port(baxter))
 
-    cameras = (scenario.wrist_camera, scenario.global_camera)
-    for name in sorted({config.renderer_name for config in cameras}):
-        scene_graph.AddRenderer(name, MakeRenderEngineVtk(make_renderer_params(scenario)))
-    wrist, glob = (AddCamera(builder, plant, scene_graph, config) for config in cameras)
+    camera_plant, camera_scene_graph = AddCameraScene(builder, scenario, plant)
+    wrist, glob = (AddCamera(builder, camera_plant, camera_scene_graph, config)
+                   for config in (scenario.wrist_camera, scenario.global_camera))
 
-    builder.ExportInput(command.GetInputPort("right_arm.desired_state"), "right_arm.desired_state")
-    builder.ExportInput(command.GetInputPort("gripper.position_command"), "gripper.position_command")
+    builder.ExportInput(inputs.get_input_port(0), "right_arm.desired_state")
+    builder.ExportInput(gripper_limit.get_input_port(), "gripper.position_command")
     builder.ExportOutput(plant.get_state_output_port(baxter), "baxter.state")
     builder.ExportOutput(plant.get_state_output_port(), "plant.state")
     builder.ExportOutput(plant.get_body_poses_output_port(), "body_poses")
@@ -226,6 +301,7 @@ def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     if meshcat is not None:
         MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat,
                                        MeshcatVisualizerParams(role=Role.kIllustration, prefix="illustration"))
+        meshcat.SetCameraPose(*viewer_camera(scenario))
     diagram = builder.Build()
     diagram.set_name("station")
     return diagram

@@ -17,16 +17,19 @@ from diagrams.station import (
     camera_model,
     global_camera_pose,
     scene_knowledge,
+    viewer_camera,
 )
-from systems.action_display import ActionDisplay
+from systems.action_display import ActionDisplay, sign_pose
 from systems.behaviours import Behaviours, BehaviourSettings
 from systems.gripper_controller import GripperController
 from systems.ik_controller import IkController
 from systems.perception.object_detector import ObjectDetector
 from systems.planner import PrologPlanner
 from systems.tool_geometry import grasp_height
-from systems.translator import Translator, use_tool_pose_hypothesis
+from systems.translator import Translator
 from systems.visual_servo import VisualServo
+
+SIGN_OFFSET = [0.25, 0.0, 0.35]  # from the point Meshcat's camera looks at to the sign with the action's name
 
 
 def behaviour_settings(scenario: Scenario) -> BehaviourSettings:
@@ -56,16 +59,15 @@ def MakeObjectDetector(scenario: Scenario, fk_plant: MultibodyPlant | None = Non
 
 def MakeToolUseDiagram(scenario: Scenario, tool: str | None = None, hypothesis=None,
                        meshcat: Meshcat | None = None) -> Diagram:
-    """`tool` is the perception id of the tool to use (None: any the planner finds; the planner's `set_tool`
-    chooses it later in a context); `hypothesis` the tool_pose clause of the action models, as [Head | Body]
+    """`tool` is the perception id of the tool to use (None: any the planner finds; the planner's `set_choice`
+    chooses it later in a context); `hypothesis` the tool_pose clause the planner plans with, as [Head | Body]
     Terms with Vars (None: the paper's default)."""
-    use_tool_pose_hypothesis(hypothesis)
     fk_plant = MakeFkPlant()
     builder = DiagramBuilder()
     station = builder.AddNamedSystem("station", MakeStation(scenario, meshcat))
     detector = builder.AddNamedSystem("object_detector", MakeObjectDetector(scenario, fk_plant))
     translator = builder.AddNamedSystem("translator", Translator())
-    planner = builder.AddNamedSystem("planner", PrologPlanner(tool=tool))
+    planner = builder.AddNamedSystem("planner", PrologPlanner(tool=tool, hypothesis=hypothesis))
     behaviours = builder.AddNamedSystem("behaviours", Behaviours(behaviour_settings(scenario)))
     ik_world, ik_plant = MakeIkWorld(scenario)
     ik = builder.AddNamedSystem("ik_controller", IkController(ik_world, ik_plant, scenario.right_arm_posture))
@@ -96,7 +98,9 @@ def MakeToolUseDiagram(scenario: Scenario, tool: str | None = None, hypothesis=N
     connect(ik.GetOutputPort("right_arm.desired_state"), station.GetInputPort("right_arm.desired_state"))
     connect(gripper.GetOutputPort("gripper.position_command"), station.GetInputPort("gripper.position_command"))
     if meshcat is not None:
-        display = builder.AddNamedSystem("action_display", ActionDisplay(meshcat, scenario.table.top_z))
+        p_WViewer, p_WTarget = viewer_camera(scenario)
+        X_WSign = sign_pose(p_WTarget + SIGN_OFFSET, p_WViewer)
+        display = builder.AddNamedSystem("action_display", ActionDisplay(meshcat, scenario.table.top_z, X_WSign))
         connect(planner.GetOutputPort("active_action"), display.GetInputPort("active_action"))
         connect(translator.GetOutputPort("primitive_goal"), display.GetInputPort("primitive_goal"))
     diagram = builder.Build()

@@ -2,7 +2,7 @@
     the version space to the experiments of Algorithm 2.
 
     A trace is the list of abstract states the robot observed during a trial, each a list of ground
-    literals (world:abstract_state/1), in time order. A state may come in any order (the translator
+    literals (world:abstract_state/2), in time order. A state may come in any order (the translator
     sorts by name, not by Prolog's standard order): every predicate here that takes a state sorts it
     first, so set operations, examples and candidates do not depend on the order it came in.
 
@@ -101,7 +101,8 @@ explained(Before, After) :-
     ord_subtract(After, Before, Added),
     ord_subtract(Before, After, Deleted),
     known_action(Name),
-    action(Action, _, Add, Delete, _),
+    default_tool_pose_hypothesis(Any),          % the known actions do not use the hypothesis
+    action(Any, Action, _, Add, Delete, _),
     functor(Action, Name, _),
     Add \== [],
     subset_of(Add, Added),
@@ -141,9 +142,12 @@ about(Objects, Literal) :-
 
 %!  candidates(+State, -Candidates) is det.
 %   One Tool-Hook-Example per tool and hook of State, in standard order: the tools the robot could try.
+%   A tool the gripper cannot hold (no graspable/1 in State) is none: trying it would teach nothing of
+%   the tool pose, so it is never an example.
 candidates(State0, Candidates) :-
     sort(State0, State),
-    findall(Tool-Hook, ( member(tool(Tool), State), member(hook(Tool, Hook), State) ), Pairs),
+    findall(Tool-Hook, ( member(tool(Tool), State), memberchk(graspable(Tool), State),
+                         member(hook(Tool, Hook), State) ), Pairs),
     findall(Tool-Hook-Example,
             ( member(Tool-Hook, Pairs), example(State, Tool, Hook, Example, true) ),
             Candidates).

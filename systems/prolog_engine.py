@@ -7,6 +7,9 @@ or tuple a Prolog list, a `Term` a compound term (an atom if it has no arguments
 variable, shared by name within one call. Going back, atoms and strings become `str`, numbers `int`
 or `float`, lists `list`, compounds `Term`, unbound variables `Var`.
 
+`literals` brings a whole list of ground literals back as one text of separated fields, not term by term: the
+fast way for an abstract state (the text is data, read by splitting it, never as Prolog source).
+
 A Prolog exception becomes a `PrologError` carrying Prolog's own message and the error term. Loading a
 file collects the errors SWI-Prolog prints (it only prints syntax errors, then carries on) and raises
 them as a `PrologLoadError` naming the file and the line.
@@ -15,6 +18,7 @@ them as a `PrologLoadError` naming the file and the line.
 from __future__ import annotations
 
 import ctypes
+import importlib.resources
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,7 +27,7 @@ from pyswip import core as _swi  # importing pyswip starts the process's SWI-Pro
 
 from systems.messages import Term
 
-PROLOG_DIR = Path(__file__).resolve().parent.parent / "prolog"
+PROLOG_DIR = Path(importlib.resources.files("tooluse.prolog"))  # prolog/, installed as package data
 
 
 class PrologError(RuntimeError):
@@ -70,6 +74,8 @@ _int = ctypes.c_int
 _size = ctypes.c_size_t
 _PL_open_foreign_frame = _c("PL_open_foreign_frame", _fid_t)
 _PL_discard_foreign_frame = _c("PL_discard_foreign_frame", None, _fid_t)
+_PL_mark_string_buffers = _c("PL_mark_string_buffers", None, ctypes.POINTER(ctypes.c_size_t))
+_PL_release_string_buffers_from_mark = _c("PL_release_string_buffers_from_mark", None, ctypes.c_size_t)
 _PL_new_term_ref = _c("PL_new_term_ref", _term_t)
 _PL_new_term_refs = _c("PL_new_term_refs", _term_t, _int)
 _PL_new_atom = _c("PL_new_atom", _atom_t, ctypes.c_char_p)
@@ -78,8 +84,6 @@ _PL_new_functor_sz = _c("PL_new_functor_sz", _functor_t, _atom_t, _size)
 _PL_put_variable = _c("PL_put_variable", _int, _term_t)
 _PL_put_term = _c("PL_put_term", _int, _term_t, _term_t)
 _PL_put_chars = _c("PL_put_chars", _int, _term_t, _int, _size, ctypes.c_char_p)
-_PL_put_int64 = _c("PL_put_int64", _int, _term_t, ctypes.c_int64)
-_PL_put_float = _c("PL_put_float", _int, _term_t, ctypes.c_double)
 _PL_put_nil = _c("PL_put_nil", _int, _term_t)
 _PL_cons_list = _c("PL_cons_list", _int, _term_t, _term_t, _term_t)
 _PL_cons_functor_v = _c("PL_cons_functor_v", _int, _term_t, _functor_t, _term_t)
@@ -94,6 +98,8 @@ _PL_get_name_arity_sz = _c("PL_get_name_arity_sz", _int, _term_t, ctypes.POINTER
 _PL_get_arg_sz = _c("PL_get_arg_sz", _int, _size, _term_t, _term_t)
 _PL_get_list = _c("PL_get_list", _int, _term_t, _term_t, _term_t)
 _PL_put_atom = _c("PL_put_atom", _int, _term_t, _atom_t)
+_PL_get_atom = _c("PL_get_atom", _int, _term_t, ctypes.POINTER(_atom_t))
+_PL_register_atom = _c("PL_register_atom", None, _atom_t)
 _PL_predicate = _c("PL_predicate", _pointer, ctypes.c_char_p, _int, ctypes.c_char_p)
 _PL_open_query = _c("PL_open_query", _pointer, _pointer, _int, _pointer, _term_t)
 _PL_next_solution = _c("PL_next_solution", _int, _pointer)
@@ -118,67 +124,126 @@ class _Ref:
     handle: int
 
 
+# PL_unify_term() builds a whole term from one flat specification: a type tag, then its data (SWI-Prolog.h).
+_PL_unify_term = _swi._lib["PL_unify_term"]  # a variadic function: no argtypes, each argument a ctypes value
+_PL_unify_term.restype = _int
+_double = ctypes.c_double
+_T_VARIABLE, _T_FLOAT, _T_TERM, _T_ATOM, _T_FUNCTOR, _T_LIST, _T_INT64, _T_NUTF8_CHARS = 1, 5, 7, 2, 11, 12, 27, 28
+_MAX_SPEC = 1023  # ctypes passes at most 1024 arguments, the term reference being one
+_MAX_CACHED = 4096  # atoms and functors kept (registered) for reuse; more are made afresh each time
+
+
 class _Writer:
-    """Puts Python values into term references, sharing named variables within one call."""
+    """Puts Python values into term references, sharing named variables within one call.
+
+    A value is compiled into PL_unify_term's specification and built in one foreign call; a value whose
+    specification is too long for one call is built from its elements. Atoms and functors are made once
+    and kept: the vocabulary, object ids and words recur at every look."""
+
+    atoms: dict[str, ctypes.c_size_t] = {}
+    functors: dict[tuple[str, int], ctypes.c_size_t] = {}
 
     def __init__(self):
         self.variables: dict[str, int] = {}
 
     def put(self, ref: int, value: object) -> None:
-        if isinstance(value, bool) or value is None:
+        spec: list = []
+        self._compile(value, spec)
+        if len(spec) <= _MAX_SPEC:
+            _ok(_PL_unify_term(_term_t(ref), *spec), value)
+        elif isinstance(value, list | tuple):
+            _PL_put_nil(ref)
+            for item in reversed(value):
+                head = _PL_new_term_ref()
+                self.put(head, item)
+                _ok(_PL_cons_list(ref, head, ref), value)
+        else:
+            args = _PL_new_term_refs(len(value.args))
+            for i, arg in enumerate(value.args):
+                self.put(args + i, arg)
+            _ok(_PL_cons_functor_v(ref, self._functor(value.name, len(value.args)).value, args), value)
+
+    def _compile(self, value: object, spec: list) -> None:
+        kind = type(value)
+        if kind is Term:
+            if not isinstance(value.name, str) or not value.name:
+                raise TypeError(f"a Term's name must be a non-empty str, got {value.name!r}")
+            if not value.args:
+                spec += self._atom(value.name)
+                return
+            args = value.args
+            functor = self.functors.get((value.name, len(args))) or self._functor(value.name, len(args))
+            spec += (_T_FUNCTOR, functor)
+            for arg in args:  # the commonest arguments, finite floats and known atoms, are put in line
+                if type(arg) is float and arg - arg == 0.0:
+                    spec += (_T_FLOAT, _double(arg))
+                elif type(arg) is str and arg in self.atoms:
+                    spec += (_T_ATOM, self.atoms[arg])
+                else:
+                    self._compile(arg, spec)
+        elif kind is str:
+            spec += self._atom(value)
+        elif kind is list or kind is tuple:
+            spec += (_T_LIST, len(value))
+            for item in value:
+                self._compile(item, spec)
+        elif kind is Var:
+            if value.name == "_":
+                spec.append(_T_VARIABLE)
+            else:
+                spec += (_T_TERM, _term_t(self._variable(value.name)))
+        elif kind is _Ref:
+            spec += (_T_TERM, _term_t(value.handle))
+        elif isinstance(value, bool) or value is None:
             raise TypeError(f"{value!r} has no Prolog form; pass an atom such as 'true' or 'none'")
-        if isinstance(value, str):
-            text = value.encode("utf-8")
-            _ok(_PL_put_chars(ref, _PL_ATOM | _REP_UTF8, len(text), text), value)
-        elif isinstance(value, int):
-            if not -2**63 <= value < 2**63:
-                raise OverflowError(f"integer {value} does not fit a Prolog int64")
-            _ok(_PL_put_int64(ref, value), value)
         elif isinstance(value, float):
             if not math.isfinite(value):
                 raise ValueError(f"{value!r} is not a finite number")
-            _ok(_PL_put_float(ref, value), value)
-        elif isinstance(value, list | tuple):
-            self._put_list(ref, value)
+            spec += (_T_FLOAT, ctypes.c_double(value))
+        elif isinstance(value, int):
+            if not -2**63 <= value < 2**63:
+                raise OverflowError(f"integer {value} does not fit a Prolog int64")
+            spec += (_T_INT64, ctypes.c_int64(value))
+        elif isinstance(value, str):  # a subclass of str, Term, list or tuple: as its base
+            self._compile(str(value), spec)
         elif isinstance(value, Term):
-            self._put_term(ref, value)
-        elif isinstance(value, Var):
-            self._put_variable(ref, value.name)
-        elif isinstance(value, _Ref):
-            _ok(_PL_put_term(ref, value.handle), value)
+            self._compile(Term(value.name, value.args), spec)
+        elif isinstance(value, list | tuple):
+            self._compile(list(value), spec)
         else:
-            raise TypeError(f"{value!r} of type {type(value).__name__} has no Prolog form")
+            raise TypeError(f"{value!r} of type {kind.__name__} has no Prolog form")
 
-    def _put_list(self, ref: int, items) -> None:
-        _PL_put_nil(ref)
-        for item in reversed(items):
-            head = _PL_new_term_ref()
-            self.put(head, item)
-            _ok(_PL_cons_list(ref, head, ref), items)
+    def _atom(self, text: str) -> tuple:
+        atom = self.atoms.get(text)
+        if atom is not None:
+            return (_T_ATOM, atom)
+        data = text.encode("utf-8")
+        if len(self.atoms) >= _MAX_CACHED:
+            return (_T_NUTF8_CHARS, _size(len(data)), data)
+        ref = _PL_new_term_ref()
+        _ok(_PL_put_chars(ref, _PL_ATOM | _REP_UTF8, len(data), data), text)
+        atom = _atom_t()
+        _PL_get_atom(ref, ctypes.byref(atom))
+        _PL_register_atom(atom)  # kept for good, so its handle stays valid in the cache
+        self.atoms[text] = atom
+        return (_T_ATOM, atom)
 
-    def _put_term(self, ref: int, term: Term) -> None:
-        if not isinstance(term.name, str) or not term.name:
-            raise TypeError(f"a Term's name must be a non-empty str, got {term.name!r}")
-        if not term.args:
-            self.put(ref, term.name)
-            return
-        args = _PL_new_term_refs(len(term.args))
-        for i, arg in enumerate(term.args):
-            self.put(args + i, arg)
-        name = _PL_new_atom(term.name.encode("utf-8"))
-        functor = _PL_new_functor_sz(name, len(term.args))
-        _PL_unregister_atom(name)  # the functor keeps its name alive
-        _ok(_PL_cons_functor_v(ref, functor, args), term)
+    def _functor(self, name: str, arity: int) -> ctypes.c_size_t:
+        functor = self.functors.get((name, arity))
+        if functor is None:
+            atom = _PL_new_atom(name.encode("utf-8"))
+            functor = _functor_t(_PL_new_functor_sz(atom, arity))  # the functor keeps its name alive
+            _PL_unregister_atom(atom)
+            if len(self.functors) < _MAX_CACHED:
+                self.functors[(name, arity)] = functor
+        return functor
 
-    def _put_variable(self, ref: int, name: str) -> None:
-        if name == "_":
-            _PL_put_variable(ref)
-            return
+    def _variable(self, name: str) -> int:
         if name not in self.variables:
             variable = _PL_new_term_ref()
             _PL_put_variable(variable)
             self.variables[name] = variable
-        _ok(_PL_put_term(ref, self.variables[name]), name)
+        return self.variables[name]
 
 
 def _ok(status: int, value: object) -> None:
@@ -270,6 +335,26 @@ _HELPER_CLAUSES = (
                               load_files(File, [if(If)]),
                               nb_setval(prolog_engine_collecting, false)),
            findall(error(Message, Location, Text), retract(load_error(Message, Location, Text)), Errors)""",
+    # literal_set_text(+Goal, -Text): call(Goal, Literals) gives a list of literals whose arguments are atoms; in
+    # Text each literal is its name and arguments, each argument after a unit separator (U+1F), and the literal
+    # ends with a record separator (U+1E).
+    """literal_set_text(Goal, Text) :-
+           call(Goal, Literals),
+           must_be(list, Literals),
+           literal_texts(Literals, Parts),
+           atomics_to_string(Parts, Text)""",
+    """literal_texts([], [])""",
+    """literal_texts([Literal|Literals], Parts) :-
+           (   atom(Literal) -> Parts = [Literal, '\\x1e\\'|Rest]
+           ;   compound(Literal), compound_name_arguments(Literal, Name, Args)
+           ->  Parts = [Name|ArgParts], argument_texts(Args, Literal, ArgParts, ['\\x1e\\'|Rest])
+           ;   type_error(literal_of_atoms, Literal)
+           ),
+           literal_texts(Literals, Rest)""",
+    """argument_texts([], _, Tail, Tail)""",
+    """argument_texts([Arg|Args], Literal, ['\\x1f\\', Arg|Parts], Tail) :-
+           (   atom(Arg) -> true ; type_error(literal_of_atoms, Literal) ),
+           argument_texts(Args, Literal, Parts, Tail)""",
 )
 _MESSAGE_HOOK = Term(":-", (Term("message_hook", (Var("M"), "error", Var("L"))),
                             Term(":", ("prolog_engine", Term("collect_load_error", (Var("M"), Var("L")))))))
@@ -281,15 +366,15 @@ class PrologEngine:
     def __init__(self):
         self._loaded_files: set[Path] = set()
         self._failed_files: set[Path] = set()
+        self._project_files: set[str] = set()
         if self.once("prolog_engine:current_predicate", Term("/", ("load_checked", 3))) is None:
             self._install_helpers()
 
     def _install_helpers(self) -> None:
         self.once("prolog_engine:dynamic", Term("/", ("load_error", 3)))
         for source in _HELPER_CLAUSES:
-            clause = Var("Clause")
-            self.once("prolog_engine:call", _conjunction(Term("term_string", (clause, source)),
-                                                         Term("assertz", (clause,))))
+            clause = Var("Clause")  # left unbound by forall/2: a clause need not have a Python form
+            self.once("prolog_engine:forall", Term("term_string", (clause, source)), Term("assertz", (clause,)))
         self.once("user:assertz", _MESSAGE_HOOK)
 
     def load(self, path: str | Path) -> None:
@@ -311,8 +396,10 @@ class PrologEngine:
         self._loaded_files.add(file)
 
     def load_project_file(self, name: str) -> None:
-        """Loads prolog/<name>.pl of this repository."""
-        self.load(PROLOG_DIR / f"{name}.pl")
+        """Loads the project's Prolog module prolog/<name>.pl (at once if it is loaded: systems ask at every update)."""
+        if name not in self._project_files:
+            self.load(PROLOG_DIR / f"{name}.pl")
+            self._project_files.add(name)
 
     def once(self, predicate: str, *args: object) -> dict[str, object] | None:
         """The first solution of module:name(args...), as {variable name: value}, or None if it fails."""
@@ -325,13 +412,20 @@ class PrologEngine:
         if not module or not name:
             raise ValueError(f"predicate must be given as 'module:name', got {predicate!r}")
         _attach_thread()
+        # Reading text stacks SWI-Prolog's string buffers, which only a release frees: without it a long-lived
+        # process ends in "Too many stacked strings" (after 2**20 atoms read).
+        strings = ctypes.c_size_t()
+        _PL_mark_string_buffers(ctypes.byref(strings))
         frame = _PL_open_foreign_frame()
         try:
             writer = _Writer()
             refs = _PL_new_term_refs(len(args))
             for i, arg in enumerate(args):
                 writer.put(refs + i, arg)
-            handle = _PL_predicate(name.encode("utf-8"), len(args), module.encode("utf-8"))
+            handle = _PREDICATES.get((predicate, len(args)))
+            if handle is None:  # a predicate handle is for good: made once
+                handle = _PREDICATES[(predicate, len(args))] = _PL_predicate(name.encode("utf-8"), len(args),
+                                                                            module.encode("utf-8"))
             query = _PL_open_query(None, _PL_Q_NODEBUG | _PL_Q_CATCH_EXCEPTION, handle, refs)
             found, error = [], None
             try:
@@ -347,20 +441,47 @@ class PrologEngine:
             return found
         finally:
             _PL_discard_foreign_frame(frame)
+            _PL_release_string_buffers_from_mark(strings)
+
+    def literals(self, predicate: str, *args: object) -> tuple[Term, ...]:
+        """The literals that module:name(args..., Literals) gives, a list of atoms and compounds of atoms, as a
+        tuple of Terms sorted by name then arguments, without duplicates. They come back as one text, not term by
+        term (see literal_set_text): the fast way for a whole abstract state. Raises PrologError if the call
+        fails."""
+        module, _, name = predicate.rpartition(":")
+        if not module or not name:
+            raise ValueError(f"predicate must be given as 'module:name', got {predicate!r}")
+        found = self.once("prolog_engine:literal_set_text", Term(":", (module, Term(name, args))), Var("Text"))
+        if found is None:
+            raise PrologError(f"{predicate}/{len(args) + 1} failed")
+        # The separators sort below every character of an atom, so the lines sort as (name, arguments) would.
+        lines = found["Text"].split("\x1e")
+        lines.pop()  # after the last separator
+        known = _LITERALS.get
+        return tuple([known(line) or _literal(line) for line in sorted(set(lines))])
 
     def _error_from_record(self, record: int) -> PrologError:
         ref = _PL_new_term_ref()
         _PL_recorded(record, ref)
         _PL_erase(record)
         text = self.once("prolog_engine:message_text", _Ref(ref), Var("Text"))["Text"]
-        return PrologError(text.strip(), _read(ref))
+        try:
+            term = _read(ref)
+        except PrologError:  # a term with no Python form (a partial list): the message says it all
+            term = None
+        return PrologError(text.strip(), term)
 
 
-def _conjunction(*goals: Term) -> Term:
-    conjunction = goals[-1]
-    for goal in reversed(goals[:-1]):
-        conjunction = Term(",", (goal, conjunction))
-    return conjunction
+_LITERALS: dict[str, Term] = {}  # the Term of each literal's text, made once (literals recur at every look)
+_PREDICATES: dict[tuple[str, int], int] = {}
+
+
+def _literal(line: str) -> Term:
+    name, *args = line.split("\x1f")
+    term = Term(name, tuple(args))
+    if len(_LITERALS) < _MAX_CACHED * 4:
+        _LITERALS[line] = term
+    return term
 
 
 def _load_error(path: str, errors: list) -> PrologLoadError:

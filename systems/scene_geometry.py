@@ -97,10 +97,17 @@ def world_box(pose: Pose2, box) -> tuple[float, float, float, float]:
     return (b.x_min, b.y_min, b.x_max, b.y_max)
 
 
-def tool_footprint(placement, shape) -> list[np.ndarray]:
+def tool_boxes(placement, shape) -> list[np.ndarray]:
     """The tool's boxes (handle and hooks) in W, each as its four corners: its footprint is their union."""
     pose = tool_pose(placement)
     return [world_corners(pose, box) for _, box in tool_parts(shape)]
+
+
+def tool_footprint(placement, shape) -> tuple[float, float, float, float]:
+    """The axis-aligned box in W around the tool's footprint."""
+    corners = np.concatenate(tool_boxes(placement, shape))
+    (x0, y0), (x1, y1) = corners.min(axis=0), corners.max(axis=0)
+    return (float(x0), float(y0), float(x1), float(y1))
 
 
 def tube_outline(tube) -> np.ndarray:

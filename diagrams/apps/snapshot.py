@@ -1,37 +1,19 @@
 """Writes what the cameras see at one moment of a simulation: the raw images as PNG files and, given the
-scenario, the same images with every detected object marked as in the paper's Fig. 4 (a dot at each corner of its
-footprint's rectangle, the corner at the min of its own frame larger, the corners of its handle and hooks, its id
-and class beside it), and the record they make, `detections.json`."""
+scenario, the same images with every detected object marked as in the paper's Fig. 4
+(diagrams/experiments/overlay.py), and the record they make, `detections.json`."""
 
 import json
 import math
 from pathlib import Path
 
-import cv2
-import numpy as np
-
+from diagrams.experiments.overlay import marked_image, rgb_of, write_png
 from diagrams.station import camera_model, global_camera_pose, scene_knowledge
 from systems.baxter_names import WRIST_CAMERA_FRAME
-from systems.messages import DetectedObject, box_corners
-from systems.perception.camera import CameraModel, plane_to_pixels
+from systems.messages import DetectedObject
 from systems.perception.detection import detect_objects
 from systems.perception.record import assign_ids, merged_objects
-from systems.perception.shapes import Knowledge
 
 CAMERAS = ("wrist_camera", "global_camera")
-# RGB colours of the marks.
-MIN_CORNER, MAX_CORNER, OTHER_CORNER = (255, 230, 0), (0, 230, 255), (255, 255, 255)
-PART_CORNER, FREE_SPACE_CORNER = (255, 0, 255), (0, 200, 0)
-
-
-def rgb_of(image) -> np.ndarray:
-    """The RGB pixels (height x width x 3, uint8) of a Drake ImageRgba8U."""
-    return np.array(image.data[:, :, :3], copy=True)
-
-
-def write_png(path: Path, rgb: np.ndarray) -> None:
-    if not cv2.imwrite(str(path), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR)):
-        raise OSError(f"could not write {path}")
 
 
 def write_snapshots(station, station_context, out_dir: Path, scenario=None) -> list[Path]:
@@ -89,58 +71,3 @@ def object_json(o: DetectedObject) -> dict:
     if o.outline:
         found["outline"] = [list(p) for p in o.outline]
     return found
-
-
-def marked_image(rgb: np.ndarray, objects: list[DetectedObject], camera: CameraModel, X_WC,
-                 knowledge: Knowledge) -> np.ndarray:
-    """A copy of the image with each object's corners marked where its top face is, and its id and class."""
-    marked = np.array(rgb, copy=True)
-    tubes = [o for o in objects if o.kind == "tube"]
-    for index, o in enumerate(objects):
-        z = _top_height(o, tubes, knowledge)
-        _dots(marked, o.corners(), z, camera, X_WC, 5, (MIN_CORNER, OTHER_CORNER, MAX_CORNER, OTHER_CORNER))
-        lines = [f"{o.id} ({o.kind})"]
-        if o.kind == "tool":
-            for part in (o.handle, *(h.box for h in o.hooks)):
-                _dots(marked, o.pose.apply(box_corners(part)), z, camera, X_WC, 2, (PART_CORNER,) * 4)
-            lines += [f"hook {h.end}-{h.side} at {100 * o.hook_at(h):.1f} cm" for h in o.hooks] or ["stick"]
-        if o.free_space is not None:
-            _dots(marked, o.pose.apply(box_corners(o.free_space)), knowledge.tube_floor_z, camera, X_WC, 3,
-                  (FREE_SPACE_CORNER,) * 4)
-        # The label goes above or below the object, every other one below, so that neighbours' labels do not meet.
-        corners = plane_to_pixels(o.corners(), z, camera, X_WC)
-        left, top, bottom = corners[:, 0].min(), corners[:, 1].min(), corners[:, 1].max()
-        below = index % 2 == 1
-        for k, line in enumerate(lines):
-            y = bottom + 14 + 12 * k if below else top - 8 - 12 * (len(lines) - 1 - k)
-            _text(marked, line, (int(left), int(y)))
-    return marked
-
-
-def _top_height(o: DetectedObject, tubes, knowledge: Knowledge) -> float:
-    if o.kind in ("tool", "unknown"):
-        return knowledge.table_z + knowledge.tool_thickness
-    if o.kind == "tube":
-        return knowledge.tube_top_z
-    inside = any(_inside(t, o.pose.x, o.pose.y) for t in tubes)
-    return (knowledge.tube_floor_z if inside else knowledge.table_z) + knowledge.cube_size
-
-
-def _inside(tube: DetectedObject, x: float, y: float) -> bool:
-    u, v = tube.pose.inverse().apply((x, y))
-    return tube.extent.x_min < u < tube.extent.x_max and tube.extent.y_min < v < tube.extent.y_max
-
-
-def _dots(image, corners, z, camera, X_WC, radius: int, colours) -> None:
-    """Dots at the corners of a box (counter-clockwise from the min corner of its own frame)."""
-    for (u, v), colour in zip(plane_to_pixels(corners, z, camera, X_WC), colours, strict=True):
-        cv2.circle(image, (int(round(u)), int(round(v))), radius, colour, thickness=-1, lineType=cv2.LINE_AA)
-
-
-def _text(image, text: str, origin) -> None:
-    height, width = image.shape[:2]
-    (w, h), _ = cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, 0.35, 1)
-    x = int(np.clip(origin[0], 2, width - w - 2))
-    y = int(np.clip(origin[1], h + 2, height - 2))
-    cv2.putText(image, text, (x, y), cv2.FONT_HERSHEY_SIMPLEX, 0.35, (0, 0, 0), 3, cv2.LINE_AA)
-    cv2.putText(image, text, (x, y), cv2.FONT_HERSHEY_SIMPLEX, 0.35, (255, 255, 255), 1, cv2.LINE_AA)

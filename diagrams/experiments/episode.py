@@ -17,14 +17,14 @@ import numpy as np
 from pydrake.geometry import Meshcat
 from pydrake.math import RigidTransform
 from pydrake.systems.analysis import Simulator
-from pydrake.systems.framework import EventStatus
+from pydrake.systems.framework import Diagram, EventStatus
 
 from diagrams.experiments.judge import TUBE_DRAG_LIMIT, judge
+from diagrams.experiments.overlay import rgb_of
 from diagrams.scenario import Scenario
 from diagrams.tool_use import MakeToolUseDiagram
 from systems.baxter_names import BAXTER_JOINTS
 from systems.messages import ActiveAction, PrimitiveStates, Term
-from systems.translator import use_tool_pose_hypothesis
 
 CHECK_EVERY = 0.05  # simulated seconds between two looks of the monitor (the planner's period)
 SETTLE_TIME = 0.5  # simulated after the plan ends, so the cube is at rest when it is judged
@@ -34,10 +34,12 @@ FINAL_STATUSES = ("complete", "failed", "no_plan")
 
 @dc.dataclass(frozen=True)
 class Choice:
-    """The tool an episode uses: `tool` is a perception id; `hypothesis`, when given, the tool_pose clause the
-    action models use in this episode ([Head | Body] Terms with Vars)."""
+    """The tool an episode uses: `tool` is a perception id; `hook`, when given, the one of its hooks the planner is
+    held to; `hypothesis`, when given, the tool_pose clause the planner uses in this episode ([Head | Body] Terms
+    with Vars)."""
 
     tool: str
+    hook: str | None = None
     hypothesis: list | None = None
 
 
@@ -112,6 +114,7 @@ class EpisodeRun:
         self.trace: list[tuple[float, tuple, bool]] = []
         self.before_pull: tuple = ()  # the abstract state when the pull began
         self.first_look: tuple[PrimitiveStates, tuple] | None = None  # the record and abstract state chosen from
+        self.first_image: np.ndarray | None = None  # the global camera's pixels that the first look saw
 
     def _pose(self, name: str) -> RigidTransform:
         context = self._plant.GetMyContextFromRoot(self.context)
@@ -129,7 +132,10 @@ class EpisodeRun:
         self._next_check = CHECK_EVERY
         if self.meshcat is not None:
             self.meshcat.StartRecording()
-        # The detector looks at t = 0; the planner plans from that look at its first update after it.
+        # The detector looks at t = 0 and the planner plans from that look at its first update after it. At
+        # t = 0 the camera's image is the one that look sees.
+        if self.context.get_time() == 0.0:
+            self.first_image = rgb_of(self._output(self._station, "global_camera.rgb_image"))
         self.simulator.AdvanceTo(min(CHECK_EVERY, time_limit))
         self._check(self.context)
         try:
@@ -137,13 +143,36 @@ class EpisodeRun:
         except NoChoice as no_choice:
             return self._finish(cube_start, tube_start, wall, no_choice=str(no_choice))
         if self._active.plan_status not in FINAL_STATUSES:
-            self.simulator.set_monitor(self._check)
-            self.simulator.AdvanceTo(time_limit)
-            self.simulator.clear_monitor()
+            self._watch(time_limit)
         if self._actions and self._actions[-1].end is None:
             self._actions[-1].end = self.context.get_time()
         self.simulator.AdvanceTo(self.context.get_time() + SETTLE_TIME)
         return self._finish(cube_start, tube_start, wall, time_limit=time_limit)
+
+    def _watch(self, time_limit: float) -> None:
+        """Simulates to the time limit, or until the monitor ends the episode; a monitor already set on the
+        simulator (a bench's recorder) goes on seeing every step."""
+        other = self.simulator.get_monitor()
+
+        def monitor(context) -> EventStatus:
+            status = self._check(context)
+            if other is not None and status.severity() != EventStatus.Severity.kReachedTermination:
+                return other(context) or status
+            return status
+
+        self.simulator.set_monitor(monitor)
+        self.simulator.AdvanceTo(time_limit)
+        if other is None:
+            self.simulator.clear_monitor()
+        else:
+            self.simulator.set_monitor(other)
+
+    def close(self) -> None:
+        """Frees the diagram and its simulator; what the episode recorded (its choice, first look, trace, state
+        before the pull) stays."""
+        release_python_systems(self.diagram)
+        self.diagram = self.simulator = self.context = None
+        self._station = self._plant = self._detector = self._planner = self._translator = None
 
     def _choose(self) -> None:
         states = self._output(self._detector, "primitive_states")
@@ -152,9 +181,8 @@ class EpisodeRun:
         if self.choose is None:
             return
         self.choice = self.choose(states, abstract)
-        self._planner.set_tool(self._planner.GetMyMutableContextFromRoot(self.context), self.choice.tool)
-        if self.choice.hypothesis is not None:
-            use_tool_pose_hypothesis(self.choice.hypothesis)
+        self._planner.set_choice(self._planner.GetMyMutableContextFromRoot(self.context), self.choice.tool,
+                                 self.choice.hook, self.choice.hypothesis)
 
     def _check(self, context) -> EventStatus:
         """The monitor: every CHECK_EVERY seconds, what the robot sees and which action runs; the simulation
@@ -209,3 +237,29 @@ class EpisodeRun:
                        [str(t) for t in self.before_pull], self._pose_goal,
                        cube_start.tolist(), cube_end.tolist(), drag, self.context.get_time(),
                        time.perf_counter() - wall)
+
+
+def release_python_systems(diagram: Diagram) -> None:
+    """Lets a diagram that is done with be freed. pydrake 1.51 (Python 3.11) never collects a Diagram that holds
+    systems written in Python: the reference cycles between them, the diagram and its builder pass through
+    attributes its garbage collector does not see, so every episode's diagram, with its plants, scene graphs and
+    renderer, would stay in memory for good (40 to 100 MB each). Emptying the Python systems' attributes breaks
+    those cycles; the diagram must not be used afterwards."""
+    systems = [diagram]
+    while systems:
+        system = systems.pop()
+        if isinstance(system, Diagram):
+            systems.extend(system.GetSystems())
+        elif not type(system).__module__.startswith("pydrake."):
+            system.__dict__.clear()
+
+
+def look(scenario: Scenario) -> PrimitiveStates:
+    """What the robot sees of the scenario before anything moves: its detector's first record."""
+    def just_look(states, abstract) -> Choice:
+        raise NoChoice("only looking")
+
+    run = EpisodeRun(scenario, choose=just_look)
+    run.run()
+    run.close()
+    return run.first_look[0]

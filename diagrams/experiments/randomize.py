@@ -26,7 +26,7 @@ from diagrams.scenario import Scenario, ScenarioError, check_scenario
 from diagrams.station import camera_model, global_camera_pose
 from systems.scene_geometry import (
     footprints_distance,
-    tool_footprint,
+    tool_boxes,
     tube_extent,
     tube_outline,
     tube_pose,
@@ -101,11 +101,11 @@ def _draw(s: Scenario, rng: np.random.Generator, in_view) -> bool:
             placement.yaw_deg = float(rng.uniform(-180.0, 180.0))
             placement.x = placement.y = 0.0
             # The footprint's corners relative to the handle's centre, at this yaw.
-            corners = np.concatenate(tool_footprint(placement, shape))
+            corners = np.concatenate(tool_boxes(placement, shape))
             (dx0, dy0), (dx1, dy1) = corners.min(axis=0), corners.max(axis=0)
             placement.x = float(rng.uniform(x_lo - dx0, x_hi - dx1))
             placement.y = float(rng.uniform(y_lo - dy0, y_hi - dy1))
-            footprint = tool_footprint(placement, shape)
+            footprint = tool_boxes(placement, shape)
             if in_view(footprint) and all(footprints_distance(footprint, other) >= gap for other, gap in placed):
                 break
         else:

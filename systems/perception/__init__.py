@@ -14,3 +14,13 @@ What perception needs of Baxter and the scene (the cameras' models and poses, th
 objects, the table, a plant for the forward kinematics of the hand) comes in through the constructors as plain
 values; nothing here reads the plant's poses.
 """
+
+from systems.perception.camera import CameraModel, Projector, checked_pixels, pixels_to_plane, plane_to_pixels
+from systems.perception.detection import View, detect_objects
+from systems.perception.object_detector import ObjectDetector
+from systems.perception.record import assign_ids, merged_objects, world_record, wrist_record
+from systems.perception.shapes import Detection, Knowledge
+
+__all__ = ["CameraModel", "Detection", "Knowledge", "ObjectDetector", "Projector", "View", "assign_ids",
+           "checked_pixels", "detect_objects", "merged_objects", "pixels_to_plane", "plane_to_pixels",
+           "world_record", "wrist_record"]
