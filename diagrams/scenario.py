@@ -68,8 +68,8 @@ class ToolPlacement:
     shape: str = ""
     x: float = 0.5
     y: float = -0.4
-    yaw_deg: float = 0.0
     color: list[float] = dc.field(default_factory=lambda: [0.16, 0.42, 0.24, 1.0])
+    yaw_deg: float = 0.0
 
 
 @dc.dataclass
@@ -93,7 +93,6 @@ class Tube:
 
     mouth_x: float = 0.60
     center_y: float = -0.12
-    yaw_deg: float = 0.0
     inner_length: float = 0.25
     inner_width: float = 0.12
     wall_thickness: float = 0.012
@@ -102,6 +101,7 @@ class Tube:
     mass: float = 2.0
     wall_color: list[float] = dc.field(default_factory=lambda: [0.13, 0.22, 0.45, 1.0])
     floor_color: list[float] = dc.field(default_factory=lambda: [0.93, 0.93, 0.90, 1.0])
+    yaw_deg: float = 0.0
 
 
 @dc.dataclass
