@@ -105,6 +105,7 @@ def bench_episode(scenario: Scenario) -> dict:
     outcome = run.run()
     station = run.diagram.GetSubsystemByName("station")
     final = station.GetOutputPort("plant.state").Eval(station.GetMyContextFromRoot(run.context)).copy()
+    renders = camera_renders(run.diagram, run.context)
     run.close()
     plant_wall, replayed = replay_plant_alone(scenario, log, outcome.simulated_s)
     diagram_rtf, plant_rtf = outcome.simulated_s / outcome.wall_s, outcome.simulated_s / plant_wall
@@ -112,7 +113,19 @@ def bench_episode(scenario: Scenario) -> dict:
             "real_time_factor": diagram_rtf, "plant_alone_wall_s": plant_wall,
             "plant_alone_real_time_factor": plant_rtf, "diagram_to_plant_ratio": diagram_rtf / plant_rtf,
             "plant_replayed": bool(np.array_equal(final, replayed)),
+            "renders": renders, "renders_per_simulated_s": {camera: count / outcome.simulated_s
+                                                            for camera, count in renders.items()},
             "actions": {a.name: round(a.end - a.start, 3) for a in outcome.actions}}
+
+
+def camera_renders(diagram, root_context) -> dict[str, int]:
+    """How many times each camera rendered in an episode, counted where the images are read: the detector's and
+    the visual servo's looks. Looks of both at one time read one image (the sensor's output is cached in the
+    context), so they are one render."""
+    detector, servo = diagram.GetSubsystemByName("object_detector"), diagram.GetSubsystemByName("visual_servo")
+    looks = detector.looks(detector.GetMyContextFromRoot(root_context))
+    wrist = set(looks.wrist_camera) | set(servo.looks(servo.GetMyContextFromRoot(root_context)))
+    return {"global_camera": len(set(looks.global_camera)), "wrist_camera": len(wrist)}
 
 
 def _bench_episode_from_text(text: str) -> dict:
@@ -169,6 +182,10 @@ def report_lines(figures: dict) -> list[str]:
                      f"factor {episode['plant_alone_real_time_factor']:.3f}; whole diagram / plant alone "
                      f"{episode['diagram_to_plant_ratio']:.2f} (same final plant state: {episode['plant_replayed']})")
         lines.append(f"peak resident memory of the episode process: {episode['peak_memory_mb']:.0f} MB")
+        rates = episode["renders_per_simulated_s"]
+        lines.append(f"renders per simulated second: global camera {rates['global_camera']:.2f}, wrist camera "
+                     f"{rates['wrist_camera']:.2f} ({episode['renders']['global_camera']} and "
+                     f"{episode['renders']['wrist_camera']} renders)")
     for row in figures.get("workers", {}).values():
         lines.append(f"workers {row['workers']}: {row['episodes']} episodes of at most {row['time_limit_s']:g} s "
                      f"simulated in {row['wall_s']:.1f} s wall -> {row['episodes_per_minute']:.2f} episodes/minute")

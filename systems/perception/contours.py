@@ -8,7 +8,8 @@ through the tube, or the table around the objects.
 An object at the table's edge has its outline joined to the table's edge, which runs out of the image: the
 contour around both touches the image's border and outlines no object. Such a contour is taken apart (`bays`):
 its thin parts (edges, no wider than the edge map's lines) are dropped and what stays of its regions, each with
-the edges around it, is a silhouette of its own.
+the edges around it, is a silhouette of its own if it lies at the table's edge. (Elsewhere, what is joined to a
+contour on the image's border is hidden in part by what runs out of view, the arm or the fingers.)
 """
 
 from dataclasses import dataclass
@@ -120,8 +121,9 @@ def find_contours(edges: np.ndarray, offset=(0, 0)) -> Contours:
                     np.array([cv2.contourArea(p) for p in points]))
 
 
-def touches_border(points: np.ndarray, width: int, height: int, margin: int = 0) -> bool:
-    """A contour on the image's border (within `margin` pixels) belongs to something only partly in view."""
+def touches_border(points: np.ndarray, width: int, height: int, margin: int = 1) -> bool:
+    """A contour on the image's border (within `margin` pixels: findContours leaves the outermost pixels out)
+    belongs to something only partly in view."""
     return bool(points[:, 0].min() <= margin or points[:, 1].min() <= margin
                 or points[:, 0].max() >= width - 1 - margin or points[:, 1].max() >= height - 1 - margin)
 
@@ -147,11 +149,12 @@ class Silhouette:
         return sorted(faces, key=self.contours.area, reverse=True)
 
 
-def silhouettes(contours: Contours, edges: np.ndarray) -> list[Silhouette]:
+def silhouettes(contours: Contours, edges: np.ndarray, table_edge=None) -> list[Silhouette]:
     """Every object's silhouette that lies wholly in the image: the outlines of connected edge sets that keep off
-    the image's border, and the bays of those on it (the module's doc)."""
+    the image's border, and the bays of those on it that lie at the table's edge (the module's doc).
+    `table_edge()` draws the table's edge in the image, as a mask of the pixels near it (None: no bays)."""
     height, width = edges.shape
-    found = []
+    found, edge_mask = [], None
     for i, points in enumerate(contours.points):
         if contours.is_hole(i) or contours.area(i) < MIN_CONTOUR_PIXELS:
             continue
@@ -159,8 +162,10 @@ def silhouettes(contours: Contours, edges: np.ndarray) -> list[Silhouette]:
             found.append(Silhouette(contours, i))
             continue
         regions = [k for k in contours.children(i) if contours.area(k) >= MIN_CONTOUR_PIXELS]
-        if regions:
-            found += bays(contours, i, regions, edges)
+        if regions and table_edge is not None:
+            edge_mask = table_edge() if edge_mask is None else edge_mask
+            found += [bay for bay in bays(contours, i, regions, edges)
+                      if edge_mask[bay.points[:, 1], bay.points[:, 0]].any()]
     return found
 
 

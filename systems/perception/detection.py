@@ -40,6 +40,7 @@ from systems.perception.shapes import (
 
 CUBE_CLEANING = 0.3  # a cube's face is cleaned of details narrower than this part of its side
 SQUARE_TO_TUBE = math.radians(5.0)
+TABLE_EDGE_REACH = 4  # pixels: an object joined to the table's edge has its outline this near it
 
 
 @dataclass(frozen=True)
@@ -75,6 +76,20 @@ class Look:
     def footprint(self, points: np.ndarray, z_low: float, z_high: float, frame: Pose2, **options) -> Footprint | None:
         return footprint_of(points, self.projector, z_low, z_high, frame, **options)
 
+    def table_edge(self, shape: tuple[int, int]) -> np.ndarray:
+        """A mask of the image's pixels within TABLE_EDGE_REACH of the table's edge (empty if the table is not
+        known, or not wholly in front of the camera)."""
+        mask = np.zeros(shape, np.uint8)
+        if self.knowledge.table is not None:
+            x0, y0, x1, y1 = self.knowledge.table
+            corners = np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]])
+            p_C = self.projector.X_WC.inverse().multiply(
+                np.column_stack([corners, np.full(4, self.knowledge.table_z)]).T)
+            if np.all(p_C[2] > 0):
+                pixels = self.projector.to_pixels(corners, self.knowledge.table_z)
+                cv2.polylines(mask, [np.round(pixels).astype(np.int32)], True, 1, 2 * TABLE_EDGE_REACH + 1)
+        return mask.view(bool)
+
     def plane_area(self, pixels: float, z: float) -> float:
         """About how large an area of `pixels` pixels is on the plane at height z (m^2): a quick test."""
         return pixels * self.projector.pixel_size(z) ** 2
@@ -94,7 +109,7 @@ def detect_objects(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, k
     edges = edge_map(grey)
     look = Look(camera, X_WC, knowledge)
     tubes, tools, others = [], [], []
-    for silhouette in silhouettes(find_contours(edges), edges):
+    for silhouette in silhouettes(find_contours(edges), edges, lambda: look.table_edge(edges.shape)):
         boundary = silhouette.boundary()
         outline = look.on_plane(boundary, knowledge.table_z)
         found = look.frame(silhouette.points, outline, knowledge.table_z) if outline is not None else None

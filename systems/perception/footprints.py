@@ -158,16 +158,17 @@ class Footprint:
         contours, _ = cv2.findContours(self.mask.view(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
         return max(contours, key=cv2.contourArea) if contours else None
 
-    def polygon(self, contour: np.ndarray, tolerance: float = POLYGON_TOLERANCE) -> np.ndarray:
-        """A contour of the raster (in cells) as a polygon simplified to `tolerance`, in F (metres)."""
+    def polygon(self, contour: np.ndarray, tolerance: float = POLYGON_TOLERANCE, square: bool = True) -> np.ndarray:
+        """A contour of the raster (in cells) as a polygon simplified to `tolerance`, in F (metres); `square`: with
+        its corners squared (`square_corners`: for a shape whose sides run along F's axes)."""
         polygon = cv2.approxPolyDP(contour, tolerance / self.cell, True).reshape(-1, 2).astype(float)
         polygon = np.column_stack([self.columns_x(polygon[:, 0] + 0.5), self.rows_y(polygon[:, 1] + 0.5)])
-        return square_corners(polygon, CUT_CORNER)
+        return square_corners(polygon, CUT_CORNER) if square else polygon
 
-    def outline(self, tolerance: float = POLYGON_TOLERANCE) -> np.ndarray:
+    def outline(self, tolerance: float = POLYGON_TOLERANCE, square: bool = True) -> np.ndarray:
         """The polygon of the largest region, simplified to `tolerance`, in F (metres)."""
         largest = self.largest_outline()
-        return np.zeros((0, 2)) if largest is None else self.polygon(largest, tolerance)
+        return np.zeros((0, 2)) if largest is None else self.polygon(largest, tolerance, square)
 
     @property
     def area(self) -> float:

@@ -25,7 +25,7 @@ from systems.messages import Box2, Pose2, PrimitiveStates, wrap_angle
 from systems.perception.camera import CameraModel
 from systems.perception.contours import MIN_CONTOUR_PIXELS, edge_map, find_contours, grey_of
 from systems.perception.detection import Look
-from systems.perception.shapes import TOOL_HANDLE_WIDTH, Knowledge, split_tool
+from systems.perception.shapes import ALONG_Y, TOOL_HANDLE_WIDTH, Knowledge, split_tool
 from systems.tool_geometry import grasp_height
 
 GRIP_TOLERANCE = 0.004  # the fingers hold a handle when their gap is its width within this
@@ -74,7 +74,7 @@ def handle_bands(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, kno
         if not (TOOL_HANDLE_WIDTH[0] <= handle.width_y <= TOOL_HANDLE_WIDTH[1] and handle.width_x > 2 * handle.width_y):
             continue
         x, y = handle.center
-        turn = not -math.pi / 2 < wrap_angle(footprint.frame.yaw) <= math.pi / 2
+        turn = not -math.pi / 2 + ALONG_Y < wrap_angle(footprint.frame.yaw) <= math.pi / 2 + ALONG_Y
         pose = footprint.frame.compose(Pose2(x, y, math.pi if turn else 0.0))
         half_l, half_w = handle.width_x / 2, handle.width_y / 2
         ends = look.projector.to_pixels(pose.apply([[-half_l, 0.0], [half_l, 0.0]]), top_z)

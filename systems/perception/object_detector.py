@@ -5,10 +5,13 @@ shows is needed (`wrist_look_needed`):
 - the global camera, at its rate, always: it gives the world (the cube, the tube and the tools), which the
   translator, the planner and a learner watching the episode read throughout, and which may change whenever the
   arm acts;
-- the wrist camera, at its rate, only while it can tell what the global camera cannot: while a tool is held, or
-  the fingers are as far apart as some tool's handle is wide (a grasp may begin), to follow the tool in the
-  gripper; and while the hand is low over the table (WRIST_LOOK_HEIGHT), where it sees the objects below it whole
-  and sharper than the global camera does. With the arm at home, beside the table, it is not looked through.
+- the wrist camera only when it can tell what the global camera cannot: at its rate while the fingers are as far
+  apart as some tool's handle is wide and nothing is held yet (a grasp may begin: the camera sees whether a handle
+  is between the fingers); every WRIST_LOOK_PERIOD while a tool is held (to correct where the tool sits in the
+  gripper: in between, the tool goes where the gripper takes it, by the arm's forward kinematics, no image needed);
+  and every WRIST_LOOK_PERIOD while the hand is low over the table (WRIST_LOOK_HEIGHT), where it sees the objects
+  below it whole and sharper than the global camera does. With the arm at home, beside the table, or high above
+  it, the wrist camera is not looked through. (The visual servo looks through it on its own, when it servos.)
 Every look is logged (`looks`), so that renders can be counted where they are needed.
 """
 
@@ -27,26 +30,30 @@ from systems.messages import PrimitiveStates
 from systems.perception.camera import CameraModel, checked_pixels
 from systems.perception.detection import detect_objects
 from systems.perception.held_tool import GRIP_TOLERANCE, Grasp
-from systems.perception.record import world_record, wrist_record
+from systems.perception.record import carried_record, world_record, wrist_record
 from systems.perception.shapes import Knowledge
 
 WRIST_LOOK_HEIGHT = 0.35  # the hand this low above the table (metres, the gripper frame) looks at what is below
+WRIST_LOOK_PERIOD = 0.5  # seconds between two looks at a held tool or at what is below the hand
 
 
 def wrist_look_needed(record: PrimitiveStates, grasp: Grasp | None, X_WG: RigidTransform, opening: float,
-                      knowledge: Knowledge) -> bool:
-    """Whether the wrist camera can tell something the global camera cannot (the module's doc)."""
+                      knowledge: Knowledge, since_last_look: float) -> bool:
+    """Whether the wrist camera can tell something the global camera cannot, `since_last_look` seconds after its
+    last look (the module's doc)."""
     if not record.valid:
         return False  # the wrist camera refines the world the global camera gives
+    if grasp is not None:
+        return since_last_look >= WRIST_LOOK_PERIOD - 1e-9
     gap = opening - FINGERTIP_OVERLAP
-    if grasp is not None or any(abs(gap - o.handle.width_y) < GRIP_TOLERANCE for o in record.of_kind("tool")):
+    if any(abs(gap - o.handle.width_y) < GRIP_TOLERANCE for o in record.of_kind("tool")):
         return True
     x, y, z = X_WG.translation()
     if knowledge.table is not None:
         x_min, y_min, x_max, y_max = knowledge.table
         if not (x_min <= x <= x_max and y_min <= y <= y_max):
             return False
-    return z - knowledge.table_z <= WRIST_LOOK_HEIGHT
+    return z - knowledge.table_z <= WRIST_LOOK_HEIGHT and since_last_look >= WRIST_LOOK_PERIOD - 1e-9
 
 
 @dataclass(frozen=True)
@@ -142,9 +149,17 @@ class ObjectDetector(LeafSystem):
         X_WC, X_WG, opening = self._hand(context)
         record = state.get_abstract_state(self._record).get_value()
         grasp = state.get_abstract_state(self._grasp).get_value()
-        if not wrist_look_needed(record, grasp, X_WG, opening, self._knowledge):
+        looks = state.get_abstract_state(self._looks).get_value().wrist_camera
+        since = context.get_time() - looks[-1] if looks else float("inf")
+        if wrist_look_needed(record, grasp, X_WG, opening, self._knowledge, since):
+            return self._look_from_wrist(context, state, X_WC, X_WG, opening)
+        if grasp is None:
             return EventStatus.DidNothing()
-        return self._look_from_wrist(context, state, X_WC, X_WG, opening)
+        # Between looks, the held tool goes with the gripper.
+        record, grasp = carried_record(record, grasp, X_WG, opening, context.get_time())
+        state.get_mutable_abstract_state(self._record).set_value(record)
+        state.get_mutable_abstract_state(self._grasp).set_value(grasp)
+        return EventStatus.Succeeded()
 
     def _look_from_wrist(self, context, state, X_WC: RigidTransform, X_WG: RigidTransform,
                          opening: float) -> EventStatus:

@@ -148,8 +148,23 @@ def wrist_record(previous: PrimitiveStates, grasp: Grasp | None, rgb: np.ndarray
             top = held_top_z(X_WG.translation(), knowledge)
             band = held_handle(handle_bands(rgb, camera, X_WC, knowledge, top), gripper)
     record = PrimitiveStates(time, objects)
-    grasp = follow_grasp(record, grasp, band, gripper, opening)
+    return _with_grasp(record, follow_grasp(record, grasp, band, gripper, opening), gripper)
+
+
+def carried_record(previous: PrimitiveStates, grasp: Grasp, X_WG: RigidTransform, opening: float,
+                   time: float) -> tuple[PrimitiveStates, Grasp | None]:
+    """The record and the grasp between two looks of the wrist camera, while a tool is held: the tool goes where
+    the gripper takes it (its frame fixed to the gripper's), until the fingers open."""
+    gripper = gripper_frame(X_WG)
+    record = PrimitiveStates(time, previous.objects)
+    return _with_grasp(record, follow_grasp(record, grasp, None, gripper, opening), gripper)
+
+
+def _with_grasp(record: PrimitiveStates, grasp: Grasp | None, gripper: Pose2) -> tuple[PrimitiveStates,
+                                                                                      Grasp | None]:
+    """The record with the tool of the grasp where the gripper holds it, and the grasp."""
     if grasp is None:
         return record, None
     tool = dataclasses.replace(record.by_id(grasp.tool_id), pose=gripper.compose(grasp.X_GT))
-    return PrimitiveStates(time, tuple(tool if o.id == tool.id else o for o in objects), held_tool=tool.id), grasp
+    objects = tuple(tool if o.id == tool.id else o for o in record.objects)
+    return PrimitiveStates(record.time, objects, held_tool=tool.id), grasp

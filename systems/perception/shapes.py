@@ -42,6 +42,7 @@ TOOL_HANDLE_WIDTH = (0.005, 0.08)
 TOOL_LENGTH = (0.10, 0.60)
 TOOL_ASPECT = 4.0  # a handle is at least this many times as long as it is wide
 TOOL_MAX_HOOK_LENGTH = 0.16
+ALONG_Y = 1e-9  # radians: a tool this near W's y lies along it (yaw pi/2), not against it (-pi/2)
 TOOL_MISMATCH = 0.03  # the part of a tool's area its footprint may differ from its handle and hooks by...
 EDGE_BAND = 0.002  # ...further than this from their outline
 MIN_HOOK_LENGTH = 0.008  # a hook sticks out of the handle at least this far
@@ -145,13 +146,23 @@ def split_tool(footprint: Footprint) -> ToolParts | None:
                                     [x_mid] * 3 + [(x0 + x1) / 2 for *_, x0, x1 in found])
     n = len(plain)
     y_min, y_max = _median(low_y[:n], y(handle_low)), _median(high_y[:n], y(handle_high + 1))
-    handle = Box2(_median(low_x[:3], x(columns[0])), y_min, _median(high_x[:3], x(columns[-1] + 1)), y_max)
+    x_min, x_max = _median(low_x[:3], x(columns[0])), _median(high_x[:3], x(columns[-1] + 1))
+    if not (x_min < x_max and y_min < y_max):
+        return None  # the measurements contradict the raster: no shape of a handle
     hooks = []
     for k, (side, _, y_tip, x0, x1) in enumerate(found):
         tips = slice(n + 3 * k, n + 3 * k + 3)
         y0, y1 = (y_max, _median(high_y[tips], y_tip)) if side == "left" else (_median(low_y[tips], y_tip), y_min)
-        hooks.append((Box2(_median(low_x[k + 3:k + 4], x0), y0, _median(high_x[k + 3:k + 4], x1), y1), side))
-    return ToolParts(handle, tuple(hooks))
+        x0, x1 = _median(low_x[k + 3:k + 4], x0), _median(high_x[k + 3:k + 4], x1)
+        if not (x0 < x1 and y0 < y1):
+            return None
+        hooks.append((Box2(x0, y0, x1, y1), side))
+    return ToolParts(Box2(x_min, y_min, x_max, y_max), tuple(hooks))
+
+
+def _box_or(raster: Box2, x_min: float, y_min: float, x_max: float, y_max: float) -> Box2:
+    """The box of the measured sides, or the raster's where they contradict one another."""
+    return Box2(x_min, y_min, x_max, y_max) if x_min < x_max and y_min < y_max else raster
 
 
 def _median(values: np.ndarray, otherwise: float) -> float:
@@ -229,7 +240,7 @@ def tool_detection(parts: ToolParts, frame: Pose2, features: ShapeFeatures | Non
     """The tool whose parts are `parts` in the frame `frame`: its frame T at the handle's centre, +x to its back
     end, the end away from the robot (yaw in (-pi/2, pi/2])."""
     x, y = parts.handle.center
-    turn = not -math.pi / 2 < wrap_angle(frame.yaw) <= math.pi / 2
+    turn = not -math.pi / 2 + ALONG_Y < wrap_angle(frame.yaw) <= math.pi / 2 + ALONG_Y
 
     def in_T(box: Box2) -> Box2:
         if turn:
@@ -283,8 +294,8 @@ def face_box(footprint: Footprint) -> Box2:
     across_y = np.linspace(box.y_min + 0.25 * box.width_y, box.y_max - 0.25 * box.width_y, FACE_LINES)
     low_y, high_y = footprint.spans("y", across_x, box.center[1])
     low_x, high_x = footprint.spans("x", across_y, box.center[0])
-    return Box2(_median(low_x, box.x_min), _median(low_y, box.y_min), _median(high_x, box.x_max),
-                _median(high_y, box.y_max))
+    return _box_or(box, _median(low_x, box.x_min), _median(low_y, box.y_min), _median(high_x, box.x_max),
+                   _median(high_y, box.y_max))
 
 
 def cube_detection(box: Box2, frame: Pose2, features: ShapeFeatures | None = None) -> Detection:
@@ -321,8 +332,8 @@ def tube_box(footprint: Footprint) -> Box2:
     walls = np.concatenate([box.y_min + WALL_LINES, box.y_max - WALL_LINES])
     low, high = footprint.spans("x", walls, x_mid)
     whole = high - low > 0.9 * box.width_x  # a line that a dent in the outline cuts short says nothing of the ends
-    return Box2(_median(low[whole], box.x_min), _median(sides[0], box.y_min), _median(high[whole], box.x_max),
-                _median(sides[1], box.y_max))
+    return _box_or(box, _median(low[whole], box.x_min), _median(sides[0], box.y_min),
+                   _median(high[whole], box.x_max), _median(sides[1], box.y_max))
 
 
 def floor_box(footprint: Footprint) -> Box2:
@@ -339,11 +350,12 @@ def floor_box(footprint: Footprint) -> Box2:
         values = values[np.isfinite(values)]
         return float(pick(values)) if len(values) else otherwise
 
-    return Box2(farthest(low_x, np.min, box.x_min), farthest(low_y, np.min, box.y_min),
-                farthest(high_x, np.max, box.x_max), farthest(high_y, np.max, box.y_max))
+    return _box_or(box, farthest(low_x, np.min, box.x_min), farthest(low_y, np.min, box.y_min),
+                   farthest(high_x, np.max, box.x_max), farthest(high_y, np.max, box.y_max))
 
 
-def tube_detection(outer: Box2, inner: Box2, frame: Pose2, features: ShapeFeatures | None = None) -> Detection:
+def tube_detection(outer: Box2, inner: Box2, frame: Pose2, features: ShapeFeatures | None = None
+                   ) -> Detection | None:
     """The tube whose outer footprint is `outer` and whose floor seen between its walls is `inner`, both in the
     frame `frame` (x along its axis): its mouth is the end where the floor reaches the footprint's end, the other
     is closed by the back wall. Its frame is at the middle of the mouth, +x into the tube; the free space starts
@@ -351,6 +363,8 @@ def tube_detection(outer: Box2, inner: Box2, frame: Pose2, features: ShapeFeatur
     mouth_at_low = inner.x_min - outer.x_min < outer.x_max - inner.x_max
     X_FT = Pose2(outer.x_min if mouth_at_low else outer.x_max, outer.center[1], 0.0 if mouth_at_low else math.pi)
     extent, free = rebox(outer, X_FT), rebox(inner, X_FT)
+    if free.x_max <= 0.0:
+        return None  # no floor behind the mouth: no tube
     return Detection("tube", frame.compose(X_FT), Box2(0.0, extent.y_min, extent.x_max, extent.y_max),
                      free_space=Box2(0.0, free.y_min, free.x_max, free.y_max), features=features)
 
@@ -399,7 +413,7 @@ def unknown_detection(footprint: Footprint, knowledge: Knowledge) -> Detection |
     """A shape that is no tool, tube or cube, lying on the table: its frame at the centre of its footprint's
     minimum-area rectangle (x along the rectangle's longer side), that rectangle as its extent, and its
     footprint's polygon in W. None for what is too small or too large to be an object, or not on the table."""
-    polygon = footprint.outline()
+    polygon = footprint.outline(square=False)
     if len(polygon) < 3 or not UNKNOWN_AREA[0] <= footprint.area <= UNKNOWN_AREA[1]:
         return None
     outline_W = footprint.frame.apply(polygon)

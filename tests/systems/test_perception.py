@@ -329,20 +329,20 @@ def test_the_output_copies_the_state_and_each_camera_is_looked_at_at_its_rate_wh
     # The arm at home, beside the table: the wrist camera has nothing to tell and is not looked through (10 Hz).
     assert rig.record() == first
     assert rig.detector.looks(rig.context) == LookLog(global_camera=(0.0,))
-    # The hand low over a tool: the wrist camera is looked through at its rate.
+    # The hand low over a tool: the wrist camera is looked through every WRIST_LOOK_PERIOD (a tick of its rate).
     placement = rig.scenario.tools[0]
     rig.put_gripper(placement.x, placement.y, 0.30, yaw=np.pi / 2)
     rig.fix_inputs()
-    simulator.AdvanceTo(0.75)
+    simulator.AdvanceTo(1.05)
     record = rig.record()
-    assert record.valid and record.time == pytest.approx(0.7)
+    assert record.valid and record.time == pytest.approx(1.0)
     looks = rig.detector.looks(rig.context)
-    assert looks.global_camera == pytest.approx((0.0, 0.5)) and looks.wrist_camera == pytest.approx((0.5, 0.6, 0.7))
+    assert looks.global_camera == pytest.approx((0.0, 0.5, 1.0)) and looks.wrist_camera == pytest.approx((0.5, 1.0))
     # The output changes only with an update.
     dark = ImageRgba8U(rig.scenario.global_camera.width, rig.scenario.global_camera.height)
     rig.detector.GetInputPort("global_camera.rgb_image").FixValue(rig.context, dark)
     assert rig.record() is record or rig.record() == record
-    simulator.AdvanceTo(1.05)  # past the global camera's look (2 Hz) at 1 s, at the dark image
+    simulator.AdvanceTo(1.55)  # past the global camera's look (2 Hz) at 1.5 s, at the dark image
     assert not rig.record().valid
 
 
