@@ -31,6 +31,7 @@ from systems.tool_geometry import grasp_height
 GRIP_TOLERANCE = 0.004  # the fingers hold a handle when their gap is its width within this
 HELD_REACH = 0.06  # the band of a held handle starts within this of the gripper, where the gripper's body ends
 HELD_ALIGNMENT = math.radians(20.0)  # a held handle runs along the gripper's axis within this
+GRASP_REACH = 0.06  # a grasp takes the tool of the record whose handle is within this of the gripper
 END_MARGIN = 5  # pixels: a band's end this close to the image's border may be cut by it
 
 
@@ -127,8 +128,10 @@ def follow_grasp(record: PrimitiveStates, grasp: Grasp | None, band: Band | None
         width = band.box.width_y
 
         def between_fingers(tool) -> bool:
+            """The gripper over the tool's handle, as far as the record knows where the tool is: the global
+            camera's last look may be some centimetres off (the visual servo found the tool where it is)."""
             x, y = tool.pose.inverse().apply((X_WG.x, X_WG.y))
-            return tool.handle.x_min < x < tool.handle.x_max and abs(y) < tool.handle.width_y / 2 + GRIP_TOLERANCE
+            return tool.handle.x_min - GRASP_REACH < x < tool.handle.x_max + GRASP_REACH and abs(y) < GRASP_REACH
 
         tools = [o for o in record.of_kind("tool") if abs(o.handle.width_y - width) < GRIP_TOLERANCE
                  and abs(gap - width) < GRIP_TOLERANCE and between_fingers(o)]
