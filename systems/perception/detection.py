@@ -18,7 +18,16 @@ from pydrake.math import RigidTransform
 
 from systems.messages import Pose2, wrap_angle
 from systems.perception.camera import CameraModel, Projector
-from systems.perception.contours import Contours, Silhouette, edge_map, find_contours, grey_of, silhouettes
+from systems.perception.contours import (
+    MIN_CONTOUR_PIXELS,
+    Contours,
+    Silhouette,
+    edge_map,
+    find_contours,
+    grey_of,
+    silhouettes,
+    touches_border,
+)
 from systems.perception.footprints import Footprint, footprint_of, object_frame
 from systems.perception.shapes import (
     CUBE_SIZE_RATIO,
@@ -108,8 +117,9 @@ def detect_objects(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, k
     grey = grey_of(rgb)
     edges = edge_map(grey)
     look = Look(camera, X_WC, knowledge)
+    contours = find_contours(edges)
     tubes, tools, others = [], [], []
-    for silhouette in silhouettes(find_contours(edges), edges, lambda: look.table_edge(edges.shape)):
+    for silhouette in silhouettes(contours, edges, lambda: look.table_edge(edges.shape)):
         boundary = silhouette.boundary()
         outline = look.on_plane(boundary, knowledge.table_z)
         found = look.frame(silhouette.points, outline, knowledge.table_z) if outline is not None else None
@@ -122,19 +132,24 @@ def detect_objects(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, k
             tools.append(tool)
         else:
             others.append((silhouette, boundary, frame))
-    # One tube and one cube in the scene: the likeliest of each.
+    # One tube and one cube in the scene: the likeliest of each. The cube is any region of the image that is its
+    # top face: in the tube's silhouette, on the table alone, or in a silhouette joined to the arm that pulled it.
     tube = max(tubes, key=lambda t: t[1].features.area, default=None)
+    in_tube = set(tube[0].contours.descendants(tube[0].index)) if tube and tube[0].contours is contours else set()
+    height, width = edges.shape
     cubes = []
-    for silhouette, inside in ([tube] if tube else []) + [(s, None) for s, _, _ in others]:
-        for face in silhouette.faces():
-            if (cube := _cube_of(silhouette.contours, face, inside, look)) is not None:
-                cubes.append((silhouette, cube))
+    for face in range(len(contours.points)):
+        if contours.is_hole(face) and contours.area(face) >= MIN_CONTOUR_PIXELS \
+                and not touches_border(contours.points[face], width, height):
+            if (cube := _cube_of(contours, face, tube[1] if face in in_tube else None, look)) is not None:
+                cubes.append((face, cube))
     size = knowledge.cube_size
     cube = min(cubes, key=lambda c: abs(c[1].extent.width_x - size) + abs(c[1].extent.width_y - size), default=None)
     detections = tools + ([cube[1]] if cube else []) + ([tube[1]] if tube else [])
     if with_unknown:
         for silhouette, boundary, frame in others:
-            if cube is None or silhouette is not cube[0]:
+            if cube is None or cube[0] not in silhouette.contours.descendants(silhouette.index) \
+                    or silhouette.contours is not contours:
                 unknown = _unknown_of(boundary, frame, look)
                 if unknown is not None:
                     detections.append(unknown)
