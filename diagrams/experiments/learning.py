@@ -201,7 +201,8 @@ def learning_layout(scenario: Scenario, seed: int) -> Scenario:
     with the cube at the seed's shallow place for the teacher's demonstration."""
     if seed == 0:
         return scenario
-    layout = randomized_scenario(scenario, seed)
+    # Square to W until the behaviours grasp and place at any yaw (issue 11).
+    layout = randomized_scenario(scenario, seed, turned=False)
     return with_cube(layout, layout.cube.side, configuration_depths(seed)["shallow"])
 
 

@@ -57,16 +57,17 @@ def with_cube(scenario: Scenario, side: str, depth: float) -> Scenario:
     return moved
 
 
-def randomized_scenario(scenario: Scenario, seed: int,
-                        accept: Callable[[Scenario], bool] | None = None) -> Scenario:
+def randomized_scenario(scenario: Scenario, seed: int, accept: Callable[[Scenario], bool] | None = None,
+                        turned: bool = True) -> Scenario:
     """A copy of the scenario with the tube, the cube and the tools placed at random (see the module's doc);
-    `accept` has the last word on a layout (None: every layout that passes the checks)."""
+    `accept` has the last word on a layout (None: every layout that passes the checks). Not `turned`: every object
+    square to W, no yaw drawn (the layouts of before issue 11)."""
     rng = np.random.default_rng(seed)
     in_view = _view_check(scenario)
     for _ in range(MAX_DRAWS):
         candidate = copy.deepcopy(scenario)
         candidate.seed = int(seed)
-        if not _draw(candidate, rng, in_view):
+        if not _draw(candidate, rng, in_view, turned):
             continue
         try:
             check_scenario(candidate)
@@ -78,13 +79,14 @@ def randomized_scenario(scenario: Scenario, seed: int,
                         f"in TOOL_AREA {TOOL_AREA} beside the tube" + (", or none was accepted" if accept else ""))
 
 
-def _draw(s: Scenario, rng: np.random.Generator, in_view) -> bool:
+def _draw(s: Scenario, rng: np.random.Generator, in_view, turned: bool) -> bool:
     """Places the tube and the cube, then each tool in turn where it keeps its distances from what is already
     placed; False if a tool found no such place."""
     tube, cube = s.tube, s.cube
     tube.mouth_x = float(rng.uniform(*TUBE_MOUTH_X))
     tube.center_y = float(rng.uniform(*TUBE_CENTER_Y))
-    tube.yaw_deg = float(rng.uniform(-TUBE_YAW_DEG, TUBE_YAW_DEG))
+    if turned:
+        tube.yaw_deg = float(rng.uniform(-TUBE_YAW_DEG, TUBE_YAW_DEG))
     cube.side = str(rng.choice(["left", "right"]))
     cube.depth = float(rng.uniform(0.0, tube.inner_length - cube.size))
     outline = tube_outline(tube)
@@ -98,7 +100,8 @@ def _draw(s: Scenario, rng: np.random.Generator, in_view) -> bool:
     for placement in s.tools:
         shape = s.shapes[placement.name]
         for _ in range(PLACE_TRIES):
-            placement.yaw_deg = float(rng.uniform(-180.0, 180.0))
+            if turned:
+                placement.yaw_deg = float(rng.uniform(-180.0, 180.0))
             placement.x = placement.y = 0.0
             # The footprint's corners relative to the handle's centre, at this yaw.
             corners = np.concatenate(tool_boxes(placement, shape))

@@ -36,9 +36,9 @@ def test_failures_are_kept_apart_from_errors():
 def test_a_short_evaluation_reports_every_field_and_no_path(tmp_path):
     scenario = LoadScenario(SHORT)
     lines = []
-    report = evaluate(SHORT_HYPOTHESIS, SHORT, episodes=1, seed=3, progress=lines.append, time_limit=2.0)
+    report = evaluate(SHORT_HYPOTHESIS, SHORT, episodes=1, seed=1, progress=lines.append, time_limit=2.0)
     (row,) = report["episodes"]
-    configuration = randomized_scenario(scenario, layout_seed(3, 0))
+    configuration = randomized_scenario(scenario, layout_seed(1, 0))
     assert row["cube"] == {"side": configuration.cube.side, "depth": configuration.cube.depth}
     assert row["tool"].startswith("tool_") and row["hook"].startswith(row["tool"] + "_hook_")
     # The shape is the scenario's name for the tool lying where perception saw the chosen one.
