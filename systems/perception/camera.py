@@ -1,6 +1,8 @@
 """The camera model: how pixels and the horizontal planes of the scene map to each other, and the images a camera
 gives."""
 
+from __future__ import annotations
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -28,17 +30,18 @@ class Projector:
         self._R_WC = X_WC.rotation().matrix()
         self._p_WC = X_WC.translation()
 
+    def rays(self, pixels: np.ndarray) -> Rays:
+        """The rays through pixel indices (N x 2, col and row)."""
+        camera = self.camera
+        pixels = np.asarray(pixels, dtype=float).reshape(-1, 2)
+        R = self._R_WC
+        u, v = (pixels[:, 0] + 0.5 - camera.cx) / camera.fx, (pixels[:, 1] + 0.5 - camera.cy) / camera.fy
+        return Rays(self._p_WC, np.array([R[i, 0] * u + R[i, 1] * v + R[i, 2] for i in range(3)]))
+
     def to_plane(self, pixels: np.ndarray, z: float) -> np.ndarray:
         """Where the rays through pixel indices (N x 2, col and row) meet the horizontal plane at height z: (N x 2)
         x and y in W. Rays that do not go down to the plane give NaN."""
-        camera = self.camera
-        pixels = np.asarray(pixels, dtype=float).reshape(-1, 2)
-        d_W = self._R_WC[:, :2] @ np.array([(pixels[:, 0] + 0.5 - camera.cx) / camera.fx,
-                                             (pixels[:, 1] + 0.5 - camera.cy) / camera.fy]) + self._R_WC[:, 2:]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            s = (z - self._p_WC[2]) / d_W[2]
-        s = np.where(s > 0, s, np.nan)
-        return (self._p_WC[:2, None] + s * d_W[:2]).T
+        return self.rays(pixels).at(z)
 
     def to_pixels(self, xy: np.ndarray, z: float) -> np.ndarray:
         """The image coordinates (N x 2, col and row, continuous: pixel (c, r) covers [c, c + 1)) of points of the
@@ -51,6 +54,30 @@ class Projector:
     def pixel_size(self, z: float) -> float:
         """About how long a pixel is on the plane at height z, below the camera's centre (metres)."""
         return float(abs(self._p_WC[2] - z) / self.camera.fx)
+
+
+class Rays:
+    """Rays from the camera's centre `origin` along `directions` (3 x N, in W): where they meet the scene's
+    horizontal planes (each plane's points kept once found: the base and the top of an object are asked for
+    more than once)."""
+
+    def __init__(self, origin: np.ndarray, directions: np.ndarray):
+        self._origin, self._directions, self._found = origin, directions, {}
+
+    def at(self, z: float) -> np.ndarray:
+        """Where the rays meet the plane at height z (N x 2, x and y in W; NaN for a ray that does not go down to
+        it)."""
+        if z not in self._found:
+            d = self._directions
+            with np.errstate(divide="ignore", invalid="ignore"):
+                s = (z - self._origin[2]) / d[2]
+            s = np.where(s > 0, s, np.nan)
+            self._found[z] = np.column_stack([self._origin[0] + s * d[0], self._origin[1] + s * d[1]])
+        return self._found[z]
+
+    def misses(self, z: float) -> bool:
+        """Whether some ray does not go down to the plane at height z."""
+        return bool(np.isnan(self.at(z)).any())
 
 
 def pixels_to_plane(pixels: np.ndarray, camera: CameraModel, X_WC: RigidTransform, z: float) -> np.ndarray:

@@ -17,7 +17,7 @@ import numpy as np
 from pydrake.math import RigidTransform
 
 from systems.messages import Pose2, wrap_angle
-from systems.perception.camera import CameraModel, Projector
+from systems.perception.camera import CameraModel, Projector, Rays
 from systems.perception.contours import (
     MIN_CONTOUR_PIXELS,
     Contours,
@@ -28,7 +28,7 @@ from systems.perception.contours import (
     silhouettes,
     touches_border,
 )
-from systems.perception.footprints import Footprint, footprint_of, object_frame
+from systems.perception.footprints import footprint_of, object_frame, rectangle_frame
 from systems.perception.shapes import (
     CUBE_SIZE_RATIO,
     TOOL_LENGTH,
@@ -69,21 +69,16 @@ class Look:
     def __init__(self, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge):
         self.projector, self.knowledge = Projector(camera, X_WC), knowledge
 
-    def on_plane(self, points: np.ndarray, z: float) -> np.ndarray | None:
-        """Pixels on the plane at height z (None if some ray misses it)."""
-        xy = self.projector.to_plane(points, z)
-        return None if np.isnan(xy).any() else xy
+    def rays(self, points: np.ndarray) -> Rays:
+        return self.projector.rays(points)
 
-    def frame(self, points: np.ndarray, polygon: np.ndarray, z: float) -> tuple[Pose2, float, float] | None:
-        """The frame of an object whose outline in the image is the contour `points` (dense) and the polygon
-        `polygon` (on the plane at height z), and its length and width (None if a ray misses the plane)."""
-        outline = self.on_plane(points, z)
-        if outline is None:
+    def frame(self, points: np.ndarray, rays: Rays, z: float) -> tuple[Pose2, float, float] | None:
+        """The frame of an object whose outline in the image is the contour `points` (dense) and the polygon the
+        `rays` go through, on the plane at height z; and its length and width (None if a ray misses the plane)."""
+        dense = self.projector.rays(points)
+        if dense.misses(z) or rays.misses(z):
             return None
-        return object_frame(outline, polygon)
-
-    def footprint(self, points: np.ndarray, z_low: float, z_high: float, frame: Pose2, **options) -> Footprint | None:
-        return footprint_of(points, self.projector, z_low, z_high, frame, **options)
+        return object_frame(dense.at(z), rays.at(z))
 
     def table_edge(self, shape: tuple[int, int]) -> np.ndarray:
         """A mask of the image's pixels within TABLE_EDGE_REACH of the table's edge (empty if the table is not
@@ -120,18 +115,17 @@ def detect_objects(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, k
     contours = find_contours(edges)
     tubes, tools, others = [], [], []
     for silhouette in silhouettes(contours, edges, lambda: look.table_edge(edges.shape)):
-        boundary = silhouette.boundary()
-        outline = look.on_plane(boundary, knowledge.table_z)
-        found = look.frame(silhouette.points, outline, knowledge.table_z) if outline is not None else None
+        rays = look.rays(silhouette.boundary())
+        found = look.frame(silhouette.points, rays, knowledge.table_z)
         if found is None:
             continue
         frame, length, width = found
-        if (tube := _tube_of(silhouette, boundary, frame, length, width, look)) is not None:
+        if (tube := _tube_of(silhouette, rays, frame, length, width, look)) is not None:
             tubes.append((silhouette, tube))
-        elif (tool := _tool_of(boundary, frame, length, width, look)) is not None:
+        elif (tool := _tool_of(rays, frame, length, width, look)) is not None:
             tools.append(tool)
         else:
-            others.append((silhouette, boundary, frame))
+            others.append((silhouette, rays, frame))
     # One tube and one cube in the scene: the likeliest of each. The cube is any region of the image that is its
     # top face: in the tube's silhouette, on the table alone, or in a silhouette joined to the arm that pulled it.
     tube = max(tubes, key=lambda t: t[1].features.area, default=None)
@@ -147,10 +141,10 @@ def detect_objects(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, k
     cube = min(cubes, key=lambda c: abs(c[1].extent.width_x - size) + abs(c[1].extent.width_y - size), default=None)
     detections = tools + ([cube[1]] if cube else []) + ([tube[1]] if tube else [])
     if with_unknown:
-        for silhouette, boundary, frame in others:
+        for silhouette, rays, frame in others:
             if cube is None or cube[0] not in silhouette.contours.descendants(silhouette.index) \
                     or silhouette.contours is not contours:
-                unknown = _unknown_of(boundary, frame, look)
+                unknown = _unknown_of(rays, frame, look)
                 if unknown is not None:
                     detections.append(unknown)
     return View(tuple(detections), brightness(grey))
@@ -161,7 +155,7 @@ def brightness(grey: np.ndarray) -> float:
     return float(np.median(grey[::4, ::4]))
 
 
-def _tube_of(silhouette: Silhouette, boundary: np.ndarray, frame: Pose2, length: float, width: float,
+def _tube_of(silhouette: Silhouette, rays: Rays, frame: Pose2, length: float, width: float,
              look: Look) -> Detection | None:
     """The tube, if the silhouette is its; its free space is the floor seen between its walls."""
     contours, knowledge = silhouette.contours, look.knowledge
@@ -174,23 +168,23 @@ def _tube_of(silhouette: Silhouette, boundary: np.ndarray, frame: Pose2, length:
         tube_length, tube_width = knowledge.tube_size
         if not (tube_length - 0.03 <= length <= tube_length + 0.08 and tube_width - 0.03 <= width <= tube_width + 0.08):
             return None
-    footprint = look.footprint(boundary, knowledge.table_z, knowledge.tube_top_z, frame)
+    footprint = footprint_of(rays, knowledge.table_z, knowledge.tube_top_z, frame)
     features = classify_tube(footprint, knowledge) if footprint is not None else None
     if features is None:
         return None
-    inner = look.footprint(contours.boundary(floor), knowledge.tube_floor_z, knowledge.tube_top_z, frame,
-                           combine="outer")
+    inner = footprint_of(look.rays(contours.boundary(floor)), knowledge.tube_floor_z, knowledge.tube_top_z, frame,
+                         combine="outer")
     if inner is None or inner.box() is None:
         return None
     free = floor_box(inner)
     return tube_detection(tube_box(footprint), free, frame, features)
 
 
-def _tool_of(boundary: np.ndarray, frame: Pose2, length: float, width: float, look: Look) -> Detection | None:
+def _tool_of(rays: Rays, frame: Pose2, length: float, width: float, look: Look) -> Detection | None:
     if not (0.5 * TOOL_LENGTH[0] <= length <= 1.2 * TOOL_LENGTH[1] and width <= TOOL_LENGTH[1]):
         return None
     knowledge = look.knowledge
-    footprint = look.footprint(boundary, knowledge.table_z, knowledge.table_z + knowledge.tool_thickness, frame)
+    footprint = footprint_of(rays, knowledge.table_z, knowledge.table_z + knowledge.tool_thickness, frame)
     tool = classify_tool(footprint) if footprint is not None else None
     if tool is None:
         return None
@@ -210,12 +204,10 @@ def _cube_of(contours: Contours, face: int, tube: Detection | None, look: Look) 
     if not (low ** 2 <= look.plane_area(contours.area(face), top) <= high ** 2
             and all(low <= side <= high for side in look.plane_sides(contours.points[face], top))):
         return None
-    points = contours.boundary(face)
-    outline = look.on_plane(points, top)
-    found = look.frame(contours.points[face], outline, top) if outline is not None else None
-    if found is None:
+    rays = look.rays(contours.boundary(face))
+    if rays.misses(top):
         return None
-    frame, length, width = found
+    frame, length, width = rectangle_frame(rays.at(top))  # a small square: its rectangle is its frame
     if not (low <= width and length <= high):
         return None
     if tube is not None:
@@ -225,7 +217,7 @@ def _cube_of(contours: Contours, face: int, tube: Detection | None, look: Look) 
         if abs(wrap_angle(yaw - tube.pose.yaw)) < SQUARE_TO_TUBE:
             yaw = tube.pose.yaw
         frame = Pose2(frame.x, frame.y, yaw)
-    footprint = look.footprint(points, top, top, frame, cleaning=CUBE_CLEANING * knowledge.cube_size)
+    footprint = footprint_of(rays, top, top, frame, cleaning=CUBE_CLEANING * knowledge.cube_size)
     features = classify_cube(footprint, knowledge) if footprint is not None else None
     if features is None:
         return None
@@ -235,8 +227,8 @@ def _cube_of(contours: Contours, face: int, tube: Detection | None, look: Look) 
     return cube_detection(box, frame, features)
 
 
-def _unknown_of(boundary: np.ndarray, frame: Pose2, look: Look) -> Detection | None:
+def _unknown_of(rays: Rays, frame: Pose2, look: Look) -> Detection | None:
     """An unknown shape, taken to be as flat as the tools (its height is not known)."""
     knowledge = look.knowledge
-    footprint = look.footprint(boundary, knowledge.table_z, knowledge.table_z + knowledge.tool_thickness, frame)
+    footprint = footprint_of(rays, knowledge.table_z, knowledge.table_z + knowledge.tool_thickness, frame)
     return unknown_detection(footprint, knowledge) if footprint is not None else None

@@ -25,7 +25,7 @@ import cv2
 import numpy as np
 
 from systems.messages import Box2, Pose2, wrap_angle
-from systems.perception.camera import Projector
+from systems.perception.camera import Rays
 
 POLYGON_TOLERANCE = 0.002  # polygon approximation in the table plane (m)
 FOOTPRINT_CELL = 0.002  # the raster's cell (m): it finds the parts, whose sides are measured on the polygons
@@ -109,6 +109,14 @@ def object_frame(outline: np.ndarray, polygon: np.ndarray) -> tuple[Pose2, float
     if length >= width:
         return Pose2(float(middle[0]), float(middle[1]), wrap_angle(alpha)), length, width
     return Pose2(float(middle[0]), float(middle[1]), wrap_angle(alpha + math.pi / 2)), width, length
+
+
+def rectangle_frame(polygon: np.ndarray) -> tuple[Pose2, float, float]:
+    """A frame for a small convex object whose outline on the table plane is the polygon `polygon`: at the centre
+    of its minimum-area rectangle, x along the rectangle's longer side; and the rectangle's length and width."""
+    (x, y), (w, h), angle = cv2.minAreaRect(np.asarray(polygon, np.float32))
+    yaw = math.radians(angle) if w >= h else math.radians(angle) + math.pi / 2
+    return Pose2(float(x), float(y), wrap_angle(yaw)), float(max(w, h)), float(min(w, h))
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -224,19 +232,16 @@ def rasterize(polygons: list[np.ndarray], combine: str, frame: Pose2, cell: floa
     return Footprint(mask.view(bool), float(x0), float(y0), frame, cell, tuple(polygons), combine)
 
 
-def footprint_of(points: np.ndarray, projector: Projector, z_low: float, z_high: float, frame: Pose2,
-                 combine: str = "inner", cleaning: float = CLEANING, cell: float = FOOTPRINT_CELL
-                 ) -> Footprint | None:
+def footprint_of(rays: Rays, z_low: float, z_high: float, frame: Pose2, combine: str = "inner",
+                 cleaning: float = CLEANING, cell: float = FOOTPRINT_CELL) -> Footprint | None:
     """The footprint, in the frame `frame`, of a prism between heights z_low and z_high whose silhouette (or, for
-    a hole, whose visible floor) is the contour `points` (pixel indices) of the camera `projector`, cleaned of
-    details narrower than `cleaning`, on a raster of `cell`."""
+    a hole, whose visible floor) is the contour the `rays` go through, cleaned of details narrower than
+    `cleaning`, on a raster of `cell`."""
+    if rays.misses(z_low) or rays.misses(z_high):
+        return None
     c, s = math.cos(frame.yaw), math.sin(frame.yaw)
-    polygons = []
-    for z in (z_low, z_high):
-        xy = projector.to_plane(points, z)
-        if np.isnan(xy).any():
-            return None
-        polygons.append((xy - (frame.x, frame.y)) @ np.array([[c, -s], [s, c]]))  # in the frame
+    to_frame = np.array([[c, -s], [s, c]])
+    polygons = [(rays.at(z) - (frame.x, frame.y)) @ to_frame for z in (z_low, z_high)]
     return rasterize(polygons, combine, frame, cell).cleaned(cleaning)
 
 

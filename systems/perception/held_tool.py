@@ -25,6 +25,7 @@ from systems.messages import Box2, Pose2, PrimitiveStates, wrap_angle
 from systems.perception.camera import CameraModel
 from systems.perception.contours import MIN_CONTOUR_PIXELS, edge_map, find_contours, grey_of
 from systems.perception.detection import Look
+from systems.perception.footprints import footprint_of
 from systems.perception.shapes import ALONG_Y, TOOL_HANDLE_WIDTH, Knowledge, split_tool
 from systems.tool_geometry import grasp_height
 
@@ -59,15 +60,14 @@ def handle_bands(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, kno
     for i in range(len(contours.points)):
         if not contours.is_hole(i) or contours.area(i) < MIN_CONTOUR_PIXELS:
             continue
-        boundary = contours.boundary(i)
-        outline = look.on_plane(boundary, top_z)
-        found = look.frame(contours.points[i], outline, top_z) if outline is not None else None
+        rays = look.rays(contours.boundary(i))
+        found = look.frame(contours.points[i], rays, top_z)
         if found is None:
             continue
         frame, length, width = found
         if not (0.5 * TOOL_HANDLE_WIDTH[0] <= width and length > 2 * width):
             continue
-        footprint = look.footprint(boundary, top_z, top_z, frame)
+        footprint = footprint_of(rays, top_z, top_z, frame)
         parts = split_tool(footprint) if footprint is not None else None
         if parts is None:
             continue

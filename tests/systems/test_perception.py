@@ -95,7 +95,7 @@ def test_a_drawn_square_is_a_cube_like_convex_four_gon():
     faces = [i for i in range(len(contours.points)) if contours.is_hole(i)]
     assert len(faces) == 1
     top = FLAT.table_z + FLAT.cube_size
-    footprint = footprint_of(contours.boundary(faces[0]), Projector(CAMERA, X_WC_DOWN), top, top, W)
+    footprint = footprint_of(Projector(CAMERA, X_WC_DOWN).rays(contours.boundary(faces[0])), top, top, W)
     features = polygon_features(footprint.outline())
     assert (features.vertices, features.convex, features.rectilinear) == (4, True, True)
     # Smoothing rounds the corners by a pixel or so: the polygon's area and perimeter are a little short.
@@ -124,7 +124,7 @@ def test_the_inner_bounds_of_a_prisms_silhouette_on_its_base_and_top_planes_are_
     silhouette = cv2.convexHull(image_of(prism_corners(*box, 0.0, 0.066)).astype(np.float32)).reshape(-1, 2)
     on_base = pixels_to_plane(silhouette - 0.5, CAMERA, X_WC_DOWN, 0.0)
     assert np.ptp(on_base[:, 0]) > box[2] - box[0] + 0.003 or np.ptp(on_base[:, 1]) > box[3] - box[1] + 0.003
-    footprint = footprint_of(silhouette - 0.5, Projector(CAMERA, X_WC_DOWN), 0.0, 0.066, W)
+    footprint = footprint_of(Projector(CAMERA, X_WC_DOWN).rays(silhouette - 0.5), 0.0, 0.066, W)
     assert corner_error(footprint.box(), box) <= footprint.cell + 1e-6  # the raster's cell
 
 
@@ -141,7 +141,7 @@ def test_the_outer_bounds_of_a_floor_seen_between_walls_on_the_floor_and_top_pla
     on_floor = pixels_to_plane(visible - 0.5, CAMERA, X_WC_DOWN, 0.006)
     if center != (0.0, 0.0):
         assert min(np.ptp(on_floor[:, 0]) - 0.25, np.ptp(on_floor[:, 1]) - 0.12) < -0.003  # partly hidden
-    footprint = footprint_of(visible - 0.5, Projector(CAMERA, X_WC_DOWN), 0.006, 0.066, W, combine="outer")
+    footprint = footprint_of(Projector(CAMERA, X_WC_DOWN).rays(visible - 0.5), 0.006, 0.066, W, combine="outer")
     assert corner_error(footprint.box(), inner) <= footprint.cell + 1e-6
 
 
