@@ -68,7 +68,7 @@ def test_a_worker_killed_during_an_episode_has_it_run_again(serial, tmp_path):
     while killed is None and driver.poll() is None and time.monotonic() < deadline:
         running = [pid for pid in descendants(driver.pid) if command_line(pid).startswith(EPISODE_TASK)]
         if running:
-            time.sleep(1.0)  # well inside the episode, which takes several seconds
+            time.sleep(0.3)  # well inside the episode, which takes about a second
             if command_line(running[0]).startswith(EPISODE_TASK):
                 os.kill(running[0], signal.SIGKILL)
                 killed = running[0]
