@@ -202,7 +202,8 @@ def learning_layout(scenario: Scenario, seed: int) -> Scenario:
     is on (the seed's draw when its tool has hooks on both sides)."""
     if seed == 0:
         return scenario
-    layout = randomized_scenario(scenario, seed)
+    # Square to W until the behaviours grasp and place at any yaw (issue 11).
+    layout = randomized_scenario(scenario, seed, turned=False)
     sides = {hook.side for hook in layout.shapes[layout.teacher_tool].hooks} if layout.teacher_tool else set()
     side = sides.pop() if len(sides) == 1 and sides <= set(SIDES) else layout.cube.side
     return with_cube(layout, side, configuration_depths(seed)["shallow"])

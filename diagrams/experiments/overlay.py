@@ -11,7 +11,8 @@ import numpy as np
 from diagrams.scenario import Scenario
 from diagrams.station import camera_model, global_camera_pose, scene_knowledge
 from systems.messages import Box2, DetectedObject, box_corners
-from systems.perception import CameraModel, Knowledge, plane_to_pixels
+from systems.perception.camera import CameraModel, plane_to_pixels
+from systems.perception.shapes import Knowledge
 
 # RGB colours of the marks.
 MIN_CORNER, MAX_CORNER, OTHER_CORNER = (255, 230, 0), (0, 230, 255), (255, 255, 255)
@@ -67,7 +68,7 @@ def marked_image(rgb: np.ndarray, objects: list[DetectedObject], camera: CameraM
 
 
 def _top_height(thing: DetectedObject, tubes: list[Box2], knowledge: Knowledge) -> float:
-    if thing.kind == "tool":
+    if thing.kind in ("tool", "unknown"):  # an unknown shape is taken to be as flat as the tools
         return knowledge.table_z + knowledge.tool_thickness
     if thing.kind == "tube":
         return knowledge.tube_top_z

@@ -1,0 +1,101 @@
+"""The camera model: how pixels and the horizontal planes of the scene map to each other, and the images a camera
+gives."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.math import RigidTransform
+from pydrake.systems.sensors import ImageRgba8U
+
+
+@dataclass(frozen=True)
+class CameraModel:
+    """A pinhole camera as Drake's RgbdSensor renders it: pixel (col, row) is sampled at (col + 0.5, row + 0.5)."""
+
+    width: int
+    height: int
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+
+
+class Projector:
+    """A camera at its pose X_WC: where the rays through pixels meet the scene's horizontal planes, and back."""
+
+    def __init__(self, camera: CameraModel, X_WC: RigidTransform):
+        self.camera, self.X_WC = camera, X_WC
+        self._R_WC = X_WC.rotation().matrix()
+        self._p_WC = X_WC.translation()
+
+    def rays(self, pixels: np.ndarray) -> Rays:
+        """The rays through pixel indices (N x 2, col and row)."""
+        camera = self.camera
+        pixels = np.asarray(pixels, dtype=float).reshape(-1, 2)
+        R = self._R_WC
+        u, v = (pixels[:, 0] + 0.5 - camera.cx) / camera.fx, (pixels[:, 1] + 0.5 - camera.cy) / camera.fy
+        return Rays(self._p_WC, np.array([R[i, 0] * u + R[i, 1] * v + R[i, 2] for i in range(3)]))
+
+    def to_plane(self, pixels: np.ndarray, z: float) -> np.ndarray:
+        """Where the rays through pixel indices (N x 2, col and row) meet the horizontal plane at height z: (N x 2)
+        x and y in W. Rays that do not go down to the plane give NaN."""
+        return self.rays(pixels).at(z)
+
+    def to_pixels(self, xy: np.ndarray, z: float) -> np.ndarray:
+        """The image coordinates (N x 2, col and row, continuous: pixel (c, r) covers [c, c + 1)) of points of the
+        plane at height z."""
+        xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+        p_C = self._R_WC.T @ (np.column_stack([xy, np.full(len(xy), z)]) - self._p_WC).T
+        camera = self.camera
+        return np.column_stack([camera.fx * p_C[0] / p_C[2] + camera.cx, camera.fy * p_C[1] / p_C[2] + camera.cy])
+
+    def pixel_size(self, z: float) -> float:
+        """About how long a pixel is on the plane at height z, below the camera's centre (metres)."""
+        return float(abs(self._p_WC[2] - z) / self.camera.fx)
+
+
+class Rays:
+    """Rays from the camera's centre `origin` along `directions` (3 x N, in W): where they meet the scene's
+    horizontal planes (each plane's points kept once found: the base and the top of an object are asked for
+    more than once)."""
+
+    def __init__(self, origin: np.ndarray, directions: np.ndarray):
+        self._origin, self._directions, self._found = origin, directions, {}
+
+    def at(self, z: float) -> np.ndarray:
+        """Where the rays meet the plane at height z (N x 2, x and y in W; NaN for a ray that does not go down to
+        it)."""
+        if z not in self._found:
+            d = self._directions
+            with np.errstate(divide="ignore", invalid="ignore"):
+                s = (z - self._origin[2]) / d[2]
+            s = np.where(s > 0, s, np.nan)
+            self._found[z] = np.column_stack([self._origin[0] + s * d[0], self._origin[1] + s * d[1]])
+        return self._found[z]
+
+    def misses(self, z: float) -> bool:
+        """Whether some ray does not go down to the plane at height z."""
+        return bool(np.isnan(self.at(z)).any())
+
+
+def pixels_to_plane(pixels: np.ndarray, camera: CameraModel, X_WC: RigidTransform, z: float) -> np.ndarray:
+    """Projector(camera, X_WC).to_plane(pixels, z)."""
+    return Projector(camera, X_WC).to_plane(pixels, z)
+
+
+def plane_to_pixels(xy: np.ndarray, z: float, camera: CameraModel, X_WC: RigidTransform) -> np.ndarray:
+    """Projector(camera, X_WC).to_pixels(xy, z)."""
+    return Projector(camera, X_WC).to_pixels(xy, z)
+
+
+def checked_pixels(image, camera: CameraModel, port: str) -> np.ndarray:
+    """The pixels (height x width x RGBA) of an image from `port`, which must be an ImageRgba8U of the camera's
+    size."""
+    if not isinstance(image, ImageRgba8U):
+        raise ValueError(f"{port}: expected an ImageRgba8U (8-bit RGBA) image, got {type(image).__name__}")
+    if (image.width(), image.height()) != (camera.width, camera.height):
+        raise ValueError(f"{port}: expected a {camera.width}x{camera.height} image (the scenario's camera), "
+                         f"got {image.width()}x{image.height()}")
+    return image.data

@@ -1,0 +1,186 @@
+"""Algorithm 1, steps 1 to 4: Gaussian smoothing, Canny edges, the contours of the edge map; and the silhouettes
+of the objects among them.
+
+A contour at even depth of the contour tree outlines a connected set of edges: an object's silhouette, when the
+object stands alone. A contour at odd depth bounds a region between edges: a face of an object, the floor seen
+through the tube, or the table around the objects.
+
+An object at the table's edge has its outline joined to the table's edge, which runs out of the image: the
+contour around both touches the image's border and outlines no object. Such a contour is taken apart (`bays`):
+its thin parts (edges, no wider than the edge map's lines) are dropped and what stays of its regions, each with
+the edges around it, is a silhouette of its own if it lies at the table's edge. (Elsewhere, what is joined to a
+contour on the image's border is hidden in part by what runs out of view, the arm or the fingers.)
+"""
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+# The Canny thresholds are grey levels of the smoothed image (L1 Sobel gradient); they are what makes the
+# detector fail in low light, as the paper's does.
+GAUSSIAN_KERNEL = (5, 5)
+CANNY_LOW, CANNY_HIGH = 12, 36
+MIN_CONTOUR_PIXELS = 40.0  # smaller contours are noise
+# A contour joined to the table's edge keeps only its parts wider than the edge map's lines (three pixels, five
+# where two meet), within this margin (pixels) of its regions.
+THIN = 7
+BAY_MARGIN = 12
+
+
+@dataclass(frozen=True)
+class Contours:
+    """The contours of an edge map, with their hierarchy: `parent[i]` is the index of the contour that encloses
+    contour i (-1 for none)."""
+
+    points: tuple[np.ndarray, ...]
+    parent: np.ndarray
+    depth: np.ndarray
+    areas: np.ndarray  # of the polygons of the points, in pixels
+
+    def is_hole(self, i: int) -> bool:
+        return bool(self.depth[i] % 2)
+
+    def children(self, i: int) -> list[int]:
+        return [int(k) for k in np.flatnonzero(self.parent == i)]
+
+    def descendants(self, i: int) -> list[int]:
+        found, frontier = [], [i]
+        while frontier:
+            found += (children := [k for j in frontier for k in self.children(j)])
+            frontier = children
+        return found
+
+    def ancestors(self, i: int) -> list[int]:
+        found = []
+        k = int(self.parent[i])
+        while k >= 0:
+            found.append(k)
+            k = int(self.parent[k])
+        return found
+
+    def area(self, i: int) -> float:
+        return float(self.areas[i])
+
+    def boundary(self, i: int) -> np.ndarray:
+        """The boundary of what contour i encloses, through the middle of the three-pixel edges, where Canny put
+        them, as a polygon (float pixel indices): a silhouette's outline is one pixel outside that, a region's one
+        pixel inside. The contour is simplified to within half a pixel, and each of its sides moved back across
+        the edge by what dilating it by the 3 x 3 square moved it: |n_x| + |n_y| pixels along its normal n."""
+        polygon = cv2.approxPolyDP(self.points[i].reshape(-1, 1, 2), 0.5, True).reshape(-1, 2).astype(float)
+        return moved_sides(polygon, outwards=self.is_hole(i)) if len(polygon) >= 3 else polygon
+
+
+def moved_sides(polygon: np.ndarray, outwards: bool) -> np.ndarray:
+    """The polygon with each side moved inwards (or outwards) by |n_x| + |n_y| pixels along its normal n: the
+    vertices where the moved sides meet."""
+    following = np.concatenate([polygon[1:], polygon[:1]])
+    directions = following - polygon
+    directions /= np.sqrt(np.einsum("ij,ij->i", directions, directions))[:, None]
+    area = float(polygon[:, 0] @ following[:, 1] - following[:, 0] @ polygon[:, 1])
+    # The normal to the left of each side points inwards when the polygon runs counter-clockwise (area > 0).
+    sign = 1.0 if (area > 0) != outwards else -1.0
+    normals = np.column_stack([-sign * directions[:, 1], sign * directions[:, 0]])
+    starts = polygon + normals * (np.abs(normals[:, 0]) + np.abs(normals[:, 1]))[:, None]
+    # Vertex k, where moved side k - 1 meets moved side k (where they are parallel, where side k starts).
+    before, u = np.concatenate([starts[-1:], starts[:-1]]), np.concatenate([directions[-1:], directions[:-1]])
+    cross = u[:, 0] * directions[:, 1] - u[:, 1] * directions[:, 0]
+    gap = starts - before
+    meet = np.abs(cross) > 1e-6
+    t = (gap[:, 0] * directions[:, 1] - gap[:, 1] * directions[:, 0]) / np.where(meet, cross, 1.0)
+    return np.where(meet[:, None], before + t[:, None] * u, starts)
+
+
+def grey_of(pixels: np.ndarray) -> np.ndarray:
+    """The grey image of RGB or RGBA pixels."""
+    if pixels.shape[2] == 4 and pixels.flags.c_contiguous:
+        return cv2.cvtColor(pixels, cv2.COLOR_RGBA2GRAY)
+    return cv2.cvtColor(np.ascontiguousarray(pixels[:, :, :3]), cv2.COLOR_RGB2GRAY)
+
+
+def edge_map(grey: np.ndarray) -> np.ndarray:
+    """Gaussian smoothing and Canny edges, thickened to three pixels: a closing bridges short gaps along an edge
+    and the dilation those where edges meet at a corner, so that every face is a region of its own."""
+    edges = cv2.Canny(cv2.GaussianBlur(grey, GAUSSIAN_KERNEL, 0), CANNY_LOW, CANNY_HIGH)
+    edges = cv2.morphologyEx(edges, cv2.MORPH_CLOSE, np.ones((5, 5), np.uint8))
+    return cv2.dilate(edges, np.ones((3, 3), np.uint8))
+
+
+def find_contours(edges: np.ndarray, offset=(0, 0)) -> Contours:
+    points, hierarchy = cv2.findContours(edges, cv2.RETR_TREE, cv2.CHAIN_APPROX_NONE, offset=offset)
+    if hierarchy is None:
+        return Contours((), np.zeros(0, int), np.zeros(0, int), np.zeros(0))
+    parent = hierarchy[0][:, 3].astype(int)
+    depth = np.zeros(len(points), int)
+    for i in range(len(points)):
+        k = parent[i]
+        while k >= 0:
+            depth[i] += 1
+            k = parent[k]
+    return Contours(tuple(p.reshape(-1, 2) for p in points), parent, depth,
+                    np.array([cv2.contourArea(p) for p in points]))
+
+
+def touches_border(points: np.ndarray, width: int, height: int, margin: int = 1) -> bool:
+    """A contour on the image's border (within `margin` pixels: findContours leaves the outermost pixels out)
+    belongs to something only partly in view."""
+    return bool(points[:, 0].min() <= margin or points[:, 1].min() <= margin
+                or points[:, 0].max() >= width - 1 - margin or points[:, 1].max() >= height - 1 - margin)
+
+
+@dataclass(frozen=True)
+class Silhouette:
+    """Contour `index` of `contours`: the outline of one object, its faces among its descendants."""
+
+    contours: Contours
+    index: int
+
+    @property
+    def points(self) -> np.ndarray:
+        return self.contours.points[self.index]
+
+    def boundary(self) -> np.ndarray:
+        return self.contours.boundary(self.index)
+
+    def faces(self, min_area: float = MIN_CONTOUR_PIXELS) -> list[int]:
+        """The regions inside the silhouette (its descendants at odd depth), largest first."""
+        faces = [k for k in self.contours.descendants(self.index)
+                 if self.contours.is_hole(k) and self.contours.area(k) >= min_area]
+        return sorted(faces, key=self.contours.area, reverse=True)
+
+
+def silhouettes(contours: Contours, edges: np.ndarray, table_edge=None) -> list[Silhouette]:
+    """Every object's silhouette that lies wholly in the image: the outlines of connected edge sets that keep off
+    the image's border, and the bays of those on it that lie at the table's edge (the module's doc).
+    `table_edge()` draws the table's edge in the image, as a mask of the pixels near it (None: no bays)."""
+    height, width = edges.shape
+    found, edge_mask = [], None
+    for i, points in enumerate(contours.points):
+        if contours.is_hole(i) or contours.area(i) < MIN_CONTOUR_PIXELS:
+            continue
+        if not touches_border(points, width, height):
+            found.append(Silhouette(contours, i))
+            continue
+        regions = [k for k in contours.children(i) if contours.area(k) >= MIN_CONTOUR_PIXELS]
+        if regions and table_edge is not None:
+            edge_mask = table_edge() if edge_mask is None else edge_mask
+            found += [bay for bay in bays(contours, i, regions, edges)
+                      if edge_mask[bay.points[:, 1], bay.points[:, 0]].any()]
+    return found
+
+
+def bays(contours: Contours, i: int, regions: list[int], edges: np.ndarray) -> list[Silhouette]:
+    """The silhouettes of the objects joined to contour i (which touches the image's border) around its
+    `regions`: the edges of the region's neighbourhood where the contour is thicker than a line."""
+    height, width = edges.shape
+    x0, y0 = np.min([contours.points[k].min(axis=0) for k in regions], axis=0) - BAY_MARGIN
+    x1, y1 = np.max([contours.points[k].max(axis=0) for k in regions], axis=0) + BAY_MARGIN + 1
+    x0, y0, x1, y1 = max(x0, 0), max(y0, 0), min(x1, width), min(y1, height)
+    filled = np.zeros((y1 - y0, x1 - x0), np.uint8)
+    cv2.drawContours(filled, [contours.points[i]], -1, 1, thickness=cv2.FILLED, offset=(-x0, -y0))
+    thick = cv2.morphologyEx(filled, cv2.MORPH_OPEN, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (THIN, THIN)))
+    part = cv2.bitwise_and(edges[y0:y1, x0:x1], edges[y0:y1, x0:x1], mask=thick)
+    pieces = find_contours(part, offset=(x0, y0))
+    return [Silhouette(pieces, k) for k, points in enumerate(pieces.points)
+            if not pieces.is_hole(k) and pieces.area(k) >= MIN_CONTOUR_PIXELS
+            and not touches_border(points, width, height)]

@@ -1,0 +1,234 @@
+"""Algorithm 1 on one image: every cube, tube, tool and unknown shape it shows wholly, in the table plane of W.
+
+Per silhouette (systems/perception/contours.py): the tube is a silhouette with its floor as the largest region in
+it; a tool a silhouette whose footprint is a tool's shape; the cube is found by its top face alone, a region in a
+silhouette (on the table, or in the tube's, standing on its floor), as its side faces run into the dark faces of
+the tube's walls; what is left, and is not the cube's own silhouette, is an unknown shape. Each footprint is found
+in the object's own frame (systems/perception/footprints.py) and classified (systems/perception/shapes.py).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+from pydrake.math import RigidTransform
+
+from systems.messages import Pose2, wrap_angle
+from systems.perception.camera import CameraModel, Projector, Rays
+from systems.perception.contours import (
+    MIN_CONTOUR_PIXELS,
+    Contours,
+    Silhouette,
+    edge_map,
+    find_contours,
+    grey_of,
+    silhouettes,
+    touches_border,
+)
+from systems.perception.footprints import footprint_of, object_frame, rectangle_frame
+from systems.perception.shapes import (
+    CUBE_SIZE_RATIO,
+    TOOL_LENGTH,
+    Detection,
+    Knowledge,
+    classify_cube,
+    classify_tool,
+    classify_tube,
+    cube_behind_walls,
+    cube_detection,
+    face_box,
+    floor_box,
+    tool_detection,
+    tube_box,
+    tube_detection,
+    unknown_detection,
+)
+
+CUBE_CLEANING = 0.3  # a cube's face is cleaned of details narrower than this part of its side
+SQUARE_TO_TUBE = math.radians(5.0)
+TABLE_EDGE_REACH = 4  # pixels: an object joined to the table's edge has its outline this near it
+
+
+@dataclass(frozen=True)
+class View:
+    """What one image shows: its detections and its median grey level (0..255)."""
+
+    detections: tuple[Detection, ...]
+    brightness: float
+
+    def of_kind(self, kind: str) -> tuple[Detection, ...]:
+        return tuple(d for d in self.detections if d.kind == kind)
+
+
+class Look:
+    """What a look through a camera needs besides the image: the camera at its pose, what is known of the scene."""
+
+    def __init__(self, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge):
+        self.projector, self.knowledge = Projector(camera, X_WC), knowledge
+
+    def rays(self, points: np.ndarray) -> Rays:
+        return self.projector.rays(points)
+
+    def frame(self, points: np.ndarray, rays: Rays, z: float) -> tuple[Pose2, float, float] | None:
+        """The frame of an object whose outline in the image is the contour `points` (dense) and the polygon the
+        `rays` go through, on the plane at height z; and its length and width (None if a ray misses the plane)."""
+        dense = self.projector.rays(points)
+        if dense.misses(z) or rays.misses(z):
+            return None
+        return object_frame(dense.at(z), rays.at(z))
+
+    def table_edge(self, shape: tuple[int, int]) -> np.ndarray:
+        """A mask of the image's pixels within TABLE_EDGE_REACH of the table's edge (empty if the table is not
+        known, or not wholly in front of the camera)."""
+        mask = np.zeros(shape, np.uint8)
+        if self.knowledge.table is not None:
+            x0, y0, x1, y1 = self.knowledge.table
+            corners = np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]])
+            p_C = self.projector.X_WC.inverse().multiply(
+                np.column_stack([corners, np.full(4, self.knowledge.table_z)]).T)
+            if np.all(p_C[2] > 0):
+                pixels = self.projector.to_pixels(corners, self.knowledge.table_z)
+                cv2.polylines(mask, [np.round(pixels).astype(np.int32)], True, 1, 2 * TABLE_EDGE_REACH + 1)
+        return mask.view(bool)
+
+    def plane_area(self, pixels: float, z: float) -> float:
+        """About how large an area of `pixels` pixels is on the plane at height z (m^2): a quick test."""
+        return pixels * self.projector.pixel_size(z) ** 2
+
+    def plane_sides(self, points: np.ndarray, z: float) -> tuple[float, float]:
+        """About how long the sides of a contour's minimum-area rectangle are on the plane at height z (m): a quick
+        test, before its footprint."""
+        _, sides, _ = cv2.minAreaRect(points)
+        return tuple(side * self.projector.pixel_size(z) for side in sides)
+
+
+def detect_objects(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge,
+                   with_unknown: bool = True) -> View:
+    """Algorithm 1 on one image (the module's doc); unknown shapes only `with_unknown`. Objects cut by the
+    image's border are left out."""
+    grey = grey_of(rgb)
+    edges = edge_map(grey)
+    look = Look(camera, X_WC, knowledge)
+    contours = find_contours(edges)
+    tubes, tools, others = [], [], []
+    for silhouette in silhouettes(contours, edges, lambda: look.table_edge(edges.shape)):
+        rays = look.rays(silhouette.boundary())
+        found = look.frame(silhouette.points, rays, knowledge.table_z)
+        if found is None:
+            continue
+        frame, length, width = found
+        if (tube := _tube_of(silhouette, rays, frame, length, width, look)) is not None:
+            tubes.append((silhouette, tube))
+        elif (tool := _tool_of(rays, frame, length, width, look)) is not None:
+            tools.append(tool)
+        else:
+            others.append((silhouette, rays, frame))
+    # One tube and one cube in the scene: the likeliest of each. The cube is any region of the image that is its
+    # top face: in the tube's silhouette, on the table alone, or in a silhouette joined to the arm that pulled it.
+    tube = max(tubes, key=lambda t: t[1].features.area, default=None)
+    in_tube = set(tube[0].contours.descendants(tube[0].index)) if tube and tube[0].contours is contours else set()
+    height, width = edges.shape
+    cubes = []
+    for face in range(len(contours.points)):
+        if contours.is_hole(face) and contours.area(face) >= MIN_CONTOUR_PIXELS \
+                and not touches_border(contours.points[face], width, height):
+            if (cube := _cube_of(contours, face, tube[1] if face in in_tube else None, look)) is not None:
+                cubes.append((face, cube))
+    size = knowledge.cube_size
+    cube = min(cubes, key=lambda c: abs(c[1].extent.width_x - size) + abs(c[1].extent.width_y - size), default=None)
+    detections = tools + ([cube[1]] if cube else []) + ([tube[1]] if tube else [])
+    if with_unknown:
+        for silhouette, rays, frame in others:
+            if cube is None or cube[0] not in silhouette.contours.descendants(silhouette.index) \
+                    or silhouette.contours is not contours:
+                unknown = _unknown_of(rays, frame, look)
+                if unknown is not None:
+                    detections.append(unknown)
+    return View(tuple(detections), brightness(grey))
+
+
+def brightness(grey: np.ndarray) -> float:
+    """The median grey level of an image (of every fourth pixel each way: as good, and cheaper)."""
+    return float(np.median(grey[::4, ::4]))
+
+
+def _tube_of(silhouette: Silhouette, rays: Rays, frame: Pose2, length: float, width: float,
+             look: Look) -> Detection | None:
+    """The tube, if the silhouette is its; its free space is the floor seen between its walls."""
+    contours, knowledge = silhouette.contours, look.knowledge
+    holes = contours.children(silhouette.index)
+    floor = max(holes, key=contours.area, default=None)
+    if floor is None or contours.area(floor) < 0.3 * contours.area(silhouette.index):
+        return None
+    if knowledge.tube_size is not None:
+        # On the table's plane the silhouette is larger than the tube by the walls' lean, a few centimetres.
+        tube_length, tube_width = knowledge.tube_size
+        if not (tube_length - 0.03 <= length <= tube_length + 0.08 and tube_width - 0.03 <= width <= tube_width + 0.08):
+            return None
+    footprint = footprint_of(rays, knowledge.table_z, knowledge.tube_top_z, frame)
+    features = classify_tube(footprint, knowledge) if footprint is not None else None
+    if features is None:
+        return None
+    inner = footprint_of(look.rays(contours.boundary(floor)), knowledge.tube_floor_z, knowledge.tube_top_z, frame,
+                         combine="outer")
+    if inner is None or inner.box() is None:
+        return None
+    free = floor_box(inner)
+    return tube_detection(tube_box(footprint), free, frame, features)
+
+
+def _tool_of(rays: Rays, frame: Pose2, length: float, width: float, look: Look) -> Detection | None:
+    if not (0.5 * TOOL_LENGTH[0] <= length <= 1.2 * TOOL_LENGTH[1] and width <= TOOL_LENGTH[1]):
+        return None
+    knowledge = look.knowledge
+    footprint = footprint_of(rays, knowledge.table_z, knowledge.table_z + knowledge.tool_thickness, frame)
+    tool = classify_tool(footprint) if footprint is not None else None
+    if tool is None:
+        return None
+    parts, features = tool
+    return tool_detection(parts, footprint.frame, features)
+
+
+def _cube_of(contours: Contours, face: int, tube: Detection | None, look: Look) -> Detection | None:
+    """The cube, if region `face` of the contours is its top face; in the tube (`tube`, whose silhouette holds
+    the face) it stands on the tube's floor and the walls may hide a strip of it. There, seen square to the tube
+    (within SQUARE_TO_TUBE), it is square to the tube: it lies on the tube's flat floor against a wall, and the
+    tube's long walls give its direction far better than the cube's small top face, whose sides run into the
+    walls' dark faces and shaded sides."""
+    knowledge = look.knowledge
+    top = (knowledge.tube_floor_z if tube is not None else knowledge.table_z) + knowledge.cube_size
+    low, high = 0.8 * CUBE_SIZE_RATIO[0] * knowledge.cube_size, 1.2 * CUBE_SIZE_RATIO[1] * knowledge.cube_size
+    if not (low ** 2 <= look.plane_area(contours.area(face), top) <= high ** 2
+            and all(low <= side <= high for side in look.plane_sides(contours.points[face], top))):
+        return None
+    rays = look.rays(contours.boundary(face))
+    if rays.misses(top):
+        return None
+    frame, length, width = rectangle_frame(rays.at(top))  # a small square: its rectangle is its frame
+    if not (low <= width and length <= high):
+        return None
+    if tube is not None:
+        # The cube's axes named as the tube's: x along the tube's axis.
+        turns = round(wrap_angle(tube.pose.yaw - frame.yaw) / (math.pi / 2))
+        yaw = wrap_angle(frame.yaw + turns * math.pi / 2)
+        if abs(wrap_angle(yaw - tube.pose.yaw)) < SQUARE_TO_TUBE:
+            yaw = tube.pose.yaw
+        frame = Pose2(frame.x, frame.y, yaw)
+    footprint = footprint_of(rays, top, top, frame, cleaning=CUBE_CLEANING * knowledge.cube_size)
+    features = classify_cube(footprint, knowledge) if footprint is not None else None
+    if features is None:
+        return None
+    box = face_box(footprint)
+    if tube is not None:
+        box = cube_behind_walls(box, frame, tube, look.projector.X_WC.translation(), knowledge)
+    return cube_detection(box, frame, features)
+
+
+def _unknown_of(rays: Rays, frame: Pose2, look: Look) -> Detection | None:
+    """An unknown shape, taken to be as flat as the tools (its height is not known)."""
+    knowledge = look.knowledge
+    footprint = footprint_of(rays, knowledge.table_z, knowledge.table_z + knowledge.tool_thickness, frame)
+    return unknown_detection(footprint, knowledge) if footprint is not None else None
