@@ -32,7 +32,7 @@ from systems.ik_controller import TABLE_CLEARANCE
 from systems.messages import Box2, PrimitiveStates, Term, bounding_box
 from systems.perception import plane_to_pixels
 from systems.prolog_engine import PrologError, Var
-from systems.scene_geometry import tool_footprint, tube_footprint
+from systems.scene_geometry import hook_center_x, tool_footprint, tube_footprint
 from systems.tool_geometry import GRASP_OFFSET, grasp_height, grasp_point
 from systems.translator import abstract_state_of
 
@@ -86,25 +86,18 @@ class DesignedTool:
     def shape(self) -> ToolShape:
         """The tool in the scenario's tool-set format."""
         return ToolShape(self.handle_length, self.handle_width, self.thickness,
-                         [Hook(self.hook_length, self.hook_width, hook_end(self), self.hook_side)],
+                         [Hook(self.hook_length, self.hook_width, side=self.hook_side, at=self.hook_at)],
                          mass=round(PLA_DENSITY * self.volume, 4))
 
 
-def hook_end(tool: DesignedTool) -> str:
-    """The tool format's place of the hook: its back face at the handle's back end is `back`."""
-    if math.isclose(tool.hook_at, tool.hook_width / 2, abs_tol=1e-9):
-        return "back"
-    raise DesignError(f"the design puts the hook's centre {tool.hook_at:.4f} m from the handle's back end, which "
-                      f"the tool format cannot say yet (only end: back|front|middle)")
-
-
 def tool_term_of_shape(shape: ToolShape) -> Term:
-    """design.pl's tool term of a tool-set shape with one hook on one side at the back end."""
-    if len(shape.hooks) != 1 or shape.hooks[0].side not in ("left", "right") or shape.hooks[0].end != "back":
-        raise DesignError(f"a designed tool has one hook at the back on one side, got {shape.hooks}")
+    """design.pl's tool term of a tool-set shape with one hook on one side."""
+    if len(shape.hooks) != 1 or shape.hooks[0].side not in ("left", "right"):
+        raise DesignError(f"a designed tool has one hook on one side, got {shape.hooks}")
     hook = shape.hooks[0]
+    at = shape.handle_length / 2 - hook_center_x(shape, hook)
     return Term("tool", (shape.handle_length, shape.handle_width, shape.thickness,
-                         [Term("hook", (hook.side, hook.width / 2, hook.length, hook.width))]))
+                         [Term("hook", (hook.side, at, hook.length, hook.width))]))
 
 
 def design_prolog():

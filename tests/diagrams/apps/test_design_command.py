@@ -40,7 +40,7 @@ def test_the_printed_tool_takes_the_cube_out_by_physics(scenario, side, record, 
     assert design["tool"]["hook_side"] == side and design["outcome"] == "success"
     assert trimesh.load(out / "tool.stl", file_type="stl").is_watertight
     assert cv2.imread(str(out / "design.png")) is not None
-    assert "end: back" in (out / "tool.yaml").read_text()
+    assert "at: 0.006" in (out / "tool.yaml").read_text()  # the 12 mm hook flush with the handle's back end
     assert (out / "replay.html").exists() == record
 
 

@@ -58,7 +58,8 @@ def test_the_design_as_written_out_meets_every_constraint(space, side, tmp_path)
     tool = design_tool(space, scene, limits)
     shape = shape_as_written(tool, tmp_path)
     assert check_tool(space, scene, limits, tool_term_of_shape(shape)).name == "fits"
-    assert tool.hook_side == side and shape.hooks[0].end == "back"
+    # The hook at the back: its centre half its width from the handle's back end, its back face flush with it.
+    assert tool.hook_side == side and shape.hooks[0].at == pytest.approx(shape.hooks[0].width / 2)
     assert tool.minimality == "least"
     # The robot's limits, said again here from its facts.
     assert tool.handle_width <= GRIPPER_MAX_OPENING - FINGERTIP_OVERLAP
