@@ -10,18 +10,16 @@ import cv2
 import numpy as np
 import pytest
 from pydrake.common.value import AbstractValue
-from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
+from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.sensors import ImageDepth32F, ImageRgba8U
 
 from diagrams.apps.bench_perception import bench_perception
 from diagrams.apps.snapshot import write_snapshots
 from diagrams.experiments.randomize import randomized_scenario, with_cube
-from diagrams.scenario import MODELS_DIR, LoadScenario, ScenarioError, check_scenario
+from diagrams.scenario import ScenarioError, check_scenario
 from diagrams.station import MakeStation, camera_model, scene_knowledge
-from diagrams.tool_use import MakeObjectDetector
-from systems.arm_kinematics import R_WG_DOWN, right_arm_indices, solve_gripper_pose
-from systems.baxter_names import FINGER_JOINTS, FINGERTIP_OVERLAP, WRIST_CAMERA_FRAME
+from systems.baxter_names import WRIST_CAMERA_FRAME
 from systems.messages import Pose2, bounding_box, box_corners
 from systems.perception.camera import CameraModel, Projector, checked_pixels, pixels_to_plane, plane_to_pixels
 from systems.perception.contours import edge_map, find_contours, grey_of
@@ -31,12 +29,8 @@ from systems.perception.object_detector import LookLog
 from systems.perception.record import MIN_BRIGHTNESS
 from systems.perception.shapes import Knowledge, classify_cube
 
-DEFAULT_SCENARIO = MODELS_DIR / "scenarios" / "default.yaml"
-PORTS = ("global_camera.rgb_image", "wrist_camera.rgb_image", "baxter.state")
-
-
-def default_scenario(**overrides):
-    return LoadScenario(DEFAULT_SCENARIO, overrides)
+from support.rig import Rig
+from support.stations import default_scenario
 
 
 def corner_error(box, truth) -> float:
@@ -184,53 +178,6 @@ def test_polygon_features_of_an_l():
 # ----------------------------------------------------------------------------------------------------------------
 # The system on rendered scenes.
 
-class Rig:
-    """A station and an ObjectDetector with its own context, whose inputs are fixed to what the station shows
-    before each look (CreateDefaultContext and FixValue, no simulation)."""
-
-    def __init__(self, scenario):
-        self.scenario = scenario
-        self.station = MakeStation(scenario)
-        self.station_context = self.station.CreateDefaultContext()
-        self.plant = self.station.GetSubsystemByName("plant")
-        self.plant_context = self.plant.GetMyMutableContextFromRoot(self.station_context)
-        self.detector = MakeObjectDetector(scenario)
-        self.context = self.detector.CreateDefaultContext()
-
-    def fix_inputs(self):
-        for port in PORTS:
-            self.detector.GetInputPort(port).FixValue(self.context, self.station.GetOutputPort(port).Eval(
-                self.station_context))
-
-    def look(self):
-        self.fix_inputs()
-        self.detector.ExecuteForcedEvents(self.context, publish=False)
-        return self.record()
-
-    def record(self):
-        return self.detector.GetOutputPort("primitive_states").Eval(self.context)
-
-    def put_gripper(self, x, y, height, yaw=0.0):
-        """The gripper pointing down at (x, y), `height` above the table, turned by `yaw` about z."""
-        q = self.plant.GetPositions(self.plant_context)
-        X_WG = RigidTransform(RotationMatrix.MakeZRotation(yaw) @ R_WG_DOWN, [x, y, self.scenario.table.top_z + height])
-        result = solve_gripper_pose(self.plant, q, X_WG)
-        assert result.success, result.reason
-        q[right_arm_indices(self.plant)] = result.q
-        self.plant.SetPositions(self.plant_context, q)
-
-    def set_finger_gap(self, gap):
-        opening = gap + FINGERTIP_OVERLAP
-        for joint, q in zip(FINGER_JOINTS, (opening / 2, -opening / 2), strict=True):
-            self.plant.GetJointByName(joint).set_translation(self.plant_context, q)
-
-    def move_body(self, name, xyz):
-        self.plant.SetFreeBodyPose(self.plant_context, self.plant.GetBodyByName(name), RigidTransform(xyz))
-
-    def truth(self, ground_truth):
-        return ground_truth(self.scenario, self.plant, self.plant_context)
-
-
 def hooks_of(record, object_id=None):
     """The (end, side) of each hook of a record's object (or of an object)."""
     tool = record.by_id(object_id) if object_id is not None else record
@@ -331,7 +278,7 @@ def test_the_output_copies_the_state_and_each_camera_is_looked_at_at_its_rate_wh
     assert rig.detector.looks(rig.context) == LookLog(global_camera=(0.0,))
     # The hand low over a tool: the wrist camera is looked through every WRIST_LOOK_PERIOD (a tick of its rate).
     placement = rig.scenario.tools[0]
-    rig.put_gripper(placement.x, placement.y, 0.30, yaw=np.pi / 2)
+    rig.put_gripper_down(placement.x, placement.y, 0.30, yaw=np.pi / 2)
     rig.fix_inputs()
     simulator.AdvanceTo(1.05)
     record = rig.record()
@@ -363,7 +310,7 @@ def test_the_wrist_camera_over_a_tool_gives_its_box(perception_ground_truth, rec
     rig.look()  # the arm at home: the global camera sees everything
     placement = rig.scenario.tools[0]
     # Turned a quarter, the tool's length runs across the wrist camera's wider field.
-    rig.put_gripper(placement.x, placement.y, 0.30, yaw=np.pi / 2)
+    rig.put_gripper_down(placement.x, placement.y, 0.30, yaw=np.pi / 2)
     record = rig.look()
     truth = rig.truth(perception_ground_truth)["tools"][placement.name]
     X_WC = rig.plant.GetFrameByName(WRIST_CAMERA_FRAME).CalcPoseInWorld(rig.plant_context)
@@ -391,7 +338,7 @@ def test_a_tool_held_in_the_gripper_is_still_detected_from_the_wrist_camera(perc
     lift = 0.05
     grasp_x = placement.x - 0.07  # where the behaviours grasp: 8 cm from the handle's front end
     # Held: the gripper frame 6.5 mm above the tool's base, the fingers on the handle, all lifted 5 cm.
-    rig.put_gripper(grasp_x, placement.y, 0.0065 + lift)
+    rig.put_gripper_down(grasp_x, placement.y, 0.0065 + lift)
     rig.set_finger_gap(shape.handle_width)
     rig.move_body(placement.name, [placement.x, placement.y, rig.scenario.table.top_z + lift])
     record = rig.look()
@@ -401,7 +348,7 @@ def test_a_tool_held_in_the_gripper_is_still_detected_from_the_wrist_camera(perc
     # 1 cm: the behaviours place the hook by this box; the detector's errors are a few millimetres.
     assert error < 0.01
     # Carried 6 cm to the right and 3 cm forward, the tool goes with the gripper.
-    rig.put_gripper(grasp_x + 0.03, placement.y - 0.06, 0.0065 + lift)
+    rig.put_gripper_down(grasp_x + 0.03, placement.y - 0.06, 0.0065 + lift)
     rig.move_body(placement.name, [placement.x + 0.03, placement.y - 0.06, rig.scenario.table.top_z + lift])
     record = rig.look()
     truth = rig.truth(perception_ground_truth)["tools"][placement.name].world_box()

@@ -10,10 +10,9 @@ import pytest
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
 from diagrams.scenario import MODELS_DIR, LoadScenario
-from diagrams.station import MakeStation, camera_model, scene_knowledge
-from diagrams.tool_use import MakeObjectDetector
-from systems.arm_kinematics import R_WG_DOWN, right_arm_indices, solve_gripper_pose
-from systems.baxter_names import FINGER_JOINTS, FINGERTIP_OVERLAP, GRIPPER_FRAME, WRIST_CAMERA_FRAME
+from diagrams.station import camera_model, scene_knowledge
+from systems.arm_kinematics import R_WG_DOWN
+from systems.baxter_names import FINGERTIP_OVERLAP, GRIPPER_FRAME, WRIST_CAMERA_FRAME
 from systems.messages import DetectedObject, Pose2, PrimitiveStates, wrap_angle
 from systems.perception.camera import CameraModel, checked_pixels, plane_to_pixels
 from systems.perception.detection import View, detect_objects
@@ -25,9 +24,9 @@ from systems.scene_geometry import tool_parts
 
 from support.ground_truth import tool_truth
 from support.records import tool
+from support.rig import Rig
 
 DEFAULT_SCENARIO = MODELS_DIR / "scenarios" / "default.yaml"
-PORTS = ("global_camera.rgb_image", "wrist_camera.rgb_image", "baxter.state")
 
 
 def default_scenario(**overrides):
@@ -157,47 +156,6 @@ def test_a_tool_along_w_y_keeps_the_back_end_its_last_estimate_had():
 
 # ----------------------------------------------------------------------------------------------------------------
 # Rendered scenes.
-
-class Rig:
-    """A station and an ObjectDetector, its inputs fixed to what the station shows before each look."""
-
-    def __init__(self, scenario):
-        self.scenario = scenario
-        self.station = MakeStation(scenario)
-        self.station_context = self.station.CreateDefaultContext()
-        self.plant = self.station.GetSubsystemByName("plant")
-        self.plant_context = self.plant.GetMyMutableContextFromRoot(self.station_context)
-        self.detector = MakeObjectDetector(scenario)
-        self.context = self.detector.CreateDefaultContext()
-
-    def look(self):
-        for port in PORTS:
-            self.detector.GetInputPort(port).FixValue(self.context, self.station.GetOutputPort(port).Eval(
-                self.station_context))
-        self.detector.ExecuteForcedEvents(self.context, publish=False)
-        return self.detector.GetOutputPort("primitive_states").Eval(self.context)
-
-    def put_gripper(self, X_WG: RigidTransform):
-        q = self.plant.GetPositions(self.plant_context)
-        result = solve_gripper_pose(self.plant, q, X_WG)
-        assert result.success, result.reason
-        q[right_arm_indices(self.plant)] = result.q
-        self.plant.SetPositions(self.plant_context, q)
-
-    def set_finger_gap(self, gap):
-        opening = gap + FINGERTIP_OVERLAP
-        for joint, q in zip(FINGER_JOINTS, (opening / 2, -opening / 2), strict=True):
-            self.plant.GetJointByName(joint).set_translation(self.plant_context, q)
-
-    def move_body(self, name, X_WB: RigidTransform):
-        self.plant.SetFreeBodyPose(self.plant_context, self.plant.GetBodyByName(name), X_WB)
-
-    def frame(self, name) -> RigidTransform:
-        return self.plant.GetFrameByName(name).CalcPoseInWorld(self.plant_context)
-
-    def truth(self, ground_truth):
-        return ground_truth(self.scenario, self.plant, self.plant_context)
-
 
 def test_tools_lying_with_one_end_at_the_tables_near_edge_are_found(perception_ground_truth):
     scenario = default_scenario()

@@ -5,7 +5,6 @@ line. The cube against the left wall is the second full episode: marked slow (py
 import json
 import subprocess
 import sys
-from pathlib import Path
 
 import cv2
 import pytest
@@ -13,7 +12,9 @@ import trimesh
 
 from diagrams.scenario import MODELS_DIR
 
-HYPOTHESIS = str(Path(__file__).resolve().parents[2] / "support" / "hypothesis_short_seed0.pl")
+from support.hypotheses import SHORT_HYPOTHESIS
+
+HYPOTHESIS = str(SHORT_HYPOTHESIS)
 SCENARIOS = MODELS_DIR / "scenarios"
 
 

@@ -32,7 +32,9 @@ from systems.messages import Box2, DetectedObject, PrimitiveStates, Term
 from systems.scene_geometry import tool_footprint, tube_footprint
 from systems.tool_geometry import GRASP_OFFSET
 
-HYPOTHESIS = Path(__file__).resolve().parents[2] / "support" / "hypothesis_short_seed0.pl"
+from support.hypotheses import SHORT_HYPOTHESIS
+
+HYPOTHESIS = SHORT_HYPOTHESIS
 DESIGN = MODELS_DIR / "scenarios" / "design.yaml"
 THICKNESS = 0.015
 # The scene as perception measured it in design.yaml's first look (tooluse design prints it), on either wall.
