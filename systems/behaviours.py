@@ -28,6 +28,7 @@ from systems.messages import (
     ControllerStatus,
     GripperGoal,
     GripperStatus,
+    Immutable,
     PrimitiveGoal,
     PrimitiveStates,
     ServoRequest,
@@ -58,7 +59,7 @@ class BehaviourSettings:
 
 
 @dataclass(frozen=True)
-class BehaviourState:
+class BehaviourState(Immutable):
     step: int = 0
     action: str = ""
     phase: str = "idle"

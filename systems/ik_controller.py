@@ -24,14 +24,14 @@ from systems.arm_kinematics import (
     solve_gripper_pose,
 )
 from systems.baxter_names import BAXTER_JOINTS, GRIPPER_FRAME
-from systems.messages import ArmGoal, ArmStatus, PrimitiveStates
+from systems.messages import ArmGoal, ArmStatus, Immutable, PrimitiveStates
 
 # Clearance kept between the robot and the table: small, since the fingers must reach a tool on it.
 TABLE_CLEARANCE = 0.001
 
 
 @dataclass(frozen=True)
-class ArmPlan:
+class ArmPlan(Immutable):
     goal_id: int
     trajectory: PiecewisePolynomial  # the right arm's 7 joint angles over time
     failed_reason: str = ""

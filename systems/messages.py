@@ -36,8 +36,20 @@ SERVO_STATES = ("idle", "servoing", "centred", "lost")
 TOOL_ACTIONS = ("position_tool", "pull_cube")  # the actions whose model holds the tool_pose hypothesis
 
 
+class Immutable:
+    """A value that never changes once made (a frozen dataclass of numbers, strings, tuples and other such
+    values). Drake's AbstractValue copies the Python value it holds whenever it copies a state or a cache entry;
+    the copy of an immutable value is the value itself, so these copies cost nothing."""
+
+    def __copy__(self):
+        return self
+
+    def __deepcopy__(self, memo):
+        return self
+
+
 @dataclass(frozen=True)
-class Term:
+class Term(Immutable):
     """A Prolog compound term name(args...), or the atom name when it has no arguments: a literal of the abstract
     state, an action of a plan, a goal. systems/prolog_engine.py passes it to and from Prolog."""
 
@@ -73,7 +85,7 @@ def _check_finite(owner: str, name: str, value: float) -> None:
 
 
 @dataclass(frozen=True)
-class Box2:
+class Box2(Immutable):
     """An axis-aligned rectangle in the table plane: its min and max corner points, metres in W."""
 
     x_min: float
@@ -106,7 +118,7 @@ class Box2:
 
 
 @dataclass(frozen=True)
-class Pose2:
+class Pose2(Immutable):
     """A frame O in the table plane, X_WO: its origin (x, y) in W and its yaw (radians, counter-clockwise about
     W's z)."""
 
@@ -153,7 +165,7 @@ def bounding_box(points) -> Box2:
 
 
 @dataclass(frozen=True)
-class Hook:
+class Hook(Immutable):
     """One hook of a tool: its box in the tool's own frame T, the end of the handle it is attached to, and the
     side it points to (left = +y of T)."""
 
@@ -171,7 +183,7 @@ class Hook:
 
 
 @dataclass(frozen=True)
-class DetectedObject:
+class DetectedObject(Immutable):
     """One detected object: its frame O in the table plane (`pose`, X_WO) and its footprint's rectangle in O
     (`extent`). Tools carry their `handle` and `hooks` (boxes in the tool's frame T); the tube its `free_space`
     (its inner floor, in the tube's frame); an unknown shape its `outline` (the footprint's polygon, in W). The
@@ -247,7 +259,7 @@ class DetectedObject:
 
 
 @dataclass(frozen=True)
-class PrimitiveStates:
+class PrimitiveStates(Immutable):
     """Every object seen at one time. `valid` is False, with a `reason`, when perception cannot be trusted
     (for example too little light); then `objects` is empty rather than invented."""
 
@@ -285,7 +297,7 @@ class PrimitiveStates:
 # The planner's active action and the primitive layer's report on it.
 
 @dataclass(frozen=True)
-class ActiveAction:
+class ActiveAction(Immutable):
     """The action the primitive layer must perform now (the paper's /abs_action).
 
     `name` and `args` give the action ('' and () when none is active), `index` its place in `plan`,
@@ -308,7 +320,7 @@ class ActiveAction:
 
 
 @dataclass(frozen=True)
-class ControllerStatus:
+class ControllerStatus(Immutable):
     """What the primitive layer reports about the activation `step` of the action named `action`:
     `state` is one of CONTROLLER_STATES; `message` explains a failure."""
 
@@ -323,7 +335,7 @@ class ControllerStatus:
 
 
 @dataclass(frozen=True)
-class PrimitiveGoal:
+class PrimitiveGoal(Immutable):
     """The numeric goal of the active position_tool action, from the constraint solver.
 
     `step` is the ActiveAction.step it was computed for (0: no goal). When `solved`, the held tool's frame T
@@ -343,7 +355,7 @@ class PrimitiveGoal:
 # Goals and statuses between the behaviours and the controllers.
 
 @dataclass(frozen=True)
-class ArmGoal:
+class ArmGoal(Immutable):
     """Where the gripper should go: straight to p_WG (metres, in W) pointing down, its fingers closing along
     W's y axis. A new `goal_id` is a new goal; id 0 means "hold where you are"."""
 
@@ -355,7 +367,7 @@ class ArmGoal:
 
 
 @dataclass(frozen=True)
-class ArmStatus:
+class ArmStatus(Immutable):
     """`state` is one of ARM_STATES; a failure gives the reason."""
 
     goal_id: int = 0
@@ -365,7 +377,7 @@ class ArmStatus:
 
 
 @dataclass(frozen=True)
-class GripperGoal:
+class GripperGoal(Immutable):
     """`command` is one of GRIPPER_COMMANDS."""
 
     goal_id: int = 0
@@ -373,7 +385,7 @@ class GripperGoal:
 
 
 @dataclass(frozen=True)
-class GripperStatus:
+class GripperStatus(Immutable):
     goal_id: int = 0
     command: str = "open"
     settled: bool = False
@@ -382,7 +394,7 @@ class GripperStatus:
 
 
 @dataclass(frozen=True)
-class ServoRequest:
+class ServoRequest(Immutable):
     """Centre the wrist camera's view of `tool` (a perception id) over the grasp point expected at
     `p_W_expected` (x, y in W, from the global view). A new `request_id` starts a new servoing."""
 
@@ -392,7 +404,7 @@ class ServoRequest:
 
 
 @dataclass(frozen=True)
-class ServoStatus:
+class ServoStatus(Immutable):
     """`state` is one of SERVO_STATES; lost gives the reason. `correction_id` counts the corrections;
     each asks the gripper to go to `target_xy` (at the height it is at). `error` is the last measured
     distance (m, in the table plane) between the grasp point and the point under the gripper, as measured

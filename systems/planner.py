@@ -25,12 +25,12 @@ from functools import cache
 from pydrake.common.value import AbstractValue, Value
 from pydrake.systems.framework import LeafSystem
 
-from systems.messages import OBJECT_KINDS, TASK_GOAL, ActiveAction, ControllerStatus, Term
+from systems.messages import OBJECT_KINDS, TASK_GOAL, ActiveAction, ControllerStatus, Immutable, Term
 from systems.prolog_engine import Var, engine
 
 
 @dataclass(frozen=True)
-class PlanProgress:
+class PlanProgress(Immutable):
     """The planner's abstract state: the plan, each action's expected add effects, the active index, and the
     hypothesis the plan was made with."""
 
@@ -57,7 +57,7 @@ class PlanResult:
 
 
 @dataclass(frozen=True)
-class PlannerChoice:
+class PlannerChoice(Immutable):
     """What a planner plans with: `tool` and `hook` (perception's ids; None: any) and the tool_pose `hypothesis`
     (a clause or [Head | Body] list of Terms and Vars)."""
 

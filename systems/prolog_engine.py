@@ -25,7 +25,7 @@ from pathlib import Path
 
 from pyswip import core as _swi  # importing pyswip starts the process's SWI-Prolog engine
 
-from systems.messages import Term
+from systems.messages import Immutable, Term
 
 PROLOG_DIR = Path(importlib.resources.files("tooluse.prolog"))  # prolog/, installed as package data
 
@@ -51,7 +51,7 @@ class PrologLoadError(PrologError):
 
 
 @dataclass(frozen=True)
-class Var:
+class Var(Immutable):
     """A Prolog variable; the same name is the same variable within one call ("_" is always fresh)."""
 
     name: str

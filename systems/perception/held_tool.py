@@ -21,7 +21,7 @@ import numpy as np
 from pydrake.math import RigidTransform
 
 from systems.baxter_names import FINGERTIP_OVERLAP
-from systems.messages import Box2, Pose2, PrimitiveStates, wrap_angle
+from systems.messages import Box2, Immutable, Pose2, PrimitiveStates, wrap_angle
 from systems.perception.camera import CameraModel
 from systems.perception.contours import MIN_CONTOUR_PIXELS, edge_map, find_contours, grey_of
 from systems.perception.detection import Look
@@ -108,7 +108,7 @@ def held_handle(bands: list[Band], X_WG: Pose2) -> Band | None:
 
 
 @dataclass(frozen=True)
-class Grasp:
+class Grasp(Immutable):
     """The tool in the gripper, and where its frame is in the gripper's (`gripper_frame`): X_GT."""
 
     tool_id: str

@@ -26,7 +26,7 @@ from pydrake.systems.framework import EventStatus, LeafSystem
 from pydrake.systems.sensors import ImageRgba8U
 
 from systems.baxter_names import FINGER_JOINTS, FINGERTIP_OVERLAP, GRIPPER_FRAME, WRIST_CAMERA_FRAME
-from systems.messages import PrimitiveStates
+from systems.messages import Immutable, PrimitiveStates
 from systems.perception.camera import CameraModel, checked_pixels
 from systems.perception.detection import detect_objects
 from systems.perception.held_tool import GRIP_TOLERANCE, Grasp
@@ -57,7 +57,7 @@ def wrist_look_needed(record: PrimitiveStates, grasp: Grasp | None, X_WG: RigidT
 
 
 @dataclass(frozen=True)
-class LookLog:
+class LookLog(Immutable):
     """When each camera was looked through (simulated seconds)."""
 
     global_camera: tuple[float, ...] = ()
