@@ -32,9 +32,9 @@
     place, so a design is found only if some placement satisfies them with everything above. Scene
     literals (in_tube, in_tube_side, in_tube_depth, out_of_tube) are evaluated on the configuration
     first; they bind Side and Depth. A value the configuration leaves unbound (an end, a side, a face)
-    is tried over its values (ends back, middle, front; sides the cube's first; faces back, front,
-    left, right) and the least material wins, the earlier on a tie; if no choice works, the first
-    choice's conflict is reported. check_tool/5 posts the given tool first, as given(tool).
+    is tried over its values (prolog/vocabulary.pl's ends, sides with the cube's first, and faces) and
+    the least material wins, the earlier on a tie; if no choice works, the first choice's conflict is
+    reported. check_tool/5 posts the given tool first, as given(tool).
 
     THE OBJECTIVE. The volume Thickness * (HandleLength * HandleWidth + Length * Width) is bilinear.
     The widths go first, each at its least value (HandleWidth, then Width); the volume is then linear
@@ -99,6 +99,7 @@
 :- use_module(library(yall)).
 :- use_module(library(clpr)).
 :- use_module(world, [tolerance/1]).
+:- use_module(vocabulary, [literal_kind/2, value_kind/2, cube_face/1]).
 :- use_module(learner, [read_hypothesis_file/2]).
 
 %!  design_tool(+Hypothesis, +Scene, +Limits, -Result) is det.
@@ -189,10 +190,7 @@ best(Outcomes, Result) :-
    The literals
    --------------------------------------------------------------------------------------------- */
 
-scene_literal(in_tube(_, _)).
-scene_literal(in_tube_side(_, _, _)).
-scene_literal(in_tube_depth(_, _, _)).
-scene_literal(out_of_tube(_, _)).
+scene_literal(Literal) :- literal_kind(Literal, situation).
 
 % design_literal(Template): the literals of a tool_pose clause this module understands.
 design_literal(Literal) :- scene_literal(Literal).
@@ -208,14 +206,13 @@ design_literal(in_free_space(_, _)).
 
 % value_domain(Literal, Scene, Value, Values): Literal's attribute argument Value ranges over Values,
 % in the order the design tries them.
-value_domain(attached_end(_, _, V), _, V, [back, middle, front]).
+value_domain(attached_end(_, _, V), _, V, Ends) :- findall(E, value_kind(E, end), Ends).
 value_domain(attached_side(_, _, V), scene(_, _, _, Side, _), V, [Side, Other]) :- other_side(Side, Other).
-value_domain(in_tube_side(_, _, V), _, V, [left, right]).
-value_domain(in_tube_depth(_, _, V), _, V, [shallow, deep]).
-value_domain(touching(_, _, V), _, V, [back, front, left, right]).
+value_domain(in_tube_side(_, _, V), _, V, Sides) :- findall(S, value_kind(S, side), Sides).
+value_domain(in_tube_depth(_, _, V), _, V, Depths) :- findall(D, value_kind(D, depth), Depths).
+value_domain(touching(_, _, V), _, V, Faces) :- findall(F, cube_face(F), Faces).
 
-other_side(left, right).
-other_side(right, left).
+other_side(Side, Other) :- value_kind(Other, side), Other \== Side.
 
 % must_be_design_literal(Scene, Literal): every argument of Literal names one of the head's objects,
 % but its attribute value, unbound or one of its values; otherwise a domain error names it.

@@ -21,6 +21,7 @@
     typed_object/2,
     tool_placement_literal/1,
     value_kind/2,
+    cube_face/1,
     qualitative_value/1,
     object_kind/1,
     task_goal/1
@@ -85,6 +86,14 @@ value_kind(left, side).
 value_kind(right, side).
 value_kind(shallow, depth).
 value_kind(deep, depth).
+
+%!  cube_face(?Face) is nondet.
+%   The faces of the cube a tool's part can touch (touching/3): the words of the tube's frame for them, its
+%   ends' (back, front) and sides' (left, right).
+cube_face(back).
+cube_face(front).
+cube_face(left).
+cube_face(right).
 
 %!  qualitative_value(?Value) is nondet.
 %   Value is a word of value_kind/2, not an object (semidet when Value is bound).

@@ -80,6 +80,12 @@ class Outcome:
     simulated_s: float
     wall_s: float
 
+    @property
+    def placed_hook(self) -> str | None:
+        """The hook the tool was placed with: position_tool's, as it ran (None if it never ran). The outcome is
+        this hook's, whatever hook was asked for."""
+        return next((a.args[1] for a in self.actions if a.name == "position_tool"), None)
+
     def to_json(self) -> dict:
         return dc.asdict(self)
 

@@ -64,10 +64,9 @@ def evaluation_episode(space_term, scenario_yaml: str, seed: int, episode: int, 
     outcome = run.run(time_limit)
     run.close()
     placement = scenario_tool_of(configuration, outcome.tool, run.first_look[0]) if outcome.tool else None
-    placed = next((a.args[1] for a in outcome.actions if a.name == "position_tool"), None)  # the hook placed
     return {"episode": episode, "layout_seed": layout_seed(seed, episode), "tool": outcome.tool,
             "shape": placement.shape if placement else None,
-            "hook": placed or (chosen[0].args[1] if chosen else None),
+            "hook": outcome.placed_hook or (chosen[0].args[1] if chosen else None),
             "cube": {"side": configuration.cube.side, "depth": configuration.cube.depth},
             "outcome": outcome.result, "reason": outcome.reason}
 

@@ -437,7 +437,7 @@ class LearningRun:
             return {**record, "label": "none", "outcome": "error", "reason": outcome.reason,
                     **space.summary()}, space
         # The example is the hook's that the tool was placed with (the planner is held to the chosen one).
-        used = next((a.args[1] for a in outcome.actions if a.name == "position_tool"), hook)
+        used = outcome.placed_hook or hook
         record.update(hook_used=used, pose=outcome.pose, outcome=outcome.result, reason=outcome.reason,
                       plan=[a.name for a in outcome.actions], cube_end=outcome.cube_end,
                       simulated_s=outcome.simulated_s)

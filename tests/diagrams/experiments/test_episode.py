@@ -1,10 +1,12 @@
 """Whole episodes of the tool-use diagram, judged by physics (issue 5). Each episode is ~15 s simulated."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform
 
-from diagrams.experiments.episode import EpisodeRun
+from diagrams.experiments.episode import ActionRecord, EpisodeRun, Outcome
 from diagrams.experiments.randomize import with_cube
 from diagrams.experiments.teacher import tool_chooser
 from diagrams.station import camera_model, global_camera_pose, scene_knowledge
@@ -133,3 +135,11 @@ def test_the_first_image_is_what_the_first_look_saw():
     assert [(o.id, o.pose, o.extent, o.hooks) for o in again.of_kind("tool")] == \
         [(o.id, o.pose, o.extent, o.hooks) for o in looked.of_kind("tool")]
     assert len(looked.of_kind("tool")) == len(scenario.tools)
+
+
+def test_the_outcome_is_the_placed_hooks_whatever_hook_was_asked_for():
+    actions = [ActionRecord("find_tool", ["tool_3"], 0.1, 2.0), ActionRecord("grip_tool", ["tool_3"], 2.0, 2.5),
+               ActionRecord("position_tool", ["tool_3", "tool_3_hook_2", "cube", "tube"], 2.5, 5.0)]
+    outcome = Outcome("failure", "", "tool_3", "complete", "", actions, [], None, [], [], 0.0, 6.0, 1.0)
+    assert outcome.placed_hook == "tool_3_hook_2"
+    assert dataclasses.replace(outcome, actions=actions[:2]).placed_hook is None  # no tool was placed
