@@ -29,14 +29,15 @@ class Projector:
         self.camera, self.X_WC = camera, X_WC
         self._R_WC = X_WC.rotation().matrix()
         self._p_WC = X_WC.translation()
+        # The ray through pixel (col, row) goes along R_WC [(col + 0.5 - cx) / fx, (row + 0.5 - cy) / fy, 1]: an
+        # affine map of the pixel, (col, row) @ A + b.
+        to_camera = np.array([[1 / camera.fx, 0.0], [0.0, 1 / camera.fy],
+                              [(0.5 - camera.cx) / camera.fx, (0.5 - camera.cy) / camera.fy]])
+        self._A, self._b = to_camera[:2] @ self._R_WC[:, :2].T, to_camera[2] @ self._R_WC[:, :2].T + self._R_WC[:, 2]
 
     def rays(self, pixels: np.ndarray) -> Rays:
         """The rays through pixel indices (N x 2, col and row)."""
-        camera = self.camera
-        pixels = np.asarray(pixels, dtype=float).reshape(-1, 2)
-        R = self._R_WC
-        u, v = (pixels[:, 0] + 0.5 - camera.cx) / camera.fx, (pixels[:, 1] + 0.5 - camera.cy) / camera.fy
-        return Rays(self._p_WC, np.array([R[i, 0] * u + R[i, 1] * v + R[i, 2] for i in range(3)]))
+        return Rays(self._p_WC, np.asarray(pixels, dtype=float).reshape(-1, 2) @ self._A + self._b)
 
     def to_plane(self, pixels: np.ndarray, z: float) -> np.ndarray:
         """Where the rays through pixel indices (N x 2, col and row) meet the horizontal plane at height z: (N x 2)
@@ -57,7 +58,7 @@ class Projector:
 
 
 class Rays:
-    """Rays from the camera's centre `origin` along `directions` (3 x N, in W): where they meet the scene's
+    """Rays from the camera's centre `origin` along `directions` (N x 3, in W): where they meet the scene's
     horizontal planes (each plane's points kept once found: the base and the top of an object are asked for
     more than once)."""
 
@@ -68,16 +69,14 @@ class Rays:
         """Where the rays meet the plane at height z (N x 2, x and y in W; NaN for a ray that does not go down to
         it)."""
         if z not in self._found:
-            d = self._directions
-            with np.errstate(divide="ignore", invalid="ignore"):
-                s = (z - self._origin[2]) / d[2]
-            s = np.where(s > 0, s, np.nan)
-            self._found[z] = np.column_stack([self._origin[0] + s * d[0], self._origin[1] + s * d[1]])
+            d, height = self._directions, z - self._origin[2]
+            s = np.divide(height, d[:, 2], out=np.full(len(d), np.nan), where=d[:, 2] * height > 0)
+            self._found[z] = self._origin[:2] + s[:, None] * d[:, :2]
         return self._found[z]
 
     def misses(self, z: float) -> bool:
         """Whether some ray does not go down to the plane at height z."""
-        return bool(np.isnan(self.at(z)).any())
+        return bool(np.isnan(self.at(z)[:, 0]).any())
 
 
 def pixels_to_plane(pixels: np.ndarray, camera: CameraModel, X_WC: RigidTransform, z: float) -> np.ndarray:

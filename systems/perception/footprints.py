@@ -16,7 +16,6 @@ convexity, extents), in that frame.
 
 from __future__ import annotations
 
-import dataclasses
 import functools
 import math
 from dataclasses import dataclass
@@ -43,6 +42,7 @@ CUT_CORNER = 0.015
 # sides' direction; a straight run of at least MIN_RUN points is (part of) a side.
 CHORD = 4
 AXIS_TOLERANCE = 10.0
+STRAIGHT = math.cos(math.radians(4 * AXIS_TOLERANCE))  # the 4th power's real part, within it
 MIN_RUN = 8
 
 
@@ -56,45 +56,41 @@ def axis_direction(outline: np.ndarray) -> float:
     it is on a side; corners, cut corners and the lean of side faces are not. The straight runs are fitted
     together with lines of one direction, each through its own points (turned by quarter turns onto the others):
     a long run weighs more, and a run with a pixel's step in it (where a side face too thin to see shades the edge)
-    cannot tilt the others."""
+    cannot tilt the others.
+
+    Points and directions are complex numbers: a direction squared says whether it runs along or across another
+    (they point opposite ways then), and to the 4th power how far it is from it modulo a quarter turn."""
     n = len(outline)
     if n < 2 * CHORD + MIN_RUN:
         return 0.0
-    wrapped = np.concatenate([outline[-CHORD:], outline, outline[:CHORD]])
-    chords = wrapped[2 * CHORD:] - wrapped[:-2 * CHORD]
-    angles = np.arctan2(chords[:, 1], chords[:, 0])
-    rough = float(np.angle(np.exp(4j * angles).sum())) / 4
-    quarters = (angles - rough) / (math.pi / 2)
-    nearest = np.round(quarters)
-    straight = np.abs(quarters - nearest) < AXIS_TOLERANCE / 90.0
-    along = nearest.astype(int) % 2 == 0  # along the rough direction, or across it
+    points = np.ascontiguousarray(outline, float).view(complex).ravel()
+    chords = np.concatenate([points[CHORD:], points[:CHORD]]) - np.concatenate([points[-CHORD:], points[:-CHORD]])
+    squared = chords * chords
+    squared /= np.abs(squared) + 1e-300  # unit directions, squared
+    fourth = squared * squared
+    total = fourth.sum()
+    rough = math.atan2(total.imag, total.real) / 4
+    straight = (fourth * complex(math.cos(4 * rough), -math.sin(4 * rough))).real > STRAIGHT
+    along = (squared * complex(math.cos(2 * rough), -math.sin(2 * rough))).real > 0.0
     # Runs: consecutive straight points, all along or all across.
     label = np.where(straight, along, 2)
-    run = np.cumsum(np.concatenate([[True], label[1:] != label[:-1]]))[straight]
-    points, along = outline[straight] - outline[0], along[straight]
-    # Each run's scatter about its own mean, (s_xx - s_yy, 2 s_xy): the direction of its line at twice its angle;
-    # a run across the rough direction points the other way there, so it counts negated.
-    x, y = points[:, 0], points[:, 1]
-    count, sx, sy, sxx, syy, sxy = (np.bincount(run, w) for w in (None, x, y, x * x, y * y, x * y))
-    used = count >= MIN_RUN
+    starts = np.flatnonzero(np.concatenate([[True], label[1:] != label[:-1]])[straight])
+    # Each run's scatter about its own mean: the sum of its points' squares (about the mean), whose angle is twice
+    # its line's direction; a run across the rough direction points the other way there, so it counts negated.
+    z = points[straight] - points[0]
+    counts = np.diff(starts, append=len(z))
+    used = counts >= MIN_RUN
     if not used.any():
-        return float(_quarter_offset(rough, 0.0))
-    sign = np.where(np.bincount(run, along) > 0, 1.0, -1.0)[used]
-    count, sx, sy = count[used], sx[used], sy[used]
-    cosine = sign @ ((sxx[used] - sx * sx / count) - (syy[used] - sy * sy / count))
-    sine = sign @ (2 * (sxy[used] - sx * sy / count))
-    return float(_quarter_offset(rough + _quarter_offset(0.5 * math.atan2(sine, cosine), rough), 0.0))
+        return _quarter_offset(rough, 0.0)
+    sums, squares = np.add.reduceat(z, starts), np.add.reduceat(z * z, starts)
+    sign = np.where(along[straight][starts], 1.0, -1.0)
+    scatter = (sign * (squares - sums * sums / counts))[used].sum()
+    return _quarter_offset(rough + _quarter_offset(0.5 * math.atan2(scatter.imag, scatter.real), rough), 0.0)
 
 
-def _quarter_mean(angles: np.ndarray, weights: np.ndarray) -> float:
-    """The weighted mean of directions modulo a quarter turn, in [-pi/4, pi/4)."""
-    mean = math.atan2(float(np.sum(weights * np.sin(4 * angles))), float(np.sum(weights * np.cos(4 * angles)))) / 4
-    return mean if mean < math.pi / 4 else mean - math.pi / 2
-
-
-def _quarter_offset(angles, reference: float):
-    """How far directions are from `reference`, modulo a quarter turn (radians, in [-pi/4, pi/4))."""
-    return (np.asarray(angles) - reference + math.pi / 4) % (math.pi / 2) - math.pi / 4
+def _quarter_offset(angle: float, reference: float) -> float:
+    """How far a direction is from `reference`, modulo a quarter turn (radians, in [-pi/4, pi/4))."""
+    return (angle - reference + math.pi / 4) % (math.pi / 2) - math.pi / 4
 
 
 def object_frame(outline: np.ndarray, polygon: np.ndarray) -> tuple[Pose2, float, float]:
@@ -103,12 +99,14 @@ def object_frame(outline: np.ndarray, polygon: np.ndarray) -> tuple[Pose2, float
     middle of the polygon's extent; and the polygon's length and width along those axes."""
     alpha = axis_direction(outline)
     c, s = math.cos(alpha), math.sin(alpha)
-    along, across = polygon @ (c, s), polygon @ (-s, c)
-    middle = (along.min() + along.max()) / 2 * np.array([c, s]) + (across.min() + across.max()) / 2 * np.array([-s, c])
-    length, width = float(np.ptp(along)), float(np.ptp(across))
+    turned = polygon @ np.array([[c, -s], [s, c]])  # along and across the axes
+    (along_min, across_min), (along_max, across_max) = turned.min(axis=0).tolist(), turned.max(axis=0).tolist()
+    along, across = (along_min + along_max) / 2, (across_min + across_max) / 2
+    x, y = along * c - across * s, along * s + across * c
+    length, width = along_max - along_min, across_max - across_min
     if length >= width:
-        return Pose2(float(middle[0]), float(middle[1]), wrap_angle(alpha)), length, width
-    return Pose2(float(middle[0]), float(middle[1]), wrap_angle(alpha + math.pi / 2)), width, length
+        return Pose2(x, y, wrap_angle(alpha)), length, width
+    return Pose2(x, y, wrap_angle(alpha + math.pi / 2)), width, length
 
 
 def rectangle_frame(polygon: np.ndarray) -> tuple[Pose2, float, float]:
@@ -150,17 +148,6 @@ class Footprint:
         return Box2(float(self.columns_x(cols[0])), float(self.rows_y(rows[0])),
                     float(self.columns_x(cols[-1] + 1)), float(self.rows_y(rows[-1] + 1)))
 
-    def cleaned(self, size: float) -> Footprint:
-        """The footprint closed, then opened, by a square of side `size`: notches and spikes narrower than that
-        (the edge's place wavers by a pixel or two along a boundary, more where thin faces meet) go, while
-        rectangles square to F and their unions, outer and inner corners alike, stay exactly as they are."""
-        cells = 2 * int(round(size / self.cell / 2)) + 1  # odd, so that the square is centred
-        kernel = np.ones((cells, cells), np.uint8)
-        mask = cv2.copyMakeBorder(self.mask.view(np.uint8), cells, cells, cells, cells, cv2.BORDER_CONSTANT,
-                                  value=0)
-        mask = cv2.morphologyEx(cv2.morphologyEx(mask, cv2.MORPH_CLOSE, kernel), cv2.MORPH_OPEN, kernel)
-        return dataclasses.replace(self, mask=mask[cells:-cells, cells:-cells].view(bool))
-
     def largest_outline(self) -> np.ndarray | None:
         """The contour (in cells) of the largest region."""
         contours, _ = cv2.findContours(self.mask.view(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
@@ -182,53 +169,70 @@ class Footprint:
     def area(self) -> float:
         return float(np.count_nonzero(self.mask)) * self.cell ** 2
 
-    def spans(self, along: str, at, around) -> tuple[np.ndarray, np.ndarray]:
-        """Where the footprint's polygons bound it exactly, along lines of F: along y (the lines x = at) or along x
-        (y = at); on each line the stretch of the footprint that holds the coordinate `around` (one for all lines
-        or one per line), as (low, high) arrays, NaN where there is none."""
-        fixed = 0 if along == "y" else 1  # the coordinate the lines fix
-        start, step = self._sides
-        line = np.atleast_1d(np.asarray(at, float))[None, :, None]  # 1 x K x 1, against P x 1 x E sides
-        a, da = start[:, None, :, fixed], step[:, None, :, fixed]
-        crosses = (a <= line) != (a + da <= line)
-        where = start[:, None, :, 1 - fixed] + (line - a) / np.where(crosses, da, 1.0) * step[:, None, :, 1 - fixed]
-        where = np.where(crosses, where, np.nan)
-        around = np.broadcast_to(np.asarray(around, float), line.shape[1:2])[None, :, None]
+    def spans(self, lines_x, around_y: float, lines_y, around_x) -> tuple[np.ndarray, ...]:
+        """Where the footprint's polygons bound it exactly, along lines of F: along y on the lines x = lines_x and
+        along x on the lines y = lines_y; on each line the stretch of the footprint that holds the coordinate
+        `around_y` (on the lines x = ...) or `around_x` (on the lines y = ...: one for all or one per line). All
+        lines at once: (low_y, high_y, low_x, high_x) arrays, NaN where there is no stretch."""
+        k, m = len(lines_x), len(lines_y)
+        line = np.concatenate([lines_x, lines_y])[:, None, None]
+        around = np.empty((k + m, 1, 1))
+        around[:k], around[k:, 0, 0] = around_y, around_x
+        # Per line (K), polygon (P) and side (E): where the side starts and ends across the line (a, a_end), and
+        # where it starts along it and how far it goes per unit across (b, slope).
+        a, a_end, b, slope = self._sides[[0] * k + [1] * m].transpose(1, 0, 2, 3)
+        where = np.where((a <= line) != (a_end <= line), b + (line - a) * slope, np.nan)
         below = where <= around
-        # Inside between the nearest crossings below and above `around` when an odd number is below it.
-        low = np.max(np.where(below, where, -np.inf), axis=2)
-        high = np.min(np.where(below | np.isnan(where), np.inf, where), axis=2)
-        inside = (np.count_nonzero(below, axis=2) % 2 == 1) & np.isfinite(high)
-        low, high = np.where(inside, low, np.nan), np.where(inside, high, np.nan)
+        # Inside between the nearest crossings below and above `around` when an odd number is below it (a line
+        # crosses a closed polygon an even number of times, so then there is one above).
+        low = np.where(below, where, -np.inf).max(axis=2)
+        high = np.where(where > around, where, np.inf).min(axis=2)
+        outside = ~np.logical_xor.reduce(below, axis=2)
+        low[outside] = high[outside] = np.nan
         if self.combine == "inner":
-            return low.max(axis=0), high.min(axis=0)
-        return low.min(axis=0), high.max(axis=0)
+            low, high = low.max(axis=1), high.min(axis=1)
+        else:
+            low, high = low.min(axis=1), high.max(axis=1)
+        return low[:k], high[:k], low[k:], high[k:]
 
     @functools.cached_property
-    def _sides(self) -> tuple[np.ndarray, np.ndarray]:
-        """The polygons' sides: where each starts, and where it goes (P x E x 2 each)."""
-        polygons = np.stack(self.polygons)
-        return polygons, np.roll(polygons, -1, axis=1) - polygons
+    def _sides(self) -> np.ndarray:
+        """The polygons' sides (P x E), for the lines x = c (first) and y = c (second): where each starts and ends
+        across the lines, where it starts along them and its slope (along per across; 0 for a side along the
+        lines, which crosses none): 2 x 4 x P x E."""
+        start = np.stack(self.polygons)
+        end = np.roll(start, -1, axis=1)
+        step = end - start
+        slopes = np.divide(step[..., ::-1], step, out=np.zeros_like(step), where=step != 0)
+        x, y, x_end, y_end = start[..., 0], start[..., 1], end[..., 0], end[..., 1]
+        return np.array([[x, x_end, y, slopes[..., 0]], [y, y_end, x, slopes[..., 1]]])
 
 
-def rasterize(polygons: list[np.ndarray], combine: str, frame: Pose2, cell: float = FOOTPRINT_CELL) -> Footprint:
+def rasterize(polygons: list[np.ndarray], combine: str, frame: Pose2, cell: float = FOOTPRINT_CELL,
+              cleaning: float = 0.0) -> Footprint:
     """The intersection (`combine="inner"`, a solid's footprint) or the union (`"outer"`, a hole's) of polygons
-    given in the frame `frame`."""
+    given in the frame `frame`, cleaned of details narrower than `cleaning`: closed, then opened, by a square of that
+    side. Notches and spikes narrower than that (the edge's place wavers by a pixel or two along a boundary, more
+    where thin faces meet) go, while rectangles square to F and their unions, outer and inner corners alike, stay
+    exactly as they are."""
+    cells = 2 * int(round(cleaning / cell / 2)) + 1  # odd, so that the square is centred
+    margin = (2 + cells) * cell  # the square, wherever it goes, stays inside the raster
     # The intersection lies within any of the polygons.
     everything = polygons[0] if combine == "inner" else np.concatenate(polygons)
-    x0, y0 = everything.min(axis=0) - 2 * cell
-    x1, y1 = everything.max(axis=0) + 2 * cell
+    (x0, y0), (x1, y1) = everything.min(axis=0) - margin, everything.max(axis=0) + margin
     shape = (int(math.ceil((y1 - y0) / cell)) + 1, int(math.ceil((x1 - x0) / cell)) + 1)
     shift = 4  # fillPoly's fixed point bits: sub-cell vertices
-    layers = []
+    mask = None
     for polygon in polygons:
         layer = np.zeros(shape, np.uint8)
         vertices = np.round((polygon - (x0, y0)) * ((1 << shift) / cell) - 0.5 * (1 << shift)).astype(np.int32)
         cv2.fillPoly(layer, [vertices], 1, lineType=cv2.LINE_8, shift=shift)
-        layers.append(layer)
-    mask = layers[0]
-    for layer in layers[1:]:
-        mask = cv2.bitwise_and(mask, layer) if combine == "inner" else cv2.bitwise_or(mask, layer)
+        mask = layer if mask is None else cv2.bitwise_and(mask, layer) if combine == "inner" else \
+            cv2.bitwise_or(mask, layer)
+    if cells > 1:
+        # Closing then opening: dilating, eroding twice (once by the square's double) and dilating.
+        square = np.ones((cells, cells), np.uint8)
+        mask = cv2.dilate(cv2.erode(cv2.dilate(mask, square), np.ones((2 * cells - 1,) * 2, np.uint8)), square)
     return Footprint(mask.view(bool), float(x0), float(y0), frame, cell, tuple(polygons), combine)
 
 
@@ -236,13 +240,13 @@ def footprint_of(rays: Rays, z_low: float, z_high: float, frame: Pose2, combine:
                  cleaning: float = CLEANING, cell: float = FOOTPRINT_CELL) -> Footprint | None:
     """The footprint, in the frame `frame`, of a prism between heights z_low and z_high whose silhouette (or, for
     a hole, whose visible floor) is the contour the `rays` go through, cleaned of details narrower than
-    `cleaning`, on a raster of `cell`."""
-    if rays.misses(z_low) or rays.misses(z_high):
+    `cleaning`, on a raster of `cell`. (A flat face, z_low = z_high, is its one projection.)"""
+    heights = (z_low, z_high) if z_low != z_high else (z_low,)
+    if any(rays.misses(z) for z in heights):
         return None
     c, s = math.cos(frame.yaw), math.sin(frame.yaw)
-    to_frame = np.array([[c, -s], [s, c]])
-    polygons = [(rays.at(z) - (frame.x, frame.y)) @ to_frame for z in (z_low, z_high)]
-    return rasterize(polygons, combine, frame, cell).cleaned(cleaning)
+    to_frame, origin = np.array([[c, -s], [s, c]]), np.array([frame.x, frame.y])
+    return rasterize([(rays.at(z) - origin) @ to_frame for z in heights], combine, frame, cell, cleaning)
 
 
 # ----------------------------------------------------------------------------------------------------------------

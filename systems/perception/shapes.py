@@ -110,53 +110,58 @@ def split_tool(footprint: Footprint) -> ToolParts | None:
     columns = np.flatnonzero(mask.any(axis=0))
     if len(columns) < 2:
         return None
-    if columns[-1] - columns[0] + 1 != len(columns):
+    first, last = int(columns[0]), int(columns[-1])
+    if last - first + 1 != len(columns):
         return None  # a gap across: no handle holds it together
-    by_column = np.ascontiguousarray(mask[:, columns[0]:columns[-1] + 1].T)  # a row per column, for speed
+    by_column = np.ascontiguousarray(mask[:, first:last + 1].T)  # a row per column, for speed
     low = by_column.argmax(axis=1)
     high = mask.shape[0] - 1 - by_column[:, ::-1].argmax(axis=1)
     middle = len(low) // 2
     handle_low, handle_high = int(np.partition(low, middle)[middle]), int(np.partition(high, middle)[middle])
     if handle_high <= handle_low:
         return None
-    cell, x, y = footprint.cell, footprint.columns_x, footprint.rows_y
+    cell, x0, y0 = footprint.cell, footprint.x0, footprint.y0
     reach = int(round(MIN_HOOK_LENGTH / cell))
     # The raster's hooks: (side, handle's side row, tip row, x_min, x_max).
     found = []
     for side, beyond in (("left", high > handle_high + reach), ("right", low < handle_low - reach)):
         for start, stop in _runs(beyond):
-            run = columns[start:stop]
             edge, tip = (handle_high + 1, int(high[start:stop].max()) + 1) if side == "left" else \
                 (handle_low, int(low[start:stop].min()))
             # The hook's columns halfway out, within its run widened by the handle's corner allowance.
-            window = slice(max(run[0] - reach, 0), min(run[-1] + reach + 1, mask.shape[1]))
-            across = np.flatnonzero(mask[(edge + tip) // 2, window]) + window.start
+            window = slice(max(first + start - reach, 0), min(first + stop + reach, mask.shape[1]))
+            across = np.flatnonzero(mask[(edge + tip) // 2, window])
             if len(across) >= 2 and abs(tip - edge) >= 2:
-                found.append((side, y(edge), y(tip), float(x(across.min())), float(x(across.max() + 1))))
+                found.append((side, y0 + edge * cell, y0 + tip * cell, x0 + (window.start + int(across[0])) * cell,
+                              x0 + (window.start + int(across[-1]) + 1) * cell))
     # Then the sides, measured exactly: across the handle's plain columns and each hook's middle half (its tip),
     # and along the handle's centre line (its ends) and halfway out along each hook (its sides).
-    plain = columns[(np.abs(low - handle_low) <= 1) & (np.abs(high - handle_high) <= 1)]
-    plain = x(plain[np.linspace(0, len(plain) - 1, min(len(plain), PLAIN_COLUMNS)).astype(int)] + 0.5)
-    middles = [np.linspace(x0 + 0.25 * (x1 - x0), x1 - 0.25 * (x1 - x0), 3) for _, _, _, x0, x1 in found]
-    y_mid, x_mid = y((handle_low + handle_high + 1) / 2), x((columns[0] + columns[-1] + 1) / 2)
-    low_y, high_y = footprint.spans("y", np.concatenate([plain, *middles]), y_mid)
-    quarter = (y(handle_high + 1) - y(handle_low)) / 4
-    halfway = [(y_edge + y_tip) / 2 for _, y_edge, y_tip, _, _ in found]
-    low_x, high_x = footprint.spans("x", [y_mid - quarter, y_mid, y_mid + quarter, *halfway],
-                                    [x_mid] * 3 + [(x0 + x1) / 2 for *_, x0, x1 in found])
-    n = len(plain)
-    y_min, y_max = _median(low_y[:n], y(handle_low)), _median(high_y[:n], y(handle_high + 1))
-    x_min, x_max = _median(low_x[:3], x(columns[0])), _median(high_x[:3], x(columns[-1] + 1))
+    plain = np.flatnonzero((np.abs(low - handle_low) <= 1) & (np.abs(high - handle_high) <= 1)).tolist()
+    n = min(len(plain), PLAIN_COLUMNS)  # of them, evenly spread, the first and the last among them
+    spread = [int(k * ((len(plain) - 1) / (n - 1))) for k in range(n - 1)] + [len(plain) - 1] if n > 1 else [0] * n
+    across_x = [x0 + (first + plain[k] + 0.5) * cell for k in spread]
+    for _, _, _, x_min, x_max in found:
+        quarter = 0.25 * (x_max - x_min)
+        across_x += [x_min + quarter, x_min + quarter + (x_max - quarter - (x_min + quarter)) / 2, x_max - quarter]
+    y_mid, x_mid = y0 + (handle_low + handle_high + 1) / 2 * cell, x0 + (first + last + 1) / 2 * cell
+    quarter = (y0 + (handle_high + 1) * cell - (y0 + handle_low * cell)) / 4
+    low_y, high_y, low_x, high_x = (values.tolist() for values in footprint.spans(
+        across_x, y_mid, [y_mid - quarter, y_mid, y_mid + quarter, *((y_edge + y_tip) / 2 for _, y_edge, y_tip, _, _
+                                                                     in found)],
+        [x_mid] * 3 + [(x_min + x_max) / 2 for *_, x_min, x_max in found]))
+    y_min, y_max = _median(low_y[:n], y0 + handle_low * cell), _median(high_y[:n], y0 + (handle_high + 1) * cell)
+    x_min, x_max = _median(low_x[:3], x0 + first * cell), _median(high_x[:3], x0 + (last + 1) * cell)
     if not (x_min < x_max and y_min < y_max):
         return None  # the measurements contradict the raster: no shape of a handle
     hooks = []
-    for k, (side, _, y_tip, x0, x1) in enumerate(found):
+    for k, (side, _, y_tip, hook_x_min, hook_x_max) in enumerate(found):
         tips = slice(n + 3 * k, n + 3 * k + 3)
-        y0, y1 = (y_max, _median(high_y[tips], y_tip)) if side == "left" else (_median(low_y[tips], y_tip), y_min)
-        x0, x1 = _median(low_x[k + 3:k + 4], x0), _median(high_x[k + 3:k + 4], x1)
-        if not (x0 < x1 and y0 < y1):
+        hook_y_min, hook_y_max = (y_max, _median(high_y[tips], y_tip)) if side == "left" else \
+            (_median(low_y[tips], y_tip), y_min)
+        hook_x_min, hook_x_max = _median(low_x[k + 3:k + 4], hook_x_min), _median(high_x[k + 3:k + 4], hook_x_max)
+        if not (hook_x_min < hook_x_max and hook_y_min < hook_y_max):
             return None
-        hooks.append((Box2(x0, y0, x1, y1), side))
+        hooks.append((Box2(hook_x_min, hook_y_min, hook_x_max, hook_y_max), side))
     return ToolParts(Box2(x_min, y_min, x_max, y_max), tuple(hooks))
 
 
@@ -165,18 +170,18 @@ def _box_or(raster: Box2, x_min: float, y_min: float, x_max: float, y_max: float
     return Box2(x_min, y_min, x_max, y_max) if x_min < x_max and y_min < y_max else raster
 
 
-def _median(values: np.ndarray, otherwise: float) -> float:
+def _median(values, otherwise: float) -> float:
     """The median of the values that are numbers (the upper of the middle two of an even number; the raster's
     estimate `otherwise` if none is)."""
-    values = values[np.isfinite(values)]
-    return float(np.partition(values, len(values) // 2)[len(values) // 2]) if len(values) else float(otherwise)
+    values = sorted(v for v in np.asarray(values, float).tolist() if math.isfinite(v))
+    return values[len(values) // 2] if values else float(otherwise)
 
 
 def _runs(flags: np.ndarray) -> list[tuple[int, int]]:
     """[start, stop) of every run of True."""
-    padded = np.concatenate([[False], flags, [False]]).astype(np.int8)
-    changes = np.flatnonzero(np.diff(padded))
-    return list(zip(changes[::2], changes[1::2], strict=True))
+    changes = (np.flatnonzero(flags[1:] != flags[:-1]) + 1).tolist()
+    bounds = [0] * bool(flags[0]) + changes + [len(flags)] * bool(flags[-1])
+    return list(zip(bounds[::2], bounds[1::2], strict=True))
 
 
 def hook_end(handle: Box2, x: float) -> str:
@@ -292,8 +297,7 @@ def face_box(footprint: Footprint) -> Box2:
     box = footprint.box()
     across_x = np.linspace(box.x_min + 0.25 * box.width_x, box.x_max - 0.25 * box.width_x, FACE_LINES)
     across_y = np.linspace(box.y_min + 0.25 * box.width_y, box.y_max - 0.25 * box.width_y, FACE_LINES)
-    low_y, high_y = footprint.spans("y", across_x, box.center[1])
-    low_x, high_x = footprint.spans("x", across_y, box.center[0])
+    low_y, high_y, low_x, high_x = footprint.spans(across_x, box.center[1], across_y, box.center[0])
     return _box_or(box, _median(low_x, box.x_min), _median(low_y, box.y_min), _median(high_x, box.x_max),
                    _median(high_y, box.y_max))
 
@@ -328,12 +332,12 @@ def tube_box(footprint: Footprint) -> Box2:
     faces (the mouth's floor, lower than the walls, leaves a notch in between)."""
     box = footprint.box()
     x_mid, y_mid = box.center
-    sides = footprint.spans("y", np.linspace(box.x_min + 0.2 * box.width_x, box.x_max - 0.2 * box.width_x, 9), y_mid)
     walls = np.concatenate([box.y_min + WALL_LINES, box.y_max - WALL_LINES])
-    low, high = footprint.spans("x", walls, x_mid)
+    low_y, high_y, low, high = footprint.spans(
+        np.linspace(box.x_min + 0.2 * box.width_x, box.x_max - 0.2 * box.width_x, 9), y_mid, walls, x_mid)
     whole = high - low > 0.9 * box.width_x  # a line that a dent in the outline cuts short says nothing of the ends
-    return _box_or(box, _median(low[whole], box.x_min), _median(sides[0], box.y_min),
-                   _median(high[whole], box.x_max), _median(sides[1], box.y_max))
+    return _box_or(box, _median(low[whole], box.x_min), _median(low_y, box.y_min),
+                   _median(high[whole], box.x_max), _median(high_y, box.y_max))
 
 
 def floor_box(footprint: Footprint) -> Box2:
@@ -343,8 +347,7 @@ def floor_box(footprint: Footprint) -> Box2:
     box = footprint.box()
     across_x = np.linspace(box.x_min + 0.15 * box.width_x, box.x_max - 0.15 * box.width_x, FLOOR_LINES)
     across_y = np.linspace(box.y_min + 0.15 * box.width_y, box.y_max - 0.15 * box.width_y, FLOOR_LINES)
-    low_y, high_y = footprint.spans("y", across_x, box.center[1])
-    low_x, high_x = footprint.spans("x", across_y, box.center[0])
+    low_y, high_y, low_x, high_x = footprint.spans(across_x, box.center[1], across_y, box.center[0])
 
     def farthest(values, pick, otherwise):
         values = values[np.isfinite(values)]
