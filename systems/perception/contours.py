@@ -73,22 +73,21 @@ class Contours:
 
 def moved_sides(polygon: np.ndarray, outwards: bool) -> np.ndarray:
     """The polygon with each side moved inwards (or outwards) by |n_x| + |n_y| pixels along its normal n: the
-    vertices where the moved sides meet."""
-    following = np.concatenate([polygon[1:], polygon[:1]])
-    directions = following - polygon
-    directions /= np.sqrt(np.einsum("ij,ij->i", directions, directions))[:, None]
-    area = float(polygon[:, 0] @ following[:, 1] - following[:, 0] @ polygon[:, 1])
+    vertices where the moved sides meet. (Points are complex numbers here: i d is d turned a quarter turn left.)"""
+    p = np.ascontiguousarray(polygon, float).view(complex).ravel()
+    following = np.concatenate([p[1:], p[:1]])
+    directions = following - p
+    directions /= np.abs(directions)
     # The normal to the left of each side points inwards when the polygon runs counter-clockwise (area > 0).
-    sign = 1.0 if (area > 0) != outwards else -1.0
-    normals = np.column_stack([-sign * directions[:, 1], sign * directions[:, 0]])
-    starts = polygon + normals * (np.abs(normals[:, 0]) + np.abs(normals[:, 1]))[:, None]
+    area = np.vdot(p, following).imag
+    normals = directions * (1j if (area > 0) != outwards else -1j)
+    starts = p + normals * (np.abs(normals.real) + np.abs(normals.imag))
     # Vertex k, where moved side k - 1 meets moved side k (where they are parallel, where side k starts).
     before, u = np.concatenate([starts[-1:], starts[:-1]]), np.concatenate([directions[-1:], directions[:-1]])
-    cross = u[:, 0] * directions[:, 1] - u[:, 1] * directions[:, 0]
-    gap = starts - before
+    cross = (u.conj() * directions).imag
     meet = np.abs(cross) > 1e-6
-    t = (gap[:, 0] * directions[:, 1] - gap[:, 1] * directions[:, 0]) / np.where(meet, cross, 1.0)
-    return np.where(meet[:, None], before + t[:, None] * u, starts)
+    t = ((starts - before).conj() * directions).imag / np.where(meet, cross, 1.0)
+    return np.where(meet, before + t * u, starts).view(float).reshape(-1, 2)
 
 
 def grey_of(pixels: np.ndarray) -> np.ndarray:

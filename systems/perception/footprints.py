@@ -200,12 +200,12 @@ class Footprint:
         """The polygons' sides (P x E), for the lines x = c (first) and y = c (second): where each starts and ends
         across the lines, where it starts along them and its slope (along per across; 0 for a side along the
         lines, which crosses none): 2 x 4 x P x E."""
-        start = np.stack(self.polygons)
-        end = np.roll(start, -1, axis=1)
+        start = np.array(self.polygons)
+        end = np.concatenate([start[:, 1:], start[:, :1]], axis=1)
         step = end - start
         slopes = np.divide(step[..., ::-1], step, out=np.zeros_like(step), where=step != 0)
-        x, y, x_end, y_end = start[..., 0], start[..., 1], end[..., 0], end[..., 1]
-        return np.array([[x, x_end, y, slopes[..., 0]], [y, y_end, x, slopes[..., 1]]])
+        start, end, slopes = start.transpose(2, 0, 1), end.transpose(2, 0, 1), slopes.transpose(2, 0, 1)
+        return np.stack([start, end, start[::-1], slopes], axis=1)
 
 
 def rasterize(polygons: list[np.ndarray], combine: str, frame: Pose2, cell: float = FOOTPRINT_CELL,
@@ -219,21 +219,24 @@ def rasterize(polygons: list[np.ndarray], combine: str, frame: Pose2, cell: floa
     margin = (2 + cells) * cell  # the square, wherever it goes, stays inside the raster
     # The intersection lies within any of the polygons.
     everything = polygons[0] if combine == "inner" else np.concatenate(polygons)
-    (x0, y0), (x1, y1) = everything.min(axis=0) - margin, everything.max(axis=0) + margin
+    (x0, y0), (x1, y1) = (everything.min(axis=0) - margin).tolist(), (everything.max(axis=0) + margin).tolist()
     shape = (int(math.ceil((y1 - y0) / cell)) + 1, int(math.ceil((x1 - x0) / cell)) + 1)
     shift = 4  # fillPoly's fixed point bits: sub-cell vertices
-    mask = None
-    for polygon in polygons:
-        layer = np.zeros(shape, np.uint8)
-        vertices = np.round((polygon - (x0, y0)) * ((1 << shift) / cell) - 0.5 * (1 << shift)).astype(np.int32)
-        cv2.fillPoly(layer, [vertices], 1, lineType=cv2.LINE_8, shift=shift)
-        mask = layer if mask is None else cv2.bitwise_and(mask, layer) if combine == "inner" else \
-            cv2.bitwise_or(mask, layer)
+    vertices = np.round((np.array(polygons) - (x0, y0)) * ((1 << shift) / cell) - 0.5 * (1 << shift)).astype(np.int32)
+    mask = np.zeros(shape, np.uint8)
+    cv2.fillPoly(mask, [vertices[0]], 1, lineType=cv2.LINE_8, shift=shift)
+    for polygon in vertices[1:]:
+        layer = cv2.fillPoly(np.zeros(shape, np.uint8), [polygon], 1, lineType=cv2.LINE_8, shift=shift)
+        mask = cv2.bitwise_and(mask, layer) if combine == "inner" else cv2.bitwise_or(mask, layer)
     if cells > 1:
         # Closing then opening: dilating, eroding twice (once by the square's double) and dilating.
-        square = np.ones((cells, cells), np.uint8)
-        mask = cv2.dilate(cv2.erode(cv2.dilate(mask, square), np.ones((2 * cells - 1,) * 2, np.uint8)), square)
-    return Footprint(mask.view(bool), float(x0), float(y0), frame, cell, tuple(polygons), combine)
+        mask = cv2.dilate(cv2.erode(cv2.dilate(mask, _square(cells)), _square(2 * cells - 1)), _square(cells))
+    return Footprint(mask.view(bool), x0, y0, frame, cell, tuple(polygons), combine)
+
+
+@functools.cache
+def _square(size: int) -> np.ndarray:
+    return np.ones((size, size), np.uint8)
 
 
 def footprint_of(rays: Rays, z_low: float, z_high: float, frame: Pose2, combine: str = "inner",
