@@ -11,6 +11,7 @@ from diagrams.station import MakeStation, camera_model, global_camera_pose, scen
 from systems.arm_kinematics import R_WG_DOWN, right_arm_indices, solve_gripper_pose
 from systems.baxter_names import GRIPPER_FRAME, WRIST_CAMERA_FRAME
 from systems.perception.camera import CameraModel, checked_pixels
+from systems.perception.contours import pixels_of
 from systems.perception.detection import detect_objects
 from systems.perception.held_tool import gripper_frame, handle_bands, held_handle, held_top_z
 from systems.perception.shapes import Knowledge
@@ -55,10 +56,11 @@ def _bench_camera(station, context, camera: str, model: CameraModel, X_WC, knowl
     X_WCube = cube.EvalPoseInWorld(plant_context)
 
     def look(rgb):
-        view = detect_objects(rgb, model, X_WC, knowledge, with_unknown=X_WG is None)
+        seen = pixels_of(rgb)  # as a look of the wrist camera has them: edges found once for both searches
+        view = detect_objects(seen, model, X_WC, knowledge, with_unknown=X_WG is None)
         if X_WG is not None:
             top = held_top_z(X_WG.translation(), knowledge)
-            held_handle(handle_bands(rgb, model, X_WC, knowledge, top), gripper_frame(X_WG))
+            held_handle(handle_bands(seen, model, X_WC, knowledge, top), gripper_frame(X_WG))
         return view
 
     def render(k: int):

@@ -63,20 +63,22 @@ class Rays:
     more than once)."""
 
     def __init__(self, origin: np.ndarray, directions: np.ndarray):
-        self._origin, self._directions, self._found = origin, directions, {}
+        self._origin, self._directions, self._found, self._missed = origin, directions, {}, {}
 
     def at(self, z: float) -> np.ndarray:
         """Where the rays meet the plane at height z (N x 2, x and y in W; NaN for a ray that does not go down to
         it)."""
         if z not in self._found:
             d, height = self._directions, z - self._origin[2]
-            s = np.divide(height, d[:, 2], out=np.full(len(d), np.nan), where=d[:, 2] * height > 0)
-            self._found[z] = self._origin[:2] + s[:, None] * d[:, :2]
+            hits = d[:, 2] * height > 0
+            s = np.divide(height, d[:, 2], out=np.full(len(d), np.nan), where=hits)
+            self._found[z], self._missed[z] = self._origin[:2] + s[:, None] * d[:, :2], not hits.all()
         return self._found[z]
 
     def misses(self, z: float) -> bool:
         """Whether some ray does not go down to the plane at height z."""
-        return bool(np.isnan(self.at(z)[:, 0]).any())
+        self.at(z)
+        return self._missed[z]
 
 
 def pixels_to_plane(pixels: np.ndarray, camera: CameraModel, X_WC: RigidTransform, z: float) -> np.ndarray:

@@ -12,6 +12,7 @@ the edges around it, is a silhouette of its own if it lies at the table's edge. 
 contour on the image's border is hidden in part by what runs out of view, the arm or the fingers.)
 """
 
+import functools
 from dataclasses import dataclass
 
 import cv2
@@ -105,6 +106,27 @@ def edge_map(grey: np.ndarray) -> np.ndarray:
     return cv2.dilate(edges, np.ones((3, 3), np.uint8))
 
 
+class Pixels:
+    """One image's RGB or RGBA pixels, and its grey levels and edge map (`edge_map`), each found once, when first
+    needed, for every search in the image (the wrist camera's objects and its held handle)."""
+
+    def __init__(self, rgb: np.ndarray):
+        self.rgb = rgb
+
+    @functools.cached_property
+    def grey(self) -> np.ndarray:
+        return grey_of(self.rgb)
+
+    @functools.cached_property
+    def edges(self) -> np.ndarray:
+        return edge_map(self.grey)
+
+
+def pixels_of(image: np.ndarray | Pixels) -> Pixels:
+    """The Pixels of an image given as its RGB(A) pixels or as Pixels."""
+    return image if isinstance(image, Pixels) else Pixels(image)
+
+
 def find_contours(edges: np.ndarray, offset=(0, 0)) -> Contours:
     points, hierarchy = cv2.findContours(edges, cv2.RETR_TREE, cv2.CHAIN_APPROX_NONE, offset=offset)
     if hierarchy is None:
@@ -123,8 +145,8 @@ def find_contours(edges: np.ndarray, offset=(0, 0)) -> Contours:
 def touches_border(points: np.ndarray, width: int, height: int, margin: int = 1) -> bool:
     """A contour on the image's border (within `margin` pixels: findContours leaves the outermost pixels out)
     belongs to something only partly in view."""
-    return bool(points[:, 0].min() <= margin or points[:, 1].min() <= margin
-                or points[:, 0].max() >= width - 1 - margin or points[:, 1].max() >= height - 1 - margin)
+    x, y, w, h = cv2.boundingRect(points)
+    return x <= margin or y <= margin or x + w >= width - margin or y + h >= height - margin
 
 
 @dataclass(frozen=True)

@@ -21,10 +21,10 @@ from systems.perception.camera import CameraModel, Projector, Rays
 from systems.perception.contours import (
     MIN_CONTOUR_PIXELS,
     Contours,
+    Pixels,
     Silhouette,
-    edge_map,
     find_contours,
-    grey_of,
+    pixels_of,
     silhouettes,
     touches_border,
 )
@@ -105,12 +105,12 @@ class Look:
         return tuple(side * self.projector.pixel_size(z) for side in sides)
 
 
-def detect_objects(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge,
+def detect_objects(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge,
                    with_unknown: bool = True) -> View:
-    """Algorithm 1 on one image (the module's doc); unknown shapes only `with_unknown`. Objects cut by the
-    image's border are left out."""
-    grey = grey_of(rgb)
-    edges = edge_map(grey)
+    """Algorithm 1 on one image, its RGB(A) pixels or its Pixels (the module's doc); unknown shapes only
+    `with_unknown`. Objects cut by the image's border are left out."""
+    seen = pixels_of(image)
+    grey, edges = seen.grey, seen.edges
     look = Look(camera, X_WC, knowledge)
     contours = find_contours(edges)
     tubes, tools, others = [], [], []

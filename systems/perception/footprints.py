@@ -142,11 +142,11 @@ class Footprint:
 
     def box(self) -> Box2 | None:
         """The box around the region, in F."""
-        cols, rows = np.flatnonzero(self.mask.any(axis=0)), np.flatnonzero(self.mask.any(axis=1))
-        if len(rows) == 0:
+        col, row, cols, rows = cv2.boundingRect(self.mask.view(np.uint8))
+        if rows == 0:
             return None
-        return Box2(float(self.columns_x(cols[0])), float(self.rows_y(rows[0])),
-                    float(self.columns_x(cols[-1] + 1)), float(self.rows_y(rows[-1] + 1)))
+        return Box2(self.x0 + col * self.cell, self.y0 + row * self.cell, self.x0 + (col + cols) * self.cell,
+                    self.y0 + (row + rows) * self.cell)
 
     def largest_outline(self) -> np.ndarray | None:
         """The contour (in cells) of the largest region."""
@@ -281,7 +281,7 @@ class ShapeFeatures:
 def polygon_features(polygon: np.ndarray) -> ShapeFeatures:
     """Features of a simple polygon given by its vertices (N x 2, metres), counter-clockwise or clockwise."""
     p = np.asarray(polygon, dtype=float).reshape(-1, 2)
-    after = np.roll(p, -1, axis=0)
+    after = np.concatenate([p[1:], p[:1]])
     area = abs(float(np.sum(p[:, 0] * after[:, 1] - after[:, 0] * p[:, 1]))) / 2
     perimeter = float(np.sum(np.linalg.norm(after - p, axis=1)))
     angles = tuple(float(a) for a in interior_angles(p))
@@ -292,7 +292,7 @@ def polygon_features(polygon: np.ndarray) -> ShapeFeatures:
 def interior_angles(p: np.ndarray) -> np.ndarray:
     """Interior angle at each vertex of a simple polygon (degrees; above 180 at reflex vertices, which turn
     against the polygon's orientation)."""
-    before, after = np.roll(p, 1, axis=0), np.roll(p, -1, axis=0)
+    before, after = np.concatenate([p[-1:], p[:-1]]), np.concatenate([p[1:], p[:1]])
     u, v = before - p, after - p
     inner = np.degrees(np.arctan2(np.abs(u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]), np.sum(u * v, axis=1)))
     turn = (p - before)[:, 0] * (after - p)[:, 1] - (p - before)[:, 1] * (after - p)[:, 0]
@@ -315,7 +315,7 @@ def square_corners(polygon: np.ndarray, short: float) -> np.ndarray:
             changed = True
             continue
         n = len(p)
-        lengths = np.linalg.norm(np.roll(p, -1, axis=0) - p, axis=1)
+        lengths = np.linalg.norm(np.concatenate([p[1:], p[:1]]) - p, axis=1)
         for i in np.argsort(lengths):
             j = (i + 1) % n
             if lengths[i] >= short or n <= 4:

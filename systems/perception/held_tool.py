@@ -23,7 +23,7 @@ from pydrake.math import RigidTransform
 from systems.baxter_names import FINGERTIP_OVERLAP
 from systems.messages import Box2, Pose2, PrimitiveStates, wrap_angle
 from systems.perception.camera import CameraModel
-from systems.perception.contours import MIN_CONTOUR_PIXELS, edge_map, find_contours, grey_of
+from systems.perception.contours import MIN_CONTOUR_PIXELS, Pixels, find_contours, pixels_of
 from systems.perception.detection import Look
 from systems.perception.footprints import footprint_of
 from systems.perception.shapes import ALONG_Y, TOOL_HANDLE_WIDTH, Knowledge, split_tool
@@ -46,11 +46,11 @@ class Band:
     ends_in_view: tuple[bool, bool]
 
 
-def handle_bands(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge,
+def handle_bands(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge,
                  top_z: float) -> list[Band]:
     """The handles the wrist camera sees from above, in the plane of the handles' top faces at height top_z: the
-    regions of the image that are long bands of a handle's width."""
-    edges = edge_map(grey_of(rgb))
+    regions of the image (its RGB(A) pixels or its Pixels) that are long bands of a handle's width."""
+    edges = pixels_of(image).edges.copy()
     # The image's border closes a band that runs out of view.
     edges[[0, -1], :] = 255
     edges[:, [0, -1]] = 255

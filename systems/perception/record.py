@@ -20,7 +20,7 @@ from pydrake.math import RigidTransform
 from systems.baxter_names import FINGERTIP_OVERLAP
 from systems.messages import Box2, DetectedObject, Hook, Pose2, PrimitiveStates, wrap_angle
 from systems.perception.camera import CameraModel
-from systems.perception.contours import grey_of
+from systems.perception.contours import pixels_of
 from systems.perception.detection import View, brightness, detect_objects
 from systems.perception.held_tool import (
     GRIP_TOLERANCE,
@@ -140,13 +140,14 @@ def wrist_record(previous: PrimitiveStates, grasp: Grasp | None, rgb: np.ndarray
     objects = previous.objects
     band = None
     gripper = gripper_frame(X_WG)
-    if brightness(grey_of(rgb)) >= MIN_BRIGHTNESS:
-        view = detect_objects(rgb, camera, X_WC, knowledge, with_unknown=False)
+    seen = pixels_of(rgb)  # its grey levels and edges, found once for both searches
+    if brightness(seen.grey) >= MIN_BRIGHTNESS:
+        view = detect_objects(seen, camera, X_WC, knowledge, with_unknown=False)
         objects = merged_objects(objects, view, keep=grasp.tool_id if grasp is not None else None)
         gap = opening - FINGERTIP_OVERLAP
         if any(abs(gap - o.handle.width_y) < GRIP_TOLERANCE for o in objects if o.kind == "tool"):
             top = held_top_z(X_WG.translation(), knowledge)
-            band = held_handle(handle_bands(rgb, camera, X_WC, knowledge, top), gripper)
+            band = held_handle(handle_bands(seen, camera, X_WC, knowledge, top), gripper)
     record = PrimitiveStates(time, objects)
     return _with_grasp(record, follow_grasp(record, grasp, band, gripper, opening), gripper)
 

@@ -138,11 +138,10 @@ def split_tool(footprint: Footprint) -> ToolParts | None:
     # and along the handle's centre line (its ends) and halfway out along each hook (its sides).
     plain = np.flatnonzero((np.abs(low - handle_low) <= 1) & (np.abs(high - handle_high) <= 1)).tolist()
     n = min(len(plain), PLAIN_COLUMNS)  # of them, evenly spread, the first and the last among them
-    spread = [int(k * ((len(plain) - 1) / (n - 1))) for k in range(n - 1)] + [len(plain) - 1] if n > 1 else [0] * n
+    spread = [int(k) for k in _evenly(0, len(plain) - 1, n)] if n > 1 else [0] * n
     across_x = [x0 + (first + plain[k] + 0.5) * cell for k in spread]
     for _, _, _, x_min, x_max in found:
-        quarter = 0.25 * (x_max - x_min)
-        across_x += [x_min + quarter, x_min + quarter + (x_max - quarter - (x_min + quarter)) / 2, x_max - quarter]
+        across_x += _evenly(x_min + 0.25 * (x_max - x_min), x_max - 0.25 * (x_max - x_min), 3)
     y_mid, x_mid = y0 + (handle_low + handle_high + 1) / 2 * cell, x0 + (first + last + 1) / 2 * cell
     quarter = (y0 + (handle_high + 1) * cell - (y0 + handle_low * cell)) / 4
     low_y, high_y, low_x, high_x = (values.tolist() for values in footprint.spans(
@@ -175,6 +174,12 @@ def _median(values, otherwise: float) -> float:
     estimate `otherwise` if none is)."""
     values = sorted(v for v in np.asarray(values, float).tolist() if math.isfinite(v))
     return values[len(values) // 2] if values else float(otherwise)
+
+
+def _evenly(low: float, high: float, count: int) -> list[float]:
+    """`count` values evenly spaced from low to high, both included (as np.linspace, for a few, at less cost)."""
+    step = (high - low) / (count - 1)
+    return [k * step + low for k in range(count - 1)] + [high]
 
 
 def _runs(flags: np.ndarray) -> list[tuple[int, int]]:
@@ -295,8 +300,8 @@ def face_box(footprint: Footprint) -> Box2:
     the middle half of the face each way (the median of FACE_LINES lines: a sliver of a side face along part of a
     side does not count)."""
     box = footprint.box()
-    across_x = np.linspace(box.x_min + 0.25 * box.width_x, box.x_max - 0.25 * box.width_x, FACE_LINES)
-    across_y = np.linspace(box.y_min + 0.25 * box.width_y, box.y_max - 0.25 * box.width_y, FACE_LINES)
+    across_x = _evenly(box.x_min + 0.25 * box.width_x, box.x_max - 0.25 * box.width_x, FACE_LINES)
+    across_y = _evenly(box.y_min + 0.25 * box.width_y, box.y_max - 0.25 * box.width_y, FACE_LINES)
     low_y, high_y, low_x, high_x = footprint.spans(across_x, box.center[1], across_y, box.center[0])
     return _box_or(box, _median(low_x, box.x_min), _median(low_y, box.y_min), _median(high_x, box.x_max),
                    _median(high_y, box.y_max))
@@ -334,7 +339,7 @@ def tube_box(footprint: Footprint) -> Box2:
     x_mid, y_mid = box.center
     walls = np.concatenate([box.y_min + WALL_LINES, box.y_max - WALL_LINES])
     low_y, high_y, low, high = footprint.spans(
-        np.linspace(box.x_min + 0.2 * box.width_x, box.x_max - 0.2 * box.width_x, 9), y_mid, walls, x_mid)
+        _evenly(box.x_min + 0.2 * box.width_x, box.x_max - 0.2 * box.width_x, 9), y_mid, walls, x_mid)
     whole = high - low > 0.9 * box.width_x  # a line that a dent in the outline cuts short says nothing of the ends
     return _box_or(box, _median(low[whole], box.x_min), _median(low_y, box.y_min),
                    _median(high[whole], box.x_max), _median(high_y, box.y_max))
@@ -345,16 +350,16 @@ def floor_box(footprint: Footprint) -> Box2:
     sides measured on the footprint's polygons along lines across its middle, the farthest each way (the cube,
     on the floor against a wall, cuts the lines that cross it short)."""
     box = footprint.box()
-    across_x = np.linspace(box.x_min + 0.15 * box.width_x, box.x_max - 0.15 * box.width_x, FLOOR_LINES)
-    across_y = np.linspace(box.y_min + 0.15 * box.width_y, box.y_max - 0.15 * box.width_y, FLOOR_LINES)
+    across_x = _evenly(box.x_min + 0.15 * box.width_x, box.x_max - 0.15 * box.width_x, FLOOR_LINES)
+    across_y = _evenly(box.y_min + 0.15 * box.width_y, box.y_max - 0.15 * box.width_y, FLOOR_LINES)
     low_y, high_y, low_x, high_x = footprint.spans(across_x, box.center[1], across_y, box.center[0])
 
     def farthest(values, pick, otherwise):
-        values = values[np.isfinite(values)]
-        return float(pick(values)) if len(values) else otherwise
+        values = [v for v in values.tolist() if math.isfinite(v)]
+        return pick(values) if values else otherwise
 
-    return _box_or(box, farthest(low_x, np.min, box.x_min), farthest(low_y, np.min, box.y_min),
-                   farthest(high_x, np.max, box.x_max), farthest(high_y, np.max, box.y_max))
+    return _box_or(box, farthest(low_x, min, box.x_min), farthest(low_y, min, box.y_min),
+                   farthest(high_x, max, box.x_max), farthest(high_y, max, box.y_max))
 
 
 def tube_detection(outer: Box2, inner: Box2, frame: Pose2, features: ShapeFeatures | None = None
