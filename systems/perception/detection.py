@@ -98,11 +98,18 @@ class Look:
         """About how large an area of `pixels` pixels is on the plane at height z (m^2): a quick test."""
         return pixels * self.projector.pixel_size(z) ** 2
 
-    def plane_sides(self, points: np.ndarray, z: float) -> tuple[float, float]:
-        """About how long the sides of a contour's minimum-area rectangle are on the plane at height z (m): a quick
-        test, before its footprint."""
+    def plane_sides_within(self, points: np.ndarray, z: float, low: float, high: float) -> bool:
+        """Whether the sides of a contour's minimum-area rectangle are, on the plane at height z, about between low
+        and high (m): a quick test, before its footprint. The points' extents w and h along the image's axes bound
+        the sides first, at less cost: the longer is at least max(w, h) / sqrt(2), the shorter at most sqrt(w h)
+        (give or take the rectangle's rounding)."""
+        size = self.projector.pixel_size(z)
+        _, _, w, h = cv2.boundingRect(points)
+        w, h = (w - 1) * size, (h - 1) * size
+        if max(w, h) / math.sqrt(2) > high * (1 + 1e-4) or math.sqrt(w * h) < low * (1 - 1e-4):
+            return False
         _, sides, _ = cv2.minAreaRect(points)
-        return tuple(side * self.projector.pixel_size(z) for side in sides)
+        return all(low <= side * size <= high for side in sides)
 
 
 def detect_objects(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge,
@@ -202,7 +209,7 @@ def _cube_of(contours: Contours, face: int, tube: Detection | None, look: Look) 
     top = (knowledge.tube_floor_z if tube is not None else knowledge.table_z) + knowledge.cube_size
     low, high = 0.8 * CUBE_SIZE_RATIO[0] * knowledge.cube_size, 1.2 * CUBE_SIZE_RATIO[1] * knowledge.cube_size
     if not (low ** 2 <= look.plane_area(contours.area(face), top) <= high ** 2
-            and all(low <= side <= high for side in look.plane_sides(contours.points[face], top))):
+            and look.plane_sides_within(contours.points[face], top, low, high)):
         return None
     rays = look.rays(contours.boundary(face))
     if rays.misses(top):

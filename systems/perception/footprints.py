@@ -74,11 +74,15 @@ def axis_direction(outline: np.ndarray) -> float:
     along = (squared * complex(math.cos(2 * rough), -math.sin(2 * rough))).real > 0.0
     # Runs: consecutive straight points, all along or all across.
     label = np.where(straight, along, 2)
-    starts = np.flatnonzero(np.concatenate([[True], label[1:] != label[:-1]])[straight])
+    changes = np.empty(n, bool)
+    changes[0] = True
+    np.not_equal(label[1:], label[:-1], out=changes[1:])
+    starts = np.flatnonzero(changes[straight])
     # Each run's scatter about its own mean: the sum of its points' squares (about the mean), whose angle is twice
     # its line's direction; a run across the rough direction points the other way there, so it counts negated.
     z = points[straight] - points[0]
-    counts = np.diff(starts, append=len(z))
+    bounds = np.append(starts, len(z))
+    counts = bounds[1:] - bounds[:-1]
     used = counts >= MIN_RUN
     if not used.any():
         return _quarter_offset(rough, 0.0)
@@ -134,12 +138,6 @@ class Footprint:
     polygons: tuple[np.ndarray, ...] = ()
     combine: str = "inner"
 
-    def columns_x(self, cols) -> np.ndarray:
-        return self.x0 + np.asarray(cols, float) * self.cell
-
-    def rows_y(self, rows) -> np.ndarray:
-        return self.y0 + np.asarray(rows, float) * self.cell
-
     def box(self) -> Box2 | None:
         """The box around the region, in F."""
         col, row, cols, rows = cv2.boundingRect(self.mask.view(np.uint8))
@@ -156,8 +154,8 @@ class Footprint:
     def polygon(self, contour: np.ndarray, tolerance: float = POLYGON_TOLERANCE, square: bool = True) -> np.ndarray:
         """A contour of the raster (in cells) as a polygon simplified to `tolerance`, in F (metres); `square`: with
         its corners squared (`square_corners`: for a shape whose sides run along F's axes)."""
-        polygon = cv2.approxPolyDP(contour, tolerance / self.cell, True).reshape(-1, 2).astype(float)
-        polygon = np.column_stack([self.columns_x(polygon[:, 0] + 0.5), self.rows_y(polygon[:, 1] + 0.5)])
+        polygon = cv2.approxPolyDP(contour, tolerance / self.cell, True).reshape(-1, 2)
+        polygon = (polygon + 0.5) * self.cell + (self.x0, self.y0)  # cells' centres, in F
         return square_corners(polygon, CUT_CORNER) if square else polygon
 
     def outline(self, tolerance: float = POLYGON_TOLERANCE, square: bool = True) -> np.ndarray:
@@ -175,37 +173,36 @@ class Footprint:
         `around_y` (on the lines x = ...) or `around_x` (on the lines y = ...: one for all or one per line). All
         lines at once: (low_y, high_y, low_x, high_x) arrays, NaN where there is no stretch."""
         k, m = len(lines_x), len(lines_y)
-        line = np.concatenate([lines_x, lines_y])[:, None, None]
-        around = np.empty((k + m, 1, 1))
-        around[:k], around[k:, 0, 0] = around_y, around_x
-        # Per line (K), polygon (P) and side (E): where the side starts and ends across the line (a, a_end), and
+        line = np.concatenate([lines_x, lines_y])
+        around = np.empty(k + m)
+        around[:k], around[k:] = around_y, around_x
+        # Per side (E), polygon (P) and line (K): where the side starts and ends across the line (a, a_end), and
         # where it starts along it and how far it goes per unit across (b, slope).
-        a, a_end, b, slope = self._sides[[0] * k + [1] * m].transpose(1, 0, 2, 3)
+        a, a_end, b, slope = np.repeat(self._sides, [k, m], axis=3)
         where = np.where((a <= line) != (a_end <= line), b + (line - a) * slope, np.nan)
         below = where <= around
         # Inside between the nearest crossings below and above `around` when an odd number is below it (a line
         # crosses a closed polygon an even number of times, so then there is one above).
-        low = np.where(below, where, -np.inf).max(axis=2)
-        high = np.where(where > around, where, np.inf).min(axis=2)
-        outside = ~np.logical_xor.reduce(below, axis=2)
+        low = np.where(below, where, -np.inf).max(axis=0)
+        high = np.where(where > around, where, np.inf).min(axis=0)
+        outside = ~np.logical_xor.reduce(below, axis=0)
         low[outside] = high[outside] = np.nan
         if self.combine == "inner":
-            low, high = low.max(axis=1), high.min(axis=1)
+            low, high = low.max(axis=0), high.min(axis=0)
         else:
-            low, high = low.min(axis=1), high.max(axis=1)
+            low, high = low.min(axis=0), high.max(axis=0)
         return low[:k], high[:k], low[k:], high[k:]
 
     @functools.cached_property
     def _sides(self) -> np.ndarray:
-        """The polygons' sides (P x E), for the lines x = c (first) and y = c (second): where each starts and ends
-        across the lines, where it starts along them and its slope (along per across; 0 for a side along the
-        lines, which crosses none): 2 x 4 x P x E."""
-        start = np.array(self.polygons)
-        end = np.concatenate([start[:, 1:], start[:, :1]], axis=1)
+        """The polygons' sides, for the lines x = c and y = c: where each starts and ends across the lines, where
+        it starts along them and its slope (along per across; 0 for a side along the lines, which crosses none):
+        4 x E x P x 2 (E sides of P polygons; last, the lines x = c and y = c)."""
+        start = np.array(self.polygons).transpose(1, 0, 2)  # E x P x 2
+        end = np.concatenate([start[1:], start[:1]])
         step = end - start
         slopes = np.divide(step[..., ::-1], step, out=np.zeros_like(step), where=step != 0)
-        start, end, slopes = start.transpose(2, 0, 1), end.transpose(2, 0, 1), slopes.transpose(2, 0, 1)
-        return np.stack([start, end, start[::-1], slopes], axis=1)
+        return np.stack([start, end, start[..., ::-1], slopes])
 
 
 def rasterize(polygons: list[np.ndarray], combine: str, frame: Pose2, cell: float = FOOTPRINT_CELL,
@@ -230,12 +227,13 @@ def rasterize(polygons: list[np.ndarray], combine: str, frame: Pose2, cell: floa
         mask = cv2.bitwise_and(mask, layer) if combine == "inner" else cv2.bitwise_or(mask, layer)
     if cells > 1:
         # Closing then opening: dilating, eroding twice (once by the square's double) and dilating.
-        mask = cv2.dilate(cv2.erode(cv2.dilate(mask, _square(cells)), _square(2 * cells - 1)), _square(cells))
+        mask = cv2.dilate(cv2.erode(cv2.dilate(mask, square(cells)), square(2 * cells - 1)), square(cells))
     return Footprint(mask.view(bool), x0, y0, frame, cell, tuple(polygons), combine)
 
 
 @functools.cache
-def _square(size: int) -> np.ndarray:
+def square(size: int) -> np.ndarray:
+    """A square structuring element of side `size` (cells)."""
     return np.ones((size, size), np.uint8)
 
 
@@ -279,65 +277,69 @@ class ShapeFeatures:
 
 
 def polygon_features(polygon: np.ndarray) -> ShapeFeatures:
-    """Features of a simple polygon given by its vertices (N x 2, metres), counter-clockwise or clockwise."""
-    p = np.asarray(polygon, dtype=float).reshape(-1, 2)
-    after = np.concatenate([p[1:], p[:1]])
-    area = abs(float(np.sum(p[:, 0] * after[:, 1] - after[:, 0] * p[:, 1]))) / 2
-    perimeter = float(np.sum(np.linalg.norm(after - p, axis=1)))
-    angles = tuple(float(a) for a in interior_angles(p))
+    """Features of a simple polygon given by its vertices (N x 2, metres), counter-clockwise or clockwise. (A
+    footprint's polygon has a few vertices: plain Python is quicker than numpy for them.)"""
+    p = [tuple(v) for v in np.asarray(polygon, dtype=float).reshape(-1, 2).tolist()]
+    after = p[1:] + p[:1]
+    area = abs(sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in zip(p, after, strict=True))) / 2
+    perimeter = sum(math.dist(a, b) for a, b in zip(p, after, strict=True))
+    angles = tuple(interior_angles(p))
     convex = len(p) >= 3 and all(a <= 180.0 + 1e-6 for a in angles)
-    return ShapeFeatures(len(p), area, perimeter, angles, convex, float(np.ptp(p[:, 0])), float(np.ptp(p[:, 1])))
+    xs, ys = [x for x, _ in p], [y for _, y in p]
+    return ShapeFeatures(len(p), area, perimeter, angles, convex, max(xs) - min(xs), max(ys) - min(ys))
 
 
-def interior_angles(p: np.ndarray) -> np.ndarray:
+def interior_angles(p: list[tuple[float, float]]) -> list[float]:
     """Interior angle at each vertex of a simple polygon (degrees; above 180 at reflex vertices, which turn
     against the polygon's orientation)."""
-    before, after = np.concatenate([p[-1:], p[:-1]]), np.concatenate([p[1:], p[:1]])
-    u, v = before - p, after - p
-    inner = np.degrees(np.arctan2(np.abs(u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]), np.sum(u * v, axis=1)))
-    turn = (p - before)[:, 0] * (after - p)[:, 1] - (p - before)[:, 1] * (after - p)[:, 0]
-    orientation = np.sign(np.sum(p[:, 0] * after[:, 1] - after[:, 0] * p[:, 1])) or 1.0
-    return np.where(turn * orientation < 0, 360.0 - inner, inner)
+    before, after = p[-1:] + p[:-1], p[1:] + p[:1]
+    orientation = -1.0 if sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in zip(p, after, strict=True)) < 0 else 1.0
+    angles = []
+    for (xb, yb), (x, y), (xa, ya) in zip(before, p, after, strict=True):
+        ux, uy, vx, vy = xb - x, yb - y, xa - x, ya - y
+        cross = ux * vy - uy * vx
+        inner = math.degrees(math.atan2(abs(cross), ux * vx + uy * vy))
+        # The turn at the vertex, (p - before) x (after - p), is -cross.
+        angles.append(360.0 - inner if -cross * orientation < 0 else inner)
+    return angles
 
 
 def square_corners(polygon: np.ndarray, short: float) -> np.ndarray:
     """Undoes what smoothing does to a polygon's corners: drops vertices on a straight line (the approximation
     keeps its starting point) and replaces a corner cut off by a short diagonal edge (every true side runs
     along the frame's x or y) with the corner itself."""
-    p = np.asarray(polygon, float)
+    p = [tuple(v) for v in np.asarray(polygon, float).tolist()]
     changed = True
     while changed and len(p) > 3:
         changed = False
-        angles = interior_angles(p)
-        straight = np.abs(angles - 180.0) < ANGLE_TOLERANCE
-        if straight.any():
-            p = p[~straight]
-            changed = True
+        kept = [v for v, angle in zip(p, interior_angles(p), strict=True) if abs(angle - 180.0) >= ANGLE_TOLERANCE]
+        if len(kept) < len(p):
+            p, changed = kept, True
             continue
         n = len(p)
-        lengths = np.linalg.norm(np.concatenate([p[1:], p[:1]]) - p, axis=1)
-        for i in np.argsort(lengths):
+        lengths = [math.dist(p[i], p[(i + 1) % n]) for i in range(n)]
+        for i in sorted(range(n), key=lengths.__getitem__):
             j = (i + 1) % n
             if lengths[i] >= short or n <= 4:
                 break
-            dx, dy = np.abs(p[j] - p[i])
+            dx, dy = abs(p[j][0] - p[i][0]), abs(p[j][1] - p[i][1])
             if math.degrees(math.atan2(min(dx, dy), max(dx, dy))) < SIDE_TOLERANCE:
                 continue  # along x or y: a true side, however short
             corner = _line_intersection(p[i - 1], p[i], p[j], p[(j + 1) % n])
-            if corner is None or max(np.linalg.norm(corner - p[i]), np.linalg.norm(corner - p[j])) > short:
+            if corner is None or max(math.dist(corner, p[i]), math.dist(corner, p[j])) > short:
                 continue  # a step between parallel sides, not a cut corner
-            p = np.delete(p, j, axis=0)
+            del p[j]
             p[i if j > i else i - 1] = corner
             changed = True
             break
-    return p
+    return np.array(p, float).reshape(-1, 2)
 
 
-def _line_intersection(a0, a1, b0, b1) -> np.ndarray | None:
+def _line_intersection(a0, a1, b0, b1) -> tuple[float, float] | None:
     """Where the line through a0, a1 meets the line through b0, b1 (None if they are parallel)."""
-    da, db = a1 - a0, b1 - b0
-    denominator = da[0] * db[1] - da[1] * db[0]
-    if abs(denominator) < 1e-12 * (np.linalg.norm(da) * np.linalg.norm(db) + 1e-30):
+    dax, day, dbx, dby = a1[0] - a0[0], a1[1] - a0[1], b1[0] - b0[0], b1[1] - b0[1]
+    denominator = dax * dby - day * dbx
+    if abs(denominator) < 1e-12 * (math.hypot(dax, day) * math.hypot(dbx, dby) + 1e-30):
         return None
-    t = ((b0 - a0)[0] * db[1] - (b0 - a0)[1] * db[0]) / denominator
-    return a0 + t * da
+    t = ((b0[0] - a0[0]) * dby - (b0[1] - a0[1]) * dbx) / denominator
+    return a0[0] + t * dax, a0[1] + t * day

@@ -19,8 +19,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from systems.messages import Box2, DetectedObject, Hook, Pose2, bounding_box, box_corners, wrap_angle
-from systems.perception.footprints import POLYGON_TOLERANCE, Footprint, ShapeFeatures, polygon_features
+from systems.messages import Box2, DetectedObject, Hook, Pose2, box_corners, wrap_angle
+from systems.perception.footprints import POLYGON_TOLERANCE, Footprint, ShapeFeatures, polygon_features, square
 
 
 @dataclass(frozen=True)
@@ -82,7 +82,16 @@ class Detection:
 def rebox(box: Box2, X_AB: Pose2) -> Box2:
     """A box of frame A in frame B, where B is A turned by a multiple of a quarter turn (X_AB): the box around its
     corners."""
-    return bounding_box(X_AB.inverse().apply(box_corners(box)))
+    return corners_box(box, X_AB.inverse())
+
+
+def corners_box(box: Box2, X_BA: Pose2) -> Box2:
+    """The box in frame B around the corners of a box of frame A, A being X_BA in B (four points: plain Python is
+    quicker than numpy here)."""
+    c, s = math.cos(X_BA.yaw), math.sin(X_BA.yaw)
+    corners = ((box.x_min, box.y_min), (box.x_max, box.y_min), (box.x_max, box.y_max), (box.x_min, box.y_max))
+    xs, ys = [x * c - y * s + X_BA.x for x, y in corners], [x * s + y * c + X_BA.y for x, y in corners]
+    return Box2(min(xs), min(ys), max(xs), max(ys))
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -107,13 +116,13 @@ def split_tool(footprint: Footprint) -> ToolParts | None:
     plain columns, its ends along its centre line, a hook's tip across its middle columns and its sides halfway
     out."""
     mask = footprint.mask
-    columns = np.flatnonzero(mask.any(axis=0))
-    if len(columns) < 2:
+    first, _, count, _ = cv2.boundingRect(mask.view(np.uint8))
+    if count < 2:
         return None
-    first, last = int(columns[0]), int(columns[-1])
-    if last - first + 1 != len(columns):
-        return None  # a gap across: no handle holds it together
+    last = first + count - 1
     by_column = np.ascontiguousarray(mask[:, first:last + 1].T)  # a row per column, for speed
+    if not by_column.any(axis=1).all():
+        return None  # a gap across: no handle holds it together
     low = by_column.argmax(axis=1)
     high = mask.shape[0] - 1 - by_column[:, ::-1].argmax(axis=1)
     middle = len(low) // 2
@@ -170,9 +179,9 @@ def _box_or(raster: Box2, x_min: float, y_min: float, x_max: float, y_max: float
 
 
 def _median(values, otherwise: float) -> float:
-    """The median of the values that are numbers (the upper of the middle two of an even number; the raster's
-    estimate `otherwise` if none is)."""
-    values = sorted(v for v in np.asarray(values, float).tolist() if math.isfinite(v))
+    """The median of the values (a list or an array) that are numbers (the upper of the middle two of an even
+    number; the raster's estimate `otherwise` if none is)."""
+    values = sorted(v for v in (values.tolist() if isinstance(values, np.ndarray) else values) if math.isfinite(v))
     return values[len(values) // 2] if values else float(otherwise)
 
 
@@ -227,8 +236,14 @@ def classify_tool(footprint: Footprint) -> tuple[ToolParts, ShapeFeatures] | Non
     vertices = expected_vertices(parts)
     # A simple rectilinear polygon turns four times more one way than the other: at its convex and reflex corners.
     angles = (90.0,) * ((vertices + 4) // 2) + (270.0,) * ((vertices - 4) // 2)
-    extent = bounding_box(np.concatenate([box_corners(b) for b in (handle, *(box for box, _ in parts.hooks))]))
+    extent = box_around([handle, *(box for box, _ in parts.hooks)])
     return parts, ShapeFeatures(vertices, area, perimeter, angles, not parts.hooks, extent.width_x, extent.width_y)
+
+
+def box_around(boxes: list[Box2]) -> Box2:
+    """The box around boxes."""
+    return Box2(min(b.x_min for b in boxes), min(b.y_min for b in boxes), max(b.x_max for b in boxes),
+                max(b.y_max for b in boxes))
 
 
 def _unexplained(footprint: Footprint, boxes: list[Box2]) -> float:
@@ -239,7 +254,7 @@ def _unexplained(footprint: Footprint, boxes: list[Box2]) -> float:
         c0, c1 = (int(round((x - footprint.x0) / footprint.cell)) for x in (box.x_min, box.x_max))
         r0, r1 = (int(round((y - footprint.y0) / footprint.cell)) for y in (box.y_min, box.y_max))
         union[r0:r1, c0:c1] = 1
-    band = np.ones((2 * int(round(EDGE_BAND / footprint.cell)) + 1,) * 2, np.uint8)
+    band = square(2 * int(round(EDGE_BAND / footprint.cell)) + 1)
     mask = footprint.mask.view(np.uint8)
     outside = cv2.countNonZero(cv2.subtract(mask, cv2.dilate(union, band)))
     missing = cv2.countNonZero(cv2.subtract(cv2.erode(union, band, borderValue=0), mask))
@@ -264,9 +279,7 @@ def tool_detection(parts: ToolParts, frame: Pose2, features: ShapeFeatures | Non
         hooks.append(Hook(box_T, hook_end(handle, box_T.center[0]),
                           side if not turn else ("right" if side == "left" else "left")))
     hooks.sort(key=lambda h: (-h.box.x_max, h.side))
-    boxes = (handle, *(h.box for h in hooks))
-    extent = Box2(min(b.x_min for b in boxes), min(b.y_min for b in boxes), max(b.x_max for b in boxes),
-                  max(b.y_max for b in boxes))
+    extent = box_around([handle, *(h.box for h in hooks)])
     return Detection("tool", frame.compose(Pose2(x, y, math.pi if turn else 0.0)), extent, handle=handle,
                      hooks=tuple(hooks), features=features)
 
@@ -390,14 +403,14 @@ def cube_behind_walls(cube: Box2, X_WF: Pose2, tube: Detection, camera_position:
     if top >= knowledge.tube_top_z:
         return cube
     X_TW = tube.pose.inverse()
-    c = X_TW.apply(np.asarray(camera_position, float)[:2])
+    c = X_TW.apply(np.asarray(camera_position, float)[:2]).tolist()
     scale = (top - camera_position[2]) / (knowledge.tube_top_z - camera_position[2])
 
-    def sight(x: float, y: float) -> np.ndarray:
+    def sight(x: float, y: float) -> tuple[float, float]:
         """Where the line of sight over the wall's edge at (x, y) of the tube's frame meets the cube's top."""
-        return c + (np.array([x, y]) - c) * scale
+        return c[0] + (x - c[0]) * scale, c[1] + (y - c[1]) * scale
 
-    seen = bounding_box(X_TW.apply(X_WF.apply(box_corners(cube))))
+    seen = corners_box(cube, X_TW.compose(X_WF))
     inner = tube.free_space
     x_mid, y_mid = seen.center
     moves = [0.0, 0.0, 0.0, 0.0]  # how far each side of `seen` goes out: x_min, y_min, x_max, y_max
