@@ -28,7 +28,7 @@ from systems.perception.contours import (
     silhouettes,
     touches_border,
 )
-from systems.perception.footprints import footprint_of, object_frame, rectangle_frame
+from systems.perception.footprints import axis_directions, footprint_of, object_frame, rectangle_frame
 from systems.perception.shapes import (
     CUBE_SIZE_RATIO,
     TOOL_LENGTH,
@@ -72,13 +72,18 @@ class Look:
     def rays(self, points: np.ndarray) -> Rays:
         return self.projector.rays(points)
 
-    def frame(self, points: np.ndarray, rays: Rays, z: float) -> tuple[Pose2, float, float] | None:
-        """The frame of an object whose outline in the image is the contour `points` (dense) and the polygon the
-        `rays` go through, on the plane at height z; and its length and width (None if a ray misses the plane)."""
-        dense = self.projector.rays(points)
-        if dense.misses(z) or rays.misses(z):
-            return None
-        return object_frame(dense.at(z), rays.at(z))
+    def frames(self, outlines: list[np.ndarray], polygons: list[Rays], z: float) -> list[tuple[Pose2, float, float]
+                                                                                         | None]:
+        """The frames of objects whose outlines in the image are the contours `outlines` (dense) and the polygons
+        the rays `polygons` go through, on the plane at height z; and their lengths and widths (None for one whose
+        rays miss the plane). All at once (`axis_directions`)."""
+        if not outlines:
+            return []
+        starts = np.cumsum([0] + [len(points) for points in outlines[:-1]])
+        dense = self.projector.rays(np.concatenate(outlines)).at(z)
+        missed = np.logical_or.reduceat(np.isnan(dense[:, 0]), starts).tolist()
+        return [None if miss or rays.misses(z) else object_frame(alpha, rays.at(z))
+                for miss, alpha, rays in zip(missed, axis_directions(dense, starts).tolist(), polygons, strict=True)]
 
     def table_edge(self, shape: tuple[int, int]) -> np.ndarray:
         """A mask of the image's pixels within TABLE_EDGE_REACH of the table's edge (empty if the table is not
@@ -121,9 +126,10 @@ def detect_objects(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidT
     look = Look(camera, X_WC, knowledge)
     contours = find_contours(edges)
     tubes, tools, others = [], [], []
-    for silhouette in silhouettes(contours, edges, lambda: look.table_edge(edges.shape)):
-        rays = look.rays(silhouette.boundary())
-        found = look.frame(silhouette.points, rays, knowledge.table_z)
+    outlines = silhouettes(contours, edges, lambda: look.table_edge(edges.shape))
+    polygons = [look.rays(silhouette.boundary()) for silhouette in outlines]
+    for silhouette, rays, found in zip(outlines, polygons, look.frames([s.points for s in outlines], polygons,
+                                                                      knowledge.table_z), strict=True):
         if found is None:
             continue
         frame, length, width = found

@@ -49,59 +49,67 @@ MIN_RUN = 8
 # ----------------------------------------------------------------------------------------------------------------
 # The object's frame.
 
-def axis_direction(outline: np.ndarray) -> float:
-    """The direction of an outline's sides (radians, modulo a quarter turn, in [-pi/4, pi/4)): of the outline's
-    points in the table plane (N x 2, dense and in order: every pixel of it). Where the outline runs straight, along
-    or across the sides' rough direction (the chord over CHORD points either way is within AXIS_TOLERANCE of it),
-    it is on a side; corners, cut corners and the lean of side faces are not. The straight runs are fitted
-    together with lines of one direction, each through its own points (turned by quarter turns onto the others):
-    a long run weighs more, and a run with a pixel's step in it (where a side face too thin to see shades the edge)
-    cannot tilt the others.
+def axis_directions(outlines: np.ndarray, starts) -> np.ndarray:
+    """The direction of each outline's sides (radians, modulo a quarter turn, in [-pi/4, pi/4)): of outlines in
+    the table plane given one after the other (N x 2 points, each outline dense and in order: every pixel of it;
+    outline k starts at point starts[k]). All outlines at once, numpy's calls being what costs here.
+
+    Where an outline runs straight, along or across its sides' rough direction (the chord over CHORD points either
+    way is within AXIS_TOLERANCE of it), it is on a side; corners, cut corners and the lean of side faces are not.
+    The straight runs are fitted together with lines of one direction, each through its own points (turned by
+    quarter turns onto the others): a long run weighs more, and a run with a pixel's step in it (where a side face
+    too thin to see shades the edge) cannot tilt the others.
 
     Points and directions are complex numbers: a direction squared says whether it runs along or across another
     (they point opposite ways then), and to the 4th power how far it is from it modulo a quarter turn."""
-    n = len(outline)
-    if n < 2 * CHORD + MIN_RUN:
-        return 0.0
-    points = np.ascontiguousarray(outline, float).view(complex).ravel()
-    chords = np.concatenate([points[CHORD:], points[:CHORD]]) - np.concatenate([points[-CHORD:], points[:-CHORD]])
+    points = np.ascontiguousarray(outlines, float).view(complex).ravel()
+    starts = np.asarray(starts, int)
+    n = len(points)
+    lengths = np.diff(np.append(starts, n))
+    outline = np.repeat(np.arange(len(starts)), lengths)  # of each point
+    first, length = starts[outline], lengths[outline]
+    along_outline = np.arange(n) - first
+    chords = points[first + (along_outline + CHORD) % length] - points[first + (along_outline - CHORD) % length]
     squared = chords * chords
     squared /= np.abs(squared) + 1e-300  # unit directions, squared
-    fourth = squared * squared
-    total = fourth.sum()
-    rough = math.atan2(total.imag, total.real) / 4
-    straight = (fourth * complex(math.cos(4 * rough), -math.sin(4 * rough))).real > STRAIGHT
-    along = (squared * complex(math.cos(2 * rough), -math.sin(2 * rough))).real > 0.0
-    # Runs: consecutive straight points, all along or all across.
+    rough = np.angle(np.add.reduceat(squared * squared, starts)) / 4
+    relative = squared * np.exp(-2j * rough)[outline]  # squared, turned by the rough direction
+    along = relative.real > 0.0
+    straight = (relative * relative).real > STRAIGHT
+    # Runs: consecutive straight points of an outline, all along or all across.
     label = np.where(straight, along, 2)
     changes = np.empty(n, bool)
-    changes[0] = True
     np.not_equal(label[1:], label[:-1], out=changes[1:])
-    starts = np.flatnonzero(changes[straight])
-    # Each run's scatter about its own mean: the sum of its points' squares (about the mean), whose angle is twice
-    # its line's direction; a run across the rough direction points the other way there, so it counts negated.
-    z = points[straight] - points[0]
-    bounds = np.append(starts, len(z))
-    counts = bounds[1:] - bounds[:-1]
-    used = counts >= MIN_RUN
-    if not used.any():
-        return _quarter_offset(rough, 0.0)
-    sums, squares = np.add.reduceat(z, starts), np.add.reduceat(z * z, starts)
-    sign = np.where(along[straight][starts], 1.0, -1.0)
-    scatter = (sign * (squares - sums * sums / counts))[used].sum()
-    return _quarter_offset(rough + _quarter_offset(0.5 * math.atan2(scatter.imag, scatter.real), rough), 0.0)
+    changes[starts] = True
+    runs = np.flatnonzero(changes[straight])
+    directions = _quarter_offset(rough, 0.0)
+    if len(runs):
+        # Each run's scatter about its own mean: the sum of its points' squares (about the mean), whose angle is
+        # twice its line's direction; a run across the rough direction points the other way there, so it counts
+        # negated.
+        z = (points - points[first])[straight]
+        counts = np.diff(np.append(runs, len(z)))
+        used = counts >= MIN_RUN
+        sums, squares = np.add.reduceat(z, runs), np.add.reduceat(z * z, runs)
+        sign = np.where(along[straight][runs], 1.0, -1.0) * used  # 0 for a run too short to count
+        scatter = sign * (squares - sums * sums / counts)
+        of_run = outline[straight][runs]
+        total = np.bincount(of_run, scatter.real, len(starts)) + 1j * np.bincount(of_run, scatter.imag, len(starts))
+        fitted = np.bincount(of_run, used, len(starts)) > 0
+        directions = np.where(fitted, _quarter_offset(rough + _quarter_offset(0.5 * np.angle(total), rough), 0.0),
+                              directions)
+    return np.where(lengths < 2 * CHORD + MIN_RUN, 0.0, directions)
 
 
-def _quarter_offset(angle: float, reference: float) -> float:
-    """How far a direction is from `reference`, modulo a quarter turn (radians, in [-pi/4, pi/4))."""
-    return (angle - reference + math.pi / 4) % (math.pi / 2) - math.pi / 4
+def _quarter_offset(angles, reference):
+    """How far directions are from `reference`, modulo a quarter turn (radians, in [-pi/4, pi/4))."""
+    return (angles - reference + math.pi / 4) % (math.pi / 2) - math.pi / 4
 
 
-def object_frame(outline: np.ndarray, polygon: np.ndarray) -> tuple[Pose2, float, float]:
-    """A frame for an object whose outline on the table plane is `outline` (dense, in order) and `polygon` (its
-    vertices): its axes along the object's sides (`axis_direction`), x along the longer extent, its origin at the
-    middle of the polygon's extent; and the polygon's length and width along those axes."""
-    alpha = axis_direction(outline)
+def object_frame(alpha: float, polygon: np.ndarray) -> tuple[Pose2, float, float]:
+    """A frame for an object whose sides run along the direction alpha (modulo a quarter turn: `axis_directions`)
+    and whose outline on the table plane is the polygon `polygon` (its vertices): x along the longer extent, its
+    origin at the middle of the polygon's extent; and the polygon's length and width along those axes."""
     c, s = math.cos(alpha), math.sin(alpha)
     turned = polygon @ np.array([[c, -s], [s, c]])  # along and across the axes
     (along_min, across_min), (along_max, across_max) = turned.min(axis=0).tolist(), turned.max(axis=0).tolist()

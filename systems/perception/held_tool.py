@@ -57,11 +57,10 @@ def handle_bands(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidTra
     contours = find_contours(edges)
     look = Look(camera, X_WC, knowledge)
     bands = []
-    for i in range(len(contours.points)):
-        if not contours.is_hole(i) or contours.area(i) < MIN_CONTOUR_PIXELS:
-            continue
-        rays = look.rays(contours.boundary(i))
-        found = look.frame(contours.points[i], rays, top_z)
+    regions = [i for i in range(len(contours.points)) if contours.is_hole(i) and contours.area(i) >= MIN_CONTOUR_PIXELS]
+    polygons = [look.rays(contours.boundary(i)) for i in regions]
+    for rays, found in zip(polygons, look.frames([contours.points[i] for i in regions], polygons, top_z),
+                           strict=True):
         if found is None:
             continue
         frame, length, width = found
