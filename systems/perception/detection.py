@@ -28,14 +28,14 @@ from systems.perception.contours import (
     silhouettes,
     touches_border,
 )
-from systems.perception.footprints import axis_directions, footprint_of, object_frame, rectangle_frame
+from systems.perception.footprints import axis_directions, footprint_of, footprints_of, object_frame, rectangle_frame
 from systems.perception.shapes import (
     CUBE_SIZE_RATIO,
     TOOL_LENGTH,
     Detection,
     Knowledge,
     classify_cube,
-    classify_tool,
+    classify_tools,
     classify_tube,
     cube_behind_walls,
     cube_detection,
@@ -125,9 +125,9 @@ def detect_objects(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidT
     grey, edges = seen.grey, seen.edges
     look = Look(camera, X_WC, knowledge)
     contours = find_contours(edges)
-    tubes, tools, others = [], [], []
     outlines = silhouettes(contours, edges, lambda: look.table_edge(edges.shape))
     polygons = [look.rays(silhouette.boundary()) for silhouette in outlines]
+    tubes, shapes = [], []  # shapes: (silhouette, rays, frame, its tool or None), in the silhouettes' order
     for silhouette, rays, found in zip(outlines, polygons, look.frames([s.points for s in outlines], polygons,
                                                                       knowledge.table_z), strict=True):
         if found is None:
@@ -135,10 +135,15 @@ def detect_objects(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidT
         frame, length, width = found
         if (tube := _tube_of(silhouette, rays, frame, length, width, look)) is not None:
             tubes.append((silhouette, tube))
-        elif (tool := _tool_of(rays, frame, length, width, look)) is not None:
-            tools.append(tool)
         else:
-            others.append((silhouette, rays, frame))
+            shapes.append((silhouette, rays, frame, _tool_sized(length, width)))
+    # The tools among the others, all at once.
+    sized = [(rays, frame) for _, rays, frame, tool_sized in shapes if tool_sized]
+    found_tools = iter(_tools_of([rays for rays, _ in sized], [frame for _, frame in sized], look))
+    shapes = [(silhouette, rays, frame, next(found_tools) if tool_sized else None)
+              for silhouette, rays, frame, tool_sized in shapes]
+    tools = [tool for *_, tool in shapes if tool is not None]
+    others = [(silhouette, rays, frame) for silhouette, rays, frame, tool in shapes if tool is None]
     # One tube and one cube in the scene: the likeliest of each. The cube is any region of the image that is its
     # top face: in the tube's silhouette, on the table alone, or in a silhouette joined to the arm that pulled it.
     tube = max(tubes, key=lambda t: t[1].features.area, default=None)
@@ -193,16 +198,22 @@ def _tube_of(silhouette: Silhouette, rays: Rays, frame: Pose2, length: float, wi
     return tube_detection(tube_box(footprint), free, frame, features)
 
 
-def _tool_of(rays: Rays, frame: Pose2, length: float, width: float, look: Look) -> Detection | None:
-    if not (0.5 * TOOL_LENGTH[0] <= length <= 1.2 * TOOL_LENGTH[1] and width <= TOOL_LENGTH[1]):
-        return None
+def _tool_sized(length: float, width: float) -> bool:
+    """Whether a silhouette this long and wide (m, on the table) may be a tool's."""
+    return 0.5 * TOOL_LENGTH[0] <= length <= 1.2 * TOOL_LENGTH[1] and width <= TOOL_LENGTH[1]
+
+
+def _tools_of(rays: list[Rays], frames: list[Pose2], look: Look) -> list[Detection | None]:
+    """The tools whose silhouettes the rays go through, seen in their frames (None for what is no tool)."""
     knowledge = look.knowledge
-    footprint = footprint_of(rays, knowledge.table_z, knowledge.table_z + knowledge.tool_thickness, frame)
-    tool = classify_tool(footprint) if footprint is not None else None
-    if tool is None:
-        return None
-    parts, features = tool
-    return tool_detection(parts, footprint.frame, features)
+    footprints = footprints_of(rays, knowledge.table_z, knowledge.table_z + knowledge.tool_thickness, frames)
+    seen = [k for k, footprint in enumerate(footprints) if footprint is not None]
+    tools = [None] * len(footprints)
+    for k, tool in zip(seen, classify_tools([footprints[k] for k in seen]), strict=True):
+        if tool is not None:
+            parts, features = tool
+            tools[k] = tool_detection(parts, footprints[k].frame, features)
+    return tools
 
 
 def _cube_of(contours: Contours, face: int, tube: Detection | None, look: Look) -> Detection | None:

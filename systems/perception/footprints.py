@@ -180,63 +180,99 @@ class Footprint:
         along x on the lines y = lines_y; on each line the stretch of the footprint that holds the coordinate
         `around_y` (on the lines x = ...) or `around_x` (on the lines y = ...: one for all or one per line). All
         lines at once: (low_y, high_y, low_x, high_x) arrays, NaN where there is no stretch."""
-        k, m = len(lines_x), len(lines_y)
-        line = np.concatenate([lines_x, lines_y])
-        around = np.empty(k + m)
-        around[:k], around[k:] = around_y, around_x
-        # Per side (E), polygon (P) and line (K): where the side starts and ends across the line (a, a_end), and
-        # where it starts along it and how far it goes per unit across (b, slope).
-        a, a_end, b, slope = np.repeat(self._sides, [k, m], axis=3)
-        where = np.where((a <= line) != (a_end <= line), b + (line - a) * slope, np.nan)
-        below = where <= around
-        # Inside between the nearest crossings below and above `around` when an odd number is below it (a line
-        # crosses a closed polygon an even number of times, so then there is one above).
-        low = np.where(below, where, -np.inf).max(axis=0)
-        high = np.where(where > around, where, np.inf).min(axis=0)
-        outside = ~np.logical_xor.reduce(below, axis=0)
-        low[outside] = high[outside] = np.nan
-        if self.combine == "inner":
-            low, high = low.max(axis=0), high.min(axis=0)
-        else:
-            low, high = low.min(axis=0), high.max(axis=0)
-        return low[:k], high[:k], low[k:], high[k:]
-
-    @functools.cached_property
-    def _sides(self) -> np.ndarray:
-        """The polygons' sides, for the lines x = c and y = c: where each starts and ends across the lines, where
-        it starts along them and its slope (along per across; 0 for a side along the lines, which crosses none):
-        4 x E x P x 2 (E sides of P polygons; last, the lines x = c and y = c)."""
-        start = np.array(self.polygons).transpose(1, 0, 2)  # E x P x 2
-        end = np.concatenate([start[1:], start[:1]])
-        step = end - start
-        slopes = np.divide(step[..., ::-1], step, out=np.zeros_like(step), where=step != 0)
-        return np.stack([start, end, start[..., ::-1], slopes])
+        return measure_spans([(self, lines_x, around_y, lines_y, around_x)])[0]
 
 
-def rasterize(polygons: list[np.ndarray], combine: str, frame: Pose2, cell: float = FOOTPRINT_CELL,
-              cleaning: float = 0.0) -> Footprint:
-    """The intersection (`combine="inner"`, a solid's footprint) or the union (`"outer"`, a hole's) of polygons
-    given in the frame `frame`, cleaned of details narrower than `cleaning`: closed, then opened, by a square of that
-    side. Notches and spikes narrower than that (the edge's place wavers by a pixel or two along a boundary, more
-    where thin faces meet) go, while rectangles square to F and their unions, outer and inner corners alike, stay
-    exactly as they are."""
+def measure_spans(requests: list[tuple]) -> list[tuple[np.ndarray, ...]]:
+    """Footprint.spans of several footprints at once: for each request (footprint, lines_x, around_y, lines_y,
+    around_x), its (low_y, high_y, low_x, high_x). All in one pass of numpy (its calls, not its arithmetic, are
+    what costs here): a flat face's one polygon stands for both of its projections, and polygons with fewer
+    sides than the most get sides that cross no line."""
+    if not requests:
+        return []
+    # The polygons' vertices: footprint x polygon x vertex x (x, y), and for each vertex the one after it.
+    polygons = [np.array(footprint.polygons) for footprint, *_ in requests]
+    count, layers, most = len(requests), max(len(p) for p in polygons), max(p.shape[1] for p in polygons)
+    start = np.full((count, layers, most, 2), np.nan)
+    following = []
+    for k, vertices in enumerate(polygons):
+        start[k, :, :vertices.shape[1]] = vertices  # one polygon for all layers, or one for each
+        following.append([*range(1, vertices.shape[1]), 0, *range(vertices.shape[1], most)])
+    end = np.take_along_axis(start, np.array(following)[:, None, :, None], axis=2)
+    step = end - start
+    slopes = np.divide(step[..., ::-1], step, out=np.zeros_like(step), where=step != 0)
+    # Per side (E), polygon (P) and footprint's lines (x = c, y = c): where the side starts and ends across the
+    # line (a, a_end), where it starts along it and how far it goes per unit across (b, slope); then per line (K).
+    start, end, slopes = (v.transpose(2, 1, 0, 3) for v in (start, end, slopes))
+    sides = np.stack([start, end, start[..., ::-1], slopes]).reshape(4, most, layers, 2 * count)
+    columns, line, around, inner = [], [], [], []
+    for k, (footprint, lines_x, around_y, lines_y, around_x) in enumerate(requests):
+        columns += [2 * k] * len(lines_x) + [2 * k + 1] * len(lines_y)
+        line += [*lines_x, *lines_y]
+        around += [around_y] * len(lines_x) + (list(around_x) if np.ndim(around_x) else [around_x] * len(lines_y))
+        inner.append(footprint.combine == "inner")
+    a, a_end, b, slope = sides[..., columns]
+    line, around = np.array(line), np.array(around)
+    where = np.where((a <= line) != (a_end <= line), b + (line - a) * slope, np.nan)
+    below = where <= around
+    # Inside between the nearest crossings below and above `around` when an odd number is below it (a line
+    # crosses a closed polygon an even number of times, so then there is one above).
+    low = np.where(below, where, -np.inf).max(axis=0)
+    high = np.where(where > around, where, np.inf).min(axis=0)
+    outside = ~np.logical_xor.reduce(below, axis=0)
+    low[outside] = high[outside] = np.nan
+    if all(inner):
+        low, high = low.max(axis=0), high.min(axis=0)
+    elif not any(inner):
+        low, high = low.min(axis=0), high.max(axis=0)
+    else:
+        of_inner = np.repeat(inner, [len(r[1]) + len(r[3]) for r in requests])
+        low, high = np.where(of_inner, low.max(axis=0), low.min(axis=0)), np.where(of_inner, high.min(axis=0),
+                                                                                  high.max(axis=0))
+    found, k = [], 0
+    for _, lines_x, _, lines_y, _ in requests:
+        m, n = k + len(lines_x), k + len(lines_x) + len(lines_y)
+        found.append((low[k:m], high[k:m], low[m:n], high[m:n]))
+        k = n
+    return found
+
+
+def rasterize(polygon_sets: list[list[np.ndarray]], frames: list[Pose2], combine: str, cell: float = FOOTPRINT_CELL,
+              cleaning: float = 0.0) -> list[Footprint]:
+    """The intersection (`combine="inner"`, a solid's footprint) or the union (`"outer"`, a hole's) of each set of
+    polygons, given in its frame, cleaned of details narrower than `cleaning`: closed, then opened, by a square of
+    that side. Notches and spikes narrower than that (the edge's place wavers by a pixel or two along a boundary,
+    more where thin faces meet) go, while rectangles square to F and their unions, outer and inner corners alike,
+    stay exactly as they are. Several footprints at once, side by side on one raster, each with a margin that the
+    cleaning square does not cross: OpenCV's calls, not its pixels, are what costs here."""
     cells = 2 * int(round(cleaning / cell / 2)) + 1  # odd, so that the square is centred
-    margin = (2 + cells) * cell  # the square, wherever it goes, stays inside the raster
-    # The intersection lies within any of the polygons.
-    everything = polygons[0] if combine == "inner" else np.concatenate(polygons)
-    (x0, y0), (x1, y1) = (everything.min(axis=0) - margin).tolist(), (everything.max(axis=0) + margin).tolist()
-    shape = (int(math.ceil((y1 - y0) / cell)) + 1, int(math.ceil((x1 - x0) / cell)) + 1)
+    margin = (2 + cells) * cell
     shift = 4  # fillPoly's fixed point bits: sub-cell vertices
-    vertices = np.round((np.array(polygons) - (x0, y0)) * ((1 << shift) / cell) - 0.5 * (1 << shift)).astype(np.int32)
-    mask = np.zeros(shape, np.uint8)
-    cv2.fillPoly(mask, [vertices[0]], 1, lineType=cv2.LINE_8, shift=shift)
-    for polygon in vertices[1:]:
-        layer = cv2.fillPoly(np.zeros(shape, np.uint8), [polygon], 1, lineType=cv2.LINE_8, shift=shift)
-        mask = cv2.bitwise_and(mask, layer) if combine == "inner" else cv2.bitwise_or(mask, layer)
+    one = 1 << shift
+    layers = max(len(polygons) for polygons in polygon_sets)
+    places, vertices, width = [], [[] for _ in range(layers)], 0
+    for polygons in polygon_sets:
+        # The intersection lies within any of the polygons.
+        everything = polygons[0] if combine == "inner" else np.concatenate(polygons)
+        (x0, y0), (x1, y1) = (everything.min(axis=0) - margin).tolist(), (everything.max(axis=0) + margin).tolist()
+        shape = (int(math.ceil((y1 - y0) / cell)) + 1, int(math.ceil((x1 - x0) / cell)) + 1)
+        fixed = np.round((np.array(polygons) - (x0, y0)) * (one / cell) - 0.5 * one).astype(np.int32)
+        fixed[..., 0] += width * one  # this footprint's columns of the raster
+        for k in range(layers):
+            vertices[k].append(fixed[min(k, len(fixed) - 1)])
+        places.append((x0, y0, width, shape))
+        width += shape[1]
+    height = max(shape[0] for *_, shape in places)
+    mask = None
+    for layer in vertices:
+        layer = cv2.fillPoly(np.zeros((height, width), np.uint8), layer, 1, lineType=cv2.LINE_8, shift=shift)
+        mask = layer if mask is None else cv2.bitwise_and(mask, layer) if combine == "inner" else \
+            cv2.bitwise_or(mask, layer)
     if cells > 1:
         # Closing then opening: dilating, eroding twice (once by the square's double) and dilating.
         mask = cv2.dilate(cv2.erode(cv2.dilate(mask, square(cells)), square(2 * cells - 1)), square(cells))
-    return Footprint(mask.view(bool), x0, y0, frame, cell, tuple(polygons), combine)
+    return [Footprint(mask[:rows, column:column + columns].view(bool), x0, y0, frame, cell, tuple(polygons), combine)
+            for (x0, y0, column, (rows, columns)), frame, polygons in zip(places, frames, polygon_sets, strict=True)]
 
 
 @functools.cache
@@ -245,17 +281,29 @@ def square(size: int) -> np.ndarray:
     return np.ones((size, size), np.uint8)
 
 
+def footprints_of(rays: list[Rays], z_low: float, z_high: float, frames: list[Pose2], combine: str = "inner",
+                  cleaning: float = CLEANING, cell: float = FOOTPRINT_CELL) -> list[Footprint | None]:
+    """The footprints, each in its frame, of prisms between heights z_low and z_high whose silhouettes (or, for
+    holes, whose visible floors) are the contours the `rays` go through, cleaned of details narrower than
+    `cleaning`, on rasters of `cell` (None for one whose rays miss a plane). (A flat face, z_low = z_high, is its
+    one projection.) All at once (`rasterize`)."""
+    heights = (z_low, z_high) if z_low != z_high else (z_low,)
+    seen = [k for k, contour in enumerate(rays) if not any(contour.misses(z) for z in heights)]
+    polygon_sets = []
+    for k in seen:
+        frame = frames[k]
+        c, s = math.cos(frame.yaw), math.sin(frame.yaw)
+        to_frame, origin = np.array([[c, -s], [s, c]]), np.array([frame.x, frame.y])
+        polygon_sets.append([(rays[k].at(z) - origin) @ to_frame for z in heights])
+    found = dict(zip(seen, rasterize(polygon_sets, [frames[k] for k in seen], combine, cell, cleaning)
+                     if seen else [], strict=True))
+    return [found.get(k) for k in range(len(rays))]
+
+
 def footprint_of(rays: Rays, z_low: float, z_high: float, frame: Pose2, combine: str = "inner",
                  cleaning: float = CLEANING, cell: float = FOOTPRINT_CELL) -> Footprint | None:
-    """The footprint, in the frame `frame`, of a prism between heights z_low and z_high whose silhouette (or, for
-    a hole, whose visible floor) is the contour the `rays` go through, cleaned of details narrower than
-    `cleaning`, on a raster of `cell`. (A flat face, z_low = z_high, is its one projection.)"""
-    heights = (z_low, z_high) if z_low != z_high else (z_low,)
-    if any(rays.misses(z) for z in heights):
-        return None
-    c, s = math.cos(frame.yaw), math.sin(frame.yaw)
-    to_frame, origin = np.array([[c, -s], [s, c]]), np.array([frame.x, frame.y])
-    return rasterize([(rays.at(z) - origin) @ to_frame for z in heights], combine, frame, cell, cleaning)
+    """The footprint of one prism (`footprints_of`)."""
+    return footprints_of([rays], z_low, z_high, [frame], combine, cleaning, cell)[0]
 
 
 # ----------------------------------------------------------------------------------------------------------------

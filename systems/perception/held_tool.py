@@ -25,8 +25,8 @@ from systems.messages import Box2, Pose2, PrimitiveStates, wrap_angle
 from systems.perception.camera import CameraModel
 from systems.perception.contours import MIN_CONTOUR_PIXELS, Pixels, find_contours, pixels_of
 from systems.perception.detection import Look
-from systems.perception.footprints import footprint_of
-from systems.perception.shapes import ALONG_Y, TOOL_HANDLE_WIDTH, Knowledge, split_tool
+from systems.perception.footprints import footprints_of
+from systems.perception.shapes import ALONG_Y, TOOL_HANDLE_WIDTH, Knowledge, split_tools
 from systems.tool_geometry import grasp_height
 
 GRIP_TOLERANCE = 0.004  # the fingers hold a handle when their gap is its width within this
@@ -56,18 +56,20 @@ def handle_bands(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidTra
     edges[:, [0, -1]] = 255
     contours = find_contours(edges)
     look = Look(camera, X_WC, knowledge)
-    bands = []
     regions = [i for i in range(len(contours.points)) if contours.is_hole(i) and contours.area(i) >= MIN_CONTOUR_PIXELS]
     polygons = [look.rays(contours.boundary(i)) for i in regions]
+    # The long bands among the regions, their footprints found and split all at once.
+    long = []
     for rays, found in zip(polygons, look.frames([contours.points[i] for i in regions], polygons, top_z),
                            strict=True):
-        if found is None:
-            continue
-        frame, length, width = found
-        if not (0.5 * TOOL_HANDLE_WIDTH[0] <= width and length > 2 * width):
-            continue
-        footprint = footprint_of(rays, top_z, top_z, frame)
-        parts = split_tool(footprint) if footprint is not None else None
+        if found is not None:
+            frame, length, width = found
+            if 0.5 * TOOL_HANDLE_WIDTH[0] <= width and length > 2 * width:
+                long.append((rays, frame))
+    footprints = [footprint for footprint in footprints_of([rays for rays, _ in long], top_z, top_z,
+                                                           [frame for _, frame in long]) if footprint is not None]
+    bands = []
+    for footprint, parts in zip(footprints, split_tools(footprints), strict=True):
         if parts is None:
             continue
         handle = parts.handle

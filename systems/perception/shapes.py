@@ -20,7 +20,14 @@ import cv2
 import numpy as np
 
 from systems.messages import Box2, DetectedObject, Hook, Pose2, box_corners, wrap_angle
-from systems.perception.footprints import POLYGON_TOLERANCE, Footprint, ShapeFeatures, polygon_features, square
+from systems.perception.footprints import (
+    POLYGON_TOLERANCE,
+    Footprint,
+    ShapeFeatures,
+    measure_spans,
+    polygon_features,
+    square,
+)
 
 
 @dataclass(frozen=True)
@@ -105,16 +112,40 @@ class ToolParts:
     hooks: tuple[tuple[Box2, str], ...]
 
 
-def split_tool(footprint: Footprint) -> ToolParts | None:
-    """A tool's footprint (x along its length), split into the handle and the hooks sticking out of it sideways.
+@dataclass(frozen=True)
+class _ToolRaster:
+    """What the raster says of a tool (`split_tools`): its handle's box and its hooks (side, handle's side, tip, x_min,
+    x_max), and the lines to measure them exactly along: x = across_x (the handle's `plain` columns first, then
+    three across each hook) around y_mid, and y = along_y around around_x (three along the handle's centre line,
+    then one halfway out along each hook)."""
+
+    handle: tuple[float, float, float, float]
+    hooks: list[tuple[str, float, float, float, float]]
+    plain: int
+    across_x: list[float]
+    y_mid: float
+    along_y: list[float]
+    around_x: list[float]
+
+
+def split_tools(footprints: list[Footprint]) -> list[ToolParts | None]:
+    """Tools' footprints (x along their lengths), each split into the handle and the hooks sticking out of it
+    sideways.
 
     The handle spans the tool's whole length; in most columns the footprint is just the handle, so the handle's
     sides are the median of the columns' lowest and highest cells. A hook is a run of columns reaching at least
     MIN_HOOK_LENGTH beyond a side; its extent along x is measured halfway out, clear of the corner where it
     meets the handle. The raster finds the parts; their sides are then measured on the footprint's polygons
-    (`Footprint.spans`), exactly, where the raster says they are clear of corners: the handle's sides across its
-    plain columns, its ends along its centre line, a hook's tip across its middle columns and its sides halfway
-    out."""
+    (`measure_spans`, for all the footprints at once), exactly, where the raster says they are clear of corners:
+    the handle's sides across its plain columns, its ends along its centre line, a hook's tip across its middle
+    columns and its sides halfway out."""
+    rasters = [_tool_raster(footprint) for footprint in footprints]
+    measured = iter(measure_spans([(footprint, raster.across_x, raster.y_mid, raster.along_y, raster.around_x)
+                                   for footprint, raster in zip(footprints, rasters, strict=True) if raster]))
+    return [_measured_tool(raster, next(measured)) if raster else None for raster in rasters]
+
+
+def _tool_raster(footprint: Footprint) -> _ToolRaster | None:
     mask = footprint.mask
     first, _, count, _ = cv2.boundingRect(mask.view(np.uint8))
     if count < 2:
@@ -131,8 +162,7 @@ def split_tool(footprint: Footprint) -> ToolParts | None:
         return None
     cell, x0, y0 = footprint.cell, footprint.x0, footprint.y0
     reach = int(round(MIN_HOOK_LENGTH / cell))
-    # The raster's hooks: (side, handle's side row, tip row, x_min, x_max).
-    found = []
+    hooks = []
     for side, beyond in (("left", high > handle_high + reach), ("right", low < handle_low - reach)):
         for start, stop in _runs(beyond):
             edge, tip = (handle_high + 1, int(high[start:stop].max()) + 1) if side == "left" else \
@@ -141,28 +171,32 @@ def split_tool(footprint: Footprint) -> ToolParts | None:
             window = slice(max(first + start - reach, 0), min(first + stop + reach, mask.shape[1]))
             across = np.flatnonzero(mask[(edge + tip) // 2, window])
             if len(across) >= 2 and abs(tip - edge) >= 2:
-                found.append((side, y0 + edge * cell, y0 + tip * cell, x0 + (window.start + int(across[0])) * cell,
+                hooks.append((side, y0 + edge * cell, y0 + tip * cell, x0 + (window.start + int(across[0])) * cell,
                               x0 + (window.start + int(across[-1]) + 1) * cell))
-    # Then the sides, measured exactly: across the handle's plain columns and each hook's middle half (its tip),
-    # and along the handle's centre line (its ends) and halfway out along each hook (its sides).
     plain = np.flatnonzero((np.abs(low - handle_low) <= 1) & (np.abs(high - handle_high) <= 1)).tolist()
     n = min(len(plain), PLAIN_COLUMNS)  # of them, evenly spread, the first and the last among them
     spread = [int(k) for k in _evenly(0, len(plain) - 1, n)] if n > 1 else [0] * n
     across_x = [x0 + (first + plain[k] + 0.5) * cell for k in spread]
-    for _, _, _, x_min, x_max in found:
+    for _, _, _, x_min, x_max in hooks:
         across_x += _evenly(x_min + 0.25 * (x_max - x_min), x_max - 0.25 * (x_max - x_min), 3)
     y_mid, x_mid = y0 + (handle_low + handle_high + 1) / 2 * cell, x0 + (first + last + 1) / 2 * cell
     quarter = (y0 + (handle_high + 1) * cell - (y0 + handle_low * cell)) / 4
-    low_y, high_y, low_x, high_x = (values.tolist() for values in footprint.spans(
-        across_x, y_mid, [y_mid - quarter, y_mid, y_mid + quarter, *((y_edge + y_tip) / 2 for _, y_edge, y_tip, _, _
-                                                                     in found)],
-        [x_mid] * 3 + [(x_min + x_max) / 2 for *_, x_min, x_max in found]))
-    y_min, y_max = _median(low_y[:n], y0 + handle_low * cell), _median(high_y[:n], y0 + (handle_high + 1) * cell)
-    x_min, x_max = _median(low_x[:3], x0 + first * cell), _median(high_x[:3], x0 + (last + 1) * cell)
+    return _ToolRaster((x0 + first * cell, y0 + handle_low * cell, x0 + (last + 1) * cell,
+                        y0 + (handle_high + 1) * cell), hooks, n, across_x, y_mid,
+                       [y_mid - quarter, y_mid, y_mid + quarter, *((y_edge + y_tip) / 2 for _, y_edge, y_tip, _, _
+                                                                  in hooks)],
+                       [x_mid] * 3 + [(x_min + x_max) / 2 for *_, x_min, x_max in hooks])
+
+
+def _measured_tool(raster: _ToolRaster, spans: tuple[np.ndarray, ...]) -> ToolParts | None:
+    low_y, high_y, low_x, high_x = (values.tolist() for values in spans)
+    n, (raster_x_min, raster_y_min, raster_x_max, raster_y_max) = raster.plain, raster.handle
+    y_min, y_max = _median(low_y[:n], raster_y_min), _median(high_y[:n], raster_y_max)
+    x_min, x_max = _median(low_x[:3], raster_x_min), _median(high_x[:3], raster_x_max)
     if not (x_min < x_max and y_min < y_max):
         return None  # the measurements contradict the raster: no shape of a handle
     hooks = []
-    for k, (side, _, y_tip, hook_x_min, hook_x_max) in enumerate(found):
+    for k, (side, _, y_tip, hook_x_min, hook_x_max) in enumerate(raster.hooks):
         tips = slice(n + 3 * k, n + 3 * k + 3)
         hook_y_min, hook_y_max = (y_max, _median(high_y[tips], y_tip)) if side == "left" else \
             (_median(low_y[tips], y_tip), y_min)
@@ -215,14 +249,17 @@ def expected_vertices(parts: ToolParts) -> int:
     return corners
 
 
-def classify_tool(footprint: Footprint) -> tuple[ToolParts, ShapeFeatures] | None:
-    """A tool is a long rectilinear shape made of a handle and hooks: the footprint, split into them, is their
-    union to within TOOL_MISMATCH of its area, beyond the edge's wavering (what is left over is the slivers the two
-    projections leave at inner corners). The polygon of that union is the tool's: a stick a convex rectangle, a tool
-    with hooks a non-convex polygon with the corners of its handle and hooks."""
-    parts = split_tool(footprint)
-    if parts is None:
-        return None
+def classify_tools(footprints: list[Footprint]) -> list[tuple[ToolParts, ShapeFeatures] | None]:
+    """Which footprints are tools (`classify_tool`), all split at once (`split_tools`)."""
+    return [None if parts is None else classify_tool(footprint, parts)
+            for footprint, parts in zip(footprints, split_tools(footprints), strict=True)]
+
+
+def classify_tool(footprint: Footprint, parts: ToolParts) -> tuple[ToolParts, ShapeFeatures] | None:
+    """A tool is a long rectilinear shape made of a handle and hooks: the footprint, split into them (`parts`),
+    is their union to within TOOL_MISMATCH of its area, beyond the edge's wavering (what is left over is the slivers
+    the two projections leave at inner corners). The polygon of that union is the tool's: a stick a convex
+    rectangle, a tool with hooks a non-convex polygon with the corners of its handle and hooks."""
     handle = parts.handle
     if not (TOOL_HANDLE_WIDTH[0] <= handle.width_y <= TOOL_HANDLE_WIDTH[1]
             and TOOL_LENGTH[0] <= handle.width_x <= TOOL_LENGTH[1] and handle.width_x >= TOOL_ASPECT * handle.width_y):
