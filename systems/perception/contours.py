@@ -13,6 +13,7 @@ contour on the image's border is hidden in part by what runs out of view, the ar
 """
 
 import functools
+import itertools
 from dataclasses import dataclass
 
 import cv2
@@ -64,31 +65,51 @@ class Contours:
         return float(self.areas[i])
 
     def boundary(self, i: int) -> np.ndarray:
-        """The boundary of what contour i encloses, through the middle of the three-pixel edges, where Canny put
-        them, as a polygon (float pixel indices): a silhouette's outline is one pixel outside that, a region's one
-        pixel inside. The contour is simplified to within half a pixel, and each of its sides moved back across
-        the edge by what dilating it by the 3 x 3 square moved it: |n_x| + |n_y| pixels along its normal n."""
-        polygon = cv2.approxPolyDP(self.points[i].reshape(-1, 1, 2), 0.5, True).reshape(-1, 2).astype(float)
-        return moved_sides(polygon, outwards=self.is_hole(i)) if len(polygon) >= 3 else polygon
+        """The boundary of what contour i encloses (`boundaries`)."""
+        return boundaries([self.points[i]], [self.is_hole(i)])[0]
 
 
-def moved_sides(polygon: np.ndarray, outwards: bool) -> np.ndarray:
-    """The polygon with each side moved inwards (or outwards) by |n_x| + |n_y| pixels along its normal n: the
-    vertices where the moved sides meet. (Points are complex numbers here: i d is d turned a quarter turn left.)"""
-    p = np.ascontiguousarray(polygon, float).view(complex).ravel()
-    following = np.concatenate([p[1:], p[:1]])
-    directions = following - p
+def boundaries(contours: list[np.ndarray], holes: list[bool]) -> list[np.ndarray]:
+    """The boundaries of what contours enclose (`holes`: whether each is a region's, else an edge set's), through
+    the middle of the three-pixel edges, where Canny put them, as polygons (float pixel indices): a silhouette's
+    outline is one pixel outside that, a region's one pixel inside. Each contour is simplified to within half a
+    pixel, and each of its sides moved back across the edge by what dilating it by the 3 x 3 square moved it:
+    |n_x| + |n_y| pixels along its normal n (`moved_sides`, for all the polygons at once)."""
+    polygons = [cv2.approxPolyDP(points.reshape(-1, 1, 2), 0.5, True).reshape(-1, 2) for points in contours]
+    found = [polygon.astype(float) for polygon in polygons]
+    moving = [k for k, polygon in enumerate(polygons) if len(polygon) >= 3]
+    if moving:
+        for k, moved in zip(moving, moved_sides([polygons[k] for k in moving], [holes[k] for k in moving]),
+                            strict=True):
+            found[k] = moved
+    return found
+
+
+def moved_sides(polygons: list[np.ndarray], outwards: list[bool]) -> list[np.ndarray]:
+    """Polygons with each side moved inwards (or, where `outwards`, outwards) by |n_x| + |n_y| pixels along its
+    normal n: the vertices where the moved sides meet. All at once, one after the other (numpy's calls, not its
+    arithmetic, are what costs here); points are complex numbers here: i d is d turned a quarter turn left."""
+    lengths = [len(polygon) for polygon in polygons]
+    offsets = [0, *itertools.accumulate(lengths)]
+    p = np.concatenate(polygons).astype(float).view(complex).ravel()
+    starts = np.array(offsets[:-1])
+    of_polygon = np.repeat(np.arange(len(polygons)), lengths)
+    first, count = starts[of_polygon], np.array(lengths)[of_polygon]
+    along = np.arange(len(p)) - first
+    after, previous = first + (along + 1) % count, first + (along - 1) % count
+    directions = p[after] - p
     directions /= np.abs(directions)
-    # The normal to the left of each side points inwards when the polygon runs counter-clockwise (area > 0).
-    area = np.vdot(p, following).imag
-    normals = directions * (1j if (area > 0) != outwards else -1j)
-    starts = p + normals * (np.abs(normals.real) + np.abs(normals.imag))
+    # The normal to the left of each side points inwards when its polygon runs counter-clockwise (area > 0).
+    area = np.add.reduceat((p.conj() * p[after]).imag, starts)
+    normals = directions * np.where((area > 0) != np.array(outwards), 1j, -1j)[of_polygon]
+    moved = p + normals * (np.abs(normals.real) + np.abs(normals.imag))
     # Vertex k, where moved side k - 1 meets moved side k (where they are parallel, where side k starts).
-    before, u = np.concatenate([starts[-1:], starts[:-1]]), np.concatenate([directions[-1:], directions[:-1]])
+    before, u = moved[previous], directions[previous]
     cross = (u.conj() * directions).imag
     meet = np.abs(cross) > 1e-6
-    t = ((starts - before).conj() * directions).imag / np.where(meet, cross, 1.0)
-    return np.where(meet, before + t * u, starts).view(float).reshape(-1, 2)
+    t = ((moved - before).conj() * directions).imag / np.where(meet, cross, 1.0)
+    vertices = np.where(meet, before + t * u, moved).view(float).reshape(-1, 2)
+    return [vertices[start:stop] for start, stop in itertools.pairwise(offsets)]
 
 
 def grey_of(pixels: np.ndarray) -> np.ndarray:
@@ -159,9 +180,6 @@ class Silhouette:
     @property
     def points(self) -> np.ndarray:
         return self.contours.points[self.index]
-
-    def boundary(self) -> np.ndarray:
-        return self.contours.boundary(self.index)
 
     def faces(self, min_area: float = MIN_CONTOUR_PIXELS) -> list[int]:
         """The regions inside the silhouette (its descendants at odd depth), largest first."""

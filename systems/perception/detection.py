@@ -23,6 +23,7 @@ from systems.perception.contours import (
     Contours,
     Pixels,
     Silhouette,
+    boundaries,
     find_contours,
     pixels_of,
     silhouettes,
@@ -126,7 +127,7 @@ def detect_objects(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidT
     look = Look(camera, X_WC, knowledge)
     contours = find_contours(edges)
     outlines = silhouettes(contours, edges, lambda: look.table_edge(edges.shape))
-    polygons = [look.rays(silhouette.boundary()) for silhouette in outlines]
+    polygons = [look.rays(polygon) for polygon in boundaries([s.points for s in outlines], [False] * len(outlines))]
     tubes, shapes = [], []  # shapes: (silhouette, rays, frame, its tool or None), in the silhouettes' order
     for silhouette, rays, found in zip(outlines, polygons, look.frames([s.points for s in outlines], polygons,
                                                                       knowledge.table_z), strict=True):

@@ -175,6 +175,19 @@ class Footprint:
     def area(self) -> float:
         return float(np.count_nonzero(self.mask)) * self.cell ** 2
 
+    @functools.cached_property
+    def sides(self) -> np.ndarray:
+        """The polygons' sides, for the lines x = c and y = c (`spans`): where each starts and ends across the
+        lines, where it starts along them and its slope (along per across; 0 for a side along the lines, which
+        crosses none): 4 x E x P x 2 (E sides of P polygons, then the lines x = c and y = c)."""
+        start = np.array(self.polygons).transpose(1, 0, 2)
+        end = np.concatenate([start[1:], start[:1]])
+        step = end - start
+        sides = np.zeros((4, *start.shape))
+        sides[0], sides[1], sides[2] = start, end, start[..., ::-1]
+        np.divide(step[..., ::-1], step, out=sides[3], where=step != 0)
+        return sides
+
     def spans(self, lines_x, around_y: float, lines_y, around_x) -> tuple[np.ndarray, ...]:
         """Where the footprint's polygons bound it exactly, along lines of F: along y on the lines x = lines_x and
         along x on the lines y = lines_y; on each line the stretch of the footprint that holds the coordinate
@@ -184,33 +197,31 @@ class Footprint:
 
 
 def measure_spans(requests: list[tuple]) -> list[tuple[np.ndarray, ...]]:
-    """Footprint.spans of several footprints at once: for each request (footprint, lines_x, around_y, lines_y,
-    around_x), its (low_y, high_y, low_x, high_x). All in one pass of numpy (its calls, not its arithmetic, are
-    what costs here): a flat face's one polygon stands for both of its projections, and polygons with fewer
-    sides than the most get sides that cross no line."""
+    """Footprint.spans of several footprints of one kind (all solids', or all holes') at once: for each request
+    (footprint, lines_x, around_y, lines_y, around_x), its (low_y, high_y, low_x, high_x). All in one pass of
+    numpy (its calls, not its arithmetic, are what costs here): a flat face's one polygon stands for both of its
+    projections, and polygons with fewer sides than the most get sides that cross no line.
+
+    Per side (E), polygon (P) and line (K): where the side starts and ends across the line (a, a_end), where it
+    starts along it and how far it goes per unit across (b, slope)."""
     if not requests:
         return []
-    # The polygons' vertices: footprint x polygon x vertex x (x, y), and for each vertex the one after it.
-    polygons = [np.array(footprint.polygons) for footprint, *_ in requests]
-    count, layers, most = len(requests), max(len(p) for p in polygons), max(p.shape[1] for p in polygons)
-    start = np.full((count, layers, most, 2), np.nan)
-    following = []
-    for k, vertices in enumerate(polygons):
-        start[k, :, :vertices.shape[1]] = vertices  # one polygon for all layers, or one for each
-        following.append([*range(1, vertices.shape[1]), 0, *range(vertices.shape[1], most)])
-    end = np.take_along_axis(start, np.array(following)[:, None, :, None], axis=2)
-    step = end - start
-    slopes = np.divide(step[..., ::-1], step, out=np.zeros_like(step), where=step != 0)
-    # Per side (E), polygon (P) and footprint's lines (x = c, y = c): where the side starts and ends across the
-    # line (a, a_end), where it starts along it and how far it goes per unit across (b, slope); then per line (K).
-    start, end, slopes = (v.transpose(2, 1, 0, 3) for v in (start, end, slopes))
-    sides = np.stack([start, end, start[..., ::-1], slopes]).reshape(4, most, layers, 2 * count)
-    columns, line, around, inner = [], [], [], []
-    for k, (footprint, lines_x, around_y, lines_y, around_x) in enumerate(requests):
+    if len(requests) == 1:
+        sides = requests[0][0].sides
+    else:
+        # Side by side, each footprint's polygons repeated to the most of any, padded with sides that are NaN.
+        count = len(requests)
+        most, layers = (max(footprint.sides.shape[k] for footprint, *_ in requests) for k in (1, 2))
+        sides = np.full((4, most, layers, count, 2), np.nan)
+        for k, (footprint, *_) in enumerate(requests):
+            sides[:, :footprint.sides.shape[1], :, k] = footprint.sides
+        sides = sides.reshape(4, most, layers, 2 * count)
+    columns, line, around = [], [], []
+    for k, (_, lines_x, around_y, lines_y, around_x) in enumerate(requests):
         columns += [2 * k] * len(lines_x) + [2 * k + 1] * len(lines_y)
         line += [*lines_x, *lines_y]
-        around += [around_y] * len(lines_x) + (list(around_x) if np.ndim(around_x) else [around_x] * len(lines_y))
-        inner.append(footprint.combine == "inner")
+        around += [around_y] * len(lines_x) + (list(around_x) if isinstance(around_x, list | tuple | np.ndarray)
+                                               else [around_x] * len(lines_y))
     a, a_end, b, slope = sides[..., columns]
     line, around = np.array(line), np.array(around)
     where = np.where((a <= line) != (a_end <= line), b + (line - a) * slope, np.nan)
@@ -221,14 +232,10 @@ def measure_spans(requests: list[tuple]) -> list[tuple[np.ndarray, ...]]:
     high = np.where(where > around, where, np.inf).min(axis=0)
     outside = ~np.logical_xor.reduce(below, axis=0)
     low[outside] = high[outside] = np.nan
-    if all(inner):
+    if requests[0][0].combine == "inner":
         low, high = low.max(axis=0), high.min(axis=0)
-    elif not any(inner):
-        low, high = low.min(axis=0), high.max(axis=0)
     else:
-        of_inner = np.repeat(inner, [len(r[1]) + len(r[3]) for r in requests])
-        low, high = np.where(of_inner, low.max(axis=0), low.min(axis=0)), np.where(of_inner, high.min(axis=0),
-                                                                                  high.max(axis=0))
+        low, high = low.min(axis=0), high.max(axis=0)
     found, k = [], 0
     for _, lines_x, _, lines_y, _ in requests:
         m, n = k + len(lines_x), k + len(lines_x) + len(lines_y)

@@ -23,7 +23,7 @@ from pydrake.math import RigidTransform
 from systems.baxter_names import FINGERTIP_OVERLAP
 from systems.messages import Box2, Pose2, PrimitiveStates, wrap_angle
 from systems.perception.camera import CameraModel
-from systems.perception.contours import MIN_CONTOUR_PIXELS, Pixels, find_contours, pixels_of
+from systems.perception.contours import MIN_CONTOUR_PIXELS, Pixels, boundaries, find_contours, pixels_of
 from systems.perception.detection import Look
 from systems.perception.footprints import footprints_of
 from systems.perception.shapes import ALONG_Y, TOOL_HANDLE_WIDTH, Knowledge, split_tools
@@ -57,7 +57,8 @@ def handle_bands(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidTra
     contours = find_contours(edges)
     look = Look(camera, X_WC, knowledge)
     regions = [i for i in range(len(contours.points)) if contours.is_hole(i) and contours.area(i) >= MIN_CONTOUR_PIXELS]
-    polygons = [look.rays(contours.boundary(i)) for i in regions]
+    polygons = [look.rays(polygon) for polygon in boundaries([contours.points[i] for i in regions],
+                                                            [True] * len(regions))]
     # The long bands among the regions, their footprints found and split all at once.
     long = []
     for rays, found in zip(polygons, look.frames([contours.points[i] for i in regions], polygons, top_z),

@@ -151,9 +151,9 @@ def _tool_raster(footprint: Footprint) -> _ToolRaster | None:
     if count < 2:
         return None
     last = first + count - 1
-    by_column = np.ascontiguousarray(mask[:, first:last + 1].T)  # a row per column, for speed
-    if not by_column.any(axis=1).all():
+    if cv2.countNonZero(cv2.reduce(mask[:, first:last + 1].view(np.uint8), 0, cv2.REDUCE_MAX)) < count:
         return None  # a gap across: no handle holds it together
+    by_column = np.ascontiguousarray(mask[:, first:last + 1].T)  # a row per column, for speed
     low = by_column.argmax(axis=1)
     high = mask.shape[0] - 1 - by_column[:, ::-1].argmax(axis=1)
     middle = len(low) // 2
@@ -213,9 +213,10 @@ def _box_or(raster: Box2, x_min: float, y_min: float, x_max: float, y_max: float
 
 
 def _median(values, otherwise: float) -> float:
-    """The median of the values (a list or an array) that are numbers (the upper of the middle two of an even
-    number; the raster's estimate `otherwise` if none is)."""
-    values = sorted(v for v in (values.tolist() if isinstance(values, np.ndarray) else values) if math.isfinite(v))
+    """The median of the values (a list or an array, of numbers and NaN) that are numbers (the upper of the middle
+    two of an even number; the raster's estimate `otherwise` if none is)."""
+    values = [v for v in (values.tolist() if isinstance(values, np.ndarray) else values) if v == v]  # not NaN
+    values.sort()
     return values[len(values) // 2] if values else float(otherwise)
 
 
@@ -279,18 +280,18 @@ def classify_tool(footprint: Footprint, parts: ToolParts) -> tuple[ToolParts, Sh
 
 def box_around(boxes: list[Box2]) -> Box2:
     """The box around boxes."""
-    return Box2(min(b.x_min for b in boxes), min(b.y_min for b in boxes), max(b.x_max for b in boxes),
-                max(b.y_max for b in boxes))
+    return Box2(min([b.x_min for b in boxes]), min([b.y_min for b in boxes]), max([b.x_max for b in boxes]),
+                max([b.y_max for b in boxes]))
 
 
 def _unexplained(footprint: Footprint, boxes: list[Box2]) -> float:
     """The area (m^2) by which a footprint and the union of boxes (in its frame) differ, more than EDGE_BAND from
     the union's boundary (where the edge's place wavers by a pixel)."""
-    union = np.zeros_like(footprint.mask, np.uint8)
+    x0, y0, cell = footprint.x0, footprint.y0, footprint.cell
+    union = np.zeros(footprint.mask.shape, np.uint8)
     for box in boxes:
-        c0, c1 = (int(round((x - footprint.x0) / footprint.cell)) for x in (box.x_min, box.x_max))
-        r0, r1 = (int(round((y - footprint.y0) / footprint.cell)) for y in (box.y_min, box.y_max))
-        union[r0:r1, c0:c1] = 1
+        union[round((box.y_min - y0) / cell):round((box.y_max - y0) / cell),
+              round((box.x_min - x0) / cell):round((box.x_max - x0) / cell)] = 1
     band = square(2 * int(round(EDGE_BAND / footprint.cell)) + 1)
     mask = footprint.mask.view(np.uint8)
     outside = cv2.countNonZero(cv2.subtract(mask, cv2.dilate(union, band)))
