@@ -60,7 +60,8 @@ class Projector:
 class Rays:
     """Rays from the camera's centre `origin` along `directions` (N x 3, in W): where they meet the scene's
     horizontal planes (each plane's points kept once found: the base and the top of an object are asked for
-    more than once)."""
+    more than once). Seen from the camera, a plane's points are those of another plane on the same side of it
+    scaled about the point below the camera, so that only the first plane needs the directions."""
 
     def __init__(self, origin: np.ndarray, directions: np.ndarray):
         self._origin, self._directions, self._found, self._missed = origin, directions, {}, {}
@@ -69,10 +70,17 @@ class Rays:
         """Where the rays meet the plane at height z (N x 2, x and y in W; NaN for a ray that does not go down to
         it)."""
         if z not in self._found:
-            d, height = self._directions, z - self._origin[2]
-            hits = d[:, 2] * height > 0
-            s = np.divide(height, d[:, 2], out=np.full(len(d), np.nan), where=hits)
-            self._found[z], self._missed[z] = self._origin[:2] + s[:, None] * d[:, :2], not hits.all()
+            height = z - self._origin[2]
+            known = next((k for k in self._found if (k - self._origin[2]) * height > 0), None)
+            if known is not None:
+                self._found[z] = self._origin[:2] + (self._found[known] - self._origin[:2]) * (
+                    height / (known - self._origin[2]))
+                self._missed[z] = self._missed[known]
+            else:
+                d = self._directions
+                hits = d[:, 2] * height > 0
+                s = np.divide(height, d[:, 2], out=np.full(len(d), np.nan), where=hits)
+                self._found[z], self._missed[z] = self._origin[:2] + s[:, None] * d[:, :2], not hits.all()
         return self._found[z]
 
     def misses(self, z: float) -> bool:
