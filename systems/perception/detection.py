@@ -21,21 +21,22 @@ from systems.perception.camera import CameraModel, Projector, Rays
 from systems.perception.contours import (
     MIN_CONTOUR_PIXELS,
     Contours,
+    Pixels,
     Silhouette,
-    edge_map,
+    boundaries,
     find_contours,
-    grey_of,
+    pixels_of,
     silhouettes,
     touches_border,
 )
-from systems.perception.footprints import footprint_of, object_frame, rectangle_frame
+from systems.perception.footprints import axis_directions, footprint_of, footprints_of, object_frame, rectangle_frame
 from systems.perception.shapes import (
     CUBE_SIZE_RATIO,
     TOOL_LENGTH,
     Detection,
     Knowledge,
     classify_cube,
-    classify_tool,
+    classify_tools,
     classify_tube,
     cube_behind_walls,
     cube_detection,
@@ -72,13 +73,18 @@ class Look:
     def rays(self, points: np.ndarray) -> Rays:
         return self.projector.rays(points)
 
-    def frame(self, points: np.ndarray, rays: Rays, z: float) -> tuple[Pose2, float, float] | None:
-        """The frame of an object whose outline in the image is the contour `points` (dense) and the polygon the
-        `rays` go through, on the plane at height z; and its length and width (None if a ray misses the plane)."""
-        dense = self.projector.rays(points)
-        if dense.misses(z) or rays.misses(z):
-            return None
-        return object_frame(dense.at(z), rays.at(z))
+    def frames(self, outlines: list[np.ndarray], polygons: list[Rays], z: float) -> list[tuple[Pose2, float, float]
+                                                                                         | None]:
+        """The frames of objects whose outlines in the image are the contours `outlines` (dense) and the polygons
+        the rays `polygons` go through, on the plane at height z; and their lengths and widths (None for one whose
+        rays miss the plane). All at once (`axis_directions`)."""
+        if not outlines:
+            return []
+        starts = np.cumsum([0] + [len(points) for points in outlines[:-1]])
+        dense = self.projector.rays(np.concatenate(outlines)).at(z)
+        missed = np.logical_or.reduceat(np.isnan(dense[:, 0]), starts).tolist()
+        return [None if miss or rays.misses(z) else object_frame(alpha, rays.at(z))
+                for miss, alpha, rays in zip(missed, axis_directions(dense, starts).tolist(), polygons, strict=True)]
 
     def table_edge(self, shape: tuple[int, int]) -> np.ndarray:
         """A mask of the image's pixels within TABLE_EDGE_REACH of the table's edge (empty if the table is not
@@ -98,34 +104,47 @@ class Look:
         """About how large an area of `pixels` pixels is on the plane at height z (m^2): a quick test."""
         return pixels * self.projector.pixel_size(z) ** 2
 
-    def plane_sides(self, points: np.ndarray, z: float) -> tuple[float, float]:
-        """About how long the sides of a contour's minimum-area rectangle are on the plane at height z (m): a quick
-        test, before its footprint."""
+    def plane_sides_within(self, points: np.ndarray, z: float, low: float, high: float) -> bool:
+        """Whether the sides of a contour's minimum-area rectangle are, on the plane at height z, about between low
+        and high (m): a quick test, before its footprint. The points' extents w and h along the image's axes bound
+        the sides first, at less cost: the longer is at least max(w, h) / sqrt(2), the shorter at most sqrt(w h)
+        (give or take the rectangle's rounding)."""
+        size = self.projector.pixel_size(z)
+        _, _, w, h = cv2.boundingRect(points)
+        w, h = (w - 1) * size, (h - 1) * size
+        if max(w, h) / math.sqrt(2) > high * (1 + 1e-4) or math.sqrt(w * h) < low * (1 - 1e-4):
+            return False
         _, sides, _ = cv2.minAreaRect(points)
-        return tuple(side * self.projector.pixel_size(z) for side in sides)
+        return all(low <= side * size <= high for side in sides)
 
 
-def detect_objects(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge,
+def detect_objects(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge,
                    with_unknown: bool = True) -> View:
-    """Algorithm 1 on one image (the module's doc); unknown shapes only `with_unknown`. Objects cut by the
-    image's border are left out."""
-    grey = grey_of(rgb)
-    edges = edge_map(grey)
+    """Algorithm 1 on one image, its RGB(A) pixels or its Pixels (the module's doc); unknown shapes only
+    `with_unknown`. Objects cut by the image's border are left out."""
+    seen = pixels_of(image)
+    grey, edges = seen.grey, seen.edges
     look = Look(camera, X_WC, knowledge)
     contours = find_contours(edges)
-    tubes, tools, others = [], [], []
-    for silhouette in silhouettes(contours, edges, lambda: look.table_edge(edges.shape)):
-        rays = look.rays(silhouette.boundary())
-        found = look.frame(silhouette.points, rays, knowledge.table_z)
+    outlines = silhouettes(contours, edges, lambda: look.table_edge(edges.shape))
+    polygons = [look.rays(polygon) for polygon in boundaries([s.points for s in outlines], [False] * len(outlines))]
+    tubes, shapes = [], []  # shapes: (silhouette, rays, frame, its tool or None), in the silhouettes' order
+    for silhouette, rays, found in zip(outlines, polygons, look.frames([s.points for s in outlines], polygons,
+                                                                      knowledge.table_z), strict=True):
         if found is None:
             continue
         frame, length, width = found
         if (tube := _tube_of(silhouette, rays, frame, length, width, look)) is not None:
             tubes.append((silhouette, tube))
-        elif (tool := _tool_of(rays, frame, length, width, look)) is not None:
-            tools.append(tool)
         else:
-            others.append((silhouette, rays, frame))
+            shapes.append((silhouette, rays, frame, _tool_sized(length, width)))
+    # The tools among the others, all at once.
+    sized = [(rays, frame) for _, rays, frame, tool_sized in shapes if tool_sized]
+    found_tools = iter(_tools_of([rays for rays, _ in sized], [frame for _, frame in sized], look))
+    shapes = [(silhouette, rays, frame, next(found_tools) if tool_sized else None)
+              for silhouette, rays, frame, tool_sized in shapes]
+    tools = [tool for *_, tool in shapes if tool is not None]
+    others = [(silhouette, rays, frame) for silhouette, rays, frame, tool in shapes if tool is None]
     # One tube and one cube in the scene: the likeliest of each. The cube is any region of the image that is its
     # top face: in the tube's silhouette, on the table alone, or in a silhouette joined to the arm that pulled it.
     tube = max(tubes, key=lambda t: t[1].features.area, default=None)
@@ -180,16 +199,22 @@ def _tube_of(silhouette: Silhouette, rays: Rays, frame: Pose2, length: float, wi
     return tube_detection(tube_box(footprint), free, frame, features)
 
 
-def _tool_of(rays: Rays, frame: Pose2, length: float, width: float, look: Look) -> Detection | None:
-    if not (0.5 * TOOL_LENGTH[0] <= length <= 1.2 * TOOL_LENGTH[1] and width <= TOOL_LENGTH[1]):
-        return None
+def _tool_sized(length: float, width: float) -> bool:
+    """Whether a silhouette this long and wide (m, on the table) may be a tool's."""
+    return 0.5 * TOOL_LENGTH[0] <= length <= 1.2 * TOOL_LENGTH[1] and width <= TOOL_LENGTH[1]
+
+
+def _tools_of(rays: list[Rays], frames: list[Pose2], look: Look) -> list[Detection | None]:
+    """The tools whose silhouettes the rays go through, seen in their frames (None for what is no tool)."""
     knowledge = look.knowledge
-    footprint = footprint_of(rays, knowledge.table_z, knowledge.table_z + knowledge.tool_thickness, frame)
-    tool = classify_tool(footprint) if footprint is not None else None
-    if tool is None:
-        return None
-    parts, features = tool
-    return tool_detection(parts, footprint.frame, features)
+    footprints = footprints_of(rays, knowledge.table_z, knowledge.table_z + knowledge.tool_thickness, frames)
+    seen = [k for k, footprint in enumerate(footprints) if footprint is not None]
+    tools = [None] * len(footprints)
+    for k, tool in zip(seen, classify_tools([footprints[k] for k in seen]), strict=True):
+        if tool is not None:
+            parts, features = tool
+            tools[k] = tool_detection(parts, footprints[k].frame, features)
+    return tools
 
 
 def _cube_of(contours: Contours, face: int, tube: Detection | None, look: Look) -> Detection | None:
@@ -202,7 +227,7 @@ def _cube_of(contours: Contours, face: int, tube: Detection | None, look: Look) 
     top = (knowledge.tube_floor_z if tube is not None else knowledge.table_z) + knowledge.cube_size
     low, high = 0.8 * CUBE_SIZE_RATIO[0] * knowledge.cube_size, 1.2 * CUBE_SIZE_RATIO[1] * knowledge.cube_size
     if not (low ** 2 <= look.plane_area(contours.area(face), top) <= high ** 2
-            and all(low <= side <= high for side in look.plane_sides(contours.points[face], top))):
+            and look.plane_sides_within(contours.points[face], top, low, high)):
         return None
     rays = look.rays(contours.boundary(face))
     if rays.misses(top):

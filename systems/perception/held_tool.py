@@ -23,10 +23,10 @@ from pydrake.math import RigidTransform
 from systems.baxter_names import FINGERTIP_OVERLAP
 from systems.messages import Box2, Immutable, Pose2, PrimitiveStates, wrap_angle
 from systems.perception.camera import CameraModel
-from systems.perception.contours import MIN_CONTOUR_PIXELS, edge_map, find_contours, grey_of
+from systems.perception.contours import MIN_CONTOUR_PIXELS, Pixels, boundaries, find_contours, pixels_of
 from systems.perception.detection import Look
-from systems.perception.footprints import footprint_of
-from systems.perception.shapes import ALONG_Y, TOOL_HANDLE_WIDTH, Knowledge, split_tool
+from systems.perception.footprints import footprints_of
+from systems.perception.shapes import ALONG_Y, TOOL_HANDLE_WIDTH, Knowledge, split_tools
 from systems.tool_geometry import grasp_height
 
 GRIP_TOLERANCE = 0.004  # the fingers hold a handle when their gap is its width within this
@@ -46,29 +46,31 @@ class Band:
     ends_in_view: tuple[bool, bool]
 
 
-def handle_bands(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge,
+def handle_bands(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge,
                  top_z: float) -> list[Band]:
     """The handles the wrist camera sees from above, in the plane of the handles' top faces at height top_z: the
-    regions of the image that are long bands of a handle's width."""
-    edges = edge_map(grey_of(rgb))
+    regions of the image (its RGB(A) pixels or its Pixels) that are long bands of a handle's width."""
+    edges = pixels_of(image).edges.copy()
     # The image's border closes a band that runs out of view.
     edges[[0, -1], :] = 255
     edges[:, [0, -1]] = 255
     contours = find_contours(edges)
     look = Look(camera, X_WC, knowledge)
+    regions = [i for i in range(len(contours.points)) if contours.is_hole(i) and contours.area(i) >= MIN_CONTOUR_PIXELS]
+    polygons = [look.rays(polygon) for polygon in boundaries([contours.points[i] for i in regions],
+                                                            [True] * len(regions))]
+    # The long bands among the regions, their footprints found and split all at once.
+    long = []
+    for rays, found in zip(polygons, look.frames([contours.points[i] for i in regions], polygons, top_z),
+                           strict=True):
+        if found is not None:
+            frame, length, width = found
+            if 0.5 * TOOL_HANDLE_WIDTH[0] <= width and length > 2 * width:
+                long.append((rays, frame))
+    footprints = [footprint for footprint in footprints_of([rays for rays, _ in long], top_z, top_z,
+                                                           [frame for _, frame in long]) if footprint is not None]
     bands = []
-    for i in range(len(contours.points)):
-        if not contours.is_hole(i) or contours.area(i) < MIN_CONTOUR_PIXELS:
-            continue
-        rays = look.rays(contours.boundary(i))
-        found = look.frame(contours.points[i], rays, top_z)
-        if found is None:
-            continue
-        frame, length, width = found
-        if not (0.5 * TOOL_HANDLE_WIDTH[0] <= width and length > 2 * width):
-            continue
-        footprint = footprint_of(rays, top_z, top_z, frame)
-        parts = split_tool(footprint) if footprint is not None else None
+    for footprint, parts in zip(footprints, split_tools(footprints), strict=True):
         if parts is None:
             continue
         handle = parts.handle

@@ -19,8 +19,15 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from systems.messages import Box2, DetectedObject, Hook, Pose2, bounding_box, box_corners, wrap_angle
-from systems.perception.footprints import POLYGON_TOLERANCE, Footprint, ShapeFeatures, polygon_features
+from systems.messages import Box2, DetectedObject, Hook, Pose2, box_corners, wrap_angle
+from systems.perception.footprints import (
+    POLYGON_TOLERANCE,
+    Footprint,
+    ShapeFeatures,
+    measure_spans,
+    polygon_features,
+    square,
+)
 
 
 @dataclass(frozen=True)
@@ -82,7 +89,16 @@ class Detection:
 def rebox(box: Box2, X_AB: Pose2) -> Box2:
     """A box of frame A in frame B, where B is A turned by a multiple of a quarter turn (X_AB): the box around its
     corners."""
-    return bounding_box(X_AB.inverse().apply(box_corners(box)))
+    return corners_box(box, X_AB.inverse())
+
+
+def corners_box(box: Box2, X_BA: Pose2) -> Box2:
+    """The box in frame B around the corners of a box of frame A, A being X_BA in B (four points: plain Python is
+    quicker than numpy here)."""
+    c, s = math.cos(X_BA.yaw), math.sin(X_BA.yaw)
+    corners = ((box.x_min, box.y_min), (box.x_max, box.y_min), (box.x_max, box.y_max), (box.x_min, box.y_max))
+    xs, ys = [x * c - y * s + X_BA.x for x, y in corners], [x * s + y * c + X_BA.y for x, y in corners]
+    return Box2(min(xs), min(ys), max(xs), max(ys))
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -96,67 +112,98 @@ class ToolParts:
     hooks: tuple[tuple[Box2, str], ...]
 
 
-def split_tool(footprint: Footprint) -> ToolParts | None:
-    """A tool's footprint (x along its length), split into the handle and the hooks sticking out of it sideways.
+@dataclass(frozen=True)
+class _ToolRaster:
+    """What the raster says of a tool (`split_tools`): its handle's box and its hooks (side, handle's side, tip, x_min,
+    x_max), and the lines to measure them exactly along: x = across_x (the handle's `plain` columns first, then
+    three across each hook) around y_mid, and y = along_y around around_x (three along the handle's centre line,
+    then one halfway out along each hook)."""
+
+    handle: tuple[float, float, float, float]
+    hooks: list[tuple[str, float, float, float, float]]
+    plain: int
+    across_x: list[float]
+    y_mid: float
+    along_y: list[float]
+    around_x: list[float]
+
+
+def split_tools(footprints: list[Footprint]) -> list[ToolParts | None]:
+    """Tools' footprints (x along their lengths), each split into the handle and the hooks sticking out of it
+    sideways.
 
     The handle spans the tool's whole length; in most columns the footprint is just the handle, so the handle's
     sides are the median of the columns' lowest and highest cells. A hook is a run of columns reaching at least
     MIN_HOOK_LENGTH beyond a side; its extent along x is measured halfway out, clear of the corner where it
     meets the handle. The raster finds the parts; their sides are then measured on the footprint's polygons
-    (`Footprint.spans`), exactly, where the raster says they are clear of corners: the handle's sides across its
-    plain columns, its ends along its centre line, a hook's tip across its middle columns and its sides halfway
-    out."""
+    (`measure_spans`, for all the footprints at once), exactly, where the raster says they are clear of corners:
+    the handle's sides across its plain columns, its ends along its centre line, a hook's tip across its middle
+    columns and its sides halfway out."""
+    rasters = [_tool_raster(footprint) for footprint in footprints]
+    measured = iter(measure_spans([(footprint, raster.across_x, raster.y_mid, raster.along_y, raster.around_x)
+                                   for footprint, raster in zip(footprints, rasters, strict=True) if raster]))
+    return [_measured_tool(raster, next(measured)) if raster else None for raster in rasters]
+
+
+def _tool_raster(footprint: Footprint) -> _ToolRaster | None:
     mask = footprint.mask
-    columns = np.flatnonzero(mask.any(axis=0))
-    if len(columns) < 2:
+    first, _, count, _ = cv2.boundingRect(mask.view(np.uint8))
+    if count < 2:
         return None
-    if columns[-1] - columns[0] + 1 != len(columns):
+    last = first + count - 1
+    if cv2.countNonZero(cv2.reduce(mask[:, first:last + 1].view(np.uint8), 0, cv2.REDUCE_MAX)) < count:
         return None  # a gap across: no handle holds it together
-    by_column = np.ascontiguousarray(mask[:, columns[0]:columns[-1] + 1].T)  # a row per column, for speed
+    by_column = np.ascontiguousarray(mask[:, first:last + 1].T)  # a row per column, for speed
     low = by_column.argmax(axis=1)
     high = mask.shape[0] - 1 - by_column[:, ::-1].argmax(axis=1)
     middle = len(low) // 2
     handle_low, handle_high = int(np.partition(low, middle)[middle]), int(np.partition(high, middle)[middle])
     if handle_high <= handle_low:
         return None
-    cell, x, y = footprint.cell, footprint.columns_x, footprint.rows_y
+    cell, x0, y0 = footprint.cell, footprint.x0, footprint.y0
     reach = int(round(MIN_HOOK_LENGTH / cell))
-    # The raster's hooks: (side, handle's side row, tip row, x_min, x_max).
-    found = []
+    hooks = []
     for side, beyond in (("left", high > handle_high + reach), ("right", low < handle_low - reach)):
         for start, stop in _runs(beyond):
-            run = columns[start:stop]
             edge, tip = (handle_high + 1, int(high[start:stop].max()) + 1) if side == "left" else \
                 (handle_low, int(low[start:stop].min()))
             # The hook's columns halfway out, within its run widened by the handle's corner allowance.
-            window = slice(max(run[0] - reach, 0), min(run[-1] + reach + 1, mask.shape[1]))
-            across = np.flatnonzero(mask[(edge + tip) // 2, window]) + window.start
+            window = slice(max(first + start - reach, 0), min(first + stop + reach, mask.shape[1]))
+            across = np.flatnonzero(mask[(edge + tip) // 2, window])
             if len(across) >= 2 and abs(tip - edge) >= 2:
-                found.append((side, y(edge), y(tip), float(x(across.min())), float(x(across.max() + 1))))
-    # Then the sides, measured exactly: across the handle's plain columns and each hook's middle half (its tip),
-    # and along the handle's centre line (its ends) and halfway out along each hook (its sides).
-    plain = columns[(np.abs(low - handle_low) <= 1) & (np.abs(high - handle_high) <= 1)]
-    plain = x(plain[np.linspace(0, len(plain) - 1, min(len(plain), PLAIN_COLUMNS)).astype(int)] + 0.5)
-    middles = [np.linspace(x0 + 0.25 * (x1 - x0), x1 - 0.25 * (x1 - x0), 3) for _, _, _, x0, x1 in found]
-    y_mid, x_mid = y((handle_low + handle_high + 1) / 2), x((columns[0] + columns[-1] + 1) / 2)
-    low_y, high_y = footprint.spans("y", np.concatenate([plain, *middles]), y_mid)
-    quarter = (y(handle_high + 1) - y(handle_low)) / 4
-    halfway = [(y_edge + y_tip) / 2 for _, y_edge, y_tip, _, _ in found]
-    low_x, high_x = footprint.spans("x", [y_mid - quarter, y_mid, y_mid + quarter, *halfway],
-                                    [x_mid] * 3 + [(x0 + x1) / 2 for *_, x0, x1 in found])
-    n = len(plain)
-    y_min, y_max = _median(low_y[:n], y(handle_low)), _median(high_y[:n], y(handle_high + 1))
-    x_min, x_max = _median(low_x[:3], x(columns[0])), _median(high_x[:3], x(columns[-1] + 1))
+                hooks.append((side, y0 + edge * cell, y0 + tip * cell, x0 + (window.start + int(across[0])) * cell,
+                              x0 + (window.start + int(across[-1]) + 1) * cell))
+    plain = np.flatnonzero((np.abs(low - handle_low) <= 1) & (np.abs(high - handle_high) <= 1)).tolist()
+    n = min(len(plain), PLAIN_COLUMNS)  # of them, evenly spread, the first and the last among them
+    spread = [int(k) for k in _evenly(0, len(plain) - 1, n)] if n > 1 else [0] * n
+    across_x = [x0 + (first + plain[k] + 0.5) * cell for k in spread]
+    for _, _, _, x_min, x_max in hooks:
+        across_x += _evenly(x_min + 0.25 * (x_max - x_min), x_max - 0.25 * (x_max - x_min), 3)
+    y_mid, x_mid = y0 + (handle_low + handle_high + 1) / 2 * cell, x0 + (first + last + 1) / 2 * cell
+    quarter = (y0 + (handle_high + 1) * cell - (y0 + handle_low * cell)) / 4
+    return _ToolRaster((x0 + first * cell, y0 + handle_low * cell, x0 + (last + 1) * cell,
+                        y0 + (handle_high + 1) * cell), hooks, n, across_x, y_mid,
+                       [y_mid - quarter, y_mid, y_mid + quarter, *((y_edge + y_tip) / 2 for _, y_edge, y_tip, _, _
+                                                                  in hooks)],
+                       [x_mid] * 3 + [(x_min + x_max) / 2 for *_, x_min, x_max in hooks])
+
+
+def _measured_tool(raster: _ToolRaster, spans: tuple[np.ndarray, ...]) -> ToolParts | None:
+    low_y, high_y, low_x, high_x = (values.tolist() for values in spans)
+    n, (raster_x_min, raster_y_min, raster_x_max, raster_y_max) = raster.plain, raster.handle
+    y_min, y_max = _median(low_y[:n], raster_y_min), _median(high_y[:n], raster_y_max)
+    x_min, x_max = _median(low_x[:3], raster_x_min), _median(high_x[:3], raster_x_max)
     if not (x_min < x_max and y_min < y_max):
         return None  # the measurements contradict the raster: no shape of a handle
     hooks = []
-    for k, (side, _, y_tip, x0, x1) in enumerate(found):
+    for k, (side, _, y_tip, hook_x_min, hook_x_max) in enumerate(raster.hooks):
         tips = slice(n + 3 * k, n + 3 * k + 3)
-        y0, y1 = (y_max, _median(high_y[tips], y_tip)) if side == "left" else (_median(low_y[tips], y_tip), y_min)
-        x0, x1 = _median(low_x[k + 3:k + 4], x0), _median(high_x[k + 3:k + 4], x1)
-        if not (x0 < x1 and y0 < y1):
+        hook_y_min, hook_y_max = (y_max, _median(high_y[tips], y_tip)) if side == "left" else \
+            (_median(low_y[tips], y_tip), y_min)
+        hook_x_min, hook_x_max = _median(low_x[k + 3:k + 4], hook_x_min), _median(high_x[k + 3:k + 4], hook_x_max)
+        if not (hook_x_min < hook_x_max and hook_y_min < hook_y_max):
             return None
-        hooks.append((Box2(x0, y0, x1, y1), side))
+        hooks.append((Box2(hook_x_min, hook_y_min, hook_x_max, hook_y_max), side))
     return ToolParts(Box2(x_min, y_min, x_max, y_max), tuple(hooks))
 
 
@@ -165,18 +212,25 @@ def _box_or(raster: Box2, x_min: float, y_min: float, x_max: float, y_max: float
     return Box2(x_min, y_min, x_max, y_max) if x_min < x_max and y_min < y_max else raster
 
 
-def _median(values: np.ndarray, otherwise: float) -> float:
-    """The median of the values that are numbers (the upper of the middle two of an even number; the raster's
-    estimate `otherwise` if none is)."""
-    values = values[np.isfinite(values)]
-    return float(np.partition(values, len(values) // 2)[len(values) // 2]) if len(values) else float(otherwise)
+def _median(values, otherwise: float) -> float:
+    """The median of the values (a list or an array, of numbers and NaN) that are numbers (the upper of the middle
+    two of an even number; the raster's estimate `otherwise` if none is)."""
+    values = [v for v in (values.tolist() if isinstance(values, np.ndarray) else values) if v == v]  # not NaN
+    values.sort()
+    return values[len(values) // 2] if values else float(otherwise)
+
+
+def _evenly(low: float, high: float, count: int) -> list[float]:
+    """`count` values evenly spaced from low to high, both included (as np.linspace, for a few, at less cost)."""
+    step = (high - low) / (count - 1)
+    return [k * step + low for k in range(count - 1)] + [high]
 
 
 def _runs(flags: np.ndarray) -> list[tuple[int, int]]:
     """[start, stop) of every run of True."""
-    padded = np.concatenate([[False], flags, [False]]).astype(np.int8)
-    changes = np.flatnonzero(np.diff(padded))
-    return list(zip(changes[::2], changes[1::2], strict=True))
+    changes = (np.flatnonzero(flags[1:] != flags[:-1]) + 1).tolist()
+    bounds = [0] * bool(flags[0]) + changes + [len(flags)] * bool(flags[-1])
+    return list(zip(bounds[::2], bounds[1::2], strict=True))
 
 
 def hook_end(handle: Box2, x: float) -> str:
@@ -196,14 +250,17 @@ def expected_vertices(parts: ToolParts) -> int:
     return corners
 
 
-def classify_tool(footprint: Footprint) -> tuple[ToolParts, ShapeFeatures] | None:
-    """A tool is a long rectilinear shape made of a handle and hooks: the footprint, split into them, is their
-    union to within TOOL_MISMATCH of its area, beyond the edge's wavering (what is left over is the slivers the two
-    projections leave at inner corners). The polygon of that union is the tool's: a stick a convex rectangle, a tool
-    with hooks a non-convex polygon with the corners of its handle and hooks."""
-    parts = split_tool(footprint)
-    if parts is None:
-        return None
+def classify_tools(footprints: list[Footprint]) -> list[tuple[ToolParts, ShapeFeatures] | None]:
+    """Which footprints are tools (`classify_tool`), all split at once (`split_tools`)."""
+    return [None if parts is None else classify_tool(footprint, parts)
+            for footprint, parts in zip(footprints, split_tools(footprints), strict=True)]
+
+
+def classify_tool(footprint: Footprint, parts: ToolParts) -> tuple[ToolParts, ShapeFeatures] | None:
+    """A tool is a long rectilinear shape made of a handle and hooks: the footprint, split into them (`parts`),
+    is their union to within TOOL_MISMATCH of its area, beyond the edge's wavering (what is left over is the slivers
+    the two projections leave at inner corners). The polygon of that union is the tool's: a stick a convex
+    rectangle, a tool with hooks a non-convex polygon with the corners of its handle and hooks."""
     handle = parts.handle
     if not (TOOL_HANDLE_WIDTH[0] <= handle.width_y <= TOOL_HANDLE_WIDTH[1]
             and TOOL_LENGTH[0] <= handle.width_x <= TOOL_LENGTH[1] and handle.width_x >= TOOL_ASPECT * handle.width_y):
@@ -217,19 +274,25 @@ def classify_tool(footprint: Footprint) -> tuple[ToolParts, ShapeFeatures] | Non
     vertices = expected_vertices(parts)
     # A simple rectilinear polygon turns four times more one way than the other: at its convex and reflex corners.
     angles = (90.0,) * ((vertices + 4) // 2) + (270.0,) * ((vertices - 4) // 2)
-    extent = bounding_box(np.concatenate([box_corners(b) for b in (handle, *(box for box, _ in parts.hooks))]))
+    extent = box_around([handle, *(box for box, _ in parts.hooks)])
     return parts, ShapeFeatures(vertices, area, perimeter, angles, not parts.hooks, extent.width_x, extent.width_y)
+
+
+def box_around(boxes: list[Box2]) -> Box2:
+    """The box around boxes."""
+    return Box2(min([b.x_min for b in boxes]), min([b.y_min for b in boxes]), max([b.x_max for b in boxes]),
+                max([b.y_max for b in boxes]))
 
 
 def _unexplained(footprint: Footprint, boxes: list[Box2]) -> float:
     """The area (m^2) by which a footprint and the union of boxes (in its frame) differ, more than EDGE_BAND from
     the union's boundary (where the edge's place wavers by a pixel)."""
-    union = np.zeros_like(footprint.mask, np.uint8)
+    x0, y0, cell = footprint.x0, footprint.y0, footprint.cell
+    union = np.zeros(footprint.mask.shape, np.uint8)
     for box in boxes:
-        c0, c1 = (int(round((x - footprint.x0) / footprint.cell)) for x in (box.x_min, box.x_max))
-        r0, r1 = (int(round((y - footprint.y0) / footprint.cell)) for y in (box.y_min, box.y_max))
-        union[r0:r1, c0:c1] = 1
-    band = np.ones((2 * int(round(EDGE_BAND / footprint.cell)) + 1,) * 2, np.uint8)
+        union[round((box.y_min - y0) / cell):round((box.y_max - y0) / cell),
+              round((box.x_min - x0) / cell):round((box.x_max - x0) / cell)] = 1
+    band = square(2 * int(round(EDGE_BAND / footprint.cell)) + 1)
     mask = footprint.mask.view(np.uint8)
     outside = cv2.countNonZero(cv2.subtract(mask, cv2.dilate(union, band)))
     missing = cv2.countNonZero(cv2.subtract(cv2.erode(union, band, borderValue=0), mask))
@@ -254,9 +317,7 @@ def tool_detection(parts: ToolParts, frame: Pose2, features: ShapeFeatures | Non
         hooks.append(Hook(box_T, hook_end(handle, box_T.center[0]),
                           side if not turn else ("right" if side == "left" else "left")))
     hooks.sort(key=lambda h: (-h.box.x_max, h.side))
-    boxes = (handle, *(h.box for h in hooks))
-    extent = Box2(min(b.x_min for b in boxes), min(b.y_min for b in boxes), max(b.x_max for b in boxes),
-                  max(b.y_max for b in boxes))
+    extent = box_around([handle, *(h.box for h in hooks)])
     return Detection("tool", frame.compose(Pose2(x, y, math.pi if turn else 0.0)), extent, handle=handle,
                      hooks=tuple(hooks), features=features)
 
@@ -290,10 +351,9 @@ def face_box(footprint: Footprint) -> Box2:
     the middle half of the face each way (the median of FACE_LINES lines: a sliver of a side face along part of a
     side does not count)."""
     box = footprint.box()
-    across_x = np.linspace(box.x_min + 0.25 * box.width_x, box.x_max - 0.25 * box.width_x, FACE_LINES)
-    across_y = np.linspace(box.y_min + 0.25 * box.width_y, box.y_max - 0.25 * box.width_y, FACE_LINES)
-    low_y, high_y = footprint.spans("y", across_x, box.center[1])
-    low_x, high_x = footprint.spans("x", across_y, box.center[0])
+    across_x = _evenly(box.x_min + 0.25 * box.width_x, box.x_max - 0.25 * box.width_x, FACE_LINES)
+    across_y = _evenly(box.y_min + 0.25 * box.width_y, box.y_max - 0.25 * box.width_y, FACE_LINES)
+    low_y, high_y, low_x, high_x = footprint.spans(across_x, box.center[1], across_y, box.center[0])
     return _box_or(box, _median(low_x, box.x_min), _median(low_y, box.y_min), _median(high_x, box.x_max),
                    _median(high_y, box.y_max))
 
@@ -328,12 +388,12 @@ def tube_box(footprint: Footprint) -> Box2:
     faces (the mouth's floor, lower than the walls, leaves a notch in between)."""
     box = footprint.box()
     x_mid, y_mid = box.center
-    sides = footprint.spans("y", np.linspace(box.x_min + 0.2 * box.width_x, box.x_max - 0.2 * box.width_x, 9), y_mid)
     walls = np.concatenate([box.y_min + WALL_LINES, box.y_max - WALL_LINES])
-    low, high = footprint.spans("x", walls, x_mid)
+    low_y, high_y, low, high = footprint.spans(
+        _evenly(box.x_min + 0.2 * box.width_x, box.x_max - 0.2 * box.width_x, 9), y_mid, walls, x_mid)
     whole = high - low > 0.9 * box.width_x  # a line that a dent in the outline cuts short says nothing of the ends
-    return _box_or(box, _median(low[whole], box.x_min), _median(sides[0], box.y_min),
-                   _median(high[whole], box.x_max), _median(sides[1], box.y_max))
+    return _box_or(box, _median(low[whole], box.x_min), _median(low_y, box.y_min),
+                   _median(high[whole], box.x_max), _median(high_y, box.y_max))
 
 
 def floor_box(footprint: Footprint) -> Box2:
@@ -341,17 +401,16 @@ def floor_box(footprint: Footprint) -> Box2:
     sides measured on the footprint's polygons along lines across its middle, the farthest each way (the cube,
     on the floor against a wall, cuts the lines that cross it short)."""
     box = footprint.box()
-    across_x = np.linspace(box.x_min + 0.15 * box.width_x, box.x_max - 0.15 * box.width_x, FLOOR_LINES)
-    across_y = np.linspace(box.y_min + 0.15 * box.width_y, box.y_max - 0.15 * box.width_y, FLOOR_LINES)
-    low_y, high_y = footprint.spans("y", across_x, box.center[1])
-    low_x, high_x = footprint.spans("x", across_y, box.center[0])
+    across_x = _evenly(box.x_min + 0.15 * box.width_x, box.x_max - 0.15 * box.width_x, FLOOR_LINES)
+    across_y = _evenly(box.y_min + 0.15 * box.width_y, box.y_max - 0.15 * box.width_y, FLOOR_LINES)
+    low_y, high_y, low_x, high_x = footprint.spans(across_x, box.center[1], across_y, box.center[0])
 
     def farthest(values, pick, otherwise):
-        values = values[np.isfinite(values)]
-        return float(pick(values)) if len(values) else otherwise
+        values = [v for v in values.tolist() if math.isfinite(v)]
+        return pick(values) if values else otherwise
 
-    return _box_or(box, farthest(low_x, np.min, box.x_min), farthest(low_y, np.min, box.y_min),
-                   farthest(high_x, np.max, box.x_max), farthest(high_y, np.max, box.y_max))
+    return _box_or(box, farthest(low_x, min, box.x_min), farthest(low_y, min, box.y_min),
+                   farthest(high_x, max, box.x_max), farthest(high_y, max, box.y_max))
 
 
 def tube_detection(outer: Box2, inner: Box2, frame: Pose2, features: ShapeFeatures | None = None
@@ -382,14 +441,14 @@ def cube_behind_walls(cube: Box2, X_WF: Pose2, tube: Detection, camera_position:
     if top >= knowledge.tube_top_z:
         return cube
     X_TW = tube.pose.inverse()
-    c = X_TW.apply(np.asarray(camera_position, float)[:2])
+    c = X_TW.apply(np.asarray(camera_position, float)[:2]).tolist()
     scale = (top - camera_position[2]) / (knowledge.tube_top_z - camera_position[2])
 
-    def sight(x: float, y: float) -> np.ndarray:
+    def sight(x: float, y: float) -> tuple[float, float]:
         """Where the line of sight over the wall's edge at (x, y) of the tube's frame meets the cube's top."""
-        return c + (np.array([x, y]) - c) * scale
+        return c[0] + (x - c[0]) * scale, c[1] + (y - c[1]) * scale
 
-    seen = bounding_box(X_TW.apply(X_WF.apply(box_corners(cube))))
+    seen = corners_box(cube, X_TW.compose(X_WF))
     inner = tube.free_space
     x_mid, y_mid = seen.center
     moves = [0.0, 0.0, 0.0, 0.0]  # how far each side of `seen` goes out: x_min, y_min, x_max, y_max
