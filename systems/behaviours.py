@@ -1,15 +1,21 @@
 """Behaviours: the primitive layer's dispatch. The active action from the planner selects the controllers that
 carry it out (Table 1's technique column) and the goals they get:
 
-  find_tool(T)            IK to above T's grasp point (known, from the global view), visual servoing over it
-                          with the wrist camera, then straight down to take it
+  find_tool(T)            IK to above T's grasp point (known, from the global view), the gripper turned along
+                          T's handle (tool_geometry.grasp_pose), visual servoing over it with the wrist camera
+                          (position and yaw), then straight down to take it
   grip_tool(T)            close the gripper; done when it holds something
-  position_tool(T, ...)   the constraint solver's goal (the translator's primitive_goal): lift, carry the tool
-                          over its target, lower it into the tube
-  pull_cube(T, ...)       IK straight back towards the robot until the tool's back end, and so the cube in
+  position_tool(T, ...)   the constraint solver's goal (the translator's primitive_goal, X_WT, where the held
+                          tool's frame must go): lift, carry the tool over its target turning it to the target's
+                          yaw, lower it into the tube. The gripper goes where it must for the tool to get there:
+                          X_WG_target = X_WT_target X_TG, X_TG from where perception sees the held tool
+  pull_cube(T, ...)       IK straight back along the tube's axis until the tool's back end, and so the cube in
                           front of its hook, is past the tube's mouth
   move_tool_away(T, C)    IK straight up, out of the tube
   ungrip_tool(T)          open the gripper
+
+Poses of the gripper in the table plane are Pose2(x, y, yaw) with ArmGoal's yaw: the handle it holds runs along
+the gripper's +x.
 
 Each action runs as a few phases; the controllers' statuses move it on, and the result is reported to the
 planner as a ControllerStatus for the action's `step`. The whole update is `next_behaviour`, a plain function.
@@ -28,12 +34,13 @@ from systems.messages import (
     ControllerStatus,
     GripperGoal,
     GripperStatus,
+    Pose2,
     PrimitiveGoal,
     PrimitiveStates,
     ServoRequest,
     ServoStatus,
 )
-from systems.tool_geometry import grasp_point
+from systems.tool_geometry import grasp_pose
 
 
 @dataclass(frozen=True)
@@ -67,7 +74,7 @@ class BehaviourState:
     gripper_goal: GripperGoal = GripperGoal(0, "open")
     servo_request: ServoRequest = ServoRequest()
     report: ControllerStatus = ControllerStatus()
-    target_xy: tuple[float, float] = (0.0, 0.0)
+    target: Pose2 = Pose2(0.0, 0.0)  # where the gripper is to go in the table plane
     servo_corrections: int = 0
 
 
@@ -95,9 +102,28 @@ def _done(state: BehaviourState) -> BehaviourState:
     return replace(_report(state, "done"), phase="done")
 
 
-def _move(state: BehaviourState, p_WG, phase: str, speed: float, straight: bool = True) -> BehaviourState:
-    goal = ArmGoal(state.next_id, tuple(float(v) for v in p_WG), straight, speed)
+def _move(state: BehaviourState, pose: Pose2, z: float, phase: str, speed: float,
+          straight: bool = True) -> BehaviourState:
+    """The gripper to `pose` in the table plane at height z (in W)."""
+    goal = ArmGoal(state.next_id, (pose.x, pose.y, float(z)), straight, speed, pose.yaw)
     return replace(state, arm_goal=goal, next_id=state.next_id + 1, phase=phase)
+
+
+def gripper_pose(arm: ArmStatus) -> Pose2:
+    """Where the gripper is in the table plane, measured."""
+    return Pose2(arm.p_WG[0], arm.p_WG[1], arm.yaw)
+
+
+def placed_gripper_pose(X_WT: Pose2, X_WT_target: Pose2, X_WG: Pose2) -> Pose2:
+    """Where the gripper must go for the tool it holds (at X_WT, the gripper at X_WG) to be at X_WT_target: the
+    tool moves with the gripper, X_WG_target = X_WT_target X_TG."""
+    return X_WT_target.compose(X_WT.inverse().compose(X_WG))
+
+
+def pull_distance(tool, tube, margin: float) -> float:
+    """How far along the tube's axis the held tool must go back for its back end (the far end of its footprint
+    in the tube's frame) to be `margin` past the mouth."""
+    return float(tube.pose.inverse().apply(tool.corners())[:, 0].max()) + margin
 
 
 def _grip(state: BehaviourState, command: str, phase: str) -> BehaviourState:
@@ -123,25 +149,26 @@ def _holding_lost(state: BehaviourState, gripper: GripperStatus) -> bool:
 
 def _find_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
     tool_id = o.active.args[0]
+    tool = {t.id: t for t in o.states.of_kind("tool")}.get(tool_id)
+    if state.phase in ("start", "to_hover") and tool is None:
+        return _fail(state, f"perception does not see tool {tool_id}")
     if state.phase == "start":
-        tools = {t.id: t for t in o.states.of_kind("tool")}
-        if tool_id not in tools:
-            return _fail(state, f"perception does not see tool {tool_id}")
-        tool = tools[tool_id]
-        xy = tuple(float(v) for v in tool.pose.apply(grasp_point(tool.handle)))
-        state = _grip(replace(state, target_xy=xy), "open", "start")
-        return _move(state, (*xy, s.table_z + s.hover_height), "to_hover", s.reach_speed_fraction, straight=False)
+        tubes = o.states.of_kind("tube")
+        target = grasp_pose(tool, tubes[0].pose.yaw if tubes else 0.0)
+        state = _grip(replace(state, target=target), "open", "start")
+        return _move(state, target, s.table_z + s.hover_height, "to_hover", s.reach_speed_fraction, straight=False)
     if state.phase == "to_hover" and _arrived(state, o.arm):
-        request = ServoRequest(state.next_id, tool_id, state.target_xy)
+        request = ServoRequest(state.next_id, tool_id, (state.target.x, state.target.y), tool.pose.yaw)
         return replace(state, servo_request=request, next_id=state.next_id + 1, phase="servo", servo_corrections=0)
     if state.phase == "servo" and o.servo.request_id == state.servo_request.request_id:
         if o.servo.state == "lost":
             return _fail(state, f"visual servoing lost tool {tool_id}: {o.servo.reason}")
         if o.servo.state == "centred":
-            return _move(state, (*o.arm.p_WG[:2], s.table_z + s.grasp_height), "descend", s.descend_speed_fraction)
+            return _move(state, gripper_pose(o.arm), s.table_z + s.grasp_height, "descend", s.descend_speed_fraction)
         if o.servo.correction_id > state.servo_corrections:
             state = replace(state, servo_corrections=o.servo.correction_id)
-            return _move(state, (*o.servo.target_xy, s.table_z + s.hover_height), "servo", s.servo_speed_fraction)
+            correction = Pose2(*o.servo.target_xy, o.servo.target_yaw)
+            return _move(state, correction, s.table_z + s.hover_height, "servo", s.servo_speed_fraction)
     if state.phase == "descend" and _arrived(state, o.arm):
         return _done(state)
     return state
@@ -168,14 +195,13 @@ def _position_tool(state: BehaviourState, o: Observations, s: BehaviourSettings)
             tool = o.states.by_id(o.active.args[0])
         except KeyError as error:
             return _fail(state, f"perception lost the tool: {error}")
-        # The held tool moves with the gripper: the gripper goes as far as the tool must.
-        target = (o.arm.p_WG[0] + o.goal.tool_pose.x - tool.pose.x, o.arm.p_WG[1] + o.goal.tool_pose.y - tool.pose.y)
-        state = replace(state, target_xy=target)
-        return _move(state, (*o.arm.p_WG[:2], s.table_z + s.transport_height), "lift", s.lift_speed_fraction)
+        here = gripper_pose(o.arm)
+        state = replace(state, target=placed_gripper_pose(tool.pose, o.goal.tool_pose, here))
+        return _move(state, here, s.table_z + s.transport_height, "lift", s.lift_speed_fraction)
     if state.phase == "lift" and _arrived(state, o.arm):
-        return _move(state, (*state.target_xy, s.table_z + s.transport_height), "carry", s.carry_speed_fraction)
+        return _move(state, state.target, s.table_z + s.transport_height, "carry", s.carry_speed_fraction)
     if state.phase == "carry" and _arrived(state, o.arm):
-        return _move(state, (*state.target_xy, s.table_z + s.place_height), "lower", s.lower_speed_fraction)
+        return _move(state, state.target, s.table_z + s.place_height, "lower", s.lower_speed_fraction)
     if state.phase == "lower" and _arrived(state, o.arm):
         return _done(state)
     return state
@@ -189,10 +215,12 @@ def _pull_cube(state: BehaviourState, o: Observations, s: BehaviourSettings) -> 
         except KeyError as error:
             return _fail(state, f"perception lost an object of the pull: {error}")
         # Until the held tool's back end is out: the hook behind the cube brings the cube out before it. (The
-        # tool's place comes from the grasp, which the arm does not hide; the cube's, from the global camera.)
-        distance = tool.world_box().x_max - tube.pose.x + s.pull_margin
-        p = o.arm.p_WG
-        return _move(state, (p[0] - distance, p[1], p[2]), "pulling", s.pull_speed_fraction)
+        # tool's place comes from the grasp, which the arm does not hide; the tube's, from the global camera.)
+        back = Pose2(-pull_distance(tool, tube, s.pull_margin), 0.0)
+        here = gripper_pose(o.arm)
+        # The same move in the tube's frame: straight back along its axis, the gripper turned as it is.
+        pulled = Pose2(here.x, here.y, tube.pose.yaw).compose(back)
+        return _move(state, Pose2(pulled.x, pulled.y, here.yaw), o.arm.p_WG[2], "pulling", s.pull_speed_fraction)
     if state.phase == "pulling" and _arrived(state, o.arm):
         return _done(state)
     return state
@@ -200,7 +228,7 @@ def _pull_cube(state: BehaviourState, o: Observations, s: BehaviourSettings) -> 
 
 def _move_tool_away(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
     if state.phase == "start":
-        return _move(state, (*o.arm.p_WG[:2], s.table_z + s.transport_height), "lifting", s.lift_speed_fraction)
+        return _move(state, gripper_pose(o.arm), s.table_z + s.transport_height, "lifting", s.lift_speed_fraction)
     if state.phase == "lifting" and _arrived(state, o.arm):
         return _done(state)
     return state

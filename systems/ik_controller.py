@@ -3,9 +3,11 @@ trajectory within the arm's velocity limits (Table 1's "IK solving").
 
 A new goal is planned once, from where the arm is commanded to be: straight-line goals are cut into short
 Cartesian steps, each solved from the previous one (so the gripper, and a tool it holds, travels along the
-line); free goals are one solve. Each solve keeps the gripper pointing down, respects joint limits and keeps
-the robot clear of the table and of the tube, where perception last saw it. A goal without a solution gives a
-failed status with the reason, and the arm holds still: it never jumps.
+line, turning evenly on the way); free goals are one solve (arm_kinematics.solve_gripper_down). Each solve
+keeps the gripper pointing down, turned by the goal's yaw, respects joint limits and keeps the robot clear of
+the table and of the tube, where perception last saw it. The gripper turns to a yaw the least way that keeps
+the wrist joint within its limits (arm_kinematics.wrist_turn). A goal without a solution gives a failed status
+with the reason, and the arm holds still: it never jumps.
 """
 
 from dataclasses import dataclass
@@ -17,17 +19,23 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 from pydrake.trajectories import PiecewisePolynomial
 
 from systems.arm_kinematics import (
-    R_WG_DOWN,
+    gripper_down,
+    gripper_yaw,
     joint_trajectory,
     right_arm_indices,
     right_arm_velocity_limits,
+    solve_gripper_down,
     solve_gripper_pose,
+    turned_wrist,
+    wrist_turn,
 )
 from systems.baxter_names import BAXTER_JOINTS, GRIPPER_FRAME
-from systems.messages import ArmGoal, ArmStatus, PrimitiveStates
+from systems.messages import ArmGoal, ArmStatus, PrimitiveStates, wrap_angle
 
 # Clearance kept between the robot and the table: small, since the fingers must reach a tool on it.
 TABLE_CLEARANCE = 0.001
+TURN_SPACING = np.radians(5.0)  # a straight move's steps turn the gripper at most this much each
+ARRIVE_ANGLE = 0.02  # radians: the gripper has arrived when it is turned as the goal within this
 
 
 @dataclass(frozen=True)
@@ -37,9 +45,10 @@ class ArmPlan:
     failed_reason: str = ""
 
 
-def cartesian_steps(p_start: np.ndarray, p_goal: np.ndarray, spacing: float) -> list[np.ndarray]:
-    """Points every `spacing` metres (at most) along the segment, ending at the goal."""
-    count = max(1, int(np.ceil(np.linalg.norm(p_goal - p_start) / spacing)))
+def cartesian_steps(p_start: np.ndarray, p_goal: np.ndarray, spacing: float, min_count: int = 1) -> list[np.ndarray]:
+    """Points every `spacing` metres (at most) along the segment, at least `min_count` of them, ending at the
+    goal."""
+    count = max(min_count, int(np.ceil(np.linalg.norm(p_goal - p_start) / spacing)))
     return [p_start + (p_goal - p_start) * (k / count) for k in range(1, count + 1)]
 
 
@@ -130,13 +139,26 @@ class IkController(LeafSystem):
         if goal.goal_id == 0:
             return ArmPlan(0, self._hold(q_start, t))
         self._plant.SetPositions(self._plant_context, q_full)
-        p_start = self._gripper.CalcPoseInWorld(self._plant_context).translation()
+        X_start = self._gripper.CalcPoseInWorld(self._plant_context)
         p_goal = np.asarray(goal.p_WG, float)
-        targets = cartesian_steps(p_start, p_goal, self._spacing) if goal.straight else [p_goal]
+        if not goal.straight:
+            result = solve_gripper_down(self._plant, q_full, p_goal, goal.yaw, min_distance=TABLE_CLEARANCE,
+                                        plant_context=self._plant_context)
+            if not result.success:
+                return ArmPlan(goal.goal_id, self._hold(q_start, t), result.reason)
+            return ArmPlan(goal.goal_id, through_waypoints([q_start, result.q], self._velocity_limits, t,
+                                                           goal.speed_fraction))
+        yaw_start = gripper_yaw(X_start.rotation())
+        turn = wrist_turn(self._plant, q_full, goal.yaw - yaw_start)
+        targets = cartesian_steps(X_start.translation(), p_goal, self._spacing,
+                                  int(np.ceil(abs(turn) / TURN_SPACING)))
         qs = [q_start]
-        for p in targets:
-            result = solve_gripper_pose(self._plant, q_full, RigidTransform(R_WG_DOWN, p),
-                                        min_distance=TABLE_CLEARANCE, plant_context=self._plant_context)
+        for k, p in enumerate(targets, start=1):
+            yaw = yaw_start + turn * k / len(targets)
+            guess = turned_wrist(self._plant, q_full, turn / len(targets))
+            result = solve_gripper_pose(self._plant, q_full, RigidTransform(gripper_down(yaw), p),
+                                        min_distance=TABLE_CLEARANCE, plant_context=self._plant_context,
+                                        initial_guess=guess)
             if not result.success:
                 return ArmPlan(goal.goal_id, self._hold(q_start, t), result.reason)
             q_full[self._arm] = result.q
@@ -155,17 +177,21 @@ class IkController(LeafSystem):
         plan = context.get_abstract_state(self._plan).get_value()
         q_full = self._measured_q_full(context)
         self._plant.SetPositions(self._plant_context, q_full)
-        p_WG = tuple(float(x) for x in self._gripper.CalcPoseInWorld(self._plant_context).translation())
+        X_WG = self._gripper.CalcPoseInWorld(self._plant_context)
+        p_WG = tuple(float(x) for x in X_WG.translation())
+        yaw = gripper_yaw(X_WG.rotation())
         if plan.failed_reason:
-            status = ArmStatus(plan.goal_id, "failed", plan.failed_reason, p_WG)
+            status = ArmStatus(plan.goal_id, "failed", plan.failed_reason, p_WG, yaw)
         elif plan.goal_id == 0:
-            status = ArmStatus(0, "idle", "", p_WG)
+            status = ArmStatus(0, "idle", "", p_WG, yaw)
         else:
             trajectory = plan.trajectory
             q_goal = trajectory.value(trajectory.end_time()).ravel()
             q_full[self._arm] = q_goal
             self._plant.SetPositions(self._plant_context, q_full)
-            p_goal = self._gripper.CalcPoseInWorld(self._plant_context).translation()
-            done = context.get_time() >= trajectory.end_time() and np.linalg.norm(p_goal - p_WG) < self._tolerance
-            status = ArmStatus(plan.goal_id, "arrived" if done else "moving", "", p_WG)
+            X_goal = self._gripper.CalcPoseInWorld(self._plant_context)
+            done = (context.get_time() >= trajectory.end_time()
+                    and np.linalg.norm(X_goal.translation() - p_WG) < self._tolerance
+                    and abs(wrap_angle(gripper_yaw(X_goal.rotation()) - yaw)) < ARRIVE_ANGLE)
+            status = ArmStatus(plan.goal_id, "arrived" if done else "moving", "", p_WG, yaw)
         output.set_value(status)

@@ -142,6 +142,12 @@ def wrap_angle(angle: float) -> float:
     return math.pi if wrapped == -math.pi else wrapped
 
 
+def wrap_half_turn(angle: float) -> float:
+    """The angle modulo half a turn, in (-pi/2, pi/2]: the turn to an axis, which has no direction."""
+    wrapped = math.remainder(angle, math.pi)
+    return math.pi / 2 if wrapped == -math.pi / 2 else wrapped
+
+
 def box_corners(box: Box2) -> np.ndarray:
     """The four corners (4 x 2) of a box, counter-clockwise from its min corner."""
     return np.array([[box.x_min, box.y_min], [box.x_max, box.y_min], [box.x_max, box.y_max], [box.x_min, box.y_max]])
@@ -344,14 +350,17 @@ class PrimitiveGoal:
 
 @dataclass(frozen=True)
 class ArmGoal:
-    """Where the gripper should go: straight to p_WG (metres, in W) pointing down, its fingers closing along
-    W's y axis. A new `goal_id` is a new goal; id 0 means "hold where you are"."""
+    """Where the gripper should go: to p_WG (metres, in W) pointing down, turned by `yaw` about W's z (radians):
+    at yaw 0 its fingers close along W's y, across a handle along W's x; at yaw psi across a handle along
+    (cos psi, sin psi) (systems/arm_kinematics.gripper_down). A new `goal_id` is a new goal; id 0 means "hold
+    where you are"."""
 
     goal_id: int = 0
     p_WG: tuple[float, float, float] = (0.0, 0.0, 0.0)
     # Straight-line motion in Cartesian space (for moving a tool in the tube) or free joint-space motion.
     straight: bool = False
     speed_fraction: float = 0.4
+    yaw: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -362,6 +371,7 @@ class ArmStatus:
     state: str = "idle"
     reason: str = ""
     p_WG: tuple[float, float, float] = (0.0, 0.0, 0.0)  # where the gripper is, measured
+    yaw: float = 0.0  # how it is turned about W's z, measured (as ArmGoal's yaw)
 
 
 @dataclass(frozen=True)
@@ -384,19 +394,23 @@ class GripperStatus:
 @dataclass(frozen=True)
 class ServoRequest:
     """Centre the wrist camera's view of `tool` (a perception id) over the grasp point expected at
-    `p_W_expected` (x, y in W, from the global view). A new `request_id` starts a new servoing."""
+    `p_W_expected` (x, y in W, from the global view), the gripper turned along its handle; `yaw_expected` is
+    the tool's yaw from the global view (which end of the handle is its front end, the grasp point's
+    reference). A new `request_id` starts a new servoing."""
 
     request_id: int = 0
     tool: str = ""
     p_W_expected: tuple[float, float] = (0.0, 0.0)
+    yaw_expected: float = 0.0
 
 
 @dataclass(frozen=True)
 class ServoStatus:
     """`state` is one of SERVO_STATES; lost gives the reason. `correction_id` counts the corrections;
-    each asks the gripper to go to `target_xy` (at the height it is at). `error` is the last measured
-    distance (m, in the table plane) between the grasp point and the point under the gripper, as measured
-    in the wrist image; `pixel_error` is that error in pixels."""
+    each asks the gripper to go to `target_xy` turned to `target_yaw` (ArmGoal's yaw, at the height it is at).
+    `error` is the last measured distance (m, in the table plane) between the grasp point and the point under
+    the gripper, as measured in the wrist image; `pixel_error` is that error in pixels; `yaw_error` the angle
+    (radians) the gripper must turn to lie along the handle, modulo half a turn."""
 
     request_id: int = 0
     state: str = "idle"
@@ -405,3 +419,5 @@ class ServoStatus:
     error: float = float("nan")
     pixel_error: tuple[float, float] = (float("nan"), float("nan"))
     reason: str = ""
+    target_yaw: float = 0.0
+    yaw_error: float = float("nan")

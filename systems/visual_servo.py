@@ -1,11 +1,12 @@
 """VisualServo: image-based visual servoing of the hand over a tool (section 4.3 and Fig. 2b of the paper).
 
 The error is measured in the wrist camera's image: the pixel of the chosen tool's grasp point against the
-pixel straight under the gripper, both on the plane of the tool's top face. Knowing the camera's height over
-that plane (from the arm's forward kinematics) turns the pixel error into a displacement in the table plane,
-and each correction moves the gripper by a fraction of it. The servo looks, then moves, then looks again once
-the arm is still, until the error is under the tolerance; then the hand can descend straight down to take
-the tool. The tool may be centimetres from where the global camera saw it.
+pixel straight under the gripper, both on the plane of the tool's top face, and the handle's direction there
+against the gripper's (the fingers must close across the handle). Knowing the camera's height over that plane
+(from the arm's forward kinematics) turns the pixel error into a displacement in the table plane, and each
+correction moves and turns the gripper by a fraction of the errors. The servo looks, then moves, then looks
+again once the arm is still, until both errors are under their tolerances; then the hand can descend straight
+down to take the tool. The tool may be centimetres from where the global camera saw it, and turned some degrees.
 """
 
 from dataclasses import dataclass
@@ -15,8 +16,9 @@ from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 from pydrake.systems.sensors import ImageRgba8U
 
+from systems.arm_kinematics import gripper_yaw
 from systems.baxter_names import BAXTER_JOINTS, GRIPPER_FRAME, WRIST_CAMERA_FRAME
-from systems.messages import ServoRequest, ServoStatus
+from systems.messages import ServoRequest, ServoStatus, wrap_angle, wrap_half_turn
 from systems.perception.camera import CameraModel, checked_pixels, plane_to_pixels
 from systems.perception.held_tool import handle_bands
 from systems.perception.shapes import Knowledge
@@ -27,28 +29,40 @@ from systems.tool_geometry import grasp_point
 class ServoSettings:
     gain: float = 0.8
     tolerance: float = 0.002  # metres in the table plane
+    yaw_tolerance: float = 0.02  # radians between the gripper's axis and the handle's
     max_corrections: int = 12
     # The tool must be within this distance of where it was expected, or the servo has lost it.
     search_radius: float = 0.06
     still_speed: float = 0.01  # rad/s: the arm counts as still below this joint speed
 
 
-def image_error(rgb: np.ndarray, camera: CameraModel, X_WC, knowledge: Knowledge, p_WG: np.ndarray,
-                expected_xy: np.ndarray, search_radius: float):
-    """(pixel error, displacement): the pixel of the grasp point of the handle nearest `expected_xy` in the
-    wrist image minus the pixel straight under the gripper, both on the plane of the handles' top faces, and
-    the same error in metres in W (the plane's known depth under the camera scales it). None when no handle
-    is near enough."""
+@dataclass(frozen=True)
+class Measurement:
+    """One look's errors: the grasp point's pixel minus the pixel under the gripper, the same in metres in W,
+    and the turn (radians) that lays the gripper along the handle, modulo half a turn."""
+
+    pixel_error: np.ndarray
+    displacement: np.ndarray
+    yaw_error: float
+
+
+def image_error(rgb: np.ndarray, camera: CameraModel, X_WC, knowledge: Knowledge, p_WG: np.ndarray, yaw_WG: float,
+                expected_xy: np.ndarray, expected_yaw: float, search_radius: float) -> Measurement | None:
+    """The errors of the handle whose grasp point is nearest `expected_xy` in the wrist image, on the plane of the
+    handles' top faces (the plane's known depth under the camera scales the pixels to metres); each handle's front
+    end, which the grasp point is measured from, is the end away from `expected_yaw` (the tool's yaw, from the
+    global view); `yaw_WG` is the gripper's yaw. None when no handle is near enough."""
     z = knowledge.table_z + knowledge.tool_thickness
-    # The bands whose front end, which the grasp point is measured from, is in view.
-    points = [band.pose.apply(grasp_point(band.box)) for band in handle_bands(rgb, camera, X_WC, knowledge, z)
-              if band.ends_in_view[0]]
-    points = [p for p in points if np.linalg.norm(p - expected_xy) <= search_radius]
-    if not points:
+    # The bands whose front end is in view.
+    bands = [band.facing(expected_yaw) for band in handle_bands(rgb, camera, X_WC, knowledge, z)]
+    seen = [(band.pose.apply(grasp_point(band.box)), band) for band in bands if band.ends_in_view[0]]
+    seen = [(p, band) for p, band in seen if np.linalg.norm(p - expected_xy) <= search_radius]
+    if not seen:
         return None
-    grasp_xy = min(points, key=lambda p: np.linalg.norm(p - expected_xy))
+    grasp_xy, band = min(seen, key=lambda found: np.linalg.norm(found[0] - expected_xy))
     grasp_pixel, under_gripper_pixel = plane_to_pixels(np.vstack([grasp_xy, p_WG[:2]]), z, camera, X_WC)
-    return grasp_pixel - under_gripper_pixel, grasp_xy - p_WG[:2]
+    return Measurement(grasp_pixel - under_gripper_pixel, grasp_xy - p_WG[:2],
+                       wrap_half_turn(band.pose.yaw - yaw_WG))
 
 
 class VisualServo(LeafSystem):
@@ -83,8 +97,8 @@ class VisualServo(LeafSystem):
         q[self._rows] = x[:len(BAXTER_JOINTS)]
         self._plant.SetPositions(self._plant_context, q)
         X_WC = self._plant.GetFrameByName(WRIST_CAMERA_FRAME).CalcPoseInWorld(self._plant_context)
-        p_WG = self._plant.GetFrameByName(GRIPPER_FRAME).CalcPoseInWorld(self._plant_context).translation()
-        return X_WC, p_WG, np.max(np.abs(x[len(BAXTER_JOINTS):]))
+        X_WG = self._plant.GetFrameByName(GRIPPER_FRAME).CalcPoseInWorld(self._plant_context)
+        return X_WC, X_WG.translation(), gripper_yaw(X_WG.rotation()), np.max(np.abs(x[len(BAXTER_JOINTS):]))
 
     def _update(self, context, state) -> None:
         request = self._request.Eval(context)
@@ -95,30 +109,37 @@ class VisualServo(LeafSystem):
             status = ServoStatus(request.request_id, "servoing")
         elif status.state != "servoing":
             return
-        X_WC, p_WG, speed = self._poses(context)
-        target_reached = np.linalg.norm(np.asarray(status.target_xy) - p_WG[:2]) < 0.5 * self._settings.tolerance
-        if status.correction_id > 0 and not (target_reached and speed < self._settings.still_speed):
+        X_WC, p_WG, yaw, speed = self._poses(context)
+        settings = self._settings
+        target_reached = (np.linalg.norm(np.asarray(status.target_xy) - p_WG[:2]) < 0.5 * settings.tolerance
+                          and abs(wrap_angle(status.target_yaw - yaw)) < 0.5 * settings.yaw_tolerance)
+        if status.correction_id > 0 and not (target_reached and speed < settings.still_speed):
             state.get_mutable_abstract_state(self._status).set_value(status)
             return  # still moving to the last correction: look again once the arm is still
         rgb = checked_pixels(self._image.Eval(context), self._camera, "wrist_camera.rgb_image")
         state.get_mutable_abstract_state(self._looks).set_value((*self.looks(context), context.get_time()))
-        measured = image_error(rgb, self._camera, X_WC, self._knowledge, p_WG,
-                               np.asarray(request.p_W_expected), self._settings.search_radius)
-        state.get_mutable_abstract_state(self._status).set_value(self._next(status, p_WG, measured))
+        measured = image_error(rgb, self._camera, X_WC, self._knowledge, p_WG, yaw, np.asarray(request.p_W_expected),
+                               request.yaw_expected, settings.search_radius)
+        state.get_mutable_abstract_state(self._status).set_value(self._next(status, p_WG, yaw, measured))
 
-    def _next(self, status: ServoStatus, p_WG: np.ndarray, measured) -> ServoStatus:
+    def _next(self, status: ServoStatus, p_WG: np.ndarray, yaw: float, measured: Measurement | None) -> ServoStatus:
+        settings = self._settings
         if measured is None:
             return ServoStatus(status.request_id, "lost", status.correction_id, status.target_xy,
-                               reason=f"no tool within {self._settings.search_radius} m of where it was expected "
-                                      f"in the wrist camera's image")
-        pixel_error, displacement = measured
-        error = float(np.linalg.norm(displacement))
-        pixels = (float(pixel_error[0]), float(pixel_error[1]))
-        if error < self._settings.tolerance:
-            return ServoStatus(status.request_id, "centred", status.correction_id, status.target_xy, error, pixels)
-        if status.correction_id >= self._settings.max_corrections:
-            return ServoStatus(status.request_id, "lost", status.correction_id, status.target_xy, error, pixels,
-                               f"not centred after {status.correction_id} corrections (error {error:.4f} m)")
-        target = p_WG[:2] + self._settings.gain * displacement
+                               reason=f"no tool within {settings.search_radius} m of where it was expected "
+                                      f"in the wrist camera's image", target_yaw=status.target_yaw)
+        error = float(np.linalg.norm(measured.displacement))
+        pixels = (float(measured.pixel_error[0]), float(measured.pixel_error[1]))
+        errors = dict(error=error, pixel_error=pixels, yaw_error=measured.yaw_error)
+        if error < settings.tolerance and abs(measured.yaw_error) < settings.yaw_tolerance:
+            return ServoStatus(status.request_id, "centred", status.correction_id, status.target_xy,
+                               target_yaw=status.target_yaw, **errors)
+        if status.correction_id >= settings.max_corrections:
+            return ServoStatus(status.request_id, "lost", status.correction_id, status.target_xy,
+                               reason=f"not centred after {status.correction_id} corrections (error {error:.4f} m, "
+                                      f"{np.degrees(measured.yaw_error):.1f} degrees)",
+                               target_yaw=status.target_yaw, **errors)
+        target = p_WG[:2] + settings.gain * measured.displacement
         return ServoStatus(status.request_id, "servoing", status.correction_id + 1,
-                           (float(target[0]), float(target[1])), error, pixels)
+                           (float(target[0]), float(target[1])), target_yaw=yaw + settings.gain * measured.yaw_error,
+                           **errors)

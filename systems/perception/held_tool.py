@@ -45,6 +45,14 @@ class Band:
     box: Box2
     ends_in_view: tuple[bool, bool]
 
+    def facing(self, yaw: float) -> Band:
+        """The same band with its frame's x the way nearest `yaw` (turned by half a turn if need be)."""
+        if abs(wrap_angle(self.pose.yaw - yaw)) <= math.pi / 2:
+            return self
+        box = self.box
+        return Band(self.pose.compose(Pose2(0.0, 0.0, math.pi)), Box2(-box.x_max, -box.y_max, -box.x_min, -box.y_min),
+                    self.ends_in_view[::-1])
+
 
 def handle_bands(rgb: np.ndarray, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge,
                  top_z: float) -> list[Band]:
@@ -150,11 +158,8 @@ def seen_tool_frame(tool, X_WT: Pose2, band: Band, X_WG: Pose2) -> Pose2:
     """The held tool's frame corrected by its band: the tool's axis and centre line are the band's (its direction
     the one nearest the tool's frame X_WT); along the band, the tool's centre is half the handle's length from the
     band's end away from the gripper if that end is in view (it is the handle's end), else where it was."""
+    band = band.facing(X_WT.yaw)
     pose, box, ends = band.pose, band.box, band.ends_in_view
-    if abs(wrap_angle(pose.yaw - X_WT.yaw)) > math.pi / 2:
-        pose = pose.compose(Pose2(0.0, 0.0, math.pi))
-        box = Box2(-box.x_max, -box.y_max, -box.x_min, -box.y_min)
-        ends = ends[::-1]
     x_gripper = pose.inverse().apply((X_WG.x, X_WG.y))[0]
     x = float(pose.inverse().apply((X_WT.x, X_WT.y))[0])
     half = tool.handle.width_x / 2
