@@ -1,7 +1,6 @@
 """Shared set-ups for the station tests: a scenario, IK goals over a tool, and commanded trajectories."""
 
 import numpy as np
-from pydrake.math import RigidTransform
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import TrajectorySource, VectorLogSink
@@ -9,7 +8,7 @@ from pydrake.trajectories import PiecewisePolynomial
 
 from diagrams.scenario import MODELS_DIR, LoadScenario
 from diagrams.station import MakeStation, hold_posture
-from systems.arm_kinematics import R_WG_DOWN, right_arm_indices, solve_gripper_pose
+from systems.arm_kinematics import right_arm_indices, solve_gripper_down
 
 DEFAULT_SCENARIO = MODELS_DIR / "scenarios" / "default.yaml"
 
@@ -18,16 +17,16 @@ def default_scenario(**overrides):
     return LoadScenario(DEFAULT_SCENARIO, overrides)
 
 
-def gripper_goals(scenario, heights, x, y):
-    """Right-arm joint angles with the gripper pointing down over (x, y) at each height above the table,
-    each solved from the previous one."""
+def gripper_goals(scenario, heights, x, y, yaw=0.0):
+    """Right-arm joint angles with the gripper pointing down over (x, y) at each height above the table, turned by
+    `yaw` (arm_kinematics.gripper_down), each solved from the previous one."""
     station = MakeStation(scenario)
     plant = station.GetSubsystemByName("plant")
     q_full = plant.GetPositions(plant.CreateDefaultContext())
     arm = right_arm_indices(plant)
     goals = []
     for height in heights:
-        result = solve_gripper_pose(plant, q_full, RigidTransform(R_WG_DOWN, [x, y, scenario.table.top_z + height]))
+        result = solve_gripper_down(plant, q_full, [x, y, scenario.table.top_z + height], yaw)
         assert result.success, result.reason
         q_full[arm] = result.q
         goals.append(result.q)

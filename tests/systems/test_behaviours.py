@@ -1,6 +1,7 @@
 """The behaviour dispatch as a plain function, and as a system with fixed inputs."""
 
 import dataclasses
+import math
 
 import pytest
 from pydrake.systems.analysis import Simulator
@@ -18,8 +19,9 @@ from systems.messages import (
     PrimitiveGoal,
     PrimitiveStates,
     ServoStatus,
+    wrap_angle,
 )
-from systems.tool_geometry import grasp_point
+from systems.tool_geometry import grasp_point, grasp_yaw
 
 SETTINGS = BehaviourSettings()
 TOOL = DetectedObject.square_to_world("tool", "tool_1", Box2(0.40, -0.31, 0.70, -0.24),
@@ -156,3 +158,84 @@ def test_the_system_reports_for_the_active_step():
     Simulator(behaviours, context).AdvanceTo(0.01)  # one periodic update
     assert behaviours.GetOutputPort("gripper_goal").Eval(context).command == "open"
     assert behaviours.GetOutputPort("controller_status").Eval(context) == ControllerStatus("running", 6, "ungrip_tool")
+
+
+# A turned scene: the tube's axis at 30 degrees, a tool lying at 70 degrees (its back end away from the robot).
+TUBE_YAW, TOOL_YAW = math.radians(30.0), math.radians(70.0)
+TURNED_TOOL = DetectedObject("tool", "tool_1", Pose2(0.62, -0.45, TOOL_YAW), Box2(-0.15, -0.01, 0.15, 0.04),
+                             handle=Box2(-0.15, -0.01, 0.15, 0.01),
+                             hooks=(Hook(Box2(0.138, 0.01, 0.15, 0.04), "back", "left"),))
+TURNED_TUBE = DetectedObject("tube", "tube", Pose2(0.58, -0.20, TUBE_YAW), Box2(0.0, -0.072, 0.262, 0.072),
+                             free_space=Box2(0.0, -0.06, 0.25, 0.06))
+TURNED_CUBE = DetectedObject("cube", "cube", TURNED_TUBE.pose.compose(Pose2(0.105, 0.035)),
+                             Box2(-0.025, -0.025, 0.025, 0.025))
+TURNED_STATES = PrimitiveStates(0.0, (TURNED_TOOL, TURNED_CUBE, TURNED_TUBE))
+
+
+def observe_turned(active, arm=STILL_HERE, servo=NO_SERVO, goal=NO_GOAL, states=TURNED_STATES):
+    return Observations(active, states, goal, arm, NO_GRIPPER, servo)
+
+
+def test_find_tool_turns_the_gripper_along_a_turned_handle_and_the_servo_corrects_its_yaw():
+    find = action("find_tool", 1)
+    state = next_behaviour(BehaviourState(), observe_turned(find), SETTINGS)
+    grasp = tuple(TURNED_TOOL.pose.apply(grasp_point(TURNED_TOOL.handle)))
+    assert state.arm_goal.p_WG[:2] == pytest.approx(grasp) and state.arm_goal.yaw == pytest.approx(TOOL_YAW)
+    state = next_behaviour(state, observe_turned(find, arm=arrive(state)), SETTINGS)
+    assert state.servo_request.yaw_expected == pytest.approx(TOOL_YAW)  # which end of the handle is its front
+    request = state.servo_request.request_id
+    correction = ServoStatus(request, "servoing", 1, (0.50, -0.33), 0.01, target_yaw=1.2, yaw_error=0.03)
+    state = next_behaviour(state, observe_turned(find, servo=correction), SETTINGS)
+    assert state.arm_goal.p_WG[:2] == pytest.approx((0.50, -0.33)) and state.arm_goal.yaw == pytest.approx(1.2)
+    centred = ServoStatus(request, "centred", 1, (0.50, -0.33), 0.001, target_yaw=1.2, yaw_error=0.001)
+    there = ArmStatus(state.arm_goal.goal_id, "arrived", "", (0.50, -0.33, 0.07), 1.21)
+    state = next_behaviour(state, observe_turned(find, arm=there, servo=centred), SETTINGS)
+    assert state.phase == "descend" and state.arm_goal.straight
+    assert state.arm_goal.p_WG == pytest.approx((0.50, -0.33, SETTINGS.table_z + SETTINGS.grasp_height))
+    assert state.arm_goal.yaw == pytest.approx(1.21)  # straight down, turned as the servo left it
+
+
+@pytest.mark.parametrize("tool_deg, tube_deg, expected_deg", [
+    (70.0, 30.0, 70.0), (-85.0, -45.0, -85.0), (0.0, 0.0, 0.0),
+    # A tool along W's y keeps its frame from an earlier look: its back end may point to the robot's right.
+    (100.0, 0.0, 100.0), (-100.0, 0.0, -100.0),
+    # Half a turn from its frame: the gripper still lies along the handle, the turn to the tube the least.
+    (180.0, 0.0, 0.0)])
+def test_the_grasp_yaw_is_along_the_handle_and_keeps_the_wrist_in_range_at_the_placement(tool_deg, tube_deg,
+                                                                                      expected_deg):
+    yaw = grasp_yaw(math.radians(tool_deg), math.radians(tube_deg))
+    assert math.degrees(wrap_angle(yaw - math.radians(expected_deg))) == pytest.approx(0.0, abs=1e-9)
+
+
+def test_position_tool_turns_the_held_tool_to_the_tubes_axis():
+    position = action("position_tool", 3, "tool_1", "tool_1_hook_1", "cube", "tube")
+    held = dataclasses.replace(TURNED_STATES, held_tool="tool_1")
+    # The gripper holds the tool at its grasp point, turned along it.
+    X_WG = Pose2(*TURNED_TOOL.pose.apply(grasp_point(TURNED_TOOL.handle)), TOOL_YAW)
+    arm = ArmStatus(p_WG=(X_WG.x, X_WG.y, -0.17), yaw=X_WG.yaw)
+    X_WT_target = TURNED_TUBE.pose.compose(Pose2(0.02, 0.0))
+    goal = PrimitiveGoal(step=3, solved=True, tool_pose=X_WT_target, reason="")
+    state = next_behaviour(BehaviourState(), observe_turned(position, arm=arm, goal=goal, states=held), SETTINGS)
+    assert state.phase == "lift" and state.arm_goal.yaw == pytest.approx(TOOL_YAW)
+    state = next_behaviour(state, observe_turned(position, arm=arrive(state), goal=goal, states=held), SETTINGS)
+    assert state.phase == "carry"
+    carried = state.arm_goal
+    # Where the gripper goes, the tool it holds (fixed in the gripper) is at the target, turned as the tube.
+    X_WG_target = Pose2(carried.p_WG[0], carried.p_WG[1], carried.yaw)
+    X_WT = X_WG_target.compose(X_WG.inverse().compose(TURNED_TOOL.pose))
+    assert (X_WT.x, X_WT.y) == pytest.approx((X_WT_target.x, X_WT_target.y), abs=1e-9)
+    assert wrap_angle(X_WT.yaw - TUBE_YAW) == pytest.approx(0.0, abs=1e-9)
+    assert carried.yaw == pytest.approx(TUBE_YAW)  # the gripper along the handle, the handle along the tube
+
+
+def test_pull_cube_pulls_along_the_tubes_axis_until_the_tools_back_end_is_past_the_mouth():
+    pull = action("pull_cube", 4, "tool_1", "tool_1_hook_1", "cube", "tube")
+    placed = DetectedObject("tool", "tool_1", TURNED_TUBE.pose.compose(Pose2(0.02, 0.0)), TURNED_TOOL.extent,
+                            handle=TURNED_TOOL.handle, hooks=TURNED_TOOL.hooks)
+    held = PrimitiveStates(0.0, (placed, TURNED_CUBE, TURNED_TUBE), held_tool="tool_1")
+    here = ArmStatus(p_WG=(0.55, -0.22, -0.165), yaw=TUBE_YAW)
+    state = next_behaviour(BehaviourState(), observe_turned(pull, arm=here, states=held), SETTINGS)
+    distance = 0.02 + 0.15 + SETTINGS.pull_margin  # the handle's back end, 0.17 behind the mouth, then the margin
+    axis = (math.cos(TUBE_YAW), math.sin(TUBE_YAW))
+    assert state.arm_goal.straight and state.arm_goal.yaw == pytest.approx(TUBE_YAW)
+    assert state.arm_goal.p_WG == pytest.approx((0.55 - distance * axis[0], -0.22 - distance * axis[1], -0.165))

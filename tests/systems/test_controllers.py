@@ -5,7 +5,13 @@ import pytest
 from pydrake.systems.analysis import Simulator
 
 from diagrams.station import MakeIkWorld
-from systems.arm_kinematics import right_arm_velocity_limits
+from systems.arm_kinematics import (
+    gripper_down,
+    gripper_yaw,
+    right_arm_velocity_limits,
+    wrist_index,
+    wrist_turn,
+)
 from systems.baxter_names import BAXTER_JOINTS, FINGER_JOINTS, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS
 from systems.gripper_controller import OPEN_WIDTH, GripperController, closing_command
 from systems.ik_controller import IkController, cartesian_steps
@@ -89,6 +95,53 @@ def test_ik_controller_moves_a_pointing_down_gripper_along_a_straight_line():
     for t in np.linspace(trajectory.start_time(), trajectory.end_time(), 200):
         offset = gripper_at(plant, trajectory.value(t).ravel()).translation() - p0
         assert np.linalg.norm(offset - (offset @ direction) * direction) < 2e-3
+
+
+def test_ik_controller_turns_the_gripper_evenly_on_a_straight_line_to_the_goals_yaw():
+    (q_above,) = gripper_goals(default_scenario(), [0.10], 0.48, -0.30)
+    scenario = default_scenario(right_arm_posture=list(q_above))
+    goal = ArmGoal(1, (0.58, -0.20, scenario.table.top_z + 0.10), straight=True, yaw=np.radians(60.0))
+    controller, context, plant = ik_controller_after(scenario, goal, 0.01)
+    trajectory = context.get_abstract_state(0).get_value().trajectory
+    X_end = gripper_at(plant, trajectory.value(trajectory.end_time()).ravel())
+    np.testing.assert_allclose(X_end.translation(), goal.p_WG, atol=2e-4)
+    np.testing.assert_allclose(X_end.rotation().matrix(), gripper_down(goal.yaw).matrix(), atol=2e-3)
+    p0 = gripper_at(plant, q_above).translation()
+    for t in np.linspace(trajectory.start_time(), trajectory.end_time(), 50):
+        X = gripper_at(plant, trajectory.value(t).ravel())
+        np.testing.assert_allclose(X.rotation().matrix()[:, 2], [0, 0, -1], atol=3e-3)  # pointing down
+        # As far turned as it is along the line (the two go together, step by step).
+        along = np.linalg.norm(X.translation() - p0) / np.linalg.norm(np.asarray(goal.p_WG) - p0)
+        assert gripper_yaw(X.rotation()) == pytest.approx(along * goal.yaw, abs=np.radians(3.0))
+    assert controller.GetOutputPort("arm_status").Eval(context).state == "moving"
+
+
+@pytest.mark.parametrize("yaw_deg", [90.0, -90.0, 60.0])
+def test_a_free_move_to_a_turned_gripper_turns_the_wrist_not_the_forearm(scenario, yaw_deg):
+    """From home, the gripper down over a tool turned along its handle: the same arm as unturned, the wrist joint
+    turned (one solve from home can roll the forearm over and bend the wrist back instead)."""
+    goal = ArmGoal(2, (0.60, -0.30, scenario.table.top_z + 0.25), yaw=np.radians(yaw_deg))
+    _, context, plant = ik_controller_after(scenario, goal, 0.01)
+    plan = context.get_abstract_state(0).get_value()
+    assert not plan.failed_reason
+    q_end = plan.trajectory.value(plan.trajectory.end_time()).ravel()
+    _, unturned_context, _ = ik_controller_after(scenario, ArmGoal(2, goal.p_WG), 0.01)
+    unturned = unturned_context.get_abstract_state(0).get_value().trajectory
+    q_unturned = unturned.value(unturned.end_time()).ravel()
+    np.testing.assert_allclose(gripper_at(plant, q_end).rotation().matrix(), gripper_down(goal.yaw).matrix(),
+                               atol=2e-3)
+    # The arm's redundancy lets the other joints give a little; the other branch is more than 2 rad away.
+    np.testing.assert_allclose(q_end[:6], q_unturned[:6], atol=0.5)
+    assert q_end[6] == pytest.approx(q_unturned[6] - goal.yaw, abs=0.5)
+
+
+def test_the_wrist_turns_the_way_that_keeps_its_joint_within_its_limits(scenario):
+    _, plant = MakeIkWorld(scenario)
+    q = plant.GetPositions(plant.CreateDefaultContext())
+    assert wrist_turn(plant, q, np.radians(-100.0)) == pytest.approx(np.radians(-100.0))
+    q[wrist_index(plant)] = 2.9  # near the upper limit (3.059): the wrist joint turns by minus the turn
+    assert wrist_turn(plant, q, np.radians(-100.0)) == pytest.approx(np.radians(260.0))
+    assert wrist_turn(plant, q, np.radians(100.0)) == pytest.approx(np.radians(100.0))
 
 
 def test_ik_controller_reports_an_unreachable_goal_and_holds_still(scenario):
