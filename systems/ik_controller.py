@@ -29,7 +29,7 @@ from systems.arm_kinematics import (
     turned_wrist,
     wrist_turn,
 )
-from systems.baxter_names import BAXTER_JOINTS, GRIPPER_FRAME
+from systems.baxter_names import BAXTER_JOINTS, FINGER_JOINTS, GRIPPER_FRAME
 from systems.messages import ArmGoal, ArmStatus, PrimitiveStates, wrap_angle
 
 # Clearance kept between the robot and the table: small, since the fingers must reach a tool on it.
@@ -66,6 +66,40 @@ def through_waypoints(qs: list[np.ndarray], velocity_limits: np.ndarray, t_start
         times, np.column_stack(qs), np.zeros(len(qs[0])), np.zeros(len(qs[0])))
 
 
+def joint_waypoints(plant, plant_context, q_full: np.ndarray, goal: ArmGoal,
+                    spacing: float) -> tuple[list[np.ndarray], str]:
+    """The right arm's joint waypoints from the configuration q_full (of `plant`, in `plant_context`, which must be
+    a context in a diagram with the plant's SceneGraph) to `goal`, the first being where the arm is, and '' ; or
+    no waypoints and the reason there is no solution. Straight goals are steps every `spacing` metres along the
+    line (and every TURN_SPACING of the gripper's turn), each solved from the one before. q_full ends at the
+    last solution."""
+    arm = right_arm_indices(plant)
+    qs = [q_full[arm].copy()]
+    plant.SetPositions(plant_context, q_full)
+    X_start = plant.GetFrameByName(GRIPPER_FRAME).CalcPoseInWorld(plant_context)
+    p_goal = np.asarray(goal.p_WG, float)
+    if not goal.straight:
+        result = solve_gripper_down(plant, q_full, p_goal, goal.yaw, min_distance=TABLE_CLEARANCE,
+                                    plant_context=plant_context)
+        if not result.success:
+            return [], result.reason
+        q_full[arm] = result.q
+        return [*qs, result.q], ""
+    yaw_start = gripper_yaw(X_start.rotation())
+    turn = wrist_turn(plant, q_full, goal.yaw - yaw_start)
+    targets = cartesian_steps(X_start.translation(), p_goal, spacing, int(np.ceil(abs(turn) / TURN_SPACING)))
+    for k, p in enumerate(targets, start=1):
+        yaw = yaw_start + turn * k / len(targets)
+        result = solve_gripper_pose(plant, q_full, RigidTransform(gripper_down(yaw), p), min_distance=TABLE_CLEARANCE,
+                                    plant_context=plant_context,
+                                    initial_guess=turned_wrist(plant, q_full, turn / len(targets)))
+        if not result.success:
+            return [], result.reason
+        q_full[arm] = result.q
+        qs.append(result.q)
+    return qs, ""
+
+
 class IkController(LeafSystem):
     """Inputs `arm_goal` (ArmGoal), `baxter.state` and `primitive_states` (where the tube is); outputs
     `right_arm.desired_state` and `arm_status`.
@@ -97,6 +131,7 @@ class IkController(LeafSystem):
         self._plant_context = plant.GetMyMutableContextFromRoot(self._ik_context)
         self._arm = right_arm_indices(plant)
         self._baxter_rows = [plant.GetJointByName(name).position_start() for name in BAXTER_JOINTS]
+        self._fingers = [plant.GetJointByName(name).position_start() for name in FINGER_JOINTS]
         self._velocity_limits = right_arm_velocity_limits(plant)
         self._gripper = plant.GetFrameByName(GRIPPER_FRAME)
         self._tube = plant.GetBodyByName("tube")
@@ -117,6 +152,11 @@ class IkController(LeafSystem):
                 RotationMatrix.MakeZRotation(pose.yaw), [pose.x, pose.y, X_WTube.translation()[2]]))
         q = self._plant.GetPositions(self._plant_context).copy()
         q[self._baxter_rows] = self._state.Eval(context)[:len(BAXTER_JOINTS)]
+        # The model couples the fingers (a mimic joint), and inverse kinematics keeps that constraint: measured,
+        # they are a micrometre off it when they squeeze a handle, which no arm posture can make good.
+        left, right = self._fingers
+        q[left] = (q[left] - q[right]) / 2
+        q[right] = -q[left]
         return q
 
     def _commanded_q(self, plan: ArmPlan, t: float) -> np.ndarray:
@@ -138,31 +178,9 @@ class IkController(LeafSystem):
         q_start = q_full[self._arm].copy()
         if goal.goal_id == 0:
             return ArmPlan(0, self._hold(q_start, t))
-        self._plant.SetPositions(self._plant_context, q_full)
-        X_start = self._gripper.CalcPoseInWorld(self._plant_context)
-        p_goal = np.asarray(goal.p_WG, float)
-        if not goal.straight:
-            result = solve_gripper_down(self._plant, q_full, p_goal, goal.yaw, min_distance=TABLE_CLEARANCE,
-                                        plant_context=self._plant_context)
-            if not result.success:
-                return ArmPlan(goal.goal_id, self._hold(q_start, t), result.reason)
-            return ArmPlan(goal.goal_id, through_waypoints([q_start, result.q], self._velocity_limits, t,
-                                                           goal.speed_fraction))
-        yaw_start = gripper_yaw(X_start.rotation())
-        turn = wrist_turn(self._plant, q_full, goal.yaw - yaw_start)
-        targets = cartesian_steps(X_start.translation(), p_goal, self._spacing,
-                                  int(np.ceil(abs(turn) / TURN_SPACING)))
-        qs = [q_start]
-        for k, p in enumerate(targets, start=1):
-            yaw = yaw_start + turn * k / len(targets)
-            guess = turned_wrist(self._plant, q_full, turn / len(targets))
-            result = solve_gripper_pose(self._plant, q_full, RigidTransform(gripper_down(yaw), p),
-                                        min_distance=TABLE_CLEARANCE, plant_context=self._plant_context,
-                                        initial_guess=guess)
-            if not result.success:
-                return ArmPlan(goal.goal_id, self._hold(q_start, t), result.reason)
-            q_full[self._arm] = result.q
-            qs.append(result.q)
+        qs, reason = joint_waypoints(self._plant, self._plant_context, q_full, goal, self._spacing)
+        if reason:
+            return ArmPlan(goal.goal_id, self._hold(q_start, t), reason)
         return ArmPlan(goal.goal_id, through_waypoints(qs, self._velocity_limits, t, goal.speed_fraction))
 
     def _calc_desired(self, context, output: BasicVector) -> None:

@@ -135,6 +135,25 @@ def test_a_free_move_to_a_turned_gripper_turns_the_wrist_not_the_forearm(scenari
     assert q_end[6] == pytest.approx(q_unturned[6] - goal.yaw, abs=0.5)
 
 
+def test_ik_plans_with_fingers_measured_a_little_off_their_coupling():
+    """Squeezing a handle, the simulated fingers are micrometres off the model's mimic joint, which inverse
+    kinematics keeps: the controller plans with them coupled."""
+    (q_low,) = gripper_goals(default_scenario(), [0.0145], 0.58, -0.16)
+    scenario = default_scenario(right_arm_posture=list(q_low))
+    world, plant = MakeIkWorld(scenario)
+    controller = IkController(world, plant, scenario.right_arm_posture)
+    simulator = Simulator(controller)
+    context = simulator.get_mutable_context()
+    state = baxter_state(scenario, finger=0.0096)
+    state[BAXTER_JOINTS.index(FINGER_JOINTS[1])] -= 5e-6
+    controller.GetInputPort("baxter.state").FixValue(context, state)
+    controller.GetInputPort("arm_goal").FixValue(context, ArmGoal(1, (0.56, -0.16, scenario.table.top_z + 0.0145),
+                                                                  straight=True))
+    controller.GetInputPort("primitive_states").FixValue(context, PrimitiveStates())
+    simulator.AdvanceTo(0.01)
+    assert controller.GetOutputPort("arm_status").Eval(context).state == "moving"
+
+
 def test_the_wrist_turns_the_way_that_keeps_its_joint_within_its_limits(scenario):
     _, plant = MakeIkWorld(scenario)
     q = plant.GetPositions(plant.CreateDefaultContext())
