@@ -120,10 +120,13 @@ def placed_gripper_pose(X_WT: Pose2, X_WT_target: Pose2, X_WG: Pose2) -> Pose2:
     return X_WT_target.compose(X_WT.inverse().compose(X_WG))
 
 
-def pull_distance(tool, tube, margin: float) -> float:
-    """How far along the tube's axis the held tool must go back for its back end (the far end of its footprint
-    in the tube's frame) to be `margin` past the mouth."""
-    return float(tube.pose.inverse().apply(tool.corners())[:, 0].max()) + margin
+def pulled_gripper_pose(tool, tube, X_WG: Pose2, margin: float) -> Pose2:
+    """Where the gripper goes to pull the tool it holds out of the tube: straight back along the tube's axis, turned
+    as it is, until the tool's back end (the far end of its footprint in the tube's frame) is `margin` past the
+    mouth. (The hook behind the cube brings the cube out before it.)"""
+    distance = float(tube.pose.inverse().apply(tool.corners())[:, 0].max()) + margin
+    pulled = Pose2(X_WG.x, X_WG.y, tube.pose.yaw).compose(Pose2(-distance, 0.0))
+    return Pose2(pulled.x, pulled.y, X_WG.yaw)
 
 
 def _grip(state: BehaviourState, command: str, phase: str) -> BehaviourState:
@@ -214,13 +217,9 @@ def _pull_cube(state: BehaviourState, o: Observations, s: BehaviourSettings) -> 
             tool, tube = o.states.by_id(tool_id), o.states.by_id(tube_id)
         except KeyError as error:
             return _fail(state, f"perception lost an object of the pull: {error}")
-        # Until the held tool's back end is out: the hook behind the cube brings the cube out before it. (The
-        # tool's place comes from the grasp, which the arm does not hide; the tube's, from the global camera.)
-        back = Pose2(-pull_distance(tool, tube, s.pull_margin), 0.0)
-        here = gripper_pose(o.arm)
-        # The same move in the tube's frame: straight back along its axis, the gripper turned as it is.
-        pulled = Pose2(here.x, here.y, tube.pose.yaw).compose(back)
-        return _move(state, Pose2(pulled.x, pulled.y, here.yaw), o.arm.p_WG[2], "pulling", s.pull_speed_fraction)
+        # (The tool's place comes from the grasp, which the arm does not hide; the tube's, from the global camera.)
+        pulled = pulled_gripper_pose(tool, tube, gripper_pose(o.arm), s.pull_margin)
+        return _move(state, pulled, o.arm.p_WG[2], "pulling", s.pull_speed_fraction)
     if state.phase == "pulling" and _arrived(state, o.arm):
         return _done(state)
     return state

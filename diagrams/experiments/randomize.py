@@ -12,6 +12,9 @@ The draws come from numpy's Generator seeded with `seed`; a placement that `chec
 too close or out of view, or that `accept` turns down (the place for what the scenario cannot check itself, such
 as whether the arm can work in the layout), is drawn again from the same generator, so a seed always gives the
 same scenario.
+`workable_scenario(scenario, seed)` keeps only layouts the right arm can work in: the grasp of every tool, and the
+placement and pull of every hook that can take the cube out at its depth, planned with the IK controller's own
+solver in its world (diagrams/experiments/reach.py).
 `with_cube(scenario, side, depth)` is the same world with the cube moved, as after a successful trial.
 """
 
@@ -22,6 +25,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from diagrams.experiments.reach import ArmReach
 from diagrams.scenario import Scenario, ScenarioError, check_scenario
 from diagrams.station import camera_model, global_camera_pose
 from systems.scene_geometry import (
@@ -58,16 +62,17 @@ def with_cube(scenario: Scenario, side: str, depth: float) -> Scenario:
 
 
 def randomized_scenario(scenario: Scenario, seed: int, accept: Callable[[Scenario], bool] | None = None,
-                        turned: bool = True) -> Scenario:
+                        turned: bool = True, accept_tool: Callable[[Scenario, int], bool] | None = None) -> Scenario:
     """A copy of the scenario with the tube, the cube and the tools placed at random (see the module's doc);
-    `accept` has the last word on a layout (None: every layout that passes the checks). Not `turned`: every object
-    square to W, no yaw drawn (the layouts of before issue 11)."""
+    `accept` has the last word on a layout (None: every layout that passes the checks), `accept_tool` on the place
+    of its tool number k (the layout holding the tube and the tools up to k where they are drawn): a place it turns
+    down is drawn again. Not `turned`: every object square to W, no yaw drawn (the layouts of before issue 11)."""
     rng = np.random.default_rng(seed)
     in_view = _view_check(scenario)
     for _ in range(MAX_DRAWS):
         candidate = copy.deepcopy(scenario)
         candidate.seed = int(seed)
-        if not _draw(candidate, rng, in_view, turned):
+        if not _draw(candidate, rng, in_view, turned, accept_tool):
             continue
         try:
             check_scenario(candidate)
@@ -79,9 +84,26 @@ def randomized_scenario(scenario: Scenario, seed: int, accept: Callable[[Scenari
                         f"in TOOL_AREA {TOOL_AREA} beside the tube" + (", or none was accepted" if accept else ""))
 
 
-def _draw(s: Scenario, rng: np.random.Generator, in_view, turned: bool) -> bool:
+def workable_scenario(scenario: Scenario, seed: int, reach: ArmReach | None = None, turned: bool = True,
+                      accept: Callable[[Scenario], bool] | None = None,
+                      cubes: Callable[[Scenario], list[tuple[str, float]]] | None = None,
+                      out_of_reach: bool = False) -> Scenario:
+    """randomized_scenario's layout for the seed that the right arm can work in (ArmReach.workable, `reach` or one
+    for the scenario) and `accept` takes; `cubes` gives the places of the cube (side, depth) a layout must be
+    workable with (default: where the layout puts it). `out_of_reach`: a layout whose cube the arm cannot take out
+    with any tool at hand is kept too (for the evaluation to report as such)."""
+    reach = reach or ArmReach(scenario)
+
+    def workable(layout: Scenario) -> bool:
+        return ((accept is None or accept(layout))
+                and reach.workable(layout, cubes(layout) if cubes else None, out_of_reach))
+    return randomized_scenario(scenario, seed, accept=workable, turned=turned, accept_tool=reach.graspable)
+
+
+def _draw(s: Scenario, rng: np.random.Generator, in_view, turned: bool,
+          accept_tool: Callable[[Scenario, int], bool] | None) -> bool:
     """Places the tube and the cube, then each tool in turn where it keeps its distances from what is already
-    placed; False if a tool found no such place."""
+    placed and `accept_tool` takes it; False if a tool found no such place."""
     tube, cube = s.tube, s.cube
     tube.mouth_x = float(rng.uniform(*TUBE_MOUTH_X))
     tube.center_y = float(rng.uniform(*TUBE_CENTER_Y))
@@ -97,7 +119,7 @@ def _draw(s: Scenario, rng: np.random.Generator, in_view, turned: bool) -> bool:
     lane = world_corners(tube_pose(tube), (-LANE_LENGTH, y0 - MOUTH_LANE, 0.0, y1 + MOUTH_LANE))
     placed = [([outline], TUBE_GAP), ([lane], 0.0)]
     (x_lo, x_hi), (y_lo, y_hi) = TOOL_AREA
-    for placement in s.tools:
+    for index, placement in enumerate(s.tools):
         shape = s.shapes[placement.name]
         for _ in range(PLACE_TRIES):
             if turned:
@@ -109,7 +131,8 @@ def _draw(s: Scenario, rng: np.random.Generator, in_view, turned: bool) -> bool:
             placement.x = float(rng.uniform(x_lo - dx0, x_hi - dx1))
             placement.y = float(rng.uniform(y_lo - dy0, y_hi - dy1))
             footprint = tool_boxes(placement, shape)
-            if in_view(footprint) and all(footprints_distance(footprint, other) >= gap for other, gap in placed):
+            if (in_view(footprint) and all(footprints_distance(footprint, other) >= gap for other, gap in placed)
+                    and (accept_tool is None or accept_tool(s, index))):
                 break
         else:
             return False
