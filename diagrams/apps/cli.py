@@ -393,7 +393,8 @@ def command_evaluate(args) -> int:
     low, high = report["success_rate_wilson95"]
     print(f"success rate {report['successes']}/{args.episodes} ({100 * report['success_rate']:.0f} %, Wilson 95 % "
           f"interval {100 * low:.0f}-{100 * high:.0f} %); {report['failures']} failures (the plan ran, physics said "
-          f"no), {report['errors']} errors (execution went wrong)")
+          f"no), {report['errors']} errors (execution went wrong), {report['unreachable']} out of the arm's reach with "
+          f"every tool at hand")
     print(f"{args.episodes} episodes in {wall:.0f} s wall on {count} worker{'s' if count > 1 else ''}")
     (out / "evaluation.json").write_text(json.dumps(report, indent=1) + "\n")
     print(f"wrote {out / 'evaluation.json'}")

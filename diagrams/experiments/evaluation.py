@@ -1,14 +1,17 @@
 """Evaluation of a learned hypothesis on fresh random configurations: each episode selects its tool by the
 learned version space and its pose by the constraint solver, and physics judges it.
 
-Episode k runs configuration seed * 1000 + k (diagrams/experiments/randomize.py), whichever worker runs it and
-whenever, so the report is the same for any number of workers (diagrams/experiments/parallel.py). Per episode
-it gives the tool the version space chose (perception's id), the tool's shape (the scenario's name for it, read
-for the report only: the robot is never told it) and the hook, the cube's side and depth, the outcome and the
-reason. Over all episodes: the successes; the failures, where the plan ran and physics said no (the model was
-wrong); the errors, where the episode could not be carried out (no tool to choose, no plan, an IK failure, a
-lost detection, the time limit); and the success rate over all episodes with its Wilson 95 % interval. The
-report holds no path and no wall time, so the same hypothesis, scenario and seed give the same file, bit for bit.
+Episode k runs configuration seed * 1000 + k (diagrams/experiments/randomize.py's workable_scenario: a layout the
+right arm can work in), whichever worker runs it and whenever, so the report is the same for any number of
+workers (diagrams/experiments/parallel.py). Per episode it gives the tool the version space chose (perception's
+id), the tool's shape (the scenario's name for it, read for the report only: the robot is never told it) and the
+hook, the cube's side and depth, the outcome and the reason. Over all episodes: the successes; the failures,
+where the plan ran and physics said no (the model was wrong); the errors, where the episode could not be carried
+out (no tool to choose, no plan, an IK failure, a lost detection, the time limit); the unreachable ones, a layout
+whose cube the arm cannot take out with any tool at hand (diagrams/experiments/reach.py), where the episode did
+not succeed: neither the model's failure nor its error; and the success rate over all episodes with its Wilson
+95 % interval. The report holds no path and no wall time, so the same hypothesis, scenario and seed give the same
+file, bit for bit.
 """
 
 import math
@@ -19,13 +22,14 @@ from statistics import NormalDist
 from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice
 from diagrams.experiments.learning import LearningError, VersionSpace
 from diagrams.experiments.parallel import Workers, scenario_from_text, scenario_text
-from diagrams.experiments.randomize import randomized_scenario
+from diagrams.experiments.randomize import workable_scenario
+from diagrams.experiments.reach import ArmReach
 from diagrams.experiments.results import file_digest
 from diagrams.experiments.teacher import scenario_tool_of
 from diagrams.scenario import LoadScenario
 
 Z_95 = NormalDist().inv_cdf(0.975)  # 1.95996...
-OUTCOMES = ("success", "failure", "error")
+OUTCOMES = ("success", "failure", "error", "unreachable")
 
 
 def wilson_interval(successes: int, trials: int, z: float = Z_95) -> tuple[float, float]:
@@ -55,36 +59,50 @@ def version_space_chooser(space: VersionSpace, chosen: list):
     return choose
 
 
+def configuration_of(scenario, seed: int, episode: int, reach: ArmReach | None = None):
+    """Episode k's layout: one the right arm can work in, or whose cube it cannot take out with any tool at hand."""
+    return workable_scenario(scenario, layout_seed(seed, episode), reach, out_of_reach=True)
+
+
 def evaluation_episode(space_term, scenario_yaml: str, seed: int, episode: int, time_limit: float) -> dict:
     """One episode of the evaluation: its configuration, run and judged; the report's row for it. A pure function
     of its arguments, so that it can run in any worker, and again if a worker dies."""
-    configuration = randomized_scenario(scenario_from_text(scenario_yaml), layout_seed(seed, episode))
+    scenario = scenario_from_text(scenario_yaml)
+    reach = ArmReach(scenario)
+    configuration = configuration_of(scenario, seed, episode, reach)
     chosen = []
     run = EpisodeRun(configuration, choose=version_space_chooser(VersionSpace(space_term), chosen))
     outcome = run.run(time_limit)
     run.close()
+    result, reason = outcome.result, outcome.reason
+    if result != "success" and reach.reach(configuration).out_of_reach:
+        result = "unreachable"
+        reason = (f"the arm cannot take out a cube {configuration.cube.depth:.3f} m deep against the "
+                  f"{configuration.cube.side} wall with any tool at hand ({outcome.result}: {outcome.reason})")
     placement = scenario_tool_of(configuration, outcome.tool, run.first_look[0]) if outcome.tool else None
     placed = next((a.args[1] for a in outcome.actions if a.name == "position_tool"), None)  # the hook placed
     return {"episode": episode, "layout_seed": layout_seed(seed, episode), "tool": outcome.tool,
             "shape": placement.shape if placement else None,
             "hook": placed or (chosen[0].args[1] if chosen else None),
             "cube": {"side": configuration.cube.side, "depth": configuration.cube.depth},
-            "outcome": outcome.result, "reason": outcome.reason}
+            "tube_yaw_deg": configuration.tube.yaw_deg, "outcome": result, "reason": reason}
 
 
 def episode_line(row: dict, episodes: int) -> str:
     cube = row["cube"]
     return (f"episode {row['episode'] + 1:3d}/{episodes}: tool {row['tool'] or '-'} ({row['shape'] or '-'}, hook "
-            f"{row['hook'] or '-'})  cube {cube['side']:<5} {cube['depth']:.3f} m  {row['outcome']:<7} "
-            f"({row['reason']})")
+            f"{row['hook'] or '-'})  cube {cube['side']:<5} {cube['depth']:.3f} m  tube {row['tube_yaw_deg']:+4.0f} "
+            f"deg  {row['outcome']:<7} ({row['reason']})")
 
 
 def summarize(rows: list[dict]) -> dict:
-    """The totals of a report: successes, failures (the model was wrong) and errors (execution went wrong), the
-    success rate over all episodes and its Wilson 95 % interval."""
+    """The totals of a report: successes, failures (the model was wrong), errors (execution went wrong) and
+    unreachable episodes (the arm could not take the cube out with any tool at hand), the success rate over all
+    episodes and its Wilson 95 % interval."""
     counts = {outcome: sum(r["outcome"] == outcome for r in rows) for outcome in OUTCOMES}
     low, high = wilson_interval(counts["success"], len(rows))
     return {"successes": counts["success"], "failures": counts["failure"], "errors": counts["error"],
+            "unreachable": counts["unreachable"],
             "success_rate": counts["success"] / len(rows) if rows else 0.0, "success_rate_wilson95": [low, high]}
 
 

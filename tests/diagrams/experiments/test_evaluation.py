@@ -5,8 +5,7 @@ import json
 
 import pytest
 
-from diagrams.experiments.evaluation import OUTCOMES, evaluate, layout_seed, summarize, wilson_interval
-from diagrams.experiments.randomize import randomized_scenario
+from diagrams.experiments.evaluation import OUTCOMES, configuration_of, evaluate, summarize, wilson_interval
 from diagrams.scenario import MODELS_DIR, LoadScenario
 
 from support.hypotheses import SHORT_HYPOTHESIS
@@ -25,12 +24,12 @@ def test_the_wilson_interval_is_the_hand_computed_one(successes, trials, expecte
     assert wilson_interval(successes, trials) == pytest.approx(expected, abs=1e-6)
 
 
-def test_failures_are_kept_apart_from_errors():
-    rows = [{"outcome": o} for o in ["success", "failure", "error", "success", "error", "error"]]
+def test_failures_are_kept_apart_from_errors_and_the_arms_reach():
+    rows = [{"outcome": o} for o in ["success", "failure", "error", "success", "error", "error", "unreachable"]]
     summary = summarize(rows)
-    assert (summary["successes"], summary["failures"], summary["errors"]) == (2, 1, 3)
-    assert summary["success_rate"] == pytest.approx(2 / 6)
-    assert summary["success_rate_wilson95"] == pytest.approx(list(wilson_interval(2, 6)))
+    assert (summary["successes"], summary["failures"], summary["errors"], summary["unreachable"]) == (2, 1, 3, 1)
+    assert summary["success_rate"] == pytest.approx(2 / 7)
+    assert summary["success_rate_wilson95"] == pytest.approx(list(wilson_interval(2, 7)))
 
 
 def test_a_short_evaluation_reports_every_field_and_no_path(tmp_path):
@@ -38,7 +37,7 @@ def test_a_short_evaluation_reports_every_field_and_no_path(tmp_path):
     lines = []
     report = evaluate(SHORT_HYPOTHESIS, SHORT, episodes=1, seed=1, progress=lines.append, time_limit=2.0)
     (row,) = report["episodes"]
-    configuration = randomized_scenario(scenario, layout_seed(1, 0))
+    configuration = configuration_of(scenario, 1, 0)
     assert row["cube"] == {"side": configuration.cube.side, "depth": configuration.cube.depth}
     assert row["tool"].startswith("tool_") and row["hook"].startswith(row["tool"] + "_hook_")
     # The shape is the scenario's name for the tool lying where perception saw the chosen one.
