@@ -26,7 +26,7 @@ import numpy as np
 
 from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice, look
 from diagrams.experiments.overlay import write_global_overlay
-from diagrams.experiments.randomize import randomized_scenario, with_cube
+from diagrams.experiments.randomize import with_cube, workable_scenario
 from diagrams.experiments.results import file_digest, from_json, to_json, write_atomically
 from diagrams.experiments.teacher import tool_chooser
 from diagrams.scenario import Scenario, ScenarioError
@@ -39,6 +39,7 @@ from systems.translator import abstract_layer, abstract_state_of
 CONFIGURATION_DEPTHS = {"shallow": (0.04, 0.09), "deep": (0.11, 0.125)}
 RESULT_VERSION = 2
 DEMONSTRATION = "trial_00_demonstration"  # the demonstration's files in DIR (see attempt_name)
+TEACHER_YAW_DEG = 80.0  # the teacher's tool lies at most this far from W's x in a seed's layout (learning_layout)
 
 
 def attempt_name(trial: int, repeat: int = 0) -> str:
@@ -197,16 +198,28 @@ def configuration_depths(seed: int) -> dict[str, float]:
 
 def learning_layout(scenario: Scenario, seed: int) -> Scenario:
     """The world a seed learns in: seed 0 is the scenario as written (the paper's experiment); any other seed
-    draws the whole layout (the tube and the tools' places, and so perception's ids and order), with the cube at
-    the seed's shallow place. The teacher sets up its own demonstration: the cube against the wall its tool's hook
-    is on (the seed's draw when its tool has hooks on both sides)."""
+    draws the whole layout, turned (the tube's, the tools' places and yaws, and so perception's ids and order), one
+    the right arm can work in with the cube at every place of the seed's configurations, with the cube at the
+    seed's shallow place. The teacher sets up its own demonstration: the cube against the wall its tool's hook is
+    on (the seed's draw when its tool has hooks on both sides), its tool lying within TEACHER_YAW_DEG of W's x, so
+    that the hook's side and end are the shape's own in the tool's frame (whose back end is the end away from the
+    robot; turned further, the hook would be at the front, on the other side, and the teacher's pose, the paper's,
+    would have no hook to place)."""
     if seed == 0:
         return scenario
-    # Square to W until the behaviours grasp and place at any yaw (issue 11).
-    layout = randomized_scenario(scenario, seed, turned=False)
-    sides = {hook.side for hook in layout.shapes[layout.teacher_tool].hooks} if layout.teacher_tool else set()
-    side = sides.pop() if len(sides) == 1 and sides <= set(SIDES) else layout.cube.side
-    return with_cube(layout, side, configuration_depths(seed)["shallow"])
+    teacher = scenario.teacher_tool
+    sides = {hook.side for hook in scenario.shapes[teacher].hooks} if teacher else set()
+    shallow = configuration_depths(seed)["shallow"]
+
+    def teacher_square(layout: Scenario) -> bool:
+        return not teacher or abs(next(t for t in layout.tools if t.name == teacher).yaw_deg) < TEACHER_YAW_DEG
+
+    def demonstration_side(layout: Scenario) -> str:
+        return next(iter(sides)) if len(sides) == 1 and sides <= set(SIDES) else layout.cube.side
+
+    layout = workable_scenario(scenario, seed, accept=teacher_square,
+                               cubes=lambda layout: configurations(seed, (demonstration_side(layout), shallow)))
+    return with_cube(layout, demonstration_side(layout), shallow)
 
 
 def next_configuration(seed: int, side: str, depth: float) -> tuple[str, float]:
