@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
+from diagrams.experiments.reach import tool_object
 from diagrams.scenario import MODELS_DIR, LoadScenario
 from diagrams.station import MakeStation, camera_model, scene_knowledge
 from diagrams.tool_use import MakeObjectDetector
@@ -23,7 +24,6 @@ from systems.perception.record import merged_objects, world_record
 from systems.perception.shapes import Knowledge
 from systems.scene_geometry import tool_parts
 
-from support.ground_truth import tool_truth
 from support.records import tool
 
 DEFAULT_SCENARIO = MODELS_DIR / "scenarios" / "default.yaml"
@@ -92,7 +92,7 @@ def test_a_turned_tool_is_found_with_its_frame_hooks_and_boxes(name, shape, yaw_
                                   FLAT).detections
     assert detection.kind == "tool"
     seen = detection.to_object("tool_1")
-    truth = tool_truth("tool_1", shape, pose)
+    truth = tool_object("tool_1", shape, pose)
     # The back end is the end away from the robot: yaw in (-90, 90] degrees.
     assert -math.pi / 2 < seen.pose.yaw <= math.pi / 2 + 1e-9
     assert yaw_error(seen.pose.yaw, truth.pose.yaw) < math.radians(0.5)
@@ -287,7 +287,7 @@ def test_a_turned_tool_held_in_the_gripper_is_tracked_with_its_yaw(perception_gr
     record = rig.look()
     assert record.held_tool == tool_id
     held = record.by_id(tool_id)
-    truth = tool_truth(placement.name, shape, Pose2(*(X_WG @ X_ToolG.inverse()).translation()[:2],
+    truth = tool_object(placement.name, shape, Pose2(*(X_WG @ X_ToolG.inverse()).translation()[:2],
                                                      math.radians(yaw_deg + turn_deg)), turn=False)
     errors.append((corner_distance(held, truth), yaw_error(held.pose.yaw, truth.pose.yaw)))
     record_property("held_tool_errors_mm_deg", [(round(1000 * e, 2), round(math.degrees(y), 2)) for e, y in errors])
