@@ -33,13 +33,15 @@ SIGN_OFFSET = [0.25, 0.0, 0.35]  # from the point Meshcat's camera looks at to t
 
 
 def behaviour_settings(scenario: Scenario) -> BehaviourSettings:
-    """Heights from the scene's known geometry: the table, the tube's floor plate and walls, the tools."""
+    """Heights from the scene's known geometry: the table, the tube's floor plate and walls, the tools; how long a
+    look of the global camera takes to come."""
     thickness = max((shape.thickness for shape in scenario.shapes.values()), default=0.015)
     grasp = grasp_height(thickness)
     tube = scenario.tube
     return BehaviourSettings(table_z=scenario.table.top_z, grasp_height=grasp,
                              transport_height=grasp + tube.floor_thickness + tube.wall_height + 0.04,
-                             place_height=grasp + tube.floor_thickness + 0.002)
+                             place_height=grasp + tube.floor_thickness + 0.002,
+                             look_period=1.0 / scenario.global_camera.fps)
 
 
 def MakeFkPlant() -> MultibodyPlant:

@@ -7,10 +7,12 @@ carry it out (Table 1's technique column) and the goals they get:
   grip_tool(T)            close the gripper; done when it holds something
   position_tool(T, ...)   the constraint solver's goal (the translator's primitive_goal, X_WT, where the held
                           tool's frame must go): lift, carry the tool over its target turning it to the target's
-                          yaw, lower it into the tube. The gripper goes where it must for the tool to get there:
-                          X_WG_target = X_WT_target X_TG, X_TG from where perception sees the held tool
+                          yaw, lower it into the tube, then still until the global camera's next look. The
+                          gripper goes where it must for the tool to get there: X_WG_target = X_WT_target X_TG,
+                          X_TG from where perception sees the held tool
   pull_cube(T, ...)       IK straight back along the tube's axis until the tool's back end, and so the cube in
-                          front of its hook, is past the tube's mouth
+                          front of its hook, is past the tube's mouth; then still until the global camera's next
+                          look, so that perception sees the cube where the pull left it before anything moves again
   move_tool_away(T, C)    IK straight up, out of the tube
   ungrip_tool(T)          open the gripper
 
@@ -22,6 +24,7 @@ planner as a ControllerStatus for the action's `step`. The whole update is `next
 Outputs come from the state only, which breaks the loops through the controllers and the planner.
 """
 
+import math
 from dataclasses import dataclass, replace
 
 from pydrake.common.value import AbstractValue
@@ -42,6 +45,8 @@ from systems.messages import (
 )
 from systems.tool_geometry import grasp_pose
 
+BEHAVIOUR_PERIOD = 0.05  # seconds between two updates
+
 
 @dataclass(frozen=True)
 class BehaviourSettings:
@@ -53,6 +58,7 @@ class BehaviourSettings:
     transport_height: float = 0.1065  # the tool's bottom 10 cm up: above the tube's walls
     place_height: float = 0.0145  # the tool's bottom 2 mm above the tube's floor plate
     pull_margin: float = 0.02  # pull until the tool's back end is this far past the mouth
+    look_period: float = 0.5  # seconds between the global camera's looks (at 0, look_period, ...)
     # Peak joint speeds of the moves as fractions of the joint limits: fast where the arm moves free of the
     # scene, slow where the gripper or the tool comes to what it touches.
     reach_speed_fraction: float = 0.8  # from anywhere to hover over a tool
@@ -76,6 +82,7 @@ class BehaviourState:
     report: ControllerStatus = ControllerStatus()
     target: Pose2 = Pose2(0.0, 0.0)  # where the gripper is to go in the table plane
     servo_corrections: int = 0
+    still_until: float = 0.0  # the time the arm holds still until
 
 
 @dataclass(frozen=True)
@@ -88,6 +95,7 @@ class Observations:
     arm: ArmStatus
     gripper: GripperStatus
     servo: ServoStatus
+    time: float = 0.0
 
 
 def _report(state: BehaviourState, status: str, message: str = "") -> BehaviourState:
@@ -150,6 +158,18 @@ def _holding_lost(state: BehaviourState, gripper: GripperStatus) -> bool:
     return _settled(state, gripper) and gripper.command == "close" and not gripper.holding
 
 
+def _observe(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
+    """The arm holds still until the global camera's next look has been recorded (a behaviour period after it): the
+    tool actions end when perception has seen where they left the tool and the cube, for the planner and for a
+    learner watching."""
+    next_look = (math.floor(o.time / s.look_period + 1e-9) + 1) * s.look_period
+    return replace(state, phase="observing", still_until=next_look + BEHAVIOUR_PERIOD)
+
+
+def _observed(state: BehaviourState, o: Observations) -> BehaviourState:
+    return _done(state) if state.phase == "observing" and o.time >= state.still_until - 1e-9 else state
+
+
 def _find_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
     tool_id = o.active.args[0]
     tool = {t.id: t for t in o.states.of_kind("tool")}.get(tool_id)
@@ -206,8 +226,8 @@ def _position_tool(state: BehaviourState, o: Observations, s: BehaviourSettings)
     if state.phase == "carry" and _arrived(state, o.arm):
         return _move(state, state.target, s.table_z + s.place_height, "lower", s.lower_speed_fraction)
     if state.phase == "lower" and _arrived(state, o.arm):
-        return _done(state)
-    return state
+        return _observe(state, o, s)
+    return _observed(state, o)
 
 
 def _pull_cube(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
@@ -221,8 +241,8 @@ def _pull_cube(state: BehaviourState, o: Observations, s: BehaviourSettings) -> 
         pulled = pulled_gripper_pose(tool, tube, gripper_pose(o.arm), s.pull_margin)
         return _move(state, pulled, o.arm.p_WG[2], "pulling", s.pull_speed_fraction)
     if state.phase == "pulling" and _arrived(state, o.arm):
-        return _done(state)
-    return state
+        return _observe(state, o, s)
+    return _observed(state, o)
 
 
 def _move_tool_away(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
@@ -270,7 +290,7 @@ class Behaviours(LeafSystem):
     """Inputs `active_action`, `primitive_states`, `primitive_goal`, `arm_status`, `gripper_status`,
     `servo_status`; outputs `arm_goal`, `gripper_goal`, `servo_request` and `controller_status`."""
 
-    def __init__(self, settings: BehaviourSettings, period: float = 0.05):
+    def __init__(self, settings: BehaviourSettings, period: float = BEHAVIOUR_PERIOD):
         super().__init__()
         self._settings = settings
         inputs = {"active_action": ActiveAction(), "primitive_states": PrimitiveStates(),
@@ -296,7 +316,8 @@ class Behaviours(LeafSystem):
     def _update(self, context, state) -> None:
         read = {name: port.Eval(context) for name, port in self._inputs.items()}
         observations = Observations(read["active_action"], read["primitive_states"], read["primitive_goal"],
-                                    read["arm_status"], read["gripper_status"], read["servo_status"])
+                                    read["arm_status"], read["gripper_status"], read["servo_status"],
+                                    context.get_time())
         current = context.get_abstract_state(self._state).get_value()
         state.get_mutable_abstract_state(self._state).set_value(next_behaviour(current, observations, self._settings))
 

@@ -109,8 +109,8 @@ class EpisodeRun:
         self._detector = self.diagram.GetSubsystemByName("object_detector")
         self._planner = self.diagram.GetSubsystemByName("planner")
         self._translator = self.diagram.GetSubsystemByName("translator")
-        # What a learner watching the episode sees: (time, abstract state, whether the arm was at rest) at every
-        # check.
+        # What a learner watching the episode sees: (time, abstract state, whether the world was at rest: the arm
+        # still, and looked at by the global camera since it stopped) at every check.
         self.trace: list[tuple[float, tuple, bool]] = []
         self.before_pull: tuple = ()  # the abstract state when the pull began
         self.first_look: tuple[PrimitiveStates, tuple] | None = None  # the record and abstract state chosen from
@@ -130,6 +130,7 @@ class EpisodeRun:
         self._pose_goal = None
         self._active = ActiveAction()
         self._next_check = CHECK_EVERY
+        self._still_since = None  # since when the arm has been at rest
         if self.meshcat is not None:
             self.meshcat.StartRecording()
         # The detector looks at t = 0 and the planner plans from that look at its first update after it. At
@@ -193,7 +194,12 @@ class EpisodeRun:
         self._next_check += CHECK_EVERY
         observed = self._output(self._translator, "abstract_state", context)
         speed = float(np.max(np.abs(self._output(self._station, "baxter.state", context)[len(BAXTER_JOINTS):])))
-        self.trace.append((now, observed, speed < AT_REST_SPEED))
+        if speed >= AT_REST_SPEED:
+            self._still_since = None
+        elif self._still_since is None:
+            self._still_since = now
+        settled = self._still_since is not None and self._looked_since(self._still_since, context)
+        self.trace.append((now, observed, settled))
         active = self._active = self._output(self._planner, "active_action", context)
         actions = self._actions
         if active.plan_status == "running" and (not actions or actions[-1].step != active.step):
@@ -212,6 +218,11 @@ class EpisodeRun:
         if active.plan_status in FINAL_STATUSES:
             return EventStatus.ReachedTermination(self._planner, f"the plan ended: {active.plan_status}")
         return EventStatus.Succeeded()
+
+    def _looked_since(self, t: float, context) -> bool:
+        """Whether the global camera has looked at the world since time t (it shows the cube where it is then)."""
+        looks = self._detector.looks(self._detector.GetMyContextFromRoot(context)).global_camera
+        return bool(looks) and looks[-1] >= t - 1e-9
 
     def _finish(self, cube_start, tube_start, wall: float, time_limit: float | None = None,
                 no_choice: str | None = None) -> Outcome:

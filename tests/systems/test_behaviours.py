@@ -239,3 +239,15 @@ def test_pull_cube_pulls_along_the_tubes_axis_until_the_tools_back_end_is_past_t
     axis = (math.cos(TUBE_YAW), math.sin(TUBE_YAW))
     assert state.arm_goal.straight and state.arm_goal.yaw == pytest.approx(TUBE_YAW)
     assert state.arm_goal.p_WG == pytest.approx((0.55 - distance * axis[0], -0.22 - distance * axis[1], -0.165))
+
+
+def test_pull_cube_holds_still_until_the_global_camera_has_looked_at_where_it_left_the_cube():
+    pull = action("pull_cube", 4, "tool_1", "tool_1_hook_1", "cube", "tube")
+    settings = dataclasses.replace(SETTINGS, look_period=0.5)
+    state = next_behaviour(BehaviourState(), observe(pull), settings)
+    arrived = dataclasses.replace(observe(pull, arm=arrive(state)), time=8.85)
+    state = next_behaviour(state, arrived, settings)
+    assert state.report.state == "running"
+    for t, expected in ((9.0, "running"), (9.04, "running"), (9.05, "done")):  # the look at 9.0, recorded
+        state = next_behaviour(state, dataclasses.replace(arrived, time=t), settings)
+        assert state.report.state == expected, t
