@@ -3,9 +3,11 @@ trajectory within the arm's velocity limits (Table 1's "IK solving").
 
 A new goal is planned once, from where the arm is commanded to be: straight-line goals are cut into short
 Cartesian steps, each solved from the previous one (so the gripper, and a tool it holds, travels along the
-line); free goals are one solve. Each solve keeps the gripper pointing down, respects joint limits and keeps
-the robot clear of the table and of the tube, where perception last saw it. A goal without a solution gives a
-failed status with the reason, and the arm holds still: it never jumps.
+line, turning evenly on the way); free goals are one solve (arm_kinematics.solve_gripper_down). Each solve
+keeps the gripper pointing down, turned by the goal's yaw, respects joint limits and keeps the robot clear of
+the table and of the tube, where perception last saw it. The gripper turns to a yaw the least way that keeps
+the wrist joint within its limits (arm_kinematics.wrist_turn). A goal without a solution gives a failed status
+with the reason, and the arm holds still: it never jumps.
 """
 
 from dataclasses import dataclass
@@ -17,17 +19,23 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 from pydrake.trajectories import PiecewisePolynomial
 
 from systems.arm_kinematics import (
-    R_WG_DOWN,
+    gripper_down,
+    gripper_yaw,
     joint_trajectory,
     right_arm_indices,
     right_arm_velocity_limits,
+    solve_gripper_down,
     solve_gripper_pose,
+    turned_wrist,
+    wrist_turn,
 )
-from systems.baxter_names import BAXTER_JOINTS, GRIPPER_FRAME
-from systems.messages import ArmGoal, ArmStatus, Immutable, PrimitiveStates
+from systems.baxter_names import BAXTER_JOINTS, FINGER_JOINTS, GRIPPER_FRAME
+from systems.messages import ArmGoal, ArmStatus, Immutable, PrimitiveStates, wrap_angle
 
 # Clearance kept between the robot and the table: small, since the fingers must reach a tool on it.
 TABLE_CLEARANCE = 0.001
+TURN_SPACING = np.radians(5.0)  # a straight move's steps turn the gripper at most this much each
+ARRIVE_ANGLE = 0.02  # radians: the gripper has arrived when it is turned as the goal within this
 
 
 @dataclass(frozen=True)
@@ -37,9 +45,10 @@ class ArmPlan(Immutable):
     failed_reason: str = ""
 
 
-def cartesian_steps(p_start: np.ndarray, p_goal: np.ndarray, spacing: float) -> list[np.ndarray]:
-    """Points every `spacing` metres (at most) along the segment, ending at the goal."""
-    count = max(1, int(np.ceil(np.linalg.norm(p_goal - p_start) / spacing)))
+def cartesian_steps(p_start: np.ndarray, p_goal: np.ndarray, spacing: float, min_count: int = 1) -> list[np.ndarray]:
+    """Points every `spacing` metres (at most) along the segment, at least `min_count` of them, ending at the
+    goal."""
+    count = max(min_count, int(np.ceil(np.linalg.norm(p_goal - p_start) / spacing)))
     return [p_start + (p_goal - p_start) * (k / count) for k in range(1, count + 1)]
 
 
@@ -55,6 +64,40 @@ def through_waypoints(qs: list[np.ndarray], velocity_limits: np.ndarray, t_start
         times.append(times[-1] + max(0.05, float(np.max(np.abs(b - a) / (speed_fraction * velocity_limits)))))
     return PiecewisePolynomial.CubicWithContinuousSecondDerivatives(
         times, np.column_stack(qs), np.zeros(len(qs[0])), np.zeros(len(qs[0])))
+
+
+def joint_waypoints(plant, plant_context, q_full: np.ndarray, goal: ArmGoal,
+                    spacing: float) -> tuple[list[np.ndarray], str]:
+    """The right arm's joint waypoints from the configuration q_full (of `plant`, in `plant_context`, which must be
+    a context in a diagram with the plant's SceneGraph) to `goal`, the first being where the arm is, and '' ; or
+    no waypoints and the reason there is no solution. Straight goals are steps every `spacing` metres along the
+    line (and every TURN_SPACING of the gripper's turn), each solved from the one before. q_full ends at the
+    last solution."""
+    arm = right_arm_indices(plant)
+    qs = [q_full[arm].copy()]
+    plant.SetPositions(plant_context, q_full)
+    X_start = plant.GetFrameByName(GRIPPER_FRAME).CalcPoseInWorld(plant_context)
+    p_goal = np.asarray(goal.p_WG, float)
+    if not goal.straight:
+        result = solve_gripper_down(plant, q_full, p_goal, goal.yaw, min_distance=TABLE_CLEARANCE,
+                                    plant_context=plant_context)
+        if not result.success:
+            return [], result.reason
+        q_full[arm] = result.q
+        return [*qs, result.q], ""
+    yaw_start = gripper_yaw(X_start.rotation())
+    turn = wrist_turn(plant, q_full, goal.yaw - yaw_start)
+    targets = cartesian_steps(X_start.translation(), p_goal, spacing, int(np.ceil(abs(turn) / TURN_SPACING)))
+    for k, p in enumerate(targets, start=1):
+        yaw = yaw_start + turn * k / len(targets)
+        result = solve_gripper_pose(plant, q_full, RigidTransform(gripper_down(yaw), p), min_distance=TABLE_CLEARANCE,
+                                    plant_context=plant_context,
+                                    initial_guess=turned_wrist(plant, q_full, turn / len(targets)))
+        if not result.success:
+            return [], result.reason
+        q_full[arm] = result.q
+        qs.append(result.q)
+    return qs, ""
 
 
 class IkController(LeafSystem):
@@ -88,6 +131,7 @@ class IkController(LeafSystem):
         self._plant_context = plant.GetMyMutableContextFromRoot(self._ik_context)
         self._arm = right_arm_indices(plant)
         self._baxter_rows = [plant.GetJointByName(name).position_start() for name in BAXTER_JOINTS]
+        self._fingers = [plant.GetJointByName(name).position_start() for name in FINGER_JOINTS]
         self._velocity_limits = right_arm_velocity_limits(plant)
         self._gripper = plant.GetFrameByName(GRIPPER_FRAME)
         self._tube = plant.GetBodyByName("tube")
@@ -108,6 +152,11 @@ class IkController(LeafSystem):
                 RotationMatrix.MakeZRotation(pose.yaw), [pose.x, pose.y, X_WTube.translation()[2]]))
         q = self._plant.GetPositions(self._plant_context).copy()
         q[self._baxter_rows] = self._state.Eval(context)[:len(BAXTER_JOINTS)]
+        # The model couples the fingers (a mimic joint), and inverse kinematics keeps that constraint: measured,
+        # they are a micrometre off it when they squeeze a handle, which no arm posture can make good.
+        left, right = self._fingers
+        q[left] = (q[left] - q[right]) / 2
+        q[right] = -q[left]
         return q
 
     def _commanded_q(self, plan: ArmPlan, t: float) -> np.ndarray:
@@ -129,18 +178,9 @@ class IkController(LeafSystem):
         q_start = q_full[self._arm].copy()
         if goal.goal_id == 0:
             return ArmPlan(0, self._hold(q_start, t))
-        self._plant.SetPositions(self._plant_context, q_full)
-        p_start = self._gripper.CalcPoseInWorld(self._plant_context).translation()
-        p_goal = np.asarray(goal.p_WG, float)
-        targets = cartesian_steps(p_start, p_goal, self._spacing) if goal.straight else [p_goal]
-        qs = [q_start]
-        for p in targets:
-            result = solve_gripper_pose(self._plant, q_full, RigidTransform(R_WG_DOWN, p),
-                                        min_distance=TABLE_CLEARANCE, plant_context=self._plant_context)
-            if not result.success:
-                return ArmPlan(goal.goal_id, self._hold(q_start, t), result.reason)
-            q_full[self._arm] = result.q
-            qs.append(result.q)
+        qs, reason = joint_waypoints(self._plant, self._plant_context, q_full, goal, self._spacing)
+        if reason:
+            return ArmPlan(goal.goal_id, self._hold(q_start, t), reason)
         return ArmPlan(goal.goal_id, through_waypoints(qs, self._velocity_limits, t, goal.speed_fraction))
 
     def _calc_desired(self, context, output: BasicVector) -> None:
@@ -155,17 +195,21 @@ class IkController(LeafSystem):
         plan = context.get_abstract_state(self._plan).get_value()
         q_full = self._measured_q_full(context)
         self._plant.SetPositions(self._plant_context, q_full)
-        p_WG = tuple(float(x) for x in self._gripper.CalcPoseInWorld(self._plant_context).translation())
+        X_WG = self._gripper.CalcPoseInWorld(self._plant_context)
+        p_WG = tuple(float(x) for x in X_WG.translation())
+        yaw = gripper_yaw(X_WG.rotation())
         if plan.failed_reason:
-            status = ArmStatus(plan.goal_id, "failed", plan.failed_reason, p_WG)
+            status = ArmStatus(plan.goal_id, "failed", plan.failed_reason, p_WG, yaw)
         elif plan.goal_id == 0:
-            status = ArmStatus(0, "idle", "", p_WG)
+            status = ArmStatus(0, "idle", "", p_WG, yaw)
         else:
             trajectory = plan.trajectory
             q_goal = trajectory.value(trajectory.end_time()).ravel()
             q_full[self._arm] = q_goal
             self._plant.SetPositions(self._plant_context, q_full)
-            p_goal = self._gripper.CalcPoseInWorld(self._plant_context).translation()
-            done = context.get_time() >= trajectory.end_time() and np.linalg.norm(p_goal - p_WG) < self._tolerance
-            status = ArmStatus(plan.goal_id, "arrived" if done else "moving", "", p_WG)
+            X_goal = self._gripper.CalcPoseInWorld(self._plant_context)
+            done = (context.get_time() >= trajectory.end_time()
+                    and np.linalg.norm(X_goal.translation() - p_WG) < self._tolerance
+                    and abs(wrap_angle(gripper_yaw(X_goal.rotation()) - yaw)) < ARRIVE_ANGLE)
+            status = ArmStatus(plan.goal_id, "arrived" if done else "moving", "", p_WG, yaw)
         output.set_value(status)

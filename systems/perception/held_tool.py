@@ -45,6 +45,14 @@ class Band:
     box: Box2
     ends_in_view: tuple[bool, bool]
 
+    def facing(self, yaw: float) -> Band:
+        """The same band with its frame's x the way nearest `yaw` (turned by half a turn if need be)."""
+        if abs(wrap_angle(self.pose.yaw - yaw)) <= math.pi / 2:
+            return self
+        box = self.box
+        return Band(self.pose.compose(Pose2(0.0, 0.0, math.pi)), Box2(-box.x_max, -box.y_max, -box.x_min, -box.y_min),
+                    self.ends_in_view[::-1])
+
 
 def handle_bands(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidTransform, knowledge: Knowledge,
                  top_z: float) -> list[Band]:
@@ -59,16 +67,18 @@ def handle_bands(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidTra
     regions = [i for i in range(len(contours.points)) if contours.is_hole(i) and contours.area(i) >= MIN_CONTOUR_PIXELS]
     polygons = [look.rays(polygon) for polygon in boundaries([contours.points[i] for i in regions],
                                                             [True] * len(regions))]
-    # The long bands among the regions, their footprints found and split all at once.
-    long = []
+    # The regions as wide as a handle, their footprints found and split all at once.
+    wide = []
     for rays, found in zip(polygons, look.frames([contours.points[i] for i in regions], polygons, top_z),
                            strict=True):
         if found is not None:
-            frame, length, width = found
-            if 0.5 * TOOL_HANDLE_WIDTH[0] <= width and length > 2 * width:
-                long.append((rays, frame))
-    footprints = [footprint for footprint in footprints_of([rays for rays, _ in long], top_z, top_z,
-                                                           [frame for _, frame in long]) if footprint is not None]
+            frame, _, width = found
+            # Any region as wide as a handle: a tool seen with a hook beside the handle's end in view (a T's
+            # crossbar) is no long band as a whole; its handle, split off, is.
+            if width >= 0.5 * TOOL_HANDLE_WIDTH[0]:
+                wide.append((rays, frame))
+    footprints = [footprint for footprint in footprints_of([rays for rays, _ in wide], top_z, top_z,
+                                                           [frame for _, frame in wide]) if footprint is not None]
     bands = []
     for footprint, parts in zip(footprints, split_tools(footprints), strict=True):
         if parts is None:
@@ -152,11 +162,8 @@ def seen_tool_frame(tool, X_WT: Pose2, band: Band, X_WG: Pose2) -> Pose2:
     """The held tool's frame corrected by its band: the tool's axis and centre line are the band's (its direction
     the one nearest the tool's frame X_WT); along the band, the tool's centre is half the handle's length from the
     band's end away from the gripper if that end is in view (it is the handle's end), else where it was."""
+    band = band.facing(X_WT.yaw)
     pose, box, ends = band.pose, band.box, band.ends_in_view
-    if abs(wrap_angle(pose.yaw - X_WT.yaw)) > math.pi / 2:
-        pose = pose.compose(Pose2(0.0, 0.0, math.pi))
-        box = Box2(-box.x_max, -box.y_max, -box.x_min, -box.y_min)
-        ends = ends[::-1]
     x_gripper = pose.inverse().apply((X_WG.x, X_WG.y))[0]
     x = float(pose.inverse().apply((X_WT.x, X_WT.y))[0])
     half = tool.handle.width_x / 2
