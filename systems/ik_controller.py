@@ -19,6 +19,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 from pydrake.trajectories import PiecewisePolynomial
 
 from systems.arm_kinematics import (
+    IkResult,
     gripper_down,
     gripper_yaw,
     joint_trajectory,
@@ -35,6 +36,8 @@ from systems.messages import ArmGoal, ArmStatus, Immutable, PrimitiveStates, wra
 # Clearance kept between the robot and the table: small, since the fingers must reach a tool on it.
 TABLE_CLEARANCE = 0.001
 TURN_SPACING = np.radians(5.0)  # a straight move's steps turn the gripper at most this much each
+STEP_JUMP = 0.5  # radians: a straight step that moves a joint further has left the arm's branch
+BRANCH_RETRY_OFFSET = 1e-3  # radians added to (or taken from) every arm joint for other starts
 ARRIVE_ANGLE = 0.02  # radians: the gripper has arrived when it is turned as the goal within this
 
 
@@ -90,14 +93,30 @@ def joint_waypoints(plant, plant_context, q_full: np.ndarray, goal: ArmGoal,
     targets = cartesian_steps(X_start.translation(), p_goal, spacing, int(np.ceil(abs(turn) / TURN_SPACING)))
     for k, p in enumerate(targets, start=1):
         yaw = yaw_start + turn * k / len(targets)
-        result = solve_gripper_pose(plant, q_full, RigidTransform(gripper_down(yaw), p), min_distance=TABLE_CLEARANCE,
-                                    plant_context=plant_context,
-                                    initial_guess=turned_wrist(plant, q_full, turn / len(targets)))
+        result = _straight_step(plant, plant_context, q_full, RigidTransform(gripper_down(yaw), p),
+                                turned_wrist(plant, q_full, turn / len(targets)))
         if not result.success:
             return [], result.reason
         q_full[arm] = result.q
         qs.append(result.q)
     return qs, ""
+
+
+def _straight_step(plant, plant_context, q_full: np.ndarray, X_WG: RigidTransform, guess: np.ndarray) -> IkResult:
+    """One step of a straight move: the solution next to q_full. SNOPT, started a hair away, now and then lands on
+    the arm's other branch for the same gripper pose (seen lifting a tool at 44 degrees: the wrist flipped, 3.4 rad
+    in one step, and the tool fell); such a step is solved again from other starts next to q_full."""
+    arm = right_arm_indices(plant)
+    nudged = [q_full.copy(), q_full.copy()]
+    nudged[0][arm] += BRANCH_RETRY_OFFSET
+    nudged[1][arm] -= BRANCH_RETRY_OFFSET
+    for start in (guess, q_full, *nudged):
+        result = solve_gripper_pose(plant, q_full, X_WG, min_distance=TABLE_CLEARANCE, plant_context=plant_context,
+                                    initial_guess=start)
+        if not result.success or np.max(np.abs(result.q - q_full[arm])) <= STEP_JUMP:
+            return result
+    return IkResult(False, q_full[arm].copy(), f"the arm would flip its wrist to put {GRIPPER_FRAME} at p_WG "
+                    f"{np.round(X_WG.translation(), 4).tolist()} (every solution next to it is on the other branch)")
 
 
 class IkController(LeafSystem):

@@ -1,20 +1,24 @@
 """The IK and gripper controllers alone, with fixed inputs."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from pydrake.systems.analysis import Simulator
 
+import systems.ik_controller as ik_controller
 from diagrams.station import MakeIkWorld
 from systems.arm_kinematics import (
     gripper_down,
     gripper_yaw,
+    right_arm_indices,
     right_arm_velocity_limits,
     wrist_index,
     wrist_turn,
 )
 from systems.baxter_names import BAXTER_JOINTS, FINGER_JOINTS, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS
 from systems.gripper_controller import OPEN_WIDTH, GripperController, closing_command
-from systems.ik_controller import IkController, cartesian_steps
+from systems.ik_controller import STEP_JUMP, IkController, cartesian_steps, joint_waypoints
 from systems.messages import ArmGoal, Box2, DetectedObject, GripperGoal, PrimitiveStates
 from systems.scene_geometry import tube_footprint, tube_inner
 
@@ -152,6 +156,50 @@ def test_ik_plans_with_fingers_measured_a_little_off_their_coupling():
     controller.GetInputPort("primitive_states").FixValue(context, PrimitiveStates())
     simulator.AdvanceTo(0.01)
     assert controller.GetOutputPort("arm_status").Eval(context).state == "moving"
+
+
+def flipping_solver(solve, flips):
+    """solve_gripper_pose, but its first `flips` solutions of each goal land on another branch (the first joint
+    half a turn away), as SNOPT's now and then do."""
+    calls = {}
+
+    def solve_and_flip(plant, q_seed, X_WG, **kwargs):
+        result = solve(plant, q_seed, X_WG, **kwargs)
+        key = tuple(np.round(X_WG.translation(), 9))
+        calls[key] = calls.get(key, 0) + 1
+        if calls[key] <= flips:
+            q = result.q.copy()
+            q[0] += 3.0
+            return dataclasses.replace(result, q=q)
+        return result
+    return solve_and_flip
+
+
+@pytest.mark.parametrize("flips", [1, 3])
+def test_a_straight_step_that_lands_on_the_arms_other_branch_is_solved_again_next_to_the_arm(scenario, monkeypatch,
+                                                                                             flips):
+    world, plant = MakeIkWorld(scenario)
+    plant_context = plant.GetMyMutableContextFromRoot(world.CreateDefaultContext())
+    q = plant.GetPositions(plant_context).copy()
+    q[right_arm_indices(plant)] = scenario.right_arm_posture
+    goal = ArmGoal(1, tuple(gripper_at(plant, scenario.right_arm_posture).translation() + [0.0, 0.0, 0.05]),
+                   straight=True)
+    monkeypatch.setattr(ik_controller, "solve_gripper_pose", flipping_solver(ik_controller.solve_gripper_pose, flips))
+    qs, reason = joint_waypoints(plant, plant_context, q, goal, 0.02)
+    assert reason == "" and len(qs) > 2
+    assert all(np.max(np.abs(b - a)) <= STEP_JUMP for a, b in zip(qs, qs[1:], strict=False))
+
+
+def test_a_straight_step_with_only_the_other_branch_is_refused(scenario, monkeypatch):
+    world, plant = MakeIkWorld(scenario)
+    plant_context = plant.GetMyMutableContextFromRoot(world.CreateDefaultContext())
+    q = plant.GetPositions(plant_context).copy()
+    q[right_arm_indices(plant)] = scenario.right_arm_posture
+    goal = ArmGoal(1, tuple(gripper_at(plant, scenario.right_arm_posture).translation() + [0.0, 0.0, 0.05]),
+                   straight=True)
+    monkeypatch.setattr(ik_controller, "solve_gripper_pose", flipping_solver(ik_controller.solve_gripper_pose, 99))
+    qs, reason = joint_waypoints(plant, plant_context, q, goal, 0.02)
+    assert qs == [] and "flip its wrist" in reason
 
 
 def test_the_wrist_turns_the_way_that_keeps_its_joint_within_its_limits(scenario):
