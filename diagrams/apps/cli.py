@@ -358,6 +358,9 @@ def learn_seeds(args, path: Path, out: Path, settings) -> int:
         summary = learn_seeds(path, args.seeds, out, settings, workers, progress=bar.line,
                               seed_done=lambda seed: bar.advance(), record=args.record)
     for run in summary["seeds"]:
+        if run["final_hs"] is None:
+            print(f"seed {run['seed']:2d}: cannot learn: {run['stopped']}")
+            continue
         state = (f"converged after {run['trials_to_convergence']} trials" if run["converged"]
                  else f"did not converge in {run['trials']} trials")
         print(f"seed {run['seed']:2d}: {state}; |h_s| {run['final_hs_size']}, |h_g| {run['final_hg_size']}; "

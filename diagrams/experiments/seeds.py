@@ -10,7 +10,8 @@ run does; and a seed whose worker died is run again by Ray from its last finishe
 
 summary.json holds, per seed: its folder, whether it converged, its trials (repeats not counted) and trials to
 convergence (null if it did not converge), the final h_s and h_g as text with their sizes, why it stopped early
-(if it did) and the wall time this invocation spent on it; over the seeds that converged, the distribution of
+(if it did; for a seed that could not learn at all, such as one whose demonstration failed, why) and the
+wall time this invocation spent on it; over the seeds that converged, the distribution of
 trials to convergence (median, min, max, quartiles: numpy's linear percentiles). The wall times make
 summary.json differ from run to run; each seed's result.json is the same, bit for bit, for any number of
 workers.
@@ -79,11 +80,16 @@ def learn_seed(scenario_yaml: str, scenario_name: str, scenario_bytes: bytes, se
             saved = out / "result.json"
             tell(journal, "report", seed, line, saved.read_text() if saved.exists() else None)
 
-        result = LearningRun(scenario_from_text(scenario_yaml), scenario_path, seed, out, settings, record=record,
-                             progress=progress).run()
+        try:
+            result = LearningRun(scenario_from_text(scenario_yaml), scenario_path, seed, out, settings,
+                                 record=record, progress=progress).run()
+            summary, error = result["summary"], None
+        except LearningError as failed:  # this seed cannot learn (its demonstration failed): the others go on
+            summary, error = None, str(failed)
+            tell(journal, "report", seed, f"cannot learn: {error}", None)
         ask(journal, "latest", seed)  # every report of this run has reached the journal before the run ends
         files = {p.name: p.read_bytes() for p in sorted(out.iterdir()) if p.is_file()}
-    return {"files": files, "summary": result["summary"], "wall_s": time.perf_counter() - start}
+    return {"files": files, "summary": summary, "error": error, "wall_s": time.perf_counter() - start}
 
 
 def learn_seeds(scenario_file: Path, seeds: list[int], out: Path, settings: LearningSettings, workers: Workers,
@@ -154,6 +160,11 @@ def seeds_summary(scenario_file: Path, settings: LearningSettings, seeds: list[i
     runs = []
     for seed, run in zip(seeds, returned, strict=True):
         s = run["summary"]
+        if s is None:
+            runs.append({"seed": seed, "folder": seed_folder(Path(), seed).name, "converged": False, "trials": 0,
+                         "trials_to_convergence": None, "final_hs": None, "final_hg": None, "final_hs_size": None,
+                         "final_hg_size": None, "stopped": run["error"], "wall_s": round(run["wall_s"], 3)})
+            continue
         runs.append({"seed": seed, "folder": seed_folder(Path(), seed).name, "converged": s["converged"],
                      "trials": s["trials"], "trials_to_convergence": s["trials_to_convergence"],
                      "final_hs": s["final_hs"], "final_hg": s["final_hg"], "final_hs_size": s["final_hs_size"],
