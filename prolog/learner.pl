@@ -87,17 +87,19 @@ tool_action_model(Trace, Goal, Action) :-
 new_action([Before, After|_], Goal, action(tool_action, Before, Added, Deleted)) :-
     memberchk(Goal, After),
     \+ memberchk(Goal, Before),
-    \+ explained(Before, After),
+    \+ explained(Before, After, Goal),
     !,
     ord_subtract(After, Before, Added),
     ord_subtract(Before, After, Deleted).
 new_action([_|States], Goal, Action) :-
     new_action(States, Goal, Action).
 
-% explained(+Before, +After): a known action's add effects appear, and its delete effects vanish, in
-% the change from Before to After, two sorted states. Only the effects are matched: some
-% preconditions (above_tool/1) are not perceived.
-explained(Before, After) :-
+% explained(+Before, +After, +Goal): a known action that makes Goal true accounts for the change from
+% Before to After, two sorted states: its add effects appear and its delete effects vanish. Only the
+% effects are matched: some preconditions (above_tool/1) are not perceived. An action that does not
+% add Goal explains none of it (a pull that also left the tool apart from the cube looks like
+% move_tool_away's effects, and still takes the cube out).
+explained(Before, After, Goal) :-
     ord_subtract(After, Before, Added),
     ord_subtract(Before, After, Deleted),
     known_action(Name),
@@ -106,6 +108,7 @@ explained(Before, After) :-
     functor(Action, Name, _),
     Add \== [],
     subset_of(Add, Added),
+    memberchk(Goal, Add),
     forall(member(Pattern, Delete), \+ ( member(L, Before), \+ memberchk(L, Deleted), L = Pattern )),
     !.
 

@@ -89,6 +89,17 @@ test(segment_fails_when_the_goal_is_never_seen, [fail]) :-
     demonstration([S0, S1, S2|_]),
     tool_action_preconditions([S0, S1, S2], out_of_tube(cube, tube), _).
 
+test(a_pull_that_also_leaves_the_tool_apart_from_the_cube_is_a_new_action) :-
+    % The change looks like move_tool_away's (away_from added, touching deleted), which does not take the
+    % cube out of the tube.
+    demonstration([S0, S1, S2|_]),
+    state([gripping(tool_1), away_from(tool_1, cube), out_of_tube(cube, tube)],
+          [gripper_empty, in_tube(cube, tube), in_tube_side(cube, tube, left)], Pulled),
+    tool_action_model([S0, S1, S2, Pulled], out_of_tube(cube, tube), action(tool_action, Pre, Add, _)),
+    assertion(Add == [away_from(tool_1, cube), out_of_tube(cube, tube)]),
+    msort(S2, Placed),
+    assertion(Pre == Placed).
+
 test(grip_is_explained_by_a_known_action) :-
     demonstration([S0, S1|_]),
     % gripping is an effect of grip_tool, so a goal made true by the same change would not be "new".

@@ -60,6 +60,7 @@ class BehaviourSettings:
     place_height: float = 0.0145  # the tool's bottom 2 mm above the tube's floor plate
     pull_margin: float = 0.02  # pull until the tool's back end is this far past the mouth
     look_period: float = 0.5  # seconds between the global camera's looks (at 0, look_period, ...)
+    settle_time: float = 0.15  # seconds the arm takes to come still once it has arrived (seen: 0.2 after a pull)
     # Peak joint speeds of the moves as fractions of the joint limits: fast where the arm moves free of the
     # scene, slow where the gripper or the tool comes to what it touches.
     reach_speed_fraction: float = 0.8  # from anywhere to hover over a tool
@@ -160,10 +161,10 @@ def _holding_lost(state: BehaviourState, gripper: GripperStatus) -> bool:
 
 
 def _observe(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
-    """The arm holds still until the global camera's next look has been recorded (a behaviour period after it): the
-    tool actions end when perception has seen where they left the tool and the cube, for the planner and for a
-    learner watching."""
-    next_look = (math.floor(o.time / s.look_period + 1e-9) + 1) * s.look_period
+    """The arm holds still until the global camera's first look after it has come still (settle_time after it
+    arrived) has been recorded (a behaviour period after it): the tool actions end when perception has seen where
+    they left the tool and the cube, for the planner and for a learner watching."""
+    next_look = (math.floor((o.time + s.settle_time) / s.look_period + 1e-9) + 1) * s.look_period
     return replace(state, phase="observing", still_until=next_look + BEHAVIOUR_PERIOD)
 
 

@@ -248,7 +248,7 @@ def test_pull_cube_holds_still_until_the_global_camera_has_looked_at_where_it_le
     pull = action("pull_cube", 4, "tool_1", "tool_1_hook_1", "cube", "tube")
     settings = dataclasses.replace(SETTINGS, look_period=0.5)
     state = next_behaviour(BehaviourState(), observe(pull), settings)
-    arrived = dataclasses.replace(observe(pull, arm=arrive(state)), time=8.85)
+    arrived = dataclasses.replace(observe(pull, arm=arrive(state)), time=8.8)  # still by 8.95
     state = next_behaviour(state, arrived, settings)
     assert state.report.state == "running"
     for t, expected in ((9.0, "running"), (9.04, "running"), (9.05, "done")):  # the look at 9.0, recorded
