@@ -290,7 +290,9 @@ class LearningRun:
 
     def _load_previous(self) -> dict | None:
         if not self.result_path.exists():
-            leftovers = [p.name for p in self.out.iterdir()] if self.out.is_dir() else []
+            # A demonstration that failed leaves its selection image, which the next start writes again.
+            leftovers = [p.name for p in self.out.iterdir()
+                         if p.name != f"{DEMONSTRATION}_selection.png"] if self.out.is_dir() else []
             if leftovers:
                 raise LearningError(f"--out {str(self.out)!r} holds files but no result.json ({leftovers[:5]}); "
                                     f"give an empty or new folder")

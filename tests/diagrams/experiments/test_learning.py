@@ -11,6 +11,7 @@ import pytest
 from diagrams.apps.report import attempts
 from diagrams.experiments.learning import (
     DEMONSTRATION,
+    LearningError,
     LearningRun,
     LearningSettings,
     VersionSpace,
@@ -144,3 +145,14 @@ def test_a_finished_run_run_again_changes_nothing(learned, tmp_path):
     shutil.copytree(whole, copy)
     LearningRun(LoadScenario(SHORT), SHORT, 0, copy, SETTINGS, progress=lambda line: None).run()
     assert (copy / "result.json").read_bytes() == (whole / "result.json").read_bytes()
+
+
+def test_a_folder_left_by_a_failed_demonstration_can_be_learned_in_and_one_with_other_files_cannot(tmp_path):
+    failed, other = tmp_path / "failed", tmp_path / "other"
+    for folder in (failed, other):
+        folder.mkdir()
+        (folder / f"{DEMONSTRATION}_selection.png").write_bytes(b"the failed demonstration's first look")
+    (other / "notes.txt").write_text("someone else's")
+    assert LearningRun(LoadScenario(SHORT), SHORT, 0, failed, SETTINGS)._load_previous() is None
+    with pytest.raises(LearningError, match=r"holds files but no result.json \(\['notes.txt'\]\)"):
+        LearningRun(LoadScenario(SHORT), SHORT, 0, other, SETTINGS)._load_previous()
