@@ -7,7 +7,9 @@ trial: generate the experiment (the cube where the last success left it, or move
 the tool (all of h_g, most of h_s), let the constraint solver select the pose from h_s's spatial literals,
 execute the episode, label it from physics, and generalise h_s (LGG) or specialise h_g (negative-based
 reduction) (prolog/ilp.pl). An execution error (IK failure, dropped tool, lost detection) is no example: the
-trial is repeated, at most twice. Learning stops after K consecutive successes or N trials.
+trial is repeated, at most twice; a tool that cannot be used in a configuration, even so, or that the solver finds
+no pose for, is not tried there again. Learning stops when the version space has converged, when no tool is left
+to try, or after N trials.
 
 Everything a run learns is in DIR/result.json, rewritten atomically after each trial: a run interrupted and
 started again with the same DIR replays the recorded examples into the version space and goes on after the
@@ -38,6 +40,7 @@ from systems.translator import abstract_layer, abstract_state_of
 # one (its centre in the tube's back half), each drawn from the seed within these ranges, against either wall.
 CONFIGURATION_DEPTHS = {"shallow": (0.04, 0.09), "deep": (0.11, 0.125)}
 RESULT_VERSION = 2
+NO_POSE_IN_HAND = "preconditions_false"  # prolog/solver.pl: the state does not show the action's preconditions
 DEMONSTRATION = "trial_00_demonstration"  # the demonstration's files in DIR (see attempt_name)
 TEACHER_YAW_DEG = 80.0  # the teacher's tool lies at most this far from W's x in a seed's layout (learning_layout)
 
@@ -456,15 +459,19 @@ class LearningRun:
         record.update(hook_used=used, pose=outcome.pose, outcome=outcome.result, reason=outcome.reason,
                       plan=[a.name for a in outcome.actions], cube_end=outcome.cube_end,
                       simulated_s=outcome.simulated_s)
-        if outcome.pose is not None and not outcome.pose["solved"]:
-            result["stopped"] = f"no pose for the tool: {outcome.pose['reason']}"  # Algorithm 2, line 8
+        # Algorithm 2 ends learning when the solver finds no pose (line 8); here the solver runs once the tool is
+        # in hand, so no pose is this experiment's end, not learning's: the tool is not tried again in this
+        # configuration. A pose whose preconditions the held tool no longer shows (it was lost from view) is an
+        # execution error, repeated as any other.
+        no_pose = (outcome.pose is not None and not outcome.pose["solved"]
+                   and outcome.pose["reason"] != NO_POSE_IN_HAND)
         if outcome.result == "success":
             example = example_of(tool_action_preconditions(run.trace) or run.before_pull, tool, used)
             label = "positive"
         elif outcome.result == "failure":
             example, label = example_of(run.before_pull or run.first_look[1], tool, used), "negative"
         else:
-            example, label = None, ("repeat" if repeats < self.settings.max_repeats else "none")
+            example, label = None, ("repeat" if repeats < self.settings.max_repeats and not no_pose else "none")
         if example is not None:
             space = space.updated(label, example)
             record["example"] = to_json(example)
