@@ -394,10 +394,15 @@ def command_evaluate(args) -> int:
         count = workers.limit if workers.uses_ray else 1
     wall = time.perf_counter() - start
     low, high = report["success_rate_wilson95"]
+    low_w, high_w = report["success_rate_workable_wilson95"]
     print(f"success rate {report['successes']}/{args.episodes} ({100 * report['success_rate']:.0f} %, Wilson 95 % "
-          f"interval {100 * low:.0f}-{100 * high:.0f} %); {report['failures']} failures (the plan ran, physics said "
-          f"no), {report['errors']} errors (execution went wrong), {report['unreachable']} out of the arm's reach with "
-          f"every tool at hand")
+          f"interval {100 * low:.0f}-{100 * high:.0f} %); {report['failures']} failures (the model was wrong: the "
+          f"plan ran and physics said no, or it refused where a tool at hand works), {report['errors']} errors "
+          f"(execution went wrong), {report['unreachable']} out of the arm's reach with every tool at hand, "
+          f"{report['no_tool']} rightly refused (no tool at hand satisfies h_g, and none takes the cube out)")
+    print(f"success rate where a tool at hand can take the cube out: {report['successes']}/{report['workable']} "
+          f"({100 * report['success_rate_workable']:.0f} %, Wilson 95 % interval {100 * low_w:.0f}-"
+          f"{100 * high_w:.0f} %)")
     print(f"{args.episodes} episodes in {wall:.0f} s wall on {count} worker{'s' if count > 1 else ''}")
     (out / "evaluation.json").write_text(json.dumps(report, indent=1) + "\n")
     print(f"wrote {out / 'evaluation.json'}")

@@ -9,9 +9,12 @@ hook, the cube's side and depth, the outcome and the reason. Over all episodes: 
 where the plan ran and physics said no (the model was wrong); the errors, where the episode could not be carried
 out (no tool to choose, no plan, an IK failure, a lost detection, the time limit); the unreachable ones, a layout
 whose cube the arm cannot take out with any tool at hand (diagrams/experiments/reach.py), where the episode did
-not succeed: neither the model's failure nor its error; and the success rate over all episodes with its Wilson
-95 % interval. The report holds no path and no wall time, so the same hypothesis, scenario and seed give the same
-file, bit for bit.
+not succeed: neither the model's failure nor its error. When no tool at hand satisfies h_g the model refuses, and
+physics checks the refusal: every hook on the cube's side is tried, placed behind the cube whatever its end; the
+refusal was right ('no_tool') if none takes the cube out, and a failure of the model (too specific) if one does.
+Then the success rate over all episodes, and over the workable ones (neither unreachable nor rightly refused),
+each with its Wilson 95 % interval. The report holds no path and no wall time, so the same hypothesis, scenario
+and seed give the same file, bit for bit.
 """
 
 import math
@@ -23,13 +26,14 @@ from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice
 from diagrams.experiments.learning import LearningError, VersionSpace
 from diagrams.experiments.parallel import Workers, scenario_from_text, scenario_text
 from diagrams.experiments.randomize import workable_scenario
-from diagrams.experiments.reach import ArmReach
+from diagrams.experiments.reach import PLACEMENT_HYPOTHESIS, ArmReach
 from diagrams.experiments.results import file_digest
 from diagrams.experiments.teacher import scenario_tool_of
 from diagrams.scenario import LoadScenario
 
 Z_95 = NormalDist().inv_cdf(0.975)  # 1.95996...
-OUTCOMES = ("success", "failure", "error", "unreachable")
+OUTCOMES = ("success", "failure", "error", "unreachable", "no_tool")
+REFUSED = "refused"  # the version space's choice when no tool at hand satisfies h_g
 
 
 def wilson_interval(successes: int, trials: int, z: float = Z_95) -> tuple[float, float]:
@@ -48,15 +52,46 @@ def layout_seed(seed: int, episode: int) -> int:
 
 
 def version_space_chooser(space: VersionSpace, chosen: list):
-    """The choice of the version space's highest-ranked tool in the first look, with h_g's conditions and h_s's
-    placement as the tool_pose hypothesis; the choice (tool, hook, ...) is appended to `chosen`."""
+    """The choice of the version space's highest-ranked tool in the first look that satisfies h_g, with h_g's
+    conditions and h_s's placement as the tool_pose hypothesis; the choice (tool, hook, ...), or REFUSED when no
+    tool satisfies h_g (the model refuses: the episode ends before it starts), is appended to `chosen`."""
     def choose(states, abstract) -> Choice:
         choice = space.select_tool(abstract, []) if states.valid else None
         if choice is None:
             raise NoChoice(states.reason or "no tool to select")
+        if choice.args[4] == "beyond_version_space":
+            chosen.append(REFUSED)
+            raise NoChoice("no tool at hand satisfies h_g")
         chosen.append(choice)
         return Choice(choice.args[0], choice.args[1], space.experiment_hypothesis())
     return choose
+
+
+def hooks_on_the_cubes_side(abstract) -> list[tuple[str, str]]:
+    """(tool, hook) for every hook the first look shows on the side of the tube the cube lies against."""
+    facts = {(t.name, t.args) for t in abstract}
+    sides = [args[2] for name, args in facts if name == "in_tube_side"]
+    tools = {args[1]: args[0] for name, args in facts if name == "handle"}
+    return sorted((tools[args[0]], args[1]) for name, args in facts
+                  if name == "attached_side" and args[0] in tools and args[2] in sides)
+
+
+def refusal_checked(configuration, abstract, time_limit: float) -> tuple[str, str]:
+    """Whether a refusal was right, by physics: each hook on the cube's side is tried, placed behind the cube
+    whatever its end (diagrams/experiments/reach.py's PLACEMENT_HYPOTHESIS). The refusal was wrong (a failure of
+    the model, too specific) if one takes the cube out; else it was right ('no_tool')."""
+    tried = []
+    for tool, hook in hooks_on_the_cubes_side(abstract):
+        run = EpisodeRun(configuration, choose=lambda states, abstract, tool=tool, hook=hook: Choice(
+            tool, hook, PLACEMENT_HYPOTHESIS))
+        outcome = run.run(time_limit)
+        run.close()
+        if outcome.result == "success":
+            return "failure", (f"no tool at hand satisfies h_g, but {tool} with its hook {hook} takes the cube "
+                               f"out")
+        tried.append(f"{hook}: {outcome.result}")
+    return "no_tool", (f"no tool at hand satisfies h_g, and no hook on the cube's side takes the cube out "
+                       f"({'; '.join(tried) or 'there is none'})")
 
 
 def configuration_of(scenario, seed: int, episode: int, reach: ArmReach | None = None):
@@ -75,14 +110,16 @@ def evaluation_episode(space_term, scenario_yaml: str, seed: int, episode: int, 
     outcome = run.run(time_limit)
     run.close()
     result, reason = outcome.result, outcome.reason
-    if result != "success" and reach.reach(configuration).out_of_reach:
+    if chosen == [REFUSED]:
+        result, reason = refusal_checked(configuration, run.first_look[1], time_limit)
+    elif result != "success" and reach.reach(configuration).out_of_reach:
         result = "unreachable"
         reason = (f"the arm cannot take out a cube {configuration.cube.depth:.3f} m deep against the "
                   f"{configuration.cube.side} wall with any tool at hand ({outcome.result}: {outcome.reason})")
     placement = scenario_tool_of(configuration, outcome.tool, run.first_look[0]) if outcome.tool else None
     return {"episode": episode, "layout_seed": layout_seed(seed, episode), "tool": outcome.tool,
             "shape": placement.shape if placement else None,
-            "hook": outcome.placed_hook or (chosen[0].args[1] if chosen else None),
+            "hook": outcome.placed_hook or (chosen[0].args[1] if chosen and chosen[0] != REFUSED else None),
             "cube": {"side": configuration.cube.side, "depth": configuration.cube.depth},
             "tube_yaw_deg": configuration.tube.yaw_deg, "outcome": result, "reason": reason}
 
@@ -100,9 +137,14 @@ def summarize(rows: list[dict]) -> dict:
     episodes and its Wilson 95 % interval."""
     counts = {outcome: sum(r["outcome"] == outcome for r in rows) for outcome in OUTCOMES}
     low, high = wilson_interval(counts["success"], len(rows))
+    # The episodes some tool at hand can take the cube out in: neither unreachable nor rightly refused.
+    workable = len(rows) - counts["unreachable"] - counts["no_tool"]
+    low_w, high_w = wilson_interval(counts["success"], workable)
     return {"successes": counts["success"], "failures": counts["failure"], "errors": counts["error"],
-            "unreachable": counts["unreachable"],
-            "success_rate": counts["success"] / len(rows) if rows else 0.0, "success_rate_wilson95": [low, high]}
+            "unreachable": counts["unreachable"], "no_tool": counts["no_tool"],
+            "success_rate": counts["success"] / len(rows) if rows else 0.0, "success_rate_wilson95": [low, high],
+            "workable": workable, "success_rate_workable": counts["success"] / workable if workable else 0.0,
+            "success_rate_workable_wilson95": [low_w, high_w]}
 
 
 def evaluate(hypothesis_file: Path, scenario_file: Path, episodes: int, seed: int, workers: Workers | None = None,

@@ -5,10 +5,23 @@ import json
 
 import pytest
 
-from diagrams.experiments.evaluation import OUTCOMES, configuration_of, evaluate, summarize, wilson_interval
+from diagrams.experiments.episode import NoChoice
+from diagrams.experiments.evaluation import (
+    OUTCOMES,
+    REFUSED,
+    configuration_of,
+    evaluate,
+    hooks_on_the_cubes_side,
+    summarize,
+    version_space_chooser,
+    wilson_interval,
+)
+from diagrams.experiments.learning import VersionSpace
 from diagrams.scenario import MODELS_DIR, LoadScenario
+from systems.translator import abstract_state_of
 
 from support.hypotheses import SHORT_HYPOTHESIS
+from support.records import CUBE_LEFT, HOOK_LEFT_BACK, HOOK_LEFT_FRONT, HOOK_RIGHT_BACK, T_BACK, record, tool
 
 SHORT = MODELS_DIR / "scenarios" / "short.yaml"
 
@@ -30,6 +43,36 @@ def test_failures_are_kept_apart_from_errors_and_the_arms_reach():
     assert (summary["successes"], summary["failures"], summary["errors"], summary["unreachable"]) == (2, 1, 3, 1)
     assert summary["success_rate"] == pytest.approx(2 / 7)
     assert summary["success_rate_wilson95"] == pytest.approx(list(wilson_interval(2, 7)))
+
+
+def test_rightly_refused_episodes_are_kept_apart_and_out_of_the_workable_rate():
+    rows = [{"outcome": o} for o in ["success", "success", "failure", "no_tool", "unreachable", "error"]]
+    summary = summarize(rows)
+    assert (summary["no_tool"], summary["workable"]) == (1, 4)
+    assert summary["success_rate"] == pytest.approx(2 / 6) and summary["success_rate_workable"] == pytest.approx(0.5)
+    assert summary["success_rate_workable_wilson95"] == pytest.approx(list(wilson_interval(2, 4)))
+
+
+def test_the_model_refuses_when_no_tool_at_hand_satisfies_h_g():
+    """h_g (short.yaml's): a hook at the back on the cube's side. With the cube on the left, only a right hook and
+    a front one are at hand."""
+    space = VersionSpace.from_file(SHORT_HYPOTHESIS)
+    seen = record(cube=CUBE_LEFT, tools=(tool("tool_1", **HOOK_RIGHT_BACK), tool("tool_2", **HOOK_LEFT_FRONT)))
+    chosen = []
+    with pytest.raises(NoChoice, match="no tool at hand satisfies h_g"):
+        version_space_chooser(space, chosen)(seen, abstract_state_of(seen))
+    assert chosen == [REFUSED]
+    # With a hook at the back on the left among them, that one is chosen.
+    seen = record(cube=CUBE_LEFT, tools=(tool("tool_1", **HOOK_RIGHT_BACK), tool("tool_2", **HOOK_LEFT_BACK)))
+    choice = version_space_chooser(space, chosen := [])(seen, abstract_state_of(seen))
+    assert (choice.tool, choice.hook) == ("tool_2", "tool_2_hook_1") and chosen[0] != REFUSED
+
+
+def test_a_refusal_is_checked_with_every_hook_on_the_cubes_side():
+    seen = record(cube=CUBE_LEFT, tools=(tool("tool_1", **HOOK_RIGHT_BACK), tool("tool_2", **HOOK_LEFT_FRONT),
+                                         tool("tool_3", **T_BACK)))
+    assert hooks_on_the_cubes_side(abstract_state_of(seen)) == [("tool_2", "tool_2_hook_1"),
+                                                                ("tool_3", "tool_3_hook_1")]
 
 
 def test_a_short_evaluation_reports_every_field_and_no_path(tmp_path):
