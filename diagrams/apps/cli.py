@@ -396,10 +396,11 @@ def command_evaluate(args) -> int:
     low, high = report["success_rate_wilson95"]
     low_w, high_w = report["success_rate_workable_wilson95"]
     print(f"success rate {report['successes']}/{args.episodes} ({100 * report['success_rate']:.0f} %, Wilson 95 % "
-          f"interval {100 * low:.0f}-{100 * high:.0f} %); {report['failures']} failures (the model was wrong: the "
-          f"plan ran and physics said no, or it refused where a tool at hand works), {report['errors']} errors "
+          f"interval {100 * low:.0f}-{100 * high:.0f} %); {report['failures']} failures (the model was wrong: "
+          f"physics said no, or it refused, where a tool at hand works), {report['errors']} errors "
           f"(execution went wrong), {report['unreachable']} out of the arm's reach with every tool at hand, "
-          f"{report['no_tool']} rightly refused (no tool at hand satisfies h_g, and none takes the cube out)")
+          f"{report['no_tool']} beyond the tools at hand (no hook on the cube's side takes the cube out: physics "
+          f"checked each refusal and failure)")
     print(f"success rate where a tool at hand can take the cube out: {report['successes']}/{report['workable']} "
           f"({100 * report['success_rate_workable']:.0f} %, Wilson 95 % interval {100 * low_w:.0f}-"
           f"{100 * high_w:.0f} %)")

@@ -9,10 +9,11 @@ hook, the cube's side and depth, the outcome and the reason. Over all episodes: 
 where the plan ran and physics said no (the model was wrong); the errors, where the episode could not be carried
 out (no tool to choose, no plan, an IK failure, a lost detection, the time limit); the unreachable ones, a layout
 whose cube the arm cannot take out with any tool at hand (diagrams/experiments/reach.py), where the episode did
-not succeed: neither the model's failure nor its error. When no tool at hand satisfies h_g the model refuses, and
-physics checks the refusal: every hook on the cube's side is tried, placed behind the cube whatever its end; the
-refusal was right ('no_tool') if none takes the cube out, and a failure of the model (too specific) if one does.
-Then the success rate over all episodes, and over the workable ones (neither unreachable nor rightly refused),
+not succeed: neither the model's failure nor its error. When no tool at hand satisfies h_g the model refuses.
+Physics checks every refusal and every failure: each hook on the cube's side is tried, placed behind the cube
+whatever its end. If none takes the cube out, the episode is 'no_tool': the layout is beyond the tools at hand,
+whatever the model says. If one does, a refusal is a failure of the model (too specific), and a failure stays
+one. Then the success rate over all episodes, and over the workable ones (neither unreachable nor 'no_tool'),
 each with its Wilson 95 % interval. The report holds no path and no wall time, so the same hypothesis, scenario
 and seed give the same file, bit for bit.
 """
@@ -76,10 +77,10 @@ def hooks_on_the_cubes_side(abstract) -> list[tuple[str, str]]:
                   if name == "attached_side" and args[0] in tools and args[2] in sides)
 
 
-def refusal_checked(configuration, abstract, time_limit: float) -> tuple[str, str]:
-    """Whether a refusal was right, by physics: each hook on the cube's side is tried, placed behind the cube
-    whatever its end (diagrams/experiments/reach.py's PLACEMENT_HYPOTHESIS). The refusal was wrong (a failure of
-    the model, too specific) if one takes the cube out; else it was right ('no_tool')."""
+def hook_that_works(configuration, abstract, time_limit: float) -> tuple[tuple[str, str] | None, list[str]]:
+    """Whether some tool at hand takes the cube out, by physics: each hook on the cube's side is tried, placed
+    behind the cube whatever its end (diagrams/experiments/reach.py's PLACEMENT_HYPOTHESIS), until one does. That
+    (tool, hook) or None, and the outcome of each one tried."""
     tried = []
     for tool, hook in hooks_on_the_cubes_side(abstract):
         run = EpisodeRun(configuration, choose=lambda states, abstract, tool=tool, hook=hook: Choice(
@@ -87,11 +88,19 @@ def refusal_checked(configuration, abstract, time_limit: float) -> tuple[str, st
         outcome = run.run(time_limit)
         run.close()
         if outcome.result == "success":
-            return "failure", (f"no tool at hand satisfies h_g, but {tool} with its hook {hook} takes the cube "
-                               f"out")
+            return (tool, hook), tried
         tried.append(f"{hook}: {outcome.result}")
-    return "no_tool", (f"no tool at hand satisfies h_g, and no hook on the cube's side takes the cube out "
-                       f"({'; '.join(tried) or 'there is none'})")
+    return None, tried
+
+
+def checked(result: str, reason: str, configuration, abstract, time_limit: float) -> tuple[str, str]:
+    """A refusal or a failure, checked by physics (hook_that_works): where no tool at hand takes the cube out, it
+    is 'no_tool' (the layout is beyond the tools, whatever the model says); where one does, a refusal was a
+    failure of the model (too specific), and a failure stays one."""
+    works, tried = hook_that_works(configuration, abstract, time_limit)
+    if works is None:
+        return "no_tool", f"{reason}; no hook on the cube's side takes the cube out ({'; '.join(tried) or 'none'})"
+    return "failure", f"{reason}; but {works[0]} with its hook {works[1]} takes the cube out"
 
 
 def configuration_of(scenario, seed: int, episode: int, reach: ArmReach | None = None):
@@ -110,9 +119,9 @@ def evaluation_episode(space_term, scenario_yaml: str, seed: int, episode: int, 
     outcome = run.run(time_limit)
     run.close()
     result, reason = outcome.result, outcome.reason
-    if chosen == [REFUSED]:
-        result, reason = refusal_checked(configuration, run.first_look[1], time_limit)
-    elif result != "success" and reach.reach(configuration).out_of_reach:
+    if chosen == [REFUSED] or result == "failure":
+        result, reason = checked(result, reason, configuration, run.first_look[1], time_limit)
+    if result not in ("success", "no_tool") and reach.reach(configuration).out_of_reach:
         result = "unreachable"
         reason = (f"the arm cannot take out a cube {configuration.cube.depth:.3f} m deep against the "
                   f"{configuration.cube.side} wall with any tool at hand ({outcome.result}: {outcome.reason})")

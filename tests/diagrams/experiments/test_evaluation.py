@@ -45,7 +45,7 @@ def test_failures_are_kept_apart_from_errors_and_the_arms_reach():
     assert summary["success_rate_wilson95"] == pytest.approx(list(wilson_interval(2, 7)))
 
 
-def test_rightly_refused_episodes_are_kept_apart_and_out_of_the_workable_rate():
+def test_episodes_beyond_the_tools_at_hand_are_kept_apart_and_out_of_the_workable_rate():
     rows = [{"outcome": o} for o in ["success", "success", "failure", "no_tool", "unreachable", "error"]]
     summary = summarize(rows)
     assert (summary["no_tool"], summary["workable"]) == (1, 4)
@@ -68,7 +68,7 @@ def test_the_model_refuses_when_no_tool_at_hand_satisfies_h_g():
     assert (choice.tool, choice.hook) == ("tool_2", "tool_2_hook_1") and chosen[0] != REFUSED
 
 
-def test_a_refusal_is_checked_with_every_hook_on_the_cubes_side():
+def test_a_refusal_or_a_failure_is_checked_with_every_hook_on_the_cubes_side():
     seen = record(cube=CUBE_LEFT, tools=(tool("tool_1", **HOOK_RIGHT_BACK), tool("tool_2", **HOOK_LEFT_FRONT),
                                          tool("tool_3", **T_BACK)))
     assert hooks_on_the_cubes_side(abstract_state_of(seen)) == [("tool_2", "tool_2_hook_1"),
