@@ -175,9 +175,9 @@ def flipping_solver(solve, flips):
     return solve_and_flip
 
 
-@pytest.mark.parametrize("flips", [1, 3])
-def test_a_straight_step_that_lands_on_the_arms_other_branch_is_solved_again_next_to_the_arm(scenario, monkeypatch,
-                                                                                             flips):
+def lift_with_flips(scenario, monkeypatch, flips):
+    """The waypoints of a straight lift by 5 cm from home, each step's first `flips` solutions on the other
+    branch."""
     world, plant = MakeIkWorld(scenario)
     plant_context = plant.GetMyMutableContextFromRoot(world.CreateDefaultContext())
     q = plant.GetPositions(plant_context).copy()
@@ -185,20 +185,19 @@ def test_a_straight_step_that_lands_on_the_arms_other_branch_is_solved_again_nex
     goal = ArmGoal(1, tuple(gripper_at(plant, scenario.right_arm_posture).translation() + [0.0, 0.0, 0.05]),
                    straight=True)
     monkeypatch.setattr(ik_controller, "solve_gripper_pose", flipping_solver(ik_controller.solve_gripper_pose, flips))
-    qs, reason = joint_waypoints(plant, plant_context, q, goal, 0.02)
+    return joint_waypoints(plant, plant_context, q, goal, 0.02)
+
+
+@pytest.mark.parametrize("flips", [1, 3])
+def test_a_straight_step_that_lands_on_the_arms_other_branch_is_solved_again_next_to_the_arm(scenario, monkeypatch,
+                                                                                             flips):
+    qs, reason = lift_with_flips(scenario, monkeypatch, flips)
     assert reason == "" and len(qs) > 2
     assert all(np.max(np.abs(b - a)) <= STEP_JUMP for a, b in zip(qs, qs[1:], strict=False))
 
 
 def test_a_straight_step_with_only_the_other_branch_is_refused(scenario, monkeypatch):
-    world, plant = MakeIkWorld(scenario)
-    plant_context = plant.GetMyMutableContextFromRoot(world.CreateDefaultContext())
-    q = plant.GetPositions(plant_context).copy()
-    q[right_arm_indices(plant)] = scenario.right_arm_posture
-    goal = ArmGoal(1, tuple(gripper_at(plant, scenario.right_arm_posture).translation() + [0.0, 0.0, 0.05]),
-                   straight=True)
-    monkeypatch.setattr(ik_controller, "solve_gripper_pose", flipping_solver(ik_controller.solve_gripper_pose, 99))
-    qs, reason = joint_waypoints(plant, plant_context, q, goal, 0.02)
+    qs, reason = lift_with_flips(scenario, monkeypatch, 99)
     assert qs == [] and "flip its wrist" in reason
 
 
