@@ -256,6 +256,23 @@ def configuration_term(side: str, depth: float) -> Term:
     return Term("config", (side, depth))
 
 
+def not_carried_out(trials: list[dict]) -> list[tuple[str, float, str, str]]:
+    """(side, depth, tool, hook) of each experiment that could not be carried out, even when repeated."""
+    return [(t["cube"]["side"], t["cube"]["depth"], t["tool"], t["hook"]) for t in trials
+            if t["label"] == "none" and t["tool"]]
+
+
+def without_candidates(options: list[Term], failed: list[tuple[str, float, str, str]]) -> list[Term]:
+    """The options less the candidates of experiments that could not be carried out in their configuration: what
+    the robot cannot do tells nothing of where h_s and h_g disagree, so convergence does not wait for it."""
+    kept = []
+    for option in options:
+        config, candidates = option.args
+        gone = {(tool, hook) for side, depth, tool, hook in failed if configuration_term(side, depth) == config}
+        kept.append(Term("-", (config, [c for c in candidates if tuple(c.args[0].args) not in gone])))
+    return kept
+
+
 def trailing_repeats(trials: list[dict]) -> int:
     """How often the trial under way has already been repeated: the repeats at the end of the record (a repeat
     keeps the configuration, so they are all of this trial)."""
@@ -346,9 +363,12 @@ class LearningRun:
                 space = space.updated(trial["label"], from_json(trial["example"]))
         while not self._finished(result):
             options = self._options(result)
-            untested = space.converged(options)
+            failed = not_carried_out(result["trials"])
+            untested = space.converged(without_candidates(options, failed))
             if untested is not None:
-                result["converged"] = {"untested": untested}
+                result["converged"] = {"untested": untested,
+                                       "not_carried_out": [f"{tool} with {hook}, cube {side} {depth:.3f} m"
+                                                           for side, depth, tool, hook in failed]}
                 break
             trial, space = self._trial(result, space, options)
             result["trials"].append(trial)

@@ -20,7 +20,9 @@ from diagrams.experiments.learning import (
     example_of,
     imagined_record,
     learning_layout,
+    not_carried_out,
     prolog,
+    without_candidates,
 )
 from diagrams.scenario import MODELS_DIR, LoadScenario
 from systems.messages import Term
@@ -156,3 +158,20 @@ def test_a_folder_left_by_a_failed_demonstration_can_be_learned_in_and_one_with_
     assert LearningRun(LoadScenario(SHORT), SHORT, 0, failed, SETTINGS)._load_previous() is None
     with pytest.raises(LearningError, match=r"holds files but no result.json \(\['notes.txt'\]\)"):
         LearningRun(LoadScenario(SHORT), SHORT, 0, other, SETTINGS)._load_previous()
+
+
+def test_convergence_does_not_wait_for_experiments_that_could_not_be_carried_out():
+    trials = [{"cube": {"side": "left", "depth": 0.07}, "tool": "tool_1", "hook": "tool_1_hook_2", "label": "none"},
+              {"cube": {"side": "left", "depth": 0.07}, "tool": "tool_2", "hook": "tool_2_hook_1", "label": "negative"},
+              {"cube": {"side": "right", "depth": 0.07}, "tool": None, "hook": None, "label": "none"}]
+    failed = not_carried_out(trials)
+    assert failed == [("left", 0.07, "tool_1", "tool_1_hook_2")]
+
+    def candidate(tool, hook):
+        return Term("-", (Term("-", (tool, hook)), Term("example", (tool,))))
+    both = [candidate("tool_1", "tool_1_hook_1"), candidate("tool_1", "tool_1_hook_2"),
+            candidate("tool_2", "tool_2_hook_1")]
+    options = [Term("-", (configuration_term(side, 0.07), both)) for side in ("left", "right")]
+    left, right = without_candidates(options, failed)
+    assert left.args == (configuration_term("left", 0.07), [both[0], both[2]])
+    assert right.args == (configuration_term("right", 0.07), both)  # it may be carried out against the other wall
