@@ -105,18 +105,23 @@ def joint_waypoints(plant, plant_context, q_full: np.ndarray, goal: ArmGoal,
 def _straight_step(plant, plant_context, q_full: np.ndarray, X_WG: RigidTransform, guess: np.ndarray) -> IkResult:
     """One step of a straight move: the solution next to q_full. SNOPT, started a hair away, now and then lands on
     the arm's other branch for the same gripper pose (seen lifting a tool at 44 degrees: the wrist flipped, 3.4 rad
-    in one step, and the tool fell); such a step is solved again from other starts next to q_full."""
+    in one step, and the tool fell), or stops short (kSolverSpecificError, seen placing and pulling in a turned
+    tube); such a step is solved again from other starts next to q_full."""
     arm = right_arm_indices(plant)
     nudged = [q_full.copy(), q_full.copy()]
     nudged[0][arm] += BRANCH_RETRY_OFFSET
     nudged[1][arm] -= BRANCH_RETRY_OFFSET
+    failed = None
     for start in (guess, q_full, *nudged):
         result = solve_gripper_pose(plant, q_full, X_WG, min_distance=TABLE_CLEARANCE, plant_context=plant_context,
                                     initial_guess=start)
-        if not result.success or np.max(np.abs(result.q - q_full[arm])) <= STEP_JUMP:
+        if not result.success:
+            failed = failed or result
+        elif np.max(np.abs(result.q - q_full[arm])) <= STEP_JUMP:
             return result
-    return IkResult(False, q_full[arm].copy(), f"the arm would flip its wrist to put {GRIPPER_FRAME} at p_WG "
-                    f"{np.round(X_WG.translation(), 4).tolist()} (every solution next to it is on the other branch)")
+    return failed or IkResult(False, q_full[arm].copy(), f"the arm would flip its wrist to put {GRIPPER_FRAME} at "
+                              f"p_WG {np.round(X_WG.translation(), 4).tolist()} (every solution next to it is on the "
+                              f"other branch)")
 
 
 class IkController(LeafSystem):
