@@ -31,7 +31,7 @@ from systems.perception.held_tool import (
     held_handle,
     held_top_z,
 )
-from systems.perception.shapes import Detection, Knowledge, hook_end
+from systems.perception.shapes import Detection, Knowledge, hook_end, hook_order
 from systems.scene_geometry import convex_distance
 
 MATCH_DISTANCE = 0.08  # a detection whose centre is within this of an object of the last record is that object
@@ -46,8 +46,8 @@ def turned(detection):
         return Box2(-box.x_max, -box.y_max, -box.x_min, -box.y_min)
 
     handle = flip(detection.handle)
-    hooks = tuple(sorted((Hook(flip(h.box), hook_end(handle, -h.box.center[0]), "right" if h.side == "left" else "left")
-                          for h in detection.hooks), key=lambda h: (-h.box.x_max, h.side)))
+    hooks = hook_order(Hook(flip(h.box), hook_end(handle, -h.box.center[0]), "right" if h.side == "left" else "left")
+                       for h in detection.hooks)
     return dataclasses.replace(detection, pose=detection.pose.compose(Pose2(0.0, 0.0, math.pi)),
                                extent=flip(detection.extent), handle=handle, hooks=hooks)
 

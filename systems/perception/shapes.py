@@ -299,6 +299,21 @@ def _unexplained(footprint: Footprint, boxes: list[Box2]) -> float:
     return (outside + missing) * footprint.cell ** 2
 
 
+def hook_order(hooks) -> tuple[Hook, ...]:
+    """A tool's hooks in the order the translator numbers them (<tool>_hook_<N>): from the back end to the front,
+    and at one place along the handle (their spans overlap), left before right. The order must not depend on a
+    millimetre of measurement: the hooks of a T at the back, sorted by their ends alone, swapped from one look to
+    the next, and a plan made for the right one moved the left one."""
+    ordered = sorted(hooks, key=lambda h: -h.box.center[0])
+    places: list[list[Hook]] = []
+    for hook in ordered:
+        if places and hook.box.x_max > min(h.box.x_min for h in places[-1]):
+            places[-1].append(hook)
+        else:
+            places.append([hook])
+    return tuple(h for place in places for h in sorted(place, key=lambda h: h.side))
+
+
 def tool_detection(parts: ToolParts, frame: Pose2, features: ShapeFeatures | None = None) -> Detection:
     """The tool whose parts are `parts` in the frame `frame`: its frame T at the handle's centre, +x to its back
     end, the end away from the robot (yaw in (-pi/2, pi/2])."""
@@ -316,7 +331,7 @@ def tool_detection(parts: ToolParts, frame: Pose2, features: ShapeFeatures | Non
         box_T = in_T(box)
         hooks.append(Hook(box_T, hook_end(handle, box_T.center[0]),
                           side if not turn else ("right" if side == "left" else "left")))
-    hooks.sort(key=lambda h: (-h.box.x_max, h.side))
+    hooks = hook_order(hooks)
     extent = box_around([handle, *(h.box for h in hooks)])
     return Detection("tool", frame.compose(Pose2(x, y, math.pi if turn else 0.0)), extent, handle=handle,
                      hooks=tuple(hooks), features=features)

@@ -20,14 +20,14 @@ from diagrams.experiments.randomize import randomized_scenario, with_cube
 from diagrams.scenario import ScenarioError, check_scenario
 from diagrams.station import MakeStation, camera_model, scene_knowledge
 from systems.baxter_names import WRIST_CAMERA_FRAME
-from systems.messages import Pose2, bounding_box, box_corners
+from systems.messages import Box2, Hook, Pose2, bounding_box, box_corners
 from systems.perception.camera import CameraModel, Projector, checked_pixels, pixels_to_plane, plane_to_pixels
 from systems.perception.contours import edge_map, find_contours, grey_of
 from systems.perception.detection import detect_objects
 from systems.perception.footprints import footprint_of, polygon_features
 from systems.perception.object_detector import LookLog
 from systems.perception.record import MIN_BRIGHTNESS
-from systems.perception.shapes import Knowledge, classify_cube
+from systems.perception.shapes import Knowledge, classify_cube, hook_order
 
 from support.rig import Rig
 from support.stations import default_scenario
@@ -426,3 +426,14 @@ def test_bench_perception_reports_milliseconds_per_frame():
         row = figures[camera]
         assert row["frames"] == 2 and row["objects_seen"] > 0
         assert 0 < row["detect_ms"] and 0 < row["render_ms"] and 0 < row["render_and_detect_ms"]
+
+
+def test_hooks_are_numbered_from_the_back_and_at_one_place_left_before_right_whatever_a_millimetre_says():
+    """A T at the back seen twice, its right hook's end a millimetre further back in one look, and a rake with a
+    second pair of hooks in the middle."""
+    left, right = Hook(Box2(0.125, 0.01, 0.150, 0.05), "back", "left"), Hook(Box2(0.126, -0.05, 0.151, -0.01), "back",
+                                                                             "right")
+    assert hook_order([right, left]) == hook_order([left, right]) == (left, right)
+    middle_right = Hook(Box2(-0.01, -0.05, 0.01, -0.01), "middle", "right")
+    middle_left = Hook(Box2(-0.011, 0.01, 0.009, 0.05), "middle", "left")
+    assert hook_order([middle_right, right, middle_left, left]) == (left, right, middle_left, middle_right)
