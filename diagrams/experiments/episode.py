@@ -148,12 +148,17 @@ class EpisodeRun:
         try:
             self._choose()
         except NoChoice as no_choice:
-            return self._finish(cube_start, tube_start, wall, no_choice=str(no_choice))
-        if self._active.plan_status not in FINAL_STATUSES:
-            self._watch(time_limit)
-        if self._actions and self._actions[-1].end is None:
-            self._actions[-1].end = self.context.get_time()
-        self.simulator.AdvanceTo(self.context.get_time() + SETTLE_TIME)
+            return self._finish(cube_start, tube_start, wall, error=str(no_choice))
+        try:
+            if self._active.plan_status not in FINAL_STATUSES:
+                self._watch(time_limit)
+            if self._actions and self._actions[-1].end is None:
+                self._actions[-1].end = self.context.get_time()
+            self.simulator.AdvanceTo(self.context.get_time() + SETTLE_TIME)
+        except RuntimeError as failed:  # the physics diverged (SceneGraph refuses a non-finite pose): no outcome
+            first_line = str(failed).splitlines()[0] if str(failed) else type(failed).__name__
+            return self._finish(cube_start, tube_start, wall, error=f"the simulation failed at "
+                                f"{self.context.get_time():.2f} s: {first_line}")
         return self._finish(cube_start, tube_start, wall, time_limit=time_limit)
 
     def _watch(self, time_limit: float) -> None:
@@ -231,15 +236,15 @@ class EpisodeRun:
         return bool(looks) and looks[-1] >= t - 1e-9
 
     def _finish(self, cube_start, tube_start, wall: float, time_limit: float | None = None,
-                no_choice: str | None = None) -> Outcome:
+                error: str | None = None) -> Outcome:
         if self.meshcat is not None:
             self.meshcat.StopRecording()
             self.meshcat.PublishRecording()
         active = self._active
         cube_end, tube_end = self._pose("cube").translation(), self._pose("tube")
         success, drag = judge(cube_end, tube_start, tube_end)
-        if no_choice is not None:
-            result, reason = "error", no_choice
+        if error is not None:
+            result, reason = "error", error
         elif success:
             result, reason = "success", "the cube left the tube"
         elif active.plan_status in ("failed", "no_plan"):

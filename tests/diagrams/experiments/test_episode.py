@@ -143,3 +143,30 @@ def test_the_outcome_is_the_placed_hooks_whatever_hook_was_asked_for():
     outcome = Outcome("failure", "", "tool_3", "complete", "", actions, [], None, [], [], 0.0, 6.0, 1.0)
     assert outcome.placed_hook == "tool_3_hook_2"
     assert dataclasses.replace(outcome, actions=actions[:2]).placed_hook is None  # no tool was placed
+
+
+class DivergingSimulator:
+    """The episode's simulator, whose physics diverges once the episode is under way (as SceneGraph reports a
+    non-finite pose)."""
+
+    def __init__(self, simulator):
+        self._simulator = simulator
+
+    def __getattr__(self, name):
+        return getattr(self._simulator, name)
+
+    def AdvanceTo(self, t):
+        if t > 0.5:
+            raise RuntimeError("SceneGraph encountered a non-finite value (e.g., NaN or infinity) on a pose input "
+                               "port.\nmore lines")
+        return self._simulator.AdvanceTo(t)
+
+
+def test_a_simulation_that_diverges_is_an_error_outcome_not_an_exception():
+    scenario = default_scenario()
+    run = EpisodeRun(scenario, tool_chooser(scenario, None))
+    run.simulator = DivergingSimulator(run.simulator)
+    outcome = run.run(time_limit=5.0)
+    assert outcome.result == "error"
+    assert outcome.reason.startswith("the simulation failed at ") and outcome.reason.endswith("on a pose input port.")
+    run.close()
