@@ -138,8 +138,10 @@ def build_parser() -> argparse.ArgumentParser:
         description="Run the hypothesis of a learning run (DIR/hypothesis.pl) on M fresh configurations: the cube, "
                     "the tube and the tools placed at random (seeded); each episode selects its tool by the "
                     "learned version space. Prints each episode (the tool, its shape and hook, the cube, the outcome "
-                    "and why) and the success rate with its Wilson 95 % interval, failures (the plan ran, physics "
-                    "said no) apart from errors (execution went wrong); writes DIR/evaluation.json and the page "
+                    "and why) and the success rate with its Wilson 95 % interval, failures (the model was wrong) "
+                    "apart from errors (execution went wrong); each refusal and failure is checked by trying every "
+                    "hook on the cube's side, and a layout where none takes the cube out is no_tool, left out of "
+                    "the second, workable success rate; writes DIR/evaluation.json and the page "
                     "DIR/report.html. Episode k's configuration comes from seed * 1000 + k, so the results are the "
                     "same for any --workers.")
     evaluate.add_argument("--hypothesis", required=True, metavar="FILE", help="a hypothesis.pl written by learn")

@@ -256,10 +256,11 @@ def configuration_term(side: str, depth: float) -> Term:
     return Term("config", (side, depth))
 
 
-def not_carried_out(trials: list[dict]) -> list[tuple[str, float, str, str]]:
-    """(side, depth, tool, hook) of each experiment that could not be carried out, even when repeated."""
+def experiments_labelled(trials: list[dict], labels: tuple[str, ...]) -> list[tuple[str, float, str, str]]:
+    """(side, depth, tool, hook) of each trial with a tool and one of these labels ("none": it could not be
+    carried out, even when repeated)."""
     return [(t["cube"]["side"], t["cube"]["depth"], t["tool"], t["hook"]) for t in trials
-            if t["label"] == "none" and t["tool"]]
+            if t["label"] in labels and t["tool"]]
 
 
 def without_candidates(options: list[Term], failed: list[tuple[str, float, str, str]]) -> list[Term]:
@@ -363,7 +364,7 @@ class LearningRun:
                 space = space.updated(trial["label"], from_json(trial["example"]))
         while not self._finished(result):
             options = self._options(result)
-            failed = not_carried_out(result["trials"])
+            failed = experiments_labelled(result["trials"], ("none",))
             untested = space.converged(without_candidates(options, failed))
             if untested is not None:
                 result["converged"] = {"untested": untested,
@@ -443,9 +444,8 @@ class LearningRun:
         index = 1 + sum(t["label"] != "repeat" for t in result["trials"])
         # A tool that failed in a configuration, or could not be carried out there even when repeated, is not
         # tried there again.
-        tried = [Term("-", (Term("-", (configuration_term(t["cube"]["side"], t["cube"]["depth"]), t["tool"])),
-                            t["hook"]))
-                 for t in result["trials"] if t["label"] in ("negative", "none") and t["tool"]]
+        tried = [Term("-", (Term("-", (configuration_term(side, depth), tool)), hook))
+                 for side, depth, tool, hook in experiments_labelled(result["trials"], ("negative", "none"))]
         repeats = trailing_repeats(result["trials"])
         experiment = space.choose_experiment(options, tried, self._longest_run(result),
                                              self.settings.consecutive_successes)

@@ -159,12 +159,10 @@ def _previous_result(scenario, scenario_file: Path, seed: int, out: Path, settin
 def seeds_summary(scenario_file: Path, settings: LearningSettings, seeds: list[int], returned: list[dict]) -> dict:
     runs = []
     for seed, run in zip(seeds, returned, strict=True):
-        s = run["summary"]
-        if s is None:
-            runs.append({"seed": seed, "folder": seed_folder(Path(), seed).name, "converged": False, "trials": 0,
-                         "trials_to_convergence": None, "final_hs": None, "final_hg": None, "final_hs_size": None,
-                         "final_hg_size": None, "stopped": run["error"], "wall_s": round(run["wall_s"], 3)})
-            continue
+        # A seed that could not learn at all has no summary of its own: nothing learned, and why.
+        s = run["summary"] or {"converged": False, "trials": 0, "trials_to_convergence": None, "final_hs": None,
+                               "final_hg": None, "final_hs_size": None, "final_hg_size": None,
+                               "stopped": run["error"]}
         runs.append({"seed": seed, "folder": seed_folder(Path(), seed).name, "converged": s["converged"],
                      "trials": s["trials"], "trials_to_convergence": s["trials_to_convergence"],
                      "final_hs": s["final_hs"], "final_hg": s["final_hg"], "final_hs_size": s["final_hs_size"],

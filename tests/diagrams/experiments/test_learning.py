@@ -18,9 +18,9 @@ from diagrams.experiments.learning import (
     configuration_term,
     configurations,
     example_of,
+    experiments_labelled,
     imagined_record,
     learning_layout,
-    not_carried_out,
     prolog,
     without_candidates,
 )
@@ -164,7 +164,7 @@ def test_convergence_does_not_wait_for_experiments_that_could_not_be_carried_out
     trials = [{"cube": {"side": "left", "depth": 0.07}, "tool": "tool_1", "hook": "tool_1_hook_2", "label": "none"},
               {"cube": {"side": "left", "depth": 0.07}, "tool": "tool_2", "hook": "tool_2_hook_1", "label": "negative"},
               {"cube": {"side": "right", "depth": 0.07}, "tool": None, "hook": None, "label": "none"}]
-    failed = not_carried_out(trials)
+    failed = experiments_labelled(trials, ("none",))
     assert failed == [("left", 0.07, "tool_1", "tool_1_hook_2")]
 
     def candidate(tool, hook):
