@@ -1,5 +1,5 @@
-/*  learner.pl -- from observed abstract states to the examples of the ILP core (ilp.pl), and from
-    the version space to the experiments of Algorithm 2.
+/*  learner.pl -- from observed abstract states to the examples of the ILP core (version_space.pl,
+    subsumption.pl, hg_search.pl), and from the version space to the experiments of Algorithm 2.
 
     A trace is the list of abstract states the robot observed during a trial, each a list of ground
     literals (world:abstract_state/2), in time order. A state may come in any order (the translator
@@ -11,10 +11,10 @@
       not use a tool, find_tool, grip_tool, move_tool_away, ungrip_tool). The change that achieves
       the task (the cube out of the tube) matches none: it is the new tool action, and the literals
       true just before it are its preconditions.
-    - An example is clause(tool_pose(Handle, Hook, Cube, Tube), Body, Types) (ilp.pl): Body is the
-      literals of a state about the tool's handle, one of its hooks, the cube and the tube only (type
-      literals left out: they are the typing), in standard order; Types types every object and
-      gives each attribute value its kind (side, end, depth).
+    - An example is clause(tool_pose(Handle, Hook, Cube, Tube), Body, Types) (subsumption.pl): Body
+      is the literals of a state about the tool's handle, one of its hooks, the cube and the tube
+      only (type literals left out: they are the typing), in standard order; Types types every
+      object and gives each attribute value its kind (side, end, depth).
     - An experiment's hypothesis is h_g's conditions (what must hold before the tool is placed) with
       h_s's placement literals (where the tool must be put: the constraint solver's goal).
     - Experiments test the version space (Mitchell; Brown & Sammut). The Python loop offers
@@ -61,7 +61,9 @@
 :- use_module(library(ordsets)).
 :- use_module(actions).
 :- use_module(vocabulary, [tool_placement_literal/1, type_literal/1, value_kind/2]).
-:- use_module(ilp).
+:- use_module(version_space, [hg_clause/3, portray_hypothesis/2, hypothesis_variable_names/2]).
+:- use_module(subsumption, [match_hypothesis/5, rank_tools/4]).
+:- use_module(hg_search, [condition_literal/1]).
 
 %!  known_action(?Name) is nondet.
 %   The robot's background knowledge before learning: the actions that do not use the tool.
@@ -179,7 +181,7 @@ placement_of(Head, Literal) :-
 %!  select_tool(+VersionSpace, +Candidates, +Tried, -Choice) is semidet.
 %   The paper's tool selection: of the Candidates (Tool-Hook-Example, candidates/2) not in Tried (the
 %   Tool-Hook pairs that already failed in this configuration), the one that satisfies all of h_g and
-%   most of h_s (ilp:rank_tools/4): Choice = choice(Tool, Hook, Example, Score, exploit). When none
+%   most of h_s (subsumption:rank_tools/4): Choice = choice(Tool, Hook, Example, Score, exploit). When none
 %   satisfies h_g, the version space has no tool to offer, and the experiment tests the candidate
 %   that covers most of h_s: How = beyond_version_space. Fails when no candidate is left.
 select_tool(version_space(Hs, Hg, _, _), Candidates, Tried, choice(Tool, Hook, Example, Score, How)) :-

@@ -6,7 +6,7 @@
     arguments), which is not Prolog's standard order: learner.pl must not depend on it.
 */
 :- use_module(learner).
-:- use_module(ilp).
+:- use_module(version_space, [init_version_space/2, update_version_space/4]).
 :- use_module(oracle_learning).
 :- use_module(library(plunit)).
 :- use_module(library(lists)).

@@ -30,7 +30,7 @@
 :- use_module(library(random)).
 :- use_module(library(yaml)).
 :- use_module(world).
-:- use_module(ilp).
+:- use_module(version_space).
 :- use_module(learner).
 
 max_trials(30).

@@ -1,8 +1,8 @@
 /*  The vocabulary of the abstract layer, stated once: every kind of literal the abstract state can hold, the
     words that stand in a literal's argument in place of an object, and which literals type the objects.
 
-    Every other module takes these facts from here (world, actions, planner, learner; ilp.pl knows no literal
-    by name). The Python side's words are in systems/messages.py; tests/systems/test_messages.py checks that the
+    Every other module takes these facts from here (world, actions, planner, learner; the ILP core knows no
+    literal by name). The Python side's words are in systems/messages.py; tests/systems/test_messages.py checks that the
     two agree.
 
     Literal kinds:

@@ -6,7 +6,7 @@ known action explains become the initial h_s (prolog/learner.pl); h_g starts as 
 trial: generate the experiment (the cube where the last success left it, or moved after a success), select
 the tool (all of h_g, most of h_s), let the constraint solver select the pose from h_s's spatial literals,
 execute the episode, label it from physics, and generalise h_s (LGG) or specialise h_g (negative-based
-reduction) (prolog/ilp.pl). An execution error (IK failure, dropped tool, lost detection) is no example: the
+reduction) (prolog/version_space.pl). An execution error (IK failure, dropped tool, lost detection) is no example: the
 trial is repeated, at most twice; a tool that cannot be used in a configuration, even so, or that the solver finds
 no pose for, is not tried there again. Learning stops when the version space has converged, when no tool is left
 to try, or after N trials.
@@ -65,7 +65,7 @@ class LearningSettings:
 
 def prolog():
     engine = abstract_layer()
-    for name in ("ilp", "learner"):
+    for name in ("version_space", "learner"):
         engine.load_project_file(name)
     return engine
 
@@ -87,7 +87,7 @@ class VersionSpace:
 
     @classmethod
     def from_demonstration(cls, example) -> "VersionSpace":
-        return cls(prolog().once("ilp:init_version_space", example, Var("VS"))["VS"])
+        return cls(prolog().once("version_space:init_version_space", example, Var("VS"))["VS"])
 
     @classmethod
     def from_file(cls, path: Path) -> "VersionSpace":
@@ -103,7 +103,7 @@ class VersionSpace:
             raise LearningError(f"--hypothesis: {error.message}") from None
 
     def updated(self, label: str, example) -> "VersionSpace":
-        result = prolog().once("ilp:update_version_space", self.term, label, example, Var("VS"))
+        result = prolog().once("version_space:update_version_space", self.term, label, example, Var("VS"))
         if result is None:
             raise LearningError(f"the ILP core could not take a {label} example")
         return VersionSpace(result["VS"])
@@ -113,7 +113,7 @@ class VersionSpace:
         return self.term.args[0]
 
     def hg_clause(self):
-        return prolog().once("ilp:hg_clause", self.hs, self.term.args[1], Var("C"))["C"]
+        return prolog().once("version_space:hg_clause", self.hs, self.term.args[1], Var("C"))["C"]
 
     def experiment_hypothesis(self, how: str = "exploit") -> list:
         return prolog().once("learner:experiment_hypothesis", self.term, how, Var("H"))["H"]
