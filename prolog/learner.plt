@@ -7,7 +7,6 @@
 */
 :- use_module(learner).
 :- use_module(version_space, [init_version_space/2, update_version_space/4]).
-:- use_module(oracle_learning).
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 
@@ -339,48 +338,6 @@ test(converged_with_the_reasons_why_the_rest_is_untested) :-
     % tool_4, at hand in another configuration, can test it
     option(config(left, deep), [tool_1, tool_4], There),
     assertion(\+ converged(VS, [Here, There], _)).
-
-% Algorithm 2 against the physics oracle (oracle_learning.pl), seeds 0-19, K = 3.
-
-target_hg("tool_pose(Handle, Hook, Cube, Tube) :-\n    attached_end(Handle, Hook, back),\n    \c
-           attached_side(Handle, Hook, Side),\n    in_tube_side(Cube, Tube, Side).\n").
-
-median_of(Numbers, Median) :-
-    msort(Numbers, Sorted),
-    length(Sorted, N),
-    I is (N + 1) // 2,
-    nth1(I, Sorted, Median).
-
-test(the_default_scene_converges_to_the_physics_in_few_trials) :-
-    numlist(0, 19, Seeds),
-    maplist([Seed, T-Hg]>>learning_run(default_scene, Seed, 3, run(T, true, Hg, _, _)), Seeds, Runs),
-    target_hg(Target),
-    assertion(forall(member(_-Hg, Runs), Hg == Target)),
-    pairs_keys(Runs, Trials),
-    median_of(Trials, Median),
-    assertion(Median =< 10).
-
-test(layouts_of_both_tool_sets_converge_to_what_they_can_show) :-
-    % a layout without a hook at the front cannot show that the hook goes at the back; one whose
-    % only front hook is wide, with narrow hooks at the back, cannot tell the end from the width:
-    % then the end is listed as untested
-    numlist(0, 19, Seeds),
-    maplist([Seed, T-(Hg-U)]>>learning_run(tool_sets, Seed, 3, run(T, true, Hg, U, _)), Seeds, Runs),
-    SidePair = "attached_side(Handle, Hook, Side),\n    in_tube_side(Cube, Tube, Side)",
-    forall(member(_-(Hg-U), Runs),
-           ( assertion(sub_string(Hg, _, _, _, SidePair)),
-             (   sub_string(Hg, _, _, _, "attached_end(Handle, Hook, back)")
-             ->  true
-             ;   assertion(memberchk(untested("attached_end(Handle, Hook, back)", _), U))
-             ) )),
-    pairs_keys(Runs, Trials),
-    median_of(Trials, Median),
-    assertion(Median =< 10).
-
-test(a_learning_run_is_deterministic) :-
-    learning_run(tool_sets, 7, 3, Run1),
-    learning_run(tool_sets, 7, 3, Run2),
-    assertion(Run1 == Run2).
 
 test(hypothesis_file_round_trip) :-
     demonstration([_, _, Placed|_]),

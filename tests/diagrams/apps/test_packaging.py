@@ -1,7 +1,9 @@
-"""Packaging (issue 10): every package the code imports is declared in pyproject.toml, and a non-editable
-`pip install .` into a fresh venv runs from another directory, finding prolog/ and models/ as package data."""
+"""Packaging: every package the code imports is declared in pyproject.toml, a non-editable `pip install .` into a
+fresh venv runs from another directory, finding prolog/ and models/ as package data, and that package data holds
+no test harness."""
 
 import ast
+import fnmatch
 import importlib.metadata
 import os
 import re
@@ -46,6 +48,40 @@ def test_every_imported_package_is_declared():
     assert not undeclared, f"imported but not declared in pyproject.toml: {undeclared}"
 
 
+USE_MODULE = re.compile(r"use_module\((\w+)[,)]")  # a module of the same folder: use_module(world, [...])
+
+
+def prolog_modules_the_package_loads() -> set[str]:
+    """The modules of prolog/ that the package loads: those the Python code names (a file name, a module name as
+    load_project_file takes it, or module:predicate as the engine calls it), and those their use_module/1,2
+    directives load, and so on."""
+    modules = {path.stem for path in (ROOT / "prolog").glob("*.pl")}
+    named = set()
+    for folder in ("diagrams", "systems"):
+        for path in (ROOT / folder).rglob("*.py"):
+            for node in ast.walk(ast.parse(path.read_text(), str(path))):
+                if isinstance(node, ast.Constant) and isinstance(node.value, str):
+                    named.add(node.value.removesuffix(".pl"))
+                    named.add(node.value.partition(":")[0])
+    loaded, new = set(), modules & named
+    while new:
+        loaded |= new
+        used = {m for name in new for m in USE_MODULE.findall((ROOT / "prolog" / f"{name}.pl").read_text())}
+        new = (used & modules) - loaded
+    return loaded
+
+
+def test_the_prolog_package_data_holds_no_test_harness():
+    # A module of prolog/ that only the tests load is a test harness (tests/prolog/ holds them); the plunit files
+    # stay beside their modules for `make plunit` and are not installed.
+    unloaded = {path.stem for path in (ROOT / "prolog").glob("*.pl")} - prolog_modules_the_package_loads()
+    assert not unloaded, f"prolog/ ships modules that nothing in the package loads: {sorted(unloaded)}"
+    assert {"world", "learner", "version_space", "subsumption", "hg_search", "prolog_engine"} \
+        <= prolog_modules_the_package_loads()  # the scan sees Python's names and the use_module directives
+    patterns = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["package-data"]
+    assert not any(fnmatch.fnmatch("module.plt", pattern) for pattern in patterns["tooluse.prolog"])
+
+
 def test_a_non_editable_install_runs_from_another_directory(tmp_path):
     source = tmp_path / "source"
     shutil.copytree(ROOT, source, ignore=NOT_THE_SOURCE)  # so that the build leaves nothing in the work tree
@@ -77,3 +113,5 @@ def test_a_non_editable_install_runs_from_another_directory(tmp_path):
                             "as p; print(s.MODELS_DIR); print(p.PROLOG_DIR)"], capture_output=True, text=True,
                            cwd=elsewhere, env=env, check=True).stdout.split()
     assert all(Path(p).is_relative_to(site) for p in where), where
+    installed = sorted(path.name for path in Path(where[1]).iterdir() if path.suffix in (".pl", ".plt"))
+    assert installed == sorted(path.name for path in (ROOT / "prolog").glob("*.pl"))
