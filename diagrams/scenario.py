@@ -1,24 +1,20 @@
-"""The scenario: everything that defines one simulated world, loaded from YAML with Drake's yaml_load_typed.
+"""The scenario's schema: everything that defines one simulated world, as the dataclasses Drake's yaml_load_typed
+fills from a scenario file.
 
 A scenario names the seed, the plant's time step and contact settings, the table, the tube and the cube in it,
 the tools on the table (their shapes come from tool-set files, their placements from the scenario), the two
-cameras and the light. `LoadScenario` checks it as a whole (diagrams/scenario_checks.py) and fails with a
-`ScenarioError` that names the field and the value, before anything is built.
+cameras and the light. diagrams/scenario_checks.py checks one as a whole, diagrams/scenario_loading.py reads it
+from its file; both fail with a `ScenarioError` that names the field and the value, before anything is built.
 """
-
 
 import dataclasses as dc
 import importlib.resources
-import types
-import typing
 from pathlib import Path
 
 from pydrake.common.schema import Rotation, Transform
-from pydrake.common.yaml import yaml_load_data, yaml_load_typed
 from pydrake.multibody.plant import MultibodyPlantConfig
 from pydrake.systems.sensors import CameraConfig
 
-from diagrams.scenario_checks import ScenarioError, check_scenario
 from systems.baxter_names import WRIST_CAMERA_FRAME
 
 MODELS_DIR = Path(importlib.resources.files("tooluse.models"))  # models/, installed as package data
@@ -26,8 +22,12 @@ PACKAGE_NAME = "tooluse"
 RENDERER = "vtk"  # the cameras' render engine: Drake's VTK, headless
 
 
+class ScenarioError(ValueError):
+    """A scenario that cannot be built; the message names the field and the value."""
+
+
 @dc.dataclass
-class Hook:
+class HookShape:
     """A hook on a tool's handle: `length` is how far it sticks out sideways from the handle's edge (at most
     0.15 m), `width` its extent along the handle; `side` is left, right or both. Where it is along the handle:
     `at`, the distance of its centre from the handle's back end, or `end`, a shorthand: back or front (flush with
@@ -47,7 +47,7 @@ class ToolShape:
     handle_length: float = 0.30
     handle_width: float = 0.02
     thickness: float = 0.015
-    hooks: list[Hook] = dc.field(default_factory=list)
+    hooks: list[HookShape] = dc.field(default_factory=list)
     mass: float = 0.08
 
 
@@ -178,108 +178,3 @@ class Scenario:
 
     # Resolved at load: the shape of every placed tool, by tool name.
     shapes: dict[str, ToolShape] = dc.field(default_factory=dict)
-
-
-def resolve_path(uri_or_path: str, relative_to: Path) -> Path:
-    """package://tooluse/... is a file of models/ (package data); anything else is a path, taken relative to
-    `relative_to` (a tool set's to its scenario file) when it is relative."""
-    prefix = f"package://{PACKAGE_NAME}/"
-    if uri_or_path.startswith(prefix):
-        return MODELS_DIR / uri_or_path[len(prefix):]
-    path = Path(uri_or_path)
-    return path if path.is_absolute() else relative_to / path
-
-
-def LoadScenario(filename: str | Path, overrides: dict | None = None) -> Scenario:
-    """Reads, resolves and checks a scenario file (a path, or package://tooluse/scenarios/...). Every problem is
-    a ScenarioError naming field and value."""
-    path = resolve_path(str(filename), Path())
-    if not path.is_file():
-        raise ScenarioError(f"scenario file {str(path)!r} does not exist")
-    scenario = _yaml_load(path, Scenario)
-    for key, value in (overrides or {}).items():
-        setattr(scenario, key, value)
-    scenario.shapes = _resolve_tool_shapes(scenario, path.parent)
-    check_scenario(scenario)
-    return scenario
-
-
-def _yaml_load(path: Path, schema):
-    """Checks the raw YAML against the schema first, so that a wrong key or value is reported by its field
-    path (for example `cube.depth`), then lets Drake's yaml_load_typed build the dataclass."""
-    try:
-        raw = yaml_load_data(path.read_text())
-    except RuntimeError as error:
-        raise ScenarioError(f"{path}: not valid YAML: {str(error).splitlines()[0]}") from None
-    if raw is None:
-        raw = {}
-    _check_yaml_value(raw, schema, "", path)
-    try:
-        return yaml_load_typed(filename=str(path), schema=schema)
-    except (RuntimeError, ValueError, TypeError, AssertionError) as error:
-        raise ScenarioError(f"{path}: {str(error).strip().splitlines()[0]}") from None
-
-
-def _schema_fields(schema) -> dict | None:
-    if dc.is_dataclass(schema):
-        return {f.name: f.type for f in dc.fields(schema)}
-    if hasattr(schema, "__fields__"):  # a pydrake-bound struct such as MultibodyPlantConfig
-        return {f.name: f.type for f in schema.__fields__}
-    return None
-
-
-def _check_yaml_value(value, schema, field: str, path: Path) -> None:
-    where = field or "the top level"
-    fields = _schema_fields(schema)
-    if fields is not None:
-        if not isinstance(value, dict):
-            raise ScenarioError(f"{path}: {where} must be a mapping of fields, got {value!r}")
-        for key, item in value.items():
-            if key not in fields or key == "shapes":
-                known = sorted(k for k in fields if k != "shapes")
-                raise ScenarioError(f"{path}: unknown field {_join(field, key)!r} (known fields: {known})")
-            _check_yaml_value(item, fields[key], _join(field, key), path)
-        return
-    origin, args = typing.get_origin(schema), typing.get_args(schema)
-    if origin is types.UnionType and type(None) in args:  # an optional field: absent, null or its type
-        if value is not None:
-            (present,) = (a for a in args if a is not type(None))
-            _check_yaml_value(value, present, field, path)
-    elif origin is list:
-        if not isinstance(value, list):
-            raise ScenarioError(f"{path}: {where} must be a list, got {value!r}")
-        for index, item in enumerate(value):
-            _check_yaml_value(item, args[0], f"{field}[{index}]", path)
-    elif origin is dict:
-        if not isinstance(value, dict):
-            raise ScenarioError(f"{path}: {where} must be a mapping, got {value!r}")
-        for key, item in value.items():
-            _check_yaml_value(item, args[1], _join(field, str(key)), path)
-    elif schema is float and not (isinstance(value, int | float) and not isinstance(value, bool)):
-        raise ScenarioError(f"{path}: {where} must be a number, got {value!r}")
-    elif schema is int and not (isinstance(value, int) and not isinstance(value, bool)):
-        raise ScenarioError(f"{path}: {where} must be an integer, got {value!r}")
-    elif schema is bool and not isinstance(value, bool):
-        raise ScenarioError(f"{path}: {where} must be true or false, got {value!r}")
-    elif schema is str and not isinstance(value, str):
-        raise ScenarioError(f"{path}: {where} must be a string, got {value!r}")
-
-
-def _join(field: str, key: str) -> str:
-    return f"{field}.{key}" if field else key
-
-
-def _resolve_tool_shapes(scenario: Scenario, base: Path) -> dict[str, ToolShape]:
-    library: dict[str, ToolShape] = {}
-    for index, entry in enumerate(scenario.tool_sets):
-        path = resolve_path(entry, base)
-        if not path.is_file():
-            raise ScenarioError(f"tool_sets[{index}]: file {entry!r} does not exist")
-        library.update(_yaml_load(path, ToolSet).tools)
-    shapes = {}
-    for index, placement in enumerate(scenario.tools):
-        if placement.shape not in library:
-            raise ScenarioError(f"tools[{index}].shape: {placement.shape!r} is not in the tool sets "
-                                f"(known: {sorted(library)})")
-        shapes[placement.name] = library[placement.shape]
-    return shapes

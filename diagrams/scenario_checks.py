@@ -5,30 +5,20 @@ cameras. Each failure is a ScenarioError that names the field and the value.
 The world may hold what the robot cannot use: a handle wider than the gripper opens is a valid tool.
 """
 
-from __future__ import annotations
-
 import math
-from typing import TYPE_CHECKING
 
 import numpy as np
+from pydrake.systems.sensors import CameraConfig
 
+from diagrams.scenario import Cube, Scenario, ScenarioError, Table, ToolShape, Tube
+from diagrams.scene_geometry import footprints_distance, hook_center_x, hook_sides, tool_boxes, tube_outline
 from systems.baxter_names import GRIPPER_MAX_OPENING
 from systems.messages import HOOK_ENDS, SIDES
-from systems.scene_geometry import footprints_distance, hook_center_x, hook_sides, tool_boxes, tube_outline
 
 HOOK_SIDES = (*SIDES, "both")  # a scenario's hook may stick out to both sides at once (a T)
 MAX_HOOK_LENGTH = 0.15
 OBJECT_GAP = 0.01  # footprints closer than this are on top of each other
 CONTACT_APPROXIMATIONS = ("sap", "lagged", "similar", "tamsi")
-
-if TYPE_CHECKING:
-    from pydrake.systems.sensors import CameraConfig
-
-    from diagrams.scenario import Cube, Scenario, Table, Tube
-
-
-class ScenarioError(ValueError):
-    """A scenario that cannot be built; the message names the field and the value."""
 
 
 def _positive(field: str, value: float) -> None:
@@ -132,7 +122,7 @@ def _check_tools(s: Scenario) -> None:
                                     f"{_fmt_extent(a)})")
 
 
-def _check_shape(label: str, shape) -> None:
+def _check_shape(label: str, shape: ToolShape) -> None:
     """A handle with hooks that lie on it, apart from one another."""
     for field in ("handle_length", "handle_width", "thickness", "mass"):
         _positive(f"{label}.{field}", getattr(shape, field))

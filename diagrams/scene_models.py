@@ -15,7 +15,7 @@ import itertools
 from dataclasses import dataclass
 
 from diagrams.scenario import Cube, Table, ToolShape, Tube
-from systems.scene_geometry import tool_parts
+from diagrams.scene_geometry import tool_parts
 
 # Contact properties: hydroelastic modulus (Pa), Hunt-Crossley dissipation (s/m), Coulomb friction.
 COMPLIANT_MODULUS = 5.0e6

@@ -49,11 +49,11 @@ from pydrake.systems.sensors import CameraConfig, RgbdSensor
 
 from diagrams import scene_models
 from diagrams.scenario import MODELS_DIR, PACKAGE_NAME, Scenario, ScenarioError
+from diagrams.scene_geometry import cube_pose, tool_pose, tube_extent, tube_footprint, tube_pose
 from systems.baxter_names import FINGER_JOINTS, GRIPPER_MAX_OPENING, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS
 from systems.messages import Pose2
 from systems.perception.camera import CameraModel
 from systems.perception.shapes import Knowledge
-from systems.scene_geometry import cube_pose, tool_pose, tube_extent, tube_footprint, tube_pose
 
 
 def AddBaxter(plant: MultibodyPlant):

@@ -213,7 +213,7 @@ def start_meshcat(live: bool):
 
 
 def command_simulate(args) -> int:
-    from diagrams.scenario import LoadScenario
+    from diagrams.scenario_loading import LoadScenario
 
     scenario = LoadScenario(args.scenario)
     record = Path(args.record) if args.record else None
@@ -294,7 +294,7 @@ def check_writable(flag: str, directory: Path | None) -> None:
 
 def scenario_path(text: str) -> Path:
     """The scenario file a --scenario names: a path, or package://tooluse/scenarios/..."""
-    from diagrams.scenario import resolve_path
+    from diagrams.scenario_loading import resolve_path
 
     return resolve_path(text, Path())
 
@@ -314,7 +314,7 @@ def trials_done(out: Path) -> int:
 
 def command_learn(args) -> int:
     from diagrams.experiments.learning import LearningRun, LearningSettings
-    from diagrams.scenario import LoadScenario
+    from diagrams.scenario_loading import LoadScenario
 
     check_workers_flags(args)
     path = scenario_path(args.scenario)
@@ -418,7 +418,7 @@ def command_report(args) -> int:
 
 def command_bench(args) -> int:
     from diagrams.apps.bench import report_lines, run_benchmarks
-    from diagrams.scenario import LoadScenario
+    from diagrams.scenario_loading import LoadScenario
 
     path = scenario_path(args.scenario)
     scenario = LoadScenario(path)

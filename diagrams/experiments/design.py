@@ -24,7 +24,9 @@ from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice, Outcome, 
 from diagrams.experiments.learning import VersionSpace, prolog
 from diagrams.experiments.teacher import ToolChoiceError, teacher_tool_id
 from diagrams.experiments.tool_files import plot_design, write_stl, write_tool_set
-from diagrams.scenario import Hook, LoadScenario, Scenario, ScenarioError, ToolPlacement, ToolShape
+from diagrams.scenario import HookShape, Scenario, ScenarioError, ToolPlacement, ToolShape
+from diagrams.scenario_loading import LoadScenario
+from diagrams.scene_geometry import hook_center_x, tool_footprint, tube_footprint
 from diagrams.station import MakeIkWorld, camera_model, global_camera_pose, scene_knowledge
 from systems.arm_kinematics import R_WG_DOWN, right_arm_indices, solve_gripper_pose
 from systems.baxter_names import FINGERTIP_OVERLAP, GRIPPER_MAX_OPENING, LEFT_ARM_JOINTS
@@ -32,7 +34,6 @@ from systems.ik_controller import TABLE_CLEARANCE
 from systems.messages import Box2, PrimitiveStates, Term, bounding_box
 from systems.perception import plane_to_pixels
 from systems.prolog_engine import PrologError, Var
-from systems.scene_geometry import hook_center_x, tool_footprint, tube_footprint
 from systems.tool_geometry import GRASP_OFFSET, grasp_height, grasp_point
 from systems.translator import abstract_state_of
 
@@ -86,7 +87,7 @@ class DesignedTool:
     def shape(self) -> ToolShape:
         """The tool in the scenario's tool-set format."""
         return ToolShape(self.handle_length, self.handle_width, self.thickness,
-                         [Hook(self.hook_length, self.hook_width, side=self.hook_side, at=self.hook_at)],
+                         [HookShape(self.hook_length, self.hook_width, side=self.hook_side, at=self.hook_at)],
                          mass=round(PLA_DENSITY * self.volume, 4))
 
 

@@ -30,7 +30,7 @@ from diagrams.experiments.randomize import workable_scenario
 from diagrams.experiments.reach import PLACEMENT_HYPOTHESIS, ArmReach
 from diagrams.experiments.results import file_digest
 from diagrams.experiments.teacher import scenario_tool_of
-from diagrams.scenario import LoadScenario
+from diagrams.scenario_loading import LoadScenario
 
 Z_95 = NormalDist().inv_cdf(0.975)  # 1.95996...
 OUTCOMES = ("success", "failure", "error", "unreachable", "no_tool")

@@ -26,9 +26,9 @@ from collections.abc import Callable
 import numpy as np
 
 from diagrams.experiments.reach import ArmReach
-from diagrams.scenario import Scenario, ScenarioError, check_scenario
-from diagrams.station import camera_model, global_camera_pose
-from systems.scene_geometry import (
+from diagrams.scenario import Scenario, ScenarioError
+from diagrams.scenario_checks import check_scenario
+from diagrams.scene_geometry import (
     footprints_distance,
     tool_boxes,
     tube_extent,
@@ -36,6 +36,7 @@ from systems.scene_geometry import (
     tube_pose,
     world_corners,
 )
+from diagrams.station import camera_model, global_camera_pose
 
 TUBE_MOUTH_X = (0.55, 0.65)
 TUBE_CENTER_Y = (-0.25, -0.05)

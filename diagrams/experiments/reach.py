@@ -18,6 +18,15 @@ import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
 from diagrams.scenario import Scenario
+from diagrams.scene_geometry import (
+    cube_pose,
+    hook_sides,
+    tool_parts,
+    tool_pose,
+    tube_extent,
+    tube_free_space,
+    tube_pose,
+)
 from diagrams.station import MakeIkWorld
 from diagrams.tool_use import behaviour_settings
 from systems.arm_kinematics import right_arm_indices
@@ -38,7 +47,6 @@ from systems.messages import (
 )
 from systems.perception.shapes import hook_end
 from systems.prolog_engine import Var
-from systems.scene_geometry import cube_pose, hook_sides, tool_parts, tool_pose, tube_extent, tube_free_space, tube_pose
 from systems.tool_geometry import grasp_pose
 from systems.translator import primitive_goal_of
 

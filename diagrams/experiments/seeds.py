@@ -29,7 +29,7 @@ import numpy as np
 from diagrams.experiments.learning import LearningError, LearningRun, LearningSettings, same_run
 from diagrams.experiments.parallel import Workers, ask, scenario_from_text, scenario_text, tell
 from diagrams.experiments.results import file_digest, write_atomically
-from diagrams.scenario import LoadScenario
+from diagrams.scenario_loading import LoadScenario
 
 
 def seed_folder(out: Path, seed: int) -> Path:

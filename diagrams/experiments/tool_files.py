@@ -8,8 +8,8 @@ import trimesh
 from pydrake.common.yaml import yaml_dump_typed
 
 from diagrams.scenario import ToolSet, ToolShape
+from diagrams.scene_geometry import tool_parts
 from systems.messages import Term
-from systems.scene_geometry import tool_parts
 from systems.tool_geometry import GRASP_OFFSET
 
 matplotlib.use("Agg")

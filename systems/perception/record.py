@@ -32,7 +32,7 @@ from systems.perception.held_tool import (
     held_top_z,
 )
 from systems.perception.shapes import Detection, Knowledge, hook_end, hook_order
-from systems.scene_geometry import convex_distance
+from systems.polygons import convex_distance
 
 MATCH_DISTANCE = 0.08  # a detection whose centre is within this of an object of the last record is that object
 MIN_BRIGHTNESS = 60.0  # median grey level below which an image is too dark to be trusted

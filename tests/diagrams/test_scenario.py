@@ -4,7 +4,8 @@ import textwrap
 
 import pytest
 
-from diagrams.scenario import MODELS_DIR, LoadScenario, ScenarioError
+from diagrams.scenario import MODELS_DIR, ScenarioError
+from diagrams.scenario_loading import LoadScenario
 from systems.baxter_names import GRIPPER_MAX_OPENING
 
 SCENARIOS = sorted((MODELS_DIR / "scenarios").glob("*.yaml"))

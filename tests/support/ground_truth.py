@@ -6,8 +6,8 @@ import math
 from pydrake.math import RollPitchYaw
 
 from diagrams.experiments.reach import tool_object
+from diagrams.scene_geometry import tube_extent, tube_free_space
 from systems.messages import Box2, DetectedObject, Pose2, wrap_angle
-from systems.scene_geometry import tube_extent, tube_free_space
 
 
 def ground_truth(scenario, plant, plant_context) -> dict:

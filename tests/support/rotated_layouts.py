@@ -5,7 +5,8 @@ hypothesis."""
 
 import dataclasses as dc
 
-from diagrams.scenario import Cube, LoadScenario, ToolPlacement, Tube
+from diagrams.scenario import Cube, ToolPlacement, Tube
+from diagrams.scenario_loading import LoadScenario
 from systems.messages import Term
 from systems.prolog_engine import Var
 

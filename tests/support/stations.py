@@ -6,7 +6,8 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import TrajectorySource, VectorLogSink
 from pydrake.trajectories import PiecewisePolynomial
 
-from diagrams.scenario import MODELS_DIR, LoadScenario
+from diagrams.scenario import MODELS_DIR
+from diagrams.scenario_loading import LoadScenario
 from diagrams.station import MakeStation, hold_posture
 from systems.arm_kinematics import right_arm_indices, solve_gripper_down
 

@@ -7,6 +7,7 @@ import pytest
 from pydrake.systems.analysis import Simulator
 
 import systems.ik_controller as ik_controller
+from diagrams.scene_geometry import tube_footprint, tube_inner
 from diagrams.station import MakeIkWorld
 from systems.arm_kinematics import (
     gripper_down,
@@ -20,7 +21,6 @@ from systems.baxter_names import BAXTER_JOINTS, FINGER_JOINTS, LEFT_ARM_JOINTS, 
 from systems.gripper_controller import OPEN_WIDTH, GripperController, closing_command
 from systems.ik_controller import STEP_JUMP, IkController, cartesian_steps, joint_waypoints
 from systems.messages import ArmGoal, Box2, DetectedObject, GripperGoal, PrimitiveStates
-from systems.scene_geometry import tube_footprint, tube_inner
 
 from support.stations import default_scenario, gripper_goals
 

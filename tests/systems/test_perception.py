@@ -17,7 +17,8 @@ from pydrake.systems.sensors import ImageDepth32F, ImageRgba8U
 from diagrams.apps.bench_perception import bench_perception
 from diagrams.apps.snapshot import write_snapshots
 from diagrams.experiments.randomize import randomized_scenario, with_cube
-from diagrams.scenario import ScenarioError, check_scenario
+from diagrams.scenario import ScenarioError
+from diagrams.scenario_checks import check_scenario
 from diagrams.station import MakeStation, camera_model, scene_knowledge
 from systems.baxter_names import WRIST_CAMERA_FRAME
 from systems.messages import Box2, Hook, Pose2, bounding_box, box_corners

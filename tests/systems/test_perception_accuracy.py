@@ -12,13 +12,14 @@ from pydrake.common.yaml import yaml_load_typed
 from pydrake.math import RigidTransform, RotationMatrix
 
 from diagrams.experiments.randomize import randomized_scenario
-from diagrams.scenario import MODELS_DIR, LoadScenario, ToolPlacement, ToolSet
+from diagrams.scenario import MODELS_DIR, ToolPlacement, ToolSet
+from diagrams.scenario_loading import LoadScenario
+from diagrams.scene_geometry import cube_pose, tool_pose, tube_pose
 from diagrams.station import MakeStation, camera_model, global_camera_pose, scene_knowledge
 from systems.messages import PrimitiveStates, box_corners, wrap_angle
 from systems.perception.camera import checked_pixels
 from systems.perception.detection import detect_objects
 from systems.perception.record import turned, world_record
-from systems.scene_geometry import cube_pose, tool_pose, tube_pose
 
 LAYOUTS = {"wide_hooks": 70, "narrow_hooks": 70, "unseen": 70}
 MEDIAN_CORNER_ERROR, MAX_CORNER_ERROR = 0.002, 0.005

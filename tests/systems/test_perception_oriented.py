@@ -10,7 +10,9 @@ import pytest
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
 from diagrams.experiments.reach import tool_object
-from diagrams.scenario import MODELS_DIR, LoadScenario
+from diagrams.scenario import MODELS_DIR
+from diagrams.scenario_loading import LoadScenario
+from diagrams.scene_geometry import tool_parts
 from diagrams.station import camera_model, scene_knowledge
 from systems.arm_kinematics import R_WG_DOWN
 from systems.baxter_names import FINGERTIP_OVERLAP, GRIPPER_FRAME, WRIST_CAMERA_FRAME
@@ -21,7 +23,6 @@ from systems.perception.held_tool import Grasp, handle_bands
 from systems.perception.object_detector import WRIST_LOOK_PERIOD, wrist_look_needed
 from systems.perception.record import merged_objects, world_record
 from systems.perception.shapes import Knowledge
-from systems.scene_geometry import tool_parts
 
 from support.records import tool
 from support.rig import Rig

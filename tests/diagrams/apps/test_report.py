@@ -22,7 +22,8 @@ from diagrams.experiments.overlay import write_global_overlay
 from diagrams.experiments.plots import plot_learning_curve
 from diagrams.experiments.randomize import with_cube
 from diagrams.experiments.teacher import tool_chooser
-from diagrams.scenario import MODELS_DIR, LoadScenario
+from diagrams.scenario import MODELS_DIR
+from diagrams.scenario_loading import LoadScenario
 from systems.action_display import ACTION_COLORS
 
 from support.browser import console_errors, headless_chromium, open_page, screenshot, wait_for

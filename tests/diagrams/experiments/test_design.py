@@ -25,11 +25,12 @@ from diagrams.experiments.design import (
     tool_term_of_shape,
 )
 from diagrams.experiments.tool_files import write_stl, write_tool_set
-from diagrams.scenario import MODELS_DIR, LoadScenario
+from diagrams.scenario import MODELS_DIR
+from diagrams.scenario_loading import LoadScenario
+from diagrams.scene_geometry import tool_footprint, tube_footprint
 from systems.arm_kinematics import R_WG_DOWN, solve_gripper_pose
 from systems.baxter_names import FINGERTIP_OVERLAP, GRIPPER_MAX_OPENING
 from systems.messages import Box2, DetectedObject, PrimitiveStates, Term
-from systems.scene_geometry import tool_footprint, tube_footprint
 from systems.tool_geometry import GRASP_OFFSET
 
 from support.hypotheses import SHORT_HYPOTHESIS

@@ -17,7 +17,8 @@ from diagrams.experiments.evaluation import (
     wilson_interval,
 )
 from diagrams.experiments.learning import VersionSpace
-from diagrams.scenario import MODELS_DIR, LoadScenario
+from diagrams.scenario import MODELS_DIR
+from diagrams.scenario_loading import LoadScenario
 from systems.translator import abstract_state_of
 
 from support.hypotheses import SHORT_HYPOTHESIS

@@ -24,7 +24,8 @@ from diagrams.experiments.learning import (
     prolog,
     without_candidates,
 )
-from diagrams.scenario import MODELS_DIR, LoadScenario
+from diagrams.scenario import MODELS_DIR
+from diagrams.scenario_loading import LoadScenario
 from systems.messages import Term
 from systems.prolog_engine import Var
 from systems.translator import abstract_state_of

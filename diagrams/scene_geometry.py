@@ -1,11 +1,11 @@
-"""The scene's geometry as the systems and the builders both need it: the frames of the tube, the cube and the
-tools, their boxes in those frames, and their footprints in the world.
+"""The scene's geometry as the scenario gives it: the frames of the tube, the cube and the tools, their boxes in
+those frames, and their footprints in the world.
 
-The arguments are the scenario's plain records (diagrams/scenario.py: Tube, Cube, ToolShape, Hook,
-ToolPlacement) or anything with the same fields; nothing here imports diagrams/. Boxes are (x_min, y_min, x_max,
-y_max) in the frame their owner names; poses are Pose2 in W (docs/conventions.md): the tube's frame at the middle
-of its mouth with +x along its axis into it, the cube's at its centre, a tool's at its handle's centre with +x
-along the handle to the end the scenario calls its back.
+The arguments are the scenario's records (diagrams/scenario.py: Tube, Cube, ToolShape, HookShape,
+ToolPlacement) or anything with the same fields. Boxes are (x_min, y_min, x_max, y_max) in the frame their owner
+names; poses are Pose2 in W (docs/conventions.md): the tube's frame at the middle of its mouth with +x along its
+axis into it, the cube's at its centre, a tool's at its handle's centre with +x along the handle to the end the
+scenario calls its back.
 """
 
 import math
@@ -13,6 +13,7 @@ import math
 import numpy as np
 
 from systems.messages import Box2, Pose2, bounding_box, box_corners
+from systems.polygons import convex_distance
 
 
 def tube_pose(tube) -> Pose2:
@@ -113,31 +114,6 @@ def tool_footprint(placement, shape) -> tuple[float, float, float, float]:
 def tube_outline(tube) -> np.ndarray:
     """The tube's outer footprint in W, as its four corners."""
     return world_corners(tube_pose(tube), tube_extent(tube))
-
-
-def convex_distance(a: np.ndarray, b: np.ndarray) -> float:
-    """The distance between two convex polygons (N x 2 and M x 2 vertices, in order): 0 when they overlap."""
-    if _separated(a, b) is None:
-        return 0.0
-    return min(min(_point_to_segments(p, b) for p in a), min(_point_to_segments(p, a) for p in b))
-
-
-def _separated(a: np.ndarray, b: np.ndarray):
-    """A separating axis of two convex polygons, or None if they overlap (the separating axis theorem)."""
-    for polygon in (a, b):
-        edges = np.roll(polygon, -1, axis=0) - polygon
-        for normal in np.column_stack([edges[:, 1], -edges[:, 0]]):
-            pa, pb = a @ normal, b @ normal
-            if pa.max() <= pb.min() or pb.max() <= pa.min():
-                return normal
-    return None
-
-
-def _point_to_segments(p: np.ndarray, polygon: np.ndarray) -> float:
-    starts, ends = polygon, np.roll(polygon, -1, axis=0)
-    d = ends - starts
-    t = np.clip(np.sum((p - starts) * d, axis=1) / np.maximum(np.sum(d * d, axis=1), 1e-300), 0.0, 1.0)
-    return float(np.min(np.linalg.norm(starts + t[:, None] * d - p, axis=1)))
 
 
 def footprints_distance(a: list[np.ndarray], b: list[np.ndarray]) -> float:
