@@ -18,9 +18,7 @@ system asks for it (ApplyCameraConfig would add a sensor that renders and publis
 from a SceneGraph of their own, posed from the plant's state only then. Resting objects touch the table at their
 boxes' corner points (point contact); hydroelastic contact everywhere else (the fingers on a handle, a hook on
 the cube, the cube and the tool in the tube).
-
-The builders also give what the systems need to know of the station, as plain values: the cameras' models and
-poses and the scene's known heights and sizes (camera_model, global_camera_pose, scene_knowledge).
+What the systems are told of the scenario is diagrams/system_config.py's.
 """
 
 from __future__ import annotations
@@ -40,7 +38,7 @@ from pydrake.geometry import (
 )
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.parsing import Parser
-from pydrake.multibody.plant import AddMultibodyPlant, AddMultibodyPlantSceneGraph, MultibodyPlant
+from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant
 from pydrake.multibody.tree import JointActuatorIndex, PdControllerGains
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import AffineSystem, Multiplexer, Saturation
@@ -49,11 +47,9 @@ from pydrake.systems.sensors import CameraConfig, RgbdSensor
 
 from diagrams import scene_models
 from diagrams.scenario import MODELS_DIR, PACKAGE_NAME, Scenario, ScenarioError
-from diagrams.scene_geometry import cube_pose, tool_pose, tube_extent, tube_footprint, tube_pose
+from diagrams.scene_geometry import cube_pose, tool_pose, tube_footprint, tube_pose
 from systems.baxter_names import FINGER_JOINTS, GRIPPER_MAX_OPENING, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS
 from systems.messages import Pose2
-from systems.perception.camera import CameraModel
-from systems.perception.shapes import Knowledge
 
 
 def AddBaxter(plant: MultibodyPlant):
@@ -144,33 +140,6 @@ def make_renderer_params(scenario: Scenario) -> RenderEngineVtkParams:
         ])
 
 
-def camera_model(config: CameraConfig) -> CameraModel:
-    """The pinhole model perception needs of a camera: its image size and intrinsics, as the sensor renders."""
-    intrinsics = config.MakeCameras()[0].core().intrinsics()
-    return CameraModel(intrinsics.width(), intrinsics.height(), intrinsics.focal_x(), intrinsics.focal_y(),
-                       intrinsics.center_x(), intrinsics.center_y())
-
-
-def global_camera_pose(config: CameraConfig) -> RigidTransform:
-    """X_WC of the global camera."""
-    return config.X_PB.GetDeterministicValue()
-
-
-def scene_knowledge(scenario: Scenario) -> Knowledge:
-    """The background knowledge perception has of the scene: the heights of the planes objects are bounded by, the
-    sizes of the cube, the tube and the tools as far as classification needs them, and the table."""
-    tube, table = scenario.tube, scenario.table
-    thicknesses = {shape.thickness for shape in scenario.shapes.values()}
-    if len(thicknesses) > 1:
-        raise ScenarioError(f"perception assumes one tool thickness, the scenario's tools have {sorted(thicknesses)}")
-    thickness = thicknesses.pop() if thicknesses else 0.015
-    top = table.top_z
-    x0, y0, x1, y1 = tube_extent(tube)
-    return Knowledge(top, top + tube.floor_thickness, top + tube.floor_thickness + tube.wall_height,
-                     scenario.cube.size, thickness, (x1 - x0, y1 - y0),
-                     (table.x_min, table.y_min, table.x_max, table.y_max))
-
-
 def AddCameraScene(builder: DiagramBuilder, scenario: Scenario, plant: MultibodyPlant):
     """The cameras' own SceneGraph with the renderer, showing a copy of the plant's models posed from the plant's
     state. It takes the poses only when a camera renders; a renderer in the plant's own SceneGraph would have
@@ -214,28 +183,6 @@ def AddTable(plant: MultibodyPlant, table) -> None:
     (table_model,) = Parser(plant).AddModelsFromString(scene_models.table_sdf(table), "sdf")
     X_WTable = RigidTransform([(table.x_min + table.x_max) / 2, (table.y_min + table.y_max) / 2, table.top_z])
     plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("table", table_model), X_WTable)
-
-
-IK_TUBE_AWAY = -5.0  # x of the IK world's tube while perception has not seen one: far out of reach
-
-
-def MakeIkWorld(scenario: Scenario) -> tuple[Diagram, MultibodyPlant]:
-    """Baxter, the table and the tube, in a plant of the controllers' own: what inverse kinematics keeps clear
-    of. The tube's shape is known; where it is, the controllers learn from perception (IkController puts it
-    there before each solve), so its body here starts far away."""
-    builder = DiagramBuilder()
-    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
-    AddBaxter(plant)
-    AddTable(plant, scenario.table)
-    Parser(plant).AddModelsFromString(scene_models.tube_sdf(scenario.tube, corner_points=False), "sdf")
-    tube = plant.GetBodyByName("tube")
-    plant.SetDefaultFloatingBaseBodyPose(tube, RigidTransform([IK_TUBE_AWAY, 0.0, scenario.table.top_z]))
-    plant.Finalize()
-    # Only the robot's distance to the scene counts: the tube stands on the table.
-    scene = plant.GetCollisionGeometriesForBody(plant.GetBodyByName("table"))
-    scene_graph.collision_filter_manager().Apply(CollisionFilterDeclaration().ExcludeBetween(
-        GeometrySet(plant.GetCollisionGeometriesForBody(tube)), GeometrySet(scene)))
-    return builder.Build(), plant
 
 
 def hold_posture(system, context, scenario: Scenario) -> None:

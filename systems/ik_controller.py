@@ -129,7 +129,7 @@ class IkController(LeafSystem):
     `right_arm.desired_state` and `arm_status`.
 
     `ik_world` is a diagram holding `plant` (Baxter and the fixed scene it must keep clear of) and its
-    SceneGraph (diagrams.station.MakeIkWorld); `q_home` is the right arm's posture at the start."""
+    SceneGraph (diagrams.system_config.MakeIkWorld); `q_home` is the right arm's posture at the start."""
 
     def __init__(self, ik_world, plant, q_home, period: float = 0.05, step_spacing: float = 0.02,
                  arrive_tolerance: float = 0.005):

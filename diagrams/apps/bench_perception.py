@@ -7,7 +7,8 @@ import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
 from diagrams.scenario import Scenario
-from diagrams.station import MakeStation, camera_model, global_camera_pose, scene_knowledge
+from diagrams.station import MakeStation
+from diagrams.system_config import camera_model, global_camera_pose, scene_knowledge
 from systems.arm_kinematics import R_WG_DOWN, right_arm_indices, solve_gripper_pose
 from systems.baxter_names import GRIPPER_FRAME, WRIST_CAMERA_FRAME
 from systems.perception.camera import CameraModel, checked_pixels

@@ -7,7 +7,7 @@ import math
 from pathlib import Path
 
 from diagrams.experiments.overlay import marked_image, rgb_of, write_png
-from diagrams.station import camera_model, global_camera_pose, scene_knowledge
+from diagrams.system_config import camera_model, global_camera_pose, scene_knowledge
 from systems.baxter_names import WRIST_CAMERA_FRAME
 from systems.messages import DetectedObject
 from systems.perception.detection import detect_objects

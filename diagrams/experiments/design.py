@@ -27,7 +27,7 @@ from diagrams.experiments.tool_files import plot_design, write_stl, write_tool_s
 from diagrams.scenario import HookShape, Scenario, ScenarioError, ToolPlacement, ToolShape
 from diagrams.scenario_loading import LoadScenario
 from diagrams.scene_geometry import hook_center_x, tool_footprint, tube_footprint
-from diagrams.station import MakeIkWorld, camera_model, global_camera_pose, scene_knowledge
+from diagrams.system_config import MakeIkWorld, camera_model, global_camera_pose, scene_knowledge
 from systems.arm_kinematics import R_WG_DOWN, right_arm_indices, solve_gripper_pose
 from systems.baxter_names import FINGERTIP_OVERLAP, GRIPPER_MAX_OPENING, LEFT_ARM_JOINTS
 from systems.ik_controller import TABLE_CLEARANCE

@@ -9,7 +9,7 @@ import cv2
 import numpy as np
 
 from diagrams.scenario import Scenario
-from diagrams.station import camera_model, global_camera_pose, scene_knowledge
+from diagrams.system_config import camera_model, global_camera_pose, scene_knowledge
 from systems.messages import Box2, DetectedObject, box_corners
 from systems.perception.camera import CameraModel, plane_to_pixels
 from systems.perception.shapes import Knowledge

@@ -36,7 +36,7 @@ from diagrams.scene_geometry import (
     tube_pose,
     world_corners,
 )
-from diagrams.station import camera_model, global_camera_pose
+from diagrams.system_config import camera_model, global_camera_pose
 
 TUBE_MOUTH_X = (0.55, 0.65)
 TUBE_CENTER_Y = (-0.25, -0.05)

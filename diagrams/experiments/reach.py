@@ -27,8 +27,7 @@ from diagrams.scene_geometry import (
     tube_free_space,
     tube_pose,
 )
-from diagrams.station import MakeIkWorld
-from diagrams.tool_use import behaviour_settings
+from diagrams.system_config import MakeIkWorld, behaviour_settings
 from systems.arm_kinematics import right_arm_indices
 from systems.baxter_names import LEFT_ARM_JOINTS
 from systems.behaviours import placed_gripper_pose, pulled_gripper_pose
@@ -50,7 +49,7 @@ from systems.prolog_engine import Var
 from systems.tool_geometry import grasp_pose
 from systems.translator import primitive_goal_of
 
-STEP_SPACING = 0.02  # the IK controller's (diagrams/tool_use.py builds it with its default)
+STEP_SPACING = 0.02  # the IK controller's (diagrams/system_config.py builds it with its default)
 _HANDLE, _HOOK, _CUBE, _TUBE, _SIDE = (Var(n) for n in ("Handle", "Hook", "Cube", "Tube", "Side"))
 # Where a hook goes to take the cube out, whatever the end it is at: on the cube's side, against its back face.
 PLACEMENT_HYPOTHESIS = [Term("tool_pose", (_HANDLE, _HOOK, _CUBE, _TUBE)), Term("in_tube_side", (_CUBE, _TUBE, _SIDE)),

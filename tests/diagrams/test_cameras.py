@@ -5,7 +5,8 @@ import dataclasses
 import numpy as np
 from pydrake.math import RigidTransform
 
-from diagrams.station import MakeStation, camera_model, global_camera_pose
+from diagrams.station import MakeStation
+from diagrams.system_config import camera_model, global_camera_pose
 from systems.baxter_names import WRIST_CAMERA_FRAME
 
 from support.stations import default_scenario, gripper_goals

@@ -4,7 +4,7 @@ look (CreateDefaultContext and FixValue, no simulation): the perception tests' r
 from pydrake.math import RigidTransform, RotationMatrix
 
 from diagrams.station import MakeStation
-from diagrams.tool_use import MakeObjectDetector
+from diagrams.system_config import MakeObjectDetector
 from systems.arm_kinematics import R_WG_DOWN, right_arm_indices, solve_gripper_pose
 from systems.baxter_names import FINGER_JOINTS, FINGERTIP_OVERLAP
 

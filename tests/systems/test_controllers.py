@@ -8,7 +8,7 @@ from pydrake.systems.analysis import Simulator
 
 import systems.ik_controller as ik_controller
 from diagrams.scene_geometry import tube_footprint, tube_inner
-from diagrams.station import MakeIkWorld
+from diagrams.system_config import MakeIkWorld
 from systems.arm_kinematics import (
     gripper_down,
     gripper_yaw,

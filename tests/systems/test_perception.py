@@ -19,7 +19,8 @@ from diagrams.apps.snapshot import write_snapshots
 from diagrams.experiments.randomize import randomized_scenario, with_cube
 from diagrams.scenario import ScenarioError
 from diagrams.scenario_checks import check_scenario
-from diagrams.station import MakeStation, camera_model, scene_knowledge
+from diagrams.station import MakeStation
+from diagrams.system_config import camera_model, scene_knowledge
 from systems.baxter_names import WRIST_CAMERA_FRAME
 from systems.messages import Box2, Hook, Pose2, bounding_box, box_corners
 from systems.perception.camera import CameraModel, Projector, checked_pixels, pixels_to_plane, plane_to_pixels

@@ -15,7 +15,8 @@ from diagrams.experiments.randomize import randomized_scenario
 from diagrams.scenario import MODELS_DIR, ToolPlacement, ToolSet
 from diagrams.scenario_loading import LoadScenario
 from diagrams.scene_geometry import cube_pose, tool_pose, tube_pose
-from diagrams.station import MakeStation, camera_model, global_camera_pose, scene_knowledge
+from diagrams.station import MakeStation
+from diagrams.system_config import camera_model, global_camera_pose, scene_knowledge
 from systems.messages import PrimitiveStates, box_corners, wrap_angle
 from systems.perception.camera import checked_pixels
 from systems.perception.detection import detect_objects

@@ -13,7 +13,7 @@ from diagrams.experiments.reach import tool_object
 from diagrams.scenario import MODELS_DIR
 from diagrams.scenario_loading import LoadScenario
 from diagrams.scene_geometry import tool_parts
-from diagrams.station import camera_model, scene_knowledge
+from diagrams.system_config import camera_model, scene_knowledge
 from systems.arm_kinematics import R_WG_DOWN
 from systems.baxter_names import FINGERTIP_OVERLAP, GRIPPER_FRAME, WRIST_CAMERA_FRAME
 from systems.messages import DetectedObject, Pose2, PrimitiveStates, wrap_angle

@@ -2,14 +2,13 @@
 
 import numpy as np
 import pytest
-from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.analysis import Simulator
 
-from diagrams.station import AddBaxter, MakeStation, camera_model, scene_knowledge
+from diagrams.station import MakeStation
+from diagrams.system_config import MakeVisualServo
 from systems.baxter_names import GRIPPER_FRAME
 from systems.messages import Box2, Pose2, ServoRequest
 from systems.tool_geometry import grasp_point
-from systems.visual_servo import VisualServo
 
 from support.stations import default_scenario, gripper_goals
 
@@ -34,11 +33,7 @@ def hovering(offset, tool_yaw_deg=0.0, turn_deg=0.0):
 
 
 def servo_after_one_look(scenario, station, context, expected, expected_yaw=0.0):
-    plant = MultibodyPlant(0.0)
-    AddBaxter(plant)
-    plant.Finalize()
-    servo = VisualServo(plant, camera_model(scenario.wrist_camera), scene_knowledge(scenario),
-                        scenario.wrist_camera.fps)
+    servo = MakeVisualServo(scenario)
     servo_context = servo.CreateDefaultContext()
     servo.GetInputPort("wrist_camera.rgb_image").FixValue(
         servo_context, station.GetOutputPort("wrist_camera.rgb_image").Eval(context))

@@ -9,7 +9,7 @@ from pydrake.math import RigidTransform
 from diagrams.experiments.episode import ActionRecord, EpisodeRun, Outcome
 from diagrams.experiments.randomize import with_cube
 from diagrams.experiments.teacher import tool_chooser
-from diagrams.station import camera_model, global_camera_pose, scene_knowledge
+from diagrams.system_config import camera_model, global_camera_pose, scene_knowledge
 from systems.messages import PrimitiveStates, Term
 from systems.perception import detect_objects, world_record
 from systems.prolog_engine import Var

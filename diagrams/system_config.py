@@ -1,0 +1,141 @@
+"""What each system of the tool-use diagram is told of the scenario, and the systems built with it.
+
+The station (diagrams/station.py) is the world. The systems know of it only what a robot's software is set up
+with, as plain values, never the plant's poses:
+  ObjectDetector      both cameras' models and rates, the global camera's pose (the wrist camera's comes from
+                      Baxter's kinematics, MakeFkPlant), and the scene's known heights and sizes (scene_knowledge)
+  VisualServo         the wrist camera's model and rate, the scene knowledge, Baxter's kinematics
+  Behaviours          the heights the gripper works at and how long a look of the global camera takes to come
+                      (behaviour_settings)
+  IkController        a world of its own to keep clear of, Baxter, the table and the tube's shape (MakeIkWorld),
+                      and the right arm's home posture
+  GripperController   the fingers' PD gain
+  ActionDisplay       the table's height and where Meshcat's camera looks from
+The Translator and the PrologPlanner are told nothing of the scenario: they know what perception reports.
+"""
+
+from pydrake.geometry import CollisionFilterDeclaration, GeometrySet, Meshcat
+from pydrake.math import RigidTransform
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
+from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.sensors import CameraConfig
+
+from diagrams import scene_models
+from diagrams.scenario import Scenario, ScenarioError, ToolShape
+from diagrams.scene_geometry import tube_extent
+from diagrams.station import AddBaxter, AddTable, viewer_camera
+from systems.action_display import ActionDisplay, sign_pose
+from systems.behaviours import Behaviours, BehaviourSettings
+from systems.gripper_controller import GripperController
+from systems.ik_controller import IkController
+from systems.perception.camera import CameraModel
+from systems.perception.object_detector import ObjectDetector
+from systems.perception.shapes import Knowledge
+from systems.tool_geometry import grasp_height
+from systems.visual_servo import VisualServo
+
+IK_TUBE_AWAY = -5.0  # x of the IK world's tube while perception has not seen one: far out of reach
+SIGN_OFFSET = [0.25, 0.0, 0.35]  # from the point Meshcat's camera looks at to the sign with the action's name
+
+
+def camera_model(config: CameraConfig) -> CameraModel:
+    """The pinhole model perception needs of a camera: its image size and intrinsics, as the sensor renders."""
+    intrinsics = config.MakeCameras()[0].core().intrinsics()
+    return CameraModel(intrinsics.width(), intrinsics.height(), intrinsics.focal_x(), intrinsics.focal_y(),
+                       intrinsics.center_x(), intrinsics.center_y())
+
+
+def global_camera_pose(config: CameraConfig) -> RigidTransform:
+    """X_WC of the global camera."""
+    return config.X_PB.GetDeterministicValue()
+
+
+def tool_thickness(scenario: Scenario) -> float:
+    """The one thickness of the scenario's tools, which perception and the behaviours take as known (a scene
+    without tools: a tool's default)."""
+    thicknesses = {shape.thickness for shape in scenario.shapes.values()}
+    if len(thicknesses) > 1:
+        raise ScenarioError(f"perception assumes one tool thickness, the scenario's tools have {sorted(thicknesses)}")
+    return thicknesses.pop() if thicknesses else ToolShape().thickness
+
+
+def scene_knowledge(scenario: Scenario) -> Knowledge:
+    """The background knowledge perception has of the scene: the heights of the planes objects are bounded by, the
+    sizes of the cube, the tube and the tools as far as classification needs them, and the table."""
+    tube, table = scenario.tube, scenario.table
+    top = table.top_z
+    x0, y0, x1, y1 = tube_extent(tube)
+    return Knowledge(top, top + tube.floor_thickness, top + tube.floor_thickness + tube.wall_height,
+                     scenario.cube.size, tool_thickness(scenario), (x1 - x0, y1 - y0),
+                     (table.x_min, table.y_min, table.x_max, table.y_max))
+
+
+def behaviour_settings(scenario: Scenario) -> BehaviourSettings:
+    """Heights from the scene's known geometry: the table, the tube's floor plate and walls, the tools; how long a
+    look of the global camera takes to come."""
+    grasp = grasp_height(tool_thickness(scenario))
+    tube = scenario.tube
+    return BehaviourSettings(table_z=scenario.table.top_z, grasp_height=grasp,
+                             transport_height=grasp + tube.floor_thickness + tube.wall_height + 0.04,
+                             place_height=grasp + tube.floor_thickness + 0.002,
+                             look_period=1.0 / scenario.global_camera.fps)
+
+
+def MakeFkPlant() -> MultibodyPlant:
+    """Baxter alone, for the forward kinematics of its cameras and gripper."""
+    plant = MultibodyPlant(0.0)
+    AddBaxter(plant)
+    plant.Finalize()
+    return plant
+
+
+def MakeIkWorld(scenario: Scenario) -> tuple[Diagram, MultibodyPlant]:
+    """Baxter, the table and the tube, in a plant of the controllers' own: what inverse kinematics keeps clear
+    of. The tube's shape is known; where it is, the controllers learn from perception (IkController puts it
+    there before each solve), so its body here starts far away."""
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
+    AddBaxter(plant)
+    AddTable(plant, scenario.table)
+    Parser(plant).AddModelsFromString(scene_models.tube_sdf(scenario.tube, corner_points=False), "sdf")
+    tube = plant.GetBodyByName("tube")
+    plant.SetDefaultFloatingBaseBodyPose(tube, RigidTransform([IK_TUBE_AWAY, 0.0, scenario.table.top_z]))
+    plant.Finalize()
+    # Only the robot's distance to the scene counts: the tube stands on the table.
+    scene = plant.GetCollisionGeometriesForBody(plant.GetBodyByName("table"))
+    scene_graph.collision_filter_manager().Apply(CollisionFilterDeclaration().ExcludeBetween(
+        GeometrySet(plant.GetCollisionGeometriesForBody(tube)), GeometrySet(scene)))
+    return builder.Build(), plant
+
+
+def MakeObjectDetector(scenario: Scenario, fk_plant: MultibodyPlant | None = None) -> ObjectDetector:
+    """Perception for the scenario's cameras and scene."""
+    return ObjectDetector(camera_model(scenario.global_camera), global_camera_pose(scenario.global_camera),
+                          scenario.global_camera.fps, camera_model(scenario.wrist_camera), scenario.wrist_camera.fps,
+                          scene_knowledge(scenario), fk_plant or MakeFkPlant())
+
+
+def MakeVisualServo(scenario: Scenario, fk_plant: MultibodyPlant | None = None) -> VisualServo:
+    """The visual servo for the scenario's wrist camera and scene."""
+    return VisualServo(fk_plant or MakeFkPlant(), camera_model(scenario.wrist_camera), scene_knowledge(scenario),
+                       scenario.wrist_camera.fps)
+
+
+def MakeBehaviours(scenario: Scenario) -> Behaviours:
+    return Behaviours(behaviour_settings(scenario))
+
+
+def MakeIkController(scenario: Scenario) -> IkController:
+    """The IK controller in its own world, the right arm at the scenario's home posture."""
+    return IkController(*MakeIkWorld(scenario), scenario.right_arm_posture)
+
+
+def MakeGripperController(scenario: Scenario) -> GripperController:
+    return GripperController(scenario.controller.finger_kp)
+
+
+def MakeActionDisplay(scenario: Scenario, meshcat: Meshcat) -> ActionDisplay:
+    """The sign naming the running action, above the table where Meshcat's camera looks at it."""
+    p_WViewer, p_WTarget = viewer_camera(scenario)
+    return ActionDisplay(meshcat, scenario.table.top_z, sign_pose(p_WTarget + SIGN_OFFSET, p_WViewer))
