@@ -7,11 +7,18 @@ The world may hold what the robot cannot use: a handle wider than the gripper op
 
 import math
 
-import numpy as np
 from pydrake.systems.sensors import CameraConfig
 
 from diagrams.scenario import Cube, Scenario, ScenarioError, Table, ToolShape, Tube
-from diagrams.scene_geometry import footprints_distance, hook_center_x, hook_sides, tool_boxes, tube_outline
+from diagrams.scene_geometry import (
+    footprint_box,
+    footprints_distance,
+    hook_center_x,
+    hook_sides,
+    on_table,
+    tool_boxes,
+    tube_outline,
+)
 from systems.baxter_names import GRIPPER_MAX_OPENING
 from systems.messages import HOOK_ENDS, SIDES
 
@@ -109,11 +116,9 @@ def _check_tools(s: Scenario) -> None:
         _check_shape(f"tool {placement.shape!r} (tools[{index}])", s.shapes[placement.name])
     footprints = [("tube", [tube_outline(s.tube)])]
     footprints += [(f"tools[{i}] ({p.name})", tool_boxes(p, s.shapes[p.name])) for i, p in enumerate(s.tools)]
-    t = s.table
     for label, polygons in footprints:
-        (x0, y0), (x1, y1) = np.min(np.concatenate(polygons), axis=0), np.max(np.concatenate(polygons), axis=0)
-        if x0 < t.x_min or x1 > t.x_max or y0 < t.y_min or y1 > t.y_max:
-            raise ScenarioError(f"{label} at x {x0:.3f}..{x1:.3f}, y {y0:.3f}..{y1:.3f} is not on the table")
+        if not on_table(polygons, s.table):
+            raise ScenarioError(f"{label} at {_fmt_extent(polygons)} is not on the table")
     for i, (label_a, a) in enumerate(footprints):
         for label_b, b in footprints[i + 1:]:
             if footprints_distance(a, b) < OBJECT_GAP:
@@ -157,8 +162,7 @@ def _check_shape(label: str, shape: ToolShape) -> None:
 
 
 def _fmt_extent(polygons) -> str:
-    points = np.concatenate(polygons)
-    (x0, y0), (x1, y1) = points.min(axis=0), points.max(axis=0)
+    x0, y0, x1, y1 = footprint_box(polygons)
     return f"x {x0:.3f}..{x1:.3f}, y {y0:.3f}..{y1:.3f}"
 
 

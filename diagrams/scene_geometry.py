@@ -104,11 +104,17 @@ def tool_boxes(placement, shape) -> list[np.ndarray]:
     return [world_corners(pose, box) for _, box in tool_parts(shape)]
 
 
-def tool_footprint(placement, shape) -> tuple[float, float, float, float]:
-    """The axis-aligned box in W around the tool's footprint."""
-    corners = np.concatenate(tool_boxes(placement, shape))
-    (x0, y0), (x1, y1) = corners.min(axis=0), corners.max(axis=0)
+def footprint_box(polygons: list[np.ndarray]) -> tuple[float, float, float, float]:
+    """The axis-aligned box in W around a footprint (a union of polygons in the table plane)."""
+    points = np.concatenate(polygons)
+    (x0, y0), (x1, y1) = points.min(axis=0), points.max(axis=0)
     return (float(x0), float(y0), float(x1), float(y1))
+
+
+def on_table(polygons: list[np.ndarray], table) -> bool:
+    """Whether a footprint lies wholly on the table top."""
+    x0, y0, x1, y1 = footprint_box(polygons)
+    return table.x_min <= x0 and x1 <= table.x_max and table.y_min <= y0 and y1 <= table.y_max
 
 
 def tube_outline(tube) -> np.ndarray:

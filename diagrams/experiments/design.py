@@ -1,4 +1,4 @@
-"""The robot designs the tool it needs (issue 13): from the learned tool_pose clause to a tool printed into the
+"""The robot designs the tool it needs: from the learned tool_pose clause to a tool printed into the
 scene and tested by physics.
 
 `DesignRun` looks first: one episode's first look (perception, the translator) and the learned version space's
@@ -18,23 +18,21 @@ from pathlib import Path
 
 import numpy as np
 from pydrake.geometry import Meshcat, MeshcatParams
-from pydrake.math import RigidTransform
 
 from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice, Outcome, look
 from diagrams.experiments.learning import VersionSpace, prolog
+from diagrams.experiments.placement import ToolRoom, mouth_way
+from diagrams.experiments.reach import ArmReach
 from diagrams.experiments.teacher import ToolChoiceError, teacher_tool_id
 from diagrams.experiments.tool_files import plot_design, write_stl, write_tool_set
 from diagrams.scenario import HookShape, Scenario, ScenarioError, ToolPlacement, ToolShape
 from diagrams.scenario_loading import LoadScenario
-from diagrams.scene_geometry import hook_center_x, tool_footprint, tube_footprint
-from diagrams.system_config import MakeIkWorld, camera_model, global_camera_pose, scene_knowledge
-from systems.arm_kinematics import R_WG_DOWN, right_arm_indices, solve_gripper_pose
-from systems.baxter_names import FINGERTIP_OVERLAP, GRIPPER_MAX_OPENING, LEFT_ARM_JOINTS
-from systems.ik_controller import TABLE_CLEARANCE
-from systems.messages import Box2, PrimitiveStates, Term, bounding_box
-from systems.perception import plane_to_pixels
+from diagrams.scene_geometry import hook_center_x, on_table, tool_boxes, tube_outline
+from diagrams.system_config import tool_thickness
+from systems.baxter_names import FINGERTIP_OVERLAP, GRIPPER_MAX_OPENING
+from systems.messages import PrimitiveStates, Term, bounding_box
 from systems.prolog_engine import PrologError, Var
-from systems.tool_geometry import GRASP_OFFSET, grasp_height, grasp_point
+from systems.tool_geometry import GRASP_OFFSET
 from systems.translator import abstract_state_of
 
 # The design's limits beyond the robot's own facts (design.pl's limits/7).
@@ -51,7 +49,6 @@ PRINTED_TOOL = "printed"
 PRINTED_COLOR = [0.90, 0.55, 0.10, 1.0]
 PLACE_STEP = 0.01  # the grid the free place is searched on, metres
 PLACE_GAP = 0.05  # between the printed tool and anything else on the table, so the fingers and perception part them
-IMAGE_MARGIN = 20  # pixels the printed tool keeps from the global image's border
 
 
 class DesignError(ScenarioError):
@@ -210,69 +207,35 @@ def check_tool(space: VersionSpace, scene: Term, limits: Term, tool: Term) -> Te
 # ----------------------------------------------------------------------------------------------------------------
 # The printed tool's place on the table.
 
-def _overlaps(a, b, gap: float) -> bool:
-    return a[0] < b[2] + gap and b[0] < a[2] + gap and a[1] < b[3] + gap and b[1] < a[3] + gap
+def with_printed_tool(scenario: Scenario, shape: ToolShape, place: tuple[float, float]) -> Scenario:
+    """The scenario with the printed tool's handle centre at `place` (x, y), in memory, unchecked: the layout a
+    place is judged in."""
+    placement = ToolPlacement(PRINTED_TOOL, PRINTED_TOOL, place[0], place[1], list(PRINTED_COLOR))
+    return dc.replace(scenario, tools=[*scenario.tools, placement], shapes={**scenario.shapes, PRINTED_TOOL: shape})
 
 
 def free_place(scenario: Scenario, shape: ToolShape) -> tuple[float, float]:
     """The place (x, y) of the printed tool's handle centre, nearest the tools already on the table (the tube if
-    there are none), on a PLACE_STEP grid: on the table, PLACE_GAP from the tube, the way into its mouth and
-    every tool, wholly in the global camera's view, and with its grasp pose reachable by the right arm (IK with
-    the controllers' clearance from the table)."""
+    there are none), on a PLACE_STEP grid, where it lies on the table and has room (diagrams/experiments/
+    placement.py): PLACE_GAP from the tube, the way into its mouth and every tool, in the global camera's view,
+    and where the right arm can take it."""
     table, tube = scenario.table, scenario.tube
-    taken = [tube_footprint(tube)] + [tool_footprint(p, scenario.shapes[p.name]) for p in scenario.tools]
-    x0, y0, _, y1 = tube_footprint(tube)
-    taken.append((table.x_min, y0, x0, y1))  # the way the held tool goes into the tube
+    taken = [([tube_outline(tube)], PLACE_GAP), ([mouth_way(tube)], PLACE_GAP)]
+    taken += [(tool_boxes(p, scenario.shapes[p.name]), PLACE_GAP) for p in scenario.tools]
     anchor = (np.mean([p.x for p in scenario.tools]), np.mean([p.y for p in scenario.tools])) if scenario.tools \
         else (tube.mouth_x, tube.center_y)
     xs = np.arange(table.x_min, table.x_max + 1e-9, PLACE_STEP)
     ys = np.arange(table.y_min, table.y_max + 1e-9, PLACE_STEP)
     grid = sorted(((round(float(x), 3), round(float(y), 3)) for x in xs for y in ys),
                   key=lambda p: (math.hypot(p[0] - anchor[0], p[1] - anchor[1]), p))
-    camera, X_WC = camera_model(scenario.global_camera), global_camera_pose(scenario.global_camera)
-    top = table.top_z + shape.thickness
-    reach = GraspReach(scenario, shape.thickness)
-    for x, y in grid:
-        footprint = tool_footprint(ToolPlacement(x=x, y=y), shape)
-        if not (table.x_min <= footprint[0] and footprint[2] <= table.x_max and table.y_min <= footprint[1]
-                and footprint[3] <= table.y_max):
-            continue
-        if any(_overlaps(footprint, other, PLACE_GAP) for other in taken):
-            continue
-        corners = np.array([[footprint[0], footprint[1]], [footprint[2], footprint[1]], [footprint[2], footprint[3]],
-                            [footprint[0], footprint[3]]])
-        pixels = plane_to_pixels(corners, top, camera, X_WC)
-        if not (np.all(pixels >= IMAGE_MARGIN) and np.all(pixels[:, 0] <= camera.width - IMAGE_MARGIN)
-                and np.all(pixels[:, 1] <= camera.height - IMAGE_MARGIN)):
-            continue
-        handle = Box2(x - shape.handle_length / 2, y - shape.handle_width / 2, x + shape.handle_length / 2,
-                      y + shape.handle_width / 2)
-        if reach.reaches(grasp_point(handle)):
-            return x, y
+    room = ToolRoom(scenario, ArmReach(scenario))
+    printed = len(scenario.tools)
+    for place in grid:
+        layout = with_printed_tool(scenario, shape, place)
+        if on_table(tool_boxes(layout.tools[printed], shape), table) and room.has_room(layout, printed, taken):
+            return place
     raise DesignError(f"no free place on the table where the right arm can take the printed tool "
                       f"({shape.handle_length:.3f} m long)")
-
-
-class GraspReach:
-    """Whether the right arm can take a tool at a point: IK of the grasp pose (gripper down, at the grasp height
-    above the table) in the controllers' own world, from the arms' home postures."""
-
-    def __init__(self, scenario: Scenario, thickness: float):
-        self._world, self._plant = MakeIkWorld(scenario)
-        context = self._world.CreateDefaultContext()
-        self._plant_context = self._plant.GetMyMutableContextFromRoot(context)
-        self._context = context
-        q = self._plant.GetPositions(self._plant_context).copy()
-        q[right_arm_indices(self._plant)] = scenario.right_arm_posture
-        q[[self._plant.GetJointByName(n).position_start() for n in LEFT_ARM_JOINTS]] = scenario.left_arm_posture
-        self._plant.SetPositions(self._plant_context, q)
-        self._q_home = q
-        self._z = scenario.table.top_z + grasp_height(thickness)
-
-    def reaches(self, xy: tuple[float, float]) -> bool:
-        X_WG = RigidTransform(R_WG_DOWN, [xy[0], xy[1], self._z])
-        return solve_gripper_pose(self._plant, self._q_home, X_WG, min_distance=TABLE_CLEARANCE,
-                                  plant_context=self._plant_context).success
 
 
 def printed_scenario(scenario_path: Path, scenario: Scenario, tool_set: Path, shape_name: str,
@@ -333,7 +296,7 @@ class DesignRun:
     def run(self) -> DesignReport:
         states, selection = self.first_look()
         scene = perceived_scene(states)
-        limits = design_limits(scene_knowledge(self.scenario).tool_thickness)
+        limits = design_limits(tool_thickness(self.scenario))
         if selection is not None and selection.args[4] == "exploit":
             tool_id = selection.args[0]
             name = scenario_tool_name(self.scenario, tool_id, states)

@@ -6,10 +6,11 @@ reproducibly.
   within TUBE_YAW_DEG of W's x: reachable by the right arm and well inside the global camera's view;
 - the cube against a random wall (left or right) at a random depth, anywhere from the mouth to the back wall;
 - every tool of the scenario (whatever its shape) at a random place and a random yaw (any angle) on the table in
-  TOOL_AREA, in the global camera's view, TOOL_GAP from the others and TUBE_GAP from the tube, and out of the lane
-  in front of the tube's mouth (where the cube comes out); distances between the footprints as they lie, rotated.
+  TOOL_AREA, where it has room (diagrams/experiments/placement.py): in the global camera's view, TOOL_GAP from the
+  others and TUBE_GAP from the tube, and, given the arm's reach, where the arm can take it. The way into the
+  tube's mouth is not kept free: a tool may lie in front of it.
 The draws come from numpy's Generator seeded with `seed`; a placement that `check_scenario` rejects, with objects
-too close or out of view, or that `accept` turns down (the place for what the scenario cannot check itself, such
+too close or off the table, or that `accept` turns down (the place for what the scenario cannot check itself, such
 as whether the arm can work in the layout), is drawn again from the same generator, so a seed always gives the
 same scenario.
 `workable_scenario(scenario, seed)` keeps only layouts the right arm can work in: the grasp of every tool, and the
@@ -25,27 +26,16 @@ from collections.abc import Callable
 
 import numpy as np
 
+from diagrams.experiments.placement import ToolRoom
 from diagrams.experiments.reach import ArmReach
 from diagrams.scenario import Scenario, ScenarioError
 from diagrams.scenario_checks import check_scenario
-from diagrams.scene_geometry import (
-    footprints_distance,
-    tool_boxes,
-    tube_extent,
-    tube_outline,
-    tube_pose,
-    world_corners,
-)
-from diagrams.system_config import camera_model, global_camera_pose
+from diagrams.scene_geometry import tool_boxes, tube_outline
 
 TUBE_MOUTH_X = (0.55, 0.65)
 TUBE_CENTER_Y = (-0.25, -0.05)
 TUBE_YAW_DEG = 45.0
 TOOL_AREA = ((0.33, 0.97), (-0.92, 0.08))  # (x range, y range) of a tool's whole footprint
-VIEW_MARGIN = 20  # pixels: every object is this far inside the global camera's image...
-VIEW_HEIGHT = 0.07  # ...from the table up to this height (the tube's walls)
-MOUTH_LANE = 0.03  # a tool keeps this far from the lane in front of the tube's mouth (sideways)
-LANE_LENGTH = 1.0  # the lane runs this far out of the mouth, past the table's edge
 # Gaps between footprints, wider than check_scenario's so that every object is seen on its own: from above, the
 # tube's walls lean out by up to a few centimetres in the global camera's perspective.
 TOOL_GAP = 0.03
@@ -63,17 +53,17 @@ def with_cube(scenario: Scenario, side: str, depth: float) -> Scenario:
 
 
 def randomized_scenario(scenario: Scenario, seed: int, accept: Callable[[Scenario], bool] | None = None,
-                        turned: bool = True, accept_tool: Callable[[Scenario, int], bool] | None = None) -> Scenario:
+                        turned: bool = True, reach: ArmReach | None = None) -> Scenario:
     """A copy of the scenario with the tube, the cube and the tools placed at random (see the module's doc);
-    `accept` has the last word on a layout (None: every layout that passes the checks), `accept_tool` on the place
-    of its tool number k (the layout holding the tube and the tools up to k where they are drawn): a place it turns
-    down is drawn again. Not `turned`: every object square to W, no yaw drawn (the layouts of before issue 11)."""
+    `accept` has the last word on a layout (None: every layout that passes the checks); given the arm's `reach`, a
+    tool's place where the arm cannot take it is drawn again. Not `turned`: every object square to W, no yaw
+    drawn."""
     rng = np.random.default_rng(seed)
-    in_view = _view_check(scenario)
+    room = ToolRoom(scenario, reach)
     for _ in range(MAX_DRAWS):
         candidate = copy.deepcopy(scenario)
         candidate.seed = int(seed)
-        if not _draw(candidate, rng, in_view, turned, accept_tool):
+        if not _draw(candidate, rng, room, turned):
             continue
         try:
             check_scenario(candidate)
@@ -98,13 +88,12 @@ def workable_scenario(scenario: Scenario, seed: int, reach: ArmReach | None = No
     def workable(layout: Scenario) -> bool:
         return ((accept is None or accept(layout))
                 and reach.workable(layout, cubes(layout) if cubes else None, out_of_reach))
-    return randomized_scenario(scenario, seed, accept=workable, turned=turned, accept_tool=reach.graspable)
+    return randomized_scenario(scenario, seed, accept=workable, turned=turned, reach=reach)
 
 
-def _draw(s: Scenario, rng: np.random.Generator, in_view, turned: bool,
-          accept_tool: Callable[[Scenario, int], bool] | None) -> bool:
-    """Places the tube and the cube, then each tool in turn where it keeps its distances from what is already
-    placed and `accept_tool` takes it; False if a tool found no such place."""
+def _draw(s: Scenario, rng: np.random.Generator, room: ToolRoom, turned: bool) -> bool:
+    """Places the tube and the cube, then each tool in turn where it has room beside what is already placed; False
+    if the tube is out of view or a tool found no such place."""
     tube, cube = s.tube, s.cube
     tube.mouth_x = float(rng.uniform(*TUBE_MOUTH_X))
     tube.center_y = float(rng.uniform(*TUBE_CENTER_Y))
@@ -113,12 +102,9 @@ def _draw(s: Scenario, rng: np.random.Generator, in_view, turned: bool,
     cube.side = str(rng.choice(["left", "right"]))
     cube.depth = float(rng.uniform(0.0, tube.inner_length - cube.size))
     outline = tube_outline(tube)
-    if not in_view([outline]):
+    if not room.in_view([outline]):
         return False
-    # The lane in front of the mouth, where the cube comes out, is kept free.
-    _, y0, _, y1 = tube_extent(tube)
-    lane = world_corners(tube_pose(tube), (-LANE_LENGTH, y0 - MOUTH_LANE, 0.0, y1 + MOUTH_LANE))
-    placed = [([outline], TUBE_GAP), ([lane], 0.0)]
+    taken = [([outline], TUBE_GAP)]
     (x_lo, x_hi), (y_lo, y_hi) = TOOL_AREA
     for index, placement in enumerate(s.tools):
         shape = s.shapes[placement.name]
@@ -131,31 +117,9 @@ def _draw(s: Scenario, rng: np.random.Generator, in_view, turned: bool,
             (dx0, dy0), (dx1, dy1) = corners.min(axis=0), corners.max(axis=0)
             placement.x = float(rng.uniform(x_lo - dx0, x_hi - dx1))
             placement.y = float(rng.uniform(y_lo - dy0, y_hi - dy1))
-            footprint = tool_boxes(placement, shape)
-            if (in_view(footprint) and all(footprints_distance(footprint, other) >= gap for other, gap in placed)
-                    and (accept_tool is None or accept_tool(s, index))):
+            if room.has_room(s, index, taken):
                 break
         else:
             return False
-        placed.append((footprint, TOOL_GAP))
+        taken.append((tool_boxes(placement, shape), TOOL_GAP))
     return True
-
-
-def _view_check(s: Scenario) -> Callable[[list[np.ndarray]], bool]:
-    """Whether a footprint's corners (polygons in the table plane), on the table and VIEW_HEIGHT above it, are in
-    the global camera's image with VIEW_MARGIN pixels to spare."""
-    camera = camera_model(s.global_camera)
-    X_CW = global_camera_pose(s.global_camera).inverse()
-
-    def in_view(polygons: list[np.ndarray]) -> bool:
-        corners = np.concatenate(polygons)
-        for z in (s.table.top_z, s.table.top_z + VIEW_HEIGHT):
-            p_C = X_CW.multiply(np.column_stack([corners, np.full(len(corners), z)]).T)
-            if np.any(p_C[2] <= 0):
-                return False
-            u, v = camera.fx * p_C[0] / p_C[2] + camera.cx, camera.fy * p_C[1] / p_C[2] + camera.cy
-            if not (np.all((VIEW_MARGIN <= u) & (u <= camera.width - VIEW_MARGIN))
-                    and np.all((VIEW_MARGIN <= v) & (v <= camera.height - VIEW_MARGIN))):
-                return False
-        return True
-    return in_view

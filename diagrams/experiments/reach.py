@@ -143,7 +143,8 @@ class ArmReach:
         return True
 
     def graspable(self, layout: Scenario, index: int) -> bool:
-        """Whether the arm can take the layout's tool number `index` (randomize's `accept_tool`)."""
+        """Whether the arm can take the layout's tool number `index` (where a tool has room, diagrams/experiments/
+        placement.py)."""
         return not self._grasps(layout, only=layout.tools[index].name)[0][layout.tools[index].name]
 
     def reach(self, layout: Scenario) -> Reach:

@@ -47,8 +47,25 @@ class Projector:
     def to_pixels(self, xy: np.ndarray, z: float) -> np.ndarray:
         """The image coordinates (N x 2, col and row, continuous: pixel (c, r) covers [c, c + 1)) of points of the
         plane at height z."""
+        return self._image_coordinates(self._in_camera(xy, z))
+
+    def sees(self, xy: np.ndarray, z: float, margin: float = 0.0) -> bool:
+        """Whether the points (N x 2) of the plane at height z are in front of the camera and in its image, at
+        least `margin` pixels inside its border."""
+        p_C = self._in_camera(xy, z)
+        if np.any(p_C[2] <= 0):
+            return False
+        u, v = self._image_coordinates(p_C).T
+        camera = self.camera
+        return bool(np.all((margin <= u) & (u <= camera.width - margin))
+                    and np.all((margin <= v) & (v <= camera.height - margin)))
+
+    def _in_camera(self, xy: np.ndarray, z: float) -> np.ndarray:
+        """p_C (3 x N) of points of the plane at height z."""
         xy = np.asarray(xy, dtype=float).reshape(-1, 2)
-        p_C = self._R_WC.T @ (np.column_stack([xy, np.full(len(xy), z)]) - self._p_WC).T
+        return self._R_WC.T @ (np.column_stack([xy, np.full(len(xy), z)]) - self._p_WC).T
+
+    def _image_coordinates(self, p_C: np.ndarray) -> np.ndarray:
         camera = self.camera
         return np.column_stack([camera.fx * p_C[0] / p_C[2] + camera.cx, camera.fy * p_C[1] / p_C[2] + camera.cy])
 

@@ -84,6 +84,15 @@ def test_pixels_and_the_table_plane_are_inverse():
     assert v1 < v0 and u1 < u0
 
 
+def test_the_camera_sees_points_in_its_image_with_a_margin_and_not_behind_it():
+    projector = Projector(CAMERA, X_WC_DOWN)
+    # 1 pixel is 1 mm on the plane z = 0: the image spans x within 0.25 m and y within 0.3 m of the centre.
+    assert projector.sees([[0.0, 0.0], [0.24, 0.29], [-0.24, -0.29]], 0.0)
+    assert projector.sees([[0.22, 0.0]], 0.0, margin=20) and not projector.sees([[0.24, 0.0]], 0.0, margin=20)
+    assert not projector.sees([[0.0, 0.0], [0.0, 0.31]], 0.0)
+    assert not projector.sees([[0.0, 0.0]], 1.5)  # above the camera, which looks down
+
+
 def test_a_drawn_square_is_a_cube_like_convex_four_gon():
     square = (0.02, -0.03, 0.07, 0.02)
     rgb = drawing([square], RED, z=FLAT.table_z + FLAT.cube_size)

@@ -1,4 +1,4 @@
-"""The design of a tool from the learned hypothesis (issue 13): the design meets every constraint as written out,
+"""The design of a tool from the learned hypothesis: the design meets every constraint as written out,
 its STL is one watertight solid of the designed size, the scene comes from perception's record, the printed
 tool's place is free and reachable, and an impossible tube names its constraints. The episodes with the printed
 tool are in tests/diagrams/apps/test_design_command.py."""
@@ -9,12 +9,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 import trimesh
-from pydrake.math import RigidTransform
 
 from diagrams.experiments.design import (
     PLACE_GAP,
     DesignError,
-    GraspReach,
     check_tool,
     design_limits,
     design_tool,
@@ -23,14 +21,18 @@ from diagrams.experiments.design import (
     printed_scenario,
     read_version_space,
     tool_term_of_shape,
+    with_printed_tool,
 )
+from diagrams.experiments.placement import VIEW_MARGIN, mouth_way
+from diagrams.experiments.reach import ArmReach
 from diagrams.experiments.tool_files import write_stl, write_tool_set
 from diagrams.scenario import MODELS_DIR
 from diagrams.scenario_loading import LoadScenario
-from diagrams.scene_geometry import tool_footprint, tube_footprint
-from systems.arm_kinematics import R_WG_DOWN, solve_gripper_pose
+from diagrams.scene_geometry import footprints_distance, on_table, tool_boxes, tube_outline
+from diagrams.system_config import camera_model, global_camera_pose
 from systems.baxter_names import FINGERTIP_OVERLAP, GRIPPER_MAX_OPENING
 from systems.messages import Box2, DetectedObject, PrimitiveStates, Term
+from systems.perception.camera import Projector
 from systems.tool_geometry import GRASP_OFFSET
 
 from support.hypotheses import SHORT_HYPOTHESIS
@@ -116,18 +118,20 @@ def test_the_scene_is_what_perception_measured_in_the_tubes_frame():
         perceived_scene(PrimitiveStates(objects=(tube,)))
 
 
-def test_the_printed_tool_lies_free_and_within_the_right_arms_reach(space):
+def test_the_printed_tool_lies_free_in_view_and_within_the_right_arms_reach(space):
     scenario = LoadScenario(DESIGN)
     shape = design_tool(space, PERCEIVED["right"], design_limits(THICKNESS)).shape()
-    x, y = free_place(scenario, shape)
-    mine = tool_footprint(dc.replace(scenario.tools[0], x=x, y=y), shape)
-    others = [tube_footprint(scenario.tube)] + [tool_footprint(p, scenario.shapes[p.name]) for p in scenario.tools]
-    for other in others:
-        apart = max(other[0] - mine[2], mine[0] - other[2], other[1] - mine[3], mine[1] - other[3])
-        assert apart >= PLACE_GAP - 1e-9
-    reach = GraspReach(scenario, shape.thickness)
-    grasp = [x - shape.handle_length / 2 + GRASP_OFFSET, y, scenario.table.top_z + THICKNESS / 2 - 0.001]
-    assert solve_gripper_pose(reach._plant, reach._q_home, RigidTransform(R_WG_DOWN, grasp)).success
+    place = free_place(scenario, shape)
+    layout = with_printed_tool(scenario, shape, place)
+    mine = tool_boxes(layout.tools[-1], shape)
+    assert on_table(mine, scenario.table)
+    assert footprints_distance(mine, [tube_outline(scenario.tube)]) >= PLACE_GAP
+    assert footprints_distance(mine, [mouth_way(scenario.tube)]) >= PLACE_GAP
+    for p in scenario.tools:
+        assert footprints_distance(mine, tool_boxes(p, scenario.shapes[p.name])) >= PLACE_GAP
+    camera = Projector(camera_model(scenario.global_camera), global_camera_pose(scenario.global_camera))
+    assert camera.sees(np.concatenate(mine), scenario.table.top_z + THICKNESS, VIEW_MARGIN)
+    assert ArmReach(scenario).graspable(layout, len(layout.tools) - 1)
     # A tool longer than the table has no place on it.
     with pytest.raises(DesignError, match="no free place"):
         free_place(scenario, dc.replace(shape, handle_length=0.75))
