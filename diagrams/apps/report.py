@@ -26,12 +26,12 @@ An evaluation (`tooluse evaluate`, diagrams/experiments/evaluation.py)
 A multi-seed learning run (`tooluse learn --seeds A-B`): OUT/summary.json, OUT/trials_histogram.png and one
 learning run per seed in OUT/seed-NN/. summary.json is
   {"scenario": "models/scenarios/default.yaml",
-   "seeds": [{"seed": 0, "dir": "seed-00", "converged": true, "trials_to_convergence": 7,
+   "seeds": [{"seed": 0, "folder": "seed-00", "converged": true, "trials_to_convergence": 7,
               "final_hs": "tool_pose(...) :- ...", "final_hg": "tool_pose(...) :- ...", "wall_s": 181.2},
              ...],
    "distribution": {"median": 7.0, "min": 5, "max": 12, "q1": 6.0, "q3": 9.0}}
-  `seeds` in seed order; `dir` is the seed's folder relative to OUT (default seed-NN, NN the seed in two
-  digits); `trials_to_convergence` is null when the seed did not converge; `distribution` holds the
+  `seeds` in seed order; `folder` is the seed's folder relative to OUT (seeds.seed_folder: seed-NN, NN the seed
+  in two digits); `trials_to_convergence` is null when the seed did not converge; `distribution` holds the
   quartiles of trials to convergence over the converged seeds. Further fields, top-level or per seed, are
   shown as they are. The page shows the distribution, the histogram and a row per seed linking to its own page,
   which write_report builds too.
@@ -43,13 +43,14 @@ import json
 from pathlib import Path
 
 from diagrams.experiments.learning import DEMONSTRATION, attempt_name
+from diagrams.experiments.seeds import seed_folder
 
 REPORT = "report.html"
 KNOWN_TRIAL_FIELDS = {"trial", "cube", "tool", "hook", "score", "selection", "pose", "outcome", "reason", "plan",
                       "cube_end", "simulated_s", "label", "example", "hs", "hg", "hs_size", "hg_size"}
 EPISODE_COLUMNS = ("episode", "tool", "hook", "cube", "depth", "outcome", "reason")
 KNOWN_EVALUATION_FIELDS = {"hypothesis", "episodes", "successes", "success_rate"}
-KNOWN_SEED_FIELDS = {"seed", "dir", "converged", "trials_to_convergence", "final_hs", "final_hg", "wall_s"}
+KNOWN_SEED_FIELDS = {"seed", "folder", "converged", "trials_to_convergence", "final_hs", "final_hg", "wall_s"}
 
 
 class ReportError(Exception):
@@ -66,7 +67,7 @@ def write_report(directory: Path) -> list[Path]:
     if (directory / "summary.json").exists():
         summary = read_json(directory / "summary.json")
         for row in summary.get("seeds", []):
-            seed_dir = directory / seed_folder(row)
+            seed_dir = seed_folder(directory, row["seed"])
             if (seed_dir / "result.json").exists():
                 written += write_report(seed_dir)
         text = summary_page(directory, summary)
@@ -286,10 +287,6 @@ def evaluation_page(directory: Path, evaluation: dict) -> str:
 
 # -- the multi-seed run ----------------------------------------------------------------------------------------
 
-def seed_folder(row: dict) -> str:
-    return row.get("dir") or f"seed-{row.get('seed', 0):02d}"
-
-
 def summary_page(directory: Path, summary: dict) -> str:
     seeds = summary.get("seeds", [])
     title = f"Learning over {len(seeds)} seeds: {summary.get('scenario', '?')}"
@@ -298,9 +295,9 @@ def summary_page(directory: Path, summary: dict) -> str:
             "<th>wall time</th>" + "".join(f"<th>{esc(c)}</th>" for c in extra_columns) + "<th>report</th>")
     rows = []
     for s in seeds:
-        folder = seed_folder(s)
-        link = (f'<a href="{esc(folder)}/{REPORT}">{esc(folder)}</a>' if (directory / folder / REPORT).exists()
-                else esc(folder))
+        folder = seed_folder(directory, s["seed"])
+        name = esc(folder.name)
+        link = f'<a href="{name}/{REPORT}">{name}</a>' if (folder / REPORT).exists() else name
         wall = s.get("wall_s")
         rows.append(f"<tr><td>{cell(s.get('seed'))}</td><td>{cell(s.get('converged'))}</td>"
                     f"<td>{cell(s.get('trials_to_convergence'))}</td>"

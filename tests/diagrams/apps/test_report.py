@@ -1,4 +1,4 @@
-"""The report page (issue 14): what it says about a learning run, an evaluation and a multi-seed run, and, in
+"""The report page: what it says about a learning run, an evaluation and a multi-seed run, and, in
 headless Chromium, that the page and a recorded Meshcat replay load without errors and show what they should.
 
 The learning run is data/short_result.json, the result.json of a real `tooluse learn` of
@@ -126,7 +126,7 @@ def test_a_multi_seed_page_shows_the_distribution_and_links_each_seeds_page(tmp_
     cv2.rectangle(histogram, (20, 40), (60, 110), (40, 90, 200), -1)
     cv2.imwrite(str(tmp_path / "trials_histogram.png"), histogram)
     summary = {"scenario": "models/scenarios/short.yaml",
-               "seeds": [{"seed": 0, "dir": "seed-00", "converged": True, "trials_to_convergence": 5,
+               "seeds": [{"seed": 0, "folder": "seed-00", "converged": True, "trials_to_convergence": 5,
                           "final_hs": "tool_pose(A, B, C, D) :- p(A).", "final_hg": "tool_pose(A, B, C, D) :- q(B).",
                           "wall_s": 191.0},
                          {"seed": 1, "converged": False, "trials_to_convergence": None, "final_hs": None,
