@@ -1,4 +1,4 @@
-# The robot must design its tool (issue 13, `tooluse design`), mirrored: the cube lies against the tube's LEFT wall
+# The robot must design its tool (`tooluse design`), mirrored: the cube lies against the tube's LEFT wall
 # and only right hooks lie on the table, so no tool satisfies the learned h_g (the hook on the cube's side).
 seed: 0
 plant_config:

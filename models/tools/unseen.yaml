@@ -1,4 +1,4 @@
-# Shapes no demonstration has shown (issue 11): hooks longer, in the middle, on both sides at two places, a handle
+# Shapes no demonstration has shown: hooks longer, in the middle, on both sides at two places, a handle
 # wider than the gripper opens, two hooks on one side (an F), a short handle with its hook at the front (a J).
 # A hook's `at` is the distance of its centre from the handle's back end; `end` is a shorthand (back, front,
 # middle).

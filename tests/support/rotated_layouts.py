@@ -1,4 +1,4 @@
-"""Hand-made layouts with the tube and the tools turned (issue 11): the default scenario's table, cameras and tool
+"""Hand-made layouts with the tube and the tools turned: the default scenario's table, cameras and tool
 sets (and the unseen shapes), the tube and the cube where a case puts them, and the tools it names; and the
 episodes of tests/diagrams/experiments/test_episode_rotated.py, each a layout, the tool to use and the tool-pose
 hypothesis."""

@@ -2,7 +2,7 @@
 (randomize.py: the tube within 45 degrees, the tools at any yaw) of both tool sets and of shapes no demonstration
 has shown (models/tools/unseen.yaml), from the global camera: every object found and classified right, each hook's
 side, end and place along the handle right; the corners of every rectangle (objects, handles, hooks, the tube's
-free space) and every yaw within the issue's bounds. One station per tool set, its bodies moved in its context and
+free space) and every yaw within the bounds below. One station per tool set, its bodies moved in its context and
 rendered: no simulation."""
 
 import math

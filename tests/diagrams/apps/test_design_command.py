@@ -1,4 +1,4 @@
-"""`tooluse design` (issue 13): the printed tool takes the cube out by physics with the cube against each wall,
+"""`tooluse design`: the printed tool takes the cube out by physics with the cube against each wall,
 a table that already holds a good tool gets nothing designed, and bad flags, files and scenes give one clear
 line. The cube against the left wall is the second full episode: marked slow (pytest -m slow runs it)."""
 

@@ -1,4 +1,4 @@
-"""Learning in separate processes (issues 10 and 12): `tooluse learn --seed 1` in one process and `tooluse learn
+"""Learning in separate processes: `tooluse learn --seed 1` in one process and `tooluse learn
 --seeds 0-1 --workers 2` in another (each seed in a Ray worker), the scenario given by an absolute path to one and
 by a relative path to the other, write the same result.json for seed 1, byte for byte, with no absolute path in
 it; the multi-seed run writes each seed's folder, summary.json and the histogram. One trial per seed on the short

@@ -1,4 +1,4 @@
-"""Packaging (issue 10): every package the code imports is declared in pyproject.toml, and a non-editable
+"""Packaging: every package the code imports is declared in pyproject.toml, and a non-editable
 `pip install .` into a fresh venv runs from another directory, finding prolog/ and models/ as package data."""
 
 import ast

@@ -1,4 +1,4 @@
-"""`tooluse evaluate` on Ray workers (issue 10): two workers give the report of one; a worker killed in the
+"""`tooluse evaluate` on Ray workers: two workers give the report of one; a worker killed in the
 middle of an episode has that episode run again, and the totals are right; a Ray head started here on 127.0.0.1
 is joined with --address. Each evaluation is two episodes of at most 2 simulated seconds on the short scenario."""
 

@@ -1,4 +1,4 @@
-"""Whole episodes of the tool-use diagram, judged by physics (issue 5). Each episode is ~15 s simulated."""
+"""Whole episodes of the tool-use diagram, judged by physics. Each episode is ~15 s simulated."""
 
 import dataclasses
 

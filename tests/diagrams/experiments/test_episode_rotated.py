@@ -1,4 +1,4 @@
-"""Episodes with the tube and the tools turned (issue 11), judged by physics: the tube yawed +-30 degrees with the
+"""Episodes with the tube and the tools turned, judged by physics: the tube yawed +-30 degrees with the
 cube against either wall, tools turned, a long hook, a middle hook with a shallow cube, a rake. Three run in CI,
 the others are marked slow (`pytest -m slow` runs them); each takes about 10 s of simulated time."""
 

@@ -1,4 +1,4 @@
-"""Evaluation's report (issue 12): the Wilson interval against hand-computed values, failures kept apart from
+"""Evaluation's report: the Wilson interval against hand-computed values, failures kept apart from
 errors, and every field of an episode on a short evaluation, with no path in the report."""
 
 import json
