@@ -5,30 +5,27 @@ cameras. Each failure is a ScenarioError that names the field and the value.
 The world may hold what the robot cannot use: a handle wider than the gripper opens is a valid tool.
 """
 
-from __future__ import annotations
-
 import math
-from typing import TYPE_CHECKING
 
-import numpy as np
+from pydrake.systems.sensors import CameraConfig
 
+from diagrams.scenario import Cube, Scenario, ScenarioError, Table, ToolShape, Tube
+from diagrams.scene_geometry import (
+    footprint_box,
+    footprints_distance,
+    hook_center_x,
+    hook_sides,
+    on_table,
+    tool_boxes,
+    tube_outline,
+)
 from systems.baxter_names import GRIPPER_MAX_OPENING
 from systems.messages import HOOK_ENDS, SIDES
-from systems.scene_geometry import footprints_distance, hook_center_x, hook_sides, tool_boxes, tube_outline
 
 HOOK_SIDES = (*SIDES, "both")  # a scenario's hook may stick out to both sides at once (a T)
 MAX_HOOK_LENGTH = 0.15
 OBJECT_GAP = 0.01  # footprints closer than this are on top of each other
 CONTACT_APPROXIMATIONS = ("sap", "lagged", "similar", "tamsi")
-
-if TYPE_CHECKING:
-    from pydrake.systems.sensors import CameraConfig
-
-    from diagrams.scenario import Cube, Scenario, Table, Tube
-
-
-class ScenarioError(ValueError):
-    """A scenario that cannot be built; the message names the field and the value."""
 
 
 def _positive(field: str, value: float) -> None:
@@ -119,11 +116,9 @@ def _check_tools(s: Scenario) -> None:
         _check_shape(f"tool {placement.shape!r} (tools[{index}])", s.shapes[placement.name])
     footprints = [("tube", [tube_outline(s.tube)])]
     footprints += [(f"tools[{i}] ({p.name})", tool_boxes(p, s.shapes[p.name])) for i, p in enumerate(s.tools)]
-    t = s.table
     for label, polygons in footprints:
-        (x0, y0), (x1, y1) = np.min(np.concatenate(polygons), axis=0), np.max(np.concatenate(polygons), axis=0)
-        if x0 < t.x_min or x1 > t.x_max or y0 < t.y_min or y1 > t.y_max:
-            raise ScenarioError(f"{label} at x {x0:.3f}..{x1:.3f}, y {y0:.3f}..{y1:.3f} is not on the table")
+        if not on_table(polygons, s.table):
+            raise ScenarioError(f"{label} at {_fmt_extent(polygons)} is not on the table")
     for i, (label_a, a) in enumerate(footprints):
         for label_b, b in footprints[i + 1:]:
             if footprints_distance(a, b) < OBJECT_GAP:
@@ -132,7 +127,7 @@ def _check_tools(s: Scenario) -> None:
                                     f"{_fmt_extent(a)})")
 
 
-def _check_shape(label: str, shape) -> None:
+def _check_shape(label: str, shape: ToolShape) -> None:
     """A handle with hooks that lie on it, apart from one another."""
     for field in ("handle_length", "handle_width", "thickness", "mass"):
         _positive(f"{label}.{field}", getattr(shape, field))
@@ -167,8 +162,7 @@ def _check_shape(label: str, shape) -> None:
 
 
 def _fmt_extent(polygons) -> str:
-    points = np.concatenate(polygons)
-    (x0, y0), (x1, y1) = points.min(axis=0), points.max(axis=0)
+    x0, y0, x1, y1 = footprint_box(polygons)
     return f"x {x0:.3f}..{x1:.3f}, y {y0:.3f}..{y1:.3f}"
 
 

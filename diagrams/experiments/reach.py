@@ -18,8 +18,16 @@ import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
 from diagrams.scenario import Scenario
-from diagrams.station import MakeIkWorld
-from diagrams.tool_use import behaviour_settings
+from diagrams.scene_geometry import (
+    cube_pose,
+    hook_sides,
+    tool_parts,
+    tool_pose,
+    tube_extent,
+    tube_free_space,
+    tube_pose,
+)
+from diagrams.system_config import MakeIkWorld, behaviour_settings
 from systems.arm_kinematics import right_arm_indices
 from systems.baxter_names import LEFT_ARM_JOINTS
 from systems.behaviours import placed_gripper_pose, pulled_gripper_pose
@@ -38,11 +46,10 @@ from systems.messages import (
 )
 from systems.perception.shapes import hook_end
 from systems.prolog_engine import Var
-from systems.scene_geometry import cube_pose, hook_sides, tool_parts, tool_pose, tube_extent, tube_free_space, tube_pose
 from systems.tool_geometry import grasp_pose
 from systems.translator import primitive_goal_of
 
-STEP_SPACING = 0.02  # the IK controller's (diagrams/tool_use.py builds it with its default)
+STEP_SPACING = 0.02  # the IK controller's (diagrams/system_config.py builds it with its default)
 _HANDLE, _HOOK, _CUBE, _TUBE, _SIDE = (Var(n) for n in ("Handle", "Hook", "Cube", "Tube", "Side"))
 # Where a hook goes to take the cube out, whatever the end it is at: on the cube's side, against its back face.
 PLACEMENT_HYPOTHESIS = [Term("tool_pose", (_HANDLE, _HOOK, _CUBE, _TUBE)), Term("in_tube_side", (_CUBE, _TUBE, _SIDE)),
@@ -136,7 +143,8 @@ class ArmReach:
         return True
 
     def graspable(self, layout: Scenario, index: int) -> bool:
-        """Whether the arm can take the layout's tool number `index` (randomize's `accept_tool`)."""
+        """Whether the arm can take the layout's tool number `index` (where a tool has room, diagrams/experiments/
+        placement.py)."""
         return not self._grasps(layout, only=layout.tools[index].name)[0][layout.tools[index].name]
 
     def reach(self, layout: Scenario) -> Reach:

@@ -1,11 +1,12 @@
-"""Hand-made layouts with the tube and the tools turned (issue 11): the default scenario's table, cameras and tool
+"""Hand-made layouts with the tube and the tools turned: the default scenario's table, cameras and tool
 sets (and the unseen shapes), the tube and the cube where a case puts them, and the tools it names; and the
 episodes of tests/diagrams/experiments/test_episode_rotated.py, each a layout, the tool to use and the tool-pose
 hypothesis."""
 
 import dataclasses as dc
 
-from diagrams.scenario import Cube, LoadScenario, ToolPlacement, Tube
+from diagrams.scenario import Cube, ToolPlacement, Tube
+from diagrams.scenario_loading import LoadScenario
 from systems.messages import Term
 from systems.prolog_engine import Var
 

@@ -17,8 +17,10 @@ from pydrake.systems.sensors import ImageDepth32F, ImageRgba8U
 from diagrams.apps.bench_perception import bench_perception
 from diagrams.apps.snapshot import write_snapshots
 from diagrams.experiments.randomize import randomized_scenario, with_cube
-from diagrams.scenario import ScenarioError, check_scenario
-from diagrams.station import MakeStation, camera_model, scene_knowledge
+from diagrams.scenario import ScenarioError
+from diagrams.scenario_checks import check_scenario
+from diagrams.station import MakeStation
+from diagrams.system_config import camera_model, scene_knowledge
 from systems.baxter_names import WRIST_CAMERA_FRAME
 from systems.messages import Box2, Hook, Pose2, bounding_box, box_corners
 from systems.perception.camera import CameraModel, Projector, checked_pixels, pixels_to_plane, plane_to_pixels
@@ -80,6 +82,15 @@ def test_pixels_and_the_table_plane_are_inverse():
     # Image up is +x, image right is -y.
     (u0, v0), (u1, v1) = plane_to_pixels([[0.0, 0.0], [0.1, 0.1]], 0.0, CAMERA, X_WC_DOWN)
     assert v1 < v0 and u1 < u0
+
+
+def test_the_camera_sees_points_in_its_image_with_a_margin_and_not_behind_it():
+    projector = Projector(CAMERA, X_WC_DOWN)
+    # 1 pixel is 1 mm on the plane z = 0: the image spans x within 0.25 m and y within 0.3 m of the centre.
+    assert projector.sees([[0.0, 0.0], [0.24, 0.29], [-0.24, -0.29]], 0.0)
+    assert projector.sees([[0.22, 0.0]], 0.0, margin=20) and not projector.sees([[0.24, 0.0]], 0.0, margin=20)
+    assert not projector.sees([[0.0, 0.0], [0.0, 0.31]], 0.0)
+    assert not projector.sees([[0.0, 0.0]], 1.5)  # above the camera, which looks down
 
 
 def test_a_drawn_square_is_a_cube_like_convex_four_gon():

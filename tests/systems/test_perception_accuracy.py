@@ -2,7 +2,7 @@
 (randomize.py: the tube within 45 degrees, the tools at any yaw) of both tool sets and of shapes no demonstration
 has shown (models/tools/unseen.yaml), from the global camera: every object found and classified right, each hook's
 side, end and place along the handle right; the corners of every rectangle (objects, handles, hooks, the tube's
-free space) and every yaw within the issue's bounds. One station per tool set, its bodies moved in its context and
+free space) and every yaw within the bounds below. One station per tool set, its bodies moved in its context and
 rendered: no simulation."""
 
 import math
@@ -12,13 +12,15 @@ from pydrake.common.yaml import yaml_load_typed
 from pydrake.math import RigidTransform, RotationMatrix
 
 from diagrams.experiments.randomize import randomized_scenario
-from diagrams.scenario import MODELS_DIR, LoadScenario, ToolPlacement, ToolSet
-from diagrams.station import MakeStation, camera_model, global_camera_pose, scene_knowledge
+from diagrams.scenario import MODELS_DIR, ToolPlacement, ToolSet
+from diagrams.scenario_loading import LoadScenario
+from diagrams.scene_geometry import cube_pose, tool_pose, tube_pose
+from diagrams.station import MakeStation
+from diagrams.system_config import camera_model, global_camera_pose, scene_knowledge
 from systems.messages import PrimitiveStates, box_corners, wrap_angle
 from systems.perception.camera import checked_pixels
 from systems.perception.detection import detect_objects
 from systems.perception.record import turned, world_record
-from systems.scene_geometry import cube_pose, tool_pose, tube_pose
 
 LAYOUTS = {"wide_hooks": 70, "narrow_hooks": 70, "unseen": 70}
 MEDIAN_CORNER_ERROR, MAX_CORNER_ERROR = 0.002, 0.005

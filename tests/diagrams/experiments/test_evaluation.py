@@ -1,4 +1,4 @@
-"""Evaluation's report (issue 12): the Wilson interval against hand-computed values, failures kept apart from
+"""Evaluation's report: the Wilson interval against hand-computed values, failures kept apart from
 errors, and every field of an episode on a short evaluation, with no path in the report."""
 
 import json
@@ -17,7 +17,8 @@ from diagrams.experiments.evaluation import (
     wilson_interval,
 )
 from diagrams.experiments.learning import VersionSpace
-from diagrams.scenario import MODELS_DIR, LoadScenario
+from diagrams.scenario import MODELS_DIR
+from diagrams.scenario_loading import LoadScenario
 from systems.translator import abstract_state_of
 
 from support.hypotheses import SHORT_HYPOTHESIS

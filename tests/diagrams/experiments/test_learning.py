@@ -1,4 +1,4 @@
-"""The learner (issue 6): its pieces alone, bad input, and a whole learning run on the short scenario, which
+"""The learner: its pieces alone, bad input, and a whole learning run on the short scenario, which
 must converge, learn that the hook goes at the back on the cube's side, and give the same result.json when it
 is interrupted after its third trial and run again."""
 
@@ -24,7 +24,8 @@ from diagrams.experiments.learning import (
     prolog,
     without_candidates,
 )
-from diagrams.scenario import MODELS_DIR, LoadScenario
+from diagrams.scenario import MODELS_DIR
+from diagrams.scenario_loading import LoadScenario
 from systems.messages import Term
 from systems.prolog_engine import Var
 from systems.translator import abstract_state_of
