@@ -1,6 +1,6 @@
 """Algorithm 2 against a physics oracle (oracle_learning.pl beside this file), without a simulation: trials to
 convergence over seeds 0-19 with K = 3, on layouts whose facts come from the default scenario, its tool sets and
-systems/scene_geometry.py."""
+diagrams/scene_geometry.py."""
 
 import dataclasses as dc
 from pathlib import Path
@@ -9,10 +9,11 @@ from statistics import median_low
 import pytest
 from pydrake.common.yaml import yaml_load_typed
 
-from diagrams.scenario import MODELS_DIR, LoadScenario, ToolSet, resolve_path
+from diagrams.scenario import MODELS_DIR, ToolSet
+from diagrams.scenario_loading import LoadScenario, resolve_path
+from diagrams.scene_geometry import cube_pose, tool_parts, tube_footprint, tube_inner, world_box
 from systems.messages import Term
 from systems.prolog_engine import Var, engine
-from systems.scene_geometry import cube_pose, tool_parts, tube_footprint, tube_inner, world_box
 from systems.translator import BAXTER_GRIPPER
 
 HARNESS = Path(__file__).with_name("oracle_learning.pl")
