@@ -16,9 +16,15 @@
     chosen (structural properties and the cube's situation), and the placement literals
     (vocabulary:tool_placement_literal/1), which only moving the tool makes true. position_tool requires
     the conditions and adds the placement; pull_cube requires the whole hypothesis.
+
+    What the rest of the system needs to know of each action is read off the models, not listed again:
+    action_name/1, uses_tool_pose/1 (the learner's known actions are the others) and keeps_tool_held/1.
 */
 :- module(actions, [
     action/6,
+    action_name/1,
+    uses_tool_pose/1,
+    keeps_tool_held/1,
     default_tool_pose_hypothesis/1,
     tool_pose_split/7
 ]).
@@ -144,3 +150,43 @@ model(ungrip_tool(Tool), _,
        [gripper_empty],
        [gripping(Tool)],
        []).
+
+
+/* ---------------------------------------------------------------------------------------------
+   What the models say of each action
+   --------------------------------------------------------------------------------------------- */
+
+%!  action_name(?Name) is nondet.
+%   Name is the name of an action of Table 1, in the order of the models.
+action_name(Name) :-
+    default_tool_pose_hypothesis(Hypothesis),
+    action(Hypothesis, Action, _, _, _, _),
+    functor(Action, Name, _).
+
+%!  uses_tool_pose(?Name) is nondet.
+%   The model of action Name depends on the tool_pose hypothesis: it is not the same with the paper's
+%   hypothesis as with the empty one. These are the tool-use actions, which learning shapes.
+uses_tool_pose(Name) :-
+    action_name(Name),
+    default_tool_pose_hypothesis(Hypothesis),
+    model_of(Name, Hypothesis, Model),
+    model_of(Name, [tool_pose(_, _, _, _)], Empty),
+    Model \=@= Empty.
+
+%!  keeps_tool_held(?Name) is nondet.
+%   Action Name needs the tool in the gripper and leaves it there: gripping/1 is among its
+%   preconditions and none of its delete effects matches it. The gripper must hold the tool
+%   throughout such an action.
+keeps_tool_held(Name) :-
+    action_name(Name),
+    default_tool_pose_hypothesis(Hypothesis),
+    model_of(Name, Hypothesis, model(_, Pre, _, Delete, _)),
+    memberchk(gripping(_), Pre),
+    \+ ( member(Pattern, Delete), Pattern = gripping(_) ).
+
+% model_of(+Name, +Hypothesis, -Model): the model of the action called Name with Hypothesis, as
+% model(Action, Pre, Add, Delete, Constraints).
+model_of(Name, Hypothesis, model(Action, Pre, Add, Delete, Constraints)) :-
+    action(Hypothesis, Action, Pre, Add, Delete, Constraints),
+    functor(Action, Name, _),
+    !.

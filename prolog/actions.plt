@@ -91,8 +91,15 @@ test(ungrip_tool,
 
 test(six_actions,
      [true(Names == [find_tool, grip_tool, position_tool, pull_cube, move_tool_away, ungrip_tool])]) :-
-    default_hypothesis(Hyp),
-    findall(Name, (action(Hyp, Action, _, _, _, _), functor(Action, Name, _)), Names).
+    findall(Name, action_name(Name), Names).
+
+test(the_tool_use_actions_are_those_the_hypothesis_shapes,
+     [true(Names == [position_tool, pull_cube])]) :-
+    findall(Name, uses_tool_pose(Name), Names).
+
+test(the_tool_stays_held_through_placing_pulling_and_moving_it_away,
+     [true(Names == [position_tool, pull_cube, move_tool_away])]) :-
+    findall(Name, keeps_tool_held(Name), Names).
 
 :- end_tests(action_models).
 

@@ -7,10 +7,10 @@
     first, so set operations, examples and candidates do not depend on the order it came in.
 
     - The demonstration is segmented by explaining each change between consecutive states by the
-      effects of an action the robot already knows (known_action/1: the actions of Table 1 that do
-      not use a tool, find_tool, grip_tool, move_tool_away, ungrip_tool). The change that achieves
-      the task (the cube out of the tube) matches none: it is the new tool action, and the literals
-      true just before it are its preconditions.
+      effects of an action the robot already knows (known_action/1: the actions of Table 1 whose
+      model does not depend on the tool_pose hypothesis, find_tool, grip_tool, move_tool_away and
+      ungrip_tool). The change that achieves the task (the cube out of the tube) matches none: it
+      is the new tool action, and the literals true just before it are its preconditions.
     - An example is clause(tool_pose(Handle, Hook, Cube, Tube), Body, Types) (subsumption.pl): Body
       is the literals of a state about the tool's handle, one of its hooks, the cube and the tube
       only (type literals left out: they are the typing), in standard order; Types types every
@@ -66,11 +66,11 @@
 :- use_module(hg_search, [condition_literal/1]).
 
 %!  known_action(?Name) is nondet.
-%   The robot's background knowledge before learning: the actions that do not use the tool.
-known_action(find_tool).
-known_action(grip_tool).
-known_action(move_tool_away).
-known_action(ungrip_tool).
+%   The robot's background knowledge before learning: the actions whose model does not depend on the
+%   tool_pose hypothesis (actions:uses_tool_pose/1).
+known_action(Name) :-
+    action_name(Name),
+    \+ uses_tool_pose(Name).
 
 %!  tool_action_preconditions(+Trace, +Goal, -Before) is semidet.
 %   Before is the state just before the first change of Trace that makes Goal true and that no known

@@ -99,6 +99,10 @@ test(a_pull_that_also_leaves_the_tool_apart_from_the_cube_is_a_new_action) :-
     msort(S2, Placed),
     assertion(Pre == Placed).
 
+test(the_known_actions_are_those_that_do_not_use_the_tool_pose,
+     [true(Names == [find_tool, grip_tool, move_tool_away, ungrip_tool])]) :-
+    findall(Name, known_action(Name), Names).
+
 test(grip_is_explained_by_a_known_action) :-
     demonstration([S0, S1|_]),
     % gripping is an effect of grip_tool, so a goal made true by the same change would not be "new".

@@ -25,11 +25,13 @@ Outputs come from the state only, which breaks the loops through the controllers
 """
 
 import math
+from collections.abc import Collection
 from dataclasses import dataclass, replace
 
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 
+from systems.action_kinds import action_kinds
 from systems.messages import (
     ActiveAction,
     ArmGoal,
@@ -265,12 +267,12 @@ def _ungrip_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -
 
 BEHAVIOURS = {"find_tool": _find_tool, "grip_tool": _grip_tool, "position_tool": _position_tool,
               "pull_cube": _pull_cube, "move_tool_away": _move_tool_away, "ungrip_tool": _ungrip_tool}
-# Actions during which the gripper must keep holding the tool.
-HOLDING_ACTIONS = ("position_tool", "pull_cube", "move_tool_away")
 
 
-def next_behaviour(state: BehaviourState, o: Observations, settings: BehaviourSettings) -> BehaviourState:
-    """One update of the dispatch."""
+def next_behaviour(state: BehaviourState, o: Observations, settings: BehaviourSettings,
+                   holding: Collection[str]) -> BehaviourState:
+    """One update of the dispatch; `holding` names the actions during which the gripper must keep holding the
+    tool (systems/action_kinds.py: read off the action models)."""
     active = o.active
     if active.plan_status != "running":
         return state
@@ -283,7 +285,7 @@ def next_behaviour(state: BehaviourState, o: Observations, settings: BehaviourSe
         return state
     if _arm_failed(state, o.arm):
         return _fail(state, f"inverse kinematics: {o.arm.reason}")
-    if state.action in HOLDING_ACTIONS and _holding_lost(state, o.gripper):
+    if state.action in holding and _holding_lost(state, o.gripper):
         return _fail(state, f"the tool was dropped (opening {o.gripper.opening:.4f} m)")
     return BEHAVIOURS[state.action](state, o, settings)
 
@@ -295,6 +297,7 @@ class Behaviours(LeafSystem):
     def __init__(self, settings: BehaviourSettings, period: float = BEHAVIOUR_PERIOD):
         super().__init__()
         self._settings = settings
+        self._holding = action_kinds().holding
         inputs = {"active_action": ActiveAction(), "primitive_states": PrimitiveStates(),
                   "primitive_goal": PrimitiveGoal(), "arm_status": ArmStatus(), "gripper_status": GripperStatus(),
                   "servo_status": ServoStatus()}
@@ -321,5 +324,6 @@ class Behaviours(LeafSystem):
                                     read["arm_status"], read["gripper_status"], read["servo_status"],
                                     context.get_time())
         current = context.get_abstract_state(self._state).get_value()
-        state.get_mutable_abstract_state(self._state).set_value(next_behaviour(current, observations, self._settings))
+        updated = next_behaviour(current, observations, self._settings, self._holding)
+        state.get_mutable_abstract_state(self._state).set_value(updated)
 

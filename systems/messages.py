@@ -33,7 +33,6 @@ CONTROLLER_STATES = ("idle", "running", "done", "failed")
 ARM_STATES = ("idle", "moving", "arrived", "failed")
 GRIPPER_COMMANDS = ("open", "close")
 SERVO_STATES = ("idle", "servoing", "centred", "lost")
-TOOL_ACTIONS = ("position_tool", "pull_cube")  # the actions whose model holds the tool_pose hypothesis
 
 
 class Immutable:

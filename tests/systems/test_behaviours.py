@@ -6,6 +6,7 @@ import math
 import pytest
 from pydrake.systems.analysis import Simulator
 
+from systems.action_kinds import action_kinds
 from systems.behaviours import Behaviours, BehaviourSettings, BehaviourState, Observations, next_behaviour
 from systems.messages import (
     ActiveAction,
@@ -24,6 +25,7 @@ from systems.messages import (
 from systems.tool_geometry import grasp_point, grasp_yaw
 
 SETTINGS = BehaviourSettings()
+HOLDING = action_kinds().holding
 TOOL = DetectedObject.square_to_world("tool", "tool_1", Box2(0.40, -0.31, 0.70, -0.24),
                                       handle=Box2(0.40, -0.31, 0.70, -0.29),
                                       hooks=(Hook(Box2(0.688, -0.29, 0.70, -0.24), "back", "left"),))
@@ -49,81 +51,82 @@ def arrive(state, p=HERE):
 
 def test_find_tool_hovers_servos_then_descends():
     find = action("find_tool", 1)
-    state = next_behaviour(BehaviourState(), observe(find), SETTINGS)
+    state = next_behaviour(BehaviourState(), observe(find), SETTINGS, HOLDING)
     assert state.report == ControllerStatus("running", 1, "find_tool")
     assert state.gripper_goal.command == "open"
     assert not state.arm_goal.straight
     grasp = tuple(TOOL.pose.apply(grasp_point(TOOL.handle)))
     assert state.arm_goal.p_WG == pytest.approx((*grasp, SETTINGS.table_z + SETTINGS.hover_height))
-    state = next_behaviour(state, observe(find, arm=arrive(state)), SETTINGS)
+    state = next_behaviour(state, observe(find, arm=arrive(state)), SETTINGS, HOLDING)
     assert state.phase == "servo" and state.servo_request.tool == "tool_1"
     assert state.servo_request.p_W_expected == pytest.approx(grasp)
     request = state.servo_request.request_id
     correction = ServoStatus(request, "servoing", 1, (0.49, -0.31), 0.014)
-    state = next_behaviour(state, observe(find, servo=correction), SETTINGS)
+    state = next_behaviour(state, observe(find, servo=correction), SETTINGS, HOLDING)
     assert state.arm_goal.p_WG[:2] == pytest.approx((0.49, -0.31)) and state.arm_goal.straight
     centred = ServoStatus(request, "centred", 1, (0.49, -0.31), 0.001)
-    state = next_behaviour(state, observe(find, arm=arrive(state, (0.49, -0.31, 0.07)), servo=centred), SETTINGS)
+    there = arrive(state, (0.49, -0.31, 0.07))
+    state = next_behaviour(state, observe(find, arm=there, servo=centred), SETTINGS, HOLDING)
     assert state.phase == "descend"
     assert state.arm_goal.p_WG == pytest.approx((0.49, -0.31, SETTINGS.table_z + SETTINGS.grasp_height))
-    state = next_behaviour(state, observe(find, arm=arrive(state)), SETTINGS)
+    state = next_behaviour(state, observe(find, arm=arrive(state)), SETTINGS, HOLDING)
     assert state.report == ControllerStatus("done", 1, "find_tool")
 
 
 def test_find_tool_fails_when_the_servo_loses_the_tool():
     find = action("find_tool", 1)
-    state = next_behaviour(BehaviourState(), observe(find), SETTINGS)
-    state = next_behaviour(state, observe(find, arm=arrive(state)), SETTINGS)
+    state = next_behaviour(BehaviourState(), observe(find), SETTINGS, HOLDING)
+    state = next_behaviour(state, observe(find, arm=arrive(state)), SETTINGS, HOLDING)
     lost = ServoStatus(state.servo_request.request_id, "lost", 0, reason="no tool in view")
-    state = next_behaviour(state, observe(find, servo=lost), SETTINGS)
+    state = next_behaviour(state, observe(find, servo=lost), SETTINGS, HOLDING)
     assert state.report.state == "failed" and "no tool in view" in state.report.message
 
 
 def test_find_tool_fails_for_a_tool_perception_does_not_see():
-    state = next_behaviour(BehaviourState(), observe(action("find_tool", 1, "tool_9")), SETTINGS)
+    state = next_behaviour(BehaviourState(), observe(action("find_tool", 1, "tool_9")), SETTINGS, HOLDING)
     assert state.report.state == "failed" and "tool_9" in state.report.message
 
 
 @pytest.mark.parametrize("holding, expected", [(True, "done"), (False, "failed")])
 def test_grip_tool_is_done_only_when_something_is_held(holding, expected):
     grip = action("grip_tool", 2)
-    state = next_behaviour(BehaviourState(), observe(grip), SETTINGS)
+    state = next_behaviour(BehaviourState(), observe(grip), SETTINGS, HOLDING)
     assert state.gripper_goal.command == "close"
     status = GripperStatus(state.gripper_goal.goal_id, "close", True, holding, 0.02 if holding else 0.0)
-    state = next_behaviour(state, observe(grip, gripper=status), SETTINGS)
+    state = next_behaviour(state, observe(grip, gripper=status), SETTINGS, HOLDING)
     assert state.report.state == expected
 
 
 def test_position_tool_waits_for_the_solver_then_lifts_carries_and_lowers():
     position = action("position_tool", 3, "tool_1", "tool_1_hook_1", "cube", "tube")
-    state = next_behaviour(BehaviourState(), observe(position, goal=PrimitiveGoal(step=2)), SETTINGS)
+    state = next_behaviour(BehaviourState(), observe(position, goal=PrimitiveGoal(step=2)), SETTINGS, HOLDING)
     assert state.phase == "start" and state.arm_goal.goal_id == 0  # nothing moves without a pose
     # The tool's frame (its handle's centre, 0.55, -0.30) is to move by (-0.003, 0.175).
     goal = PrimitiveGoal(step=3, solved=True, tool_pose=Pose2(0.547, -0.125), reason="")
-    state = next_behaviour(state, observe(position, goal=goal), SETTINGS)
+    state = next_behaviour(state, observe(position, goal=goal), SETTINGS, HOLDING)
     transport = SETTINGS.table_z + SETTINGS.transport_height
     assert state.phase == "lift" and state.arm_goal.p_WG == pytest.approx((0.48, -0.30, transport))
-    state = next_behaviour(state, observe(position, arm=arrive(state), goal=goal), SETTINGS)
+    state = next_behaviour(state, observe(position, arm=arrive(state), goal=goal), SETTINGS, HOLDING)
     assert state.phase == "carry" and state.arm_goal.p_WG == pytest.approx((0.477, -0.125, transport))
-    state = next_behaviour(state, observe(position, arm=arrive(state), goal=goal), SETTINGS)
+    state = next_behaviour(state, observe(position, arm=arrive(state), goal=goal), SETTINGS, HOLDING)
     assert state.arm_goal.p_WG == pytest.approx((0.477, -0.125, SETTINGS.table_z + SETTINGS.place_height))
     lowered = observe(position, arm=arrive(state), goal=goal)
-    state = next_behaviour(state, lowered, SETTINGS)
+    state = next_behaviour(state, lowered, SETTINGS, HOLDING)
     assert state.phase == "observing" and state.report.state == "running"  # until the global camera has looked
-    state = next_behaviour(state, dataclasses.replace(lowered, time=SETTINGS.look_period + 0.05), SETTINGS)
+    state = next_behaviour(state, dataclasses.replace(lowered, time=SETTINGS.look_period + 0.05), SETTINGS, HOLDING)
     assert state.report.state == "done"
 
 
 def test_position_tool_fails_without_a_pose():
     position = action("position_tool", 3, "tool_1", "tool_1_hook_1", "cube", "tube")
     goal = PrimitiveGoal(step=3, solved=False, reason="dropped([touching(...)])")
-    state = next_behaviour(BehaviourState(), observe(position, goal=goal), SETTINGS)
+    state = next_behaviour(BehaviourState(), observe(position, goal=goal), SETTINGS, HOLDING)
     assert state.report.state == "failed" and "dropped" in state.report.message
 
 
 def test_pull_cube_pulls_until_the_tool_and_the_cube_before_its_hook_are_past_the_mouth():
     pull = action("pull_cube", 4, "tool_1", "tool_1_hook_1", "cube", "tube")
-    state = next_behaviour(BehaviourState(), observe(pull), SETTINGS)
+    state = next_behaviour(BehaviourState(), observe(pull), SETTINGS, HOLDING)
     distance = TOOL.world_box().x_max - TUBE.pose.x + SETTINGS.pull_margin
     assert state.arm_goal.straight
     assert state.arm_goal.p_WG == pytest.approx((HERE[0] - distance, HERE[1], HERE[2]))
@@ -134,21 +137,21 @@ def test_a_dropped_tool_fails_the_action():
     state = dataclasses.replace(BehaviourState(), gripper_goal=dataclasses.replace(BehaviourState().gripper_goal,
                                                                                    goal_id=5, command="close"))
     dropped = GripperStatus(5, "close", True, False, 0.0)
-    state = next_behaviour(state, observe(pull, gripper=dropped), SETTINGS)
+    state = next_behaviour(state, observe(pull, gripper=dropped), SETTINGS, HOLDING)
     assert state.report.state == "failed" and "dropped" in state.report.message
 
 
 def test_an_ik_failure_fails_the_action_with_its_reason():
     away = action("move_tool_away", 5, "tool_1", "cube")
-    state = next_behaviour(BehaviourState(), observe(away), SETTINGS)
+    state = next_behaviour(BehaviourState(), observe(away), SETTINGS, HOLDING)
     failed = ArmStatus(state.arm_goal.goal_id, "failed", "no joint angles put right_gripper at ...", HERE)
-    state = next_behaviour(state, observe(away, arm=failed), SETTINGS)
+    state = next_behaviour(state, observe(away, arm=failed), SETTINGS, HOLDING)
     assert state.report.state == "failed" and "inverse kinematics" in state.report.message
 
 
 def test_nothing_happens_without_a_running_plan():
     waiting = ActiveAction(plan_status="waiting")
-    assert next_behaviour(BehaviourState(), observe(waiting), SETTINGS) == BehaviourState()
+    assert next_behaviour(BehaviourState(), observe(waiting), SETTINGS, HOLDING) == BehaviourState()
 
 
 def test_the_system_reports_for_the_active_step():
@@ -181,18 +184,18 @@ def observe_turned(active, arm=STILL_HERE, servo=NO_SERVO, goal=NO_GOAL, states=
 
 def test_find_tool_turns_the_gripper_along_a_turned_handle_and_the_servo_corrects_its_yaw():
     find = action("find_tool", 1)
-    state = next_behaviour(BehaviourState(), observe_turned(find), SETTINGS)
+    state = next_behaviour(BehaviourState(), observe_turned(find), SETTINGS, HOLDING)
     grasp = tuple(TURNED_TOOL.pose.apply(grasp_point(TURNED_TOOL.handle)))
     assert state.arm_goal.p_WG[:2] == pytest.approx(grasp) and state.arm_goal.yaw == pytest.approx(TOOL_YAW)
-    state = next_behaviour(state, observe_turned(find, arm=arrive(state)), SETTINGS)
+    state = next_behaviour(state, observe_turned(find, arm=arrive(state)), SETTINGS, HOLDING)
     assert state.servo_request.yaw_expected == pytest.approx(TOOL_YAW)  # which end of the handle is its front
     request = state.servo_request.request_id
     correction = ServoStatus(request, "servoing", 1, (0.50, -0.33), 0.01, target_yaw=1.2, yaw_error=0.03)
-    state = next_behaviour(state, observe_turned(find, servo=correction), SETTINGS)
+    state = next_behaviour(state, observe_turned(find, servo=correction), SETTINGS, HOLDING)
     assert state.arm_goal.p_WG[:2] == pytest.approx((0.50, -0.33)) and state.arm_goal.yaw == pytest.approx(1.2)
     centred = ServoStatus(request, "centred", 1, (0.50, -0.33), 0.001, target_yaw=1.2, yaw_error=0.001)
     there = ArmStatus(state.arm_goal.goal_id, "arrived", "", (0.50, -0.33, 0.07), 1.21)
-    state = next_behaviour(state, observe_turned(find, arm=there, servo=centred), SETTINGS)
+    state = next_behaviour(state, observe_turned(find, arm=there, servo=centred), SETTINGS, HOLDING)
     assert state.phase == "descend" and state.arm_goal.straight
     assert state.arm_goal.p_WG == pytest.approx((0.50, -0.33, SETTINGS.table_z + SETTINGS.grasp_height))
     assert state.arm_goal.yaw == pytest.approx(1.21)  # straight down, turned as the servo left it
@@ -218,9 +221,11 @@ def test_position_tool_turns_the_held_tool_to_the_tubes_axis():
     arm = ArmStatus(p_WG=(X_WG.x, X_WG.y, -0.17), yaw=X_WG.yaw)
     X_WT_target = TURNED_TUBE.pose.compose(Pose2(0.02, 0.0))
     goal = PrimitiveGoal(step=3, solved=True, tool_pose=X_WT_target, reason="")
-    state = next_behaviour(BehaviourState(), observe_turned(position, arm=arm, goal=goal, states=held), SETTINGS)
+    state = next_behaviour(BehaviourState(), observe_turned(position, arm=arm, goal=goal, states=held), SETTINGS,
+                           HOLDING)
     assert state.phase == "lift" and state.arm_goal.yaw == pytest.approx(TOOL_YAW)
-    state = next_behaviour(state, observe_turned(position, arm=arrive(state), goal=goal, states=held), SETTINGS)
+    state = next_behaviour(state, observe_turned(position, arm=arrive(state), goal=goal, states=held), SETTINGS,
+                           HOLDING)
     assert state.phase == "carry"
     carried = state.arm_goal
     # Where the gripper goes, the tool it holds (fixed in the gripper) is at the target, turned as the tube.
@@ -237,7 +242,7 @@ def test_pull_cube_pulls_along_the_tubes_axis_until_the_tools_back_end_is_past_t
                             handle=TURNED_TOOL.handle, hooks=TURNED_TOOL.hooks)
     held = PrimitiveStates(0.0, (placed, TURNED_CUBE, TURNED_TUBE), held_tool="tool_1")
     here = ArmStatus(p_WG=(0.55, -0.22, -0.165), yaw=TUBE_YAW)
-    state = next_behaviour(BehaviourState(), observe_turned(pull, arm=here, states=held), SETTINGS)
+    state = next_behaviour(BehaviourState(), observe_turned(pull, arm=here, states=held), SETTINGS, HOLDING)
     distance = 0.02 + 0.15 + SETTINGS.pull_margin  # the handle's back end, 0.17 behind the mouth, then the margin
     axis = (math.cos(TUBE_YAW), math.sin(TUBE_YAW))
     assert state.arm_goal.straight and state.arm_goal.yaw == pytest.approx(TUBE_YAW)
@@ -247,10 +252,10 @@ def test_pull_cube_pulls_along_the_tubes_axis_until_the_tools_back_end_is_past_t
 def test_pull_cube_holds_still_until_the_global_camera_has_looked_at_where_it_left_the_cube():
     pull = action("pull_cube", 4, "tool_1", "tool_1_hook_1", "cube", "tube")
     settings = dataclasses.replace(SETTINGS, look_period=0.5)
-    state = next_behaviour(BehaviourState(), observe(pull), settings)
+    state = next_behaviour(BehaviourState(), observe(pull), settings, HOLDING)
     arrived = dataclasses.replace(observe(pull, arm=arrive(state)), time=8.8)  # still by 8.95
-    state = next_behaviour(state, arrived, settings)
+    state = next_behaviour(state, arrived, settings, HOLDING)
     assert state.report.state == "running"
     for t, expected in ((9.0, "running"), (9.04, "running"), (9.05, "done")):  # the look at 9.0, recorded
-        state = next_behaviour(state, dataclasses.replace(arrived, time=t), settings)
+        state = next_behaviour(state, dataclasses.replace(arrived, time=t), settings, HOLDING)
         assert state.report.state == expected, t
