@@ -332,13 +332,12 @@ def command_learn(args) -> int:
                 bar.reach(trials_done(out))
 
         result = LearningRun(scenario, path, args.seed, out, settings, record=args.record, progress=progress).run()
-    summary = result["summary"]
-    state = (f"converged after {summary['trials_to_convergence']} trials" if summary["converged"]
-             else f"did not converge in {summary['trials']} trials" + (f" ({summary['stopped']})"
-                                                                      if summary["stopped"] else ""))
-    print(f"{state}; h_s {summary['initial_hs_size']} -> {summary['final_hs_size']} literals, "
-          f"h_g {summary['final_hg_size']} literals; {time.perf_counter() - start:.0f} s wall")
-    print(f"final h_g: {summary['final_hg']}")
+    summary = result.summary
+    state = (f"converged after {summary.trials_to_convergence} trials" if summary.converged
+             else f"did not converge in {summary.trials} trials" + (f" ({summary.stopped})" if summary.stopped else ""))
+    print(f"{state}; h_s {summary.initial_hs_size} -> {summary.final.hs_size} literals, "
+          f"h_g {summary.final.hg_size} literals; {time.perf_counter() - start:.0f} s wall")
+    print(f"final h_g: {summary.final.hg}")
     print(f"wrote {out / 'result.json'}, {out / 'hypothesis.pl'}, {out / 'learning_curve.png'}")
     return write_report_of(out)
 

@@ -20,11 +20,11 @@ import numpy as np
 from pydrake.geometry import Meshcat, MeshcatParams
 
 from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice, Outcome, look
-from diagrams.experiments.learning import VersionSpace, prolog
 from diagrams.experiments.placement import ToolRoom, mouth_way
 from diagrams.experiments.reach import ArmReach
 from diagrams.experiments.teacher import ToolChoiceError, teacher_tool_id
 from diagrams.experiments.tool_files import plot_design, write_stl, write_tool_set
+from diagrams.experiments.version_space import ToolChoice, VersionSpace, prolog
 from diagrams.scenario import HookShape, Scenario, ScenarioError, ToolPlacement, ToolShape
 from diagrams.scenario_loading import LoadScenario
 from diagrams.scene_geometry import hook_center_x, on_table, tool_boxes, tube_outline
@@ -287,7 +287,7 @@ class DesignRun:
         self.scenario = LoadScenario(self.scenario_path)
         self.out, self.record, self.time_limit = Path(out), record, time_limit
 
-    def first_look(self) -> tuple[PrimitiveStates, Term | None]:
+    def first_look(self) -> tuple[PrimitiveStates, ToolChoice | None]:
         """The first look at the scenario and the version space's selection in it (None when the table has no
         tool with a hook, or perception cannot be trusted)."""
         states = look(self.scenario)
@@ -297,8 +297,8 @@ class DesignRun:
         states, selection = self.first_look()
         scene = perceived_scene(states)
         limits = design_limits(tool_thickness(self.scenario))
-        if selection is not None and selection.args[4] == "exploit":
-            tool_id = selection.args[0]
+        if selection is not None and selection.satisfies_hg:
+            tool_id = selection.tool
             name = scenario_tool_name(self.scenario, tool_id, states)
             return DesignReport("not_needed", scene, limits, satisfying=f"{tool_id} ({name})" if name else tool_id)
         tool = design_tool(self.space, scene, limits)

@@ -24,12 +24,12 @@ from pathlib import Path
 from statistics import NormalDist
 
 from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice
-from diagrams.experiments.learning import LearningError, VersionSpace
 from diagrams.experiments.parallel import Workers, scenario_from_text, scenario_text
 from diagrams.experiments.randomize import workable_scenario
 from diagrams.experiments.reach import PLACEMENT_HYPOTHESIS, ArmReach
 from diagrams.experiments.results import file_digest
 from diagrams.experiments.teacher import scenario_tool_of
+from diagrams.experiments.version_space import LearningError, VersionSpace
 from diagrams.scenario_loading import LoadScenario
 
 Z_95 = NormalDist().inv_cdf(0.975)  # 1.95996...
@@ -60,11 +60,11 @@ def version_space_chooser(space: VersionSpace, chosen: list):
         choice = space.select_tool(abstract, []) if states.valid else None
         if choice is None:
             raise NoChoice(states.reason or "no tool to select")
-        if choice.args[4] == "beyond_version_space":
+        if not choice.satisfies_hg:
             chosen.append(REFUSED)
             raise NoChoice("no tool at hand satisfies h_g")
         chosen.append(choice)
-        return Choice(choice.args[0], choice.args[1], space.experiment_hypothesis())
+        return Choice(choice.tool, choice.hook, space.experiment_hypothesis())
     return choose
 
 
@@ -128,7 +128,7 @@ def evaluation_episode(space_term, scenario_yaml: str, seed: int, episode: int, 
     placement = scenario_tool_of(configuration, outcome.tool, run.first_look[0]) if outcome.tool else None
     return {"episode": episode, "layout_seed": layout_seed(seed, episode), "tool": outcome.tool,
             "shape": placement.shape if placement else None,
-            "hook": outcome.placed_hook or (chosen[0].args[1] if chosen and chosen[0] != REFUSED else None),
+            "hook": outcome.placed_hook or (chosen[0].hook if chosen and chosen[0] != REFUSED else None),
             "cube": {"side": configuration.cube.side, "depth": configuration.cube.depth},
             "tube_yaw_deg": configuration.tube.yaw_deg, "outcome": result, "reason": reason}
 

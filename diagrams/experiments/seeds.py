@@ -26,9 +26,11 @@ from pathlib import Path
 
 import numpy as np
 
-from diagrams.experiments.learning import LearningError, LearningRun, LearningSettings, same_run
+from diagrams.experiments.learning import LearningRun, LearningSettings
+from diagrams.experiments.learning_result import same_run
 from diagrams.experiments.parallel import Workers, ask, scenario_from_text, scenario_text, tell
 from diagrams.experiments.results import file_digest, write_atomically
+from diagrams.experiments.version_space import LearningError
 from diagrams.scenario_loading import LoadScenario
 
 
@@ -83,7 +85,7 @@ def learn_seed(scenario_yaml: str, scenario_name: str, scenario_bytes: bytes, se
         try:
             result = LearningRun(scenario_from_text(scenario_yaml), scenario_path, seed, out, settings,
                                  record=record, progress=progress).run()
-            summary, error = result["summary"], None
+            summary, error = result.summary.to_json(), None
         except LearningError as failed:  # this seed cannot learn (its demonstration failed): the others go on
             summary, error = None, str(failed)
             tell(journal, "report", seed, f"cannot learn: {error}", None)

@@ -16,7 +16,7 @@ from diagrams.experiments.evaluation import (
     version_space_chooser,
     wilson_interval,
 )
-from diagrams.experiments.learning import VersionSpace
+from diagrams.experiments.version_space import VersionSpace
 from diagrams.scenario import MODELS_DIR
 from diagrams.scenario_loading import LoadScenario
 from systems.translator import abstract_state_of

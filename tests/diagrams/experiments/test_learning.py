@@ -9,25 +9,14 @@ import cv2
 import pytest
 
 from diagrams.apps.report import attempts
-from diagrams.experiments.learning import (
-    DEMONSTRATION,
-    LearningError,
-    LearningRun,
-    LearningSettings,
-    VersionSpace,
-    configuration_term,
-    configurations,
-    example_of,
-    experiments_labelled,
-    imagined_record,
-    learning_layout,
-    prolog,
-    without_candidates,
-)
+from diagrams.experiments.configurations import Place, configurations, imagined_record, learning_layout
+from diagrams.experiments.learning import DEMONSTRATION, LearningRun, LearningSettings, without_candidates
+from diagrams.experiments.learning_result import Demonstration, LearningResult, Selection, Trial
+from diagrams.experiments.segmentation import example_of
+from diagrams.experiments.version_space import Bounds, Candidate, LearningError, Option, VersionSpace, candidates
 from diagrams.scenario import MODELS_DIR
 from diagrams.scenario_loading import LoadScenario
 from systems.messages import Term
-from systems.prolog_engine import Var
 from systems.translator import abstract_state_of
 
 from support.records import CUBE_LEFT, HOOK_LEFT_BACK, HOOK_LEFT_FRONT, lit, record, tool
@@ -48,12 +37,12 @@ def interrupt_after(trials: int):
 
 
 def test_the_cube_can_be_put_against_either_wall_shallow_or_deep_the_current_place_first():
-    places = configurations(3, ("right", 0.08))
+    places = configurations(3, Place("right", 0.08))
     assert places[0] == ("right", 0.08) and len(places) == 5
-    assert {side for side, _ in places} == {"left", "right"}
-    depths = sorted({depth for _, depth in places[1:]})
+    assert {place.side for place in places} == {"left", "right"}
+    depths = sorted({place.depth for place in places[1:]})
     assert 0.04 <= depths[0] <= 0.09 and 0.11 <= depths[1] <= 0.125
-    assert configurations(3, ("right", 0.08)) == places and configurations(4, ("right", 0.08)) != places
+    assert configurations(3, Place("right", 0.08)) == places and configurations(4, Place("right", 0.08)) != places
 
 
 def test_seeds_draw_whole_layouts_and_seed_0_is_the_scenario():
@@ -68,7 +57,7 @@ def test_seeds_draw_whole_layouts_and_seed_0_is_the_scenario():
 
 def test_the_robot_imagines_the_cube_at_another_place_in_the_tube_it_sees():
     seen = record(cube=CUBE_LEFT)
-    imagined = imagined_record(seen, "right", 0.12)
+    imagined = imagined_record(seen, Place("right", 0.12))
     cube, tube = imagined.by_id("cube").world_box(), seen.by_id("tube")
     free = tube.part_in_world(tube.free_space)
     assert cube.y_min == pytest.approx(free.y_min) and cube.x_min == pytest.approx(free.x_min + 0.12)
@@ -83,11 +72,11 @@ def test_after_k_successes_the_experiment_tests_a_literal_of_hs_not_in_hg():
     assert lit("touching", "tool_1_hook_1", "cube", "back") in before
     space = VersionSpace.from_demonstration(example_of(before, "tool_1", "tool_1_hook_1"))
     seen = abstract_state_of(record(cube=CUBE_LEFT, tools=(tool("tool_2", **HOOK_LEFT_FRONT),)))
-    candidates = prolog().once("learner:candidates", list(seen), Var("Cs"))["Cs"]
-    options = [Term("-", (configuration_term("left", 0.08), candidates))]
-    _, tool_id, hook, _, _, how, tested = space.choose_experiment(options, [], 3, 3).args
-    assert (tool_id, hook, how) == ("tool_2", "tool_2_hook_1", "test")
-    assert "attached_end(Handle, Hook, back)" in tested
+    options = [Option(Place("left", 0.08).term(), candidates(seen))]
+    experiment = space.choose_experiment(options, [], 3, 3)
+    assert (experiment.tool, experiment.hook, experiment.how) == ("tool_2", "tool_2_hook_1", "test")
+    assert Place.of_term(experiment.config) == ("left", 0.08)
+    assert "attached_end(Handle, Hook, back)" in experiment.tested
     assert space.converged(options) is None  # the front hook still tells h_s from h_g
 
 
@@ -142,6 +131,14 @@ def test_a_run_interrupted_after_its_third_trial_ends_with_the_same_result(learn
     assert (resumed / "hypothesis.pl").read_bytes() == (whole / "hypothesis.pl").read_bytes()
 
 
+def test_a_result_read_back_is_the_file_it_was_read_from(learned):
+    whole, _ = learned
+    text = (whole / "result.json").read_text()
+    result = LearningResult.from_json(json.loads(text))
+    assert json.dumps(result.to_json(), indent=1, sort_keys=True) + "\n" == text
+    assert {t.label for t in result.trials} >= {"positive", "negative"} and result.converged is not None
+
+
 def test_a_finished_run_run_again_changes_nothing(learned, tmp_path):
     whole, _ = learned
     copy = tmp_path / "again"
@@ -162,17 +159,22 @@ def test_a_folder_left_by_a_failed_demonstration_can_be_learned_in_and_one_with_
 
 
 def test_convergence_does_not_wait_for_experiments_that_could_not_be_carried_out():
-    trials = [{"cube": {"side": "left", "depth": 0.07}, "tool": "tool_1", "hook": "tool_1_hook_2", "label": "none"},
-              {"cube": {"side": "left", "depth": 0.07}, "tool": "tool_2", "hook": "tool_2_hook_1", "label": "negative"},
-              {"cube": {"side": "right", "depth": 0.07}, "tool": None, "hook": None, "label": "none"}]
-    failed = experiments_labelled(trials, ("none",))
-    assert failed == [("left", 0.07, "tool_1", "tool_1_hook_2")]
+    bounds = Bounds("h_s.", "h_g.", 17, 0)
+    demonstration = Demonstration("tool_1", Place("left", 0.08), "success", 9.0, {}, Term("example"), bounds)
 
-    def candidate(tool, hook):
-        return Term("-", (Term("-", (tool, hook)), Term("example", (tool,))))
-    both = [candidate("tool_1", "tool_1_hook_1"), candidate("tool_1", "tool_1_hook_2"),
-            candidate("tool_2", "tool_2_hook_1")]
-    options = [Term("-", (configuration_term(side, 0.07), both)) for side in ("left", "right")]
+    def trial(side, tool, hook, label):
+        selection = Selection(tool, hook, 1, "exploit", ()) if tool else None
+        return Trial(1, Place(side, 0.07), label, "error", "", bounds, selection)
+    result = LearningResult({}, demonstration, [trial("left", "tool_1", "tool_1_hook_2", "none"),
+                                                trial("left", "tool_2", "tool_2_hook_1", "negative"),
+                                                trial("right", None, None, "none")])
+    failed = result.experiments_labelled(("none",))
+    assert failed == [(("left", 0.07), "tool_1", "tool_1_hook_2")]
+
+    both = tuple(Candidate(tool, hook, Term("example", (tool,)))
+                 for tool, hook in (("tool_1", "tool_1_hook_1"), ("tool_1", "tool_1_hook_2"),
+                                    ("tool_2", "tool_2_hook_1")))
+    options = [Option(Place(side, 0.07).term(), both) for side in ("left", "right")]
     left, right = without_candidates(options, failed)
-    assert left.args == (configuration_term("left", 0.07), [both[0], both[2]])
-    assert right.args == (configuration_term("right", 0.07), both)  # it may be carried out against the other wall
+    assert left == Option(Place("left", 0.07).term(), (both[0], both[2]))
+    assert right == options[1]  # it may be carried out against the other wall

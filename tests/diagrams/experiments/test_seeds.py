@@ -4,29 +4,37 @@
 import json
 
 import diagrams.experiments.seeds as seeds_module
-from diagrams.experiments.learning import LearningError, LearningSettings
+from diagrams.experiments.configurations import Place
+from diagrams.experiments.learning import LearningSettings
+from diagrams.experiments.learning_result import Convergence, Demonstration, LearningResult, Trial
 from diagrams.experiments.parallel import Workers
+from diagrams.experiments.version_space import Bounds, LearningError
 from diagrams.scenario import MODELS_DIR
+from systems.messages import Term
 
 SHORT = MODELS_DIR / "scenarios" / "short.yaml"
 FAILED_DEMONSTRATION = "the demonstration never took the cube out of the tube as the robot saw it"
 
 
 class StandInRun:
-    """A LearningRun that converges after seed + 3 trials, except for seed 1, whose demonstration fails."""
+    """A LearningRun that converges after seed + 3 successful trials, except for seed 1, whose demonstration
+    fails."""
 
     def __init__(self, scenario, scenario_file, seed, out, settings, record=False, progress=print):
         self.seed, self.out, self.progress = seed, out, progress
 
-    def run(self) -> dict:
+    def run(self) -> LearningResult:
         if self.seed == 1:
             raise LearningError(FAILED_DEMONSTRATION)
-        trials = self.seed + 3
-        summary = {"converged": True, "trials": trials, "trials_to_convergence": trials, "final_hs": "h_s.",
-                   "final_hg": "h_g.", "final_hs_size": 15, "final_hg_size": 3, "stopped": ""}
-        (self.out / "result.json").write_text(json.dumps({"summary": summary}))
-        self.progress(f"converged after {trials} trials")
-        return {"summary": summary}
+        start, learned = Bounds("h_s0.", "h_g0.", 17, 0), Bounds("h_s.", "h_g.", 15, 3)
+        place = Place("left", 0.08)
+        demonstration = Demonstration("tool_1", place, "success", 9.0, {}, Term("example"), start)
+        trials = [Trial(k, place, "positive", "success", "the cube left the tube", learned, example=Term("example"))
+                  for k in range(1, self.seed + 4)]
+        result = LearningResult({}, demonstration, trials, Convergence((), ()))
+        (self.out / "result.json").write_text(json.dumps(result.to_json()))
+        self.progress(f"converged after {len(trials)} trials")
+        return result
 
 
 def test_a_seed_that_cannot_learn_is_reported_and_the_others_go_on(tmp_path, monkeypatch):

@@ -1,0 +1,101 @@
+"""Where the experimenter puts the cube (Algorithm 2's generate_experiment), the world a seed learns in, and what
+the robot expects to see with the cube at each place.
+
+A configuration is a Place of the cube: against the left or right wall of the tube, `depth` metres from the
+mouth to its front face. Each seed has a shallow and a deep place (CONFIGURATION_DEPTHS); after a success the
+cube goes against the other wall, from a shallow place to the deep one and back. The learner is offered every
+place at once, the current one first, each as the abstract state the robot expects there (imagined_record).
+"""
+
+import dataclasses as dc
+from typing import NamedTuple
+
+import numpy as np
+
+from diagrams.experiments.randomize import with_cube, workable_scenario
+from diagrams.scenario import Scenario
+from systems.messages import SIDES, Pose2, PrimitiveStates, Term
+
+# Where the experimenter can put the cube (metres from the mouth to its front face): a shallow place and a deep
+# one (its centre in the tube's back half), each drawn from the seed within these ranges, against either wall.
+CONFIGURATION_DEPTHS = {"shallow": (0.04, 0.09), "deep": (0.11, 0.125)}
+TEACHER_YAW_DEG = 80.0  # the teacher's tool lies at most this far from W's x in a seed's layout (learning_layout)
+
+
+class Place(NamedTuple):
+    side: str
+    depth: float
+
+    def term(self) -> Term:
+        """The ground term naming the place for the learner (prolog/learner.pl's Config)."""
+        return Term("config", (self.side, self.depth))
+
+    @classmethod
+    def of_term(cls, term: Term) -> "Place":
+        return cls(*term.args)
+
+    def to_json(self) -> dict:
+        return {"side": self.side, "depth": self.depth}
+
+    @classmethod
+    def from_json(cls, data: dict) -> "Place":
+        return cls(data["side"], data["depth"])
+
+
+def configuration_depths(seed: int) -> dict[str, float]:
+    """The seed's shallow and deep places for the cube (see CONFIGURATION_DEPTHS)."""
+    rng = np.random.default_rng([seed, 1])
+    return {name: round(float(rng.uniform(*bounds)), 3) for name, bounds in CONFIGURATION_DEPTHS.items()}
+
+
+def next_configuration(seed: int, place: Place) -> Place:
+    """Where the experimenter puts the cube after a success at `place`: against the other wall, at the seed's deep
+    place if it was shallow and its shallow place if it was deep."""
+    depths = configuration_depths(seed)
+    deep = place.depth >= CONFIGURATION_DEPTHS["deep"][0]
+    return Place({"left": "right", "right": "left"}[place.side], depths["shallow" if deep else "deep"])
+
+
+def configurations(seed: int, current: Place) -> list[Place]:
+    """The cube's places the experimenter can set up, the current one first: against either wall, at the seed's
+    shallow and deep places."""
+    depths = configuration_depths(seed).values()
+    return [current] + [Place(side, depth) for side in SIDES for depth in depths if (side, depth) != current]
+
+
+def learning_layout(scenario: Scenario, seed: int) -> Scenario:
+    """The world a seed learns in: seed 0 is the scenario as written (the paper's experiment); any other seed
+    draws the whole layout, turned (the tube's, the tools' places and yaws, and so perception's ids and order), one
+    the right arm can work in with the cube at every place of the seed's configurations, with the cube at the
+    seed's shallow place. The teacher sets up its own demonstration: the cube against the wall its tool's hook is
+    on (the seed's draw when its tool has hooks on both sides), its tool lying within TEACHER_YAW_DEG of W's x, so
+    that the hook's side and end are the shape's own in the tool's frame (whose back end is the end away from the
+    robot; turned further, the hook would be at the front, on the other side, and the teacher's pose, the paper's,
+    would have no hook to place)."""
+    if seed == 0:
+        return scenario
+    teacher = scenario.teacher_tool
+    sides = {hook.side for hook in scenario.shapes[teacher].hooks} if teacher else set()
+    shallow = configuration_depths(seed)["shallow"]
+
+    def teacher_square(layout: Scenario) -> bool:
+        return not teacher or abs(next(t for t in layout.tools if t.name == teacher).yaw_deg) < TEACHER_YAW_DEG
+
+    def demonstration_side(layout: Scenario) -> str:
+        return next(iter(sides)) if len(sides) == 1 and sides <= set(SIDES) else layout.cube.side
+
+    layout = workable_scenario(scenario, seed, accept=teacher_square,
+                               cubes=lambda layout: configurations(seed, Place(demonstration_side(layout), shallow)))
+    return with_cube(layout, demonstration_side(layout), shallow)
+
+
+def imagined_record(record: PrimitiveStates, place: Place) -> PrimitiveStates:
+    """What the robot expects to see with the cube at `place`: the record with its cube moved there, in the tube as
+    perception measured it."""
+    tube, cube = record.by_id("tube"), record.by_id("cube")
+    size = cube.extent.width_x
+    free = tube.free_space
+    y = free.y_max - size / 2 if place.side == "left" else free.y_min + size / 2
+    x, y = tube.pose.apply((place.depth + size / 2, y))
+    moved = dc.replace(cube, pose=Pose2(float(x), float(y), tube.pose.yaw))
+    return dc.replace(record, objects=tuple(moved if o.id == "cube" else o for o in record.objects))

@@ -1,0 +1,55 @@
+"""What the robot learns from watching an episode: the demonstration segmented by the actions it knows, and the
+example of a trial (prolog/learner.pl).
+
+The robot sees the world between actions, in the abstract states of the trace taken while the arm was at rest.
+The change among them that took the cube out of the tube and that no known action explains is the new tool
+action; the literals true just before it are its preconditions, and a trial's example is made of them, about
+the tool's handle and the hook it was used with, the cube and the tube.
+"""
+
+from diagrams.experiments.version_space import LearningError, NewAction, example, new_action
+from systems.messages import Term
+
+
+def settled_states(trace) -> list[list]:
+    """The states of a trace seen while the arm was at rest, as a robot watching a demonstration sees the
+    world between actions. While the arm moves, perception's cube (2 Hz) lags the tool that pushes it (10 Hz),
+    and the literals between the two flicker."""
+    kept = []
+    for _, state, at_rest in trace:
+        if at_rest and (not kept or kept[-1] != list(state)):
+            kept.append(list(state))
+    return kept
+
+
+def tool_action_model(trace) -> NewAction | None:
+    """The new action of a trace, in its settled states; None when the robot never saw the cube come out."""
+    return new_action(settled_states(trace))
+
+
+def tool_action_preconditions(trace) -> tuple[Term, ...] | None:
+    """The literals true before the tool action (see tool_action_model), or None."""
+    action = tool_action_model(trace)
+    return None if action is None else action.pre
+
+
+def demonstration_example(trace, tool: str) -> tuple[NewAction, Term]:
+    """The new action model the demonstration shows, and the first positive example: its preconditions about
+    the tool's handle and hook, the cube and the tube."""
+    action = tool_action_model(trace)
+    if action is None:
+        raise LearningError("the demonstration never took the cube out of the tube as the robot saw it, so "
+                            "there is no tool action to learn from")
+    hooks = [lit.args[1] for lit in action.pre if isinstance(lit, Term) and lit.name == "hook" and lit.args[0] == tool]
+    # The hook that did the work is the one the tool pose placed against the cube.
+    touching = [h for h in hooks if Term("touching", (h, "cube", "back")) in action.pre] or hooks
+    if not touching:
+        raise LearningError(f"the demonstration's tool {tool} has no hook")
+    return action, example_of(action.pre, tool, touching[0])
+
+
+def example_of(state, tool: str, hook: str) -> Term:
+    found = example(state, tool, hook)
+    if found is None:
+        raise LearningError(f"no example for tool {tool} with hook {hook}: the cube is not in a tube")
+    return found
