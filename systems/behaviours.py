@@ -175,7 +175,7 @@ def _observed(state: BehaviourState, o: Observations) -> BehaviourState:
 
 
 def _find_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
-    tool_id = o.active.args[0]
+    tool_id = o.active.tool
     tool = {t.id: t for t in o.states.of_kind("tool")}.get(tool_id)
     if state.phase in ("start", "to_hover") and tool is None:
         return _fail(state, f"perception does not see tool {tool_id}")
@@ -219,7 +219,7 @@ def _position_tool(state: BehaviourState, o: Observations, s: BehaviourSettings)
         if not o.goal.solved:
             return _fail(state, f"no pose for the tool: {o.goal.reason}")
         try:
-            tool = o.states.by_id(o.active.args[0])
+            tool = o.states.by_id(o.active.tool)
         except KeyError as error:
             return _fail(state, f"perception lost the tool: {error}")
         here = gripper_pose(o.arm)
@@ -236,9 +236,9 @@ def _position_tool(state: BehaviourState, o: Observations, s: BehaviourSettings)
 
 def _pull_cube(state: BehaviourState, o: Observations, s: BehaviourSettings) -> BehaviourState:
     if state.phase == "start":
-        tool_id, tube_id = o.active.args[0], o.active.args[3]
+        use = o.active.tool_use
         try:
-            tool, tube = o.states.by_id(tool_id), o.states.by_id(tube_id)
+            tool, tube = o.states.by_id(use.tool), o.states.by_id(use.tube)
         except KeyError as error:
             return _fail(state, f"perception lost an object of the pull: {error}")
         # (The tool's place comes from the grasp, which the arm does not hide; the tube's, from the global camera.)

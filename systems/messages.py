@@ -323,6 +323,27 @@ class ActiveAction(Immutable):
     def term(self) -> Term:
         return Term(self.name, self.args)
 
+    @property
+    def tool(self) -> str:
+        """The tool the action works with: every action of Table 1 takes it first (prolog/actions.pl)."""
+        return self.args[0]
+
+    @property
+    def tool_use(self) -> ToolUse:
+        """The arguments of a tool-use action, position_tool or pull_cube."""
+        return ToolUse(*self.args)
+
+
+@dataclass(frozen=True)
+class ToolUse(Immutable):
+    """The arguments of the tool-use actions of Table 1, position_tool(Tool, Hook, Cube, Tube) and
+    pull_cube(Tool, Hook, Cube, Tube): the held tool, the hook it is used by, the cube and the tube."""
+
+    tool: str
+    hook: str
+    cube: str
+    tube: str
+
 
 @dataclass(frozen=True)
 class ControllerStatus(Immutable):

@@ -107,7 +107,8 @@ def primitive_goal_of(states: PrimitiveStates, action: ActiveAction,
         dropped = tuple(literal_of(v) for v in why.args[0]) if isinstance(why, Term) else ()
         return PrimitiveGoal(step=action.step, action=action.term, dropped=dropped, reason=str(why))
     x, y, dropped = pose.args
-    tool, tube = states.by_id(action.args[0]), states.by_id(action.args[3])
+    use = action.tool_use
+    tool, tube = states.by_id(use.tool), states.by_id(use.tube)
     # The solver's pose is T's in the tube's frame, aligned with it: X_WT = X_WTube X_TubeT.
     return PrimitiveGoal(step=action.step, action=action.term, solved=True,
                          tool_pose=tube.pose.compose(Pose2(float(x), float(y))), handle=tool.handle,

@@ -4,7 +4,7 @@ The page is one self-contained HTML file: its images are embedded as data URIs, 
 nothing from the network; its only links are relative ones to files beside it (Meshcat replays, full-size
 images, the seeds' own pages). `write_report(DIR)` builds it from what DIR holds, whichever run made it:
 
-A learning run (`tooluse learn`, diagrams/experiments/learning.py)
+A learning run (`tooluse learn`, diagrams/experiments/learning.py; the file's records in learning_result.py)
   result.json            `identity`, `demonstration`, `trials` (one record per attempt, repeats included) and
                          `summary`. Each trial's row shows its configuration (`cube`), the tool and the hook
                          chosen (`tool`, `hook`, `selection`, `score`) beside NAME_selection.png, the solver's

@@ -24,7 +24,7 @@ from diagrams.experiments.overlay import rgb_of
 from diagrams.scenario import Scenario
 from diagrams.tool_use import MakeToolUseDiagram
 from systems.baxter_names import BAXTER_JOINTS
-from systems.messages import ActiveAction, PrimitiveStates, Term
+from systems.messages import ActiveAction, PrimitiveStates, Term, ToolUse
 
 CHECK_EVERY = 0.05  # simulated seconds between two looks of the monitor (the planner's period)
 SETTLE_TIME = 0.5  # simulated after the plan ends, so the cube is at rest when it is judged
@@ -84,7 +84,7 @@ class Outcome:
     def placed_hook(self) -> str | None:
         """The hook the tool was placed with: position_tool's, as it ran (None if it never ran). The outcome is
         this hook's, whatever hook was asked for."""
-        return next((a.args[1] for a in self.actions if a.name == "position_tool"), None)
+        return next((ToolUse(*a.args).hook for a in self.actions if a.name == "position_tool"), None)
 
     def to_json(self) -> dict:
         return dc.asdict(self)
