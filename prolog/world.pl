@@ -20,8 +20,9 @@
     front, left (+y), right and depth are relative to the tube's axis at any yaw. The parts of a tool are
     named here: <Tool>_handle and <Tool>_hook_<N>, N = 1, 2, ... in the record's order.
 
-    Every numeric comparison goes through the perception tolerance, stated once in tolerance/1. The literals
-    the abstract state can hold, and the words they take, are prolog/vocabulary.pl's.
+    What each literal means in numbers is prolog/geometry.pl's, read here with the perception tolerance,
+    stated once in tolerance/1, as both slacks. The literals the abstract state can hold, and the words they
+    take, are prolog/vocabulary.pl's.
 */
 :- module(world, [
     tolerance/1,
@@ -41,13 +42,32 @@
 :- use_module(library(lists)).
 :- use_module(library(yall)).
 :- use_module(vocabulary).
+:- use_module(geometry, [numeric_goal/3, part_size/3]).
 
 :- set_prolog_flag(optimise, true).    % arithmetic compiled in line: the world is recomputed at every look
 
 %!  tolerance(-Metres) is det.
-%   How far apart two perceived coordinates may be and still count as the same place. Every
-%   comparison below uses it; nothing else in the abstract layer states a tolerance of its own.
+%   How far apart two perceived coordinates may be and still count as the same place. The literals'
+%   meanings (geometry.pl) are read with it here, in solver.pl and in design.pl; nothing else in the
+%   abstract layer states a tolerance of its own.
 tolerance(0.005).
+
+
+/* ---------------------------------------------------------------------------------------------
+   The numeric meaning of the literals
+   --------------------------------------------------------------------------------------------- */
+
+% meets(Literal): Literal, with boxes and sizes in place of its objects, holds with the tolerance for both
+% slacks: geometry.pl's meaning, compiled here into arithmetic (the world is judged anew at every look).
+goal_expansion(meets(Literal), Goal) :-
+    tolerance(T),
+    numeric_goal(Literal, slack(T, T), Goal).
+
+% size_of(Role, Box, Size): the size of a part (or a free space) of that Role, geometry:part_size/3
+% evaluated in line.
+goal_expansion(size_of(Role, Box, size(Length, Width)), (Box = Template, Length is L, Width is W)) :-
+    atom(Role),
+    part_size(Role, Template, size(L, W)).
 
 
 /* ---------------------------------------------------------------------------------------------
@@ -97,14 +117,14 @@ view_object(tube(Id, Pose, Outer, Free), Frame, Cs-[tube(Id, OuterU, FreeU, Size
     in_frame(Frame, Pose, Inverse),
     mapped_box(Inverse, Outer, OuterU),
     mapped_box(Inverse, Free, FreeU),
-    part_size(tube, Free, Size).
+    size_of(tube, Free, Size).
 view_object(tool(Id, Pose, Handle, Hooks), Frame, Cs-Us-[tool(Id, PoseU, Parts)|Ts], Cs-Us-Ts) :-
     in_frame(Frame, Pose, Inverse),
     Inverse = pose_in(_, _, X, Y, Yaw),
     PoseU = pose(X, Y, Yaw),
     atom_concat(Id, '_handle', HandleName),
     mapped_box(Inverse, Handle, HandleU),
-    part_size(handle, Handle, HandleSize),
+    size_of(handle, Handle, HandleSize),
     hook_parts(Hooks, 1, Id, Inverse, HookParts),
     Parts = [part(HandleName, handle, Handle, HandleU, HandleSize)|HookParts].
 
@@ -113,7 +133,7 @@ hook_parts([], _, _, _, []).
 hook_parts([Own|Hooks], N, Tool, Inverse, [part(Name, hook, Own, Box, Size)|Parts]) :-
     atomic_list_concat([Tool, '_hook_', N], Name),
     mapped_box(Inverse, Own, Box),
-    part_size(hook, Own, Size),
+    size_of(hook, Own, Size),
     N1 is N + 1,
     hook_parts(Hooks, N1, Tool, Inverse, Parts).
 
@@ -251,22 +271,6 @@ part(view(_, _, Tools, _, _), Tool, Part, Role, Own, Box) :-
 
 
 /* ---------------------------------------------------------------------------------------------
-   Tolerant comparisons
-   --------------------------------------------------------------------------------------------- */
-
-% The tolerant comparisons, expanded in line wherever this module uses them (the world is judged anew at
-% every look), with the tolerance of tolerance/1:
-%   clearly_less(A, B): A is less than B by more than the tolerance;
-%   at_most(A, B): A is not more than B, allowing for the tolerance;
-%   about_equal(A, B): A and B are the same within the tolerance;
-%   overlapping(A0, A1, B0, B1): the intervals [A0, A1] and [B0, B1] share more than the tolerance.
-goal_expansion(clearly_less(A, B), A < B - T) :- tolerance(T).
-goal_expansion(at_most(A, B), A =< B + T) :- tolerance(T).
-goal_expansion(about_equal(A, B), abs(A - B) =< T) :- tolerance(T).
-goal_expansion(overlapping(A0, A1, B0, B1), max(A0, B0) < min(A1, B1) - T) :- tolerance(T).
-
-
-/* ---------------------------------------------------------------------------------------------
    The literals
    --------------------------------------------------------------------------------------------- */
 
@@ -283,7 +287,8 @@ abstract_state(World, Literals) :-
     view_state(View, Literals).
 
 % state(View): the literals, object by object: a grammar, so that none is built twice, its loops written
-% out as recursions over the lists (the world is judged anew at every look).
+% out as recursions over the lists (the world is judged anew at every look). Where one literal of a kind
+% holds, the next (narrower, then wider) is not tried: geometry.pl's cases of a kind exclude each other.
 state(view(Cubes, Tubes, Tools, Held, Grip)) -->
     gripper_literals(Held),
     tube_literals(Tubes),
@@ -297,41 +302,32 @@ gripper_literals([Tool]) --> [gripping(Tool)].
 tube_literals([]) --> [].
 tube_literals([tube(U, _, _, _)|Tubes]) --> [tube(U)], tube_literals(Tubes).
 
-%   The cube's situation is judged by its centre (X, Y) against the tube's outer box: the mouth is the
-%   box's minimum x and the axis its middle in y. (The free space is for what fits between the walls.)
+%   The cube's situation (in_tube, in_tube_side, in_tube_depth, out_of_tube) is judged by its centre against
+%   the tube's outer box. (The free space is for what fits between the walls.)
 cube_literals([], _) --> [].
-cube_literals([cube(C, box(CX0, CY0, CX1, CY1))|Cubes], Tubes) -->
+cube_literals([cube(C, Box)|Cubes], Tubes) -->
     [cube(C)],
-    { X is (CX0 + CX1) / 2, Y is (CY0 + CY1) / 2 },
-    situation(Tubes, C, X, Y),
+    situation(Tubes, C, Box),
     cube_literals(Cubes, Tubes).
 
-%   in_tube(Cube, Tube): the cube's centre lies within the tube's box;
-%   in_tube_side(Cube, Tube, Side): it lies left (+y) or right (-y) of the tube's axis;
-%   in_tube_depth(Cube, Tube, Depth): in the tube's front half (shallow) or its back half (deep);
-%   out_of_tube(Cube, Tube): the cube's centre is in front of the tube's mouth.
-situation([], _, _, _) --> [].
-situation([tube(U, box(UX0, UY0, UX1, UY1), _, _)|Tubes], C, X, Y) -->
-    (   { X >= UX0, X =< UX1, Y >= UY0, Y =< UY1 }
-    ->  { Axis is (UY0 + UY1) / 2, Middle is (UX0 + UX1) / 2 },
-        [in_tube(C, U)],
-        (   { clearly_less(Axis, Y) } -> [in_tube_side(C, U, left)]
-        ;   { clearly_less(Y, Axis) } -> [in_tube_side(C, U, right)]
-        ;   []
-        ),
-        (   { clearly_less(X, Middle) } -> [in_tube_depth(C, U, shallow)] ; [in_tube_depth(C, U, deep)] )
-    ;   { clearly_less(X, UX0) }
+situation([], _, _) --> [].
+situation([tube(U, Outer, _, _)|Tubes], C, Box) -->
+    (   { meets(in_tube(Box, Outer)) }
+    ->  [in_tube(C, U)],
+        (   { meets(in_tube_side(Box, Outer, Side)) } -> [in_tube_side(C, U, Side)] ; [] ),
+        (   { meets(in_tube_depth(Box, Outer, Depth)) } -> [in_tube_depth(C, U, Depth)] ; [] )
+    ;   { meets(out_of_tube(Box, Outer)) }
     ->  [out_of_tube(C, U)]
     ;   []
     ),
-    situation(Tubes, C, X, Y).
+    situation(Tubes, C, Box).
 
 % tool_literals(Tools, Cubes, Tubes, Grip): what each tool and its parts are, how it is made, where it is.
 tool_literals([], _, _, _) --> [].
 tool_literals([tool(T, _, Parts)|Tools], Cubes, Tubes, Grip) -->
     { Parts = [part(H, handle, Handle, _, HandleSize)|Hooks] },
     [tool(T)],
-    graspable(T, HandleSize, Grip),
+    (   { meets(graspable(HandleSize, Grip)) } -> [graspable(T)] ; [] ),
     part_literals(Parts, T),
     hook_literals(Hooks, H, Handle, HandleSize, Tubes),
     size_literals(Parts, Parts, Tubes),
@@ -345,39 +341,20 @@ part_literals([part(P, Role, _, _, _)|Parts], T) -->
     (   { Role == handle } -> [handle(T, P)] ; [hook(T, P)] ),
     part_literals(Parts, T).
 
-%   graspable(Tool): the tool's handle is narrower, by more than the tolerance, than the gap between the
-%   fingertips when the gripper is fully open.
-graspable(T, size(_, Width), Grip) -->
-    (   { clearly_less(Width, Grip) } -> [graspable(T)] ; [] ).
-
-%   attached_end(Handle, Hook, End): Hook is fixed to Handle's back end (+x of T), its front end (-x), or
-%   in between (middle), judged by where the hook's box meets the handle's ends.
-%   attached_side(Handle, Hook, Side): Hook sticks out of Handle to the left (+y of T) or the right (-y).
-%   fits_across(Hook, Tube): the hook together with its handle's width spans less than the tube's free
-%   width, so the handle and that hook can lie side by side between the tube's walls.
+%   attached_end, attached_side and fits_across: each hook against its handle, in the tool's frame.
 hook_literals([], _, _, _, _) --> [].
-hook_literals([part(K, hook, box(KX0, KY0, KX1, KY1), _, size(Length, _))|Hooks],
-              H, box(HX0, HY0, HX1, HY1), size(_, HandleWidth), Tubes) -->
-    (   { at_most(HX1, KX1) } -> [attached_end(H, K, back)]
-    ;   { at_most(KX0, HX0) } -> [attached_end(H, K, front)]
-    ;   [attached_end(H, K, middle)]
-    ),
-    { HY is (HY0 + HY1) / 2, KY is (KY0 + KY1) / 2 },
-    (   { clearly_less(HY, KY) } -> [attached_side(H, K, left)]
-    ;   { clearly_less(KY, HY) } -> [attached_side(H, K, right)]
-    ;   []
-    ),
-    fits_across(Tubes, K, Length + HandleWidth),
-    hook_literals(Hooks, H, box(HX0, HY0, HX1, HY1), size(_, HandleWidth), Tubes).
+hook_literals([part(K, hook, Hook, _, HookSize)|Hooks], H, Handle, HandleSize, Tubes) -->
+    (   { meets(attached_end(Handle, Hook, End)) } -> [attached_end(H, K, End)] ; [] ),
+    (   { meets(attached_side(Handle, Hook, Side)) } -> [attached_side(H, K, Side)] ; [] ),
+    fits_across(Tubes, K, HookSize, HandleSize),
+    hook_literals(Hooks, H, Handle, HandleSize, Tubes).
 
-fits_across([], _, _) --> [].
-fits_across([tube(U, _, _, size(_, Width))|Tubes], K, Span) -->
-    (   { clearly_less(Span, Width) } -> [fits_across(K, U)] ; [] ),
-    fits_across(Tubes, K, Span).
+fits_across([], _, _, _) --> [].
+fits_across([tube(U, _, _, FreeSize)|Tubes], K, HookSize, HandleSize) -->
+    (   { meets(fits_across(HookSize, HandleSize, FreeSize)) } -> [fits_across(K, U)] ; [] ),
+    fits_across(Tubes, K, HookSize, HandleSize).
 
-%   narrower(A, B), wider(A, B), longer(A, B), shorter(A, B): A against B, two parts of one tool or a
-%   part and a tube's free space. A handle's length runs along T's x, a hook's sticks out across it
-%   (along T's y); a width is the extent across the length; a tube's length runs along its axis.
+%   narrower, wider, longer, shorter: two parts of one tool, or a part and a tube's free space.
 size_literals([], _, _) --> [].
 size_literals([part(A, _, _, _, SizeA)|Parts], All, Tubes) -->
     compared_parts(All, A, SizeA),
@@ -395,59 +372,38 @@ compared_tubes([tube(U, _, _, SizeU)|Tubes], A, SizeA) -->
     compared_tubes(Tubes, A, SizeA).
 
 compared(A, B, size(LA, WA), size(LB, WB)) -->
-    (   { clearly_less(WA, WB) } -> [narrower(A, B)]
-    ;   { clearly_less(WB, WA) } -> [wider(A, B)]
+    (   { meets(narrower(size(LA, WA), size(LB, WB))) } -> [narrower(A, B)]
+    ;   { meets(wider(size(LA, WA), size(LB, WB))) } -> [wider(A, B)]
     ;   []
     ),
-    (   { clearly_less(LB, LA) } -> [longer(A, B)]
-    ;   { clearly_less(LA, LB) } -> [shorter(A, B)]
+    (   { meets(longer(size(LA, WA), size(LB, WB))) } -> [longer(A, B)]
+    ;   { meets(shorter(size(LA, WA), size(LB, WB))) } -> [shorter(A, B)]
     ;   []
     ).
 
-part_size(handle, box(X0, Y0, X1, Y1), size(L, W)) :- L is X1 - X0, W is Y1 - Y0.
-part_size(hook, box(X0, Y0, X1, Y1), size(L, W)) :- L is Y1 - Y0, W is X1 - X0.
-part_size(tube, box(X0, Y0, X1, Y1), size(L, W)) :- L is X1 - X0, W is Y1 - Y0.
-
-%   touching(Part, Cube, Face): a part of a tool lies against the cube's Face (back, front, left or right
-%   in U): their facing sides meet within the tolerance and they overlap along that face.
-%   in_free_space(Part, Tube): a part of a tool is between the tube's side walls, its back end past the
-%   mouth and not beyond the back wall.
+%   touching and in_free_space: each part, in U, against each cube and each tube.
 placement_literals([], _, _) --> [].
 placement_literals([part(P, _, _, Box, _)|Parts], Cubes, Tubes) -->
     touching(Cubes, P, Box),
     in_free_space(Tubes, P, Box),
     placement_literals(Parts, Cubes, Tubes).
 
+% A part touches one face of a cube at most: boxes wider together than twice the tolerance cannot meet on
+% two. (The boxes are taken apart in the head, so that the compiled cases share their fields.)
 touching([], _, _) --> [].
-touching([cube(C, CubeBox)|Cubes], P, PartBox) -->
-    face(back, P, PartBox, C, CubeBox),
-    face(front, P, PartBox, C, CubeBox),
-    face(left, P, PartBox, C, CubeBox),
-    face(right, P, PartBox, C, CubeBox),
-    touching(Cubes, P, PartBox).
-
-face(Face, P, PartBox, C, CubeBox) -->
-    (   { face_contact(Face, PartBox, CubeBox) } -> [touching(P, C, Face)] ; [] ).
-
-face_contact(back, box(PX0, PY0, _, PY1), box(_, CY0, CX1, CY1)) :-
-    about_equal(PX0, CX1), overlapping(PY0, PY1, CY0, CY1).
-face_contact(front, box(_, PY0, PX1, PY1), box(CX0, CY0, _, CY1)) :-
-    about_equal(PX1, CX0), overlapping(PY0, PY1, CY0, CY1).
-face_contact(left, box(PX0, PY0, PX1, _), box(CX0, _, CX1, CY1)) :-
-    about_equal(PY0, CY1), overlapping(PX0, PX1, CX0, CX1).
-face_contact(right, box(PX0, _, PX1, PY1), box(CX0, CY0, CX1, _)) :-
-    about_equal(PY1, CY0), overlapping(PX0, PX1, CX0, CX1).
-
-in_free_space([], _, _) --> [].
-in_free_space([tube(U, _, box(FX0, FY0, FX1, FY1), _)|Tubes], P, box(PX0, PY0, PX1, PY1)) -->
-    (   { at_most(FY0, PY0), at_most(PY1, FY1), clearly_less(FX0, PX1), at_most(PX1, FX1) }
-    ->  [in_free_space(P, U)]
+touching([cube(C, box(CX0, CY0, CX1, CY1))|Cubes], P, box(PX0, PY0, PX1, PY1)) -->
+    (   { meets(touching(box(PX0, PY0, PX1, PY1), box(CX0, CY0, CX1, CY1), Face)) }
+    ->  [touching(P, C, Face)]
     ;   []
     ),
-    in_free_space(Tubes, P, box(PX0, PY0, PX1, PY1)).
+    touching(Cubes, P, box(PX0, PY0, PX1, PY1)).
 
-%   away_from(Tool, Cube): every part of the tool is apart from the cube: their boxes are separated by
-%   more than the tolerance along x or along y.
+in_free_space([], _, _) --> [].
+in_free_space([tube(U, _, Free, _)|Tubes], P, Box) -->
+    (   { meets(in_free_space(Box, Free)) } -> [in_free_space(P, U)] ; [] ),
+    in_free_space(Tubes, P, Box).
+
+%   away_from(Tool, Cube): every part of the tool apart from the cube.
 away_from([], _, _) --> [].
 away_from([cube(C, CubeBox)|Cubes], T, Parts) -->
     (   { all_apart(Parts, CubeBox) } -> [away_from(T, C)] ; [] ),
@@ -455,15 +411,8 @@ away_from([cube(C, CubeBox)|Cubes], T, Parts) -->
 
 all_apart([], _).
 all_apart([part(_, _, _, Box, _)|Parts], CubeBox) :-
-    apart(Box, CubeBox),
+    meets(apart(Box, CubeBox)),
     all_apart(Parts, CubeBox).
-
-apart(box(AX0, AY0, AX1, AY1), box(BX0, BY0, BX1, BY1)) :-
-    (   clearly_less(AX1, BX0) -> true
-    ;   clearly_less(BX1, AX0) -> true
-    ;   clearly_less(AY1, BY0) -> true
-    ;   clearly_less(BY1, AY0)
-    ).
 
 
 /* ---------------------------------------------------------------------------------------------
