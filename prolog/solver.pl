@@ -10,12 +10,9 @@
     only one side is bounded; where the tool is now, if neither is), the choice with the most room on
     either side.
 
-    Numeric forms, with every part's box (in T) moved to (X, Y) in U, the cube's and the tube's boxes in U:
-      touching(Part, Cube, back)    the part's front face on the cube's back face (x), the two
-                                    overlapping across (y) by at least the tolerance; likewise for
-                                    the front, left and right faces;
-      in_free_space(Part, Tube)     the part between the side walls, its back end past the mouth
-                                    and not beyond the back wall;
+    Numeric forms: geometry.pl's meaning of each literal, with every part's box (in T) moved to (X, Y) in
+    U, the cube's and the tube's boxes in U, and the slack slack(T, 0), T the perception tolerance: contact
+    and containment exact, every clear comparison by the tolerance. The action's constraints:
       between_walls(Tool, Tube)     the whole tool between the side walls (y);
       before_back_wall(Tool, Tube)  the whole tool in front of the back wall (x);
       beside(Handle, Cube, Tube)    the handle on the open side of the cube (the side away from the
@@ -30,6 +27,7 @@
 :- use_module(library(lists)).
 :- use_module(library(clpr)).
 :- use_module(world).
+:- use_module(geometry, [meaning/3, post/1]).
 :- use_module(actions).
 
 %!  position_goal(+Hypothesis, +World, +Action, -Pose) is det.
@@ -97,17 +95,11 @@ placement(Scene, Tool, Literals, Pose) :-
 post_literals([], _, _, [], []).
 post_literals([Literal|Literals], Scene, At, Kept, Dropped) :-
     (   constraints_of(Literal, Scene, At, Constraints),
-        post_all(Constraints)
+        post(Constraints)
     ->  Kept = [Literal|Kept1], Dropped = Dropped1
     ;   Kept = Kept1, Dropped = [Literal|Dropped1]
     ),
     post_literals(Literals, Scene, At, Kept1, Dropped1).
-
-% post_all(Constraints): every constraint posted to clpr.
-post_all([]).
-post_all([Constraint|Constraints]) :-
-    { Constraint },
-    post_all(Constraints).
 
 % settle(V, Now): fixes V at the middle of its feasible interval (see the module comment); Now is where
 % it is, the choice when neither side is bounded.
@@ -124,38 +116,26 @@ moved(View, Id, X-Y, box(X0 + X, Y0 + Y, X1 + X, Y1 + Y)) :-
 
 % constraints_of(Literal, View-State, At, Constraints): the linear constraints that make Literal hold once
 % the held tool is at At. Fails for a literal with no numeric form.
-constraints_of(touching(Part, Cube, Face), View-_, At, Constraints) :-
-    moved(View, Part, At, PartBox),
-    frame_box(View, Cube, CubeBox),
+constraints_of(Literal, View-State, At, Constraints) :-
+    boxes_in_place(Literal, View-State, At, Meaning),
     tolerance(T),
-    face_constraints(Face, PartBox, CubeBox, T, Constraints).
-constraints_of(in_free_space(Part, Tube), View-_, At, [PY0 >= FY0, PY1 =< FY1, PX1 >= FX0 + T, PX1 =< FX1]) :-
-    moved(View, Part, At, box(_, PY0, PX1, PY1)),
-    free_space_box(View, Tube, box(FX0, FY0, FX1, FY1)),
-    tolerance(T).
-constraints_of(between_walls(Tool, Tube), View-_, At, [Y0 >= FY0, Y1 =< FY1]) :-
-    moved(View, Tool, At, box(_, Y0, _, Y1)),
-    free_space_box(View, Tube, box(_, FY0, _, FY1)).
-constraints_of(before_back_wall(Tool, Tube), View-_, At, [X1 =< FX1]) :-
-    moved(View, Tool, At, box(_, _, X1, _)),
-    free_space_box(View, Tube, box(_, _, FX1, _)).
-constraints_of(beside(Handle, Cube, Tube), View-State, At, [Constraint]) :-
+    meaning(Meaning, slack(T, 0), Constraints).
+
+% boxes_in_place(Literal, View-State, At, Meaning): Literal with the boxes of its objects in U, the held
+% tool's at At, in place of their names (and beside's cube side, from the state).
+boxes_in_place(touching(Part, Cube, Face), View-_, At, touching(PartBox, CubeBox, Face)) :-
+    moved(View, Part, At, PartBox),
+    frame_box(View, Cube, CubeBox).
+boxes_in_place(in_free_space(Part, Tube), View-_, At, in_free_space(PartBox, FreeBox)) :-
+    moved(View, Part, At, PartBox),
+    free_space_box(View, Tube, FreeBox).
+boxes_in_place(between_walls(Tool, Tube), View-_, At, between_walls(ToolBox, FreeBox)) :-
+    moved(View, Tool, At, ToolBox),
+    free_space_box(View, Tube, FreeBox).
+boxes_in_place(before_back_wall(Tool, Tube), View-_, At, before_back_wall(ToolBox, FreeBox)) :-
+    moved(View, Tool, At, ToolBox),
+    free_space_box(View, Tube, FreeBox).
+boxes_in_place(beside(Handle, Cube, Tube), View-State, At, beside(HandleBox, CubeBox, Side)) :-
     memberchk(in_tube_side(Cube, Tube, Side), State),
-    moved(View, Handle, At, box(_, HY0, _, HY1)),
-    frame_box(View, Cube, box(_, CY0, _, CY1)),
-    beside_constraint(Side, HY0, HY1, CY0, CY1, Constraint).
-
-% face_constraints(Face, PartBox, CubeBox, Tolerance, Constraints): the part against the cube's Face.
-face_constraints(back, box(PX0, PY0, _, PY1), box(_, CY0, CX1, CY1), T,
-                 [PX0 = CX1, PY0 =< CY1 - T, PY1 >= CY0 + T]).
-face_constraints(front, box(_, PY0, PX1, PY1), box(CX0, CY0, _, CY1), T,
-                 [PX1 = CX0, PY0 =< CY1 - T, PY1 >= CY0 + T]).
-face_constraints(left, box(PX0, PY0, PX1, _), box(CX0, _, CX1, CY1), T,
-                 [PY0 = CY1, PX0 =< CX1 - T, PX1 >= CX0 + T]).
-face_constraints(right, box(PX0, _, PX1, PY1), box(CX0, CY0, CX1, _), T,
-                 [PY1 = CY0, PX0 =< CX1 - T, PX1 >= CX0 + T]).
-
-% beside_constraint(CubeSide, HY0, HY1, CY0, CY1, Constraint): the handle across from a cube against
-% the left wall lies to its right, and to its left if the cube is against the right wall.
-beside_constraint(left, _, HY1, CY0, _, HY1 =< CY0).
-beside_constraint(right, HY0, _, _, CY1, HY0 >= CY1).
+    moved(View, Handle, At, HandleBox),
+    frame_box(View, Cube, CubeBox).
