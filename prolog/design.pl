@@ -6,7 +6,7 @@
     one hook, the head's Hook, on side Side, its centre At from the handle's back end, Length sticking
     out sideways from the handle's edge and Width along the handle; every part Thickness tall. The
     design places the tool in the tube's frame: the mouth at x = 0, the axis at y = 0, back = +x,
-    left = +y (docs/conventions.md). The literals mean what world.pl says they mean, every "clearly"
+    left = +y (docs/conventions.md). The literals mean what geometry.pl says they mean, every "clearly"
     comparison kept by the perception tolerance T (world:tolerance/1) plus the design's Margin, every
     "within the tolerance" by T - Margin, so that the printed tool, perceived, keeps them.
 
@@ -99,6 +99,7 @@
 :- use_module(library(yall)).
 :- use_module(library(clpr)).
 :- use_module(world, [tolerance/1]).
+:- use_module(geometry, [meaning/3, linear_relations/2, satisfied/1]).
 :- use_module(vocabulary, [literal_kind/2, value_kind/2, cube_face/1]).
 :- use_module(learner, [read_hypothesis_file/2]).
 
@@ -235,15 +236,16 @@ label_value(Scene, Named) :-
     ;   true
     ).
 
-% scene_holds(Literal, Scene): Literal holds in the configuration, as world.pl judges it (the depth
-% against the middle of the free space; world.pl takes the tube's outer box, half a wall deeper).
-scene_holds(in_tube(cube, tube), _).
-scene_holds(in_tube_side(cube, tube, Side), scene(_, Width, Size, Side, _)) :-
+% scene_holds(Literal, Scene): Literal holds in the configuration as world.pl judges it, on the cube's
+% box and the free space's (world.pl takes the tube's outer box: the depth is judged here against the
+% middle of the free space, half a wall shallower), binding its value.
+scene_holds(Literal, Scene) :-
+    Literal =.. [Name, cube, tube|Values],
+    of(box_of, _, Scene, [cube-Cube, tube-Tube]),
+    Meaning =.. [Name, Cube, Tube|Values],
     tolerance(T),
-    Width / 2 - Size / 2 > T.
-scene_holds(in_tube_depth(cube, tube, Depth), scene(Length, _, Size, _, Behind)) :-
-    tolerance(T),
-    (   Behind + Size / 2 < Length / 2 - T -> Depth = shallow ; Depth = deep ).
+    meaning(Meaning, slack(T, T), Constraints),
+    satisfied(Constraints).
 
 
 /* ---------------------------------------------------------------------------------------------
@@ -264,7 +266,7 @@ constraints(Named, Scene, Limits, Tool, Vars, [V = P - Q, K = KY1 - KY0], Constr
     arg(7, Limits, Margin),
     Clearly is T + Margin,
     Within is T - Margin,
-    Model = model(Vars, Scene, Limits, Clearly, Within),
+    Model = model(Vars, Scene, Limits, slack(Clearly, Within)),
     (   var(Tool) -> Given = [] ; given_tool(Tool, Vars, Given) ),
     physical(Model, Physical),
     maplist(literal_constraint(Model), Named, FromLiterals),
@@ -275,37 +277,41 @@ given_tool(tool(L, W, _, [hook(Side, At, K, V)]), Vars,
     Vars = v(Length, Width, HookLength, HookWidth, _, Q, _, _, _, _),
     side_form(Side, Vars, Form).
 
-% side_form(Side, Vars, Form): the hook's root is the handle's edge on Side, which puts the hook's
-% centre W/2 + K/2 to that side of the handle's, far beyond the tolerance (the hook spans the cube).
+% side_form(Side, Vars, Form): the hook's root is the handle's edge on Side.
 side_form(left, v(_, W, _, _, _, _, _, Yc, KY0, _), [KY0 = Yc + W / 2]).
 side_form(right, v(_, W, _, _, _, _, _, Yc, _, KY1), [KY1 = Yc - W / 2]).
 
-physical(model(Vars, Scene, Limits, _, _), [
+% physical(Model, Constraints): the tool's and the scene's limits; the walls and the cube with
+% geometry.pl's meanings at Clearance from them.
+physical(model(Vars, Scene, Limits, _), [
     c(least_width(handle), [W >= MinWidth]),
     c(least_width(hook), [V >= MinWidth, K >= MinWidth]),
     c(hook_on_handle, [Q >= 0, P =< L, V =< L / 2]),
-    c(gripper_holds(handle), [W =< Opening - FingerMargin]),
-    c(between_walls, [HY0 >= Low, HY1 =< High, KY0 >= Low, KY1 =< High]),
-    c(beside_cube, [Beside]),
+    c(gripper_holds(handle), Holds),
+    c(between_walls, Walls),
+    c(beside_cube, Beside),
     c(hook_behind_cube, [KX0 >= CX1]),
     c(hook_spans_cube, Spans),
-    c(before_back_wall, [Xb =< TL - Clearance]),
+    c(before_back_wall, BeforeBackWall),
     c(grip_outside_tube, [Xb - L =< -Outside])
 ]) :-
-    Scene = scene(TL, TW, _, Side, _),
+    Scene = scene(_, _, _, Side, _),
     Vars = v(L, W, K, V, P, Q, Xb, _, KY0, KY1),
     Limits = limits(Opening, FingerMargin, Outside, _, MinWidth, Clearance, _),
-    Low is Clearance - TW / 2,
-    High is TW / 2 - Clearance,
-    box_of(handle, Vars, _, box(_, HY0, _, HY1)),
-    box_of(hook, Vars, _, box(KX0, _, _, _)),
-    cube_box(Scene, box(_, CY0, CX1, CY1)),
-    beside_and_span(Side, HY0, HY1, KY0, KY1, CY0, CY1, Clearance, Beside, Spans).
+    of(box_of, Vars, Scene, [handle-Handle, hook-Hook, tube-Tube, cube-Cube]),
+    Hook = box(KX0, _, _, _),
+    Cube = box(_, CY0, CX1, CY1),
+    Room = slack(Clearance, -Clearance),
+    relations([graspable(size(L, W), Opening)], slack(FingerMargin, 0), Holds),
+    relations([between_walls(Handle, Tube), between_walls(Hook, Tube)], Room, Walls),
+    relations([beside(Handle, Cube, Side)], Room, Beside),
+    relations([before_back_wall(Handle, Tube)], Room, BeforeBackWall),
+    spans(Side, KY0, KY1, CY0, CY1, Clearance, Spans).
 
-% beside_and_span(CubeSide, ...): the handle clear of the cube's open side; the hook across the
-% cube's back face from its open edge to Clearance from the wall.
-beside_and_span(left, _, HY1, KY0, KY1, CY0, CY1, C, HY1 =< CY0 - C, [KY0 =< CY0, KY1 >= CY1 - C]).
-beside_and_span(right, HY0, _, KY0, KY1, CY0, CY1, C, HY0 >= CY1 + C, [KY0 =< CY0 + C, KY1 >= CY1]).
+% spans(CubeSide, KY0, KY1, CY0, CY1, Clearance, Constraints): the hook across the cube's back face
+% from its open edge to Clearance from the wall.
+spans(left, KY0, KY1, CY0, CY1, C, [KY0 =< CY0, KY1 >= CY1 - C]).
+spans(right, KY0, KY1, CY0, CY1, C, [KY0 =< CY0 + C, KY1 >= CY1]).
 
 % box_of(Thing, Vars, Scene, Box): a part's box in the tube's frame, the cube's, the free space's.
 box_of(handle, v(L, W, _, _, _, _, Xb, Yc, _, _), _, box(Xb - L, Yc - W / 2, Xb, Yc + W / 2)).
@@ -316,10 +322,11 @@ box_of(tube, _, scene(TL, TW, _, _, _), box(0, Low, TL, High)) :- High is TW / 2
 cube_box(scene(_, TW, S, left, D), box(D, Y0, X1, Y1)) :- Y1 is TW / 2, Y0 is Y1 - S, X1 is D + S.
 cube_box(scene(_, TW, S, right, D), box(D, Y0, X1, Y1)) :- Y0 is -TW / 2, Y1 is Y0 + S, X1 is D + S.
 
-% size_of(Thing, Vars, Scene, Length, Width): world.pl's length_of/2 and width_of/2.
-size_of(handle, v(L, W, _, _, _, _, _, _, _, _), _, L, W).
-size_of(hook, v(_, _, K, V, _, _, _, _, _, _), _, K, V).
-size_of(tube, _, scene(TL, TW, _, _, _), TL, TW).
+% size_of(Thing, Vars, Scene, Size): the size geometry:part_size/3 gives the part's box (the unknowns
+% themselves) or the free space's.
+size_of(handle, v(L, W, _, _, _, _, _, _, _, _), _, size(L, W)).
+size_of(hook, v(_, _, K, V, _, _, _, _, _, _), _, size(K, V)).
+size_of(tube, _, scene(TL, TW, _, _, _), size(TL, TW)).
 
 part(handle).
 part(hook).
@@ -329,57 +336,51 @@ compared(A, B) :- part(A), ( part(B) ; B == tube ), A \== B.
 
 literal_constraint(Model, Named, c(Named, Constraints)) :-
     named_literal(Named, Literal),
-    (   meaning(Literal, Model, Constraints0) -> Constraints = Constraints0 ; Constraints = [0 >= 1] ).
+    (   meaning_of(Literal, Model, Constraints0) -> Constraints = Constraints0 ; Constraints = [0 >= 1] ).
 
-% meaning(Literal, Model, Constraints): Literal holds, with the margin, when Constraints do. It fails
-% for a literal that holds of no tool (narrower(cube, tube)): that one cannot be met.
-meaning(attached_end(handle, hook, End), model(Vars, _, _, Clearly, Within), Constraints) :-
-    Vars = v(L, _, _, _, P, Q, _, _, _, _),
-    end_meaning(End, L, P, Q, Clearly, Within, Constraints).
-meaning(attached_side(handle, hook, Side), model(Vars, _, _, _, _), Form) :-
-    side_form(Side, Vars, Form).
-meaning(narrower(A, B), Model, [WA =< WB - D]) :- sizes(A, B, Model, D, _, WA, _, WB).
-meaning(wider(A, B), Model, [WB =< WA - D]) :- sizes(A, B, Model, D, _, WA, _, WB).
-meaning(longer(A, B), Model, [LB =< LA - D]) :- sizes(A, B, Model, D, LA, _, LB, _).
-meaning(shorter(A, B), Model, [LA =< LB - D]) :- sizes(A, B, Model, D, LA, _, LB, _).
-meaning(fits_across(hook, tube), model(v(_, W, K, _, _, _, _, _, _, _), scene(_, TW, _, _, _), _, D, _),
-        [K + W =< TW - D]).
-meaning(touching(Part, cube, Face), model(Vars, Scene, _, Clearly, Within), Constraints) :-
-    part(Part),
-    box_of(Part, Vars, Scene, PartBox),
-    box_of(cube, Vars, Scene, CubeBox),
-    face_meaning(Face, PartBox, CubeBox, Clearly, Within, Constraints).
-meaning(in_free_space(Part, tube), model(Vars, Scene, _, Clearly, Within),
-        [PY0 >= FY0 - Within, PY1 =< FY1 + Within, PX1 >= FX0 + Clearly, PX1 =< FX1 + Within]) :-
-    part(Part),
-    box_of(Part, Vars, Scene, box(_, PY0, PX1, PY1)),
-    box_of(tube, Vars, Scene, box(FX0, FY0, FX1, FY1)).
+% meaning_of(Literal, Model, Constraints): Literal holds, with the margin, when Constraints do:
+% geometry.pl's meaning on the design's boxes and sizes, and for a hook's side the tool format's rule
+% that its root is the handle's edge. It fails for a literal that holds of no tool (narrower(cube,
+% tube)): that one cannot be met.
+meaning_of(Literal, model(Vars, Scene, _, Slack), Constraints) :-
+    in_place(Literal, Vars, Scene, Meaning),
+    relations([Meaning], Slack, Relations),
+    (   Literal = attached_side(_, _, Side)
+    ->  side_form(Side, Vars, Form),
+        append(Form, Relations, Constraints)
+    ;   Constraints = Relations
+    ).
 
-sizes(A, B, model(Vars, Scene, _, Clearly, _), Clearly, LA, WA, LB, WB) :-
+% in_place(Literal, Vars, Scene, Meaning): Literal with the design's boxes or sizes in place of its
+% objects, for geometry:meaning/3.
+in_place(attached_end(handle, hook, End), V, S, attached_end(H, K, End)) :-
+    of(box_of, V, S, [handle-H, hook-K]).
+in_place(attached_side(handle, hook, Side), V, S, attached_side(H, K, Side)) :-
+    of(box_of, V, S, [handle-H, hook-K]).
+in_place(touching(P, cube, Face), V, S, touching(Box, C, Face)) :- part(P), of(box_of, V, S, [P-Box, cube-C]).
+in_place(in_free_space(P, tube), V, S, in_free_space(Box, U)) :- part(P), of(box_of, V, S, [P-Box, tube-U]).
+in_place(fits_across(hook, tube), V, S, fits_across(K, H, U)) :-
+    of(size_of, V, S, [hook-K, handle-H, tube-U]).
+in_place(Literal, V, S, Meaning) :-
+    Literal =.. [Comparison, A, B],
+    memberchk(Comparison, [narrower, wider, longer, shorter]),
     compared(A, B),
-    size_of(A, Vars, Scene, LA, WA),
-    size_of(B, Vars, Scene, LB, WB).
+    of(size_of, V, S, [A-SizeA, B-SizeB]),
+    Meaning =.. [Comparison, SizeA, SizeB].
 
-% end_meaning(End, L, P, Q, Clearly, Within, Constraints): world.pl's attached_end/3. Back: the hook's
-% back face at the handle's back end; front: its front face at the front end, and not at the back;
-% middle: at neither.
-end_meaning(back, _, _, Q, _, Within, [Q =< Within]).
-end_meaning(front, L, P, Q, Clearly, Within, [L - P =< Within, Q >= Clearly]).
-end_meaning(middle, L, P, Q, Clearly, _, [Q >= Clearly, L - P >= Clearly]).
+% of(Of, Vars, Scene, Pairs): each Thing-Value of Pairs is call(Of, Thing, Vars, Scene, Value).
+of(_, _, _, []).
+of(Of, Vars, Scene, [Thing-Value|Pairs]) :-
+    call(Of, Thing, Vars, Scene, Value),
+    of(Of, Vars, Scene, Pairs).
 
-% face_meaning(Face, PartBox, CubeBox, Clearly, Within, Constraints): world.pl's face_contact/3: the
-% facing sides within the tolerance, the boxes overlapping along the face by more than it.
-face_meaning(back, box(PX0, PY0, _, PY1), box(_, CY0, CX1, CY1), D, E, [PX0 - CX1 =< E, CX1 - PX0 =< E|O]) :-
-    overlap(PY0, PY1, CY0, CY1, D, O).
-face_meaning(front, box(_, PY0, PX1, PY1), box(CX0, CY0, _, CY1), D, E, [PX1 - CX0 =< E, CX0 - PX1 =< E|O]) :-
-    overlap(PY0, PY1, CY0, CY1, D, O).
-face_meaning(left, box(PX0, PY0, PX1, _), box(CX0, _, CX1, CY1), D, E, [PY0 - CY1 =< E, CY1 - PY0 =< E|O]) :-
-    overlap(PX0, PX1, CX0, CX1, D, O).
-face_meaning(right, box(PX0, _, PX1, PY1), box(CX0, CY0, CX1, _), D, E, [PY1 - CY0 =< E, CY0 - PY1 =< E|O]) :-
-    overlap(PX0, PX1, CX0, CX1, D, O).
-
-% overlap(A0, A1, B0, B1, D, Constraints): min(A1, B1) - max(A0, B0) >= D.
-overlap(A0, A1, B0, B1, D, [A1 - A0 >= D, A1 - B0 >= D, B1 - A0 >= D, B1 - B0 >= D]).
+% relations(Meanings, Slack, Relations): geometry.pl's meanings, with Slack, as clpr relations.
+relations([], _, []).
+relations([Meaning|Meanings], Slack, Relations) :-
+    meaning(Meaning, Slack, Constraints),
+    linear_relations(Constraints, These),
+    append(These, More, Relations),
+    relations(Meanings, Slack, More).
 
 
 /* ---------------------------------------------------------------------------------------------

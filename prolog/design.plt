@@ -195,6 +195,16 @@ test(a_middle_hook_is_in_the_middle_as_world_judges_it) :-
     in_world(Scene, Tool, Placement, World),
     every_literal_holds(World, VS).
 
+% A small cube asks for a short hook, but the hook's centre must still lie to its side of the handle's
+% by the tolerance and the margin, as geometry.pl's attached_side asks: the hook is made that long.
+test(a_hook_is_long_enough_to_lie_on_its_side) :-
+    Head = tool_pose(H, K, _, _),
+    version_space(Head, [attached_side(H, K, left)], [attached_side(H, K, left)], VS),
+    design_tool(VS, scene(0.25, 0.12, 0.01, left, 0.08), limits(0.041666, 0.008, 0.12, 0.015, 0.002, 0.0, 0.0045),
+                design(tool(_, W, _, [hook(left, _, Length, _)]), _, _, _)),
+    tolerance(T),
+    assertion(W / 2 + Length / 2 >= T + 0.0045 - 1.0e-6).
+
 % The gap between the cube and the far wall, 0.015, less the clearance on each side, leaves less
 % than the narrowest handle.
 test(a_tube_too_narrow_for_any_handle_names_the_conflict) :-
