@@ -341,8 +341,9 @@ class LearningRun:
         run = EpisodeRun(scenario, choose=choose, meshcat=meshcat)
         outcome = run.run(time_limit=self.settings.episode_time_limit)
         if run.first_image is not None and run.first_look is not None:
+            tool, hook = (run.choice.tool, run.choice.hook) if run.choice is not None else (None, None)
             write_global_overlay(self.out / f"{name}_selection.png", run.first_image, run.first_look[0].objects,
-                                 scenario, run.choice.tool if run.choice is not None else None)
+                                 scenario, tool, hook)
         if meshcat is not None and run.choice is not None:
             (self.out / f"{name}.html").write_text(meshcat.StaticHtml())
         run.close()
