@@ -64,7 +64,10 @@ class ActionRecord:
 @dc.dataclass
 class Outcome:
     """One episode. `result` is success or failure (physics: did the cube leave the tube?) or error (the
-    episode could not be carried out: IK failure, dropped tool, lost detection, no plan, no tool to choose)."""
+    episode could not be carried out: IK failure, dropped tool, lost detection, no plan, no tool to choose).
+    `pose` is the constraint solver's goal for position_tool (None if it never ran): its plan step, whether it
+    was solved, `tool_pose` (X_WT as x, y, yaw), `tool_pose_in_tube` (the solver's own x, y of T in the tube's
+    frame, T aligned with it), the literals dropped to solve it and why it was not."""
 
     result: str
     reason: str
@@ -226,6 +229,10 @@ class EpisodeRun:
                 self._pose_goal = {"step": goal.step, "solved": goal.solved,
                                    "tool_pose": None if target is None else [target.x, target.y, target.yaw],
                                    "dropped": [str(t) for t in goal.dropped], "reason": goal.reason}
+                if target is not None:  # the solver's own (x, y): the held tool's frame in the tube's, aligned
+                    tube = self._output(self._detector, "primitive_states", context).by_id(active.args[3])
+                    X_UT = tube.pose.inverse().compose(target)
+                    self._pose_goal["tool_pose_in_tube"] = [X_UT.x, X_UT.y]
         if active.plan_status in FINAL_STATUSES:
             return EventStatus.ReachedTermination(self._planner, f"the plan ended: {active.plan_status}")
         return EventStatus.Succeeded()
