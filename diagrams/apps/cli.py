@@ -392,7 +392,7 @@ def command_evaluate(args) -> int:
             bar.advance()
 
         report = evaluate(Path(args.hypothesis), path, args.episodes, args.seed, workers, progress=progress,
-                          time_limit=args.duration)
+                          time_limit=args.duration, looks=out)
         count = workers.limit if workers.uses_ray else 1
     wall = time.perf_counter() - start
     low, high = report["success_rate_wilson95"]

@@ -15,7 +15,9 @@ whatever its end. If none takes the cube out, the episode is 'no_tool': the layo
 whatever the model says. If one does, a refusal is a failure of the model (too specific), and a failure stays
 one. Then the success rate over all episodes, and over the workable ones (neither unreachable nor 'no_tool'),
 each with its Wilson 95 % interval. The report holds no path and no wall time, so the same hypothesis, scenario
-and seed give the same file, bit for bit.
+and seed give the same file, bit for bit. Beside it, every episode that did not succeed leaves its first look
+(first_look_name): the global camera's image the tool was chosen from, marked with what perception reported, the
+chosen tool and its hook (diagrams/experiments/overlay.py).
 """
 
 import math
@@ -25,6 +27,7 @@ from statistics import NormalDist
 
 from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice
 from diagrams.experiments.learning import LearningError, VersionSpace
+from diagrams.experiments.overlay import global_overlay, png_bytes
 from diagrams.experiments.parallel import Workers, scenario_from_text, scenario_text
 from diagrams.experiments.randomize import workable_scenario
 from diagrams.experiments.reach import PLACEMENT_HYPOTHESIS, ArmReach
@@ -50,6 +53,11 @@ def wilson_interval(successes: int, trials: int, z: float = Z_95) -> tuple[float
 
 def layout_seed(seed: int, episode: int) -> int:
     return seed * 1000 + episode
+
+
+def first_look_name(episode: int) -> str:
+    """The file of an episode's first look, marked, beside evaluation.json."""
+    return f"episode_{episode:03d}_first_look.png"
 
 
 def version_space_chooser(space: VersionSpace, chosen: list):
@@ -108,9 +116,11 @@ def configuration_of(scenario, seed: int, episode: int, reach: ArmReach | None =
     return workable_scenario(scenario, layout_seed(seed, episode), reach, out_of_reach=True)
 
 
-def evaluation_episode(space_term, scenario_yaml: str, seed: int, episode: int, time_limit: float) -> dict:
-    """One episode of the evaluation: its configuration, run and judged; the report's row for it. A pure function
-    of its arguments, so that it can run in any worker, and again if a worker dies."""
+def evaluation_episode(space_term, scenario_yaml: str, seed: int, episode: int,
+                       time_limit: float) -> tuple[dict, bytes | None]:
+    """One episode of the evaluation: its configuration, run and judged; the report's row for it and, if it did
+    not succeed, its first look marked (PNG). A pure function of its arguments, so that it can run in any worker,
+    and again if a worker dies."""
     scenario = scenario_from_text(scenario_yaml)
     reach = ArmReach(scenario)
     configuration = configuration_of(scenario, seed, episode, reach)
@@ -126,11 +136,15 @@ def evaluation_episode(space_term, scenario_yaml: str, seed: int, episode: int, 
         reason = (f"the arm cannot take out a cube {configuration.cube.depth:.3f} m deep against the "
                   f"{configuration.cube.side} wall with any tool at hand ({outcome.result}: {outcome.reason})")
     placement = scenario_tool_of(configuration, outcome.tool, run.first_look[0]) if outcome.tool else None
+    hook = outcome.placed_hook or (chosen[0].args[1] if chosen and chosen[0] != REFUSED else None)
+    first_look = None
+    if result != "success" and run.first_image is not None:
+        first_look = png_bytes(global_overlay(run.first_image, run.first_look[0].objects, configuration,
+                                              outcome.tool, hook))
     return {"episode": episode, "layout_seed": layout_seed(seed, episode), "tool": outcome.tool,
-            "shape": placement.shape if placement else None,
-            "hook": outcome.placed_hook or (chosen[0].args[1] if chosen and chosen[0] != REFUSED else None),
+            "shape": placement.shape if placement else None, "hook": hook,
             "cube": {"side": configuration.cube.side, "depth": configuration.cube.depth},
-            "tube_yaw_deg": configuration.tube.yaw_deg, "outcome": result, "reason": reason}
+            "tube_yaw_deg": configuration.tube.yaw_deg, "outcome": result, "reason": reason}, first_look
 
 
 def episode_line(row: dict, episodes: int) -> str:
@@ -157,17 +171,24 @@ def summarize(rows: list[dict]) -> dict:
 
 
 def evaluate(hypothesis_file: Path, scenario_file: Path, episodes: int, seed: int, workers: Workers | None = None,
-             progress: Callable[[str], None] = print, time_limit: float = 60.0) -> dict:
+             progress: Callable[[str], None] = print, time_limit: float = 60.0, looks: Path | None = None) -> dict:
     """Runs the learned model on `episodes` fresh configurations of the scenario (the cube, the tube and the tools
-    placed at random, seeded), on `workers` (default: one after the other in this process); the report."""
+    placed at random, seeded), on `workers` (default: one after the other in this process); the report. With
+    `looks`, the first look of every episode that did not succeed is written into that folder as it finishes."""
+
+    def done(k: int, episode: tuple[dict, bytes | None]) -> None:
+        row, first_look = episode
+        if looks is not None and first_look is not None:
+            (Path(looks) / first_look_name(k)).write_bytes(first_look)
+        progress(episode_line(row, episodes))
+
     path = Path(hypothesis_file)
     if not path.is_file():
         raise LearningError(f"--hypothesis: {str(path)!r} does not exist")
     text = scenario_text(LoadScenario(scenario_file))
     space = VersionSpace.from_file(path)
-    rows = (workers or Workers(1)).map(evaluation_episode,
-                                       [(space.term, text, seed, k, time_limit) for k in range(episodes)],
-                                       done=lambda k, row: progress(episode_line(row, episodes)))
+    rows = [row for row, _ in (workers or Workers(1)).map(
+        evaluation_episode, [(space.term, text, seed, k, time_limit) for k in range(episodes)], done=done)]
     return {"hypothesis": path.name, "hypothesis_sha256": file_digest(path), "scenario": Path(scenario_file).name,
             "scenario_sha256": file_digest(Path(scenario_file)), "seed": seed, "time_limit_s": time_limit,
             "episodes": rows, **summarize(rows)}

@@ -1,8 +1,10 @@
 """Evaluation's report (issue 12): the Wilson interval against hand-computed values, failures kept apart from
-errors, and every field of an episode on a short evaluation, with no path in the report."""
+errors, and every field of an episode on a short evaluation, with no path in the report and the first look of
+an episode that did not succeed beside it."""
 
 import json
 
+import cv2
 import pytest
 
 from diagrams.experiments.episode import NoChoice
@@ -11,6 +13,7 @@ from diagrams.experiments.evaluation import (
     REFUSED,
     configuration_of,
     evaluate,
+    first_look_name,
     hooks_on_the_cubes_side,
     summarize,
     version_space_chooser,
@@ -78,7 +81,8 @@ def test_a_refusal_or_a_failure_is_checked_with_every_hook_on_the_cubes_side():
 def test_a_short_evaluation_reports_every_field_and_no_path(tmp_path):
     scenario = LoadScenario(SHORT)
     lines = []
-    report = evaluate(SHORT_HYPOTHESIS, SHORT, episodes=1, seed=1, progress=lines.append, time_limit=2.0)
+    report = evaluate(SHORT_HYPOTHESIS, SHORT, episodes=1, seed=1, progress=lines.append, time_limit=2.0,
+                      looks=tmp_path)
     (row,) = report["episodes"]
     configuration = configuration_of(scenario, 1, 0)
     assert row["cube"] == {"side": configuration.cube.side, "depth": configuration.cube.depth}
@@ -94,3 +98,6 @@ def test_a_short_evaluation_reports_every_field_and_no_path(tmp_path):
     text = json.dumps(report)
     assert str(MODELS_DIR.parent) not in text and str(SHORT_HYPOTHESIS.parent) not in text
     assert "wall" not in text
+    # The episode did not succeed: its first look, marked, is beside the report.
+    assert [p.name for p in tmp_path.iterdir()] == [first_look_name(0)]
+    assert cv2.imread(str(tmp_path / first_look_name(0))).shape == (600, 800, 3)
