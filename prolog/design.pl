@@ -75,6 +75,8 @@
     design_from_file(+File, +Scene, +Limits, -Result) reads the hypothesis file first.
     check_tool(+Hypothesis, +Scene, +Limits, +Tool, -Result) checks a given tool, the same Tool term:
       Result is fits(placement(X, Y)) or no_design(Why).
+    tool_constraints(+Hypothesis, +Scene, +Limits, +Tool, -Names) names the constraints of the problem
+      for a given tool, in the order above (the report of a design lists them).
     Malformed input raises an error naming the field and its value (Field = Value).
 
     Example (the default tube and cube, the clause of the paper's section 3):
@@ -90,7 +92,8 @@
 :- module(design, [
     design_tool/4,
     design_from_file/4,
-    check_tool/5
+    check_tool/5,
+    tool_constraints/5
 ]).
 
 :- use_module(library(aggregate)).
@@ -113,6 +116,28 @@ check_tool(Hypothesis, Scene, Limits, Tool, Result) :-
     must_be_tool(Tool),
     solve(Hypothesis, Scene, Limits, Tool, Result).
 
+%!  tool_constraints(+Hypothesis, +Scene, +Limits, +Tool, -Names) is semidet.
+%   Names are the names of the constraints of the design problem for Tool, in the order of the module
+%   comment (given(tool) left out), with the values the configuration gives them and the design's
+%   choices of end and side: those under which Tool meets every constraint, else the first with
+%   Tool's side (check_tool/5 then names a conflict). Fails when the configuration fails the clause
+%   or Tool's side is not one the clause allows there.
+tool_constraints(Hypothesis, Scene, Limits, Tool, Names) :-
+    must_be_tool(Tool),
+    Tool = tool(_, _, _, [hook(Side, _, _, _)]),
+    named_literals(Hypothesis, Scene, Named),
+    scene_values(Named, Scene, none),
+    shaping(Named, Shaping),
+    Labelled = ( maplist(label_value(Scene), Shaping),
+                 once(( member(N, Shaping), named_literal(N, attached_side(handle, hook, S)) )),
+                 S == Side,
+                 constraints(Shaping, Scene, Limits, Tool, _, Definitions, Constraints) ),
+    (   once(( Labelled, feasible(Definitions, Constraints) ))
+    ->  true
+    ;   once(Labelled)
+    ),
+    findall(Name, ( member(c(Name, _), Constraints), Name \== given(tool) ), Names).
+
 %!  design_from_file(+File, +Scene, +Limits, -Result) is det.
 %   design_tool/4 for the hypothesis file learner:write_hypothesis_file/3 wrote.
 design_from_file(File, Scene, Limits, Result) :-
@@ -120,24 +145,33 @@ design_from_file(File, Scene, Limits, Result) :-
     design_tool(Hypothesis, Scene, Limits, Result).
 
 % solve(Hypothesis, Scene, Limits, Tool, Result): designs a tool (Tool unbound) or checks Tool.
-solve(version_space(clause(Head, HsBody, _), HgBody, _, _), Scene, Limits, Tool, Result) :-
-    check_fields(scene, Scene),
+solve(Hypothesis, Scene, Limits, Tool, Result) :-
     check_fields(limits, Limits),
+    named_literals(Hypothesis, Scene, Named),
+    scene_values(Named, Scene, Failed),
+    (   Failed \== none
+    ->  Result = no_design(configuration_fails(Failed))
+    ;   shaping(Named, Shaping),
+        findall(Outcome, outcome(Shaping, Scene, Limits, Tool, Outcome), Outcomes),
+        best(Outcomes, Result)
+    ).
+
+% named_literals(Hypothesis, Scene, Named): h_g's literals as learned(L), then h_s's others as
+% assumed(L), over the objects handle, hook, cube and tube.
+named_literals(version_space(clause(Head, HsBody, _), HgBody, _, _), Scene, Named) :-
+    check_fields(scene, Scene),
     copy_term(Head-HsBody-HgBody, tool_pose(handle, hook, cube, tube)-Hs-Hg),
     maplist(must_be_design_literal(Scene), Hg),
     maplist(must_be_design_literal(Scene), Hs),
     exclude(identical_member(Hg), Hs, Untested),
     maplist(tagged(learned), Hg, Learned),
     maplist(tagged(assumed), Untested, Assumed),
-    append(Learned, Assumed, Named),
-    scene_values(Named, Scene, Failed),
-    (   Failed \== none
-    ->  Result = no_design(configuration_fails(Failed))
-    ;   exclude(scene_named, Named, Shaping0),
-        with_choices(Shaping0, Shaping),
-        findall(Outcome, outcome(Shaping, Scene, Limits, Tool, Outcome), Outcomes),
-        best(Outcomes, Result)
-    ).
+    append(Learned, Assumed, Named).
+
+% shaping(Named, Shaping): the literals that shape the tool or its place, with the design's choices.
+shaping(Named, Shaping) :-
+    exclude(scene_named, Named, Shaping0),
+    with_choices(Shaping0, Shaping).
 
 identical_member(List, X) :- member(Y, List), Y == X, !.
 

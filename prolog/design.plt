@@ -155,6 +155,26 @@ test(a_smaller_tool_violates_a_constraint) :-
            ( check_tool(VS, Scene, Limits, Smaller, no_design(conflict(Names))),
              assertion(memberchk(Broken, Names)) )).
 
+% The constraints of a design: the physical ones, h_g's literals and h_s's others, in that order, for
+% the tool's side, whether it meets them (the design) or not (1 mm shorter); none for a hook on
+% the side h_g rules out.
+test(the_constraints_of_a_design_are_named) :-
+    learned_clause(VS),
+    scene(left, Scene),
+    limits(Limits),
+    design(VS, Scene, design(Tool, _, _, _)),
+    tool_constraints(VS, Scene, Limits, Tool, Names),
+    assertion(Names == [least_width(handle), least_width(hook), hook_on_handle, gripper_holds(handle),
+                        between_walls, beside_cube, hook_behind_cube, hook_spans_cube, before_back_wall,
+                        grip_outside_tube, learned(attached_side(handle, hook, left)),
+                        assumed(attached_end(handle, hook, back)), assumed(narrower(hook, handle)),
+                        assumed(touching(hook, cube, back)), assumed(in_free_space(handle, tube))]),
+    Tool = tool(L, W, Th, [hook(S, At, K, V)]),
+    L1 is L - 0.001,
+    tool_constraints(VS, Scene, Limits, tool(L1, W, Th, [hook(S, At, K, V)]), Shorter),
+    assertion(Shorter == Names),
+    assertion(\+ tool_constraints(VS, Scene, Limits, tool(L, W, Th, [hook(right, At, K, V)]), _)).
+
 % A hook 0.012 from the back end (its back face 0.007 from it) is not at the back end for world.pl.
 test(a_tool_that_breaks_a_learned_literal_does_not_fit) :-
     learned_clause(VS),

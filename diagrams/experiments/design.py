@@ -206,6 +206,19 @@ def check_tool(space: VersionSpace, scene: Term, limits: Term, tool: Term) -> Te
     return design_prolog().once("design:check_tool", space.term, scene, limits, tool, Var("R"))["R"]
 
 
+def design_constraints(space: VersionSpace, scene: Term, limits: Term, tool: DesignedTool) -> list[dict]:
+    """The constraints of the design problem for the tool (design.pl's tool_constraints/5), each named with what
+    it means and whether the tool as written out (its dimensions rounded to micrometres) meets it: those in the
+    conflict check_tool/5 finds do not."""
+    found = design_prolog().once("design:tool_constraints", space.term, scene, limits, tool.term(), Var("Names"))
+    if found is None:
+        raise DesignError(f"the designed tool's hook is on a side the learned clause rules out: {tool}")
+    checked = check_tool(space, scene, limits, tool.term())
+    unmet = set(checked.args[0].args[0]) if checked.name == "no_design" and checked.args[0].name == "conflict" \
+        else set()
+    return [{"constraint": constraint_text(name, limits), "met": name not in unmet} for name in found["Names"]]
+
+
 # ----------------------------------------------------------------------------------------------------------------
 # The printed tool's place on the table.
 
@@ -300,7 +313,8 @@ def scenario_tool_name(scenario: Scenario, tool_id: str, states: PrimitiveStates
 @dc.dataclass
 class DesignReport:
     """What a design run did: `status` is `designed` (then `tool`, `place` and `outcome`) or `not_needed` (then
-    `satisfying`, the tool on the table that satisfies h_g)."""
+    `satisfying`, the tool on the table that satisfies h_g); `constraints` are those of its design problem
+    (design_constraints)."""
 
     status: str
     scene: Term
@@ -310,6 +324,7 @@ class DesignReport:
     place: tuple[float, float] | None = None
     outcome: Outcome | None = None
     files: list[Path] = dc.field(default_factory=list)
+    constraints: list[dict] = dc.field(default_factory=list)
 
 
 class DesignRun:
@@ -353,7 +368,8 @@ class DesignRun:
         outcome = self._test(printed, meshcat)
         files.append(self.out / "outcome.json")
         outcome.write(files[-1])
-        report = DesignReport("designed", scene, limits, tool=tool, place=place, outcome=outcome, files=files)
+        report = DesignReport("designed", scene, limits, tool=tool, place=place, outcome=outcome, files=files,
+                              constraints=design_constraints(self.space, scene, limits, tool))
         files.append(self.out / "design.json")
         files[-1].write_text(json.dumps(design_record(report), indent=1) + "\n")
         if self.record:
@@ -381,6 +397,7 @@ def design_record(report: DesignReport) -> dict:
             "limits": dict(zip(("max_opening", "finger_margin", "outside", "thickness", "min_width", "clearance",
                                 "margin"), report.limits.args, strict=True)),
             "tool": {k: v for k, v in dc.asdict(tool).items() if k not in ("assumptions", "placement")},
-            "assumptions": list(tool.assumptions), "placement_in_tube": list(tool.placement),
+            "assumptions": list(tool.assumptions), "constraints": report.constraints,
+            "placement_in_tube": list(tool.placement),
             "volume_m3": tool.volume, "mass_kg": tool.shape().mass, "printed_at": list(report.place),
             "outcome": report.outcome.result, "reason": report.outcome.reason}
