@@ -450,6 +450,7 @@ def command_design(args) -> int:
     print(f"printed at ({report.place[0]:.2f}, {report.place[1]:.2f}); episode: {outcome.result} ({outcome.reason})")
     for path in report.files:
         print(f"wrote {path}")
+    write_report_of(Path(args.out))
     return 0 if outcome.result == "success" else 1
 
 

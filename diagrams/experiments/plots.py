@@ -1,5 +1,9 @@
-"""The learning curve of a run: each trial's outcome, and the sizes of h_s and h_g after it."""
+"""The plots of the experiments: a learning run's curve (each trial's outcome, and the sizes of h_s and h_g after
+it), a multi-seed run's histogram of trials to convergence, and an evaluation's outcomes over the cube's depth and
+the tube's yaw."""
 
+import io
+import math
 from pathlib import Path
 
 import matplotlib
@@ -26,6 +30,7 @@ def plot_learning_curve(result: dict, path: Path) -> None:
     sizes.plot(xs, [t["hs_size"] for t in trials], "-o", label="|h_s| (literals)")
     sizes.plot(xs, [t["hg_size"] for t in trials], "-s", label="|h_g| (literals)")
     sizes.set_xlabel("trial (attempts, repeats included)")
+    sizes.xaxis.get_major_locator().set_params(integer=True)
     sizes.set_ylabel("literals")
     sizes.legend(fontsize=8)
     sizes.grid(alpha=0.3)
@@ -55,3 +60,40 @@ def plot_trials_histogram(summary: dict, path: Path) -> None:
     figure.tight_layout()
     figure.savefig(path, dpi=100)
     plt.close(figure)
+
+
+# Each outcome's marker and colour in the evaluation plot; an outcome not listed gets OTHER.
+OUTCOME_MARKERS = {**MARKERS, "unreachable": ("v", "tab:purple"), "no_tool": ("D", "tab:orange")}
+OTHER = ("^", "tab:brown")
+
+
+def evaluation_svg(episodes: list[dict]) -> str:
+    """The outcomes of an evaluation's episodes over the cube's depth and the tube's yaw, as SVG text: a marker
+    per episode with both (in the group `outcome_<outcome>`, linking to the page's row `episode_<N>`), coloured
+    by its outcome."""
+    placed = [e for e in episodes if _number(e.get("cube", {}).get("depth")) and _number(e.get("tube_yaw_deg"))]
+    figure, axes = plt.subplots(figsize=(7.5, 3.8))
+    for outcome in dict.fromkeys(e["outcome"] for e in placed):
+        shown = [e for e in placed if e["outcome"] == outcome]
+        marker, color = OUTCOME_MARKERS.get(outcome, OTHER)
+        points = axes.scatter([1000 * e["cube"]["depth"] for e in shown], [e["tube_yaw_deg"] for e in shown],
+                              marker=marker, color=color, s=46, label=f"{outcome.replace('_', ' ')} ({len(shown)})",
+                              zorder=3)
+        points.set_gid(f"outcome_{outcome}")
+        points.set_urls([f"#episode_{e['episode']}" for e in shown])
+    axes.set_xlabel("cube depth behind the mouth (mm)")
+    axes.set_ylabel("tube yaw (degrees)")
+    axes.grid(alpha=0.3)
+    if placed:
+        axes.legend(fontsize=8, loc="center left", bbox_to_anchor=(1.01, 0.5), frameon=False)
+    figure.tight_layout()
+    text = io.StringIO()
+    with plt.rc_context({"svg.hashsalt": "tooluse", "svg.fonttype": "none"}):
+        figure.savefig(text, format="svg", metadata={"Date": None})
+    plt.close(figure)
+    svg = text.getvalue()
+    return svg[svg.index("<svg"):].replace(' target="_blank"', "")  # the links go to rows of the same page
+
+
+def _number(value) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)

@@ -59,6 +59,17 @@ def screenshot(driver) -> np.ndarray:
     return cv2.cvtColor(cv2.imdecode(png, cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB)
 
 
+def page_checks(driver) -> dict:
+    """What a page shows at the window's size, once its images have loaded: its width and the window's
+    (`scroll_width`, `inner_width`), each image's alt text and natural width, and its text (folded parts too)."""
+    images = wait_for(lambda: driver.execute_script(
+        "const images = [...document.images];"
+        "return images.every(i => i.complete) ? images.map(i => [i.alt, i.naturalWidth]) : null;"))
+    width, inner, text = driver.execute_script(
+        "return [document.documentElement.scrollWidth, window.innerWidth, document.body.textContent];")
+    return {"scroll_width": width, "inner_width": inner, "images": images or [], "text": text}
+
+
 def wait_for(condition, timeout: float = 20.0, every: float = 0.25):
     """The first truthy value of condition() within timeout seconds, else the last one."""
     deadline = time.monotonic() + timeout

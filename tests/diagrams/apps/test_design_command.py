@@ -39,10 +39,14 @@ def test_the_printed_tool_takes_the_cube_out_by_physics(scenario, side, record, 
     assert [a["name"] for a in outcome["actions"]][:3] == ["find_tool", "grip_tool", "position_tool"]
     design = json.loads((out / "design.json").read_text())
     assert design["tool"]["hook_side"] == side and design["outcome"] == "success"
+    constraints = {c["constraint"]: c["met"] for c in design["constraints"]}
+    assert list(constraints)[0] == "least_width(handle) (every part at least 12 mm wide)"
+    assert constraints[f"learned(attached_side(handle, hook, {side})) (a literal of h_g)"]
     assert trimesh.load(out / "tool.stl", file_type="stl").is_watertight
     assert cv2.imread(str(out / "design.png")) is not None
     assert "at: 0.006" in (out / "tool.yaml").read_text()  # the 12 mm hook flush with the handle's back end
     assert (out / "replay.html").exists() == record
+    assert f"wrote {out / 'report.html'}" in result.stdout
 
 
 def test_nothing_is_designed_when_a_tool_on_the_table_satisfies_h_g(tmp_path):

@@ -1,5 +1,6 @@
 """Packaging (issue 10): every package the code imports is declared in pyproject.toml, and a non-editable
-`pip install .` into a fresh venv runs from another directory, finding prolog/ and models/ as package data."""
+`pip install .` into a fresh venv runs from another directory, finding prolog/, models/ and the report pages'
+templates as package data."""
 
 import ast
 import importlib.metadata
@@ -73,6 +74,12 @@ def test_a_non_editable_install_runs_from_another_directory(tmp_path):
     hold = tooluse("simulate", "--hold", "--duration", "0.5")
     assert hold.returncode == 0, hold.stderr
     assert "simulated 0.5 s" in hold.stdout
+    # The report pages' templates are package data too.
+    design = elsewhere / "design"
+    shutil.copytree(ROOT / "tests" / "diagrams" / "apps" / "data" / "design", design)
+    report = tooluse("report", str(design))
+    assert report.returncode == 0, report.stderr
+    assert "The constraints it satisfies" in (design / "report.html").read_text()
     where = subprocess.run([str(venv / "bin" / "python"), "-c", "import diagrams.scenario as s, systems.prolog_engine "
                             "as p; print(s.MODELS_DIR); print(p.PROLOG_DIR)"], capture_output=True, text=True,
                            cwd=elsewhere, env=env, check=True).stdout.split()

@@ -1,9 +1,16 @@
-"""The report page (issue 14): what it says about a learning run, an evaluation and a multi-seed run, and, in
-headless Chromium, that the page and a recorded Meshcat replay load without errors and show what they should.
+"""The report pages (issues 14 and 23): what they say about a learning run, an evaluation, a multi-seed run and a
+design, and, in headless Chromium at 1280 x 800, that each loads without errors, fits the window, shows its
+images, reads no None, NaN, ? or raw JSON, shows the solver's pose as result.json has it and plots a marker per
+episode; and that a recorded Meshcat replay shows the scene.
 
-The learning run is data/short_result.json, the result.json of a real `tooluse learn` of
-models/scenarios/short.yaml (seed 0, --trials 6); the browser tests add one real, short recorded episode of
-its fourth trial (the cube against the left wall, tool_1)."""
+The runs are real and recorded in data/:
+- learn/ is `tooluse learn --scenario models/scenarios/short.yaml` (seed 0);
+- evaluation/ is `tooluse evaluate --hypothesis learn/hypothesis.pl --seed 1 --episodes 3` (on
+  models/scenarios/default.yaml; the third episode is no_tool);
+- seeds/ is `tooluse learn --scenario models/scenarios/short.yaml --seeds 0-1 --workers 2` (the seeds' result.json
+  files only);
+- design/ is `tooluse design --hypothesis tests/support/short_hypothesis.pl --scenario models/scenarios/design.yaml`.
+The replay test records one short episode of its own."""
 
 import json
 import re
@@ -18,32 +25,40 @@ import pytest
 
 from diagrams.apps.report import ReportError, literals, write_report
 from diagrams.experiments.episode import EpisodeRun
-from diagrams.experiments.overlay import write_global_overlay
-from diagrams.experiments.plots import plot_learning_curve
-from diagrams.experiments.randomize import with_cube
+from diagrams.experiments.learning import DEMONSTRATION
 from diagrams.experiments.teacher import tool_chooser
 from diagrams.scenario import MODELS_DIR, LoadScenario
 from systems.action_display import ACTION_COLORS
 
-from support.browser import console_errors, headless_chromium, open_page, screenshot, wait_for
+from support.browser import console_errors, headless_chromium, open_page, page_checks, screenshot, wait_for
 
-RESULT = Path(__file__).parent / "data" / "short_result.json"
+DATA = Path(__file__).parent / "data"
+KINDS = ("learn", "evaluation", "seeds", "design")
 
 
-def learning_dir(tmp_path: Path, edit=None) -> Path:
-    directory = tmp_path / "run"
-    directory.mkdir()
-    result = json.loads(RESULT.read_text())
+def run_dir(tmp_path: Path, kind: str, edit=None) -> Path:
+    """A copy of a recorded run's folder; `edit(data)` changes its JSON file first."""
+    directory = tmp_path / kind
+    shutil.copytree(DATA / kind, directory)
     if edit is not None:
-        edit(result)
-    (directory / "result.json").write_text(json.dumps(result))
+        path = directory / {"learn": "result.json", "evaluation": "evaluation.json", "seeds": "summary.json",
+                            "design": "design.json"}[kind]
+        data = json.loads(path.read_text())
+        edit(data)
+        path.write_text(json.dumps(data))
     return directory
 
 
-def rows(page: str) -> list[str]:
-    """The trial rows of a learning page, the demonstration's first."""
-    body = page.split('<table class="trials">', 1)[1].split("<tbody>", 1)[1].split("</tbody>", 1)[0]
-    return re.split(r'<tr id="trial_\w+"><td class="number">', body)[1:]
+def page_of(tmp_path: Path, kind: str, edit=None) -> str:
+    return write_report(run_dir(tmp_path, kind, edit))[-1].read_text()
+
+
+def section(page: str, start: str, end: str = "</article>") -> str:
+    return page.split(start, 1)[1].split(end, 1)[0]
+
+
+def text_of(html: str) -> str:
+    return re.sub(r"\s+", " ", re.sub(r"<[^>]+>", " ", html))
 
 
 def test_literals_are_read_from_the_prolog_text():
@@ -54,94 +69,149 @@ def test_literals_are_read_from_the_prolog_text():
     assert literals("p(X) :- q(X, [a, b]), r(f(X, Y), Y).") == ["q(X, [a, b])", "r(f(X, Y), Y)"]
 
 
-def test_a_learning_page_has_a_row_per_trial_with_what_each_changed(tmp_path):
-    directory = learning_dir(tmp_path)
-    plot_learning_curve(json.loads(RESULT.read_text()), directory / "learning_curve.png")
-    (page_path,) = write_report(directory)
-    page = page_path.read_text()
-    trials = rows(page)
-    assert len(trials) == 1 + len(json.loads(RESULT.read_text())["trials"]) == 6
+# -- the learning page -------------------------------------------------------------------------------------------
+
+def test_the_learning_page_leads_with_the_outcome_and_the_final_hypothesis(tmp_path):
+    page = page_of(tmp_path, "learn")
+    result = json.loads((DATA / "learn" / "result.json").read_text())
+    assert result["summary"]["trials_to_convergence"] == 3
+    header = section(page, '<header class="page">', "</header>")
+    assert "Converged after 3 trials (4 examples, the demonstration&#39;s included)." in header
+    assert page.index("Final h<sub>g</sub>") < page.index('alt="the learning curve"') < page.index('id="trial_01"')
+    assert "attached_end(Handle, Hook, back),\n    attached_side(Handle, Hook, Side)," in section(
+        page, "Final h<sub>g</sub>", "</pre>")
     # Trial 3 succeeded with a hook on the right: h_s lost the left side and gained the shared Side; h_g gained
-    # the back end and the shared Side.
-    third = trials[3]
-    assert "tool <b>tool_3</b>, hook <b>tool_3_hook_1</b>" in third and "success" in third
-    assert '<li class="removed">attached_side(Handle, Hook, left)</li>' in third
-    assert '<li class="added">attached_side(Handle, Hook, Side)</li>' in third
-    hg = third.split('<div class="hg">', 1)[1]
-    assert '<li class="added">attached_end(Handle, Hook, back)</li>' in hg
-    assert "h<sub>g</sub>: 1 → 3 literals" in hg
-    # A trial that changed nothing marks nothing.
-    assert 'class="added"' not in trials[5] and 'class="removed"' not in trials[5]
-    assert "no image of the first look" in trials[1]  # none in this folder
-    assert page.count('src="data:image/png;base64,') == 1  # the learning curve, embedded
-    assert "none recorded" in page
-    assert "attached_end(Handle, Hook, back)," in page.split("<h2>Final hypothesis</h2>", 1)[1]
+    # the back end and the shared Side. Trial 2 changed nothing.
+    third = section(page, '<tr id="vs_trial_03">', "</tr>")
+    assert "<b>positive</b>: tool_3 with tool_3_hook_1, cube right 118.0 mm deep" in third
+    hs, hg = third.split("<td>")[2:4]
+    assert '<li class="left">attached_side(Handle, Hook, left)</li>' in hs
+    assert '<li class="entered">attached_side(Handle, Hook, Side)</li>' in hs
+    assert '<li class="entered">attached_end(Handle, Hook, back)</li>' in hg
+    assert "|h_s| 17 → 15, |h_g| 1 → 3" in third
+    assert text_of(section(page, '<tr id="vs_trial_02">', "</tr>")).count("unchanged") == 2
+    # Each attempt: its first look, its choice, the solver's pose in the tube's frame, its plan and outcome.
+    first = section(page, '<article class="card trial" id="trial_01">')
+    x, y = result["trials"][0]["pose"]["tool_pose_in_tube"]
+    assert f'<span class="x">{1000 * x:.1f} mm</span>' in first
+    assert f'<span class="y">{1000 * y:+.1f} mm</span>'.replace("-", "−") in first
+    assert 'alt="trial_01: the first look, marked"' in first and '<a href="trial_01_selection.png">' in first
+    assert "Chose <b>tool_1</b> with <b>tool_1_hook_1</b>" in first and "beside(tool_1_handle, cube, tube)" in first
+    assert "<code>find_tool</code> → <code>grip_tool</code>" in first
+    assert "the plan completed but the cube is still in the tube" in first and "Meshcat replay" not in first
+    untested = section(page, '<h2 id="untested">', "</ul>")
+    assert "<code>fits_across(Hook, Tube)</code>: no candidate violates (every tool" in untested
+    assert page.count('src="data:image/png;base64,') == 1 + 4  # the learning curve, the four first looks
     assert "<script" not in page and "http" not in page  # nothing to load
 
 
-def test_a_repeated_trial_has_a_row_per_attempt_named_as_the_learning_loop_names_its_files(tmp_path):
+def test_a_repeat_an_untried_experiment_and_a_replay_are_shown_where_they_happened(tmp_path):
     def edit(result):
         third = result["trials"][2]
         result["trials"].insert(2, {**third, "label": "repeat", "outcome": "error", "reason": "the tool slipped"})
 
-    directory = learning_dir(tmp_path, edit)
-    (directory / "trial_03_repeat_1_selection.png").write_bytes(
-        cv2.imencode(".png", np.zeros((6, 8, 3), np.uint8))[1].tobytes())
+    directory = run_dir(tmp_path, "learn", edit)
+    (directory / "trial_03_repeat_1_selection.png").write_bytes((directory / "trial_03_selection.png").read_bytes())
+    (directory / "trial_02.html").write_text("<html></html>")
     page = write_report(directory)[-1].read_text()
-    assert '<tr id="trial_03">' in page and '<tr id="trial_03_repeat_1">' in page
-    repeat = page.split('<tr id="trial_03_repeat_1">', 1)[1].split("<tr id=", 1)[0]
-    assert "repeat 1" in repeat and "success" in repeat and 'alt="trial_03_repeat_1: the first look' in repeat
-    assert "the tool slipped" in page.split('<tr id="trial_03">', 1)[1].split("<tr id=", 1)[0]
+    assert '<article class="card trial" id="trial_03">' in page and 'id="trial_03_repeat_1"' in page
+    repeat = section(page, 'id="trial_03_repeat_1"')
+    assert "Trial 3 (repeat 1)" in repeat and "success" in repeat
+    assert "the tool slipped" in section(page, '<article class="card trial" id="trial_03">')
+    assert "no example (repeat: the tool slipped)" in section(page, '<tr id="vs_trial_03">', "</tr>")
+    assert "1 repeat after an execution error" in section(page, '<header class="page">', "</header>")
+    assert '<a href="trial_02.html">Meshcat replay</a>' in section(page, 'id="trial_02"')
 
 
-def test_fields_the_page_does_not_know_are_shown_as_they_are(tmp_path):
+def test_fields_to_come_are_shown_when_the_result_has_them(tmp_path):
+    """A grasp beside tool and hook, convergence with the candidates not carried out, h_g as a set of clauses, a
+    named task, and fields the page does not know: each is shown, readably."""
     def edit(result):
-        result["trials"][0]["tested_literal"] = "attached_end(Handle, Hook, back)"
-        result["summary"]["untested"] = ["narrower(Hook, Tube): no tool at hand is wider"]
+        result["identity"]["task"] = "tube"
+        result["trials"][0]["grasp"] = "front"
+        result["trials"][0]["tested_literal"] = {"literal": "attached_end(Handle, Hook, back)", "weight": 0.5}
+        result["converged_except"] = {**result.pop("converged"),
+                                      "not_carried_out": ["tool_2 with tool_2_hook_1, cube left 0.046 m"]}
+        result["summary"]["final_hg"] = ["tool_pose(A, B, C, D) :- p(A).", "tool_pose(A, B, C, D) :- q(B)."]
 
-    page = write_report(learning_dir(tmp_path, edit))[-1].read_text()
-    assert "tested_literal" in rows(page)[1] and "untested" in page and "no tool at hand is wider" in page
-
-
-def test_an_evaluation_page_lists_the_episodes_and_the_success_rate(tmp_path):
-    evaluation = {"hypothesis": "runs/learn-seed0/hypothesis.pl", "successes": 1, "success_rate": 0.5,
-                  "wilson_95": [0.09, 0.91],
-                  "episodes": [{"episode": 0, "cube": "left", "depth": 0.05, "tool": "tool_2", "hook": "tool_2_hook_1",
-                                "outcome": "success", "reason": "the cube left the tube", "shape": "hook_left_back"},
-                               {"episode": 1, "cube": "right", "tool": None, "outcome": "error",
-                                "reason": "no tool to select"}]}
-    (tmp_path / "evaluation.json").write_text(json.dumps(evaluation))
-    page = write_report(tmp_path)[-1].read_text()
-    assert "success rate <b>1/2</b> (50 %)" in page
-    assert "tool_2_hook_1" in page and "no tool to select" in page
-    assert "<th>shape</th>" in page and "hook_left_back" in page and "wilson_95" in page
+    page = page_of(tmp_path, "learn", edit)
+    assert "<h1>Learning · task tube · short.yaml · seed 0</h1>" in page
+    header = text_of(section(page, '<header class="page">', "</header>"))
+    assert "Converged except after 3 trials" in header and "1 experiment not carried out" in header
+    assert "Not carried out: tool_2 with tool_2_hook_1, cube left 0.046 m." in header
+    final = section(page, "Final h<sub>g</sub>", "<h2>Learning curve")
+    assert final.count('<pre class="prolog">') == 2 and "q(B)." in final
+    first = section(page, 'id="trial_01"')
+    assert "held by its <b>front</b> end" in first
+    assert "<dt>literal</dt><dd>attached_end(Handle, Hook, back)</dd><dt>weight</dt><dd>0.5</dd>" in first
 
 
-def test_a_multi_seed_page_shows_the_distribution_and_links_each_seeds_page(tmp_path):
-    (tmp_path / "seed-00").mkdir()
-    shutil.copy(RESULT, tmp_path / "seed-00" / "result.json")
-    (tmp_path / "seed-01").mkdir()  # still running: no result yet
-    histogram = np.full((120, 200, 3), 255, np.uint8)
-    cv2.rectangle(histogram, (20, 40), (60, 110), (40, 90, 200), -1)
-    cv2.imwrite(str(tmp_path / "trials_histogram.png"), histogram)
-    summary = {"scenario": "models/scenarios/short.yaml",
-               "seeds": [{"seed": 0, "dir": "seed-00", "converged": True, "trials_to_convergence": 5,
-                          "final_hs": "tool_pose(A, B, C, D) :- p(A).", "final_hg": "tool_pose(A, B, C, D) :- q(B).",
-                          "wall_s": 191.0},
-                         {"seed": 1, "converged": False, "trials_to_convergence": None, "final_hs": None,
-                          "final_hg": None, "wall_s": None}],
-               "distribution": {"median": 5.0, "min": 5, "max": 5, "q1": 5.0, "q3": 5.0}}
-    (tmp_path / "summary.json").write_text(json.dumps(summary))
-    written = write_report(tmp_path)
-    assert written == [tmp_path / "seed-00" / "report.html", tmp_path / "report.html"]
+# -- the other pages ---------------------------------------------------------------------------------------------
+
+def test_the_evaluation_page_gives_the_rates_the_failures_and_a_row_per_episode(tmp_path):
+    evaluation = json.loads((DATA / "evaluation" / "evaluation.json").read_text())
+    page = page_of(tmp_path, "evaluation")
+    header = text_of(section(page, '<header class="page">', "</header>"))
+    n, successes = len(evaluation["episodes"]), evaluation["successes"]
+    assert (f"Success rate over all {n} episodes: {100 * successes / n:.0f} %, {successes} of {n} (Wilson 95 % "
+            f"interval ") in header
+    assert f"Success rate over the {evaluation['workable']} workable episodes" in header
+    rows = [section(page, f'<tr id="episode_{e["episode"]}"', "</tr>") for e in evaluation["episodes"]]
+    for episode, row in zip(evaluation["episodes"], rows, strict=True):
+        assert f'{1000 * episode["cube"]["depth"]:.1f} mm' in row
+        assert ('src="data:image/png;base64,' in row) == (episode["outcome"] != "success")
+    outcomes = {e["outcome"] for e in evaluation["episodes"]}
+    assert page.count("<svg") == 1 and page.count('<g id="outcome_') == len(outcomes)
+    by_tool = text_of(section(page, '<table class="by-tool">', "</table>"))
+    assert all(e["shape"] in by_tool for e in evaluation["episodes"] if e["shape"])
+
+
+def test_the_evaluation_page_shows_each_category_and_rate_the_file_lists(tmp_path):
+    def edit(evaluation):
+        evaluation["excluded"] = [{"category": "no_tool", "count": 2, "reason": "no hook on the cube's side works"},
+                                  {"category": "out_of_view", "count": 1, "reason": "the cube was hidden"}]
+        evaluation["seeds"] = [{"seed": 0, "successes": 2, "success_rate": 0.667,
+                                "success_rate_wilson95": [0.2, 0.94]}]
+        evaluation["pooled"] = {"successes": 5, "episodes": 6, "success_rate": 0.833,
+                                "success_rate_wilson95": [0.44, 0.97]}
+
+    page = page_of(tmp_path, "evaluation", edit)
+    categories = text_of(section(page, '<table class="categories">', "</table>"))
+    assert "no tool 2 no hook on the cube's side works" in categories.replace("&#39;", "'")
+    assert "out of view 1 the cube was hidden" in categories
+    assert "67 %" in section(page, '<h2 id="seeds">', "</table>") and "20–94 %" in page
+    assert "Success rate over all 6 episodes: 83 %, 5 of 6 (Wilson 95 % interval 44–97 %)" in page
+
+
+def test_the_multi_seed_page_groups_the_seeds_by_their_h_g_and_links_their_pages(tmp_path):
+    summary = json.loads((DATA / "seeds" / "summary.json").read_text())
+    directory = run_dir(tmp_path, "seeds")
+    written = write_report(directory)
+    assert written == [directory / s["folder"] / "report.html" for s in summary["seeds"]] + [directory / "report.html"]
     page = written[-1].read_text()
-    assert '<a href="seed-00/report.html">seed-00</a>' in page and "seed-01" in page
-    assert "<th>median</th><td>5</td>" in page and "q3" in page and "191 s" in page
+    converged = summary["trials_to_convergence"]["converged"]
+    assert f"Converged in {converged} of {len(summary['seeds'])} seeds" in page
+    assert all(f'<a href="{s["folder"]}/report.html">seed {s["seed"]}</a>' in page for s in summary["seeds"])
+    groups = page.count('<div class="group">')
+    assert groups == len({" ".join((s["final_hg"] or "").split()) for s in summary["seeds"]})
     assert page.count('src="data:image/png;base64,') == 1
 
 
+def test_the_design_page_shows_the_tool_its_stl_its_constraints_and_the_test(tmp_path):
+    design = json.loads((DATA / "design" / "design.json").read_text())
+    page = page_of(tmp_path, "design")
+    assert "The printed tool's test episode: <span class=\"outcome success\">success</span>" in page
+    assert f"<dt>handle length</dt><dd>{1000 * design['tool']['handle_length']:.1f} mm</dd>" in page
+    stl = section(page, "<h3>tool.stl</h3>", "</dl>")
+    assert "<dt>triangles</dt><dd>20</dd>" in stl and "261.9 × 64.6 × 15.0 mm" in stl
+    constraints = section(page, '<ol class="constraints">', "</ol>")
+    assert constraints.count("<li") == len(design["constraints"])
+    assert "✓ <code>learned(attached_side(handle, hook, right)) (a literal of h_g)</code>" in constraints
+    assert 'alt="the designed tool and its place in the tube"' in page and "<code>pull_cube</code>" in page
+
+
 def test_a_folder_without_a_run_is_a_clear_error(tmp_path):
-    with pytest.raises(ReportError, match="holds no result.json, evaluation.json or summary.json"):
+    with pytest.raises(ReportError, match="holds no summary.json, result.json, evaluation.json or design.json"):
         write_report(tmp_path)
     (tmp_path / "result.json").write_text("{not json")
     with pytest.raises(ReportError, match=r"result.json cannot be read as JSON"):
@@ -152,46 +222,86 @@ def test_a_folder_without_a_run_is_a_clear_error(tmp_path):
     assert "tooluse report: error:" in result.stderr and "is not a directory" in result.stderr
 
 
-# -- in a browser ----------------------------------------------------------------------------------------------
+# -- in a browser --------------------------------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def pages(tmp_path_factory):
+    """Each recorded run's page, written into a copy of its folder."""
+    root = tmp_path_factory.mktemp("pages")
+    return {kind: write_report(run_dir(root, kind))[-1] for kind in KINDS}
+
+
+@pytest.fixture(scope="module")
+def checked(pages):
+    """What headless Chromium at 1280 x 800 finds on each page, with the learning page's poses and the evaluation
+    plot's markers."""
+    found = {}
+    with headless_chromium(1280, 800) as browser:
+        for kind, path in pages.items():
+            open_page(browser, path)
+            found[kind] = page_checks(browser)
+            if kind == "learn":
+                found["poses"] = browser.execute_script(
+                    "return [...document.querySelectorAll('article.trial')].map(a => { const p = "
+                    "a.querySelector('p.pose'); return [a.id, p && p.dataset.frame, p && p.querySelector('.x')"
+                    ".textContent, p && p.querySelector('.y').textContent]; });")
+            if kind == "evaluation":
+                found["markers"] = browser.execute_script(
+                    "return [...document.querySelectorAll('.plot svg g[id^=\"outcome_\"] use')].length;")
+            found[kind]["errors"] = console_errors(browser)
+    return found
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_each_page_fits_the_window_shows_its_images_and_reads_well(kind, checked):
+    page = checked[kind]
+    assert page["errors"] == []
+    assert page["scroll_width"] <= page["inner_width"] == 1280, "the page scrolls sideways"
+    assert page["images"] and all(width > 0 for _, width in page["images"]), page["images"]
+    text = page["text"]
+    for word in ("None", "NaN", "undefined", "null"):
+        assert not re.search(rf"\b{word}\b", text), word
+    assert "?" not in text
+    assert not re.search(r'\{\s*"', text) and not re.search(r'"\w+"\s*:', text), "raw JSON on the page"
+
+
+def test_the_learning_page_shows_the_solvers_pose_as_the_result_has_it(checked):
+    result = json.loads((DATA / "learn" / "result.json").read_text())
+    expected = [[f"trial_{t['trial']:02d}", "tube", f"{1000 * t['pose']['tool_pose_in_tube'][0]:.1f} mm",
+                 f"{1000 * t['pose']['tool_pose_in_tube'][1]:+.1f} mm"] for t in result["trials"]]
+    shown = [[name, frame, x.replace("−", "-"), y.replace("−", "-")] for name, frame, x, y in checked["poses"]]
+    assert shown == expected
+
+
+def test_the_evaluation_plot_has_a_marker_per_episode(checked):
+    evaluation = json.loads((DATA / "evaluation" / "evaluation.json").read_text())
+    assert checked["markers"] == len(evaluation["episodes"])
+
 
 @pytest.fixture(scope="module")
 def recorded(tmp_path_factory):
-    """The fixture run's folder with its learning curve, and trial 4 run again for 1.5 simulated seconds,
-    recorded: its Meshcat replay and its first look, written as the learning loop writes them."""
+    """The recorded run's demonstration (the cube against the left wall, the teacher's tool) run again for 1.5
+    simulated seconds, recorded: its Meshcat replay, beside the run's files."""
     from pydrake.geometry import Meshcat, MeshcatParams
 
-    directory = learning_dir(tmp_path_factory.mktemp("recorded"))
-    result = json.loads(RESULT.read_text())
-    plot_learning_curve(result, directory / "learning_curve.png")
-    fourth = result["trials"][3]
-    assert (fourth["trial"], fourth["tool"], fourth["cube"]["side"]) == (4, "tool_1", "left")
-    scenario = with_cube(LoadScenario(MODELS_DIR / "scenarios" / "short.yaml"), "left", fourth["cube"]["depth"])
+    directory = run_dir(tmp_path_factory.mktemp("recorded"), "learn")
+    demonstration = json.loads((directory / "result.json").read_text())["demonstration"]
+    scenario = LoadScenario(MODELS_DIR / "scenarios" / "short.yaml")
+    assert (demonstration["cube"], demonstration["tool"]) == ({"side": scenario.cube.side,
+                                                               "depth": scenario.cube.depth}, "tool_1")
     meshcat = Meshcat(MeshcatParams(host="localhost"))
-    run = EpisodeRun(scenario, choose=tool_chooser(scenario, "tool_1"), meshcat=meshcat)
+    run = EpisodeRun(scenario, choose=tool_chooser(scenario, None), meshcat=meshcat)
     run.run(time_limit=1.5)
-    (directory / "trial_04.html").write_text(meshcat.StaticHtml())
-    write_global_overlay(directory / "trial_04_selection.png", run.first_image, run.first_look[0].objects, scenario,
-                         run.choice.tool)
+    (directory / f"{DEMONSTRATION}.html").write_text(meshcat.StaticHtml())
     write_report(directory)
     return directory
 
 
-def test_the_page_loads_without_errors_and_its_images_show(recorded):
-    with headless_chromium() as browser:
-        open_page(browser, recorded / "report.html")
-        sizes = wait_for(lambda: browser.execute_script(
-            "const images = [...document.images];"
-            "return images.every(i => i.complete) ? images.map(i => [i.alt, i.naturalWidth, i.naturalHeight]) : null;"))
-        assert console_errors(browser) == []
-    assert sizes is not None, "the images did not finish loading"
-    assert [alt for alt, _, _ in sizes] == ["trial_04: the first look, marked", "the learning curve"]
-    assert all(width > 0 and height > 0 for _, width, height in sizes), sizes
-    assert sizes[0][1:] == [800, 600]  # the global camera's whole image
-
-
-def test_the_replay_shows_the_scene_and_the_running_actions_name(recorded):
+def test_a_recorded_attempt_links_its_replay_and_the_replay_shows_the_scene_and_the_running_action(recorded):
+    assert f'<a href="{DEMONSTRATION}.html">Meshcat replay</a>' in section((recorded / "report.html").read_text(),
+                                                                          f'id="{DEMONSTRATION}"')
     with headless_chromium(1200, 800) as browser:
-        open_page(browser, recorded / "trial_04.html")
+        open_page(browser, recorded / f"{DEMONSTRATION}.html")
         assert wait_for(lambda: browser.execute_script("return document.querySelector('canvas') !== null"))
         # The recording is 1.5 s long and plays from the start: find_tool runs from 0.1 s on.
         wait_for(lambda: near(screenshot(browser), ACTION_COLORS["find_tool"]) > 800, timeout=30)

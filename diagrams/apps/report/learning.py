@@ -1,0 +1,246 @@
+"""The learning page: a learning run's result.json (diagrams/experiments/learning.py) and the files beside it.
+
+At the top, the outcome in one line (converged or not, after how many trials, what was not carried out), the
+final h_g and h_s as Prolog and the learning curve; then the version space over the trials (the literals that
+left h_s and entered h_g, and the example that did it); then each attempt: what the robot saw when it chose
+(NAME_selection.png), the tool, hook and grasp chosen, the solver's pose in the tube's frame, the plan, the outcome
+and its reason, and its Meshcat replay (NAME.html) when the run was recorded; last, the literals of h_s that
+learning never tested, each with why.
+"""
+
+import math
+from pathlib import Path
+
+from diagrams.apps.report.pieces import (
+    ReportError,
+    changes,
+    clause_literals,
+    clauses,
+    data_uri,
+    degrees,
+    fields,
+    mm,
+    seconds,
+    words,
+)
+from diagrams.experiments.learning import DEMONSTRATION, attempt_name
+
+# The trial fields the page shows in their own places; any other is listed under the attempt.
+SHOWN = {"trial", "cube", "tool", "hook", "hook_used", "grasp", "score", "selection", "tested", "pose", "outcome",
+         "reason", "plan", "cube_end", "simulated_s", "label", "example", "hs", "hg", "hs_size", "hg_size"}
+# What the learner's words for why a literal of h_s was never tested mean (prolog/learner.pl, converged/3).
+UNTESTED_REASONS = {
+    "no_candidate_violates": "every tool and cube place at hand satisfies it, so no experiment could test it",
+    "violating_it_also_violates_hg": "the tools at hand that violate it also violate h_g, so trying them tells "
+                                     "nothing about it",
+}
+SELECTIONS = {  # prolog/learner.pl, choose_experiment/6
+    "exploit": "the paper's selection: all of h_g, most of h_s",
+    "test": "a test of the version space: it satisfies h_g but not all of h_s",
+    "beyond_version_space": "beyond the version space: no untried tool here satisfies h_g, so the one that "
+                            "covers most of h_s",
+}
+
+
+def attempts(result: dict) -> list[tuple[str, dict]]:
+    """Each trial record with the name of its files in DIR (repeats of a trial are numbered)."""
+    named, seen = [], {}
+    for trial in result.get("trials", []):
+        number = trial.get("trial", 0)
+        named.append((attempt_name(number, seen.get(number, 0)), trial))
+        seen[number] = seen.get(number, 0) + 1
+    return named
+
+
+def context(directory: Path, result: dict) -> dict:
+    identity, summary = result.get("identity", {}), result.get("summary", {})
+    demonstration = result.get("demonstration")
+    if demonstration is None:
+        raise ReportError(f"{directory / 'result.json'} has no demonstration: it is not a learning result")
+    named = attempts(result)
+    final_hg = summary.get("final_hg", named[-1][1].get("hg") if named else demonstration.get("hg"))
+    final_hs = summary.get("final_hs", named[-1][1].get("hs") if named else demonstration.get("hs"))
+    return {
+        "title": " · ".join(part for part in ("Learning", task_of(result), identity.get("scenario"),
+                                              seed_text(identity.get("seed"))) if part),
+        "outcome": outcome_line(result),
+        "skipped": not_carried_out(result),
+        "final_hg": clauses(final_hg), "final_hs": clauses(final_hs),
+        "hypothesis_file": "hypothesis.pl" if (directory / "hypothesis.pl").exists() else None,
+        "settings": fields(identity.get("settings", {})),
+        "identity": fields(identity, leave_out=("scenario", "seed", "settings", "task")),
+        "curve": data_uri(directory / "learning_curve.png"),
+        "version_space": version_space_rows(demonstration, named),
+        "demonstration": demonstration_card(directory, demonstration),
+        "trials": [trial_card(directory, name, trial) for name, trial in named],
+        "untested": untested(result),
+        "summary": fields(summary, leave_out=("converged", "final_hs", "final_hg", "untested", "stopped",
+                                              "trials", "trials_to_convergence")),
+    }
+
+
+def task_of(result: dict) -> str | None:
+    task = result.get("task", result.get("identity", {}).get("task"))
+    return f"task {task}" if task else None
+
+
+def seed_text(seed) -> str | None:
+    return None if seed is None else f"seed {seed}"
+
+
+def convergence(result: dict) -> tuple[str, dict]:
+    """How learning ended, as the result says it ('converged', 'converged_except', ... or '' if it did not
+    converge), and what it says about it (untested literals, experiments not carried out)."""
+    for key in ("converged_except", "converged"):
+        details = result.get(key)
+        if details:
+            return key, details if isinstance(details, dict) else {}
+    summary = result.get("summary", {})
+    state = summary.get("convergence")
+    if isinstance(state, str) and state:
+        return ("" if state.startswith("not") else state), {}
+    return ("converged" if summary.get("converged") else ""), {}
+
+
+def outcome_line(result: dict) -> str:
+    summary, trials = result.get("summary", {}), result.get("trials", [])
+    count = summary.get("trials", sum(t.get("label") != "repeat" for t in trials))
+    repeats = sum(t.get("label") == "repeat" for t in trials)
+    state, _ = convergence(result)
+    if state:
+        after = summary.get("trials_to_convergence", count)
+        line = f"{words(state).capitalize()} after {after} trial{'s' if after != 1 else ''}"
+    else:
+        line = f"Did not converge in {count} trial{'s' if count != 1 else ''}"
+        if summary.get("stopped"):
+            line += f": {summary['stopped']}"
+    examples = summary.get("examples")
+    more = [f"{examples} examples, the demonstration's included" if examples is not None else None,
+            f"{repeats} repeat{'s' if repeats != 1 else ''} after an execution error" if repeats else None]
+    skipped = not_carried_out(result)
+    if skipped:
+        more.append(f"{len(skipped)} experiment{'s' if len(skipped) != 1 else ''} not carried out")
+    more = [m for m in more if m]
+    return line + (f" ({'; '.join(more)})" if more else "") + "."
+
+
+def not_carried_out(result: dict) -> list[str]:
+    _, details = convergence(result)
+    found = details.get("not_carried_out") or details.get("candidates") or []
+    return [text if isinstance(text, str) else ", ".join(f"{k} {v}" for k, v in fields(text)) for text in found]
+
+
+def untested(result: dict) -> list[dict]:
+    _, details = convergence(result)
+    found = details.get("untested") or result.get("summary", {}).get("untested") or []
+    listed = []
+    for item in found:
+        if isinstance(item, dict):
+            reason = item.get("reason", "")
+            listed.append({"literal": item.get("literal", ""), "reason": words(reason),
+                           "why": UNTESTED_REASONS.get(reason, "")})
+        else:
+            listed.append({"literal": str(item), "reason": "", "why": ""})
+    return listed
+
+
+def example_text(trial: dict) -> str:
+    tool, hook = trial.get("tool"), trial.get("hook_used") or trial.get("hook")
+    cube = trial.get("cube", {})
+    return ", ".join(part for part in (f"{tool} with {hook}" if tool and hook else tool,
+                                       cube_text(cube)) if part)
+
+
+def cube_text(cube: dict) -> str:
+    if not cube:
+        return ""
+    depth = cube.get("depth")
+    return f"cube {cube.get('side', '')} {mm(depth)} deep".replace("  ", " ") if depth is not None \
+        else f"cube {cube.get('side', '')}"
+
+
+def version_space_rows(demonstration: dict, named: list[tuple[str, dict]]) -> list[dict]:
+    """Per attempt, the literals that left and entered h_s and h_g, and the example that did it."""
+    rows = [{"name": DEMONSTRATION, "number": "0", "label": "demonstration", "example": example_text(demonstration),
+             "hs_in": clause_literals(demonstration.get("hs")), "hs_out": [],
+             "hg_in": clause_literals(demonstration.get("hg")), "hg_out": [],
+             "sizes": sizes(None, demonstration)}]
+    previous = demonstration
+    for name, trial in named:
+        hs_in, hs_out = changes(clause_literals(previous.get("hs")), clause_literals(trial.get("hs")))
+        hg_in, hg_out = changes(clause_literals(previous.get("hg")), clause_literals(trial.get("hg")))
+        rows.append({"name": name, "number": trial_number(name, trial), "label": trial.get("label", ""),
+                     "example": example_text(trial) if trial.get("label") in ("positive", "negative") else "",
+                     "reason": trial.get("reason", ""), "hs_in": hs_in, "hs_out": hs_out, "hg_in": hg_in,
+                     "hg_out": hg_out, "sizes": sizes(previous, trial)})
+        previous = trial
+    return rows
+
+
+def sizes(previous: dict | None, current: dict) -> str:
+    def size(record, key):
+        value = record.get(f"{key}_size")
+        return value if value is not None else len(clause_literals(record.get(key)))
+
+    if previous is None:
+        return f"|h_s| {size(current, 'hs')}, |h_g| {size(current, 'hg')}"
+    return (f"|h_s| {size(previous, 'hs')} → {size(current, 'hs')}, "
+            f"|h_g| {size(previous, 'hg')} → {size(current, 'hg')}")
+
+
+def trial_number(name: str, trial: dict) -> str:
+    first = attempt_name(trial.get("trial", 0))
+    number = str(trial.get("trial", ""))
+    return number + (f" ({words(name.removeprefix(first + '_'))})" if name != first else "")
+
+
+def look(directory: Path, name: str) -> dict | None:
+    picture = directory / f"{name}_selection.png"
+    uri = data_uri(picture)
+    return {"src": uri, "href": picture.name, "alt": f"{name}: the first look, marked"} if uri else None
+
+
+def replay(directory: Path, name: str) -> str | None:
+    return f"{name}.html" if (directory / f"{name}.html").exists() else None
+
+
+def demonstration_card(directory: Path, demonstration: dict) -> dict:
+    action = demonstration.get("new_action") or {}
+    return {"name": DEMONSTRATION, "tool": demonstration.get("tool"), "cube": cube_text(demonstration.get("cube", {})),
+            "outcome": demonstration.get("outcome", ""), "simulated": seconds(demonstration.get("simulated_s"))
+            if demonstration.get("simulated_s") is not None else None,
+            "look": look(directory, DEMONSTRATION), "replay": replay(directory, DEMONSTRATION),
+            "action": [(words(part), action[part]) for part in ("pre", "add", "delete") if action.get(part)]}
+
+
+def trial_card(directory: Path, name: str, trial: dict) -> dict:
+    selection = trial.get("selection")
+    hook, used = trial.get("hook"), trial.get("hook_used")
+    return {
+        "name": name, "number": trial_number(name, trial), "outcome": trial.get("outcome", ""),
+        "label": trial.get("label", ""), "reason": trial.get("reason", ""),
+        "cube": cube_text(trial.get("cube", {})), "tool": trial.get("tool"), "hook": hook,
+        "hook_used": used if used and used != hook else None, "grasp": trial.get("grasp"),
+        "selection": SELECTIONS.get(selection, words(selection)) if selection else None,
+        "score": trial.get("score"), "tested": trial.get("tested") or [],
+        "pose": pose(trial.get("pose")), "plan": trial.get("plan") or [],
+        "simulated": seconds(trial.get("simulated_s")) if trial.get("simulated_s") is not None else None,
+        "look": look(directory, name), "replay": replay(directory, name),
+        "more": fields({k: v for k, v in trial.items() if k not in SHOWN}),
+    }
+
+
+def pose(record) -> dict | None:
+    """The solver's pose as the page shows it: the held tool's frame in the tube's frame when the result has it,
+    else in the world's; what was dropped to solve it, or why there is none."""
+    if not record:
+        return None
+    shown = {"solved": bool(record.get("solved")), "reason": record.get("reason", ""),
+             "dropped": record.get("dropped") or [], "frame": None, "x": None, "y": None, "yaw": None}
+    in_tube, in_world = record.get("tool_pose_in_tube"), record.get("tool_pose")
+    if in_tube:
+        shown.update(frame="tube", x=mm(in_tube[0]), y=mm(in_tube[1], signed=True))
+    elif in_world:
+        shown.update(frame="world", x=mm(in_world[0]), y=mm(in_world[1], signed=True),
+                     yaw=degrees(math.degrees(in_world[2])) if len(in_world) > 2 else None)
+    return shown

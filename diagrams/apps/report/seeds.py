@@ -1,0 +1,84 @@
+"""The multi-seed page: a `tooluse learn --seeds A-B` folder (diagrams/experiments/seeds.py): summary.json,
+trials_histogram.png and a learning run per seed in the folder its row names (`folder`, default seed-NN).
+
+The page shows the trials to convergence over the seeds and their histogram, the final h_g of each seed (the
+seeds that learned the same clauses grouped), and a row per seed linking to its own page.
+"""
+
+from pathlib import Path
+
+from diagrams.apps.report.pieces import clauses, data_uri, field_value, fields, plain_number, seconds, words
+
+# The seed fields the rows show in their own columns; others get columns of their own.
+SEED_COLUMNS = {"seed", "folder", "converged", "trials", "trials_to_convergence", "final_hs", "final_hg",
+                "final_hs_size", "final_hg_size", "stopped", "wall_s"}
+
+
+def seed_folder(row: dict) -> str:
+    return row.get("folder") or f"seed-{row.get('seed', 0):02d}"
+
+
+def seed_dirs(directory: Path, summary: dict) -> list[Path]:
+    return [Path(directory) / seed_folder(row) for row in summary.get("seeds", [])]
+
+
+def context(directory: Path, summary: dict) -> dict:
+    runs = summary.get("seeds", [])
+    extra_columns = list(dict.fromkeys(k for s in runs for k in s if k not in SEED_COLUMNS))
+    distribution = summary.get("trials_to_convergence") or summary.get("distribution") or {}
+    return {
+        "title": " · ".join(str(part) for part in (f"Learning over {len(runs)} seeds", summary.get("task"),
+                                                   summary.get("scenario")) if part),
+        "headline": distribution_line(distribution, runs),
+        "histogram": data_uri(directory / "trials_histogram.png"),
+        "groups": hg_groups(directory, runs),
+        "columns": [words(c) for c in extra_columns],
+        "seeds": [seed_row(directory, s, extra_columns) for s in runs],
+        "settings": fields(summary.get("settings", {})),
+        "facts": fields({k: v for k, v in summary.items()
+                         if k not in ("seeds", "trials_to_convergence", "distribution", "settings", "scenario",
+                                      "task")}),
+    }
+
+
+def distribution_line(distribution: dict, runs: list[dict]) -> str:
+    converged = distribution.get("converged", sum(bool(r.get("converged")) for r in runs))
+    line = f"Converged in {converged} of {distribution.get('seeds', len(runs))} seeds"
+    if converged and distribution.get("median") is not None:
+        line += f"; trials to convergence: median {plain_number(distribution['median'])}"
+        if distribution.get("q1") is not None and distribution.get("q3") is not None:
+            line += f" (quartiles {plain_number(distribution['q1'])}–{plain_number(distribution['q3'])})"
+        if distribution.get("min") is not None and distribution.get("max") is not None:
+            line += f", from {plain_number(distribution['min'])} to {plain_number(distribution['max'])}"
+    return line + "."
+
+
+def link(directory: Path, row: dict) -> str | None:
+    folder = seed_folder(row)
+    return f"{folder}/report.html" if (Path(directory) / folder / "report.html").exists() else None
+
+
+def hg_groups(directory: Path, runs: list[dict]) -> list[dict]:
+    """The distinct final h_g's, the most often learned first, each with the seeds that learned it; the seeds
+    that learned nothing last."""
+    groups: dict[tuple, list[dict]] = {}
+    for row in runs:
+        key = tuple(" ".join(text.split()) for text in clauses(row.get("final_hg")))
+        groups.setdefault(key, []).append(row)
+    shown = [{"clauses": clauses(rows[0].get("final_hg")),
+              "seeds": [{"seed": r.get("seed"), "href": link(directory, r)} for r in rows],
+              "why": "; ".join(dict.fromkeys(r["stopped"] for r in rows if r.get("stopped"))) if not key else ""}
+             for key, rows in groups.items()]
+    return sorted(shown, key=lambda g: (not g["clauses"], -len(g["seeds"])))
+
+
+def seed_row(directory: Path, row: dict, extra_columns: list[str]) -> dict:
+    converged = row.get("converged")
+    return {"seed": row.get("seed"), "href": link(directory, row), "folder": seed_folder(row),
+            "state": ("converged" if converged else "did not converge") if row.get("final_hs") or converged
+            else "could not learn",
+            "trials": row.get("trials"), "to_convergence": row.get("trials_to_convergence"),
+            "sizes": (f"{row['final_hs_size']}, {row['final_hg_size']}"
+                      if row.get("final_hs_size") is not None and row.get("final_hg_size") is not None else None),
+            "stopped": row.get("stopped") or "", "wall": seconds(row["wall_s"]) if row.get("wall_s") else None,
+            "more": [field_value(c, row.get(c)) for c in extra_columns]}
