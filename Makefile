@@ -13,7 +13,7 @@ SCENARIO ?= models/scenarios/default.yaml
 SEED ?= 0
 OUT ?= runs/learn-seed$(SEED)
 
-.PHONY: setup test lint pytest plunit simulate learn bench clean
+.PHONY: setup test lint pytest plunit simulate learn bench docs clean
 
 setup: $(VENV)/.installed
 
@@ -53,6 +53,19 @@ learn: setup
 
 bench: setup
 	$(BIN)/tooluse bench --scenario $(SCENARIO) --out runs/bench.json
+
+# The screenshots in docs/ of each kind of report page, in headless Chromium at 1280 px wide: the pages of the
+# recorded runs the tests render (tests/diagrams/apps/data/), made again from the templates as they are now.
+REPORT_DATA := tests/diagrams/apps/data
+docs: setup
+	rm -rf runs/docs && mkdir -p runs/docs
+	for kind in learn evaluation seeds design; do \
+	  cp -r $(REPORT_DATA)/$$kind runs/docs/ && $(BIN)/tooluse report runs/docs/$$kind || exit 1; done
+	$(BIN)/python tests/support/browser.py runs/docs/learn/report.html docs/report_learning.png 1280 900
+	$(BIN)/python tests/support/browser.py runs/docs/learn/report.html#trial_02 docs/report_learning_trial.png 1280 900
+	$(BIN)/python tests/support/browser.py runs/docs/evaluation/report.html docs/report_evaluation.png 1280 900
+	$(BIN)/python tests/support/browser.py runs/docs/seeds/report.html docs/report_seeds.png 1280 900
+	$(BIN)/python tests/support/browser.py runs/docs/design/report.html docs/report_design.png 1280 900
 
 clean:
 	rm -rf runs .pytest_cache .ruff_cache
