@@ -391,7 +391,7 @@ def command_evaluate(args) -> int:
             bar.advance()
 
         report = evaluate(Path(args.hypothesis), path, args.episodes, args.seed, workers, progress=progress,
-                          time_limit=args.duration)
+                          time_limit=args.duration, looks=out)
         count = workers.limit if workers.uses_ray else 1
     wall = time.perf_counter() - start
     low, high = report["success_rate_wilson95"]
@@ -449,6 +449,7 @@ def command_design(args) -> int:
     print(f"printed at ({report.place[0]:.2f}, {report.place[1]:.2f}); episode: {outcome.result} ({outcome.reason})")
     for path in report.files:
         print(f"wrote {path}")
+    write_report_of(Path(args.out))
     return 0 if outcome.result == "success" else 1
 
 
