@@ -1,4 +1,4 @@
-/*  design.pl -- the robot designs the tool it needs (issue 13): from the learned tool_pose clause to
+/*  design.pl -- the robot designs the tool it needs: from the learned tool_pose clause to
     the least material tool that satisfies it, solved with library(clpr).
 
     THE PROBLEM
