@@ -57,6 +57,8 @@ PLAIN_COLUMNS = 16  # the handle's sides are measured across this many of the co
 TUBE_MIN_AREA = 0.01
 TUBE_SIZE_TOLERANCE = 0.01
 CUBE_SIZE_RATIO = (0.6, 1.4)
+CUBE_FILL = 0.85  # a cube's face fills this much of its minimum-area rectangle, at least (a square: all of it)
+CUBE_MAX_VERTICES = 6
 WALL_CONTACT = 0.002  # a cube's side this close to where a wall hides the cube is against that wall
 WALL_LINES = np.array([0.002, 0.004, 0.006])  # the tube's ends are measured along its walls, this far inside
 FACE_LINES = 5
@@ -343,7 +345,10 @@ def tool_detection(parts: ToolParts, frame: Pose2, features: ShapeFeatures | Non
 def classify_cube(footprint: Footprint, knowledge: Knowledge) -> ShapeFeatures | None:
     """A cube's top face: a convex square of about the cube's size. The top face of a small cube is a few dozen
     pixels across, so a pixel's step along a side (where a sliver of a side face shows) is a large part of it:
-    convexity is measured as solidity, and the corners are those of the hull simplified to a tenth of a side."""
+    convexity is measured as solidity, the corners are those of the hull simplified to a tenth of a side, and
+    squareness by the polygon's minimum-area rectangle, which it must nearly fill, rather than by its corners' count
+    and angles: a tube's wall that the camera looks over hides a strip of the face, and where that strip ends the
+    simplified polygon may keep a fifth or sixth corner, or turn a few degrees from the frame."""
     largest = footprint.largest_outline()
     if largest is None:
         return None
@@ -353,9 +358,11 @@ def classify_cube(footprint: Footprint, knowledge: Knowledge) -> ShapeFeatures |
     if len(outline) < 4:
         return None
     features = polygon_features(outline)
+    _, (side_a, side_b), _ = cv2.minAreaRect(outline.astype(np.float32))
     low, high = (r * knowledge.cube_size for r in CUBE_SIZE_RATIO)
-    if (features.vertices == 4 and features.rectilinear and solidity > 0.9 and features.aspect < 1.3
-            and low <= features.width_x <= high and low <= features.width_y <= high
+    if (features.vertices <= CUBE_MAX_VERTICES and features.convex and solidity > 0.9
+            and features.area >= CUBE_FILL * side_a * side_b and max(side_a, side_b) < 1.3 * min(side_a, side_b)
+            and low <= min(side_a, side_b) and max(side_a, side_b) <= high
             and low ** 2 <= features.area <= high ** 2 and 4 * low <= features.perimeter <= 4 * high):
         return features
     return None

@@ -174,3 +174,19 @@ def test_global_camera_sees_every_turned_object_right_over_210_random_layouts(pe
     everything = np.concatenate([np.array(e) for e in figures["corner"].values()])
     assert np.median(everything) <= MEDIAN_CORNER_ERROR and everything.max() <= MAX_CORNER_ERROR, summary
     assert max(max(errors) for errors in figures["yaw"].values()) <= MAX_YAW_ERROR, summary
+
+
+# Layouts of the default scenario where the camera looks over the tube's wall at a cube against it, with the tube
+# turned 35-37 degrees: the wall hides a strip of the cube's face that ends in a cut corner.
+CUBE_BY_THE_WALL_SEEDS = (50267, 50346)
+
+
+def test_cube_against_the_wall_the_camera_looks_over_is_found(perception_ground_truth):
+    layouts = Layouts(LoadScenario(MODELS_DIR / "scenarios" / "default.yaml"))
+    for seed in CUBE_BY_THE_WALL_SEEDS:
+        layout = randomized_scenario(layouts.scenario, seed)
+        layouts.place(layout)
+        record = layouts.record()
+        assert record.valid, f"seed {seed}: {record.reason}"
+        truth = perception_ground_truth(layout, layouts.plant, layouts.plant_context)
+        assert max(cube_errors(record.by_id("cube"), truth["cube"])) <= MAX_CORNER_ERROR, f"seed {seed}"
