@@ -9,8 +9,8 @@ Primitive states: every object has its own frame in the table plane, its pose in
 rectangle of its footprint in that frame, whose corners are the paper's (X_min, Y_min, X_max, Y_max) when the
 object lies square to W (section 4.2). A tool also carries its parts in its own frame: the handle's box and each
 hook's box, with the end of the handle the hook is at and the side it sticks out to. The tube carries its inner
-free space. Frames and words are in docs/conventions.md: a tool's +x runs along its handle to its back end, the
-tube's +x along its axis into it; "left" is +y of the frame.
+free space. Frames and words are in docs/conventions.md: a tool's +x runs along its handle to its back end (the end
+its hooks are nearer, "Tool frame"), the tube's +x along its axis into it; "left" is +y of the frame.
 
 The same words on the Prolog side are in prolog/vocabulary.pl; tests/systems/test_messages.py checks that the
 two agree.
@@ -172,8 +172,9 @@ def bounding_box(points) -> Box2:
 
 @dataclass(frozen=True)
 class Hook(Immutable):
-    """One hook of a tool: its box in the tool's own frame T, the end of the handle it is attached to, and the
-    side it points to (left = +y of T)."""
+    """One hook of a tool: its box in the tool's own frame T, the end of the handle it is attached to (the third
+    of the handle its centre is in: back = +x of T, front = -x, middle), and the side it points to (left = +y of
+    T). Both are the tool's own, the same at any yaw: T is fixed to the tool's shape (DetectedObject)."""
 
     box: Box2
     end: str
@@ -193,7 +194,15 @@ class DetectedObject(Immutable):
     """One detected object: its frame O in the table plane (`pose`, X_WO) and its footprint's rectangle in O
     (`extent`). Tools carry their `handle` and `hooks` (boxes in the tool's frame T); the tube its `free_space`
     (its inner floor, in the tube's frame); an unknown shape its `outline` (the footprint's polygon, in W). The
-    frames of each kind are in docs/conventions.md."""
+    frames of each kind are in docs/conventions.md.
+
+    A tool's frame T is its shape's (docs/conventions.md, "Tool frame"): the origin at the handle's centre, +x
+    along the handle to its back end, the end its hooks are nearer (their area-weighted mean further than a tenth
+    of the handle's length from its centre); where they name no end (a stick, a middle hook), the end away from
+    the robot in its first look and the end of its last estimate after that. So a tool turned on the table keeps
+    its id, its hooks' ends and sides, and its ends; the tool in the gripper keeps its frame while the gripper
+    turns it. Its front end is T's -x end, its back end its +x end (docs/conventions.md names the two grasps by
+    them)."""
 
     kind: str
     id: str
@@ -260,7 +269,7 @@ class DetectedObject(Immutable):
         return bounding_box(self.pose.apply(box_corners(box)))
 
     def hook_at(self, hook: Hook) -> float:
-        """Where a hook is along the handle: the distance of its centre from the handle's back end."""
+        """Where a hook is along the handle: the distance of its centre from the handle's back end (+x of T)."""
         return self.handle.x_max - hook.box.center[0]
 
 

@@ -36,7 +36,7 @@ from systems.messages import (
     bounding_box,
     box_corners,
 )
-from systems.perception.shapes import hook_end
+from systems.perception.shapes import hook_end, hooked_end
 from systems.prolog_engine import Var
 from systems.scene_geometry import cube_pose, hook_sides, tool_parts, tool_pose, tube_extent, tube_free_space, tube_pose
 from systems.tool_geometry import grasp_pose
@@ -50,17 +50,19 @@ PLACEMENT_HYPOTHESIS = [Term("tool_pose", (_HANDLE, _HOOK, _CUBE, _TUBE)), Term(
 
 
 def tool_object(name: str, shape, X_WB: Pose2, turn: bool | None = None) -> DetectedObject:
-    """The tool of shape `shape` whose body is at X_WB, as perception reports it, in its frame T (`turn`: half a
-    turn from the body's; None: if that puts its yaw in (-pi/2, pi/2], its back end the end away from the robot);
+    """The tool of shape `shape` whose body is at X_WB, as perception reports it in a first look, in its frame T
+    (docs/conventions.md, "Tool frame"; `turn`: T half a turn from the body's frame; None: T's +x at the end the
+    hooks name, or where they name none, the body's frame or its turn, whichever has its yaw in (-pi/2, pi/2]);
     each hook's end is the third of the handle its centre is in."""
+    parts = dict(tool_parts(shape))
     if turn is None:
-        turn = not -math.pi / 2 < X_WB.yaw <= math.pi / 2
+        end = hooked_end(Box2(*parts["handle"]), [Box2(*box) for part, box in parts.items() if part != "handle"])
+        turn = end < 0 if end else not -math.pi / 2 < X_WB.yaw <= math.pi / 2
 
     def in_T(box) -> Box2:
         b = Box2(*box)
         return Box2(-b.x_max, -b.y_max, -b.x_min, -b.y_min) if turn else b
 
-    parts = dict(tool_parts(shape))
     handle = in_T(parts["handle"])
     hooks = []
     for k, hook in enumerate(shape.hooks):

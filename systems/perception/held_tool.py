@@ -6,10 +6,11 @@ cut it). The visual servo aims at a band's front end; the tool in the gripper is
 along the gripper's axis.
 
 A grasp begins when the fingers close on a tool of the record whose handle the wrist camera sees between them,
-and lasts while the fingers stay closed on that handle's width. The tool's frame is then fixed to the gripper (the
-tool moves with it): its place relative to the gripper, `X_GT`, is corrected by each look at the band (its
-direction and its centre line; along it, where the band shows the handle's end), never chosen anew, so the tool's
-frame stays on the physical tool while the gripper turns it.
+and lasts while the fingers stay closed on that handle's width. The tool's frame, the record's when the grasp began
+(its shape's, docs/conventions.md "Tool frame"), is then fixed to the gripper (the tool moves with it): its place
+relative to the gripper, `X_GT`, is corrected by each look at the band (its direction and its centre line; along
+it, where the band shows the handle's end), never chosen anew, so the tool's frame stays on the physical tool, its
+ends named as they were, while the gripper turns it.
 """
 
 from __future__ import annotations

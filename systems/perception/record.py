@@ -3,8 +3,9 @@ from one look to the next.
 
 The cube is `cube`, the tube `tube`; tools are `tool_1`, `tool_2`, ... and unknown shapes `unknown_1`, ..., each
 numbered when first seen (from the robot's left to its right, then front to back) and matched by place from one
-look to the next. A tool keeps its frame: seen again lying along W's y, where the back end of a first look is a
-toss-up, it keeps the end its last estimate had. An object the cameras do not see keeps its last place (the arm
+look to the next. A tool keeps its frame (docs/conventions.md, "Tool frame"): one whose hooks name its back end is
+seen so in every look, whatever its yaw; one whose hooks name no end (a stick, a middle hook), and a tool whose
+hooks are hidden, keeps the end its last estimate had. An object the cameras do not see keeps its last place (the arm
 hides it, or the tool is in the tube). A silhouette of no known shape that covers a known object is that object
 joined to another or partly hidden (a tool in the tube, a tool pushed against another), not a new object.
 """
@@ -31,7 +32,7 @@ from systems.perception.held_tool import (
     held_handle,
     held_top_z,
 )
-from systems.perception.shapes import Detection, Knowledge, hook_end, hook_order
+from systems.perception.shapes import Detection, Knowledge, hook_end, hook_order, hooked_end
 from systems.scene_geometry import convex_distance
 
 MATCH_DISTANCE = 0.08  # a detection whose centre is within this of an object of the last record is that object
@@ -53,8 +54,10 @@ def turned(detection):
 
 
 def facing(detection: Detection, last: DetectedObject) -> Detection:
-    """A tool's detection with the frame closest to the tool's last estimate."""
-    if detection.kind == "tool" and abs(wrap_angle(detection.pose.yaw - last.pose.yaw)) > math.pi / 2:
+    """A tool's detection in its frame (docs/conventions.md, "Tool frame"): as seen where its hooks name its back
+    end (`hooked_end`), else the frame closest to the tool's last estimate."""
+    if detection.kind == "tool" and not hooked_end(detection.handle, [h.box for h in detection.hooks]) \
+            and abs(wrap_angle(detection.pose.yaw - last.pose.yaw)) > math.pi / 2:
         return turned(detection)
     return detection
 

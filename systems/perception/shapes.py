@@ -50,6 +50,12 @@ TOOL_LENGTH = (0.10, 0.60)
 TOOL_ASPECT = 4.0  # a handle is at least this many times as long as it is wide
 TOOL_MAX_HOOK_LENGTH = 0.16
 ALONG_Y = 1e-9  # radians: a tool this near W's y lies along it (yaw pi/2), not against it (-pi/2)
+# Hooks whose area-weighted mean position along the handle is further than this part of the handle's length from
+# its centre name the tool's back end (docs/conventions.md, "Tool frame"). A tenth, 3 cm of a 0.30 m handle, is
+# well above perception's error: it places a hook's centre within 2 mm and its sides within 3 mm
+# (tests/systems/test_perception_accuracy.py), which moves the mean by a few millimetres. The tool sets' hooks at
+# an end are 0.14 m from the centre, the unseen rake's mean 0.08 m, a middle hook's 0.
+END_BALANCE = 0.1
 TOOL_MISMATCH = 0.03  # the part of a tool's area its footprint may differ from its handle and hooks by...
 EDGE_BAND = 0.002  # ...further than this from their outline
 MIN_HOOK_LENGTH = 0.008  # a hook sticks out of the handle at least this far
@@ -235,6 +241,19 @@ def _runs(flags: np.ndarray) -> list[tuple[int, int]]:
     return list(zip(bounds[::2], bounds[1::2], strict=True))
 
 
+def hooked_end(handle: Box2, hooks) -> int:
+    """Which end of a handle its hooks (their boxes, in the handle's frame) name as the tool's back end
+    (docs/conventions.md, "Tool frame"): +1 the +x end, -1 the -x end, where the hooks' area-weighted mean position
+    along the handle is further than END_BALANCE of the handle's length from its centre; 0 for neither (no hooks,
+    or hooks balanced about the centre: a stick, a middle hook, a symmetric rake)."""
+    areas = [box.width_x * box.width_y for box in hooks]
+    if not areas:
+        return 0
+    mean = sum(area * box.center[0] for area, box in zip(areas, hooks, strict=True)) / sum(areas)
+    offset = mean - handle.center[0]
+    return 0 if abs(offset) <= END_BALANCE * handle.width_x else 1 if offset > 0 else -1
+
+
 def hook_end(handle: Box2, x: float) -> str:
     """Which end of the handle a hook centred at x is at: the back (+x) third, the front third, or the middle."""
     u = (x - handle.x_min) / handle.width_x
@@ -318,9 +337,11 @@ def hook_order(hooks) -> tuple[Hook, ...]:
 
 def tool_detection(parts: ToolParts, frame: Pose2, features: ShapeFeatures | None = None) -> Detection:
     """The tool whose parts are `parts` in the frame `frame`: its frame T at the handle's centre, +x to its back
-    end, the end away from the robot (yaw in (-pi/2, pi/2])."""
+    end, the end its hooks name (`hooked_end`), or where they name none, the end away from the robot (yaw in
+    (-pi/2, pi/2]; the record then keeps the end of the tool's last estimate, record.facing)."""
     x, y = parts.handle.center
-    turn = not -math.pi / 2 + ALONG_Y < wrap_angle(frame.yaw) <= math.pi / 2 + ALONG_Y
+    end = hooked_end(parts.handle, [box for box, _ in parts.hooks])
+    turn = end < 0 if end else not -math.pi / 2 + ALONG_Y < wrap_angle(frame.yaw) <= math.pi / 2 + ALONG_Y
 
     def in_T(box: Box2) -> Box2:
         if turn:

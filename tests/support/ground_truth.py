@@ -12,8 +12,8 @@ from systems.scene_geometry import tube_extent, tube_free_space
 
 def ground_truth(scenario, plant, plant_context) -> dict:
     """{"cube": DetectedObject, "tube": DetectedObject, "tools": {name: DetectedObject}}, the objects named as in the
-    scenario. A tool's frame is its body's, turned half a turn if that puts its yaw in (-pi/2, pi/2] (its back end
-    the end away from the robot); each hook's end is the third of the handle its centre is in."""
+    scenario. A tool's frame is that of a first look (reach.tool_object: docs/conventions.md, "Tool frame"), from
+    its shape and its body's pose; each hook's end is the third of the handle its centre is in."""
     def pose(name) -> Pose2:
         X = plant.GetBodyByName(name).EvalPoseInWorld(plant_context)
         x, y, _ = X.translation()

@@ -20,14 +20,14 @@ from diagrams.experiments.randomize import randomized_scenario, with_cube
 from diagrams.scenario import ScenarioError, check_scenario
 from diagrams.station import MakeStation, camera_model, scene_knowledge
 from systems.baxter_names import WRIST_CAMERA_FRAME
-from systems.messages import Box2, Hook, Pose2, bounding_box, box_corners
+from systems.messages import Box2, Hook, Pose2, bounding_box, box_corners, wrap_angle
 from systems.perception.camera import CameraModel, Projector, checked_pixels, pixels_to_plane, plane_to_pixels
 from systems.perception.contours import edge_map, find_contours, grey_of
 from systems.perception.detection import detect_objects
 from systems.perception.footprints import footprint_of, polygon_features
 from systems.perception.object_detector import LookLog
 from systems.perception.record import MIN_BRIGHTNESS
-from systems.perception.shapes import Knowledge, classify_cube, hook_order
+from systems.perception.shapes import END_BALANCE, Knowledge, classify_cube, hook_order, hooked_end
 
 from support.rig import Rig
 from support.stations import default_scenario
@@ -139,13 +139,16 @@ def test_the_outer_bounds_of_a_floor_seen_between_walls_on_the_floor_and_top_pla
     assert corner_error(footprint.box(), inner) <= footprint.cell + 1e-6
 
 
-@pytest.mark.parametrize("hook, end, side", [
-    ((0.125, 0.01, 0.15, 0.06), "back", "left"),
-    ((-0.15, -0.06, -0.125, -0.01), "front", "right"),
+@pytest.mark.parametrize("hook, yaw", [
+    ((0.125, 0.01, 0.15, 0.06), 0.0),
+    # The hook at the end towards the robot, on the robot's right: the tool's frame points at it, half a turn from
+    # W's, and it is a left hook at the back.
+    ((-0.15, -0.06, -0.125, -0.01), np.pi),
 ])
-def test_an_l_shape_is_a_tool_with_one_hook_at_its_end_and_side(hook, end, side):
+def test_an_l_shape_is_a_tool_with_one_hook_at_its_back_end_and_its_side(hook, yaw):
     (tool,) = tool_detections(drawing([HANDLE, hook]))
-    assert [(h.end, h.side) for h in tool.hooks] == [(end, side)]
+    assert [(h.end, h.side) for h in tool.hooks] == [("back", "left")]
+    assert abs(wrap_angle(tool.pose.yaw - yaw)) < 1e-9
     assert (tool.features.vertices, tool.features.convex) == (6, False)
     assert corner_error(in_world(tool, tool.handle), HANDLE) < 0.0015
     assert corner_error(in_world(tool, tool.hooks[0].box), hook) < 0.0015
@@ -159,6 +162,26 @@ def test_a_t_shape_is_a_tool_with_two_hooks_or_a_middle_hook():
     (tool,) = tool_detections(drawing([HANDLE, (-0.0125, 0.01, 0.0125, 0.06)]))
     assert [(h.end, h.side) for h in tool.hooks] == [("middle", "left")]
     assert tool.features.vertices == 8
+
+
+def test_the_hooks_name_the_back_end_they_are_nearer_by_their_area_weighted_mean():
+    handle = Box2(*HANDLE)
+
+    def hook(x, width=0.025, length=0.05, side="left"):
+        """A hook centred at x along the handle."""
+        y = (0.01, 0.01 + length) if side == "left" else (-0.01 - length, -0.01)
+        return Box2(x - width / 2, y[0], x + width / 2, y[1])
+
+    assert hooked_end(handle, []) == 0  # a stick
+    assert hooked_end(handle, [hook(0.1375)]) == 1 and hooked_end(handle, [hook(-0.1375, side="right")]) == -1
+    assert hooked_end(handle, [hook(0.1375), hook(0.1375, side="right")]) == 1  # a T
+    assert hooked_end(handle, [hook(0.0)]) == 0  # a middle hook
+    assert hooked_end(handle, [hook(0.10), hook(-0.10, side="right")]) == 0  # balanced about the centre
+    # A hook twice as wide outweighs the other: the mean is a third of the way from the centre to it.
+    assert hooked_end(handle, [hook(-0.12, width=0.03), hook(0.12, width=0.015)]) == -1
+    # END_BALANCE is a part of the handle's length: 3 cm of 0.30 m names no end, a millimetre more does.
+    assert END_BALANCE * handle.width_x == pytest.approx(0.03)
+    assert hooked_end(handle, [hook(0.0295)]) == 0 and hooked_end(handle, [hook(-0.0305)]) == -1
 
 
 def test_a_long_thin_rectangle_is_a_stick_and_a_square_slab_is_no_tool():
@@ -305,8 +328,13 @@ def test_ids_stay_with_their_tools_when_they_move():
     assert after.by_id("tool_1") == before.by_id("tool_1")
 
 
-def test_the_wrist_camera_over_a_tool_gives_its_box(perception_ground_truth, record_property):
-    rig = Rig(default_scenario())
+# tool_a at yaw 0 and turned by half a turn, its hook at the end towards the robot: the wrist camera sees it in the
+# frame of its shape as the global camera does (docs/conventions.md, "Tool frame"), its hook at the back.
+@pytest.mark.parametrize("yaw_deg", [0.0, 180.0])
+def test_the_wrist_camera_over_a_tool_gives_its_box(perception_ground_truth, record_property, yaw_deg):
+    scenario = default_scenario()
+    scenario.tools[0].yaw_deg = yaw_deg
+    rig = Rig(scenario)
     rig.look()  # the arm at home: the global camera sees everything
     placement = rig.scenario.tools[0]
     # Turned a quarter, the tool's length runs across the wrist camera's wider field.
@@ -317,8 +345,10 @@ def test_the_wrist_camera_over_a_tool_gives_its_box(perception_ground_truth, rec
     rgb = rig.station.GetOutputPort("wrist_camera.rgb_image").Eval(rig.station_context).data[:, :, :3]
     seen = detect_objects(rgb, camera_model(rig.scenario.wrist_camera), X_WC, scene_knowledge(rig.scenario))
     tool = record.by_id("tool_1")
-    # The record took the wrist camera's box.
+    # The record took the wrist camera's box, in the tool's frame.
     assert min(np.max(np.abs(tool.corners() - d.corners())) for d in seen.of_kind("tool")) < 1e-9
+    assert abs(wrap_angle(tool.pose.yaw - np.radians(yaw_deg))) < np.radians(1.0)
+    assert [(h.end, h.side) for h in tool.hooks] == [(h.end, h.side) for h in truth.hooks] == [("back", "left")]
     errors = [corner_error(tool.world_box(), truth.world_box()),
               corner_error(tool.part_in_world(tool.handle), truth.part_in_world(truth.handle))]
     errors += [corner_error(tool.part_in_world(h.box), truth.part_in_world(t.box))

@@ -1,9 +1,10 @@
 """Accuracy of perception against the plant's ground truth, over seeded random layouts with every object turned
 (randomize.py: the tube within 45 degrees, the tools at any yaw) of both tool sets and of shapes no demonstration
-has shown (models/tools/unseen.yaml), from the global camera: every object found and classified right, each hook's
-side, end and place along the handle right; the corners of every rectangle (objects, handles, hooks, the tube's
-free space) and every yaw within the issue's bounds. One station per tool set, its bodies moved in its context and
-rendered: no simulation."""
+has shown (models/tools/unseen.yaml), from the global camera: every object found and classified right, every
+tool's frame that of its own shape (docs/conventions.md, "Tool frame": its back end the end its hooks name, at any
+yaw), each hook's side, end and place along the handle right; the corners of every rectangle (objects, handles,
+hooks, the tube's free space) and every yaw within the issue's bounds. One station per tool set, its bodies moved
+in its context and rendered: no simulation."""
 
 import math
 
@@ -18,13 +19,15 @@ from systems.messages import PrimitiveStates, box_corners, wrap_angle
 from systems.perception.camera import checked_pixels
 from systems.perception.detection import detect_objects
 from systems.perception.record import turned, world_record
+from systems.perception.shapes import hooked_end
 from systems.scene_geometry import cube_pose, tool_pose, tube_pose
 
 LAYOUTS = {"wide_hooks": 70, "narrow_hooks": 70, "unseen": 70}
 MEDIAN_CORNER_ERROR, MAX_CORNER_ERROR = 0.002, 0.005
 MAX_YAW_ERROR = math.radians(1.5)
 MAX_AT_ERROR = 0.005  # a hook's place along the handle
-# A tool lying this close to W's y may be seen with either end as its back end (docs/conventions.md).
+# A tool whose hooks name no end, lying this close to W's y, may be seen with either end as its back end in a first
+# look (docs/conventions.md, "Tool frame").
 ALONG_Y = math.radians(3.0)
 
 
@@ -106,7 +109,8 @@ def compare(record, truth, figures) -> list[str]:
             continue
         tool = found[0]
         yaw_error = abs(wrap_angle(tool.pose.yaw - expected.pose.yaw))
-        if yaw_error > math.pi / 2 and abs(abs(expected.pose.yaw) - math.pi / 2) < ALONG_Y:
+        balanced = not hooked_end(expected.handle, [h.box for h in expected.hooks])
+        if yaw_error > math.pi / 2 and balanced and abs(abs(expected.pose.yaw) - math.pi / 2) < ALONG_Y:
             expected = turned(expected)
             yaw_error = abs(wrap_angle(tool.pose.yaw - expected.pose.yaw))
         figures["yaw"]["tool"].append(yaw_error)

@@ -1,6 +1,7 @@
 """Perception beyond the axis-aligned scene: turned shapes drawn here, tools lying at the table's edge, unknown shapes,
-a tool along W's y that keeps its frame, handles seen by the wrist camera at any yaw, the held tool tracked with its
-yaw, and when the wrist camera is looked through."""
+the tool's frame of its own shape (docs/conventions.md, "Tool frame") in one look and from one look to the next as
+the tool is turned, handles seen by the wrist camera at any yaw, the held tool tracked with its yaw as the gripper
+turns it, and when the wrist camera is looked through."""
 
 import math
 
@@ -10,7 +11,7 @@ import pytest
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
 from diagrams.experiments.reach import tool_object
-from diagrams.scenario import MODELS_DIR, LoadScenario
+from diagrams.scenario import MODELS_DIR, LoadScenario, ToolPlacement
 from diagrams.station import camera_model, scene_knowledge
 from systems.arm_kinematics import R_WG_DOWN
 from systems.baxter_names import FINGERTIP_OVERLAP, GRIPPER_FRAME, WRIST_CAMERA_FRAME
@@ -79,21 +80,25 @@ class HookSpec:
 
 
 @pytest.mark.parametrize("yaw_deg", [0.0, 17.0, 30.0, 45.0, 90.0, 123.0, -62.0, 180.0])
-@pytest.mark.parametrize("name, shape", [
-    ("L", Shape(0.30, 0.02, [HookSpec(0.05, 0.025, 0.0125, "left")])),
-    ("F", Shape(0.30, 0.02, [HookSpec(0.07, 0.02, 0.01, "left"), HookSpec(0.045, 0.02, 0.11, "left")])),
-    ("rake", Shape(0.28, 0.02, [HookSpec(0.04, 0.015, 0.03, "both"), HookSpec(0.04, 0.015, 0.13, "both")])),
-    ("long middle hook", Shape(0.30, 0.02, [HookSpec(0.14, 0.02, 0.15, "right")])),
+@pytest.mark.parametrize("name, shape, hooks_name_an_end", [
+    ("L", Shape(0.30, 0.02, [HookSpec(0.05, 0.025, 0.0125, "left")]), True),
+    ("F", Shape(0.30, 0.02, [HookSpec(0.07, 0.02, 0.01, "left"), HookSpec(0.045, 0.02, 0.11, "left")]), True),
+    ("rake", Shape(0.28, 0.02, [HookSpec(0.04, 0.015, 0.03, "both"), HookSpec(0.04, 0.015, 0.13, "both")]), True),
+    ("long middle hook", Shape(0.30, 0.02, [HookSpec(0.14, 0.02, 0.15, "right")]), False),
 ])
-def test_a_turned_tool_is_found_with_its_frame_hooks_and_boxes(name, shape, yaw_deg):
+def test_a_turned_tool_is_found_with_its_frame_hooks_and_boxes(name, shape, hooks_name_an_end, yaw_deg):
     pose = Pose2(0.01, -0.02, math.radians(yaw_deg))
     (detection,) = detect_objects(drawing(tool_polygons(tool_parts(shape), pose)), CAMERA, X_WC_DOWN,
                                   FLAT).detections
     assert detection.kind == "tool"
     seen = detection.to_object("tool_1")
     truth = tool_object("tool_1", shape, pose)
-    # The back end is the end away from the robot: yaw in (-90, 90] degrees.
-    assert -math.pi / 2 < seen.pose.yaw <= math.pi / 2 + 1e-9
+    if hooks_name_an_end:
+        # Its hooks are nearer the drawn shape's +x end: its frame is the shape's at any yaw.
+        assert yaw_error(seen.pose.yaw, pose.yaw) < math.radians(0.5)
+    else:
+        # Balanced: in a first look, its back end is the end away from the robot, yaw in (-90, 90] degrees.
+        assert -math.pi / 2 < seen.pose.yaw <= math.pi / 2 + 1e-9
     assert yaw_error(seen.pose.yaw, truth.pose.yaw) < math.radians(0.5)
     assert sorted((h.side, h.end) for h in seen.hooks) == sorted((h.side, h.end) for h in truth.hooks)
     for detected, expected in zip(sorted(seen.hooks, key=lambda h: (h.side, -h.box.x_max)),
@@ -140,18 +145,34 @@ def test_an_unknown_shape_keeps_its_id_and_one_that_covers_a_known_object_is_tha
     assert [o.id for o in merged_objects((tool,), first)] == ["tool_1"]
 
 
-def test_a_tool_along_w_y_keeps_the_back_end_its_last_estimate_had():
-    shape = Shape(0.30, 0.02, [HookSpec(0.05, 0.025, 0.0125, "left")])
+def drawn_looks(shape, yaws_deg):
+    """The records after looks at one drawn tool, turned to each yaw in turn (its handle's centre still)."""
     records = []
-    for yaw_deg in (89.6, 90.4, 89.6):
+    for yaw_deg in yaws_deg:
         pose = Pose2(0.0, 0.0, math.radians(yaw_deg))
         view = detect_objects(drawing(tool_polygons(tool_parts(shape), pose)), CAMERA, X_WC_DOWN, FLAT)
         records.append(merged_objects(records[-1] if records else (), view))
-    yaws = [r[0].pose.yaw for r in records]
-    # First seen at 89.6 degrees; at 90.4 the first look's rule would turn it round (-89.6), its last estimate
-    # does not.
-    assert all(yaw_error(y, math.radians(90.0)) < math.radians(1.0) for y in yaws), np.degrees(yaws)
-    assert [h.side for h in records[1][0].hooks] == [h.side for h in records[0][0].hooks]
+    return records
+
+
+def test_a_tool_whose_hooks_name_its_back_end_is_seen_so_in_every_look_however_it_was_turned():
+    shape = Shape(0.30, 0.02, [HookSpec(0.05, 0.025, 0.0125, "left")])
+    yaws_deg = (30.0, 150.0, -90.4, 89.6, -170.0, 10.0)  # turned by 60 to 180 degrees between looks
+    for yaw_deg, (seen,) in zip(yaws_deg, drawn_looks(shape, yaws_deg), strict=True):
+        assert seen.id == "tool_1"
+        assert yaw_error(seen.pose.yaw, math.radians(yaw_deg)) < math.radians(0.5), yaw_deg
+        assert [(h.end, h.side) for h in seen.hooks] == [("back", "left")], yaw_deg
+
+
+def test_a_tool_whose_hooks_name_no_end_keeps_the_back_end_its_last_estimate_had():
+    middle_hook = Shape(0.30, 0.02, [HookSpec(0.05, 0.025, 0.15, "left")])
+    # Turned by less than a quarter between looks, past W's y and round: first seen at 60 degrees; at 90.4 and
+    # past it a first look would turn its frame round (to -89.6, -30, ...), its last estimate does not.
+    yaws_deg = (60.0, 89.6, 90.4, 150.0, -150.0, -100.0)
+    for yaw_deg, (seen,) in zip(yaws_deg, drawn_looks(middle_hook, yaws_deg), strict=True):
+        assert seen.id == "tool_1"
+        assert yaw_error(seen.pose.yaw, math.radians(yaw_deg)) < math.radians(1.0), yaw_deg
+        assert [(h.end, h.side) for h in seen.hooks] == [("middle", "left")], yaw_deg
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -172,6 +193,77 @@ def test_tools_lying_with_one_end_at_the_tables_near_edge_are_found(perception_g
                                                                         o.pose.y - expected.pose.y]) < 0.02]
         assert sorted((h.side, h.end) for h in tool.hooks) == sorted((h.side, h.end) for h in expected.hooks)
         assert corner_distance(tool, expected) < 0.004, placement.name
+
+
+def nearest_tool(record, pose: Pose2):
+    """The tool of the record whose handle's centre is nearest (x, y) of `pose`, within 2 cm."""
+    (tool,) = [o for o in record.of_kind("tool") if np.hypot(o.pose.x - pose.x, o.pose.y - pose.y) < 0.02]
+    return tool
+
+
+def test_tools_turned_half_a_turn_or_with_a_hook_at_the_front_are_seen_with_their_hooks_at_the_back(
+        perception_ground_truth):
+    scenario = default_scenario()
+    # (shape, yaw) per tool of the default layout, and the frame and hooks perception reports: T's yaw from W's
+    # x (the shape's own frame's, or half a turn from it), and its hooks' (end, side).
+    cases = {"tool_a": ("hook_left_back", 180.0, 180.0, [("back", "left")]),
+             "tool_b": ("hook_right_back", 180.0, 180.0, [("back", "right")]),
+             "tool_c": ("hooks_both_back", 180.0, 180.0, [("back", "left"), ("back", "right")]),
+             "tool_d": ("stick", 180.0, 0.0, []),  # no end to name: the end away from the robot
+             "tool_e": ("hook_left_front", 0.0, 180.0, [("back", "right")])}  # its frame points at its hook
+    for placement in scenario.tools:
+        placement.shape, placement.yaw_deg = cases[placement.name][:2]
+    rig = Rig(scenario)
+    record = rig.look()
+    truth = rig.truth(perception_ground_truth)["tools"]
+    for placement in scenario.tools:
+        _, _, yaw_deg, hooks = cases[placement.name]
+        tool, expected = nearest_tool(record, Pose2(placement.x, placement.y, 0.0)), truth[placement.name]
+        assert yaw_error(tool.pose.yaw, math.radians(yaw_deg)) < math.radians(1.0), placement.name
+        assert sorted((h.end, h.side) for h in tool.hooks) == hooks, placement.name
+        assert yaw_error(expected.pose.yaw, tool.pose.yaw) < math.radians(1.0), placement.name
+        assert sorted((h.end, h.side) for h in expected.hooks) == hooks, placement.name
+        assert corner_distance(tool, expected) < 0.004, placement.name
+
+
+# Four tools far enough apart to turn each about its handle's centre to any yaw, and the yaws of their bodies in
+# four looks, turned by up to 180 degrees between looks; the middle hook, whose hooks name no end, by less than a
+# quarter turn at a time.
+TURNED_BETWEEN_LOOKS = {"tool_a": ("hook_left_back", 0.48, -0.42, (0.0, 180.0, -100.0, 40.0)),
+                        "tool_b": ("hook_left_front", 0.82, -0.42, (0.0, 150.0, 60.0, -120.0)),
+                        "tool_c": ("hooks_both_back", 0.48, -0.78, (30.0, -120.0, 100.0, -90.0)),
+                        "tool_d": ("middle_hook", 0.82, -0.78, (0.0, 60.0, 130.0, -160.0))}
+
+
+def test_a_tool_turned_on_the_table_between_looks_keeps_its_id_its_shape_and_its_ends(perception_ground_truth):
+    placements = [ToolPlacement(name, shape, x, y, yaw_deg=yaws[0])
+                  for name, (shape, x, y, yaws) in TURNED_BETWEEN_LOOKS.items()]
+    scenario = default_scenario(tool_sets=[*default_scenario().tool_sets, str(MODELS_DIR / "tools" / "unseen.yaml")],
+                                tools=placements, teacher_tool="")
+    rig = Rig(scenario)
+    ids, shapes = {}, {}
+    for look in range(4):
+        for name, (_, x, y, yaws) in TURNED_BETWEEN_LOOKS.items():
+            rig.move_body(name, RigidTransform(RotationMatrix.MakeZRotation(math.radians(yaws[look])),
+                                               [x, y, scenario.table.top_z]))
+        record = rig.look()
+        truth = rig.truth(perception_ground_truth)["tools"]
+        assert len(record.of_kind("tool")) == 4 and not record.of_kind("unknown"), look
+        for name, (shape, x, y, yaws) in TURNED_BETWEEN_LOOKS.items():
+            tool = nearest_tool(record, Pose2(x, y, 0.0))
+            hooks = sorted((h.end, h.side) for h in tool.hooks)
+            assert ids.setdefault(name, tool.id) == tool.id, (look, name)
+            assert shapes.setdefault(name, hooks) == hooks, (look, name)
+            if shape == "middle_hook":
+                # Its frame follows its last estimate: its body's, as it was first seen (yaw 0).
+                expected = tool_object(name, scenario.shapes[name], Pose2(x, y, math.radians(yaws[look])), turn=False)
+            else:
+                expected = truth[name]
+            assert yaw_error(tool.pose.yaw, expected.pose.yaw) < math.radians(1.0), (look, name)
+            assert hooks == sorted((h.end, h.side) for h in expected.hooks), (look, name)
+            assert corner_distance(tool, expected) < 0.004, (look, name)
+    assert shapes == {"tool_a": [("back", "left")], "tool_b": [("back", "right")],
+                      "tool_c": [("back", "left"), ("back", "right")], "tool_d": [("middle", "left")]}
 
 
 def test_a_slab_on_the_table_is_unknown_and_the_tools_are_still_tools(tmp_path):
@@ -209,13 +301,17 @@ def test_handle_bands_give_the_front_end_of_a_turned_handle_under_the_hand():
     assert band.box.width_y == pytest.approx(scenario.shapes[placement.name].handle_width, abs=0.002)
 
 
-@pytest.mark.parametrize("yaw_deg, turn_deg", [(30.0, 20.0), (80.0, 20.0)])
+# The tool held (tool_a, a hook at the back, or tool_d, the stick) lying at yaw_deg, the gripper then turning it by
+# turn_deg: its frame stays fixed to the gripper, on the same ends of the tool. The stick past W's y, where a first
+# look would turn its frame round; tool_a with its hook's end towards the robot (its frame is its shape's), turned
+# on past half a turn from W's x.
+@pytest.mark.parametrize("index, yaw_deg, turn_deg", [(0, 30.0, 20.0), (3, 80.0, 20.0), (0, 150.0, 40.0)])
 def test_a_turned_tool_held_in_the_gripper_is_tracked_with_its_yaw(perception_ground_truth, record_property,
-                                                                   yaw_deg, turn_deg):
-    # tool_a alone, clear of the tube at any yaw.
-    placement = default_scenario().tools[0]
+                                                                   index, yaw_deg, turn_deg):
+    # The tool alone, clear of the tube at any yaw.
+    placement = default_scenario().tools[index]
     placement.x, placement.y, placement.yaw_deg = 0.62, -0.55, yaw_deg
-    scenario = default_scenario(tools=[placement])
+    scenario = default_scenario(tools=[placement], teacher_tool="")
     shape = scenario.shapes[placement.name]
     rig = Rig(scenario)
     first = rig.look()
