@@ -1,5 +1,6 @@
 # The robot must design its tool (issue 13, `tooluse design`): the cube lies against the tube's RIGHT wall
-# and only left hooks lie on the table, so no tool satisfies the learned h_g (the hook on the cube's side).
+# and only left hooks lie on the table, so no tool satisfies the learned h_g (the hook on the cube's side). Both
+# at the back: hook_left_front would be a right hook at the back in its own frame (docs/conventions.md).
 seed: 0
 plant_config:
   time_step: 0.005
@@ -19,5 +20,5 @@ tool_sets:
   - package://tooluse/tools/narrow_hooks.yaml
 tools:
   - {name: tool_a, shape: narrow_hook_left_back, x: 0.60, y: -0.30, color: [0.16, 0.42, 0.24, 1.0]}
-  - {name: tool_b, shape: hook_left_front, x: 0.60, y: -0.46, color: [0.55, 0.20, 0.55, 1.0]}
+  - {name: tool_b, shape: hook_left_back, x: 0.60, y: -0.46, color: [0.55, 0.20, 0.55, 1.0]}
 teacher_tool: tool_a

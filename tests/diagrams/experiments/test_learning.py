@@ -109,7 +109,7 @@ def learned(tmp_path_factory):
     return whole, resumed
 
 
-def test_learning_converges_and_hg_requires_a_back_hook_on_the_cubes_side(learned):
+def test_learning_converges_and_hg_requires_a_hook_on_the_cubes_side(learned):
     whole, _ = learned
     result = json.loads((whole / "result.json").read_text())
     summary = result["summary"]
@@ -118,8 +118,12 @@ def test_learning_converges_and_hg_requires_a_back_hook_on_the_cubes_side(learne
     assert result["demonstration"]["new_action"]["add"] == ["out_of_tube(cube, tube)"]
     assert any(t.get("selection") == "test" and t["tested"] for t in result["trials"])
     hg = summary["final_hg"]
-    assert "attached_end(Handle, Hook, back)" in hg
     assert "attached_side(Handle, Hook, Side)" in hg and "in_tube_side(Cube, Tube, Side)" in hg
+    # In its own frame every tool at hand has its hook at the back (tool_b, narrow_hook_right_front, is a left hook
+    # at the back: docs/conventions.md, "Tool frame"), and the robot takes a tool at its front end: no candidate
+    # violates attached_end(Handle, Hook, back), so it is left untested, and out of h_g, for that reason.
+    assert "attached_end" not in hg
+    assert {"literal": "attached_end(Handle, Hook, back)", "reason": "no_candidate_violates"} in summary["untested"]
     assert summary["final_hs_size"] < summary["initial_hs_size"]
     assert (whole / "hypothesis.pl").read_text().count("tool_pose") >= 2
     assert (whole / "learning_curve.png").stat().st_size > 10_000
