@@ -1,6 +1,6 @@
 """The learner (issue 6): its pieces alone, bad input, and a whole learning run on the short scenario, which
-must converge, learn that the hook goes at the back on the cube's side, and give the same result.json when it
-is interrupted after its third trial and run again."""
+must converge, learn that the hook goes on the cube's side, and give the same result.json when it is interrupted
+after its third trial and run again."""
 
 import json
 import shutil
