@@ -50,6 +50,12 @@ TOOL_LENGTH = (0.10, 0.60)
 TOOL_ASPECT = 4.0  # a handle is at least this many times as long as it is wide
 TOOL_MAX_HOOK_LENGTH = 0.16
 ALONG_Y = 1e-9  # radians: a tool this near W's y lies along it (yaw pi/2), not against it (-pi/2)
+# Hooks whose area-weighted mean position along the handle is further than this part of the handle's length from
+# its centre name the tool's back end (docs/conventions.md, "Tool frame"). A tenth, 3 cm of a 0.30 m handle, is
+# well above perception's error: it places a hook's centre within 2 mm and its sides within 3 mm
+# (tests/systems/test_perception_accuracy.py), which moves the mean by a few millimetres. The tool sets' hooks at
+# an end are 0.14 m from the centre, the unseen rake's mean 0.08 m, a middle hook's 0.
+END_BALANCE = 0.1
 TOOL_MISMATCH = 0.03  # the part of a tool's area its footprint may differ from its handle and hooks by...
 EDGE_BAND = 0.002  # ...further than this from their outline
 MIN_HOOK_LENGTH = 0.008  # a hook sticks out of the handle at least this far
@@ -57,6 +63,8 @@ PLAIN_COLUMNS = 16  # the handle's sides are measured across this many of the co
 TUBE_MIN_AREA = 0.01
 TUBE_SIZE_TOLERANCE = 0.01
 CUBE_SIZE_RATIO = (0.6, 1.4)
+CUBE_FILL = 0.85  # a cube's face fills this much of its minimum-area rectangle, at least (a square: all of it)
+CUBE_MAX_VERTICES = 6
 WALL_CONTACT = 0.002  # a cube's side this close to where a wall hides the cube is against that wall
 WALL_LINES = np.array([0.002, 0.004, 0.006])  # the tube's ends are measured along its walls, this far inside
 FACE_LINES = 5
@@ -233,6 +241,19 @@ def _runs(flags: np.ndarray) -> list[tuple[int, int]]:
     return list(zip(bounds[::2], bounds[1::2], strict=True))
 
 
+def hooked_end(handle: Box2, hooks) -> int:
+    """Which end of a handle its hooks (their boxes, in the handle's frame) name as the tool's back end
+    (docs/conventions.md, "Tool frame"): +1 the +x end, -1 the -x end, where the hooks' area-weighted mean position
+    along the handle is further than END_BALANCE of the handle's length from its centre; 0 for neither (no hooks,
+    or hooks balanced about the centre: a stick, a middle hook, a symmetric rake)."""
+    areas = [box.width_x * box.width_y for box in hooks]
+    if not areas:
+        return 0
+    mean = sum(area * box.center[0] for area, box in zip(areas, hooks, strict=True)) / sum(areas)
+    offset = mean - handle.center[0]
+    return 0 if abs(offset) <= END_BALANCE * handle.width_x else 1 if offset > 0 else -1
+
+
 def hook_end(handle: Box2, x: float) -> str:
     """Which end of the handle a hook centred at x is at: the back (+x) third, the front third, or the middle."""
     u = (x - handle.x_min) / handle.width_x
@@ -316,9 +337,11 @@ def hook_order(hooks) -> tuple[Hook, ...]:
 
 def tool_detection(parts: ToolParts, frame: Pose2, features: ShapeFeatures | None = None) -> Detection:
     """The tool whose parts are `parts` in the frame `frame`: its frame T at the handle's centre, +x to its back
-    end, the end away from the robot (yaw in (-pi/2, pi/2])."""
+    end, the end its hooks name (`hooked_end`), or where they name none, the end away from the robot (yaw in
+    (-pi/2, pi/2]; the record then keeps the end of the tool's last estimate, record.facing)."""
     x, y = parts.handle.center
-    turn = not -math.pi / 2 + ALONG_Y < wrap_angle(frame.yaw) <= math.pi / 2 + ALONG_Y
+    end = hooked_end(parts.handle, [box for box, _ in parts.hooks])
+    turn = end < 0 if end else not -math.pi / 2 + ALONG_Y < wrap_angle(frame.yaw) <= math.pi / 2 + ALONG_Y
 
     def in_T(box: Box2) -> Box2:
         if turn:
@@ -343,7 +366,10 @@ def tool_detection(parts: ToolParts, frame: Pose2, features: ShapeFeatures | Non
 def classify_cube(footprint: Footprint, knowledge: Knowledge) -> ShapeFeatures | None:
     """A cube's top face: a convex square of about the cube's size. The top face of a small cube is a few dozen
     pixels across, so a pixel's step along a side (where a sliver of a side face shows) is a large part of it:
-    convexity is measured as solidity, and the corners are those of the hull simplified to a tenth of a side."""
+    convexity is measured as solidity, the corners are those of the hull simplified to a tenth of a side, and
+    squareness by the polygon's minimum-area rectangle, which it must nearly fill, rather than by its corners' count
+    and angles: a tube's wall that the camera looks over hides a strip of the face, and where that strip ends the
+    simplified polygon may keep a fifth or sixth corner, or turn a few degrees from the frame."""
     largest = footprint.largest_outline()
     if largest is None:
         return None
@@ -353,9 +379,11 @@ def classify_cube(footprint: Footprint, knowledge: Knowledge) -> ShapeFeatures |
     if len(outline) < 4:
         return None
     features = polygon_features(outline)
+    _, (side_a, side_b), _ = cv2.minAreaRect(outline.astype(np.float32))
     low, high = (r * knowledge.cube_size for r in CUBE_SIZE_RATIO)
-    if (features.vertices == 4 and features.rectilinear and solidity > 0.9 and features.aspect < 1.3
-            and low <= features.width_x <= high and low <= features.width_y <= high
+    if (features.vertices <= CUBE_MAX_VERTICES and features.convex and solidity > 0.9
+            and features.area >= CUBE_FILL * side_a * side_b and max(side_a, side_b) < 1.3 * min(side_a, side_b)
+            and low <= min(side_a, side_b) and max(side_a, side_b) <= high
             and low ** 2 <= features.area <= high ** 2 and 4 * low <= features.perimeter <= 4 * high):
         return features
     return None
