@@ -103,29 +103,33 @@ conjunction_to_list(Literal, [Literal]).
 action(Hypothesis, Action, Pre, Add, Delete, Constraints) :-
     model(Action, Hypothesis, Pre, Add, Delete, Constraints).     % indexed on the action
 
-%   find_tool(Tool): move the arm above Tool (IK, visual servoing). Only needed while a cube is in the
-%   tube and the gripper is free. above_tool/1 is not perceived: the controller reports it done.
-model(find_tool(Tool), _,
-       [in_tube(_Cube, _Tube), tool(Tool), gripper_empty],
-       [above_tool(Tool)],
-       [above_tool(_)],
+%   find_tool(Tool, Handle): move the arm above the grasp point of Tool's Handle (IK, visual servoing):
+%   the handle of one of the tool's two grasps, so the end of the handle the hand will take. Only needed
+%   while a cube is in the tube and the gripper is free. above_tool/2 is not perceived: the controller
+%   reports it done.
+model(find_tool(Tool, Handle), _,
+       [in_tube(_Cube, _Tube), tool(Tool), handle(Tool, Handle), gripper_empty],
+       [above_tool(Tool, Handle)],
+       [above_tool(_, _)],
        []).
 
-%   grip_tool(Tool): close the gripper on the tool below it, if its handle fits between the fingertips.
-model(grip_tool(Tool), _,
-       [above_tool(Tool), gripper_empty, graspable(Tool)],
-       [gripping(Tool)],
+%   grip_tool(Tool, Handle): close the gripper on the tool below it, in the grasp of Handle, if its handle
+%   fits between the fingertips.
+model(grip_tool(Tool, Handle), _,
+       [above_tool(Tool, Handle), gripper_empty, graspable(Tool)],
+       [gripping(Tool, Handle)],
        [gripper_empty],
        []).
 
 %   position_tool(Tool, Hook, Cube, Tube): move the held tool so that the placement part of the tool
-%   pose holds (constraint solving, IK). The tool must satisfy the hypothesis' conditions already.
+%   pose holds (constraint solving, IK). The tool, in the grasp the hand holds it in (its Handle), must
+%   satisfy the hypothesis' conditions already.
 %   The primitive goal must keep the tool between the tube's walls, in front of its back wall, and
 %   the handle beside the cube, not through it.
 model(position_tool(Tool, Hook, Cube, Tube), Hypothesis, Pre, Placement, [away_from(Tool, Cube)],
        [between_walls(Tool, Tube), before_back_wall(Tool, Tube), beside(Handle, Cube, Tube)]) :-
     tool_pose_split(Hypothesis, Handle, Hook, Cube, Tube, Conditions, Placement),
-    append([gripping(Tool), handle(Tool, Handle), hook(Tool, Hook), in_tube(Cube, Tube)], Conditions, Pre).
+    append([gripping(Tool, Handle), hook(Tool, Hook), in_tube(Cube, Tube)], Conditions, Pre).
 
 %   pull_cube(Tool, Hook, Cube, Tube): draw the held tool out along the tube's axis (IK), bringing the
 %   cube out with it. Requires the whole tool pose.
@@ -134,21 +138,20 @@ model(pull_cube(Tool, Hook, Cube, Tube), Hypothesis, Pre, [out_of_tube(Cube, Tub
         in_free_space(_, Tube)],
        []) :-
     tool_pose_split(Hypothesis, Handle, Hook, Cube, Tube, Conditions, Placement),
-    append([[gripping(Tool), handle(Tool, Handle), hook(Tool, Hook), in_tube(Cube, Tube)],
-            Conditions, Placement], Pre).
+    append([[gripping(Tool, Handle), hook(Tool, Hook), in_tube(Cube, Tube)], Conditions, Placement], Pre).
 
 %   move_tool_away(Tool, Cube): lift the held tool clear of the cube (IK).
 model(move_tool_away(Tool, Cube), _,
-       [gripping(Tool), cube(Cube)],
+       [gripping(Tool, _), cube(Cube)],
        [away_from(Tool, Cube)],
        [touching(_, Cube, _)],
        []).
 
 %   ungrip_tool(Tool): open the gripper, once the tool no longer rests against the cube.
 model(ungrip_tool(Tool), _,
-       [gripping(Tool), cube(Cube), away_from(Tool, Cube)],
+       [gripping(Tool, _), cube(Cube), away_from(Tool, Cube)],
        [gripper_empty],
-       [gripping(Tool)],
+       [gripping(Tool, _)],
        []).
 
 
@@ -174,15 +177,15 @@ uses_tool_pose(Name) :-
     Model \=@= Empty.
 
 %!  keeps_tool_held(?Name) is nondet.
-%   Action Name needs the tool in the gripper and leaves it there: gripping/1 is among its
+%   Action Name needs the tool in the gripper and leaves it there: gripping/2 is among its
 %   preconditions and none of its delete effects matches it. The gripper must hold the tool
 %   throughout such an action.
 keeps_tool_held(Name) :-
     action_name(Name),
     default_tool_pose_hypothesis(Hypothesis),
     model_of(Name, Hypothesis, model(_, Pre, _, Delete, _)),
-    memberchk(gripping(_), Pre),
-    \+ ( member(Pattern, Delete), Pattern = gripping(_) ).
+    memberchk(gripping(_, _), Pre),
+    \+ ( member(Pattern, Delete), Pattern = gripping(_, _) ).
 
 % model_of(+Name, +Hypothesis, -Model): the model of the action called Name with Hypothesis, as
 % model(Action, Pre, Add, Delete, Constraints).

@@ -10,13 +10,13 @@ default_hypothesis([tool_pose(H, K, C, T), attached_end(H, K, back), in_tube_sid
                     attached_side(H, K, S), touching(K, C, back)]).
 
 % The tube, the cube against its left wall, and tool_1 (hook on the left at the back end) placed with
-% its hook on the cube's back face, held by the gripper; in the tube's frame, the tube at the origin.
+% its hook on the cube's back face, held by the gripper in grasp 1; in the tube's frame, the tube at the origin.
 positioned_state(State) :-
     abstract_state(world([tube(tube, pose(0.0, 0.0, 0.0), box(0.0, -0.07, 0.30, 0.07), box(0.0, -0.06, 0.29, 0.06)),
                           cube(cube, pose(0.105, 0.035, 0.0), box(-0.025, -0.025, 0.025, 0.025)),
                           tool(tool_1, pose(0.01, -0.0225, 0.0), box(-0.15, -0.01, 0.15, 0.01),
                                [box(0.12, 0.01, 0.15, 0.06)])],
-                         [tool_1], gripper(0.041666, 0.003)),
+                         [held(tool_1, 1)], gripper(0.041666, 0.003)),
                    State).
 
 % holds_in(+State, +Hypothesis, ?Handle, ?Hook, ?Cube, ?Tube): the whole hypothesis holds in State.
@@ -45,31 +45,32 @@ test(both_forms_split_alike) :-
 :- begin_tests(action_models).
 
 test(find_tool,
-     [true(Model =@= [[in_tube(_, _), tool(t), gripper_empty], [above_tool(t)], [above_tool(_)], []])]) :-
+     [true(Model =@= [[in_tube(_, _), tool(t), handle(t, h), gripper_empty], [above_tool(t, h)],
+                      [above_tool(_, _)], []])]) :-
     default_hypothesis(Hyp),
-    action(Hyp, find_tool(t), Pre, Add, Del, Constraints),
+    action(Hyp, find_tool(t, h), Pre, Add, Del, Constraints),
     Model = [Pre, Add, Del, Constraints].
 
 test(grip_tool_needs_a_graspable_tool,
-     [true(Model == [[above_tool(t), gripper_empty, graspable(t)], [gripping(t)], [gripper_empty], []])]) :-
+     [true(Model == [[above_tool(t, h), gripper_empty, graspable(t)], [gripping(t, h)], [gripper_empty], []])]) :-
     default_hypothesis(Hyp),
-    action(Hyp, grip_tool(t), Pre, Add, Del, Constraints),
+    action(Hyp, grip_tool(t, h), Pre, Add, Del, Constraints),
     Model = [Pre, Add, Del, Constraints].
 
 test(position_tool) :-
     default_hypothesis(Hyp),
     action(Hyp, position_tool(t, k, c, u), Pre, Add, Del, Constraints),
-    assertion(Pre =@= [gripping(t), handle(t, H), hook(t, k), in_tube(c, u),
+    assertion(Pre =@= [gripping(t, H), hook(t, k), in_tube(c, u),
                        attached_end(H, k, back), in_tube_side(c, u, S), attached_side(H, k, S)]),
     assertion(Add == [touching(k, c, back)]),
     assertion(Del == [away_from(t, c)]),
-    Pre = [_, handle(t, Handle)|_],
+    Pre = [gripping(t, Handle)|_],
     assertion(Constraints == [between_walls(t, u), before_back_wall(t, u), beside(Handle, c, u)]).
 
 test(pull_cube) :-
     default_hypothesis(Hyp),
     action(Hyp, pull_cube(t, k, c, u), Pre, Add, Del, Constraints),
-    assertion(Pre =@= [gripping(t), handle(t, H), hook(t, k), in_tube(c, u),
+    assertion(Pre =@= [gripping(t, H), hook(t, k), in_tube(c, u),
                        attached_end(H, k, back), in_tube_side(c, u, S), attached_side(H, k, S),
                        touching(k, c, back)]),
     assertion(Add == [out_of_tube(c, u)]),
@@ -78,13 +79,13 @@ test(pull_cube) :-
     assertion(Constraints == []).
 
 test(move_tool_away,
-     [true(Model =@= [[gripping(t), cube(c)], [away_from(t, c)], [touching(_, c, _)], []])]) :-
+     [true(Model =@= [[gripping(t, _), cube(c)], [away_from(t, c)], [touching(_, c, _)], []])]) :-
     default_hypothesis(Hyp),
     action(Hyp, move_tool_away(t, c), Pre, Add, Del, Constraints),
     Model = [Pre, Add, Del, Constraints].
 
 test(ungrip_tool,
-     [true(Model =@= [[gripping(t), cube(C), away_from(t, C)], [gripper_empty], [gripping(t)], []])]) :-
+     [true(Model =@= [[gripping(t, _), cube(C), away_from(t, C)], [gripper_empty], [gripping(t, _)], []])]) :-
     default_hypothesis(Hyp),
     action(Hyp, ungrip_tool(t), Pre, Add, Del, Constraints),
     Model = [Pre, Add, Del, Constraints].
@@ -108,7 +109,7 @@ test(the_tool_stays_held_through_placing_pulling_and_moving_it_away,
 test(holds_in_the_world) :-
     positioned_state(State),
     default_hypothesis(Hyp),
-    assertion(holds_in(State, Hyp, tool_1_handle, tool_1_hook_1, cube, tube)).
+    assertion(holds_in(State, Hyp, tool_1_grasp_1, tool_1_hook_1, cube, tube)).
 
 test(another_clause_changes_position_tool) :-
     Hyp = (tool_pose(H, K, _, T) :- attached_end(H, K, back), in_free_space(H, T)),
@@ -116,13 +117,13 @@ test(another_clause_changes_position_tool) :-
     assertion(Conditions == [attached_end(h, k, back)]),
     assertion(Placement == [in_free_space(h, t)]),
     action(Hyp, position_tool(tool, k, c, t), Pre, Add, _, _),
-    Pre = [gripping(tool), handle(tool, Handle)|_],
+    Pre = [gripping(tool, Handle)|_],
     assertion(Add == [in_free_space(Handle, t)]).
 
 test(another_list_changes_pull_cube) :-
     Hyp = [tool_pose(H, K, C, _), attached_side(H, K, left), touching(K, C, front)],
     action(Hyp, pull_cube(t, k, c, u), Pre, _, _, _),
-    assertion(Pre =@= [gripping(t), handle(t, H2), hook(t, k), in_tube(c, u),
+    assertion(Pre =@= [gripping(t, H2), hook(t, k), in_tube(c, u),
                        attached_side(H2, k, left), touching(k, c, front)]).
 
 % Two hypotheses side by side: each call uses its own; neither is stored anywhere.

@@ -52,8 +52,9 @@
     is a conflict no constraint can leave: no_design(conflict(Names)).
 
     INTERFACE (for `tooluse design`)
-      Hypothesis  version_space(clause(tool_pose(Handle, Hook, Cube, Tube), Hs, Types), Hg, _, _), as
-                  learner:read_hypothesis_file/2 returns it (h_g shares h_s's variables);
+      Hypothesis  version_space(clause(tool_pose(Handle, Hook, Cube, Tube), Hs, Types), G, _, _), as
+                  learner:read_hypothesis_file/2 returns it (G a list of h_g clauses' bodies sharing
+                  h_s's variables; the design satisfies all of them);
       Scene       scene(InnerLength, InnerWidth, CubeSize, CubeSide, CubeDepth): the tube's free space
                   as perception measured it, the cube's edge, the wall it lies against (left or
                   right) and its front face's distance behind the mouth; metres;
@@ -105,6 +106,7 @@
 :- use_module(geometry, [meaning/3, linear_relations/2, satisfied/1]).
 :- use_module(vocabulary, [literal_kind/2, value_kind/2, cube_face/1]).
 :- use_module(learner, [read_hypothesis_file/2]).
+:- use_module(version_space, [hg_union/3]).
 
 %!  design_tool(+Hypothesis, +Scene, +Limits, -Result) is det.
 %   The least material tool for the learned clause in this configuration (see the module comment).
@@ -157,10 +159,13 @@ solve(Hypothesis, Scene, Limits, Tool, Result) :-
         best(Outcomes, Result)
     ).
 
-% named_literals(Hypothesis, Scene, Named): h_g's literals as learned(L), then h_s's others as
-% assumed(L), over the objects handle, hook, cube and tube.
-named_literals(version_space(clause(Head, HsBody, _), HgBody, _, _), Scene, Named) :-
+% named_literals(Hypothesis, Scene, Named): the literals of every clause of G as learned(L) (a tool that
+% satisfies them all satisfies each clause the examples left open), then h_s's others as assumed(L), over
+% the objects handle, hook, cube and tube.
+named_literals(version_space(Hs0, G, _, _), Scene, Named) :-
     check_fields(scene, Scene),
+    Hs0 = clause(Head, HsBody, _),
+    hg_union(Hs0, G, HgBody),
     copy_term(Head-HsBody-HgBody, tool_pose(handle, hook, cube, tube)-Hs-Hg),
     maplist(must_be_design_literal(Scene), Hg),
     maplist(must_be_design_literal(Scene), Hs),

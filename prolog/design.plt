@@ -25,8 +25,8 @@ limits(limits(0.041666, 0.008, 0.12, 0.015, 0.01, 0.003, 0.002)).
 scene(Side, scene(0.25, 0.12, 0.05, Side, 0.08)).
 
 % version_space(+Hs, +Hg, -VersionSpace): the version space of a learned clause; Hs and Hg are lists
-% of body literals over the head's variables, as learner:read_hypothesis_file/2 gives them.
-version_space(Head, Hs, Hg, version_space(clause(Head, Hs, Types), Hg, [], [])) :-
+% of body literals over the head's variables, G = [Hg] as learner:read_hypothesis_file/2 gives it.
+version_space(Head, Hs, Hg, version_space(clause(Head, Hs, Types), [Hg], [], [])) :-
     Head = tool_pose(H, K, C, T),
     Types = [H-handle, K-hook, C-cube, T-tube].
 
@@ -68,7 +68,7 @@ scene_objects(scene(Length, Width, Size, Side, Depth), [Tube, cube(cube, box(Dep
 
 % in_world(+Scene, +Tool, +Placement, -World): the world of the scene and the held tool there (its boxes
 % in W made world.pl's object terms by aligned_object/2; the gripper as in limits/1).
-in_world(Scene, Tool, Placement, world(Aligned, [tool], gripper(0.041666, 0.003))) :-
+in_world(Scene, Tool, Placement, world(Aligned, [held(tool, 1)], gripper(0.041666, 0.003))) :-
     scene_objects(Scene, Objects),
     tool_object(Tool, Placement, ToolObject),
     append(Objects, [ToolObject], All),
@@ -76,7 +76,7 @@ in_world(Scene, Tool, Placement, world(Aligned, [tool], gripper(0.041666, 0.003)
 
 % every_literal_holds(+World, +VS): every body literal of h_s holds in World, the head being the tool's.
 every_literal_holds(World, version_space(clause(Head, Hs, _), _, _, _)) :-
-    copy_term(Head-Hs, tool_pose(tool_handle, tool_hook_1, cube, tube)-Literals),
+    copy_term(Head-Hs, tool_pose(tool_grasp_1, tool_hook_1, cube, tube)-Literals),
     forall(member(L, Literals), assertion(holds(World, L))).
 
 :- begin_tests(design).

@@ -155,7 +155,7 @@ random_world(World) :-
     maplist(random_posed_tool(Cube), Ns, Tools),
     random_tube_pose(X_WU),
     maplist(placed(X_WU), [Tube, Cube|Tools], Objects),
-    ( maybe -> Held = [tool_1] ; Held = [] ),
+    ( maybe -> random_member(Grasp, [1, 2]), Held = [held(tool_1, Grasp)] ; Held = [] ),
     gripper(Gripper),
     World = world(Objects, Held, Gripper).
 
@@ -171,11 +171,12 @@ candidate(world(Objects, _, gripper(Opening, Margin)), View, State, Literal, Mea
                                  in_tube_depth(cube, U, D)-in_tube_depth(Cube, Outer, D),
                                  out_of_tube(cube, U)-out_of_tube(Cube, Outer)])
     ;   member(handle(T, H), State),
-        sizes(View, State, H, HandleBox, HandleSize),
+        grasp_name(T, Grasp, H),
+        sizes(View, State, Grasp, H, HandleBox, HandleSize),
         (   Grip is Opening - Margin,
             Literal-Meaning = graspable(T)-graspable(HandleSize, Grip)
         ;   member(hook(T, K), State),
-            sizes(View, State, K, HookBox, HookSize),
+            sizes(View, State, Grasp, K, HookBox, HookSize),
             member(Literal-Meaning, [attached_end(H, K, E)-attached_end(HandleBox, HookBox, E),
                                      attached_side(H, K, S)-attached_side(HandleBox, HookBox, S),
                                      fits_across(K, U)-fits_across(HookSize, HandleSize, FreeSize)])
@@ -183,8 +184,8 @@ candidate(world(Objects, _, gripper(Opening, Margin)), View, State, Literal, Mea
             Literal-Meaning = away_from(T, cube)-away_from(Boxes, Cube)
         )
     ;   member(part_of(A, T), State),
-        sizes(View, State, A, _, SizeA),
-        (   member(part_of(B, T), State), B \== A, sizes(View, State, B, _, SizeB)
+        sizes(View, State, 1, A, _, SizeA),
+        (   member(part_of(B, T), State), B \== A, sizes(View, State, 1, B, _, SizeB)
         ;   B = U, SizeB = FreeSize
         ),
         member(Name, [narrower, wider, longer, shorter]),
@@ -195,9 +196,10 @@ candidate(world(Objects, _, gripper(Opening, Margin)), View, State, Literal, Mea
                                  in_free_space(P, U)-in_free_space(Box, Free)])
     ).
 
-% sizes(+View, +State, +Part, -OwnBox, -Size): a part's box in its tool's frame and its size.
-sizes(View, State, Part, Own, Size) :-
-    tool_frame_box(View, Part, Own),
+% sizes(+View, +State, +Grasp, +Part, -OwnBox, -Size): a part's box in the frame of its tool's Grasp, and its
+% size.
+sizes(View, State, Grasp, Part, Own, Size) :-
+    tool_frame_box(View, Grasp, Part, Own),
     ( memberchk(handle(_, Part), State) -> Role = handle ; Role = hook ),
     part_of_size(Role, Own, Size).
 
@@ -313,7 +315,7 @@ random_held_scene(X_WU, [Tube, Cube, Tool], Cube) :-
     random_tool(tool_1, Tool),
     random_tube_pose(X_WU).
 
-in_world(X_WU, Objects, world(Placed, [tool_1], Gripper)) :-
+in_world(X_WU, Objects, world(Placed, [held(tool_1, 1)], Gripper)) :-
     gripper(Gripper),
     maplist(placed(X_WU), Objects, Placed).
 
@@ -326,11 +328,11 @@ moved_to(_, Object, Object).
 % The literals the solver takes for tool_1: its parts' placement and the action's constraints.
 solver_literal(View, Literal) :-
     findall(K, ( between(1, 2, N), atom_concat(tool_1_hook_, N, K), frame_box(View, K, _) ), Hooks),
-    (   member(Part, [tool_1_handle|Hooks]),
+    (   member(Part, [tool_1_grasp_1|Hooks]),
         member(Literal, [touching(Part, cube, back), touching(Part, cube, front), touching(Part, cube, left),
                          touching(Part, cube, right), in_free_space(Part, tube)])
     ;   member(Literal, [between_walls(tool_1, tube), before_back_wall(tool_1, tube),
-                         beside(tool_1_handle, cube, tube)])
+                         beside(tool_1_grasp_1, cube, tube)])
     ).
 
 % holds_at(+View, +State, +Slack, +Literal): Literal's meaning holds with Slack on the view's boxes in U
@@ -347,7 +349,7 @@ view_meaning(View, State, beside(H, C, U), beside(HB, CB, Side)) :-
     memberchk(in_tube_side(C, U, Side), State), frame_box(View, H, HB), frame_box(View, C, CB).
 
 tool_box(View, Tool, Box) :-
-    findall(B, ( member(Part, [handle, hook_1, hook_2]), atomic_list_concat([Tool, '_', Part], Id),
+    findall(B, ( member(Part, [grasp_1, hook_1, hook_2]), atomic_list_concat([Tool, '_', Part], Id),
                  frame_box(View, Id, B) ), [First|Boxes]),
     foldl(around, Boxes, First, Box).
 
@@ -425,7 +427,7 @@ posed_against(tool(_, _, Handle, Hooks), cube(_, pose(CX, CY, _), box(C0, D0, C1
 
 % random_design_case(-VersionSpace, -Scene, -Limits): a clause of random literals (h_g some of h_s's), a
 % scene and the design's limits, each at random.
-random_design_case(version_space(clause(Head, Hs, Types), Hg, [], []), Scene, Limits) :-
+random_design_case(version_space(clause(Head, Hs, Types), [Hg], [], []), Scene, Limits) :-
     Head = tool_pose(H, K, C, T),
     Types = [H-handle, K-hook, C-cube, T-tube],
     some(0.15, [attached_end(H, K, _), attached_side(H, K, _), in_tube_side(C, T, _), attached_side(H, K, left),
@@ -453,7 +455,7 @@ some(P, [X|Xs], Some) :- ( maybe(P) -> Some = [X|Rest] ; Some = Rest ), some(P, 
 % the tube (walls 0.012 thick) and the cube, every coordinate of every box off by up to Error, in
 % world.pl's terms (W the tube's frame).
 perceived_design(scene(Length, Width, Size, Side, Depth), tool(L, W, _, [hook(HookSide, At, K, V)]),
-                 placement(X, Y), Error, world(Objects, [tool], Gripper)) :-
+                 placement(X, Y), Error, world(Objects, [held(tool, 1)], Gripper)) :-
     Half is Width / 2, Outer is Half + 0.012, Back is Length + 0.012, NHalf is -Half, NOuter is -Outer,
     CX1 is Depth + Size,
     (   Side == left -> CY1 = Half, CY0 is Half - Size ; CY0 = NHalf, CY1 is CY0 + Size ),
@@ -491,7 +493,7 @@ test(a_design_keeps_its_literals_by_its_margin) :-
               design_tool(VS, Scene, Limits, Design),
               Design = design(Tool, _, Placement, _),
               VS = version_space(clause(Head, Hs, _), _, _, _),
-              copy_term(Head-Hs, tool_pose(tool_handle, tool_hook_1, cube, tube)-Literals0),
+              copy_term(Head-Hs, tool_pose(tool_grasp_1, tool_hook_1, cube, tube)-Literals0),
               exclude(situation_literal, Literals0, Literals),
               arg(7, Limits, Margin),
               Clearly is T + Margin - 1.0e-5, Within is T - Margin + 1.0e-5,

@@ -1,15 +1,16 @@
 /*  hg_search.pl -- the search for h_g, the most general clause of the version space, by
     negative-based reduction (Wicaksono & Sammut, section 5, Algorithm 2).
 
-    A failure specialises h_g: it gains literals of h_s that the failed trial lacked. The h_g found
-    is a minimum set of conditions of h_s that rejects every negative the conditions can reject
-    while accepting every positive: an exact search by size, bounded above by a greedy set cover,
-    which is also the answer when the exact search would take too long. h_g is a sub-list of h_s's
-    body (subsumption.pl), kept here as the ordset of its positions in h_s.
+    A failure specialises h_g: it gains literals of h_s that the failed trial lacked. The version
+    space's general boundary G is every minimum set of conditions of h_s that rejects every negative
+    the conditions can reject while accepting every positive: an exact search by size, bounded above
+    by a greedy set cover, which is also the answer when the exact search would take too long. Each
+    h_g is a sub-list of h_s's body (subsumption.pl), kept here as the ordset of its positions in h_s.
 */
 
 :- module(hg_search,
-          [ specialise_hg/5,            % +Hs, +Hg, +Negatives, +Positives, -NewHg
+          [ minimum_hgs/5,              % +Hs, +Hg, +Negatives, +Positives, -G
+            specialise_hg/5,            % +Hs, +Hg, +Negatives, +Positives, -NewHg
             condition_literal/1         % +Literal
           ]).
 
@@ -34,13 +35,16 @@
 condition_literal(Literal) :-
     \+ tool_placement_literal(Literal).
 
-%!  specialise_hg(+Hs, +Hg, +Negatives, +Positives, -NewHg) is det.
+%!  minimum_hgs(+Hs, +Hg, +Negatives, +Positives, -G) is det.
 %
-%   NewHg is a minimum set of conditions of h_s that rejects every negative example the greedy
-%   reduction rejects while accepting every positive, Hg deciding ties (see minimum_hg/7). Hg
-%   must be a sub-list of Hs's body (the same terms); NewHg is one too, in h_s's order. A negative
-%   that the conditions of h_s cannot reject is left accepted.
-specialise_hg(Hs, Hg, Negatives, Positives, NewHg) :-
+%   G lists every minimum set of conditions of h_s that rejects every negative example the greedy
+%   reduction rejects while accepting every positive (the version space's general boundary, as far
+%   as the smallest clauses go), best first by hg_preference/4: those keeping most of Hg's literals,
+%   then by the standard order of their canonical literals. Hg must be a sub-list of Hs's body (the
+%   same terms); each member of G is one too, in h_s's order. A negative that the conditions of h_s
+%   cannot reject is left accepted. When the exact search would pass its budget, G is the greedy
+%   h_g alone.
+minimum_hgs(Hs, Hg, Negatives, Positives, G) :-
     Hs = clause(_, Body, _),
     hg_positions(Hg, Body, Old),
     numbered(Body, 1, IBody),
@@ -49,11 +53,21 @@ specialise_hg(Hs, Hg, Negatives, Positives, NewHg) :-
     ord_intersection(Old, Conditions, Ps0),
     greedy_hg(Hs, Conditions, Ps0, Negatives, Positives, Greedy),
     exclude(accepts(Hs, Greedy), Negatives, Rejected),
-    (   minimum_hg(Hs, Conditions, Old, Rejected, Positives, Greedy, Ps)
+    (   minimum_hg(Hs, Conditions, Old, Rejected, Positives, Greedy, Minimum)
     ->  true
-    ;   Ps = Greedy
+    ;   Minimum = [Greedy]
     ),
-    positions_literals(Ps, Body, NewHg).
+    maplist(positions_of(Body), Minimum, G).
+
+positions_of(Body, Positions, Literals) :-
+    positions_literals(Positions, Body, Literals).
+
+%!  specialise_hg(+Hs, +Hg, +Negatives, +Positives, -NewHg) is det.
+%
+%   NewHg is the first of minimum_hgs/5's G: a minimum set of conditions of h_s that rejects every
+%   negative the greedy reduction rejects while accepting every positive, Hg deciding ties.
+specialise_hg(Hs, Hg, Negatives, Positives, NewHg) :-
+    minimum_hgs(Hs, Hg, Negatives, Positives, [NewHg|_]).
 
 %   indexed_condition(+I-L): L is a condition.
 indexed_condition(_-L) :-
@@ -102,17 +116,18 @@ separates(Hs, Positives, Negatives, Positions) :-
 %   subsets would exceed it is not started, and the greedy h_g is taken instead.
 exact_search_budget(3000).
 
-%   minimum_hg(+Hs, +Conditions, +Old, +Rejected, +Positives, +Greedy, -Ps) is semidet: Ps are
-%   the positions of a minimum set of Conditions that rejects the Rejected negatives and accepts
-%   the Positives, the best by hg_preference/4; fails when the budget runs out first. The
-%   greedy h_g, a solution, bounds the sizes searched.
-minimum_hg(Hs, Conditions, Old, Rejected, Positives, Greedy, Ps) :-
+%   minimum_hg(+Hs, +Conditions, +Old, +Rejected, +Positives, +Greedy, -Minimum) is semidet:
+%   Minimum lists the positions of every minimum set of Conditions that rejects the Rejected
+%   negatives and accepts the Positives, best first by hg_preference/4; fails when the budget runs
+%   out first. The greedy h_g, a solution, bounds the sizes searched.
+minimum_hg(Hs, Conditions, Old, Rejected, Positives, Greedy, Minimum) :-
     exact_search_budget(Budget),
     length(Conditions, N),
     length(Greedy, Max),
     minimum_of_size(0, Max, N, Budget, Hs, Conditions, Rejected, Positives, Found),
     map_list_to_pairs(hg_preference(Hs, Old), Found, Keyed),
-    keysort(Keyed, [_-Ps|_]).
+    keysort(Keyed, Sorted),
+    pairs_values(Sorted, Minimum).
 
 %   minimum_of_size(+K, +Max, +N, +Budget, +Hs, +Conditions, +Rejected, +Positives, -Found):
 %   Found are the separating K-subsets of Conditions for the smallest K from K up to Max that

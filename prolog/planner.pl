@@ -171,7 +171,7 @@ no_plan_reason(_, State, nothing_in_tube) :-
 no_plan_reason(Hypothesis, State, Reason) :-
     setof(Tool, meets_conditions(Hypothesis, State, Tool), Tools),
     !,
-    (   memberchk(gripping(_), State) ; member(Tool, Tools), memberchk(graspable(Tool), State)
+    (   memberchk(gripping(_, _), State) ; member(Tool, Tools), memberchk(graspable(Tool), State)
     ->  max_plan_length(Max),
         Reason = no_plan_within(Max)
     ;   Reason = not_graspable(Tools)

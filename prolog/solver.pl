@@ -1,8 +1,10 @@
 /*  The constraint solver: the primitive goal of position_tool (section 4.3, Fig. 2a).
 
     The placement literals of the tool-pose hypothesis and the action's constraints become linear
-    constraints, in library(clpr), on where the held tool's frame T goes in the tube's frame U: at
-    (X, Y), T's axes along U's (the handle along the tube's axis, its back end towards the back wall).
+    constraints, in library(clpr), on where the held tool goes in the tube's frame U: the frame of the
+    grasp the hand holds it in (world.pl) at (X, Y), its axes along U's (the handle along the tube's
+    axis, its back end, the end away from the hand, towards the back wall). (X, Y) is the handle's
+    centre, whatever the grasp.
     They are posted one literal at a time: the action's physical limits first (the tube's walls), then
     the placement literals. A literal whose constraints cannot hold together with those already posted,
     or that has no numeric form, is left out and reported ("the unsolved constraints are ignored"). Each
@@ -10,7 +12,7 @@
     only one side is bounded; where the tool is now, if neither is), the choice with the most room on
     either side.
 
-    Numeric forms: geometry.pl's meaning of each literal, with every part's box (in T) moved to (X, Y) in
+    Numeric forms: geometry.pl's meaning of each literal, with every part's box (in the grasp's frame) moved to (X, Y) in
     U, the cube's and the tube's boxes in U, and the slack slack(T, 0), T the perception tolerance: contact
     and containment exact, every clear comparison by the tolerance. The action's constraints:
       between_walls(Tool, Tube)     the whole tool between the side walls (y);
@@ -33,8 +35,9 @@
 %!  position_goal(+Hypothesis, +World, +Action, -Pose) is det.
 %   Pose is the primitive goal of Action, position_tool(Tool, Hook, Cube, Tube), in World (world.pl's
 %   term), with the tool_pose Hypothesis (actions.pl):
-%       pose(X, Y, Dropped)     put the held tool's frame T at (X, Y) in Tube's frame, aligned with it;
-%                               Dropped lists the constraint literals that were left out;
+%       pose(X, Y, Dropped)     put the frame of the grasp the tool is held in at (X, Y) in Tube's
+%                               frame, aligned with it; Dropped lists the constraint literals that
+%                               were left out;
 %       no_pose(Why)            nothing to move to: Why is preconditions_false (the action's
 %                               preconditions do not hold in the world) or dropped(Literals), when
 %                               not one constraint could be kept.
@@ -73,14 +76,17 @@ holds_all([Literal|Literals], State) :-
 
 %!  solve_placement(+View, +Tool, +Literals, -Pose) is det.
 %   Pose is pose(X, Y, Dropped) or no_pose(dropped(Literals)), as for position_goal/4, for the constraint
-%   literals Literals, posted in their order, on the boxes of View (world:world_view/3) when Tool moves.
+%   literals Literals, posted in their order, on the boxes of View (world:world_view/3) when Tool moves,
+%   in the grasp the view has it held in (grasp 1 if it is not held).
 solve_placement(View, Tool, Literals, Pose) :-
     view_state(View, State),
     placement(View-State, Tool, Literals, Pose).
 
 % placement(Scene, Tool, Literals, Pose): solve_placement/4 in Scene, the view and its abstract state.
 placement(Scene, Tool, Literals, Pose) :-
-    post_literals(Literals, Scene, X-Y, Kept, Dropped),
+    Scene = _-State,
+    (   memberchk(gripping(Tool, Handle), State) -> grasp_name(Tool, Grasp, Handle) ; Grasp = 1 ),
+    post_literals(Literals, Scene, at(Grasp, X, Y), Kept, Dropped),
     (   Kept == []
     ->  Pose = no_pose(dropped(Dropped))
     ;   Scene = View-_,
@@ -110,9 +116,10 @@ settle(V, Now) :-
     ),
     { V = Value }.
 
-% moved(View, Id, X-Y, Box): the box of a tool or a part (in T) with T at (X, Y), as clpr expressions.
-moved(View, Id, X-Y, box(X0 + X, Y0 + Y, X1 + X, Y1 + Y)) :-
-    tool_frame_box(View, Id, box(X0, Y0, X1, Y1)).
+% moved(View, Id, at(Grasp, X, Y), Box): the box of a tool or a part (in the frame of Grasp) with that
+% frame at (X, Y), as clpr expressions.
+moved(View, Id, at(Grasp, X, Y), box(X0 + X, Y0 + Y, X1 + X, Y1 + Y)) :-
+    tool_frame_box(View, Grasp, Id, box(X0, Y0, X1, Y1)).
 
 % constraints_of(Literal, View-State, At, Constraints): the linear constraints that make Literal hold once
 % the held tool is at At. Fails for a literal with no numeric form.

@@ -68,7 +68,7 @@ close_to(Expected, Actual) :- abs(Expected - Actual) < 1.0e-6.
 % the cube's side (Y <= 0) down to where the hook still overlaps the cube by the tolerance (Y >= -0.045):
 % the middle is -0.0225.
 test(cube_on_the_left) :-
-    world(left, left, [tool_1], World),
+    world(left, left, [held(tool_1, 1)], World),
     goal(World, position_tool(tool_1, tool_1_hook_1, cube, tube), pose(X, Y, Dropped)),
     assertion(close_to(0.01, X)),
     assertion(close_to(-0.0225, Y)),
@@ -76,44 +76,64 @@ test(cube_on_the_left) :-
 
 % Right: the handle beside the cube (Y >= 0), the hook over it (Y <= 0.045).
 test(cube_on_the_right) :-
-    world(right, right, [tool_2], World),
+    world(right, right, [held(tool_2, 1)], World),
     goal(World, position_tool(tool_2, tool_2_hook_1, cube, tube), pose(X, Y, Dropped)),
     assertion(close_to(0.01, X)),
     assertion(close_to(0.0225, Y)),
     assertion(Dropped == []).
 
 test(the_pose_makes_the_placement_hold) :-
-    world(left, left, [tool_1], World),
+    world(left, left, [held(tool_1, 1)], World),
     goal(World, position_tool(tool_1, tool_1_hook_1, cube, tube), pose(X, Y, [])),
-    scene(pose(0.60, -0.05, 0.0), left, left, pose(X, Y, 0.0), [tool_1], Moved),
+    scene(pose(0.60, -0.05, 0.0), left, left, pose(X, Y, 0.0), [held(tool_1, 1)], Moved),
     abstract_state(Moved, State),
     assertion(memberchk(touching(tool_1_hook_1, cube, back), State)),
-    assertion(memberchk(in_free_space(tool_1_handle, tube), State)),
+    assertion(memberchk(in_free_space(tool_1_grasp_1, tube), State)),
     assertion(memberchk(in_free_space(tool_1_hook_1, tube), State)).
+
+% A hook at the front on the left of T (tool_4, say hook_left_front) held in grasp 2, the hand at T's +x
+% end: in that grasp's frame the hook is at the back, on the right. The pose is the grasp frame's, T turned
+% half a turn from it; put there, the hook is against the back of a cube on the right.
+test(the_pose_is_the_held_grasps) :-
+    Front = tool(tool_4, pose(-0.30, -0.25, 0.0), box(-0.15, -0.01, 0.15, 0.01), [box(-0.15, 0.01, -0.12, 0.06)]),
+    tube_object(Tube), cube_object(right, Cube),
+    world_at(pose(0.60, -0.05, 0.0), [Tube, Cube, Front], [held(tool_4, 2)], World),
+    goal(World, position_tool(tool_4, tool_4_hook_1, cube, tube), pose(X, Y, Dropped)),
+    assertion(Dropped == []),
+    assertion(close_to(0.01, X)),
+    assertion(close_to(0.0225, Y)),
+    Turned is pi,
+    Front = tool(_, _, Handle, Hooks),
+    world_at(pose(0.60, -0.05, 0.0), [Tube, Cube, tool(tool_4, pose(X, Y, Turned), Handle, Hooks)],
+             [held(tool_4, 2)], Moved),
+    abstract_state(Moved, State),
+    assertion(memberchk(touching(tool_4_hook_1, cube, back), State)),
+    assertion(memberchk(attached_end(tool_4_grasp_2, tool_4_hook_1, back), State)),
+    assertion(memberchk(attached_side(tool_4_grasp_2, tool_4_hook_1, right), State)).
 
 % The tube turned by 30 degrees, the tool held at another yaw: the pose in U is the same, and the tool
 % put there (X_WT = X_WU X_UT, the tube's yaw) has its hook against the cube's back face in U.
 test(a_tube_at_30_degrees) :-
     Yaw is pi / 6,
     X_WU = pose(0.60, -0.05, Yaw),
-    scene(X_WU, left, left, pose(-0.25, -0.20, 0.4), [tool_1], World),
+    scene(X_WU, left, left, pose(-0.25, -0.20, 0.4), [held(tool_1, 1)], World),
     goal(World, position_tool(tool_1, tool_1_hook_1, cube, tube), pose(X, Y, Dropped)),
     assertion(Dropped == []),
     assertion(close_to(0.01, X)),
     assertion(close_to(-0.0225, Y)),
-    scene(X_WU, left, left, pose(X, Y, 0.0), [tool_1], Moved),
+    scene(X_WU, left, left, pose(X, Y, 0.0), [held(tool_1, 1)], Moved),
     Moved = world(Placed, _, _),
     memberchk(tool(tool_1, pose(_, _, ToolYaw), _, _), Placed),
     assertion(close_to(Yaw, ToolYaw)),
     abstract_state(Moved, State),
-    default_hypothesis([tool_pose(tool_1_handle, tool_1_hook_1, cube, tube)|Body]),
+    default_hypothesis([tool_pose(tool_1_grasp_1, tool_1_hook_1, cube, tube)|Body]),
     forall(member(L, Body), assertion(memberchk(L, State))),
-    assertion(memberchk(in_free_space(tool_1_handle, tube), State)).
+    assertion(memberchk(in_free_space(tool_1_grasp_1, tube), State)).
 
 % Deep in the tube the hook (0.03 wide) cannot reach behind the cube (back face at 0.28) without
 % passing the back wall (0.29): touching is dropped and reported; the walls still hold.
 test(unsatisfiable_constraint_is_dropped) :-
-    world(deep, left, [tool_1], World),
+    world(deep, left, [held(tool_1, 1)], World),
     goal(World, position_tool(tool_1, tool_1_hook_1, cube, tube), pose(X, Y, Dropped)),
     assertion(Dropped == [touching(tool_1_hook_1, cube, back)]),
     assertion(close_to(0.14, X)),                          % up to the back wall
@@ -126,21 +146,21 @@ test(no_constraint_can_hold) :-
     assertion(Pose == no_pose(dropped([between_walls(tool_3, tube)]))).
 
 test(literal_without_numeric_form_is_dropped) :-
-    world(left, left, [tool_1], World),
+    world(left, left, [held(tool_1, 1)], World),
     view(World, View),
     solve_placement(View, tool_1, [before_back_wall(tool_1, tube), away_from(tool_1, cube)], pose(X, _, Dropped)),
     assertion(Dropped == [away_from(tool_1, cube)]),
     assertion(close_to(0.14, X)).
 
 test(unbounded_stays_where_it_is) :-
-    world(left, left, [tool_1], World),
+    world(left, left, [held(tool_1, 1)], World),
     view(World, View),
     solve_placement(View, tool_1, [before_back_wall(tool_1, tube)], pose(_, Y, [])),
     table_pose(pose(_, Y0, _)),
     assertion(close_to(Y0, Y)).
 
 test(learned_placement_literal_is_solved) :-
-    world(left, left, [tool_1], World),
+    world(left, left, [held(tool_1, 1)], World),
     position_goal([tool_pose(H, K, C, T), attached_end(H, K, back), in_free_space(H, T), touching(K, C, back)],
                   World, position_tool(tool_1, tool_1_hook_1, cube, tube), pose(X, Y, Dropped)),
     assertion(Dropped == []),
@@ -149,7 +169,7 @@ test(learned_placement_literal_is_solved) :-
 
 % Two hypotheses, each call with its own: touching the back or the front of the cube.
 test(each_goal_uses_its_own_hypothesis) :-
-    world(left, left, [tool_1], World),
+    world(left, left, [held(tool_1, 1)], World),
     Action = position_tool(tool_1, tool_1_hook_1, cube, tube),
     Front = [tool_pose(H, K, C, _), attached_end(H, K, back), touching(K, C, front)],
     position_goal(Front, World, Action, pose(XFront, _, [])),
@@ -162,19 +182,19 @@ test(preconditions_false_without_the_tool_in_hand, [true(Pose == no_pose(precond
     goal(World, position_tool(tool_1, tool_1_hook_1, cube, tube), Pose).
 
 test(wrong_side_hook_fails_the_conditions, [true(Pose == no_pose(preconditions_false))]) :-
-    world(left, right, [tool_2], World),
+    world(left, right, [held(tool_2, 1)], World),
     goal(World, position_tool(tool_2, tool_2_hook_1, cube, tube), Pose).
 
 test(unknown_object, [error(existence_error(object, tool_9))]) :-
-    world(left, left, [tool_1], World),
+    world(left, left, [held(tool_1, 1)], World),
     goal(World, position_tool(tool_9, tool_1_hook_1, cube, tube), _).
 
 test(unknown_tube, [error(existence_error(tube, tube_9))]) :-
-    world(left, left, [tool_1], World),
+    world(left, left, [held(tool_1, 1)], World),
     goal(World, position_tool(tool_1, tool_1_hook_1, cube, tube_9), _).
 
 test(not_a_position_action, [error(domain_error(position_tool_action, pull_cube(tool_1, k, cube, tube)))]) :-
-    world(left, left, [tool_1], World),
+    world(left, left, [held(tool_1, 1)], World),
     goal(World, pull_cube(tool_1, k, cube, tube), _).
 
 :- end_tests(solver).

@@ -3,11 +3,14 @@
 
     The robot learns tool_pose(Handle, Hook, Cube, Tube) by trial and error. The hypothesis is a
     version space bounded by h_s, the most specific clause (initially the demonstration's
-    preconditions), and h_g, the most general one (initially `true`). A success generalises h_s by
-    a typed, constrained least general generalisation (LGG) and h_g follows it; a failure
-    specialises h_g (hg_search.pl). Clauses are as subsumption.pl describes them. Because h_g shares
-    h_s's variables, the two are kept in one term, version_space(Hs, Hg, Positives, Negatives),
-    when they are stored or sent.
+    preconditions), and its general boundary G, the most general clauses consistent with the
+    examples (initially the one clause `true`): every minimum set of conditions of h_s that rejects
+    the negatives while accepting the positives (hg_search.pl), so that no tie between equally small
+    clauses is decided without evidence. A success generalises h_s by a typed, constrained least
+    general generalisation (LGG) and G is found again over the new h_s; a failure specialises G.
+    Clauses are as subsumption.pl describes them. Because each h_g of G shares h_s's variables, the
+    two are kept in one term, version_space(Hs, G, Positives, Negatives), when they are stored or
+    sent.
 */
 
 :- module(version_space,
@@ -17,6 +20,7 @@
             initial_hs/2,               % +Demonstration, -Hs
             generalise/5,               % +Hs, +Hg, +Positive, -NewHs, -NewHg
             hg_clause/3,                % +Hs, +Hg, -HgClause
+            hg_union/3,                 % +Hs, +G, -Hg
             portray_hypothesis/2,       % +Stream, +Clause
             hypothesis_variable_names/2 % +Clause, -Bindings
           ]).
@@ -28,7 +32,7 @@
 :- use_module(library(occurs)).
 :- use_module(subsumption, [reduce/4, hg_positions/3, type_of/3, numbered/3, shares_variable/2,
                             reachable_variables/3]).
-:- use_module(hg_search, [specialise_hg/5]).
+:- use_module(hg_search, [minimum_hgs/5]).
 
                  /*******************************
                  *        VERSION SPACE         *
@@ -36,26 +40,41 @@
 
 %!  init_version_space(+Demonstration, -VersionSpace) is semidet.
 %
-%   VersionSpace is version_space(Hs, Hg, Positives, Negatives) before any trial: h_s from the
-%   demonstration, h_g = [] (true), the demonstration the only positive, no negatives.
-init_version_space(Demonstration, version_space(Hs, [], [Demonstration], [])) :-
+%   VersionSpace is version_space(Hs, G, Positives, Negatives) before any trial: h_s from the
+%   demonstration, G = [[]] (the one h_g `true`), the demonstration the only positive, no negatives.
+init_version_space(Demonstration, version_space(Hs, [[]], [Demonstration], [])) :-
     initial_hs(Demonstration, Hs).
 
 %!  update_version_space(+VersionSpace0, +Outcome, +Example, -VersionSpace) is semidet.
 %
 %   VersionSpace is VersionSpace0 refined by a trial's Example with Outcome `positive` (h_s
-%   generalised, h_g following, then re-specialised against all negatives, since the followed h_g
-%   may accept a negative again) or `negative` (h_g specialised); the example is appended to its
-%   list (Algorithm 2, lines 10-18).
-update_version_space(version_space(Hs0, Hg0, Pos0, Neg), positive, Example,
-                     version_space(Hs, Hg, Pos, Neg)) :-
+%   generalised and G found anew over it, against all negatives: the literals G's clauses follow to
+%   the new h_s come first among equally small ones) or `negative` (G specialised, its clauses
+%   coming first); the example is appended to its list (Algorithm 2, lines 10-18).
+update_version_space(version_space(Hs0, G0, Pos0, Neg), positive, Example,
+                     version_space(Hs, G, Pos, Neg)) :-
     append(Pos0, [Example], Pos),
-    generalise(Hs0, Hg0, Example, Hs, Hg1),
-    specialise_hg(Hs, Hg1, Neg, Pos, Hg).
-update_version_space(version_space(Hs, Hg0, Pos, Neg0), negative, Example,
-                     version_space(Hs, Hg, Pos, Neg)) :-
+    hg_union(Hs0, G0, Hg0),
+    generalise(Hs0, Hg0, Example, Hs, Followed),
+    minimum_hgs(Hs, Followed, Neg, Pos, G).
+update_version_space(version_space(Hs, G0, Pos, Neg0), negative, Example,
+                     version_space(Hs, G, Pos, Neg)) :-
     append(Neg0, [Example], Neg),
-    specialise_hg(Hs, Hg0, Neg, Pos, Hg).
+    hg_union(Hs, G0, Hg0),
+    minimum_hgs(Hs, Hg0, Neg, Pos, G).
+
+%!  hg_union(+Hs, +G, -Hg) is det.
+%
+%   Hg holds every literal of h_s that a clause of G holds, in h_s's order: what a tool must satisfy
+%   to satisfy every clause of G at once, under one substitution.
+hg_union(clause(_, Body, _), G, Hg) :-
+    include(in_some(G), Body, Hg).
+
+in_some(G, Literal) :-
+    member(Hg, G),
+    member(L, Hg),
+    L == Literal,
+    !.
 
 %!  hg_clause(+Hs, +Hg, -HgClause) is det.
 %

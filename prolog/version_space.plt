@@ -252,9 +252,9 @@ test(hg_follows_through_a_folded_literal) :-
     assertion(Back = touching(_, _, back)),
     assertion(Hg1 == [Back]).
 
-test(init, Hg-Neg == []-[]) :-
+test(init, G-Neg == [[]]-[]) :-
     demo(Demo),
-    init_version_space(Demo, version_space(Hs, Hg, Pos, Neg)),
+    init_version_space(Demo, version_space(Hs, G, Pos, Neg)),
     demo_hs(Expected),
     assertion(Hs =@= Expected),
     assertion(Pos == [Demo]).
@@ -267,17 +267,17 @@ test(the_hook_side_is_the_cube_side) :-
     init_version_space(Demo, VS0),
     trial(1, [cube_side(right)], Imitation),
     update_version_space(VS0, negative, Imitation, VS1),
-    VS1 = version_space(Hs1, Hg1, _, _),
+    VS1 = version_space(Hs1, G1, _, _),
     hs_literal(Hs1, 2, CubeLeft),
-    assertion(Hg1 == [CubeLeft]),
+    assertion(G1 == [[CubeLeft]]),
     trial(2, [cube_side(right), hook_side(right)], Right),
     update_version_space(VS1, positive, Right, VS2),
-    VS2 = version_space(Hs2, Hg2, Pos, Neg),
+    VS2 = version_space(Hs2, G2, Pos, Neg),
     expected_side_hs(Head, Body),
     assertion(clause_variant(Hs2, Head, Body)),
     hs_literal(Hs2, 2, CubeSide),
     hs_literal(Hs2, 4, HookSide),
-    assertion(Hg2 == [CubeSide, HookSide]),
+    assertion(G2 == [[CubeSide, HookSide]]),
     assertion(Pos == [Demo, Right]),
     assertion(Neg == [Imitation]).
 
@@ -289,14 +289,33 @@ test(invariants_over_a_run) :-
     trial(3, [hook_end(front)], E3),
     trial(4, [narrow(false)], E4),
     foldl(update, [negative-E1, positive-E2, negative-E3, positive-E4], VS0, VS),
-    VS = version_space(Hs, Hg, Pos, Neg),
-    assertion(sub_body(Hg, Hs)),
+    VS = version_space(Hs, G, Pos, Neg),
+    assertion(G = [_|_]),
     assertion(forall(member(P, Pos), covers(Hs, P))),
-    hg_clause(Hs, Hg, HgClause),
-    assertion(forall(member(P, Pos), covers(HgClause, P))),
-    assertion(rejects_all(Hs, Hg, Neg)),
-    assertion(irredundant(Hs, Hg, Neg)),
-    assertion(\+ memberchk(narrower(_, _), Hg)).
+    forall(member(Hg, G),
+           ( assertion(sub_body(Hg, Hs)),
+             hg_clause(Hs, Hg, HgClause),
+             assertion(forall(member(P, Pos), covers(HgClause, P))),
+             assertion(rejects_all(Hs, Hg, Neg)),
+             assertion(irredundant(Hs, Hg, Neg)),
+             assertion(\+ memberchk(narrower(_, _), Hg)) )),
+    % G is every clause of its size that is consistent with the examples: all equally small
+    maplist(length, G, [Size|Sizes]),
+    assertion(maplist(==(Size), Sizes)).
+
+%   Two equally small clauses reject the one negative: a cube on the other wall, deeper, where the
+%   demonstration's tool failed. G keeps both, rather than a tie decided by the order of terms; it
+%   lists them in that order.
+test(a_tie_between_minimum_clauses_is_kept) :-
+    trial(1, [depth(shallow)], Demo),
+    init_version_space(Demo, VS0),
+    trial(1, [cube_side(right), depth(deep)], Imitation),
+    update_version_space(VS0, negative, Imitation, version_space(Hs, G, _, _)),
+    hs_literal(Hs, 2, CubeLeft),
+    Hs = clause(_, Body, _),
+    last(Body, Shallow),
+    assertion(Shallow = in_tube_depth(_, _, shallow)),
+    assertion(G == [[Shallow], [CubeLeft]]).        % in the standard order of their literals
 
 %   update(+Outcome-Example, +VS0, -VS): foldl form of update_version_space/4.
 update(Outcome-Example, VS0, VS) :-

@@ -9,10 +9,12 @@
       type        what an object is: the typing of an example, never a condition of a hypothesis;
       situation   where the cube is relative to the tube;
       structure   how a tool is made: which end and side of its handle a hook is on, the parts' sizes against
-                  each other and against the tube, and whether its handle fits between the gripper's fingertips;
+                  each other and against the tube, and whether its handle fits between the gripper's fingertips.
+                  A tool has a handle object for each of its two grasps (world.pl): the handle as the hand
+                  would hold it, at one end or the other, and the ends and sides are stated for that grasp;
       placement   where a tool's parts are relative to the cube and the tube: what moving the tool makes true
                   (position_tool's effects), so the constraint solver's business;
-      gripper     what the robot holds.
+      gripper     what the robot holds, and in which grasp.
 */
 :- module(vocabulary, [
     literal_kind/2,
@@ -50,7 +52,7 @@ literal_kind(graspable(_), structure).
 literal_kind(touching(_, _, _), placement).
 literal_kind(in_free_space(_, _), placement).
 literal_kind(away_from(_, _), placement).
-literal_kind(gripping(_), gripper).
+literal_kind(gripping(_, _), gripper).
 literal_kind(gripper_empty, gripper).
 
 %!  world_literal(?Template) is nondet.

@@ -9,16 +9,25 @@
         cube(Id, Pose, Extent)                O at the cube's centre;
         tube(Id, Pose, Outer, Free)           O at the middle of the mouth, +x along the axis into the tube;
                                               Outer its footprint, Free its inner floor;
-        tool(Id, Pose, Handle, Hooks)         the tool's frame T: +x along the handle towards its back end,
-                                              +y its left; Hooks a list of boxes.
-    HeldTools is [] or [Tool], the tool in the gripper. The gripper's fingertips are at most MaxOpening -
-    Margin apart (its joints' full opening less the fingertips' overlap).
+        tool(Id, Pose, Handle, Hooks)         the tool's own frame T (docs/conventions.md: +x along the
+                                              handle towards the end its hooks are nearer), +y its left;
+                                              Hooks a list of boxes.
+    HeldTools is [] or [held(Tool, Grasp)]: the tool in the gripper and the grasp it is held in. The
+    gripper's fingertips are at most MaxOpening - Margin apart (its joints' full opening less the
+    fingertips' overlap).
 
-    Structural literals compare boxes in the tool's own frame (a tube's in the tube's), so they hold at any
+    A grasp is the end of the handle the hand takes: grasp 1 the hand near T's -x end, grasp 2 near its +x
+    end. Each grasp has a frame of its own, T itself for grasp 1 and T turned half a turn for grasp 2, whose
+    +x (its back end) runs away from the hand. A tool offers both grasps, so it has a handle object for each,
+    <Tool>_grasp_1 and <Tool>_grasp_2 (grasp_name/3): every literal about a handle is stated for its grasp,
+    attached_end(<Tool>_grasp_2, Hook, back) meaning that the hook is at the end away from the hand when the
+    hand takes the handle near T's +x end. Hooks are <Tool>_hook_<N>, N = 1, 2, ... in the record's order,
+    whatever the grasp.
+
+    Structural literals compare boxes in the grasp's frame (a tube's in the tube's), so they hold at any
     pose. Situation and placement literals compare boxes in the tube's frame U (the first tube of the record;
     W if there is none): the corners of every object and part are mapped into U and bounded, so back (+x),
-    front, left (+y), right and depth are relative to the tube's axis at any yaw. The parts of a tool are
-    named here: <Tool>_handle and <Tool>_hook_<N>, N = 1, 2, ... in the record's order.
+    front, left (+y), right and depth are relative to the tube's axis at any yaw.
 
     What each literal means in numbers is prolog/geometry.pl's, read here with the perception tolerance,
     stated once in tolerance/1, as both slacks. The literals the abstract state can hold, and the words they
@@ -31,8 +40,9 @@
     world_view/3,
     view_state/2,
     known_object/2,
+    grasp_name/3,
     frame_box/3,
-    tool_frame_box/3,
+    tool_frame_box/4,
     free_space_box/3,
     tool_frame_pose/3,
     aligned_object/2
@@ -79,9 +89,10 @@ goal_expansion(size_of(Role, Box, size(Length, Width)), (Box = Template, Length 
 %   Cubes   [cube(Id, Box)], Box in U;
 %   Tubes   [tube(Id, Outer, Free, size(Length, Width))], Outer and Free in U, the size the free space's;
 %   Tools   [tool(Id, PoseU, Parts)], PoseU X_UT; Parts [part(Name, Role, OwnBox, Box, size(Length,
-%           Width))], Role handle or hook, the handle first, OwnBox in T and Box in U (the sizes the size
-%           literals compare);
-%   Held    [] or [Tool]; Grip the widest handle the fingertips close on (MaxOpening - Margin).
+%           Width))], Role grasp(1), grasp(2) (the handle in each grasp, those two first) or hook, OwnBox
+%           in T and Box in U (the sizes the size literals compare);
+%   Held    [] or [held(Tool, Grasp)]; Grip the widest handle the fingertips close on (MaxOpening -
+%           Margin).
 
 %!  world_view(+World, ?Tube, -View) is det.
 %   View is World in the frame of Tube (unbound: the first tube of the record, or W if it has none).
@@ -122,11 +133,31 @@ view_object(tool(Id, Pose, Handle, Hooks), Frame, Cs-Us-[tool(Id, PoseU, Parts)|
     in_frame(Frame, Pose, Inverse),
     Inverse = pose_in(_, _, X, Y, Yaw),
     PoseU = pose(X, Y, Yaw),
-    atom_concat(Id, '_handle', HandleName),
+    grasp_name(Id, 1, Grasp1),
+    grasp_name(Id, 2, Grasp2),
     mapped_box(Inverse, Handle, HandleU),
     size_of(handle, Handle, HandleSize),
     hook_parts(Hooks, 1, Id, Inverse, HookParts),
-    Parts = [part(HandleName, handle, Handle, HandleU, HandleSize)|HookParts].
+    Parts = [part(Grasp1, grasp(1), Handle, HandleU, HandleSize),
+             part(Grasp2, grasp(2), Handle, HandleU, HandleSize)|HookParts].
+
+%!  grasp_name(?Tool, ?Grasp, ?Name) is det.
+%   Name is the handle object of Tool in Grasp (1 or 2): <Tool>_grasp_<Grasp>. With Name bound, Tool and
+%   Grasp are read off it.
+grasp_name(Tool, Grasp, Name) :-
+    (   atom(Name)
+    ->  sub_atom(Name, Before, _, 0, Suffix),
+        atom_concat('_grasp_', Digit, Suffix),
+        atom_number(Digit, Grasp),
+        sub_atom(Name, 0, Before, _, Tool),
+        !
+    ;   atomic_list_concat([Tool, '_grasp_', Grasp], Name)
+    ).
+
+% in_grasp(Grasp, Box_T, Box): a box of T in the frame of Grasp (grasp 2: T turned half a turn).
+in_grasp(1, Box, Box).
+in_grasp(2, box(X0, Y0, X1, Y1), box(A0, B0, A1, B1)) :-
+    A0 is -X1, B0 is -Y1, A1 is -X0, B1 is -Y0.
 
 % hook_parts(Hooks, N, Tool, X_UT, Parts): the parts of the hooks from the N-th on.
 hook_parts([], _, _, _, []).
@@ -197,11 +228,17 @@ check_unique_ids(Objects) :-
     ;   true
     ).
 
-% check_held_tools(HeldTools, Objects): at most one tool is held, and it is one of Objects.
+% check_held_tools(HeldTools, Objects): at most one tool is held, in grasp 1 or 2, and it is one of Objects.
 check_held_tools(HeldTools, Objects) :-
     (   HeldTools = [_, _|_]
     ->  domain_error(at_most_one_held_tool, HeldTools)
-    ;   forall(member(Tool, HeldTools), must_be_listed_tool(Tool, Objects))
+    ;   forall(member(Held, HeldTools), must_be_held_tool(Held, Objects))
+    ).
+
+must_be_held_tool(Held, Objects) :-
+    (   Held = held(Tool, Grasp), memberchk(Grasp, [1, 2])
+    ->  must_be_listed_tool(Tool, Objects)
+    ;   type_error(held(tool, grasp), Held)
     ).
 
 must_be_listed_tool(Tool, Objects) :-
@@ -245,13 +282,14 @@ known_object(View, Id) :- part(View, _, Id, _, _, _).
 frame_box(view(Cubes, _, _, _, _), Id, Box) :- memberchk(cube(Id, Box), Cubes), !.
 frame_box(View, Id, Box) :- part(View, _, Id, _, _, Box), !.
 
-%!  tool_frame_box(+View, +Id, -Box) is semidet.
-%   Box is a tool's (around all its parts) or a part's box in the tool's own frame T.
-tool_frame_box(view(_, _, Tools, _, _), Id, Box) :-
-    memberchk(tool(Id, _, [part(_, _, Handle, _, _)|Hooks]), Tools),
+%!  tool_frame_box(+View, +Grasp, +Id, -Box) is semidet.
+%   Box is a tool's (around all its parts) or a part's box in the frame of the tool's Grasp (1 or 2).
+tool_frame_box(view(_, _, Tools, _, _), Grasp, Id, Box) :-
+    memberchk(tool(Id, _, [part(_, _, Handle, _, _), _|Hooks]), Tools),
     !,
-    foldl([part(_, _, Own, _, _), B0, B]>>enclosing(Own, B0, B), Hooks, Handle, Box).
-tool_frame_box(View, Id, Box) :- part(View, _, Id, _, Box, _), !.
+    foldl([part(_, _, Own, _, _), B0, B]>>enclosing(Own, B0, B), Hooks, Handle, Own),
+    in_grasp(Grasp, Own, Box).
+tool_frame_box(View, Grasp, Id, Box) :- part(View, _, Id, _, Own, _), !, in_grasp(Grasp, Own, Box).
 
 enclosing(box(A0, B0, A1, B1), box(C0, D0, C1, D1), box(E0, F0, E1, F1)) :-
     E0 is min(A0, C0), F0 is min(B0, D0), E1 is max(A1, C1), F1 is max(B1, D1).
@@ -295,9 +333,10 @@ state(view(Cubes, Tubes, Tools, Held, Grip)) -->
     cube_literals(Cubes, Tubes),
     tool_literals(Tools, Cubes, Tubes, Grip).
 
-%   gripping(Tool): the gripper holds Tool; gripper_empty: it holds nothing.
+%   gripping(Tool, Handle): the gripper holds Tool in the grasp of its Handle object; gripper_empty: it holds
+%   nothing.
 gripper_literals([]) --> [gripper_empty].
-gripper_literals([Tool]) --> [gripping(Tool)].
+gripper_literals([held(Tool, Grasp)]) --> { grasp_name(Tool, Grasp, Handle) }, [gripping(Tool, Handle)].
 
 tube_literals([]) --> [].
 tube_literals([tube(U, _, _, _)|Tubes]) --> [tube(U)], tube_literals(Tubes).
@@ -325,11 +364,14 @@ situation([tube(U, Outer, _, _)|Tubes], C, Box) -->
 % tool_literals(Tools, Cubes, Tubes, Grip): what each tool and its parts are, how it is made, where it is.
 tool_literals([], _, _, _) --> [].
 tool_literals([tool(T, _, Parts)|Tools], Cubes, Tubes, Grip) -->
-    { Parts = [part(H, handle, Handle, _, HandleSize)|Hooks] },
+    { Parts = [part(G1, grasp(1), Handle, _, HandleSize), part(G2, grasp(2), _, _, _)|Hooks],
+      in_grasp(2, Handle, Handle2) },
     [tool(T)],
     (   { meets(graspable(HandleSize, Grip)) } -> [graspable(T)] ; [] ),
     part_literals(Parts, T),
-    hook_literals(Hooks, H, Handle, HandleSize, Tubes),
+    attachment_literals(Hooks, 1, G1, Handle),
+    attachment_literals(Hooks, 2, G2, Handle2),
+    fits_across_literals(Hooks, HandleSize, Tubes),
     size_literals(Parts, Parts, Tubes),
     placement_literals(Parts, Cubes, Tubes),
     away_from(Cubes, T, Parts),
@@ -338,16 +380,23 @@ tool_literals([tool(T, _, Parts)|Tools], Cubes, Tubes, Grip) -->
 part_literals([], _) --> [].
 part_literals([part(P, Role, _, _, _)|Parts], T) -->
     [part_of(P, T)],
-    (   { Role == handle } -> [handle(T, P)] ; [hook(T, P)] ),
+    (   { Role == hook } -> [hook(T, P)] ; [handle(T, P)] ),
     part_literals(Parts, T).
 
-%   attached_end, attached_side and fits_across: each hook against its handle, in the tool's frame.
-hook_literals([], _, _, _, _) --> [].
-hook_literals([part(K, hook, Hook, _, HookSize)|Hooks], H, Handle, HandleSize, Tubes) -->
-    (   { meets(attached_end(Handle, Hook, End)) } -> [attached_end(H, K, End)] ; [] ),
-    (   { meets(attached_side(Handle, Hook, Side)) } -> [attached_side(H, K, Side)] ; [] ),
+%   attached_end and attached_side: each hook against the handle of one grasp, in that grasp's frame
+%   (Handle is the handle's box there).
+attachment_literals([], _, _, _) --> [].
+attachment_literals([part(K, hook, Own, _, _)|Hooks], Grasp, G, Handle) -->
+    { in_grasp(Grasp, Own, Hook) },
+    (   { meets(attached_end(Handle, Hook, End)) } -> [attached_end(G, K, End)] ; [] ),
+    (   { meets(attached_side(Handle, Hook, Side)) } -> [attached_side(G, K, Side)] ; [] ),
+    attachment_literals(Hooks, Grasp, G, Handle).
+
+%   fits_across: each hook beside its handle, whatever the grasp.
+fits_across_literals([], _, _) --> [].
+fits_across_literals([part(K, hook, _, _, HookSize)|Hooks], HandleSize, Tubes) -->
     fits_across(Tubes, K, HookSize, HandleSize),
-    hook_literals(Hooks, H, Handle, HandleSize, Tubes).
+    fits_across_literals(Hooks, HandleSize, Tubes).
 
 fits_across([], _, _, _) --> [].
 fits_across([tube(U, _, _, FreeSize)|Tubes], K, HookSize, HandleSize) -->

@@ -74,7 +74,7 @@ positioned_objects([Tube, Cube, Tool]) :-
 
 positioned_scene(World) :-
     positioned_objects(Objects),
-    world_of(Objects, [tool_1], World).
+    world_of(Objects, [held(tool_1, 1)], World).
 
 state(World, State) :- abstract_state(World, State).
 
@@ -91,7 +91,7 @@ tube_pose(pose(1.10, -0.30, Yaw)) :- Yaw is pi.
 test(parts_are_named_by_the_world_model) :-
     scene(left, [], World),
     state(World, State),
-    forall(member(L, [handle(tool_1, tool_1_handle), hook(tool_3, tool_3_hook_1), hook(tool_3, tool_3_hook_2),
+    forall(member(L, [handle(tool_1, tool_1_grasp_1), hook(tool_3, tool_3_hook_1), hook(tool_3, tool_3_hook_2),
                       part_of(tool_3_hook_2, tool_3), cube(cube), tube(tube), tool(tool_5)]),
            assertion(memberchk(L, State))),
     assertion(\+ memberchk(hook(tool_4, _), State)).
@@ -106,11 +106,15 @@ test(pose_must_be_numbers, [error(type_error(object_term, _))]) :-
 
 test(held_tool_must_be_a_tool, [error(existence_error(tool, tool_9))]) :-
     tube_object(Tube),
-    world_of([Tube], [tool_9], World),
+    world_of([Tube], [held(tool_9, 1)], World),
     abstract_state(World, _).
 
-test(one_held_tool_at_most, [error(domain_error(at_most_one_held_tool, [tool_1, tool_2]))]) :-
-    scene(left, [tool_1, tool_2], World),
+test(a_held_tool_is_held_in_a_grasp, [error(type_error(held(tool, grasp), tool_1))]) :-
+    scene(left, [tool_1], World),
+    abstract_state(World, _).
+
+test(one_held_tool_at_most, [error(domain_error(at_most_one_held_tool, [held(tool_1, 1), held(tool_2, 1)]))]) :-
+    scene(left, [held(tool_1, 1), held(tool_2, 1)], World),
     abstract_state(World, _).
 
 test(ids_are_unique, [error(domain_error(unique_object_ids, tube))]) :-
@@ -176,47 +180,73 @@ test(situation_is_judged_against_the_tube_box) :-
 
 test(attached_end_back) :-
     scene(left, [], World),
-    assertion(holds(World, attached_end(tool_1_handle, tool_1_hook_1, back))),
-    assertion(\+ holds(World, attached_end(tool_1_handle, tool_1_hook_1, front))).
+    assertion(holds(World, attached_end(tool_1_grasp_1, tool_1_hook_1, back))),
+    assertion(\+ holds(World, attached_end(tool_1_grasp_1, tool_1_hook_1, front))).
 
 test(attached_end_front, [nondet, true(End == front)]) :-
     scene(left, [], World),
-    holds(World, attached_end(tool_5_handle, tool_5_hook_1, End)).
+    holds(World, attached_end(tool_5_grasp_1, tool_5_hook_1, End)).
 
 test(attached_end_middle, [nondet, true(End == middle)]) :-
     handle_box(Handle),
     world_of([tool(tool_1, pose(0.0, -0.3, 0.0), Handle, [box(-0.015, 0.01, 0.015, 0.06)])], [], World),
-    holds(World, attached_end(tool_1_handle, tool_1_hook_1, End)).
+    holds(World, attached_end(tool_1_grasp_1, tool_1_hook_1, End)).
 
 test(attached_side, [nondet, true(Sides == [left-left, right-right, t1-left, t2-right])]) :-
     scene(left, [], World),
-    holds(World, attached_side(tool_1_handle, tool_1_hook_1, S1)),
-    holds(World, attached_side(tool_2_handle, tool_2_hook_1, S2)),
-    holds(World, attached_side(tool_3_handle, tool_3_hook_1, T1)),
-    holds(World, attached_side(tool_3_handle, tool_3_hook_2, T2)),
+    holds(World, attached_side(tool_1_grasp_1, tool_1_hook_1, S1)),
+    holds(World, attached_side(tool_2_grasp_1, tool_2_hook_1, S2)),
+    holds(World, attached_side(tool_3_grasp_1, tool_3_hook_1, T1)),
+    holds(World, attached_side(tool_3_grasp_1, tool_3_hook_2, T2)),
     Sides = [S1-left, S2-right, t1-T1, t2-T2].
+
+% In grasp 2 the hand takes the handle at the end its hooks are nearer: the hooks are at the other end from
+% the hand's, and on the other side.
+test(the_other_grasp_turns_ends_and_sides) :-
+    scene(left, [], World),
+    state(World, S),
+    assertion(memberchk(attached_end(tool_1_grasp_2, tool_1_hook_1, front), S)),
+    assertion(memberchk(attached_side(tool_1_grasp_2, tool_1_hook_1, right), S)),
+    assertion(memberchk(attached_end(tool_5_grasp_2, tool_5_hook_1, back), S)),     % a front hook
+    assertion(memberchk(attached_side(tool_5_grasp_2, tool_5_hook_1, right), S)),
+    assertion(memberchk(handle(tool_5, tool_5_grasp_2), S)),
+    assertion(memberchk(part_of(tool_5_grasp_2, tool_5), S)),
+    % what does not depend on the grasp is the same for both
+    assertion(memberchk(wider(tool_1_hook_1, tool_1_grasp_2), S)),
+    assertion(\+ memberchk(narrower(tool_1_grasp_1, tool_1_grasp_2), S)).
+
+test(a_middle_hook_is_in_the_middle_in_both_grasps) :-
+    handle_box(Handle),
+    world_of([tool(tool_1, pose(0.0, -0.3, 0.0), Handle, [box(-0.015, 0.01, 0.015, 0.06)])], [], World),
+    assertion(holds(World, attached_end(tool_1_grasp_2, tool_1_hook_1, middle))),
+    assertion(holds(World, attached_side(tool_1_grasp_2, tool_1_hook_1, right))).
+
+test(grasp_names, [true(Tool-Grasp == tool_12-2)]) :-
+    grasp_name(tool_12, 2, Name),
+    assertion(Name == tool_12_grasp_2),
+    grasp_name(Tool, Grasp, Name).
 
 test(no_hook_no_structure, [fail]) :-
     scene(left, [], World),
-    holds(World, attached_end(tool_4_handle, _, _)).
+    holds(World, attached_end(tool_4_grasp_1, _, _)).
 
 test(widths) :-
     scene(left, [], World),
     state(World, S),
-    assertion(memberchk(wider(tool_1_hook_1, tool_1_handle), S)),        % 0.03 against 0.02
-    assertion(memberchk(narrower(tool_1_handle, tool_1_hook_1), S)),
-    assertion(\+ memberchk(wider(tool_2_hook_1, tool_2_handle), S)),     % 0.02 against 0.02: the same
-    assertion(\+ memberchk(narrower(tool_2_hook_1, tool_2_handle), S)),
-    assertion(memberchk(narrower(tool_1_handle, tube), S)),              % 0.02 against the free width 0.12
-    assertion(\+ memberchk(wider(tool_1_handle, tube), S)),
-    assertion(\+ memberchk(narrower(tool_1_handle, tool_2_handle), S)).  % parts of different tools
+    assertion(memberchk(wider(tool_1_hook_1, tool_1_grasp_1), S)),        % 0.03 against 0.02
+    assertion(memberchk(narrower(tool_1_grasp_1, tool_1_hook_1), S)),
+    assertion(\+ memberchk(wider(tool_2_hook_1, tool_2_grasp_1), S)),     % 0.02 against 0.02: the same
+    assertion(\+ memberchk(narrower(tool_2_hook_1, tool_2_grasp_1), S)),
+    assertion(memberchk(narrower(tool_1_grasp_1, tube), S)),              % 0.02 against the free width 0.12
+    assertion(\+ memberchk(wider(tool_1_grasp_1, tube), S)),
+    assertion(\+ memberchk(narrower(tool_1_grasp_1, tool_2_grasp_1), S)).  % parts of different tools
 
 test(lengths) :-
     scene(left, [], World),
     state(World, S),
-    assertion(memberchk(longer(tool_1_handle, tool_1_hook_1), S)),
-    assertion(memberchk(shorter(tool_1_hook_1, tool_1_handle), S)),
-    assertion(memberchk(longer(tool_1_handle, tube), S)),                % 0.30 against the free length 0.29
+    assertion(memberchk(longer(tool_1_grasp_1, tool_1_hook_1), S)),
+    assertion(memberchk(shorter(tool_1_hook_1, tool_1_grasp_1), S)),
+    assertion(memberchk(longer(tool_1_grasp_1, tube), S)),                % 0.30 against the free length 0.29
     assertion(memberchk(shorter(tool_1_hook_1, tube), S)),
     assertion(\+ memberchk(longer(tool_3_hook_1, tool_3_hook_2), S)).    % both 0.05
 
@@ -255,7 +285,7 @@ test(touching_back_when_positioned) :-
     state(World, S),
     assertion(memberchk(touching(tool_1_hook_1, cube, back), S)),
     assertion(\+ memberchk(touching(tool_1_hook_1, cube, front), S)),
-    assertion(\+ memberchk(touching(tool_1_handle, cube, _), S)).
+    assertion(\+ memberchk(touching(tool_1_grasp_1, cube, _), S)).
 
 test(not_touching_on_the_table) :-
     scene(left, [], World),
@@ -265,27 +295,27 @@ test(not_touching_on_the_table) :-
 test(not_touching_one_centimetre_behind) :-
     tube_object(Tube), cube_object(left, Cube),
     tool_object(hook_left_back, pose(0.02, -0.0225, 0.0), Tool),
-    world_of([Tube, Cube, Tool], [tool_1], World),
+    world_of([Tube, Cube, Tool], [held(tool_1, 1)], World),
     assertion(\+ holds(World, touching(tool_1_hook_1, cube, back))).
 
 test(touching_needs_overlap_across) :-
     tube_object(Tube), cube_object(right, Cube),       % the hook is behind the left half, the cube right
     positioned_tool_1(Tool),
-    world_of([Tube, Cube, Tool], [tool_1], World),
+    world_of([Tube, Cube, Tool], [held(tool_1, 1)], World),
     assertion(\+ holds(World, touching(tool_1_hook_1, cube, back))).
 
 test(touching_the_side_faces) :-
     tube_object(Tube), cube_object(left, Cube),
     tool_object(stick, pose(0.105, 0.0, 0.0), Tool),       % the handle's left edge on the cube's right face
     world_of([Tube, Cube, Tool], [], World),
-    assertion(holds(World, touching(tool_4_handle, cube, right))).
+    assertion(holds(World, touching(tool_4_grasp_1, cube, right))).
 
 test(in_free_space) :-
     positioned_scene(World),
-    assertion(holds(World, in_free_space(tool_1_handle, tube))),
+    assertion(holds(World, in_free_space(tool_1_grasp_1, tube))),
     assertion(holds(World, in_free_space(tool_1_hook_1, tube))),
     scene(left, [], OnTable),
-    assertion(\+ holds(OnTable, in_free_space(tool_1_handle, tube))).
+    assertion(\+ holds(OnTable, in_free_space(tool_1_grasp_1, tube))).
 
 test(away_from) :-
     scene(left, [], World),
@@ -294,15 +324,18 @@ test(away_from) :-
     assertion(\+ holds(Positioned, away_from(tool_1, cube))).
 
 test(gripping) :-
-    scene(left, [tool_2], World),
+    scene(left, [held(tool_2, 1)], World),
     state(World, S),
-    assertion(memberchk(gripping(tool_2), S)),
-    assertion(\+ memberchk(gripping(tool_1), S)),
+    assertion(memberchk(gripping(tool_2, tool_2_grasp_1), S)),
+    assertion(\+ memberchk(gripping(tool_1, _), S)),
     assertion(\+ memberchk(gripper_empty, S)),
     scene(left, [], Empty),
     state(Empty, S0),
     assertion(memberchk(gripper_empty, S0)),
-    assertion(\+ memberchk(gripping(_), S0)).
+    assertion(\+ memberchk(gripping(_, _), S0)),
+    scene(left, [held(tool_2, 2)], InGrasp2),
+    state(InGrasp2, S2),
+    assertion(memberchk(gripping(tool_2, tool_2_grasp_2), S2)).
 
 :- end_tests(spatial).
 
@@ -312,7 +345,7 @@ test(gripping) :-
 test(the_same_state_at_every_pose_of_the_scene) :-
     scene_objects(left, Table), positioned_objects(Positioned), scene_objects(right, Right),
     scene_objects(deep, Deep), scene_objects(outside, Out),
-    forall(member(Objects-Held, [Table-[], Positioned-[tool_1], Right-[tool_2], Deep-[], Out-[]]),
+    forall(member(Objects-Held, [Table-[], Positioned-[held(tool_1, 1)], Right-[held(tool_2, 1)], Deep-[], Out-[]]),
            ( findall(State, ( tube_pose(X_WU), world_at(X_WU, Objects, Held, World), state(World, State) ),
                      [First|Others]),
              length(Others, 4),
@@ -320,7 +353,7 @@ test(the_same_state_at_every_pose_of_the_scene) :-
 
 test(the_tube_at_90_degrees_keeps_left_and_back) :-
     positioned_objects(Objects),
-    world_at(pose(0.50, 0.55, 1.5707963267948966), Objects, [tool_1], World),
+    world_at(pose(0.50, 0.55, 1.5707963267948966), Objects, [held(tool_1, 1)], World),
     World = world(Placed, _, _),
     memberchk(cube(cube, pose(CX, CY, _), _), Placed),
     assertion(abs(CX - 0.465) < 1.0e-9),               % left of the axis is -x of W, depth along +y
@@ -337,16 +370,16 @@ test(a_rotated_tool_keeps_its_hook_end_and_side) :-
              tool_object(hook_left_back, pose(-0.2, -0.3, Yaw), Tool),
              world_of([Tube, Cube, Tool], [], World),
              state(World, S),
-             assertion(memberchk(attached_end(tool_1_handle, tool_1_hook_1, back), S)),
-             assertion(memberchk(attached_side(tool_1_handle, tool_1_hook_1, left), S)),
-             assertion(memberchk(wider(tool_1_hook_1, tool_1_handle), S)),
+             assertion(memberchk(attached_end(tool_1_grasp_1, tool_1_hook_1, back), S)),
+             assertion(memberchk(attached_side(tool_1_grasp_1, tool_1_hook_1, left), S)),
+             assertion(memberchk(wider(tool_1_hook_1, tool_1_grasp_1), S)),
              assertion(memberchk(away_from(tool_1, cube), S)) )).
 
 test(a_tool_at_a_right_angle_to_the_tube_is_not_in_it) :-
     tube_object(Tube), cube_object(left, Cube),
     tool_object(stick, pose(0.20, 0.0, 1.5707963267948966), Tool),   % across the tube, over the walls
-    world_of([Tube, Cube, Tool], [tool_4], World),
-    assertion(\+ holds(World, in_free_space(tool_4_handle, tube))).
+    world_of([Tube, Cube, Tool], [held(tool_4, 1)], World),
+    assertion(\+ holds(World, in_free_space(tool_4_grasp_1, tube))).
 
 :- end_tests(tube_frame).
 
@@ -359,9 +392,9 @@ test(sorted_ground_and_complete) :-
     assertion(msort(State, State)),
     assertion(sort(State, State)),
     forall(member(L, [in_tube(cube, tube), in_tube_side(cube, tube, left), in_tube_depth(cube, tube, shallow),
-                      attached_end(tool_1_handle, tool_1_hook_1, back),
-                      attached_side(tool_1_handle, tool_1_hook_1, left), gripper_empty, graspable(tool_1),
-                      away_from(tool_1, cube), handle(tool_1, tool_1_handle), tool(tool_4)]),
+                      attached_end(tool_1_grasp_1, tool_1_hook_1, back),
+                      attached_side(tool_1_grasp_1, tool_1_hook_1, left), gripper_empty, graspable(tool_1),
+                      away_from(tool_1, cube), handle(tool_1, tool_1_grasp_1), tool(tool_4)]),
            assertion(memberchk(L, State))),
     assertion(\+ memberchk(touching(_, _, _), State)),
     forall(member(L, State), assertion(vocabulary:world_literal(L))).
@@ -370,8 +403,8 @@ test(positioned_state) :-
     positioned_scene(World),
     state(World, State),
     assertion(memberchk(touching(tool_1_hook_1, cube, back), State)),
-    assertion(memberchk(gripping(tool_1), State)),
-    assertion(memberchk(in_free_space(tool_1_handle, tube), State)).
+    assertion(memberchk(gripping(tool_1, tool_1_grasp_1), State)),
+    assertion(memberchk(in_free_space(tool_1_grasp_1, tube), State)).
 
 test(holds) :-
     scene(left, [], World),

@@ -14,18 +14,18 @@
         scenario(Shapes, Teacher)           the scenario's tools' shapes and the teacher's
 
     The oracle labels a trial by the concept the physics implements for this task: the hook at the
-    handle's back end, on the side the cube lies on, and short enough to fit across the tube beside
-    its handle:
+    handle's back end in the grasp the tool is held in (the end away from the hand), on the side the cube
+    lies on, and short enough to fit across the tube beside its handle:
 
         attached_end(Handle, Hook, back), attached_side(Handle, Hook, Side),
         in_tube_side(Cube, Tube, Side), fits_across(Hook, Tube)
 
     A trial's example is the state with its tool placed as the constraint solver would: the hook's
-    front face on the cube's back face, the handle along the cube's open side (world.pl derives the
-    placement literals that then hold). The teacher demonstrates with the scenario's teacher tool, the
+    front face on the cube's back face, the handle along the cube's open side, the tool turned half a
+    turn for grasp 2 (world.pl derives the placement literals that then hold). The teacher demonstrates with the scenario's teacher tool, the
     cube against the left wall. After a success the cube goes against the other wall at a new depth;
     the options offered are the current configuration, the other wall, and both walls at a depth of
-    the other kind (shallow or deep). A run ends when converged/3 holds, or after max_trials/1.
+    the other kind (shallow or deep). A run ends when converged/2 holds, or after max_trials/1.
 */
 :- module(oracle_learning, [
     learning_run/5              % +Layout, +Family, +Seed, +K, -Run
@@ -37,8 +37,8 @@
 :- use_module('../../prolog/world', [aligned_object/2, abstract_state/2, holds/2]).
 :- use_module('../../prolog/version_space', [init_version_space/2, update_version_space/4,
                                               hg_clause/3]).
-:- use_module('../../prolog/learner', [example/5, candidates/2, choose_experiment/6, converged/3,
-                                        hypothesis_text/2]).
+:- use_module('../../prolog/learner', [example/6, candidates/2, choose_experiment/6, converged/2,
+                                        untested/3, hypothesis_text/2]).
 
 max_trials(30).
 
@@ -46,7 +46,8 @@ max_trials(30).
 %   Plays Algorithm 2 on the layout Seed draws from Family (default_scene: the scenario's tools in a
 %   random order; tool_sets: five shapes drawn from the tool sets, the teacher's among them). Run =
 %   run(Trials, Converged, HgText, Untested, Log): Trials is the number of trials after the
-%   demonstration, Converged true or false, Log one trial(Config, Tool, Hook, How, Outcome) each.
+%   demonstration, Converged true or false, HgText the clauses of G, Log one trial(Config, Use, How,
+%   Outcome) each.
 learning_run(Layout, Family, Seed, K, run(Trials, Converged, HgText, Untested, Log)) :-
     set_random(seed(Seed)),
     layout(Layout, Family, Shapes, Teacher),
@@ -54,15 +55,19 @@ learning_run(Layout, Family, Seed, K, run(Trials, Converged, HgText, Untested, L
     Demo0 = config(left, Depth0),
     nth1(T, Shapes, Teacher), !,
     tool_id(T, TeacherTool),
-    placed_example(Layout-Shapes, Demo0, TeacherTool, 1, Demo),
+    placed_example(Layout-Shapes, Demo0, use(TeacherTool, _, _), 1, 1, Demo),
     init_version_space(Demo, VS0),
     next_configuration(Layout, Demo0, Current),
     max_trials(N),
     trials(0, N, Layout-Shapes, K, Current, 0-0, [], VS0, VS, Log, Converged, Untested),
     length(Log, Trials),
-    VS = version_space(Hs, Hg, _, _),
-    hg_clause(Hs, Hg, HgClause),
-    hypothesis_text(HgClause, HgText).
+    VS = version_space(Hs, G, _, _),
+    maplist(hg_text(Hs), G, Texts),
+    atomic_list_concat(Texts, HgText).
+
+hg_text(Hs, Hg, Text) :-
+    hg_clause(Hs, Hg, Clause),
+    hypothesis_text(Clause, Text).
 
 % trials(+I, +N, +Scene, +K, +Current, +Successes-Longest, +Tried, +VS0, -VS, -Log, -Converged,
 %        -Untested): trials I+1, ... from the Current configuration, Successes the current run of
@@ -70,22 +75,23 @@ learning_run(Layout, Family, Seed, K, run(Trials, Converged, HgText, Untested, L
 %        order of their ids.
 trials(I, N, Scene, K, Current, Successes-Longest, Tried, VS0, VS, Log, Converged, Untested) :-
     options(Scene, Current, Options),
-    (   converged(VS0, Options, Untested0)
-    ->  VS = VS0, Log = [], Converged = true, Untested = Untested0
+    (   converged(VS0, Options)
+    ->  VS = VS0, Log = [], Converged = true, untested(VS0, Options, Untested)
     ;   I >= N
     ->  VS = VS0, Log = [], Converged = false, Untested = []
-    ;   choose_experiment(VS0, Options, Tried, Longest, K,
-                          experiment(Config, Tool, Hook, _, _, How, _))
-    ->  oracle(Scene, Config, Tool, Hook, Outcome),
-        tool_hook_number(Tool, Hook, HookNumber),
-        placed_example(Scene, Config, Tool, HookNumber, Example),
+    ;   choose_experiment(VS0, Options, Tried, Longest, K, experiment(Config, Use, _, _, How, _))
+    ->  oracle(Scene, Config, Use, Outcome),
+        Use = use(_, Handle, Hook),
+        part_number(Handle, Grasp),
+        part_number(Hook, HookNumber),
+        placed_example(Scene, Config, Use, Grasp, HookNumber, Example),
         update_version_space(VS0, Outcome, Example, VS1),
-        Log = [trial(Config, Tool, Hook, How, Outcome)|Log1],
+        Log = [trial(Config, Use, How, Outcome)|Log1],
         I1 is I + 1,
         Scene = Layout-_,
         (   Outcome == positive
         ->  Successes1 is Successes + 1, next_configuration(Layout, Config, Next), Tried1 = Tried
-        ;   Successes1 = 0, Next = Config, Tried1 = [Config-Tool-Hook|Tried]
+        ;   Successes1 = 0, Next = Config, Tried1 = [Config-Use|Tried]
         ),
         Longest1 is max(Longest, Successes1),
         trials(I1, N, Scene, K, Next, Successes1-Longest1, Tried1, VS1, VS, Log1, Converged, Untested)
@@ -139,10 +145,10 @@ depth_kind(Layout, Depth, Kind) :-
     holds(World, in_tube_depth(cube, tube, Kind)),
     !.
 
-% oracle(+Scene, +Config, +Tool, +Hook, -Outcome): what the physics does (see the module comment).
-oracle(Scene, Config, Tool, Hook, Outcome) :-
+% oracle(+Scene, +Config, +Use, -Outcome): what the physics does (see the module comment).
+oracle(Scene, Config, use(Tool, Handle, Hook), Outcome) :-
     table_state(Scene, Config, State),
-    example(State, Tool, Hook, clause(tool_pose(Handle, Hook, Cube, Tube), Body, _), true),
+    example(State, Tool, Handle, Hook, clause(tool_pose(Handle, Hook, Cube, Tube), Body, _), true),
     (   memberchk(attached_end(Handle, Hook, back), Body),
         memberchk(attached_side(Handle, Hook, Side), Body),
         memberchk(in_tube_side(Cube, Tube, Side), Body),
@@ -168,10 +174,11 @@ layout(Layout, tool_sets, Shapes, Teacher) :-
 tool_id(I, Tool) :-
     format(atom(Tool), 'tool_~d', [I]).
 
-tool_hook_number(Tool, Hook, N) :-
-    atom_concat(Tool, '_hook_', Prefix),
-    atom_concat(Prefix, NAtom, Hook),
-    atom_number(NAtom, N).
+% part_number(+Part, -N): the number a part's name ends in (<tool>_grasp_N, <tool>_hook_N).
+part_number(Part, N) :-
+    atomic_list_concat(Pieces, '_', Part),
+    last(Pieces, Last),
+    atom_number(Last, N).
 
                  /*******************************
                  *      STATES FROM BOXES       *
@@ -184,21 +191,33 @@ table_state(Scene, Config, State) :-
     box_world(Layout, Objects, [], World),
     abstract_state(World, State).
 
-% placed_example(+Scene, +Config, +Tool, +HookNumber, -Example): the example of Tool's hook placed
-% against the cube's back face, the handle along the cube's open side, the tool held.
-placed_example(Scene, Config, Tool, HookNumber, Example) :-
+% placed_example(+Scene, +Config, +Use, +Grasp, +HookNumber, -Example): the example of the use's tool held in
+% Grasp, its hook HookNumber placed against the cube's back face, the handle along the cube's open side. In
+% grasp 2 the tool lies turned half a turn about its handle's centre: the frame that world.pl then gives
+% it is the grasp's own, and its grasp 1 (whose handle object names the example) is the use's grasp.
+placed_example(Scene, Config, use(Tool, _, _), Grasp, HookNumber, Example) :-
     Scene = Layout-_,
     scene_objects(Scene, Config, Objects0),
-    selectchk(tool(Tool, Box, Handle, Hooks), Objects0, Objects1),
+    selectchk(tool(Tool, Box0, Handle0, Hooks0), Objects0, Objects1),
+    (   Grasp =:= 1
+    ->  [Box, Handle|Hooks] = [Box0, Handle0|Hooks0]
+    ;   maplist(turned_about(Handle0), [Box0, Handle0|Hooks0], [Box, Handle|Hooks])
+    ),
     memberchk(cube(cube, Cube), Objects1),
     nth1(HookNumber, Hooks, Hook),
     Config = config(Side, _),
     placement(Side, Cube, Handle, Hook, Dx, Dy),
     maplist(moved(Dx, Dy), [Box, Handle|Hooks], [Box1, Handle1|Hooks1]),
-    box_world(Layout, [tool(Tool, Box1, Handle1, Hooks1)|Objects1], [Tool], World),
+    box_world(Layout, [tool(Tool, Box1, Handle1, Hooks1)|Objects1], [held(Tool, 1)], World),
     abstract_state(World, State),
     format(atom(HookId), '~w_hook_~d', [Tool, HookNumber]),
-    example(State, Tool, HookId, Example, true).
+    format(atom(HandleId), '~w_grasp_1', [Tool]),
+    example(State, Tool, HandleId, HookId, Example, true).
+
+% turned_about(+Handle, +Box, -Turned): Box turned half a turn about the centre of the box Handle.
+turned_about(box(HX0, HY0, HX1, HY1), box(X0, Y0, X1, Y1), box(A0, B0, A1, B1)) :-
+    A0 is HX0 + HX1 - X1, A1 is HX0 + HX1 - X0,
+    B0 is HY0 + HY1 - Y1, B1 is HY0 + HY1 - Y0.
 
 % box_world(+Layout, +Objects, +Held, -World): the world of objects given by their boxes in W
 % (world.pl's aligned_object/2), with the layout's gripper.

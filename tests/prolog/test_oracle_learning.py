@@ -69,16 +69,12 @@ def test_the_default_scene_converges_to_the_physics_in_few_trials(layout):
     assert median_low(trials for trials, _, _, _, _ in runs) <= 10
 
 
-def test_layouts_of_both_tool_sets_converge_to_what_they_can_show(layout):
-    # a layout without a hook at the front cannot show that the hook goes at the back; one whose only front hook
-    # is wide, with narrow hooks at the back, cannot tell the end from the width: then the end is listed as
-    # untested
+def test_layouts_of_both_tool_sets_converge_to_the_whole_concept(layout):
+    # every hooked tool, held by the end its hook is nearer, has its hook at the front: so every layout can show
+    # that the hook goes at the back, as it can show the side
     runs = [learning_run(layout, "tool_sets", seed).args for seed in SEEDS]
     assert all(converged == "true" for _, converged, _, _, _ in runs)
-    for _, _, hg, untested, _ in runs:
-        assert "attached_side(Handle, Hook, Side),\n    in_tube_side(Cube, Tube, Side)" in hg
-        end = "attached_end(Handle, Hook, back)"
-        assert end in hg or end in [literal.args[0] for literal in untested]
+    assert all(hg == TARGET_HG for _, _, hg, _, _ in runs)
     assert median_low(trials for trials, _, _, _, _ in runs) <= 10
 
 

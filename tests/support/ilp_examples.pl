@@ -35,7 +35,8 @@ tool_parts(N, I, Tool, Handle, Hook) :-
 %   trial(+N, +Options, -Example): the example of a trial with tool_N: the literals true before
 %   the tool action. Options (defaults): cube_side(left), hook(1), hook_side(left),
 %   hook_end(back), narrow(true) (the hook is narrower than the handle), touching(true) (the
-%   hook touches the cube's back).
+%   hook touches the cube's back), depth(none) (shallow or deep: the cube's in_tube_depth, which
+%   the trial leaves out with none).
 trial(N, Options, clause(tool_pose(Handle, Hook, cube, tube), Body, Types)) :-
     option(hook(I), Options, 1),
     tool_parts(N, I, Tool, Handle, Hook),
@@ -44,6 +45,8 @@ trial(N, Options, clause(tool_pose(Handle, Hook, cube, tube), Body, Types)) :-
     option(hook_end(HookEnd), Options, back),
     option(narrow(Narrow), Options, true),
     option(touching(Touching), Options, true),
+    option(depth(Depth), Options, none),
+    (   Depth == none -> Deep = false ; Deep = true ),
     Candidates = [ true-in_tube(cube, tube),
                    true-in_tube_side(cube, tube, CubeSide),
                    true-attached_end(Handle, Hook, HookEnd),
@@ -52,7 +55,8 @@ trial(N, Options, clause(tool_pose(Handle, Hook, cube, tube), Body, Types)) :-
                    true-longer(Handle, tube),
                    Touching-touching(Hook, cube, back),
                    true-in_free_space(Handle, tube),
-                   true-gripping(Tool)
+                   true-gripping(Tool),
+                   Deep-in_tube_depth(cube, tube, Depth)
                  ],
     include(kept, Candidates, Held),
     pairs_values(Held, Body),
@@ -65,7 +69,8 @@ kept(true-_).
 trial_types(Tool, Handle, Hook,
             [ Handle-handle, Hook-hook, cube-cube, tube-tube, Tool-tool,
               left-value(side), right-value(side),
-              back-value(end), front-value(end), middle-value(end)
+              back-value(end), front-value(end), middle-value(end),
+              shallow-value(depth), deep-value(depth)
             ]).
 
 %   demo(-Example): the teacher's demonstration: tool_1, cube and hook on the left.
