@@ -1,9 +1,9 @@
 """Behaviours: the primitive layer's dispatch. The active action from the planner selects the controllers that
 carry it out (Table 1's technique column) and the goals they get:
 
-  find_tool(T)            IK to above T's grasp point (known, from the global view), the gripper turned along
-                          T's handle (tool_geometry.grasp_pose), visual servoing over it with the wrist camera
-                          (position and yaw), then straight down to take it
+  find_tool(T, H)         IK to above the grasp point of T in the grasp of its handle object H (known, from the
+                          global view), the gripper turned along T's handle (tool_geometry.grasp_pose), visual
+                          servoing over it with the wrist camera (position and yaw), then straight down to take it
   grip_tool(T)            close the gripper; done when it holds something
   position_tool(T, ...)   the constraint solver's goal (the translator's primitive_goal, X_WT, where the held
                           tool's frame must go): lift, carry the tool over its target turning it to the target's
@@ -46,7 +46,7 @@ from systems.messages import (
     ServoRequest,
     ServoStatus,
 )
-from systems.tool_geometry import grasp_pose
+from systems.tool_geometry import grasp_pose, in_grasp
 
 BEHAVIOUR_PERIOD = 0.05  # seconds between two updates
 
@@ -179,13 +179,16 @@ def _find_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -> 
     tool = {t.id: t for t in o.states.of_kind("tool")}.get(tool_id)
     if state.phase in ("start", "to_hover") and tool is None:
         return _fail(state, f"perception does not see tool {tool_id}")
+    grasp = o.active.grasp
     if state.phase == "start":
         tubes = o.states.of_kind("tube")
-        target = grasp_pose(tool, tubes[0].pose.yaw if tubes else 0.0)
+        target = grasp_pose(tool, tubes[0].pose.yaw if tubes else 0.0, grasp)
         state = _grip(replace(state, target=target), "open", "start")
         return _move(state, target, s.table_z + s.hover_height, "to_hover", s.reach_speed_fraction, straight=False)
     if state.phase == "to_hover" and _arrived(state, o.arm):
-        request = ServoRequest(state.next_id, tool_id, (state.target.x, state.target.y), tool.pose.yaw)
+        # The servo measures the grasp point from the end the hand takes: the grasp frame's front end.
+        request = ServoRequest(state.next_id, tool_id, (state.target.x, state.target.y),
+                               in_grasp(tool, grasp).pose.yaw)
         return replace(state, servo_request=request, next_id=state.next_id + 1, phase="servo", servo_corrections=0)
     if state.phase == "servo" and o.servo.request_id == state.servo_request.request_id:
         if o.servo.state == "lost":

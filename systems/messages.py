@@ -28,6 +28,7 @@ OBJECT_KINDS = ("cube", "tube", "tool", "unknown")  # unknown: a shape perceptio
 SIDES = ("left", "right")  # a hook's side of its handle; the tube's wall a cube is against
 HOOK_ENDS = ("back", "front", "middle")
 DEPTHS = ("shallow", "deep")  # the half of the tube a cube lies in
+GRASPS = (1, 2)  # the end of a tool's handle the hand takes: 1 near its frame's -x end, 2 near its +x end
 PLAN_STATUSES = ("waiting", "running", "complete", "failed", "no_plan")
 CONTROLLER_STATES = ("idle", "running", "done", "failed")
 ARM_STATES = ("idle", "moving", "arrived", "failed")
@@ -69,6 +70,28 @@ def _text_of(value: object) -> str:
 
 # The task: the cube out of the tube.
 TASK_GOAL = Term("out_of_tube", ("cube", "tube"))
+
+
+# The world model's names of a tool's parts (prolog/world.pl): a handle object for each grasp, <tool>_grasp_<k>,
+# and the hooks, <tool>_hook_<n> in the record's order.
+def grasp_id(tool: str, grasp: int) -> str:
+    """The handle object of `tool` in `grasp` (prolog/world.pl's grasp_name/3)."""
+    if grasp not in GRASPS:
+        raise ValueError(f"a grasp is one of {GRASPS}, got {grasp!r}")
+    return f"{tool}_grasp_{grasp}"
+
+
+def grasp_of(handle: str) -> tuple[str, int]:
+    """The tool and the grasp a handle object names (the inverse of grasp_id)."""
+    tool, marker, grasp = handle.rpartition("_grasp_")
+    if not marker or not tool or grasp not in {str(g) for g in GRASPS}:
+        raise ValueError(f"{handle!r} names no grasp of a tool (<tool>_grasp_<1|2>)")
+    return tool, int(grasp)
+
+
+def hook_id(tool: str, number: int) -> str:
+    """The name of `tool`'s hook `number` (from 1, in the record's order)."""
+    return f"{tool}_hook_{number}"
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -275,13 +298,16 @@ class DetectedObject(Immutable):
 @dataclass(frozen=True)
 class PrimitiveStates(Immutable):
     """Every object seen at one time. `valid` is False, with a `reason`, when perception cannot be trusted
-    (for example too little light); then `objects` is empty rather than invented."""
+    (for example too little light); then `objects` is empty rather than invented. `held_tool` is the tool in the
+    gripper and `held_grasp` the grasp it is held in (GRASPS: 1 with the hand nearer the tool's -x end, 2 nearer
+    its +x end), both None when the gripper holds nothing."""
 
     time: float = 0.0
     objects: tuple[DetectedObject, ...] = ()
     valid: bool = True
     reason: str = ""
     held_tool: str | None = field(default=None)
+    held_grasp: int | None = None
 
     def __post_init__(self):
         if not isinstance(self.objects, tuple) or not all(isinstance(o, DetectedObject) for o in self.objects):
@@ -296,6 +322,10 @@ class PrimitiveStates(Immutable):
             raise PrimitiveStateError("PrimitiveStates with valid=False must give a reason")
         if self.held_tool is not None and self.held_tool not in ids:
             raise PrimitiveStateError(f"PrimitiveStates.held_tool {self.held_tool!r} is not among {ids}")
+        if (self.held_tool is None) != (self.held_grasp is None) or (
+                self.held_grasp is not None and self.held_grasp not in GRASPS):
+            raise PrimitiveStateError(f"PrimitiveStates.held_grasp must be one of {GRASPS} when a tool is held and "
+                                      f"None when none is, got {self.held_grasp!r} with held_tool {self.held_tool!r}")
 
     def of_kind(self, kind: str) -> tuple[DetectedObject, ...]:
         return tuple(o for o in self.objects if o.kind == kind)
@@ -341,6 +371,11 @@ class ActiveAction(Immutable):
     def tool_use(self) -> ToolUse:
         """The arguments of a tool-use action, position_tool or pull_cube."""
         return ToolUse(*self.args)
+
+    @property
+    def grasp(self) -> int:
+        """The grasp find_tool(Tool, Handle) and grip_tool(Tool, Handle) take the tool in: its Handle's."""
+        return grasp_of(self.args[1])[1]
 
 
 @dataclass(frozen=True)

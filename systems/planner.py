@@ -58,12 +58,14 @@ class PlanResult:
 
 @dataclass(frozen=True)
 class PlannerChoice(Immutable):
-    """What a planner plans with: `tool` and `hook` (perception's ids; None: any) and the tool_pose `hypothesis`
-    (a clause or [Head | Body] list of Terms and Vars)."""
+    """What a planner plans with: `tool`, `hook` and `handle` (perception's ids and world.pl's part names; None:
+    any; the handle is the tool's grasp) and the tool_pose `hypothesis` (a clause or [Head | Body] list of Terms
+    and Vars)."""
 
     tool: str | None = None
     hook: str | None = None
     hypothesis: object = None
+    handle: str | None = None
 
 
 @cache
@@ -89,14 +91,20 @@ def make_plan(abstract_state: tuple[Term, ...], goal: Term, hypothesis: object) 
                       effects=tuple(tuple(_action_term(e) for e in added) for added in effects), hypothesis=hypothesis)
 
 
-def restricted_to_choice(abstract_state: tuple[Term, ...], tool: str, hook: str | None = None) -> tuple[Term, ...]:
+def restricted_to_choice(abstract_state: tuple[Term, ...], tool: str, hook: str | None = None,
+                         handle: str | None = None) -> tuple[Term, ...]:
     """The abstract state with every other tool, and each literal about it or its parts, left out, and, when
-    `hook` is given, each literal about the tool's other hooks: what the robot attends to once a tool (and the
-    hook to use it by) has been chosen for it, by the teacher or by the learner."""
+    `hook` (`handle`) is given, each literal about the tool's other hooks (its other grasp's handle): what the
+    robot attends to once a tool (and the hook to use it by, and the grasp to take it in) has been chosen for it,
+    by the teacher or by the learner. A handle the hand already holds the tool by stays."""
     others = {t.args[0] for t in abstract_state if t.name == "tool" and t.args[0] != tool}
     others |= {t.args[0] for t in abstract_state if t.name == "part_of" and t.args[1] in others}
     if hook is not None:
         others |= {t.args[1] for t in abstract_state if t.name == "hook" and t.args[0] == tool and t.args[1] != hook}
+    if handle is not None:
+        held = {t.args[1] for t in abstract_state if t.name == "gripping"}
+        others |= {t.args[1] for t in abstract_state
+                   if t.name == "handle" and t.args[0] == tool and t.args[1] != handle and t.args[1] not in held}
     return tuple(t for t in abstract_state if not others.intersection(a for a in t.args if isinstance(a, str)))
 
 
@@ -173,7 +181,7 @@ class PrologPlanner(LeafSystem):
         self._goal = goal
         self._max_replans = max_replans
         self._hypothesis = default_hypothesis() if hypothesis is None else hypothesis
-        self._choice = self.DeclareAbstractParameter(Value[object](self._chosen(tool, hook, hypothesis)))
+        self._choice = self.DeclareAbstractParameter(Value[object](self._chosen(tool, hook, hypothesis, None)))
         self._observed = self.DeclareAbstractInputPort("abstract_state", AbstractValue.Make(()))
         self._controller = self.DeclareAbstractInputPort("controller_status",
                                                          AbstractValue.Make(ControllerStatus()))
@@ -193,20 +201,22 @@ class PrologPlanner(LeafSystem):
         progress = context.get_abstract_state(self._progress).get_value()
         choice = context.get_abstract_parameter(self._choice).get_value()
         if choice.tool is not None:
-            observed = restricted_to_choice(observed, choice.tool, choice.hook)
+            observed = restricted_to_choice(observed, choice.tool, choice.hook, choice.handle)
         updated = next_progress(progress, observed, controller,
                                 lambda s: make_plan(s, self._goal, choice.hypothesis), self._max_replans)
         state.get_mutable_abstract_state(self._progress).set_value(updated)
 
-    def set_choice(self, context, tool: str | None, hook: str | None = None, hypothesis: object = None) -> None:
-        """Plans, in `context` (this system's), only with `tool` and, if given, its `hook` (perception's ids; None:
-        with any), by the tool_pose `hypothesis` (None: this planner's own)."""
-        context.get_mutable_abstract_parameter(self._choice).set_value(self._chosen(tool, hook, hypothesis))
+    def set_choice(self, context, tool: str | None, hook: str | None = None, hypothesis: object = None,
+                   handle: str | None = None) -> None:
+        """Plans, in `context` (this system's), only with `tool` and, if given, its `hook` and its `handle` (the
+        grasp to take it in) (perception's ids, world.pl's part names; None: with any), by the tool_pose
+        `hypothesis` (None: this planner's own)."""
+        context.get_mutable_abstract_parameter(self._choice).set_value(self._chosen(tool, hook, hypothesis, handle))
 
-    def _chosen(self, tool: str | None, hook: str | None, hypothesis: object) -> PlannerChoice:
-        if hook is not None and tool is None:
-            raise ValueError(f"a hook ({hook!r}) is chosen with its tool, got tool None")
-        return PlannerChoice(tool, hook, self._hypothesis if hypothesis is None else hypothesis)
+    def _chosen(self, tool: str | None, hook: str | None, hypothesis: object, handle: str | None) -> PlannerChoice:
+        if (hook is not None or handle is not None) and tool is None:
+            raise ValueError(f"a hook or a handle ({hook!r}, {handle!r}) is chosen with its tool, got tool None")
+        return PlannerChoice(tool, hook, self._hypothesis if hypothesis is None else hypothesis, handle)
 
     def _calc_active_action(self, context, output) -> None:
         output.set_value(active_action_of(context.get_abstract_state(self._progress).get_value()))

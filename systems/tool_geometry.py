@@ -1,9 +1,18 @@
 """Where and how the gripper takes a tool: shared by the behaviours (from the global view), the visual servo (from
-the wrist view) and the layouts' reach checks, so that all aim at the same grasp."""
+the wrist view) and the layouts' reach checks, so that all aim at the same grasp.
 
+The hand takes a tool in one of two grasps (systems/messages.py's GRASPS): near the -x end of the tool's frame T
+(grasp 1) or near its +x end (grasp 2). Each grasp has its frame, T or T turned half a turn, whose -x end is the one
+the hand takes: the grasp point, the gripper's yaw and the placement are all the grasp frame's.
+"""
+
+import dataclasses
 import math
 
-from systems.messages import Box2, DetectedObject, Pose2, wrap_angle
+from systems.messages import Box2, DetectedObject, Hook, Pose2, wrap_angle
+
+_OTHER_END = {"back": "front", "front": "back", "middle": "middle"}
+_OTHER_SIDE = {"left": "right", "right": "left"}
 
 # Along the handle from its front end (-x), far enough from a hook at that end to leave room for the fingers.
 GRASP_OFFSET = 0.10
@@ -35,7 +44,23 @@ def grasp_yaw(tool_yaw: float, tube_yaw: float = 0.0) -> float:
                key=lambda yaw: max(abs(yaw), abs(yaw + turn_to_tube)))
 
 
-def grasp_pose(tool: DetectedObject, tube_yaw: float = 0.0) -> Pose2:
-    """Where the gripper takes a tool, in the table plane: over its grasp point, turned by grasp_yaw."""
-    x, y = tool.pose.apply(grasp_point(tool.handle))
-    return Pose2(float(x), float(y), grasp_yaw(tool.pose.yaw, tube_yaw))
+def in_grasp(tool: DetectedObject, grasp: int) -> DetectedObject:
+    """The tool in the frame of its `grasp`: its own frame for grasp 1, turned half a turn for grasp 2 (the hooks'
+    ends and sides then the other ones, the hooks in the same order)."""
+    if grasp == 1:
+        return tool
+
+    def flip(box: Box2) -> Box2:
+        return Box2(-box.x_max, -box.y_max, -box.x_min, -box.y_min)
+
+    hooks = tuple(Hook(flip(h.box), _OTHER_END[h.end], _OTHER_SIDE[h.side]) for h in tool.hooks)
+    return dataclasses.replace(tool, pose=tool.pose.compose(Pose2(0.0, 0.0, math.pi)), extent=flip(tool.extent),
+                               handle=flip(tool.handle), hooks=hooks)
+
+
+def grasp_pose(tool: DetectedObject, tube_yaw: float = 0.0, grasp: int = 1) -> Pose2:
+    """Where the gripper takes a tool in `grasp`, in the table plane: over the grasp frame's grasp point, turned by
+    grasp_yaw for that frame."""
+    held = in_grasp(tool, grasp)
+    x, y = held.pose.apply(grasp_point(held.handle))
+    return Pose2(float(x), float(y), grasp_yaw(held.pose.yaw, tube_yaw))

@@ -13,6 +13,8 @@ translator cycle.
 
 from __future__ import annotations
 
+import math
+
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 
@@ -57,9 +59,10 @@ def object_term(obj: DetectedObject) -> Term | None:
 
 
 def world_term(states: PrimitiveStates, gripper: tuple[float, float] = BAXTER_GRIPPER) -> Term:
-    """world(Objects, HeldTools, gripper(MaxOpening, Margin)) of prolog/world.pl for the record."""
+    """world(Objects, HeldTools, gripper(MaxOpening, Margin)) of prolog/world.pl for the record: HeldTools
+    [held(Tool, Grasp)] or []."""
     objects = [term for term in map(object_term, states.objects) if term is not None]
-    held = [states.held_tool] if states.held_tool is not None else []
+    held = [Term("held", (states.held_tool, states.held_grasp))] if states.held_tool is not None else []
     return Term("world", (objects, held, Term("gripper", gripper)))
 
 
@@ -109,9 +112,11 @@ def primitive_goal_of(states: PrimitiveStates, action: ActiveAction,
     x, y, dropped = pose.args
     use = action.tool_use
     tool, tube = states.by_id(use.tool), states.by_id(use.tube)
-    # The solver's pose is T's in the tube's frame, aligned with it: X_WT = X_WTube X_TubeT.
+    # The solver's pose is the held grasp's frame in the tube's frame, aligned with it; the tool's frame T is that
+    # frame in grasp 1 and half a turn from it in grasp 2: X_WT = X_WTube X_TubeG X_GT.
+    turn = math.pi if states.held_grasp == 2 else 0.0
     return PrimitiveGoal(step=action.step, action=action.term, solved=True,
-                         tool_pose=tube.pose.compose(Pose2(float(x), float(y))), handle=tool.handle,
+                         tool_pose=tube.pose.compose(Pose2(float(x), float(y), turn)), handle=tool.handle,
                          dropped=tuple(literal_of(v) for v in dropped), reason="")
 
 

@@ -37,11 +37,12 @@ def _tool(tool_id: str, handle: tuple, hooks: list) -> DetectedObject:
 
 
 def bench_record(held_tool: str | None = None) -> PrimitiveStates:
-    """The benchmark scene, with `held_tool` in the gripper."""
+    """The benchmark scene, with `held_tool` in the gripper (in grasp 1)."""
     tube = DetectedObject.square_to_world("tube", "tube", Box2(0.60, -0.12, 0.90, 0.02),
                                           free_space=Box2(0.60, -0.11, 0.89, 0.01))
     cube = DetectedObject.square_to_world("cube", "cube", Box2(0.68, -0.04, 0.73, 0.01))
-    return PrimitiveStates(time=0.0, objects=(tube, cube) + tuple(_tool(*t) for t in _TOOLS), held_tool=held_tool)
+    return PrimitiveStates(time=0.0, objects=(tube, cube) + tuple(_tool(*t) for t in _TOOLS), held_tool=held_tool,
+                           held_grasp=None if held_tool is None else 1)
 
 
 _GOLDEN = (math.sqrt(5) - 1) / 2

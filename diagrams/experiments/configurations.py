@@ -13,13 +13,13 @@ from typing import NamedTuple
 import numpy as np
 
 from diagrams.experiments.randomize import with_cube, workable_scenario
+from diagrams.experiments.reach import tool_object
 from diagrams.scenario import Scenario
 from systems.messages import SIDES, Pose2, PrimitiveStates, Term
 
 # Where the experimenter can put the cube (metres from the mouth to its front face): a shallow place and a deep
 # one (its centre in the tube's back half), each drawn from the seed within these ranges, against either wall.
 CONFIGURATION_DEPTHS = {"shallow": (0.04, 0.09), "deep": (0.11, 0.125)}
-TEACHER_YAW_DEG = 80.0  # the teacher's tool lies at most this far from W's x in a seed's layout (learning_layout)
 
 
 class Place(NamedTuple):
@@ -68,23 +68,19 @@ def learning_layout(scenario: Scenario, seed: int) -> Scenario:
     draws the whole layout, turned (the tube's, the tools' places and yaws, and so perception's ids and order), one
     the right arm can work in with the cube at every place of the seed's configurations, with the cube at the
     seed's shallow place. The teacher sets up its own demonstration: the cube against the wall its tool's hook is
-    on (the seed's draw when its tool has hooks on both sides), its tool lying within TEACHER_YAW_DEG of W's x, so
-    that the hook's side and end are the shape's own in the tool's frame (whose back end is the end away from the
-    robot; turned further, the hook would be at the front, on the other side, and the teacher's pose, the paper's,
-    would have no hook to place)."""
+    on when the hand holds the tool by the end away from the hook (the hook's side in the tool's own frame; the
+    seed's draw when its tool has hooks on both sides), its tool lying at any yaw."""
     if seed == 0:
         return scenario
     teacher = scenario.teacher_tool
-    sides = {hook.side for hook in scenario.shapes[teacher].hooks} if teacher else set()
+    sides = ({hook.side for hook in tool_object(teacher, scenario.shapes[teacher], Pose2(0.0, 0.0)).hooks}
+             if teacher else set())
     shallow = configuration_depths(seed)["shallow"]
 
-    def teacher_square(layout: Scenario) -> bool:
-        return not teacher or abs(next(t for t in layout.tools if t.name == teacher).yaw_deg) < TEACHER_YAW_DEG
-
     def demonstration_side(layout: Scenario) -> str:
-        return next(iter(sides)) if len(sides) == 1 and sides <= set(SIDES) else layout.cube.side
+        return next(iter(sides)) if len(sides) == 1 else layout.cube.side
 
-    layout = workable_scenario(scenario, seed, accept=teacher_square,
+    layout = workable_scenario(scenario, seed,
                                cubes=lambda layout: configurations(seed, Place(demonstration_side(layout), shallow)))
     return with_cube(layout, demonstration_side(layout), shallow)
 

@@ -313,7 +313,7 @@ class DesignRun:
         scene = perceived_scene(states)
         limits = design_limits(tool_thickness(self.scenario))
         if selection is not None and selection.satisfies_hg:
-            tool_id = selection.tool
+            tool_id = selection.use.tool
             name = scenario_tool_name(self.scenario, tool_id, states)
             return DesignReport("not_needed", scene, limits, satisfying=f"{tool_id} ({name})" if name else tool_id)
         tool = design_tool(self.space, scene, limits)
@@ -347,7 +347,7 @@ class DesignRun:
         def point_at_printed(states, abstract) -> Choice:
             if not states.valid:
                 raise NoChoice(f"perception: {states.reason}")
-            return Choice(teacher_tool_id(printed, PRINTED_TOOL, states), hypothesis=self.space.experiment_hypothesis())
+            return Choice(teacher_tool_id(printed, PRINTED_TOOL, states), hypothesis=self.space.general_hypothesis())
         run = EpisodeRun(printed, choose=point_at_printed, meshcat=meshcat)
         outcome = run.run(time_limit=self.time_limit)
         run.close()

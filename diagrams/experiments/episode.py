@@ -35,12 +35,14 @@ FINAL_STATUSES = ("complete", "failed", "no_plan")
 @dc.dataclass(frozen=True)
 class Choice:
     """The tool an episode uses: `tool` is a perception id; `hook`, when given, the one of its hooks the planner is
-    held to; `hypothesis`, when given, the tool_pose clause the planner uses in this episode ([Head | Body] Terms
-    with Vars)."""
+    held to, and `handle` its handle object of the grasp it is held to (world.pl's <tool>_grasp_<k>);
+    `hypothesis`, when given, the tool_pose clause the planner uses in this episode ([Head | Body] Terms with
+    Vars)."""
 
     tool: str
     hook: str | None = None
     hypothesis: list | None = None
+    handle: str | None = None
 
 
 class NoChoice(Exception):
@@ -88,6 +90,12 @@ class Outcome:
         """The hook the tool was placed with: position_tool's, as it ran (None if it never ran). The outcome is
         this hook's, whatever hook was asked for."""
         return next((ToolUse(*a.args).hook for a in self.actions if a.name == "position_tool"), None)
+
+    @property
+    def gripped_handle(self) -> str | None:
+        """The handle object of the grasp the tool was last taken in: grip_tool's, as it ran (None if it never
+        ran)."""
+        return next((a.args[1] for a in reversed(self.actions) if a.name == "grip_tool"), None)
 
     def to_json(self) -> dict:
         return dc.asdict(self)
@@ -197,7 +205,7 @@ class EpisodeRun:
             return
         self.choice = self.choose(states, abstract)
         self._planner.set_choice(self._planner.GetMyMutableContextFromRoot(self.context), self.choice.tool,
-                                 self.choice.hook, self.choice.hypothesis)
+                                 self.choice.hook, self.choice.hypothesis, self.choice.handle)
 
     def _check(self, context) -> EventStatus:
         """The monitor: every CHECK_EVERY seconds, what the robot sees and which action runs; the simulation

@@ -1,16 +1,17 @@
 """Relational tool-use learning by trial and error: Algorithm 2 of the paper, each trial a full episode.
 
-The teacher demonstrates first (the scenario's teacher_tool, with the teacher's own tool pose): the robot
-records the abstract states, segments the trace by the actions it knows, and the preconditions of the part no
-known action explains become the initial h_s (segmentation.py); h_g starts as `true`. Then, trial after
-trial: generate the experiment (configurations.py: the cube where the last success left it, or moved after a
-success), select
-the tool (all of h_g, most of h_s), let the constraint solver select the pose from h_s's spatial literals,
-execute the episode, label it from physics, and generalise h_s (LGG) or specialise h_g (negative-based
-reduction) (prolog/version_space.pl). An execution error (IK failure, dropped tool, lost detection) is no example: the
-trial is repeated, at most twice; a tool that cannot be used in a configuration, even so, or that the solver finds
-no pose for, is not tried there again. Learning stops when the version space has converged, when no tool is left
-to try, or after N trials.
+The teacher demonstrates first (the scenario's teacher_tool, with the teacher's own tool pose, in the grasp that
+pose asks for): the robot records the abstract states, segments the trace by the actions it knows, and the
+preconditions of the part no known action explains become the initial h_s (segmentation.py); G starts as the one
+clause `true`. Then, trial after trial: generate the experiment (configurations.py: the cube where the last
+success left it, or moved after a success), select the tool, the grasp to take it in and the hook (all of G, most
+of h_s; or a test of the version space), let the constraint solver select the pose from h_s's spatial literals,
+execute the episode, label it from physics, and generalise h_s (LGG) or specialise G (negative-based reduction)
+(prolog/version_space.pl). An execution error (IK failure, dropped tool, lost detection) is no example: the trial
+is repeated, at most twice; a use of a tool that cannot be carried out in a configuration, even so, or that the
+solver finds no pose for, is not tried there again. Learning stops when the version space has converged on every
+candidate at hand (or on all but those that could not be carried out: converged except for them, which counts as
+not converged), when no tool is left to try, or after N trials.
 
 Everything a run learns is in DIR/result.json, rewritten atomically after each trial: a run interrupted and
 started again with the same DIR replays the recorded examples into the version space and goes on after the
@@ -47,7 +48,7 @@ from diagrams.experiments.randomize import with_cube
 from diagrams.experiments.results import file_digest, write_atomically
 from diagrams.experiments.segmentation import demonstration_example, example_of, tool_action_preconditions
 from diagrams.experiments.teacher import tool_chooser
-from diagrams.experiments.version_space import LearningError, Option, VersionSpace, candidates
+from diagrams.experiments.version_space import LearningError, Option, Use, VersionSpace, candidates
 from diagrams.scenario import Scenario
 from systems.messages import PrimitiveStates, Term
 from systems.translator import abstract_state_of
@@ -70,20 +71,25 @@ class LearningSettings:
     episode_time_limit: float = 60.0
 
 
-def without_candidates(options: list[Option], failed: list[tuple[Place, str, str]]) -> list[Option]:
-    """The options less the candidates of experiments that could not be carried out in their configuration: what
-    the robot cannot do tells nothing of where h_s and h_g disagree, so convergence does not wait for it."""
+def without_candidates(options: list[Option], failed: list[tuple[Place, Use]]) -> list[Option]:
+    """The options less the candidates of experiments that could not be carried out in their configuration."""
     kept = []
     for option in options:
-        gone = {(tool, hook) for place, tool, hook in failed if place.term() == option.config}
-        kept.append(Option(option.config, tuple(c for c in option.candidates if (c.tool, c.hook) not in gone)))
+        gone = {use for place, use in failed if place.term() == option.config}
+        kept.append(Option(option.config, tuple(c for c in option.candidates if c.use not in gone)))
     return kept
 
 
+def use_text(use: Use | None) -> str:
+    """tool_3 (grasp 2), or - without a use."""
+    return f"{use.tool} (grasp {use.grasp})" if use else "-"
+
+
 def progress_line(trial: Trial) -> str:
-    tool, cube, bounds = trial.tool or "-", trial.cube, trial.bounds
-    return (f"trial {trial.trial:2d}: tool {tool:<7} cube {cube.side:<5} {cube.depth:.3f} m  "
-            f"{trial.outcome:<7} |h_s| {bounds.hs_size:2d}  |h_g| {bounds.hg_size:2d}  "
+    cube, bounds = trial.cube, trial.bounds
+    g = f" of {len(bounds.g)}" if len(bounds.g) > 1 else ""
+    return (f"trial {trial.trial:2d}: tool {use_text(trial.use):<17} cube {cube.side:<5} {cube.depth:.3f} m  "
+            f"{trial.outcome:<7} |h_s| {bounds.hs_size:2d}  |h_g| {bounds.hg_size:2d}{g}  "
             f"({trial.label}; {trial.reason})")
 
 
@@ -134,9 +140,9 @@ class LearningRun:
         run = EpisodeRun(scenario, choose=choose, meshcat=meshcat)
         outcome = run.run(time_limit=self.settings.episode_time_limit)
         if run.first_image is not None and run.first_look is not None:
-            tool, hook = (run.choice.tool, run.choice.hook) if run.choice is not None else (None, None)
+            choice = run.choice or Choice("")
             write_global_overlay(self.out / f"{name}_selection.png", run.first_image, run.first_look[0].objects,
-                                 scenario, tool, hook)
+                                 scenario, choice.tool or None, choice.hook, choice.handle)
         if meshcat is not None and run.choice is not None:
             (self.out / f"{name}.html").write_text(meshcat.StaticHtml())
         run.close()
@@ -159,10 +165,11 @@ class LearningRun:
         while not self._finished(result):
             options = self._options(result)
             failed = result.experiments_labelled(("none",))
-            untested = space.converged(without_candidates(options, failed))
-            if untested is not None:
-                result.converged = Convergence(tuple(untested), tuple(
-                    f"{tool} with {hook}, cube {place.side} {place.depth:.3f} m" for place, tool, hook in failed))
+            if space.converged(options) or space.converged(without_candidates(options, failed)):
+                # Converged except for what could not be carried out, when h_s and G agree only on the rest.
+                left_out = () if space.converged(options) else tuple(
+                    f"{use_text(use)} with {use.hook}, cube {place.side} {place.depth:.3f} m" for place, use in failed)
+                result.converged = Convergence(tuple(space.untested(options)), left_out)
                 break
             trial, space = self._trial(result, space, options)
             result.trials.append(trial)
@@ -184,12 +191,12 @@ class LearningRun:
         if outcome.result != "success":
             raise LearningError(f"the teacher's demonstration with {scenario.teacher_tool} did not succeed: "
                                 f"{outcome.result} ({outcome.reason})")
-        new_action, example = demonstration_example(run.trace, tool)
+        new_action, use, example = demonstration_example(run.trace, tool)
         bounds = VersionSpace.from_demonstration(example).bounds()
-        self.progress(f"demonstration: tool {scenario.teacher_tool} ({tool}), cube {scenario.cube.side} "
+        self.progress(f"demonstration: tool {scenario.teacher_tool} ({use_text(use)}), cube {scenario.cube.side} "
                       f"{scenario.cube.depth:.3f} m: {outcome.result}; |h_s| {bounds.hs_size}, "
                       f"|h_g| {bounds.hg_size}")
-        return Demonstration(tool, Place(scenario.cube.side, scenario.cube.depth), outcome.result,
+        return Demonstration(use, Place(scenario.cube.side, scenario.cube.depth), outcome.result,
                              outcome.simulated_s, new_action.texts(), example, bounds)
 
     def _finished(self, result: LearningResult) -> bool:
@@ -215,31 +222,32 @@ class LearningRun:
         index = 1 + result.trial_count
         # A tool that failed in a configuration, or could not be carried out there even when repeated, is not
         # tried there again.
-        tried = [(place.term(), tool, hook) for place, tool, hook in result.experiments_labelled(("negative", "none"))]
+        tried = [(place.term(), use) for place, use in result.experiments_labelled(("negative", "none"))]
         repeats = result.trailing_repeats()
         experiment = space.choose_experiment(options, tried, result.longest_run(),
                                              self.settings.consecutive_successes)
         if experiment is None:
-            result.stopped = "no tool is left to try in this configuration"
+            result.stopped = "no tool is left to try, in this configuration or as a test in another"
             return Trial(index, self._current(result), "none", "error", result.stopped, space.bounds()), space
-        place, tool, hook = Place.of_term(experiment.config), experiment.tool, experiment.hook
-        selection = Selection(tool, hook, experiment.score, experiment.how, experiment.tested)
+        place, use = Place.of_term(experiment.config), experiment.use
+        selection = Selection(use, experiment.score, experiment.how, experiment.tested)
 
         def choose(states, abstract) -> Choice:
-            """The experiment's tool and hook, as the trial's own first look shows them."""
+            """The experiment's tool, grasp and hook, as the trial's own first look shows them."""
             if not states.valid:
                 raise NoChoice(f"perception: {states.reason}")
-            if Term("hook", (tool, hook)) not in abstract:
-                raise NoChoice(f"perception does not see {tool} with its hook {hook}")
-            return Choice(tool, hook, space.experiment_hypothesis(experiment.how))
+            if not {Term("hook", (use.tool, use.hook)), Term("handle", (use.tool, use.handle))} <= set(abstract):
+                raise NoChoice(f"perception does not see {use.tool} with its hook {use.hook}")
+            return Choice(use.tool, use.hook, space.experiment_hypothesis(experiment.example), use.handle)
 
         run, outcome = self._episode(with_cube(self.layout, *place), choose, attempt_name(index, repeats))
         if run.first_look is not None:
             self._look = run.first_look[0]
         if run.choice is None:
             return Trial(index, place, "none", "error", outcome.reason, space.bounds(), selection), space
-        # The example is the hook's that the tool was placed with (the planner is held to the chosen one).
-        used = outcome.placed_hook or hook
+        # The example is the grasp's and the hook's that the tool was taken and placed with (the planner is held to
+        # the chosen ones).
+        used = Use(use.tool, outcome.gripped_handle or use.handle, outcome.placed_hook or use.hook)
         execution = Execution(used, outcome.pose, tuple(a.name for a in outcome.actions), tuple(outcome.cube_end),
                               outcome.simulated_s)
         # Algorithm 2 ends learning when the solver finds no pose (line 8); here the solver runs once the tool is
@@ -249,10 +257,10 @@ class LearningRun:
         no_pose = (outcome.pose is not None and not outcome.pose["solved"]
                    and outcome.pose["reason"] != NO_POSE_IN_HAND)
         if outcome.result == "success":
-            example = example_of(tool_action_preconditions(run.trace) or run.before_pull, tool, used)
+            example = example_of(tool_action_preconditions(run.trace) or run.before_pull, used)
             label = "positive"
         elif outcome.result == "failure":
-            example, label = example_of(run.before_pull or run.first_look[1], tool, used), "negative"
+            example, label = example_of(run.before_pull or run.first_look[1], used), "negative"
         else:
             example, label = None, ("repeat" if repeats < self.settings.max_repeats and not no_pose else "none")
         if example is not None:

@@ -2,8 +2,9 @@
 
 Each record's to_json is its part of the file and from_json reads it back, so that a run started again in the
 same folder replays what it recorded. A trial has fields in the file only as far as it got: the experiment's
-(tool, hook, score, selection, tested) once a tool was chosen, the episode's (hook_used, pose, plan, cube_end,
-simulated_s) once it ran with that tool, the example once it was labelled positive or negative.
+(tool, grasp, hook, score, selection, tested) once a tool was chosen, the episode's (grasp_used, hook_used, pose,
+plan, cube_end, simulated_s) once it ran with that tool, the example once it was labelled positive or negative. A
+grasp is the tool's handle object of the end the hand takes (prolog/world.pl's <tool>_grasp_<k>).
 """
 
 import dataclasses as dc
@@ -11,16 +12,16 @@ import itertools
 
 from diagrams.experiments.configurations import Place
 from diagrams.experiments.results import from_json, to_json
-from diagrams.experiments.version_space import Bounds, Untested
+from diagrams.experiments.version_space import Bounds, Untested, Use
 from systems.messages import Term
 
-RESULT_VERSION = 2
+RESULT_VERSION = 3
 EXAMPLE_LABELS = ("positive", "negative")  # a trial's example went into the version space
 
 
 @dc.dataclass(frozen=True)
 class Demonstration:
-    tool: str  # perception's id of the teacher's tool
+    use: Use  # perception's id of the teacher's tool, the grasp the teacher held it in, the hook it placed
     cube: Place
     outcome: str
     simulated_s: float
@@ -29,55 +30,56 @@ class Demonstration:
     bounds: Bounds
 
     def to_json(self) -> dict:
-        return {"tool": self.tool, "cube": self.cube.to_json(), "outcome": self.outcome,
-                "simulated_s": self.simulated_s, "new_action": self.new_action, "example": to_json(self.example),
-                **self.bounds.to_json()}
+        return {"tool": self.use.tool, "grasp": self.use.handle, "hook": self.use.hook, "cube": self.cube.to_json(),
+                "outcome": self.outcome, "simulated_s": self.simulated_s, "new_action": self.new_action,
+                "example": to_json(self.example), **self.bounds.to_json()}
 
     @classmethod
     def from_json(cls, data: dict) -> "Demonstration":
-        return cls(data["tool"], Place.from_json(data["cube"]), data["outcome"], data["simulated_s"],
-                   data["new_action"], from_json(data["example"]), Bounds.from_json(data))
+        return cls(Use(data["tool"], data["grasp"], data["hook"]), Place.from_json(data["cube"]), data["outcome"],
+                   data["simulated_s"], data["new_action"], from_json(data["example"]), Bounds.from_json(data))
 
 
 @dc.dataclass(frozen=True)
 class Selection:
-    """The experiment a trial carries out: the tool and hook, the candidate's h_s score, how it was chosen
-    (exploit, test or beyond_version_space) and the conditions of h_s it tests."""
+    """The experiment a trial carries out: the use (tool, grasp, hook), the candidate's h_s score, how it was
+    chosen (exploit, test or beyond_version_space) and the conditions of h_s it tests."""
 
-    tool: str
-    hook: str
+    use: Use
     score: float
     how: str
     tested: tuple[str, ...]
 
     def to_json(self) -> dict:
-        return {"tool": self.tool, "hook": self.hook, "score": self.score, "selection": self.how,
-                "tested": list(self.tested)}
+        return {"tool": self.use.tool, "grasp": self.use.handle, "hook": self.use.hook, "score": self.score,
+                "selection": self.how, "tested": list(self.tested)}
 
     @classmethod
     def from_json(cls, data: dict) -> "Selection":
-        return cls(data["tool"], data["hook"], data["score"], data["selection"], tuple(data["tested"]))
+        return cls(Use(data["tool"], data["grasp"], data["hook"]), data["score"], data["selection"],
+                   tuple(data["tested"]))
 
 
 @dc.dataclass(frozen=True)
 class Execution:
-    """What a trial's episode did with the chosen tool: the hook it placed the tool with, the solver's pose (None
-    when position_tool never ran), the actions that ran, where the cube ended (in W) and the simulated time."""
+    """What a trial's episode did with the chosen tool: the grasp it took the tool in and the hook it placed it
+    with (the use of the example), the solver's pose (None when position_tool never ran), the actions that ran,
+    where the cube ended (in W) and the simulated time."""
 
-    hook_used: str
+    used: Use
     pose: dict | None
     plan: tuple[str, ...]
     cube_end: tuple[float, ...]
     simulated_s: float
 
     def to_json(self) -> dict:
-        return {"hook_used": self.hook_used, "pose": self.pose, "plan": list(self.plan),
-                "cube_end": list(self.cube_end), "simulated_s": self.simulated_s}
+        return {"grasp_used": self.used.handle, "hook_used": self.used.hook, "pose": self.pose,
+                "plan": list(self.plan), "cube_end": list(self.cube_end), "simulated_s": self.simulated_s}
 
     @classmethod
     def from_json(cls, data: dict) -> "Execution":
-        return cls(data["hook_used"], data["pose"], tuple(data["plan"]), tuple(data["cube_end"]),
-                   data["simulated_s"])
+        return cls(Use(data["tool"], data["grasp_used"], data["hook_used"]), data["pose"], tuple(data["plan"]),
+                   tuple(data["cube_end"]), data["simulated_s"])
 
 
 @dc.dataclass(frozen=True)
@@ -98,16 +100,16 @@ class Trial:
     example: Term | None = None
 
     @property
-    def tool(self) -> str | None:
-        return self.selection.tool if self.selection else None
+    def use(self) -> Use | None:
+        return self.selection.use if self.selection else None
 
     @property
-    def hook(self) -> str | None:
-        return self.selection.hook if self.selection else None
+    def tool(self) -> str | None:
+        return self.selection.use.tool if self.selection else None
 
     def to_json(self) -> dict:
-        data = {"trial": self.trial, "cube": self.cube.to_json(), "tool": None, "hook": None, "label": self.label,
-                "outcome": self.outcome, "reason": self.reason, **self.bounds.to_json()}
+        data = {"trial": self.trial, "cube": self.cube.to_json(), "tool": None, "grasp": None, "hook": None,
+                "label": self.label, "outcome": self.outcome, "reason": self.reason, **self.bounds.to_json()}
         for part in (self.selection, self.execution):
             if part is not None:
                 data.update(part.to_json())
@@ -125,11 +127,17 @@ class Trial:
 
 @dc.dataclass(frozen=True)
 class Convergence:
-    """The conditions of h_s that learning never tested, and the experiments that could not be carried out (which
-    convergence does not wait for), as text."""
+    """Why learning ended with nothing left to test: the conditions of h_s that learning never tested (the reasons
+    found over every candidate at hand), and the experiments that could not be carried out, as text. With none of
+    those, h_s and G agree on every candidate at hand: learning converged. With some, they agree only on the
+    candidates that could be tried: converged except for these, which counts as not converged."""
 
     untested: tuple[Untested, ...]
     not_carried_out: tuple[str, ...]
+
+    @property
+    def complete(self) -> bool:
+        return not self.not_carried_out
 
     def to_json(self) -> dict:
         return {"untested": [u.to_json() for u in self.untested], "not_carried_out": list(self.not_carried_out)}
@@ -141,8 +149,9 @@ class Convergence:
 
 @dc.dataclass(frozen=True)
 class Summary:
-    converged: bool
-    untested: tuple[Untested, ...] | None  # None until converged
+    converged: bool  # h_s and G agree on every candidate at hand, none left out
+    untested: tuple[Untested, ...] | None  # None until learning ended with nothing left to test
+    not_carried_out: tuple[str, ...] | None  # likewise: the candidates convergence left out (converged_except)
     trials: int  # repeats not counted
     trials_to_convergence: int | None
     examples: int  # the demonstration's among them
@@ -152,11 +161,14 @@ class Summary:
 
     def to_json(self) -> dict:
         return {"converged": self.converged,
+                "converged_except": None if not self.not_carried_out else list(self.not_carried_out),
                 "untested": None if self.untested is None else [u.to_json() for u in self.untested],
+                "not_carried_out": None if self.not_carried_out is None else list(self.not_carried_out),
                 "trials": self.trials, "trials_to_convergence": self.trials_to_convergence,
                 "examples": self.examples, "initial_hs_size": self.initial_hs_size,
                 "final_hs_size": self.final.hs_size, "final_hg_size": self.final.hg_size,
-                "final_hs": self.final.hs, "final_hg": self.final.hg, "stopped": self.stopped}
+                "final_hs": self.final.hs, "final_hg": self.final.hg, "final_g": list(self.final.g),
+                "stopped": self.stopped}
 
 
 @dc.dataclass
@@ -192,17 +204,17 @@ class LearningResult:
         keeps the configuration, so they are all of this trial)."""
         return len(list(itertools.takewhile(lambda t: t.label == "repeat", reversed(self.trials))))
 
-    def experiments_labelled(self, labels: tuple[str, ...]) -> list[tuple[Place, str, str]]:
-        """(place, tool, hook) of each trial with a tool and one of these labels ("none": it could not be carried
-        out, even when repeated)."""
-        return [(t.cube, t.tool, t.hook) for t in self.trials if t.label in labels and t.tool]
+    def experiments_labelled(self, labels: tuple[str, ...]) -> list[tuple[Place, Use]]:
+        """(place, use) of each trial with a tool and one of these labels ("none": it could not be carried out,
+        even when repeated)."""
+        return [(t.cube, t.use) for t in self.trials if t.label in labels and t.use]
 
     @property
     def summary(self) -> Summary:
-        last = self.last
-        converged = self.converged is not None
-        return Summary(converged, self.converged.untested if converged else None, self.trial_count,
-                       self.trial_count if converged else None,
+        last, ended = self.last, self.converged
+        converged = ended is not None and ended.complete
+        return Summary(converged, ended.untested if ended else None, ended.not_carried_out if ended else None,
+                       self.trial_count, self.trial_count if converged else None,
                        1 + sum(t.label in EXAMPLE_LABELS for t in self.trials),
                        self.demonstration.bounds.hs_size, last.bounds, self.stopped)
 
@@ -210,14 +222,14 @@ class LearningResult:
         data = {"identity": self.identity, "demonstration": self.demonstration.to_json(),
                 "trials": [t.to_json() for t in self.trials], "summary": self.summary.to_json()}
         if self.converged is not None:
-            data["converged"] = self.converged.to_json()
+            data["converged" if self.converged.complete else "converged_except"] = self.converged.to_json()
         if self.stopped:
             data["stopped"] = self.stopped
         return data
 
     @classmethod
     def from_json(cls, data: dict) -> "LearningResult":
-        converged = data.get("converged")
+        converged = data.get("converged") or data.get("converged_except")
         return cls(data["identity"], Demonstration.from_json(data["demonstration"]),
                    [Trial.from_json(t) for t in data["trials"]],
                    None if converged is None else Convergence.from_json(converged), data.get("stopped", ""))

@@ -13,10 +13,10 @@ import numpy as np
 
 from diagrams.scenario import Scenario
 from diagrams.system_config import camera_model, global_camera_pose, scene_knowledge
-from systems.messages import Box2, DetectedObject, box_corners
+from systems.messages import Box2, DetectedObject, box_corners, grasp_of
 from systems.perception.camera import CameraModel, plane_to_pixels
 from systems.perception.shapes import Knowledge
-from systems.tool_geometry import grasp_point
+from systems.tool_geometry import grasp_point, in_grasp
 
 # RGB colours of the marks.
 MIN_CORNER, MAX_CORNER, OTHER_CORNER = (255, 230, 0), (0, 230, 255), (255, 255, 255)
@@ -59,23 +59,25 @@ def png_bytes(rgb: np.ndarray) -> bytes:
 
 
 def global_overlay(rgb: np.ndarray, objects, scenario: Scenario, chosen: str | None = None,
-                   hook: str | None = None) -> np.ndarray:
-    """The global camera's image `rgb` of `scenario`, marked with `objects`, the tool `chosen` and its `hook`."""
+                   hook: str | None = None, handle: str | None = None) -> np.ndarray:
+    """The global camera's image `rgb` of `scenario`, marked with `objects`, the tool `chosen`, its `hook` and the
+    grasp of its `handle`."""
     camera = scenario.global_camera
     return marked_image(rgb, objects, camera_model(camera), global_camera_pose(camera), scene_knowledge(scenario),
-                        chosen, hook)
+                        chosen, hook, handle)
 
 
 def write_global_overlay(path: Path, rgb: np.ndarray, objects, scenario: Scenario, chosen: str | None = None,
-                         hook: str | None = None) -> None:
+                         hook: str | None = None, handle: str | None = None) -> None:
     """Writes global_overlay(...) as a PNG."""
-    write_png(path, global_overlay(rgb, objects, scenario, chosen, hook))
+    write_png(path, global_overlay(rgb, objects, scenario, chosen, hook, handle))
 
 
 def marked_image(rgb: np.ndarray, objects: list[DetectedObject], camera: CameraModel, X_WC, knowledge: Knowledge,
-                 chosen: str | None = None, hook: str | None = None) -> np.ndarray:
+                 chosen: str | None = None, hook: str | None = None, handle: str | None = None) -> np.ndarray:
     """A copy of the image with each object's corners marked where its top face is and its label, the tool
-    `chosen` framed, its `hook` outlined and its grasp point marked."""
+    `chosen` framed, its `hook` outlined and the grasp point of its `handle` (the grasp, world.pl's
+    <tool>_grasp_<k>; None: grasp 1) marked."""
     marked = np.array(rgb, copy=True)
     tubes = [o.world_box() for o in objects if o.kind == "tube"]
     for thing in objects:
@@ -93,10 +95,10 @@ def marked_image(rgb: np.ndarray, objects: list[DetectedObject], camera: CameraM
                 if f"{thing.id}_hook_{k}" == hook:
                     cv2.polylines(marked, [_part_pixels(thing, part.box, z, camera, X_WC).round().astype(np.int32)],
                                   True, CHOSEN_FRAME, 2, cv2.LINE_AA)
-            u, v = _grasp_pixel(thing, z, camera, X_WC)
+            u, v = _grasp_pixel(thing, handle, z, camera, X_WC)
             cv2.drawMarker(marked, (int(round(u)), int(round(v))), CHOSEN_FRAME, cv2.MARKER_TILTED_CROSS, 14, 2,
                            cv2.LINE_AA)
-    labels = object_labels(objects, camera, X_WC, knowledge, chosen, hook)
+    labels = object_labels(objects, camera, X_WC, knowledge, chosen, hook, handle)
     for label, rect in zip(labels, label_layout(labels, object_mask(marked.shape, objects, camera, X_WC, knowledge)),
                            strict=True):
         _draw_label(marked, label, rect)
@@ -104,7 +106,7 @@ def marked_image(rgb: np.ndarray, objects: list[DetectedObject], camera: CameraM
 
 
 def object_labels(objects: list[DetectedObject], camera: CameraModel, X_WC, knowledge: Knowledge,
-                  chosen: str | None = None, hook: str | None = None) -> list[Label]:
+                  chosen: str | None = None, hook: str | None = None, handle: str | None = None) -> list[Label]:
     """The labels of an image: the chosen tool's first (its own, its hook's and its grasp's), then the others in
     record order, each naming its object's centre, a hook's centre or the grasp point."""
     tubes = [o.world_box() for o in objects if o.kind == "tube"]
@@ -124,7 +126,8 @@ def object_labels(objects: list[DetectedObject], camera: CameraModel, X_WC, know
             if f"{thing.id}_hook_{k}" == hook:
                 middle = _part_pixels(thing, part.box, z, camera, X_WC).mean(axis=0)
                 first.append(Label((f"chosen hook_{k}",), tuple(middle), chosen=True))
-        first.append(Label(("grasp",), _grasp_pixel(thing, z, camera, X_WC), chosen=True))
+        grasp = grasp_of(handle)[1] if handle else 1
+        first.append(Label((f"grasp {grasp}",), _grasp_pixel(thing, handle, z, camera, X_WC), chosen=True))
     return first + labels
 
 
@@ -234,8 +237,9 @@ def _part_pixels(thing: DetectedObject, box: Box2, z: float, camera, X_WC) -> np
     return plane_to_pixels(thing.pose.apply(box_corners(box)), z, camera, X_WC)
 
 
-def _grasp_pixel(tool: DetectedObject, z: float, camera, X_WC) -> tuple[float, float]:
-    u, v = plane_to_pixels(tool.pose.apply(np.array([grasp_point(tool.handle)])), z, camera, X_WC)[0]
+def _grasp_pixel(tool: DetectedObject, handle: str | None, z: float, camera, X_WC) -> tuple[float, float]:
+    held = in_grasp(tool, grasp_of(handle)[1] if handle else 1)
+    u, v = plane_to_pixels(held.pose.apply(np.array([grasp_point(held.handle)])), z, camera, X_WC)[0]
     return float(u), float(v)
 
 

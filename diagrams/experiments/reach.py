@@ -1,12 +1,18 @@
-"""Whether the right arm can work in a layout: the behaviours' own arm goals, planned as the IK controller plans
-them, in the controllers' own world (the robot, the table and the tube where the layout puts it).
+"""What the tools at hand can do in a layout, and whether the right arm can do it: the constraint solver's placements
+and the behaviours' own arm goals, planned as the IK controller plans them, in the controllers' own world (the
+robot, the table and the tube where the record puts it).
 
-The experimenter's view of a layout, not the robot's: the objects are where the scenario puts them
-(`layout_record`), as perception would report them. For each tool, its grasp: above its grasp point, turned along
-its handle, from home, then straight down (find_tool). For each hook the constraint solver can place behind the
-cube (PLACEMENT_HYPOTHESIS: any hook on the cube's side touching its back face), from that grasp: up, over the
-solver's pose and turned to the tube's yaw, down into the tube (position_tool), back along the tube's axis
-(pull_cube) and up (move_tool_away). Each goal is solved from where the last one left the arm, as in an episode.
+A record of the layout is either the experimenter's (`layout_record`: the objects where the scenario puts them, as
+perception would report them; what decides a layout before anything runs) or the robot's own (what perception
+reported: what the robot knows before it acts). A way to take the cube out is a `Use`: a tool, the grasp it is
+taken in (its handle object, prolog/world.pl's <tool>_grasp_<k>) and one of its hooks. For each:
+- the geometry: the constraint solver (prolog/solver.pl) places the hook against the cube's back face on the cube's
+  side (PLACEMENT_HYPOTHESIS) keeping every constraint of position_tool (between the walls, before the back wall,
+  the handle beside the cube); the literals it would have to leave out otherwise say why not;
+- the arm: the grasp, above the grasp point turned along the handle, from home, then straight down (find_tool);
+  from there up, over the solver's pose and turned to the tube's yaw, down into the tube (position_tool), back
+  along the tube's axis (pull_cube) and up (move_tool_away). Each goal is solved from where the last one left the
+  arm, as in an episode; the first that cannot be planned says why not.
 """
 
 from __future__ import annotations
@@ -17,6 +23,7 @@ import math
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
+from diagrams.experiments.version_space import Use
 from diagrams.scenario import Scenario
 from diagrams.scene_geometry import (
     cube_pose,
@@ -33,6 +40,7 @@ from systems.baxter_names import LEFT_ARM_JOINTS
 from systems.behaviours import placed_gripper_pose, pulled_gripper_pose
 from systems.ik_controller import joint_waypoints
 from systems.messages import (
+    GRASPS,
     ActiveAction,
     ArmGoal,
     Box2,
@@ -43,8 +51,10 @@ from systems.messages import (
     Term,
     bounding_box,
     box_corners,
+    grasp_id,
+    hook_id,
 )
-from systems.perception.shapes import hook_end, hooked_end
+from systems.perception.shapes import hook_end, hook_order, hooked_end
 from systems.prolog_engine import Var
 from systems.tool_geometry import grasp_pose
 from systems.translator import primitive_goal_of
@@ -60,7 +70,7 @@ def tool_object(name: str, shape, X_WB: Pose2, turn: bool | None = None) -> Dete
     """The tool of shape `shape` whose body is at X_WB, as perception reports it in a first look, in its frame T
     (docs/conventions.md, "Tool frame"; `turn`: T half a turn from the body's frame; None: T's +x at the end the
     hooks name, or where they name none, the body's frame or its turn, whichever has its yaw in (-pi/2, pi/2]);
-    each hook's end is the third of the handle its centre is in."""
+    each hook's end is the third of the handle its centre is in, the hooks in perception's order (hook_order)."""
     parts = dict(tool_parts(shape))
     if turn is None:
         end = hooked_end(Box2(*parts["handle"]), [Box2(*box) for part, box in parts.items() if part != "handle"])
@@ -79,7 +89,7 @@ def tool_object(name: str, shape, X_WB: Pose2, turn: bool | None = None) -> Dete
                               side if not turn else ("right" if side == "left" else "left")))
     extent = bounding_box([corner for b in (handle, *(h.box for h in hooks)) for corner in box_corners(b)])
     pose = X_WB.compose(Pose2(0.0, 0.0, math.pi)) if turn else X_WB
-    return DetectedObject("tool", name, pose, extent, handle=handle, hooks=tuple(hooks))
+    return DetectedObject("tool", name, pose, extent, handle=handle, hooks=hook_order(hooks))
 
 
 def layout_record(scenario: Scenario, held_tool: str | None = None) -> PrimitiveStates:
@@ -93,30 +103,48 @@ def layout_record(scenario: Scenario, held_tool: str | None = None) -> Primitive
 
 
 @dc.dataclass(frozen=True)
-class Reach:
-    """What the arm can do in a layout: per tool (scenario name) why its grasp cannot be carried out ('' when it
-    can); per (tool, hook) the solver can place behind the cube, from a grasp that can be carried out, why its
-    placement and pull cannot ('' when they can). Hooks are world.pl's part names (<tool>_hook_<N>). A report cut
-    short at the first failure has nothing after it."""
+class Way:
+    """One way to take the cube out with a tool at hand, `use`: why the geometry does not let it ('' when the solver
+    places the tool keeping every constraint), and why the arm cannot carry it out ('' when it can; None when the
+    solver finds no pose at all)."""
 
-    grasps: dict[str, str]
-    placements: dict[tuple[str, str], str]
+    use: Use
+    geometry: str
+    arm: str | None
 
     @property
-    def workable(self) -> bool:
-        """Every grasp and every placement and pull can be carried out."""
-        return not any(self.grasps.values()) and not any(self.placements.values())
+    def possible(self) -> bool:
+        return not self.geometry and self.arm == ""
+
+
+@dc.dataclass(frozen=True)
+class Reach:
+    """What the tools at hand can do in a layout: per (tool, grasp) why the arm cannot take the tool so ('' when it
+    can); per way to take the cube out, its verdicts (Way)."""
+
+    grasps: dict[tuple[str, int], str]
+    ways: tuple[Way, ...]
+
+    @property
+    def geometry_allows(self) -> tuple[Way, ...]:
+        """The ways the geometry allows, whatever the arm can do."""
+        return tuple(w for w in self.ways if not w.geometry)
+
+    @property
+    def possible(self) -> tuple[Way, ...]:
+        """The ways the geometry allows and the arm can carry out."""
+        return tuple(w for w in self.ways if w.possible)
 
     @property
     def out_of_reach(self) -> bool:
-        """The arm cannot place any tool at hand behind the cube (there are hooks that could take it out, and the
-        arm can carry out the placement and pull of none)."""
-        return bool(self.placements) and all(self.placements.values())
+        """The geometry allows some way, and the arm can carry out none."""
+        return bool(self.geometry_allows) and not self.possible
 
 
 class ArmReach:
-    """The controllers' IK world for a scenario's robot, table and tube shape; `reach(layout)` plans the
-    behaviours' arm goals in a layout of that scenario (the module's doc)."""
+    """The controllers' IK world for a scenario's robot, table and tube shape, and the behaviours' heights; `reach`
+    plans the ways of a record of a layout of that scenario (the module's doc). Grasps and ways once planned are
+    kept: the same tool in the same place, or the same way in the same scene, is planned once."""
 
     def __init__(self, scenario: Scenario):
         self._world, self._plant = MakeIkWorld(scenario)
@@ -126,95 +154,99 @@ class ArmReach:
         self._tube_z = self._tube.EvalPoseInWorld(self._plant_context).translation()[2]
         q = self._plant.GetPositions(self._plant_context).copy()
         q[[self._plant.GetJointByName(n).position_start() for n in LEFT_ARM_JOINTS]] = scenario.left_arm_posture
-        self._q_default = q
-        self._planned_grasps = {}
+        q[right_arm_indices(self._plant)] = scenario.right_arm_posture
+        self._q_home = q
+        settings = behaviour_settings(scenario)
+        self._margin = settings.pull_margin
+        self._z = {name: settings.table_z + getattr(settings, name)
+                   for name in ("hover_height", "grasp_height", "transport_height", "place_height")}
+        self._planned_grasps: dict = {}
+        self._planned_ways: dict = {}
 
     def workable(self, layout: Scenario, cubes: list[tuple[str, float]] | None = None,
                  out_of_reach: bool = False) -> bool:
-        """Whether the arm can carry out every grasp, and every placement and pull, in the layout (randomize's
-        `accept`); with `cubes`, for the cube at each of these places (side, depth) in turn. `out_of_reach`: a cube
-        that the arm cannot take out with any tool at hand (Reach.out_of_reach) is workable too."""
-        grasps, taken = self._grasps(layout, until_failure=True)
-        if any(grasps.values()):
-            return False
+        """Whether the arm can work in the layout (randomize's `accept`): it can take every tool in some grasp,
+        and, with the cube at each of `cubes` (side, depth; default: where the layout puts it), take the cube out
+        some way. `out_of_reach`: a cube the geometry lets some tool take out and the arm cannot
+        (Reach.out_of_reach) is workable too."""
+        record = layout_record(layout)
+        for tool in record.of_kind("tool"):
+            if all(self._grasp(record, tool, grasp)[0] for grasp in GRASPS):
+                return False
         for side, depth in cubes or [(layout.cube.side, layout.cube.depth)]:
-            moved = dc.replace(layout, cube=dc.replace(layout.cube, side=side, depth=depth))
-            reach = Reach(grasps, self._placements(moved, taken, until_failure=not out_of_reach))
-            if not (reach.workable or out_of_reach and reach.out_of_reach):
+            reach = self.reach(layout_record(dc.replace(layout, cube=dc.replace(layout.cube, side=side,
+                                                                                 depth=depth))))
+            if not (reach.possible or out_of_reach and reach.out_of_reach):
                 return False
         return True
 
     def graspable(self, layout: Scenario, index: int) -> bool:
-        """Whether the arm can take the layout's tool number `index` (where a tool has room, diagrams/experiments/
-        placement.py)."""
-        return not self._grasps(layout, only=layout.tools[index].name)[0][layout.tools[index].name]
-
-    def reach(self, layout: Scenario) -> Reach:
-        """The layout's Reach, whole."""
-        grasps, taken = self._grasps(layout)
-        return Reach(grasps, self._placements(layout, taken))
-
-    def _grasps(self, layout: Scenario, until_failure: bool = False, only: str | None = None):
-        """Per tool (`only` that one) why its grasp fails ('' if it does not); and the tools taken, each with its
-        grasp pose and the arm's configuration holding it."""
-        z = _heights(layout)
+        """Whether the arm can take the layout's tool number `index` in some grasp (where a tool has room,
+        diagrams/experiments/placement.py)."""
         record = layout_record(layout)
-        tube = record.by_id("tube")
-        q_home = self._home(layout, tube.pose)
-        grasps, taken = {}, []
+        tool = record.by_id(layout.tools[index].name)
+        return any(not self._grasp(record, tool, grasp)[0] for grasp in GRASPS)
+
+    def reach(self, record: PrimitiveStates) -> Reach:
+        """The record's Reach, whole: every grasp of every tool, every way of every hook."""
+        grasps, ways = {}, []
         for tool in record.of_kind("tool"):
-            if only is not None and tool.id != only:
-                continue
-            X_WG = grasp_pose(tool, tube.pose.yaw)
-            # The same grasp in the same place is planned once (randomize asks tool by tool, then for the layout).
-            key = (tool.pose, tool.handle, tube.pose, tuple(layout.right_arm_posture), tuple(z.values()))
-            if key not in self._planned_grasps:
-                q = q_home.copy()
-                why = self._carry_out(q, [(X_WG, z["hover_height"], False), (X_WG, z["grasp_height"], True)])
-                self._planned_grasps[key] = (why, q)
-            grasps[tool.id], q = self._planned_grasps[key]
-            if not grasps[tool.id]:
-                taken.append((tool.id, X_WG, q.copy()))
-            elif until_failure:
-                break
-        return grasps, taken
+            for grasp in GRASPS:
+                grasps[(tool.id, grasp)] = self._grasp(record, tool, grasp)[0]
+                ways += [self.way(record, Use(tool.id, grasp_id(tool.id, grasp), hook_id(tool.id, k)))
+                         for k in range(1, len(tool.hooks) + 1)]
+        return Reach(grasps, tuple(ways))
 
-    def _placements(self, layout: Scenario, taken, until_failure: bool = False) -> dict[tuple[str, str], str]:
-        """Per (tool, hook) the solver can place behind the layout's cube, of the tools `taken`, why the placement
-        and pull fail ('' if they do not)."""
-        z = _heights(layout)
-        record = layout_record(layout)
+    def way(self, record: PrimitiveStates, use: Use, hypothesis: list = PLACEMENT_HYPOTHESIS) -> Way:
+        """The verdicts on taking the record's cube out as `use` says (the module's doc), the tool placed by the
+        tool_pose `hypothesis` (default PLACEMENT_HYPOTHESIS: the hook behind the cube, on its side). The arm's
+        verdict is given whenever the solver finds a pose, even one that leaves a literal out."""
+        tool, tube = record.by_id(use.tool), record.by_id("tube")
+        key = (use, tool.pose, tool.handle, tool.hooks, tube.pose, record.by_id("cube").pose, repr(hypothesis))
+        if key not in self._planned_ways:
+            self._planned_ways[key] = self._way(record, tool, tube, use, hypothesis)
+        return self._planned_ways[key]
+
+    def _way(self, record: PrimitiveStates, tool: DetectedObject, tube: DetectedObject, use: Use,
+             hypothesis: list) -> Way:
+        held = dc.replace(record, held_tool=tool.id, held_grasp=use.grasp)
+        goal = primitive_goal_of(held, ActiveAction("position_tool", (tool.id, use.hook, "cube", "tube"), 0, 1,
+                                                    "running", hypothesis=hypothesis))
+        if not goal.solved:
+            return Way(use, ("the hook is not on the cube's side" if goal.reason == "preconditions_false"
+                             else f"no pose: {goal.reason}"), None)
+        geometry = f"the solver cannot keep {', '.join(map(str, goal.dropped))}" if goal.dropped else ""
+        why, X_WG, q = self._grasp(record, tool, use.grasp)
+        if why:
+            return Way(use, geometry, f"the grasp: {why}")
+        target = placed_gripper_pose(tool.pose, goal.tool_pose, X_WG)
+        pulled = pulled_gripper_pose(dc.replace(tool, pose=goal.tool_pose), tube, target, self._margin)
+        z = self._z
+        self._home(tube.pose)
+        why = self._carry_out(q.copy(), [
+            (X_WG, z["transport_height"], True), (target, z["transport_height"], True),
+            (target, z["place_height"], True), (pulled, z["place_height"], True),
+            (pulled, z["transport_height"], True)])
+        return Way(use, geometry, f"the placement and pull: {why}" if why else "")
+
+    def _grasp(self, record: PrimitiveStates, tool: DetectedObject, grasp: int):
+        """Why the arm cannot take the tool in `grasp` ('' when it can), the grasp's pose and the arm's
+        configuration holding the tool."""
         tube = record.by_id("tube")
-        self._home(layout, tube.pose)
-        margin = behaviour_settings(layout).pull_margin
-        placements = {}
-        for tool_id, X_WG, q in taken:
-            tool = record.by_id(tool_id)
-            held = dc.replace(record, held_tool=tool_id)
-            for k in range(1, len(tool.hooks) + 1):
-                hook = f"{tool_id}_hook_{k}"
-                goal = primitive_goal_of(held, ActiveAction("position_tool", (tool_id, hook, "cube", "tube"), 0, 1,
-                                                            "running", hypothesis=PLACEMENT_HYPOTHESIS))
-                if not goal.solved:
-                    continue  # not a hook to take the cube out with
-                target = placed_gripper_pose(tool.pose, goal.tool_pose, X_WG)
-                pulled = pulled_gripper_pose(dc.replace(tool, pose=goal.tool_pose), tube, target, margin)
-                placements[(tool_id, hook)] = self._carry_out(q.copy(), [
-                    (X_WG, z["transport_height"], True), (target, z["transport_height"], True),
-                    (target, z["place_height"], True), (pulled, z["place_height"], True),
-                    (pulled, z["transport_height"], True)])
-                if placements[(tool_id, hook)] and until_failure:
-                    return placements
-        return placements
+        X_WG = grasp_pose(tool, tube.pose.yaw, grasp)
+        key = (X_WG, tube.pose)
+        if key not in self._planned_grasps:
+            q = self._home(tube.pose)
+            why = self._carry_out(q, [(X_WG, self._z["hover_height"], False), (X_WG, self._z["grasp_height"], True)])
+            self._planned_grasps[key] = (why, X_WG, q)
+        return self._planned_grasps[key]
 
-    def _home(self, layout: Scenario, X_WTube: Pose2) -> np.ndarray:
-        """The IK world's configuration: the arms at home, the tube where the layout puts it."""
-        self._plant.SetPositions(self._plant_context, self._q_default)
+    def _home(self, X_WTube: Pose2) -> np.ndarray:
+        """The IK world's configuration: the arms at home, the tube at X_WTube."""
+        self._plant.SetPositions(self._plant_context, self._q_home)
         self._plant.SetFreeBodyPose(self._plant_context, self._tube, RigidTransform(
             RotationMatrix.MakeZRotation(X_WTube.yaw), [X_WTube.x, X_WTube.y, self._tube_z]))
-        q = self._plant.GetPositions(self._plant_context).copy()
-        q[right_arm_indices(self._plant)] = layout.right_arm_posture
-        return q
+        return self._plant.GetPositions(self._plant_context).copy()
 
     def _carry_out(self, q: np.ndarray, moves: list[tuple[Pose2, float, bool]]) -> str:
         """Plans the moves (the gripper to a pose at a height, straight or free) one after the other from q, which
@@ -225,10 +257,3 @@ class ArmReach:
             if reason:
                 return reason
         return ""
-
-
-def _heights(layout: Scenario) -> dict[str, float]:
-    """The behaviours' heights of the gripper frame, in W."""
-    settings = behaviour_settings(layout)
-    return {name: settings.table_z + getattr(settings, name)
-            for name in ("hover_height", "grasp_height", "transport_height", "place_height")}

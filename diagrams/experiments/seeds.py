@@ -8,10 +8,13 @@ to the run's `SeedJournal`, and this process writes that result.json into OUT/se
 learn stopped and started again with the same OUT resumes every seed after its last finished trial, as a single
 run does; and a seed whose worker died is run again by Ray from its last finished trial.
 
-summary.json holds, per seed: its folder, whether it converged, its trials (repeats not counted) and trials to
-convergence (null if it did not converge), the final h_s and h_g as text with their sizes, why it stopped early
-(if it did; for a seed that could not learn at all, such as one whose demonstration failed, why) and the
-wall time this invocation spent on it; over the seeds that converged, the distribution of
+summary.json holds, per seed: its folder, whether it converged (h_s and G agree on every candidate at hand) or
+converged only except for candidates that could not be carried out (`converged_except` lists them; such a seed
+counts as not converged), its trials (repeats not counted) and trials to convergence (null if it did not converge),
+the final h_s and h_g as text with their sizes (`final_g`: each clause of G), the conditions of h_s it never tested
+and why (`untested`) and the experiments it could not carry out (`not_carried_out`), why it stopped early (if it
+did; for a seed that could not learn at all, such as one whose demonstration failed, why) and the wall time this
+invocation spent on it; over the seeds that converged, the distribution of
 trials to convergence (median, min, max, quartiles: numpy's linear percentiles). The wall times make
 summary.json differ from run to run; each seed's result.json is the same, bit for bit, for any number of
 workers.
@@ -162,13 +165,17 @@ def seeds_summary(scenario_file: Path, settings: LearningSettings, seeds: list[i
     runs = []
     for seed, run in zip(seeds, returned, strict=True):
         # A seed that could not learn at all has no summary of its own: nothing learned, and why.
-        s = run["summary"] or {"converged": False, "trials": 0, "trials_to_convergence": None, "final_hs": None,
-                               "final_hg": None, "final_hs_size": None, "final_hg_size": None,
+        s = run["summary"] or {"converged": False, "converged_except": None, "untested": None,
+                               "not_carried_out": None, "trials": 0, "trials_to_convergence": None, "final_hs": None,
+                               "final_hg": None, "final_g": None, "final_hs_size": None, "final_hg_size": None,
                                "stopped": run["error"]}
         runs.append({"seed": seed, "folder": seed_folder(Path(), seed).name, "converged": s["converged"],
-                     "trials": s["trials"], "trials_to_convergence": s["trials_to_convergence"],
-                     "final_hs": s["final_hs"], "final_hg": s["final_hg"], "final_hs_size": s["final_hs_size"],
-                     "final_hg_size": s["final_hg_size"], "stopped": s["stopped"], "wall_s": round(run["wall_s"], 3)})
+                     "converged_except": s["converged_except"], "trials": s["trials"],
+                     "trials_to_convergence": s["trials_to_convergence"], "final_hs": s["final_hs"],
+                     "final_hg": s["final_hg"], "final_g": s["final_g"], "final_hs_size": s["final_hs_size"],
+                     "final_hg_size": s["final_hg_size"], "untested": s["untested"],
+                     "not_carried_out": s["not_carried_out"], "stopped": s["stopped"],
+                     "wall_s": round(run["wall_s"], 3)})
     return {"scenario": scenario_file.name, "scenario_sha256": file_digest(scenario_file),
             "settings": dc.asdict(settings), "seeds": runs,
             "trials_to_convergence": distribution([r["trials_to_convergence"] for r in runs if r["converged"]],

@@ -4,10 +4,10 @@ example of a trial (prolog/learner.pl).
 The robot sees the world between actions, in the abstract states of the trace taken while the arm was at rest.
 The change among them that took the cube out of the tube and that no known action explains is the new tool
 action; the literals true just before it are its preconditions, and a trial's example is made of them, about
-the tool's handle and the hook it was used with, the cube and the tube.
+the tool's handle in the grasp it was held in, the hook it was used with, the cube and the tube.
 """
 
-from diagrams.experiments.version_space import LearningError, NewAction, example, new_action
+from diagrams.experiments.version_space import LearningError, NewAction, Use, example, new_action
 from systems.messages import Term
 
 
@@ -33,23 +33,30 @@ def tool_action_preconditions(trace) -> tuple[Term, ...] | None:
     return None if action is None else action.pre
 
 
-def demonstration_example(trace, tool: str) -> tuple[NewAction, Term]:
-    """The new action model the demonstration shows, and the first positive example: its preconditions about
-    the tool's handle and hook, the cube and the tube."""
+def demonstration_example(trace, tool: str) -> tuple[NewAction, Use, Term]:
+    """The new action model the demonstration shows, how the teacher used the tool (the grasp it held it in and the
+    hook it placed behind the cube), and the first positive example: its preconditions about that handle and
+    hook, the cube and the tube."""
     action = tool_action_model(trace)
     if action is None:
         raise LearningError("the demonstration never took the cube out of the tube as the robot saw it, so "
                             "there is no tool action to learn from")
-    hooks = [lit.args[1] for lit in action.pre if isinstance(lit, Term) and lit.name == "hook" and lit.args[0] == tool]
+    held = [lit.args[1] for lit in action.pre if lit.name == "gripping" and lit.args[0] == tool]
+    if not held:
+        raise LearningError(f"the demonstration's tool {tool} was not seen in the gripper before it took the cube "
+                            f"out")
+    hooks = [lit.args[1] for lit in action.pre if lit.name == "hook" and lit.args[0] == tool]
     # The hook that did the work is the one the tool pose placed against the cube.
     touching = [h for h in hooks if Term("touching", (h, "cube", "back")) in action.pre] or hooks
     if not touching:
         raise LearningError(f"the demonstration's tool {tool} has no hook")
-    return action, example_of(action.pre, tool, touching[0])
+    use = Use(tool, held[0], touching[0])
+    return action, use, example_of(action.pre, use)
 
 
-def example_of(state, tool: str, hook: str) -> Term:
-    found = example(state, tool, hook)
+def example_of(state, use: Use) -> Term:
+    found = example(state, use)
     if found is None:
-        raise LearningError(f"no example for tool {tool} with hook {hook}: the cube is not in a tube")
+        raise LearningError(f"no example for tool {use.tool} in the grasp of {use.handle} with hook {use.hook}: the "
+                            f"cube is not in a tube")
     return found

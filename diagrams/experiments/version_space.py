@@ -1,25 +1,28 @@
 """The version space of Algorithm 2 as Python sees it: every call into the ILP core (prolog/version_space.pl) and
 prolog/learner.pl, and what comes back as named records, each read from its Prolog term here and nowhere else.
 
-`VersionSpace` holds the term version_space(Hs, Hg, Positives, Negatives) and asks the ILP core to update it,
-the learner to choose a tool or an experiment and to say when it has converged. The records:
+`VersionSpace` holds the term version_space(Hs, G, Positives, Negatives) (G the general boundary: every equally
+small h_g the examples leave) and asks the ILP core to update it, the learner to choose a tool or an experiment and
+to say when it has converged. The records:
 
-  Candidate    a tool and one of its hooks that the robot could try in a state, with the example trying it gives
-               (learner:candidates/2's Tool-Hook-Example)
+  Use          a tool in one of its two grasps (its handle object, world.pl's <tool>_grasp_<k>) with one of its
+               hooks (learner's use(Tool, Handle, Hook))
+  Candidate    a use the robot could try in a state, with the example trying it gives (learner:candidates/2's
+               Use-Example)
   Option       a configuration (a ground term naming where the cube would be) with the candidates of the state
                the robot expects there (Config-Candidates)
   ToolChoice   the paper's tool selection (learner:select_tool/4)
   Experiment   the next experiment (learner:choose_experiment/6)
-  Untested     a condition of h_s that learning never tested, and why (learner:converged/3)
+  Untested     a condition of h_s that learning never tested, and why (learner:untested/3)
   NewAction    the new action a demonstration shows (learner:tool_action_model/3)
-  Bounds       h_s and h_g as readable Prolog, with their sizes
+  Bounds       h_s and the clauses of G as readable Prolog, with their sizes
 """
 
 import dataclasses as dc
 from pathlib import Path
 
 from diagrams.scenario import ScenarioError
-from systems.messages import TASK_GOAL, Term
+from systems.messages import TASK_GOAL, Term, grasp_of
 from systems.prolog_engine import PrologError, Var
 from systems.translator import abstract_layer
 
@@ -39,23 +42,43 @@ def _pair(a, b) -> Term:
     return Term("-", (a, b))
 
 
+@dc.dataclass(frozen=True, order=True)
+class Use:
+    """A tool held in the grasp of its `handle` object, used by its `hook`."""
+
+    tool: str
+    handle: str
+    hook: str
+
+    @classmethod
+    def of_term(cls, term: Term) -> "Use":
+        return cls(*term.args)
+
+    def term(self) -> Term:
+        return Term("use", (self.tool, self.handle, self.hook))
+
+    @property
+    def grasp(self) -> int:
+        """1: the hand at the end of the tool's frame's -x, 2: at its +x (world.pl)."""
+        return grasp_of(self.handle)[1]
+
+
 @dc.dataclass(frozen=True)
 class Candidate:
-    tool: str
-    hook: str
+    use: Use
     example: Term
 
     @classmethod
     def of_term(cls, term: Term) -> "Candidate":
-        pair, example = term.args
-        return cls(*pair.args, example)
+        use, example = term.args
+        return cls(Use.of_term(use), example)
 
     def term(self) -> Term:
-        return _pair(_pair(self.tool, self.hook), self.example)
+        return _pair(self.use.term(), self.example)
 
 
 def candidates(state) -> tuple[Candidate, ...]:
-    """One candidate per tool the gripper can hold and hook of the abstract state, in standard order."""
+    """One candidate per tool the gripper can hold, grasp and hook of the abstract state, in standard order."""
     return tuple(map(Candidate.of_term, prolog().once("learner:candidates", list(state), Var("Cs"))["Cs"]))
 
 
@@ -70,14 +93,18 @@ class Option:
 
 @dc.dataclass(frozen=True)
 class ToolChoice:
-    """choice(Tool, Hook, Example, Score, How): How is exploit when the tool satisfies h_g, beyond_version_space
-    when no candidate does and this one covers most of h_s."""
+    """choice(Use, Example, Score, How): How is exploit when the use satisfies every clause of G,
+    beyond_version_space when no candidate does and this one covers most of h_s."""
 
-    tool: str
-    hook: str
+    use: Use
     example: Term
     score: float
     how: str
+
+    @classmethod
+    def of_term(cls, term: Term) -> "ToolChoice":
+        use, example, score, how = term.args
+        return cls(Use.of_term(use), example, score, how)
 
     @property
     def satisfies_hg(self) -> bool:
@@ -86,12 +113,11 @@ class ToolChoice:
 
 @dc.dataclass(frozen=True)
 class Experiment:
-    """experiment(Config, Tool, Hook, Example, Score, How, Tested): How is exploit, test or beyond_version_space;
-    Tested the conditions of h_s the experiment violates, as text."""
+    """experiment(Config, Use, Example, Score, How, Tested): How is exploit, test or beyond_version_space; Tested
+    the conditions of h_s the experiment violates, as text."""
 
     config: Term
-    tool: str
-    hook: str
+    use: Use
     example: Term
     score: float
     how: str
@@ -133,26 +159,30 @@ def new_action(states: list[list]) -> NewAction | None:
     return None if found is None else NewAction(*(tuple(part) for part in found["Action"].args[1:]))
 
 
-def example(state, tool: str, hook: str) -> Term | None:
-    """The example of trying `tool` with `hook` in the abstract state; None when the state has no cube in a tube or
-    `hook` is not one of the tool's."""
-    found = prolog().once("learner:example", list(state), tool, hook, Var("E"), Var("Found"))
+def example(state, use: Use) -> Term | None:
+    """The example of trying a tool in the abstract state as `use` says; None when the state has no cube in a tube
+    or the handle or the hook is not one of the tool's."""
+    found = prolog().once("learner:example", list(state), use.tool, use.handle, use.hook, Var("E"), Var("Found"))
     return found["E"] if found["Found"] == "true" else None
 
 
 @dc.dataclass(frozen=True)
 class Bounds:
+    """h_s and G as readable Prolog: `hg` the clauses of G, one after the other (one clause when the examples
+    leave one), `g` each of them; the sizes count body literals (every clause of G has the same)."""
+
     hs: str
     hg: str
-    hs_size: int  # body literals
+    hs_size: int
     hg_size: int
+    g: tuple[str, ...]
 
     def to_json(self) -> dict:
-        return dc.asdict(self)
+        return {"hs": self.hs, "hg": self.hg, "hs_size": self.hs_size, "hg_size": self.hg_size, "g": list(self.g)}
 
     @classmethod
     def from_json(cls, data: dict) -> "Bounds":
-        return cls(data["hs"], data["hg"], data["hs_size"], data["hg_size"])
+        return cls(data["hs"], data["hg"], data["hs_size"], data["hg_size"], tuple(data["g"]))
 
 
 def hypothesis_text(clause: Term) -> str:
@@ -166,7 +196,7 @@ def _body(clause: Term) -> list:
 
 @dc.dataclass(frozen=True)
 class VersionSpace:
-    """The Prolog term version_space(Hs, Hg, Positives, Negatives); h_g shares h_s's variables, so the
+    """The Prolog term version_space(Hs, G, Positives, Negatives); G's clauses share h_s's variables, so the
     term is always passed whole."""
 
     term: Term
@@ -189,7 +219,8 @@ class VersionSpace:
             raise LearningError(f"--hypothesis: {error.message}") from None
 
     def write_file(self, path: Path, comment: str) -> None:
-        """hypothesis.pl: h_s and h_g as readable Prolog, and both bounds as from_file reads them back."""
+        """hypothesis.pl: h_s and the clauses of G as readable Prolog, and both bounds as from_file reads them
+        back."""
         prolog().once("learner:write_hypothesis_file", str(path), self.term, comment)
 
     def updated(self, label: str, example: Term) -> "VersionSpace":
@@ -204,41 +235,52 @@ class VersionSpace:
         """h_s, clause(Head, Body, Types)."""
         return self.term.args[0]
 
-    def hg_clause(self) -> Term:
-        """h_g as a clause with h_s's head and typing."""
-        return prolog().once("version_space:hg_clause", self.hs, self.term.args[1], Var("C"))["C"]
+    def g_clauses(self) -> list[Term]:
+        """The clauses of G, each with h_s's head and typing."""
+        return [prolog().once("version_space:hg_clause", self.hs, hg, Var("C"))["C"] for hg in self.term.args[1]]
 
     def bounds(self) -> Bounds:
-        hg = self.hg_clause()
-        return Bounds(hypothesis_text(self.hs), hypothesis_text(hg), len(_body(self.hs)), len(_body(hg)))
+        clauses = self.g_clauses()
+        texts = tuple(hypothesis_text(clause) for clause in clauses)
+        return Bounds(hypothesis_text(self.hs), "\n".join(texts), len(_body(self.hs)), len(_body(clauses[0])),
+                      texts)
 
-    def experiment_hypothesis(self, how: str = "exploit") -> list:
-        """The tool_pose clause an experiment chosen `how` runs with, as [Head | Body]."""
-        return prolog().once("learner:experiment_hypothesis", self.term, how, Var("H"))["H"]
+    def experiment_hypothesis(self, example: Term) -> list:
+        """The tool_pose clause an experiment with the candidate `example` runs with, as [Head | Body]: the
+        conditions of the clauses of G it satisfies, h_s's placement."""
+        return prolog().once("learner:experiment_hypothesis", self.term, example, Var("H"))["H"]
 
-    def select_tool(self, state, tried: list[tuple[str, str]]) -> ToolChoice | None:
-        """The paper's tool selection among the candidates of the abstract state less the (tool, hook) pairs
-        `tried`; None when none is left."""
-        pairs = [_pair(tool, hook) for tool, hook in tried]
+    def general_hypothesis(self) -> list:
+        """The tool_pose clause the version space asks of any tool, as [Head | Body]: the conditions of every clause
+        of G, h_s's placement."""
+        return prolog().once("learner:general_hypothesis", self.term, Var("H"))["H"]
+
+    def select_tool(self, state, tried: list[Use]) -> ToolChoice | None:
+        """The paper's tool selection among the candidates of the abstract state less the uses `tried`; None when
+        none is left."""
         options = [c.term() for c in candidates(state)]
-        result = prolog().once("learner:select_tool", self.term, options, pairs, Var("Choice"))
-        return None if result is None else ToolChoice(*result["Choice"].args)
+        result = prolog().once("learner:select_tool", self.term, options, [u.term() for u in tried], Var("Choice"))
+        return None if result is None else ToolChoice.of_term(result["Choice"])
 
-    def choose_experiment(self, options: list[Option], tried: list[tuple[Term, str, str]], successes: int,
+    def choose_experiment(self, options: list[Option], tried: list[tuple[Term, Use]], successes: int,
                           k: int) -> Experiment | None:
-        """The next experiment among the options (the current configuration first), less the (config, tool,
-        hook) `tried`, by the longest run of `successes` so far and K; None when the current configuration has no
-        untried candidate and no test is due."""
-        tried_terms = [_pair(_pair(config, tool), hook) for config, tool, hook in tried]
+        """The next experiment among the options (the current configuration first), less the (config, use)
+        `tried`, by the longest run of `successes` so far and K; None when no untried candidate is left here and
+        no test anywhere."""
+        tried_terms = [_pair(config, use.term()) for config, use in tried]
         result = prolog().once("learner:choose_experiment", self.term, [o.term() for o in options], tried_terms,
                                successes, k, Var("E"))
         if result is None:
             return None
-        config, tool, hook, example, score, how, tested = result["E"].args
-        return Experiment(config, tool, hook, example, score, how, tuple(tested))
+        config, use, example, score, how, tested = result["E"].args
+        return Experiment(config, Use.of_term(use), example, score, how, tuple(tested))
 
-    def converged(self, options: list[Option]) -> list[Untested] | None:
-        """When h_s and h_g agree on every candidate of the options, the conditions of h_s that learning never
-        tested, each with the reason it could not be tested; None while the version space can still shrink."""
-        result = prolog().once("learner:converged", self.term, [o.term() for o in options], Var("U"))
-        return None if result is None else [Untested(*u.args) for u in result["U"]]
+    def converged(self, options: list[Option]) -> bool:
+        """Whether h_s and G agree on every candidate of the options (and none tells the clauses of G apart)."""
+        return prolog().once("learner:converged", self.term, [o.term() for o in options]) is not None
+
+    def untested(self, options: list[Option]) -> list[Untested]:
+        """The conditions of h_s in no clause of G, each with the reason the candidates of the options could not
+        test it."""
+        found = prolog().once("learner:untested", self.term, [o.term() for o in options], Var("U"))["U"]
+        return [Untested(*u.args) for u in found]

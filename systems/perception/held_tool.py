@@ -127,6 +127,12 @@ class Grasp(Immutable):
     tool_id: str
     X_GT: Pose2
 
+    @property
+    def end(self) -> int:
+        """The grasp (systems/messages.py's GRASPS) the hand holds the tool in: 1 when the gripper is nearer the
+        -x end of the tool's frame, 2 when it is nearer the +x end."""
+        return 1 if self.X_GT.inverse().x < 0.0 else 2
+
 
 def follow_grasp(record: PrimitiveStates, grasp: Grasp | None, band: Band | None, X_WG: Pose2,
                  opening: float) -> Grasp | None:

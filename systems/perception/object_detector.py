@@ -131,7 +131,7 @@ class ObjectDetector(LeafSystem):
         view = detect_objects(rgb, self._global_camera, self._X_WGlobal, self._knowledge)
         previous = state.get_abstract_state(self._record).get_value()
         grasp = state.get_abstract_state(self._grasp).get_value()
-        record = world_record(previous, view, context.get_time(), grasp.tool_id if grasp is not None else None)
+        record = world_record(previous, view, context.get_time(), grasp)
         state.get_mutable_abstract_state(self._record).set_value(record)
         if not record.valid:
             state.get_mutable_abstract_state(self._grasp).set_value(None)

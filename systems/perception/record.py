@@ -118,9 +118,10 @@ def _record_order(o: DetectedObject):
     return (("cube", "tube", "tool", "unknown").index(o.kind), _number(o.id), o.id)
 
 
-def world_record(previous: PrimitiveStates, view: View, time: float, held: str | None = None) -> PrimitiveStates:
+def world_record(previous: PrimitiveStates, view: View, time: float, grasp: Grasp | None = None) -> PrimitiveStates:
     """The record after a look of the global camera, or a flagged empty one when the image cannot be trusted: too
-    dark, or (before anything is known) without the cube or the tube, which every scene has."""
+    dark, or (before anything is known) without the cube or the tube, which every scene has. The tool of the
+    `grasp` (the one in the gripper) is left where the grasp has it."""
     if view.brightness < MIN_BRIGHTNESS:
         return PrimitiveStates(time, valid=False, reason=f"too dark: the global camera's image has a median grey "
                                                          f"level of {view.brightness:.0f}, below {MIN_BRIGHTNESS:.0f}")
@@ -129,8 +130,11 @@ def world_record(previous: PrimitiveStates, view: View, time: float, held: str |
         if missing:
             return PrimitiveStates(time, valid=False, reason=f"no {' and no '.join(missing)} found in the global "
                                                              f"camera's image")
+    held = grasp.tool_id if grasp is not None else None
     objects = merged_objects(previous.objects if previous.valid else (), view, keep=held)
-    return PrimitiveStates(time, objects, held_tool=held if held in {o.id for o in objects} else None)
+    if held not in {o.id for o in objects}:
+        return PrimitiveStates(time, objects)
+    return PrimitiveStates(time, objects, held_tool=held, held_grasp=grasp.end)
 
 
 def wrist_record(previous: PrimitiveStates, grasp: Grasp | None, rgb: np.ndarray, camera: CameraModel,
@@ -171,4 +175,4 @@ def _with_grasp(record: PrimitiveStates, grasp: Grasp | None, gripper: Pose2) ->
         return record, None
     tool = dataclasses.replace(record.by_id(grasp.tool_id), pose=gripper.compose(grasp.X_GT))
     objects = tuple(tool if o.id == tool.id else o for o in record.objects)
-    return PrimitiveStates(record.time, objects, held_tool=tool.id), grasp
+    return PrimitiveStates(record.time, objects, held_tool=tool.id, held_grasp=grasp.end), grasp

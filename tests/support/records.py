@@ -43,9 +43,10 @@ def tool_set():
             tool("tool_4", **STICK), tool("tool_5", **HOOK_LEFT_FRONT))
 
 
-def record(cube=CUBE_LEFT, tools=None, held=None):
+def record(cube=CUBE_LEFT, tools=None, held=None, grasp=1):
+    """The tube, the cube and the tools; `held` the tool in the gripper, in `grasp`."""
     return PrimitiveStates(time=1.0, objects=(TUBE, cube) + (tool_set() if tools is None else tools),
-                           held_tool=held)
+                           held_tool=held, held_grasp=grasp if held is not None else None)
 
 
 def lit(name, *args):

@@ -22,7 +22,7 @@ from systems.messages import (
     ServoStatus,
     wrap_angle,
 )
-from systems.tool_geometry import grasp_point, grasp_yaw
+from systems.tool_geometry import grasp_point, grasp_yaw, in_grasp
 
 SETTINGS = BehaviourSettings()
 HOLDING = action_kinds().holding
@@ -42,7 +42,9 @@ def observe(active, arm=STILL_HERE, gripper=NO_GRIPPER, servo=NO_SERVO, goal=NO_
 
 
 def action(name, step, *args):
-    return ActiveAction(name, args or ("tool_1",), 0, step, "running")
+    """The action: find_tool and grip_tool take tool_1 in grasp 1 unless told, the others tool_1 alone."""
+    default = ("tool_1", "tool_1_grasp_1") if name in ("find_tool", "grip_tool") else ("tool_1",)
+    return ActiveAction(name, args or default, 0, step, "running")
 
 
 def arrive(state, p=HERE):
@@ -83,7 +85,8 @@ def test_find_tool_fails_when_the_servo_loses_the_tool():
 
 
 def test_find_tool_fails_for_a_tool_perception_does_not_see():
-    state = next_behaviour(BehaviourState(), observe(action("find_tool", 1, "tool_9")), SETTINGS, HOLDING)
+    state = next_behaviour(BehaviourState(), observe(action("find_tool", 1, "tool_9", "tool_9_grasp_1")), SETTINGS,
+                           HOLDING)
     assert state.report.state == "failed" and "tool_9" in state.report.message
 
 
@@ -201,6 +204,20 @@ def test_find_tool_turns_the_gripper_along_a_turned_handle_and_the_servo_correct
     assert state.arm_goal.yaw == pytest.approx(1.21)  # straight down, turned as the servo left it
 
 
+def test_find_tool_in_grasp_2_aims_at_the_other_end_and_the_servo_measures_from_it():
+    find = action("find_tool", 1, "tool_1", "tool_1_grasp_2")
+    state = next_behaviour(BehaviourState(), observe_turned(find), SETTINGS, HOLDING)
+    held = in_grasp(TURNED_TOOL, 2)
+    grasp = tuple(held.pose.apply(grasp_point(held.handle)))
+    # 0.10 from the handle's +x end, where grasp 1 is 0.10 from its -x end
+    assert tuple(TURNED_TOOL.pose.inverse().apply(grasp)) == pytest.approx((TURNED_TOOL.handle.x_max - 0.10,
+                                                                             TURNED_TOOL.handle.center[1]))
+    assert state.arm_goal.p_WG[:2] == pytest.approx(grasp)
+    assert state.arm_goal.yaw == pytest.approx(grasp_yaw(held.pose.yaw, TUBE_YAW))
+    state = next_behaviour(state, observe_turned(find, arm=arrive(state)), SETTINGS, HOLDING)
+    assert state.servo_request.yaw_expected == pytest.approx(wrap_angle(TOOL_YAW + math.pi))
+
+
 @pytest.mark.parametrize("tool_deg, tube_deg, expected_deg", [
     (70.0, 30.0, 70.0), (-85.0, -45.0, -85.0), (0.0, 0.0, 0.0),
     # A tool along W's y keeps its frame from an earlier look: its back end may point to the robot's right.
@@ -215,7 +232,7 @@ def test_the_grasp_yaw_is_along_the_handle_and_keeps_the_wrist_in_range_at_the_p
 
 def test_position_tool_turns_the_held_tool_to_the_tubes_axis():
     position = action("position_tool", 3, "tool_1", "tool_1_hook_1", "cube", "tube")
-    held = dataclasses.replace(TURNED_STATES, held_tool="tool_1")
+    held = dataclasses.replace(TURNED_STATES, held_tool="tool_1", held_grasp=1)
     # The gripper holds the tool at its grasp point, turned along it.
     X_WG = Pose2(*TURNED_TOOL.pose.apply(grasp_point(TURNED_TOOL.handle)), TOOL_YAW)
     arm = ArmStatus(p_WG=(X_WG.x, X_WG.y, -0.17), yaw=X_WG.yaw)
@@ -240,7 +257,7 @@ def test_pull_cube_pulls_along_the_tubes_axis_until_the_tools_back_end_is_past_t
     pull = action("pull_cube", 4, "tool_1", "tool_1_hook_1", "cube", "tube")
     placed = DetectedObject("tool", "tool_1", TURNED_TUBE.pose.compose(Pose2(0.02, 0.0)), TURNED_TOOL.extent,
                             handle=TURNED_TOOL.handle, hooks=TURNED_TOOL.hooks)
-    held = PrimitiveStates(0.0, (placed, TURNED_CUBE, TURNED_TUBE), held_tool="tool_1")
+    held = PrimitiveStates(0.0, (placed, TURNED_CUBE, TURNED_TUBE), held_tool="tool_1", held_grasp=1)
     here = ArmStatus(p_WG=(0.55, -0.22, -0.165), yaw=TUBE_YAW)
     state = next_behaviour(BehaviourState(), observe_turned(pull, arm=here, states=held), SETTINGS, HOLDING)
     distance = 0.02 + 0.15 + SETTINGS.pull_margin  # the handle's back end, 0.17 behind the mouth, then the margin

@@ -21,6 +21,7 @@ from support.records import (
     CUBE_OUT,
     CUBE_RIGHT,
     HOOK_LEFT_BACK,
+    HOOK_LEFT_FRONT,
     HOOK_RIGHT_BACK,
     HYPOTHESIS,
     STICK,
@@ -30,7 +31,8 @@ from support.records import (
 )
 
 PERIOD = 0.05
-TABLE_1 = ("find_tool(tool_1)", "grip_tool(tool_1)", "position_tool(tool_1, tool_1_hook_1, cube, tube)",
+TABLE_1 = ("find_tool(tool_1, tool_1_grasp_1)", "grip_tool(tool_1, tool_1_grasp_1)",
+           "position_tool(tool_1, tool_1_hook_1, cube, tube)",
            "pull_cube(tool_1, tool_1_hook_1, cube, tube)", "move_tool_away(tool_1, cube)", "ungrip_tool(tool_1)")
 
 
@@ -92,13 +94,13 @@ def test_plans_table_1():
     active = harness.tick()
     assert tuple(str(a) for a in active.plan) == TABLE_1
     assert (active.name, active.args, active.index, active.step, active.plan_status) == (
-        "find_tool", ("tool_1",), 0, 1, "running")
+        "find_tool", ("tool_1", "tool_1_grasp_1"), 0, 1, "running")
 
 
 def test_stage_states_are_what_the_effects_need():
     assert lit("touching", "tool_1_hook_1", "cube", "back") in POSITIONED
     assert {lit("out_of_tube", "cube", "tube"), lit("touching", "tool_1_hook_1", "cube", "back")} <= set(PULLED)
-    assert lit("away_from", "tool_1", "cube") in MOVED_AWAY and lit("gripping", "tool_1") in MOVED_AWAY
+    assert lit("away_from", "tool_1", "cube") in MOVED_AWAY and lit("gripping", "tool_1", "tool_1_grasp_1") in MOVED_AWAY
     assert lit("gripper_empty") in RELEASED
 
 
@@ -136,7 +138,7 @@ def test_done_for_another_step_is_ignored():
     harness = Harness()
     harness.observe(ON_TABLE)
     find = harness.tick()
-    harness.report("done", ActiveAction(name="find_tool", args=("tool_1",), step=find.step + 5))
+    harness.report("done", ActiveAction(name="find_tool", args=("tool_1", "tool_1_grasp_1"), step=find.step + 5))
     assert harness.tick() == find
 
 
@@ -281,9 +283,9 @@ def test_two_planners_in_one_process_each_plan_with_their_own_hypothesis():
     default, right = Harness(), Harness(hypothesis=right_side_hypothesis())
     for harness in (default, right, default):                 # built and stepped in turn, in one process
         harness.observe(observed)
-    assert default.tick().args == ("tool_1",)
-    assert right.tick().args == ("tool_2",)
-    assert default.tick().args == ("tool_1",)
+    assert default.tick().args == ("tool_1", "tool_1_grasp_1")
+    assert right.tick().args == ("tool_1", "tool_1_grasp_2")     # its left hook, held by its other end
+    assert default.tick().args == ("tool_1", "tool_1_grasp_1")
     assert right.active().hypothesis == right_side_hypothesis()
     assert default.active().hypothesis == HYPOTHESIS
 
@@ -294,10 +296,10 @@ def test_the_choice_set_in_a_context_holds_the_planner_to_it():
     harness.planner.set_choice(harness.context, "tool_2", None, right_side_hypothesis())
     harness.observe(abstract_state_of(record(tools=both)))
     active = harness.tick()
-    assert active.args == ("tool_2",) and active.hypothesis == right_side_hypothesis()
+    assert active.args == ("tool_2", "tool_2_grasp_1") and active.hypothesis == right_side_hypothesis()
     other = Harness()                                          # another context keeps the default
     other.observe(abstract_state_of(record(tools=both)))
-    assert other.tick().args == ("tool_1",)
+    assert other.tick().args == ("tool_1", "tool_1_grasp_1")
 
 
 def test_a_chosen_tool_without_a_hypothesis_keeps_the_planner_s_own():
@@ -336,7 +338,27 @@ def test_restricted_to_choice_leaves_out_the_other_tools_and_hooks():
     state = abstract_state_of(record())
     kept = restricted_to_choice(state, "tool_3", "tool_3_hook_2")
     mentioned = {a for t in kept for a in t.args}
-    assert {"tool_3", "tool_3_handle", "tool_3_hook_2", "cube", "tube"} <= mentioned
-    assert not mentioned & {"tool_1", "tool_2", "tool_3_hook_1", "tool_4_handle"}
+    assert {"tool_3", "tool_3_grasp_1", "tool_3_grasp_2", "tool_3_hook_2", "cube", "tube"} <= mentioned
+    assert not mentioned & {"tool_1", "tool_2", "tool_3_hook_1", "tool_4_grasp_1"}
     assert set(restricted_to_choice(state, "tool_3")) >= {t for t in state if "tool_3_hook_1" in t.args}
+
+
+def test_a_chosen_grasp_leaves_out_the_other_grasps_handle_unless_the_tool_is_held_so():
+    state = abstract_state_of(record())
+    kept = restricted_to_choice(state, "tool_5", "tool_5_hook_1", "tool_5_grasp_2")
+    mentioned = {a for t in kept for a in t.args}
+    assert "tool_5_grasp_2" in mentioned and "tool_5_grasp_1" not in mentioned
+    held = abstract_state_of(record(held="tool_5"))  # held in grasp 1: that handle stays, to plan a regrasp from
+    assert "tool_5_grasp_1" in {a for t in restricted_to_choice(held, "tool_5", None, "tool_5_grasp_2")
+                                for a in t.args}
+
+
+def test_the_planner_takes_a_front_hook_by_its_other_end():
+    """tool_5's hook is at the front on the left; held at its +x end (grasp 2), it is at the back on the right,
+    against a cube on the right."""
+    harness = Harness()
+    harness.planner.set_choice(harness.context, "tool_5")
+    harness.observe(abstract_state_of(record(cube=CUBE_RIGHT, tools=(tool("tool_5", **HOOK_LEFT_FRONT),))))
+    plan = [str(a) for a in harness.tick().plan]
+    assert plan[:2] == ["find_tool(tool_5, tool_5_grasp_2)", "grip_tool(tool_5, tool_5_grasp_2)"]
 

@@ -74,34 +74,41 @@ def test_tool_set_structure():
     state = abstract_state_of(record())
     structure = {t for t in state if t.name in ("attached_end", "attached_side")}
     assert structure == {
-        lit("attached_end", "tool_1_handle", "tool_1_hook_1", "back"),
-        lit("attached_side", "tool_1_handle", "tool_1_hook_1", "left"),
-        lit("attached_end", "tool_2_handle", "tool_2_hook_1", "back"),
-        lit("attached_side", "tool_2_handle", "tool_2_hook_1", "right"),
-        lit("attached_end", "tool_3_handle", "tool_3_hook_1", "back"),
-        lit("attached_side", "tool_3_handle", "tool_3_hook_1", "left"),
-        lit("attached_end", "tool_3_handle", "tool_3_hook_2", "back"),
-        lit("attached_side", "tool_3_handle", "tool_3_hook_2", "right"),
-        lit("attached_end", "tool_5_handle", "tool_5_hook_1", "front"),
-        lit("attached_side", "tool_5_handle", "tool_5_hook_1", "left"),
-    }
-    assert lit("handle", "tool_4", "tool_4_handle") in state
+        lit("attached_end", "tool_1_grasp_1", "tool_1_hook_1", "back"),
+        lit("attached_side", "tool_1_grasp_1", "tool_1_hook_1", "left"),
+        lit("attached_end", "tool_2_grasp_1", "tool_2_hook_1", "back"),
+        lit("attached_side", "tool_2_grasp_1", "tool_2_hook_1", "right"),
+        lit("attached_end", "tool_3_grasp_1", "tool_3_hook_1", "back"),
+        lit("attached_side", "tool_3_grasp_1", "tool_3_hook_1", "left"),
+        lit("attached_end", "tool_3_grasp_1", "tool_3_hook_2", "back"),
+        lit("attached_side", "tool_3_grasp_1", "tool_3_hook_2", "right"),
+        lit("attached_end", "tool_5_grasp_1", "tool_5_hook_1", "front"),
+        lit("attached_side", "tool_5_grasp_1", "tool_5_hook_1", "left"),
+    } | {  # held at the other end, each hook is at the other end and on the other side
+        lit(name, "tool_%s_grasp_2" % h[5], h, {"back": "front", "front": "back", "left": "right", "right": "left"}[v])
+        for name, h, v in [("attached_end", "tool_1_hook_1", "back"), ("attached_side", "tool_1_hook_1", "left"),
+                           ("attached_end", "tool_2_hook_1", "back"), ("attached_side", "tool_2_hook_1", "right"),
+                           ("attached_end", "tool_3_hook_1", "back"), ("attached_side", "tool_3_hook_1", "left"),
+                           ("attached_end", "tool_3_hook_2", "back"), ("attached_side", "tool_3_hook_2", "right"),
+                           ("attached_end", "tool_5_hook_1", "front"), ("attached_side", "tool_5_hook_1", "left")]}
+    assert lit("handle", "tool_4", "tool_4_grasp_1") in state
     assert not [t for t in state if t.name == "hook" and t.args[0] == "tool_4"]
     assert lit("part_of", "tool_3_hook_2", "tool_3") in state
 
 
 def test_sizes():
     state = abstract_state_of(record())
-    assert lit("wider", "tool_1_hook_1", "tool_1_handle") in state       # 0.03 against 0.02
-    assert lit("narrower", "tool_1_handle", "tube") in state
-    assert lit("longer", "tool_1_handle", "tube") in state               # 0.30 against 0.29
+    assert lit("wider", "tool_1_hook_1", "tool_1_grasp_1") in state       # 0.03 against 0.02
+    assert lit("narrower", "tool_1_grasp_1", "tube") in state
+    assert lit("longer", "tool_1_grasp_1", "tube") in state               # 0.30 against 0.29
     assert lit("fits_across", "tool_1_hook_1", "tube") in state
-    assert lit("narrower", "tool_2_hook_1", "tool_2_handle") not in state  # both 0.02
+    assert lit("narrower", "tool_2_hook_1", "tool_2_grasp_1") not in state  # both 0.02
 
 
 def test_gripping_comes_from_held_tool():
     state = abstract_state_of(record(held="tool_2"))
-    assert lit("gripping", "tool_2") in state
+    assert lit("gripping", "tool_2", "tool_2_grasp_1") in state
+    assert lit("gripping", "tool_2", "tool_2_grasp_2") in abstract_state_of(record(held="tool_2", grasp=2))
     assert lit("gripper_empty") not in state
 
 
@@ -109,7 +116,7 @@ def test_positioned_tool_touches_the_cube_back():
     positioned = tool("tool_1", **HOOK_LEFT_BACK, dx=0.04, dy=0.2375)
     state = abstract_state_of(record(tools=(positioned,), held="tool_1"))
     assert lit("touching", "tool_1_hook_1", "cube", "back") in state
-    assert lit("in_free_space", "tool_1_handle", "tube") in state
+    assert lit("in_free_space", "tool_1_grasp_1", "tube") in state
     assert lit("away_from", "tool_1", "cube") not in state
 
 
@@ -160,8 +167,8 @@ def test_a_rotated_tool_keeps_its_hook_end_and_side():
     for degrees in (0, 30, 90, -135, 180):
         turned = replace(tool("tool_1", **HOOK_LEFT_BACK), pose=Pose2(0.3, -0.4, math.radians(degrees)))
         state = abstract_state_of(record(tools=(turned,)))
-        assert lit("attached_end", "tool_1_handle", "tool_1_hook_1", "back") in state
-        assert lit("attached_side", "tool_1_handle", "tool_1_hook_1", "left") in state
+        assert lit("attached_end", "tool_1_grasp_1", "tool_1_hook_1", "back") in state
+        assert lit("attached_side", "tool_1_grasp_1", "tool_1_hook_1", "left") in state
 
 
 # --- primitive_goal_of -------------------------------------------------------------------------
@@ -227,7 +234,7 @@ def test_goal_in_a_turned_tube_puts_the_hook_on_the_cube_s_back_face(degrees):
                                           for o in scene.objects))
     state = abstract_state_of(placed)
     assert lit("touching", "tool_1_hook_1", "cube", "back") in state
-    assert lit("in_free_space", "tool_1_handle", "tube") in state
+    assert lit("in_free_space", "tool_1_grasp_1", "tube") in state
 
 
 def test_the_goal_uses_the_hypothesis_the_action_carries():
@@ -262,7 +269,7 @@ def test_translator_system_outputs():
     translator.get_input_port(0).FixValue(context, record(tools=(tool("tool_1", **HOOK_LEFT_BACK),), held="tool_1"))
     translator.GetInputPort("active_action").FixValue(context, POSITION)
     state = translator.GetOutputPort("abstract_state").Eval(context)
-    assert lit("gripping", "tool_1") in state
+    assert lit("gripping", "tool_1", "tool_1_grasp_1") in state
     goal = translator.GetOutputPort("primitive_goal").Eval(context)
     assert goal.solved and goal.tool_pose.x - 0.57 == pytest.approx(0.04)  # the handle's centre moves by 0.04
 

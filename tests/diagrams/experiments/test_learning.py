@@ -1,5 +1,5 @@
 """The learner: its pieces alone, bad input, and a whole learning run on the short scenario, which
-must converge, learn that the hook goes on the cube's side, and give the same result.json when it is interrupted
+must converge, learn that the hook goes at the back on the cube's side, and give the same result.json when it is interrupted
 after its third trial and run again."""
 
 import json
@@ -13,7 +13,7 @@ from diagrams.experiments.configurations import Place, configurations, imagined_
 from diagrams.experiments.learning import DEMONSTRATION, LearningRun, LearningSettings, without_candidates
 from diagrams.experiments.learning_result import Demonstration, LearningResult, Selection, Trial
 from diagrams.experiments.segmentation import example_of
-from diagrams.experiments.version_space import Bounds, Candidate, LearningError, Option, VersionSpace, candidates
+from diagrams.experiments.version_space import Bounds, Candidate, LearningError, Option, Use, VersionSpace, candidates
 from diagrams.scenario import MODELS_DIR
 from diagrams.scenario_loading import LoadScenario
 from systems.messages import Term
@@ -65,19 +65,21 @@ def test_the_robot_imagines_the_cube_at_another_place_in_the_tube_it_sees():
 
 
 def test_after_k_successes_the_experiment_tests_a_literal_of_hs_not_in_hg():
-    """From a demonstration with the left hook at the back, h_g is `true`: a front hook on the cube's side
-    satisfies it and violates attached_end(Handle, Hook, back), which the experiment then tests."""
+    """From a demonstration with the left hook at the back, h_g is `true`: a front hook on the cube's side, held by
+    the end away from it (grasp 1), satisfies it and violates only attached_end(Handle, Hook, back), which the
+    experiment then tests; held by the hook's end (grasp 2) the hook is at the back but on the right."""
     placed = record(cube=CUBE_LEFT, tools=(tool("tool_1", **HOOK_LEFT_BACK, dx=0.04, dy=0.2375),), held="tool_1")
     before = abstract_state_of(placed)
     assert lit("touching", "tool_1_hook_1", "cube", "back") in before
-    space = VersionSpace.from_demonstration(example_of(before, "tool_1", "tool_1_hook_1"))
+    space = VersionSpace.from_demonstration(example_of(before, Use("tool_1", "tool_1_grasp_1", "tool_1_hook_1")))
     seen = abstract_state_of(record(cube=CUBE_LEFT, tools=(tool("tool_2", **HOOK_LEFT_FRONT),)))
     options = [Option(Place("left", 0.08).term(), candidates(seen))]
     experiment = space.choose_experiment(options, [], 3, 3)
-    assert (experiment.tool, experiment.hook, experiment.how) == ("tool_2", "tool_2_hook_1", "test")
+    assert [c.use.handle for c in options[0].candidates] == ["tool_2_grasp_1", "tool_2_grasp_2"]
+    assert (experiment.use, experiment.how) == (Use("tool_2", "tool_2_grasp_1", "tool_2_hook_1"), "test")
     assert Place.of_term(experiment.config) == ("left", 0.08)
-    assert "attached_end(Handle, Hook, back)" in experiment.tested
-    assert space.converged(options) is None  # the front hook still tells h_s from h_g
+    assert experiment.tested == ("attached_end(Handle, Hook, back)",)
+    assert not space.converged(options)  # the front hook still tells h_s from h_g
 
 
 SETTINGS = LearningSettings(consecutive_successes=3, max_trials=10)
@@ -99,7 +101,7 @@ def learned(tmp_path_factory):
     return whole, resumed
 
 
-def test_learning_converges_and_hg_requires_a_hook_on_the_cubes_side(learned):
+def test_learning_converges_and_hg_requires_a_back_hook_on_the_cubes_side(learned):
     whole, _ = learned
     result = json.loads((whole / "result.json").read_text())
     summary = result["summary"]
@@ -109,11 +111,13 @@ def test_learning_converges_and_hg_requires_a_hook_on_the_cubes_side(learned):
     assert any(t.get("selection") == "test" and t["tested"] for t in result["trials"])
     hg = summary["final_hg"]
     assert "attached_side(Handle, Hook, Side)" in hg and "in_tube_side(Cube, Tube, Side)" in hg
-    # In its own frame every tool at hand has its hook at the back (tool_b, narrow_hook_right_front, is a left hook
-    # at the back: docs/conventions.md, "Tool frame"), and the robot takes a tool at its front end: no candidate
-    # violates attached_end(Handle, Hook, back), so it is left untested, and out of h_g, for that reason.
-    assert "attached_end" not in hg
-    assert {"literal": "attached_end(Handle, Hook, back)", "reason": "no_candidate_violates"} in summary["untested"]
+    # Every tool at hand has its hook at the back in its own frame (tool_b, narrow_hook_right_front, is a left hook
+    # at the back: docs/conventions.md, "Tool frame"); only held by its hook's end (grasp 2) is a hook at the front,
+    # so that grasp is what tests attached_end, and learning keeps it.
+    assert "attached_end(Handle, Hook, back)" in hg and summary["final_g"] == [hg]
+    assert any(t["grasp_used"].endswith("_grasp_2") and t["label"] == "negative"
+               and "attached_end(Handle, Hook, back)" in t["tested"] for t in result["trials"])
+    assert not any("attached" in u["literal"] for u in summary["untested"])
     assert summary["final_hs_size"] < summary["initial_hs_size"]
     assert (whole / "hypothesis.pl").read_text().count("tool_pose") >= 2
     assert (whole / "learning_curve.png").stat().st_size > 10_000
@@ -163,22 +167,24 @@ def test_a_folder_left_by_a_failed_demonstration_can_be_learned_in_and_one_with_
 
 
 def test_convergence_does_not_wait_for_experiments_that_could_not_be_carried_out():
-    bounds = Bounds("h_s.", "h_g.", 17, 0)
-    demonstration = Demonstration("tool_1", Place("left", 0.08), "success", 9.0, {}, Term("example"), bounds)
+    bounds = Bounds("h_s.", "h_g.", 17, 0, ("h_g.",))
+    demonstration = Demonstration(Use("tool_1", "tool_1_grasp_1", "tool_1_hook_1"), Place("left", 0.08), "success",
+                                  9.0, {}, Term("example"), bounds)
+    failing = Use("tool_1", "tool_1_grasp_2", "tool_1_hook_2")
 
-    def trial(side, tool, hook, label):
-        selection = Selection(tool, hook, 1, "exploit", ()) if tool else None
+    def trial(side, use, label):
+        selection = Selection(use, 1, "exploit", ()) if use else None
         return Trial(1, Place(side, 0.07), label, "error", "", bounds, selection)
-    result = LearningResult({}, demonstration, [trial("left", "tool_1", "tool_1_hook_2", "none"),
-                                                trial("left", "tool_2", "tool_2_hook_1", "negative"),
-                                                trial("right", None, None, "none")])
+    result = LearningResult({}, demonstration, [trial("left", failing, "none"),
+                                                trial("left", Use("tool_2", "tool_2_grasp_1", "tool_2_hook_1"),
+                                                      "negative"),
+                                                trial("right", None, "none")])
     failed = result.experiments_labelled(("none",))
-    assert failed == [(("left", 0.07), "tool_1", "tool_1_hook_2")]
+    assert failed == [(("left", 0.07), failing)]
 
-    both = tuple(Candidate(tool, hook, Term("example", (tool,)))
-                 for tool, hook in (("tool_1", "tool_1_hook_1"), ("tool_1", "tool_1_hook_2"),
-                                    ("tool_2", "tool_2_hook_1")))
+    uses = (Use("tool_1", "tool_1_grasp_1", "tool_1_hook_2"), failing, Use("tool_2", "tool_2_grasp_1", "tool_2_hook_1"))
+    both = tuple(Candidate(use, Term("example", (use.tool,))) for use in uses)
     options = [Option(Place(side, 0.07).term(), both) for side in ("left", "right")]
     left, right = without_candidates(options, failed)
-    assert left == Option(Place("left", 0.07).term(), (both[0], both[2]))
+    assert left == Option(Place("left", 0.07).term(), (both[0], both[2]))  # the same hook in the other grasp stays
     assert right == options[1]  # it may be carried out against the other wall

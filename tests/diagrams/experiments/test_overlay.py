@@ -34,9 +34,10 @@ def overlaps(a, b) -> bool:
 def test_labels_never_overlap_and_each_points_at_its_object(yaw):
     objects = turned(yaw)
     covered = object_mask((CAMERA.height, CAMERA.width), objects, CAMERA, X_WC, KNOWLEDGE)
-    labels = object_labels(objects, CAMERA, X_WC, KNOWLEDGE, chosen="tool_3", hook="tool_3_hook_2")
+    labels = object_labels(objects, CAMERA, X_WC, KNOWLEDGE, chosen="tool_3", hook="tool_3_hook_2",
+                           handle="tool_3_grasp_2")
     rects = label_layout(labels, covered)
-    assert [label.lines[0] for label in labels[:3]] == ["tool_3 (tool): chosen", "chosen hook_2", "grasp"]
+    assert [label.lines[0] for label in labels[:3]] == ["tool_3 (tool): chosen", "chosen hook_2", "grasp 2"]
     assert len(labels) == 3 + len(objects) - 1
     for k, (label, rect) in enumerate(zip(labels, rects, strict=True)):
         x0, y0, x1, y1 = rect
@@ -48,8 +49,12 @@ def test_labels_never_overlap_and_each_points_at_its_object(yaw):
         start, end = leader(rect, label.anchor)
         assert end == (round(label.anchor[0]), round(label.anchor[1]))
         assert x0 <= start[0] < x1 and y0 <= start[1] < y1
-    # The chosen tool's label names a point on that tool, not a neighbour.
+    # The chosen tool's label names a point on that tool, not a neighbour; its grasp's, the point 0.10 from the end
+    # of its handle the hand takes (grasp 2: the +x end).
     tool = next(o for o in objects if o.id == "tool_3")
+    grasp = plane_to_pixels(tool.pose.apply([[tool.handle.x_max - 0.10, tool.handle.center[1]]]),
+                            KNOWLEDGE.table_z + KNOWLEDGE.tool_thickness, CAMERA, X_WC)[0]
+    assert labels[2].anchor == pytest.approx(tuple(grasp))
     polygon = np.float32(plane_to_pixels(tool.corners(), KNOWLEDGE.table_z + KNOWLEDGE.tool_thickness, CAMERA, X_WC))
     assert cv2.pointPolygonTest(polygon, tuple(map(float, labels[0].anchor)), False) >= 0
 
