@@ -135,16 +135,21 @@ def build_parser() -> argparse.ArgumentParser:
 
     evaluate = commands.add_parser(
         "evaluate", help="run a learned hypothesis on fresh configurations and report its success rate",
-        description="Run the hypothesis of a learning run (DIR/hypothesis.pl) on M fresh configurations: the cube, "
-                    "the tube and the tools placed at random (seeded); each episode selects its tool by the "
-                    "learned version space. Prints each episode (the tool, its shape and hook, the cube, the outcome "
-                    "and why) and the success rate with its Wilson 95 % interval, failures (the model was wrong) "
-                    "apart from errors (execution went wrong); each refusal and failure is checked by trying every "
-                    "hook on the cube's side, and a layout where none takes the cube out is no_tool, left out of "
-                    "the second, workable success rate; writes DIR/evaluation.json and the page "
-                    "DIR/report.html. Episode k's configuration comes from seed * 1000 + k, so the results are the "
-                    "same for any --workers.")
-    evaluate.add_argument("--hypothesis", required=True, metavar="FILE", help="a hypothesis.pl written by learn")
+        description="Run the hypothesis of a learning run (DIR/hypothesis.pl), or each seed's of a multi-seed "
+                    "learning folder, on M fresh layouts: the cube, the tube and the tools placed at random (seeded), "
+                    "the same layouts for every model. Before anything runs, a layout whose tools' geometry allows no "
+                    "way to take the cube out is no_tool, one whose ways the arm cannot carry out unreachable. Each "
+                    "episode selects its tool, grasp and hook by the learned version space among those the robot's "
+                    "own IK can carry out, or refuses. Prints each episode (the tool, its shape, grasp and hook, the "
+                    "cube, the outcome and why); then the success rate over all episodes with its Wilson 95 % "
+                    "interval, failures (the model was wrong) apart from refusals and errors; each refusal and "
+                    "failure is checked by trying the layout's other ways, and one that works makes it a failure; "
+                    "the excluded categories with their counts and reasons, and the success rate over the episodes "
+                    "not proved impossible (per model, and pooled over several). Writes DIR/evaluation.json and the "
+                    "page DIR/report.html. Episode k's layout comes from seed * 1000 + k, so the results are the same "
+                    "for any --workers.")
+    evaluate.add_argument("--hypothesis", required=True, metavar="PATH",
+                          help="a hypothesis.pl written by learn, or a folder of learn --seeds (each seed's)")
     evaluate.add_argument("--scenario", default=DEFAULT_SCENARIO, metavar="FILE", help="scenario YAML file")
     evaluate.add_argument("--episodes", type=non_negative_int("--episodes"), default=10, metavar="M",
                           help="how many configurations (default 10)")
@@ -333,10 +338,17 @@ def command_learn(args) -> int:
 
         result = LearningRun(scenario, path, args.seed, out, settings, record=args.record, progress=progress).run()
     summary = result.summary
-    state = (f"converged after {summary.trials_to_convergence} trials" if summary.converged
-             else f"did not converge in {summary.trials} trials" + (f" ({summary.stopped})" if summary.stopped else ""))
+    if summary.converged:
+        state = f"converged after {summary.trials_to_convergence} trials"
+    elif summary.not_carried_out:
+        state = (f"did not converge in {summary.trials} trials: converged except for what could not be carried out "
+                 f"({'; '.join(summary.not_carried_out)})")
+    else:
+        state = f"did not converge in {summary.trials} trials" + (f" ({summary.stopped})" if summary.stopped else "")
+    clauses = len(summary.final.g)
     print(f"{state}; h_s {summary.initial_hs_size} -> {summary.final.hs_size} literals, "
-          f"h_g {summary.final.hg_size} literals; {time.perf_counter() - start:.0f} s wall")
+          f"h_g {summary.final.hg_size} literals{f' ({clauses} clauses left apart)' if clauses > 1 else ''}; "
+          f"{time.perf_counter() - start:.0f} s wall")
     print(f"final h_g: {summary.final.hg}")
     print(f"wrote {out / 'result.json'}, {out / 'hypothesis.pl'}, {out / 'learning_curve.png'}")
     return write_report_of(out)
@@ -363,7 +375,8 @@ def learn_seeds(args, path: Path, out: Path, settings) -> int:
             print(f"seed {run['seed']:2d}: cannot learn: {run['stopped']}")
             continue
         state = (f"converged after {run['trials_to_convergence']} trials" if run["converged"]
-                 else f"did not converge in {run['trials']} trials")
+                 else f"converged except for what could not be carried out, after {run['trials']} trials"
+                 if run["converged_except"] else f"did not converge in {run['trials']} trials")
         print(f"seed {run['seed']:2d}: {state}; |h_s| {run['final_hs_size']}, |h_g| {run['final_hg_size']}; "
               f"{run['wall_s']:.0f} s wall")
     d = summary["trials_to_convergence"]
@@ -382,7 +395,9 @@ def command_evaluate(args) -> int:
     from diagrams.experiments.parallel import Workers
 
     path = scenario_path(args.scenario)
-    out = Path(args.out) if args.out else Path(args.hypothesis).parent / f"evaluation-seed{args.seed}"
+    hypothesis = Path(args.hypothesis)
+    out = Path(args.out) if args.out else (hypothesis if hypothesis.is_dir() else hypothesis.parent) / \
+        f"evaluation-seed{args.seed}"
     check_writable("--out", out)
     start = time.perf_counter()
     with Workers(args.workers, args.address) as workers, Progress(args.episodes, "episode", "episodes") as bar:
@@ -390,25 +405,39 @@ def command_evaluate(args) -> int:
             bar.line(line)
             bar.advance()
 
-        report = evaluate(Path(args.hypothesis), path, args.episodes, args.seed, workers, progress=progress,
+        report = evaluate(hypothesis, path, args.episodes, args.seed, workers, progress=progress,
                           time_limit=args.duration, looks=out)
         count = workers.limit if workers.uses_ray else 1
     wall = time.perf_counter() - start
-    low, high = report["success_rate_wilson95"]
-    low_w, high_w = report["success_rate_workable_wilson95"]
-    print(f"success rate {report['successes']}/{args.episodes} ({100 * report['success_rate']:.0f} %, Wilson 95 % "
-          f"interval {100 * low:.0f}-{100 * high:.0f} %); {report['failures']} failures (the model was wrong: "
-          f"physics said no, or it refused, where a tool at hand works), {report['errors']} errors "
-          f"(execution went wrong), {report['unreachable']} out of the arm's reach with every tool at hand, "
-          f"{report['no_tool']} beyond the tools at hand (no hook on the cube's side takes the cube out: physics "
-          f"checked each refusal and failure)")
-    print(f"success rate where a tool at hand can take the cube out: {report['successes']}/{report['workable']} "
-          f"({100 * report['success_rate_workable']:.0f} %, Wilson 95 % interval {100 * low_w:.0f}-"
-          f"{100 * high_w:.0f} %)")
+    for label, summary in ([(m["hypothesis"], m) for m in report["models"]] + [("pooled", report["pooled"])]
+                           if "models" in report else [("", report)]):
+        for line in summary_lines(summary):
+            print(f"{label}: {line}" if label else line)
     print(f"{args.episodes} episodes in {wall:.0f} s wall on {count} worker{'s' if count > 1 else ''}")
     (out / "evaluation.json").write_text(json.dumps(report, indent=1) + "\n")
     print(f"wrote {out / 'evaluation.json'}")
     return write_report_of(out)
+
+
+def percent(rate: float) -> str:
+    return f"{100 * rate:.0f} %"
+
+
+def summary_lines(summary: dict) -> list[str]:
+    """What an evaluation's summary (evaluation.summarize) says, in words: the rate over all episodes first."""
+    counts, runs = summary["counts"], summary["episodes_run"]
+    low, high = summary["success_rate_wilson95"]
+    low_p, high_p = summary["success_rate_possible_wilson95"]
+    lines = [f"success rate over all {runs} episodes: {counts['success']}/{runs} ({percent(summary['success_rate'])}, "
+             f"Wilson 95 % interval {percent(low)}-{percent(high)}); {counts['failure']} failures (the model was "
+             f"wrong: the plan ran and the cube stayed, or it refused where another way takes the cube out), "
+             f"{counts['refused']} refusals (no tool satisfied h_g, and no other way took the cube out either), "
+             f"{counts['error']} errors (execution went wrong)"]
+    lines += [f"excluded, {e['category']}: {e['count']} ({e['reason']})" for e in summary["excluded"]]
+    lines.append(f"success rate over the {summary['possible']} episodes not proved impossible: {counts['success']}/"
+                 f"{summary['possible']} ({percent(summary['success_rate_possible'])}, Wilson 95 % interval "
+                 f"{percent(low_p)}-{percent(high_p)})")
+    return lines
 
 
 def command_report(args) -> int:

@@ -1,7 +1,9 @@
-"""Evaluation's report: the Wilson interval against hand-computed values, failures kept apart from
-errors, and every field of an episode on a short evaluation, with no path in the report and the first look of
-an episode that did not succeed beside it."""
+"""Evaluation: the Wilson interval against hand-computed values; what the experimenter proves of a layout before
+anything runs (no_tool, unreachable) and nothing else; how a model's run is labelled, physics checks only ever
+showing the model wrong; the rates over all episodes and over the possible ones; and every field of an episode on a
+short evaluation, with no path in the report and the first look of an episode that did not succeed beside it."""
 
+import dataclasses as dc
 import json
 
 import cv2
@@ -9,25 +11,28 @@ import pytest
 
 from diagrams.experiments.episode import NoChoice
 from diagrams.experiments.evaluation import (
+    EXCLUDED,
     OUTCOMES,
-    REFUSED,
     configuration_of,
     evaluate,
     first_look_name,
-    hooks_on_the_cubes_side,
+    labelled,
+    proof_of,
     summarize,
     version_space_chooser,
     wilson_interval,
 )
-from diagrams.experiments.version_space import VersionSpace
-from diagrams.scenario import MODELS_DIR
+from diagrams.experiments.reach import ArmReach, layout_record
+from diagrams.experiments.version_space import Use, VersionSpace
+from diagrams.scenario import MODELS_DIR, ToolPlacement
 from diagrams.scenario_loading import LoadScenario
 from systems.translator import abstract_state_of
 
 from support.hypotheses import SHORT_HYPOTHESIS
-from support.records import CUBE_LEFT, HOOK_LEFT_BACK, HOOK_LEFT_FRONT, HOOK_RIGHT_BACK, T_BACK, record, tool
+from support.records import CUBE_LEFT, HOOK_LEFT_FRONT, HOOK_RIGHT_BACK, record, tool
 
 SHORT = MODELS_DIR / "scenarios" / "short.yaml"
+DEFAULT = MODELS_DIR / "scenarios" / "default.yaml"
 
 
 @pytest.mark.parametrize("successes, trials, expected", [
@@ -41,42 +46,86 @@ def test_the_wilson_interval_is_the_hand_computed_one(successes, trials, expecte
     assert wilson_interval(successes, trials) == pytest.approx(expected, abs=1e-6)
 
 
-def test_failures_are_kept_apart_from_errors_and_the_arms_reach():
-    rows = [{"outcome": o} for o in ["success", "failure", "error", "success", "error", "error", "unreachable"]]
+def test_the_headline_rate_is_over_all_episodes_and_only_proofs_leave_the_second():
+    rows = [{"outcome": o} for o in ["success", "success", "failure", "refused", "error", "no_tool", "unreachable"]]
     summary = summarize(rows)
-    assert (summary["successes"], summary["failures"], summary["errors"], summary["unreachable"]) == (2, 1, 3, 1)
+    assert summary["counts"] == {"success": 2, "failure": 1, "refused": 1, "error": 1, "no_tool": 1, "unreachable": 1}
     assert summary["success_rate"] == pytest.approx(2 / 7)
     assert summary["success_rate_wilson95"] == pytest.approx(list(wilson_interval(2, 7)))
+    assert [(e["category"], e["count"]) for e in summary["excluded"]] == [("no_tool", 1), ("unreachable", 1)]
+    assert all(e["reason"] == EXCLUDED[e["category"]] for e in summary["excluded"])
+    assert summary["possible"] == 5 and summary["success_rate_possible"] == pytest.approx(2 / 5)
+    assert summary["success_rate_possible_wilson95"] == pytest.approx(list(wilson_interval(2, 5)))
 
 
-def test_episodes_beyond_the_tools_at_hand_are_kept_apart_and_out_of_the_workable_rate():
-    rows = [{"outcome": o} for o in ["success", "success", "failure", "no_tool", "unreachable", "error"]]
-    summary = summarize(rows)
-    assert (summary["no_tool"], summary["workable"]) == (1, 4)
-    assert summary["success_rate"] == pytest.approx(2 / 6) and summary["success_rate_workable"] == pytest.approx(0.5)
-    assert summary["success_rate_workable_wilson95"] == pytest.approx(list(wilson_interval(2, 4)))
+def never_checked():
+    raise AssertionError("no physics check is due")
 
 
-def test_the_model_refuses_when_no_tool_at_hand_satisfies_h_g():
-    """h_g (short.yaml's): a hook at the back on the cube's side. With the cube on the left, only a right hook and
-    a front one are at hand."""
+OTHER = Use("tool_b", "tool_b_grasp_1", "tool_b_hook_1")
+
+
+def test_a_check_that_errs_leaves_a_refusal_a_refusal_not_no_tool():
+    result, reason = labelled("error", "no tool at hand satisfies h_g", True, None,
+                              lambda: (None, ["tool_b in grasp 1 with tool_b_hook_1: error"]))
+    assert result == "refused" and "tool_b_hook_1: error" in reason
+
+
+def test_a_refusal_where_another_way_works_is_a_failure_of_the_model():
+    result, reason = labelled("error", "no tool at hand satisfies h_g", True, None, lambda: (OTHER, []))
+    assert result == "failure" and "but tool_b in grasp 1 with tool_b_hook_1 takes the cube out" in reason
+
+
+def test_a_failure_stays_a_failure_whatever_the_checks_find():
+    assert labelled("failure", "the cube stayed", False, None, lambda: (None, []))[0] == "failure"
+    assert labelled("failure", "the cube stayed", False, None, lambda: (OTHER, []))[0] == "failure"
+
+
+def test_an_error_of_the_robot_is_an_error_and_is_not_checked():
+    # a perception miss of the cube's side makes the model refuse, or the episode err; neither is ever no_tool
+    assert labelled("error", "perception: no cube found", False, None, never_checked) == \
+        ("error", "perception: no cube found")
+    assert labelled("error", "no tool at hand satisfies h_g", True, None, lambda: (None, []))[0] == "refused"
+
+
+def test_only_a_proof_before_anything_ran_leaves_the_denominator():
+    proof = ("no_tool", "no way")
+    assert labelled("error", "IK", False, proof, never_checked)[0] == "no_tool"
+    result, reason = labelled("success", "the cube left the tube", False, proof, never_checked)
+    assert result == "success" and "proved impossible" in reason  # physics decides; the row shows the wrong proof
+
+
+def left_hooks_only(cube_side: str):
+    """The default scene with only its left hooks at the back (in their own frames) on the table."""
+    scenario = LoadScenario(DEFAULT)
+    tools = [ToolPlacement(name="tool_a", shape="narrow_hook_left_back", x=0.60, y=-0.30),
+             ToolPlacement(name="tool_b", shape="hook_left_back", x=0.60, y=-0.44)]
+    return LoadScenario(DEFAULT, {"tools": tools, "teacher_tool": "", "cube": dc.replace(scenario.cube,
+                                                                                         side=cube_side)})
+
+
+def test_a_layout_with_only_left_hooks_and_the_cube_on_the_right_is_no_tool_before_anything_runs():
+    layout = left_hooks_only("right")
+    reach = ArmReach(layout).reach(layout_record(layout))
+    category, reason = proof_of(reach)
+    assert category == "no_tool" and "grasp 2 with tool_a_hook_1" in reason
+    # in grasp 1 the hooks are on the left; held by their hooks' ends, at the front: the solver cannot put one
+    # behind the cube before the back wall
+    assert all(w.geometry for w in reach.ways)
+    assert proof_of(ArmReach(layout).reach(layout_record(left_hooks_only("left")))) is None
+
+
+def test_the_model_refuses_when_no_use_at_hand_satisfies_h_g():
+    """h_g (short.yaml's): a hook at the back on the cube's side. With the cube on the left, only a right hook at
+    the back (in grasp 2 at the front) and a left one at the front (in grasp 2 at the back, on the right) are at
+    hand."""
     space = VersionSpace.from_file(SHORT_HYPOTHESIS)
+    reach = ArmReach(LoadScenario(DEFAULT))
     seen = record(cube=CUBE_LEFT, tools=(tool("tool_1", **HOOK_RIGHT_BACK), tool("tool_2", **HOOK_LEFT_FRONT)))
     chosen = []
     with pytest.raises(NoChoice, match="no tool at hand satisfies h_g"):
-        version_space_chooser(space, chosen)(seen, abstract_state_of(seen))
-    assert chosen == [REFUSED]
-    # With a hook at the back on the left among them, that one is chosen.
-    seen = record(cube=CUBE_LEFT, tools=(tool("tool_1", **HOOK_RIGHT_BACK), tool("tool_2", **HOOK_LEFT_BACK)))
-    choice = version_space_chooser(space, chosen := [])(seen, abstract_state_of(seen))
-    assert (choice.tool, choice.hook) == ("tool_2", "tool_2_hook_1") and chosen[0] != REFUSED
-
-
-def test_a_refusal_or_a_failure_is_checked_with_every_hook_on_the_cubes_side():
-    seen = record(cube=CUBE_LEFT, tools=(tool("tool_1", **HOOK_RIGHT_BACK), tool("tool_2", **HOOK_LEFT_FRONT),
-                                         tool("tool_3", **T_BACK)))
-    assert hooks_on_the_cubes_side(abstract_state_of(seen)) == [("tool_2", "tool_2_hook_1"),
-                                                                ("tool_3", "tool_3_hook_1")]
+        version_space_chooser(space, reach, chosen)(seen, abstract_state_of(seen))
+    assert chosen == [None]
 
 
 def test_a_short_evaluation_reports_every_field_and_no_path(tmp_path):
@@ -88,11 +137,12 @@ def test_a_short_evaluation_reports_every_field_and_no_path(tmp_path):
     configuration = configuration_of(scenario, 1, 0)
     assert row["cube"] == {"side": configuration.cube.side, "depth": configuration.cube.depth}
     assert row["tool"].startswith("tool_") and row["hook"].startswith(row["tool"] + "_hook_")
+    assert row["grasp"] in (1, 2) and row["ways"] > 0
     # The shape is the scenario's name for the tool lying where perception saw the chosen one.
     assert row["shape"] in {t.shape for t in scenario.tools}
     assert row["outcome"] in OUTCOMES and row["reason"]
     assert row["outcome"] == "error" and "time limit of 2 s" in row["reason"]  # 2 s cannot finish the task
-    assert (report["successes"], report["failures"], report["errors"]) == (0, 0, 1)
+    assert report["counts"]["error"] == 1 and report["successes"] == 0
     assert report["success_rate_wilson95"] == pytest.approx([0.0, 0.793451], abs=1e-6)
     assert report["hypothesis"] == SHORT_HYPOTHESIS.name and report["scenario"] == "short.yaml"
     assert len(lines) == 1 and lines[0].startswith("episode   1/1: tool ")
