@@ -1,9 +1,11 @@
 """The scenario's schema: everything that defines one simulated world, as the dataclasses Drake's yaml_load_typed
 fills from a scenario file.
 
-A scenario names the seed, the plant's time step and contact settings, the table, the tube and the cube in it,
-the tools on the table (their shapes come from tool-set files, their placements from the scenario), the two
-cameras and the light. diagrams/scenario_checks.py checks one as a whole, diagrams/scenario_loading.py reads it
+A scenario names its task, the seed, the plant's time step and contact settings, the table, the task's scene, the
+tools on the table (their shapes come from tool-set files, their placements from the scenario), the two cameras and
+the light. The task's scene: for `tube` (the default), the tube and the cube in it; for `reach`, the reach zone
+drawn on the table, the cube beyond its far edge, out of the arm's reach, and the low wall block against one of
+the cube's sides. diagrams/scenario_checks.py checks one as a whole, diagrams/scenario_loading.py reads it
 from its file; both fail with a `ScenarioError` that names the field and the value, before anything is built.
 """
 
@@ -20,6 +22,7 @@ from systems.baxter_names import WRIST_CAMERA_FRAME
 MODELS_DIR = Path(importlib.resources.files("tooluse.models"))  # models/, installed as package data
 PACKAGE_NAME = "tooluse"
 RENDERER = "vtk"  # the cameras' render engine: Drake's VTK, headless
+TASKS = ("tube", "reach")  # the cube out of the tube; the cube brought within reach
 
 
 class ScenarioError(ValueError):
@@ -106,14 +109,44 @@ class Tube:
 
 @dc.dataclass
 class Cube:
-    """The cube in the tube, against its `side` inner wall (left or right), its front face `depth` metres
-    behind the mouth, both in the tube's frame."""
+    """The cube. In the tube task, in the tube against its `side` inner wall (left or right), its front face
+    `depth` metres behind the mouth, both in the tube's frame. In the reach task, on the zone's axis beyond its far
+    edge, its near face `depth` metres from that edge, the wall against its `side` face (left = +y of the zone's
+    frame), its faces square to the zone's."""
 
     side: str = "left"
     depth: float = 0.08
     size: float = 0.05
     mass: float = 0.1
     color: list[float] = dc.field(default_factory=lambda: [0.85, 0.12, 0.10, 1.0])
+
+
+@dc.dataclass
+class Zone:
+    """The reach zone, a rectangle drawn on the table (nothing to collide with: the cube slides over it):
+    (x, y) is its centre, `yaw_deg` the direction from it towards where the cube lies (degrees counter-clockwise
+    from W's x, -180..180), `length` its extent along that direction and `width` across it; `color` its RGBA, a
+    grey level apart from the table's so that its edges show (it says nothing of its type)."""
+
+    x: float = 0.71
+    y: float = -0.09
+    yaw_deg: float = 15.0
+    length: float = 0.14
+    width: float = 0.20
+    color: list[float] = dc.field(default_factory=lambda: [0.97, 0.97, 0.95, 1.0])
+
+
+@dc.dataclass
+class Wall:
+    """The low block standing against the cube's `cube.side` face in the reach task, its far end flush with the
+    cube's far face: `length` along the zone's direction, `width` across it, `height` below the cube's top (so
+    the camera sees the cube's top whole). Heavy, so that a tool dragged past it does not move it."""
+
+    length: float = 0.08
+    width: float = 0.03
+    height: float = 0.03
+    mass: float = 2.0
+    color: list[float] = dc.field(default_factory=lambda: [0.45, 0.47, 0.50, 1.0])
 
 
 def wrist_camera_config() -> CameraConfig:
@@ -154,14 +187,19 @@ class Controller:
 
 @dc.dataclass
 class Scenario:
-    """One simulated world (see the module's doc)."""
+    """One simulated world (see the module's doc). The task's scene is `tube` and `cube` for the tube task,
+    `zone`, `cube` and `wall` for the reach task; the other task's fields are None (LoadScenario sets a reach
+    task's `zone` and `wall` to their defaults where the file does not give them)."""
 
+    task: str = "tube"
     seed: int = 0
     plant_config: MultibodyPlantConfig = dc.field(default_factory=lambda: MultibodyPlantConfig(
         time_step=0.005, discrete_contact_approximation="sap", contact_model="hydroelastic_with_fallback"))
     table: Table = dc.field(default_factory=Table)
-    tube: Tube = dc.field(default_factory=Tube)
+    tube: Tube | None = dc.field(default_factory=Tube)
     cube: Cube = dc.field(default_factory=Cube)
+    zone: Zone | None = None
+    wall: Wall | None = None
     tool_sets: list[str] = dc.field(default_factory=list)
     tools: list[ToolPlacement] = dc.field(default_factory=list)
     teacher_tool: str = ""

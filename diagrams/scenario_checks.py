@@ -1,5 +1,6 @@
-"""The checks of a scenario as a whole, before anything is built: sizes, angles, colours, the hooks on their
-handles, the cube inside the tube, the objects on the table and apart (their footprints as they lie, rotated), the
+"""The checks of a scenario as a whole, before anything is built: its task and the task's scene (the cube inside
+the tube; or the zone drawn apart from the table's grey, the wall low against the cube), sizes, angles, colours,
+the hooks on their handles, the objects on the table and apart (their footprints as they lie, rotated), the
 cameras. Each failure is a ScenarioError that names the field and the value.
 
 The world may hold what the robot cannot use: a handle wider than the gripper opens is a valid tool.
@@ -9,15 +10,15 @@ import math
 
 from pydrake.systems.sensors import CameraConfig
 
-from diagrams.scenario import Cube, Scenario, ScenarioError, Table, ToolShape, Tube
+from diagrams.scenario import TASKS, Cube, Scenario, ScenarioError, Table, ToolShape, Tube, Wall, Zone
 from diagrams.scene_geometry import (
     footprint_box,
     footprints_distance,
     hook_center_x,
     hook_sides,
     on_table,
+    task_footprints,
     tool_boxes,
-    tube_outline,
 )
 from systems.baxter_names import GRIPPER_MAX_OPENING
 from systems.messages import HOOK_ENDS, SIDES
@@ -26,6 +27,9 @@ HOOK_SIDES = (*SIDES, "both")  # a scenario's hook may stick out to both sides a
 MAX_HOOK_LENGTH = 0.15
 OBJECT_GAP = 0.01  # footprints closer than this are on top of each other
 CONTACT_APPROXIMATIONS = ("sap", "lagged", "similar", "tamsi")
+# The zone is a drawing: only its grey level against the table's shows its edges (an edge detector's step).
+MIN_GREY_STEP = 0.1
+TOUCHING = {frozenset(("cube", "wall"))}  # footprints that stand against each other by design
 
 
 def _positive(field: str, value: float) -> None:
@@ -48,14 +52,23 @@ def _color(field: str, rgba: list[float]) -> None:
         raise ScenarioError(f"{field} must be four numbers in [0, 1] (RGBA), got {rgba!r}")
 
 
+def _grey(rgba: list[float]) -> float:
+    """The grey level of a colour, as the detector's conversion weighs it."""
+    return 0.299 * rgba[0] + 0.587 * rgba[1] + 0.114 * rgba[2]
+
+
 def check_scenario(s: Scenario) -> None:
+    _check_task(s)
     if not isinstance(s.seed, int) or s.seed < 0:
         raise ScenarioError(f"seed must be a non-negative integer, got {s.seed!r}")
     _positive("plant_config.time_step", s.plant_config.time_step)
     _one_of("plant_config.discrete_contact_approximation", s.plant_config.discrete_contact_approximation,
             CONTACT_APPROXIMATIONS)
     _check_table(s.table)
-    _check_tube_and_cube(s.tube, s.cube)
+    if s.task == "reach":
+        _check_reach_scene(s.zone, s.cube, s.wall, s.table)
+    else:
+        _check_tube_and_cube(s.tube, s.cube)
     _check_tools(s)
     for name in ("wrist_camera", "global_camera"):
         _check_camera(name, getattr(s, name))
@@ -69,6 +82,18 @@ def check_scenario(s: Scenario) -> None:
         raise ScenarioError(f"gripper_opening must be in [0, {GRIPPER_MAX_OPENING}], got {s.gripper_opening!r}")
     if s.teacher_tool and s.teacher_tool not in s.shapes:
         raise ScenarioError(f"teacher_tool: {s.teacher_tool!r} is not one of the tools {sorted(s.shapes)}")
+
+
+def _check_task(s: Scenario) -> None:
+    """The task is known, and the scenario has its scene's fields and not the other task's."""
+    _one_of("task", s.task, TASKS)
+    fields = {"tube": s.tube, "zone": s.zone, "wall": s.wall}
+    needed = ("zone", "wall") if s.task == "reach" else ("tube",)
+    for field, value in fields.items():
+        if field in needed and value is None:
+            raise ScenarioError(f"{field} is missing: the {s.task} task needs it")
+        if field not in needed and value is not None:
+            raise ScenarioError(f"{field} is no field of the {s.task} task (task: {s.task})")
 
 
 def _check_table(t: Table) -> None:
@@ -104,6 +129,29 @@ def _check_tube_and_cube(tube: Tube, cube: Cube) -> None:
                             f"(wall_height {tube.wall_height!r})")
 
 
+def _check_reach_scene(zone: Zone, cube: Cube, wall: Wall, table: Table) -> None:
+    for field in ("length", "width"):
+        _positive(f"zone.{field}", getattr(zone, field))
+    _angle("zone.yaw_deg", zone.yaw_deg)
+    _color("zone.color", zone.color)
+    if abs(_grey(zone.color) - _grey(table.color)) < MIN_GREY_STEP:
+        raise ScenarioError(f"zone.color {zone.color!r} has the table's grey level (grey {_grey(zone.color):.2f} "
+                            f"against {_grey(table.color):.2f}; they must differ by {MIN_GREY_STEP}): its edges "
+                            f"would not show")
+    for field in ("size", "mass"):
+        _positive(f"cube.{field}", getattr(cube, field))
+    if not isinstance(cube.depth, int | float) or not math.isfinite(cube.depth) or cube.depth < 0:
+        raise ScenarioError(f"cube.depth must be a number, 0 or more (from the zone's far edge), got {cube.depth!r}")
+    _one_of("cube.side", cube.side, SIDES)
+    _color("cube.color", cube.color)
+    for field in ("length", "width", "height", "mass"):
+        _positive(f"wall.{field}", getattr(wall, field))
+    _color("wall.color", wall.color)
+    if wall.height >= cube.size:
+        raise ScenarioError(f"wall.height {wall.height!r} is not below the cube's top (cube.size {cube.size!r}): "
+                            f"the wall is a low block")
+
+
 def _check_tools(s: Scenario) -> None:
     names = [p.name for p in s.tools]
     for index, placement in enumerate(s.tools):
@@ -114,14 +162,14 @@ def _check_tools(s: Scenario) -> None:
         _color(f"tools[{index}].color", placement.color)
         _angle(f"tools[{index}].yaw_deg", placement.yaw_deg)
         _check_shape(f"tool {placement.shape!r} (tools[{index}])", s.shapes[placement.name])
-    footprints = [("tube", [tube_outline(s.tube)])]
+    footprints = task_footprints(s)
     footprints += [(f"tools[{i}] ({p.name})", tool_boxes(p, s.shapes[p.name])) for i, p in enumerate(s.tools)]
     for label, polygons in footprints:
         if not on_table(polygons, s.table):
             raise ScenarioError(f"{label} at {_fmt_extent(polygons)} is not on the table")
     for i, (label_a, a) in enumerate(footprints):
         for label_b, b in footprints[i + 1:]:
-            if footprints_distance(a, b) < OBJECT_GAP:
+            if frozenset((label_a, label_b)) not in TOUCHING and footprints_distance(a, b) < OBJECT_GAP:
                 raise ScenarioError(f"{label_b} is placed on top of {label_a}: their footprints (as they lie, "
                                     f"rotated) overlap or are closer than {OBJECT_GAP} m ({_fmt_extent(b)} and "
                                     f"{_fmt_extent(a)})")

@@ -1,7 +1,8 @@
 """Reading a scenario file: `LoadScenario` loads it with Drake's yaml_load_typed into the schema
-(diagrams/scenario.py), resolves its tools' shapes from their tool-set files and checks it as a whole
-(diagrams/scenario_checks.py). Every problem is a `ScenarioError` naming the field and the value, before anything
-is built.
+(diagrams/scenario.py), gives it its task's scene (the tube task's fields, or the reach task's, each at its
+defaults where the file leaves it out; a field of the other task is an error), resolves its tools' shapes from
+their tool-set files and checks it as a whole (diagrams/scenario_checks.py). Every problem is a `ScenarioError`
+naming the field and the value, before anything is built.
 """
 
 import dataclasses as dc
@@ -11,8 +12,11 @@ from pathlib import Path
 
 from pydrake.common.yaml import yaml_load_data, yaml_load_typed
 
-from diagrams.scenario import MODELS_DIR, PACKAGE_NAME, Scenario, ScenarioError, ToolSet, ToolShape
+from diagrams.scenario import MODELS_DIR, PACKAGE_NAME, TASKS, Scenario, ScenarioError, ToolSet, ToolShape, Wall, Zone
 from diagrams.scenario_checks import check_scenario
+
+# The fields of each task's scene that the other task has not.
+TASK_FIELDS = {"tube": ("tube",), "reach": ("zone", "wall")}
 
 
 def resolve_path(uri_or_path: str, relative_to: Path) -> Path:
@@ -31,7 +35,8 @@ def LoadScenario(filename: str | Path, overrides: dict | None = None) -> Scenari
     path = resolve_path(str(filename), Path())
     if not path.is_file():
         raise ScenarioError(f"scenario file {str(path)!r} does not exist")
-    scenario = _yaml_load(path, Scenario)
+    raw, scenario = _yaml_load(path, Scenario)
+    _give_task_scene(scenario, raw, path)
     for key, value in (overrides or {}).items():
         setattr(scenario, key, value)
     scenario.shapes = _resolve_tool_shapes(scenario, path.parent)
@@ -39,9 +44,26 @@ def LoadScenario(filename: str | Path, overrides: dict | None = None) -> Scenari
     return scenario
 
 
+def _give_task_scene(scenario: Scenario, raw: dict, path: Path) -> None:
+    """The scenario's scene for its task: the other task's fields None, its own at their defaults where the file
+    leaves them out. A field of the other task in the file is an error."""
+    if scenario.task not in TASKS:
+        raise ScenarioError(f"{path}: task must be one of {list(TASKS)}, got {scenario.task!r}")
+    for task, fields in TASK_FIELDS.items():
+        for field in fields:
+            if task != scenario.task and field in raw:
+                raise ScenarioError(f"{path}: {field} is a field of the {task} task; this scenario's task is "
+                                    f"{scenario.task!r}")
+    if scenario.task == "reach":
+        scenario.tube = None
+        scenario.zone = scenario.zone or Zone()
+        scenario.wall = scenario.wall or Wall()
+
+
 def _yaml_load(path: Path, schema):
     """Checks the raw YAML against the schema first, so that a wrong key or value is reported by its field
-    path (for example `cube.depth`), then lets Drake's yaml_load_typed build the dataclass."""
+    path (for example `cube.depth`), then lets Drake's yaml_load_typed build the dataclass; returns the raw YAML
+    and the dataclass."""
     try:
         raw = yaml_load_data(path.read_text())
     except RuntimeError as error:
@@ -50,7 +72,7 @@ def _yaml_load(path: Path, schema):
         raw = {}
     _check_yaml_value(raw, schema, "", path)
     try:
-        return yaml_load_typed(filename=str(path), schema=schema)
+        return raw, yaml_load_typed(filename=str(path), schema=schema)
     except (RuntimeError, ValueError, TypeError, AssertionError) as error:
         raise ScenarioError(f"{path}: {str(error).strip().splitlines()[0]}") from None
 
@@ -110,7 +132,7 @@ def _resolve_tool_shapes(scenario: Scenario, base: Path) -> dict[str, ToolShape]
         path = resolve_path(entry, base)
         if not path.is_file():
             raise ScenarioError(f"tool_sets[{index}]: file {entry!r} does not exist")
-        library.update(_yaml_load(path, ToolSet).tools)
+        library.update(_yaml_load(path, ToolSet)[1].tools)
     shapes = {}
     for index, placement in enumerate(scenario.tools):
         if placement.shape not in library:

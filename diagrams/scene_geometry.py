@@ -1,11 +1,12 @@
-"""The scene's geometry as the scenario gives it: the frames of the tube, the cube and the tools, their boxes in
-those frames, and their footprints in the world.
+"""The scene's geometry as the scenario gives it: the frames of the tube, the reach zone, the wall, the cube and
+the tools, their boxes in those frames, and their footprints in the world.
 
-The arguments are the scenario's records (diagrams/scenario.py: Tube, Cube, ToolShape, HookShape,
+The arguments are the scenario's records (diagrams/scenario.py: Tube, Zone, Wall, Cube, ToolShape, HookShape,
 ToolPlacement) or anything with the same fields. Boxes are (x_min, y_min, x_max, y_max) in the frame their owner
 names; poses are Pose2 in W (docs/conventions.md): the tube's frame at the middle of its mouth with +x along its
-axis into it, the cube's at its centre, a tool's at its handle's centre with +x along the handle to the end the
-scenario calls its back.
+axis into it, the zone's at its centre with +x towards where the cube lies, the wall's at its centre with its
+axes the zone's, the cube's at its centre, a tool's at its handle's centre with +x along the handle to the end
+the scenario calls its back.
 """
 
 import math
@@ -48,6 +49,61 @@ def cube_pose(tube, cube) -> Pose2:
     offset = tube.inner_width / 2 - cube.size / 2
     p_TubeCube = Pose2(cube.depth + cube.size / 2, offset if cube.side == "left" else -offset)
     return tube_pose(tube).compose(p_TubeCube)
+
+
+def zone_pose(zone) -> Pose2:
+    return Pose2(zone.x, zone.y, math.radians(zone.yaw_deg))
+
+
+def zone_extent(zone) -> tuple[float, float, float, float]:
+    """The zone's rectangle in its own frame."""
+    return (-zone.length / 2, -zone.width / 2, zone.length / 2, zone.width / 2)
+
+
+def reach_cube_pose(zone, cube) -> Pose2:
+    """The reach task's cube: on the zone's axis, its near face `depth` beyond the zone's far edge, its faces
+    square to the zone's."""
+    return zone_pose(zone).compose(Pose2(zone.length / 2 + cube.depth + cube.size / 2, 0.0))
+
+
+def wall_pose(zone, cube, wall) -> Pose2:
+    """The wall's centre, against the cube's `side` face (left: +y of the zone's frame), its far end flush with the
+    cube's far face; its axes the zone's."""
+    far = zone.length / 2 + cube.depth + cube.size
+    across = cube.size / 2 + wall.width / 2
+    return zone_pose(zone).compose(Pose2(far - wall.length / 2, across if cube.side == "left" else -across))
+
+
+def wall_extent(wall) -> tuple[float, float, float, float]:
+    return (-wall.length / 2, -wall.width / 2, wall.length / 2, wall.width / 2)
+
+
+def cube_extent(cube) -> tuple[float, float, float, float]:
+    half = cube.size / 2
+    return (-half, -half, half, half)
+
+
+def scene_cube_pose(scenario) -> Pose2:
+    """The cube's centre in the table plane, as the scenario's task places it."""
+    if scenario.task == "reach":
+        return reach_cube_pose(scenario.zone, scenario.cube)
+    return cube_pose(scenario.tube, scenario.cube)
+
+
+def cube_base_height(scenario) -> float:
+    """How high above the table the cube's base is: on the tube's floor plate, or on the table."""
+    return 0.0 if scenario.task == "reach" else scenario.tube.floor_thickness
+
+
+def task_footprints(scenario) -> list[tuple[str, list[np.ndarray]]]:
+    """The footprints in W of the task's scene, each named: the tube's; or the zone's, the wall's and the
+    cube's."""
+    if scenario.task == "reach":
+        zone, cube, wall = scenario.zone, scenario.cube, scenario.wall
+        return [("zone", [world_corners(zone_pose(zone), zone_extent(zone))]),
+                ("wall", [world_corners(wall_pose(zone, cube, wall), wall_extent(wall))]),
+                ("cube", [world_corners(reach_cube_pose(zone, cube), cube_extent(cube))])]
+    return [("tube", [tube_outline(scenario.tube)])]
 
 
 def tool_pose(placement) -> Pose2:

@@ -1,6 +1,8 @@
-"""SDFormat models of the table, the tube, the cube and the tools, generated from the scenario's parameters.
+"""SDFormat models of the table, the tube, the reach zone, the wall, the cube and the tools, generated from the
+scenario's parameters.
 
-Each object is one body made of boxes. The table and the tube are rigid; the cube and the tools are compliant
+Each object is one body made of boxes. The reach zone is a drawing on the table, a visual alone (nothing collides
+with it: the cube slides over it). The table, the tube and the wall are rigid; the cube and the tools are compliant
 hydroelastic bodies, so that flat faces rest and slide on patches, not on single points: the cube on the tube's
 floor and against its walls, a tool on the tube (compliant against rigid, the cheaper hydroelastic pair), the
 fingers on a handle and a hook against the cube (compliant against compliant). What moves rests on the table on
@@ -14,7 +16,7 @@ from __future__ import annotations
 import itertools
 from dataclasses import dataclass
 
-from diagrams.scenario import Cube, Table, ToolShape, Tube
+from diagrams.scenario import Cube, Table, ToolShape, Tube, Wall, Zone
 from diagrams.scene_geometry import tool_parts
 
 # Contact properties: hydroelastic modulus (Pa), Hunt-Crossley dissipation (s/m), Coulomb friction.
@@ -27,6 +29,7 @@ CORNER_RADIUS = 0.0005
 POINT_STIFFNESS = 1.0e6
 CORNER_TAG = "_corner"  # in the names of the corner points' collision geometries
 TABLE_SIZE_Z = 0.70
+ZONE_RAISE = 0.0005  # the zone's drawing is this thin a box centred on the table top: its top this far above it
 
 
 @dataclass(frozen=True)
@@ -108,6 +111,23 @@ def table_sdf(table: Table) -> str:
     size = (table.x_max - table.x_min, table.y_max - table.y_min, TABLE_SIZE_Z)
     part = BoxPart("top", size, (0.0, 0.0, -TABLE_SIZE_Z / 2), tuple(table.color))
     return _model_sdf("table", [part], None, compliant=False, friction=FRICTION_OBJECTS)
+
+
+def zone_sdf(zone: Zone) -> str:
+    """The reach zone as drawn on the table: a visual alone, its body origin at its centre on the table top."""
+    size = (zone.length, zone.width, 2 * ZONE_RAISE)
+    part = BoxPart("zone", size, (0.0, 0.0, 0.0), tuple(zone.color))
+    return (f"<?xml version='1.0'?><sdf version='1.9'><model name='zone'><link name='zone'>"
+            f"<visual name='zone_visual'><pose>{_fmt(part.center)} 0 0 0</pose><geometry><box><size>{_fmt(size)}"
+            f"</size></box></geometry><material><diffuse>{_fmt(part.color)}</diffuse></material></visual>"
+            f"</link></model></sdf>")
+
+
+def wall_sdf(wall: Wall, corner_points: bool = True) -> str:
+    """The wall block; its body origin is the centre of its bottom face."""
+    part = BoxPart("wall", (wall.length, wall.width, wall.height), (0.0, 0.0, wall.height / 2), tuple(wall.color))
+    return _model_sdf("wall", [part], wall.mass, compliant=False, friction=FRICTION_OBJECTS,
+                      corner_points=corner_points)
 
 
 def tube_parts(tube: Tube) -> list[BoxPart]:

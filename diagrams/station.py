@@ -47,7 +47,16 @@ from pydrake.systems.sensors import CameraConfig, RgbdSensor
 
 from diagrams import scene_models
 from diagrams.scenario import MODELS_DIR, PACKAGE_NAME, Scenario, ScenarioError
-from diagrams.scene_geometry import cube_pose, tool_pose, tube_footprint, tube_pose
+from diagrams.scene_geometry import (
+    cube_base_height,
+    footprint_box,
+    scene_cube_pose,
+    task_footprints,
+    tool_pose,
+    tube_pose,
+    wall_pose,
+    zone_pose,
+)
 from systems.baxter_names import FINGER_JOINTS, GRIPPER_MAX_OPENING, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS
 from systems.messages import Pose2
 
@@ -61,23 +70,38 @@ def AddBaxter(plant: MultibodyPlant):
 
 
 def AddSceneObjects(plant: MultibodyPlant, scenario: Scenario) -> None:
-    """The table (welded) and the tube, the cube and the tools (free bodies resting on it)."""
+    """The table (welded) with, in the reach task, the zone drawn on it; the task's fixture (the tube, or the wall
+    against the cube), the cube and the tools (free bodies resting on it)."""
     parser = Parser(plant)
-    table, tube, cube = scenario.table, scenario.tube, scenario.cube
+    table, cube = scenario.table, scenario.cube
     AddTable(plant, table)
-
-    parser.AddModelsFromString(scene_models.tube_sdf(tube), "sdf")
-    plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName("tube"), table_pose(tube_pose(tube), table.top_z))
+    fixture = fixture_name(scenario)
+    if scenario.task == "reach":
+        (zone,) = parser.AddModelsFromString(scene_models.zone_sdf(scenario.zone), "sdf")
+        plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("zone", zone),
+                         table_pose(zone_pose(scenario.zone), table.top_z))
+        parser.AddModelsFromString(scene_models.wall_sdf(scenario.wall), "sdf")
+        X_WFixture = wall_pose(scenario.zone, cube, scenario.wall)
+    else:
+        parser.AddModelsFromString(scene_models.tube_sdf(scenario.tube), "sdf")
+        X_WFixture = tube_pose(scenario.tube)
+    plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName(fixture), table_pose(X_WFixture, table.top_z))
 
     parser.AddModelsFromString(scene_models.cube_sdf(cube), "sdf")
-    z = table.top_z + tube.floor_thickness + cube.size / 2
-    plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName("cube"), table_pose(cube_pose(tube, cube), z))
+    z = table.top_z + cube_base_height(scenario) + cube.size / 2
+    plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName("cube"), table_pose(scene_cube_pose(scenario), z))
 
     for placement in scenario.tools:
         shape = scenario.shapes[placement.name]
         parser.AddModelsFromString(scene_models.tool_sdf(placement.name, shape, placement.color), "sdf")
         plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName(placement.name),
                                              table_pose(tool_pose(placement), table.top_z))
+
+
+def fixture_name(scenario: Scenario) -> str:
+    """The body of the task's fixture, what the cube lies against and the arm keeps clear of: the tube, or the
+    wall."""
+    return "wall" if scenario.task == "reach" else "tube"
 
 
 def table_pose(pose: Pose2, z: float) -> RigidTransform:
@@ -197,9 +221,10 @@ VIEWER_OFFSET = np.array([-0.5, -0.7, 0.95])  # from the point Meshcat's camera 
 
 
 def viewer_camera(scenario: Scenario) -> tuple[np.ndarray, np.ndarray]:
-    """Where Meshcat's camera starts and the point it looks at: the table between the tube and the tools, seen
-    from the robot's side, above and behind its right arm, close enough that the table fills the view."""
-    x0, y0, x1, y1 = tube_footprint(scenario.tube)
+    """Where Meshcat's camera starts and the point it looks at: the table between the task's scene (the tube, or
+    the zone, the wall and the cube) and the tools, seen from the robot's side, above and behind its right arm,
+    close enough that the table fills the view."""
+    x0, y0, x1, y1 = footprint_box([p for _, polygons in task_footprints(scenario) for p in polygons])
     ys = [y0, y1, *(tool.y for tool in scenario.tools)]
     p_WTarget = np.array([(x0 + x1) / 2 - 0.05, (min(ys) + max(ys)) / 2, scenario.table.top_z])
     return p_WTarget + VIEWER_OFFSET, p_WTarget
@@ -215,7 +240,7 @@ def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None) -> Diagram:
     # load and the motion; the objects keep their weight.
     plant.set_gravity_enabled(baxter, False)
     plant.Finalize()
-    rest_on_corner_points(plant, scene_graph, ["tube", "cube"] + [t.name for t in scenario.tools])
+    rest_on_corner_points(plant, scene_graph, [fixture_name(scenario), "cube"] + [t.name for t in scenario.tools])
     q0 = dict(zip(RIGHT_ARM_JOINTS, scenario.right_arm_posture, strict=True))
     q0.update(zip(LEFT_ARM_JOINTS, scenario.left_arm_posture, strict=True))
     q0.update(zip(FINGER_JOINTS, [scenario.gripper_opening / 2, -scenario.gripper_opening / 2], strict=True))

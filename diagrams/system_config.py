@@ -7,8 +7,8 @@ with, as plain values, never the plant's poses:
   VisualServo         the wrist camera's model and rate, the scene knowledge, Baxter's kinematics
   Behaviours          the heights the gripper works at and how long a look of the global camera takes to come
                       (behaviour_settings)
-  IkController        a world of its own to keep clear of, Baxter, the table and the tube's shape (MakeIkWorld),
-                      and the right arm's home posture
+  IkController        a world of its own to keep clear of, Baxter, the table and the task fixture's shape (the
+                      tube's, or the wall's: MakeIkWorld), and the right arm's home posture
   GripperController   the fingers' PD gain
   ActionDisplay       the table's height and where Meshcat's camera looks from
 The Translator and the PrologPlanner are told nothing of the scenario: they know what perception reports.
@@ -24,7 +24,7 @@ from pydrake.systems.sensors import CameraConfig
 from diagrams import scene_models
 from diagrams.scenario import Scenario, ScenarioError, ToolShape
 from diagrams.scene_geometry import tube_extent
-from diagrams.station import AddBaxter, AddTable, viewer_camera
+from diagrams.station import AddBaxter, AddTable, fixture_name, viewer_camera
 from systems.action_display import ActionDisplay, sign_pose
 from systems.behaviours import Behaviours, BehaviourSettings
 from systems.gripper_controller import GripperController
@@ -35,7 +35,7 @@ from systems.perception.shapes import Knowledge
 from systems.tool_geometry import grasp_height
 from systems.visual_servo import VisualServo
 
-IK_TUBE_AWAY = -5.0  # x of the IK world's tube while perception has not seen one: far out of reach
+IK_FIXTURE_AWAY = -5.0  # x of the IK world's fixture while perception has not seen it: far out of reach
 SIGN_OFFSET = [0.25, 0.0, 0.35]  # from the point Meshcat's camera looks at to the sign with the action's name
 
 
@@ -62,9 +62,18 @@ def tool_thickness(scenario: Scenario) -> float:
 
 def scene_knowledge(scenario: Scenario) -> Knowledge:
     """The background knowledge perception has of the scene: the heights of the planes objects are bounded by, the
-    sizes of the cube, the tube and the tools as far as classification needs them, and the table."""
-    tube, table = scenario.tube, scenario.table
+    sizes of the cube, the tube (or the wall and the zone) and the tools as far as classification needs them, and
+    the table."""
+    table = scenario.table
     top = table.top_z
+    if scenario.task == "reach":
+        wall, zone = scenario.wall, scenario.zone
+        # No tube: its planes are the table's.
+        return Knowledge(top, top, top, scenario.cube.size, tool_thickness(scenario), None,
+                         (table.x_min, table.y_min, table.x_max, table.y_max), kinds=("cube", "wall", "zone"),
+                         wall_size=(wall.length, wall.width, wall.height),
+                         zone_size=(zone.length, zone.width, scene_models.ZONE_RAISE))
+    tube = scenario.tube
     x0, y0, x1, y1 = tube_extent(tube)
     return Knowledge(top, top + tube.floor_thickness, top + tube.floor_thickness + tube.wall_height,
                      scenario.cube.size, tool_thickness(scenario), (x1 - x0, y1 - y0),
@@ -72,9 +81,13 @@ def scene_knowledge(scenario: Scenario) -> Knowledge:
 
 
 def behaviour_settings(scenario: Scenario) -> BehaviourSettings:
-    """Heights from the scene's known geometry: the table, the tube's floor plate and walls, the tools; how long a
-    look of the global camera takes to come."""
+    """Heights from the scene's known geometry: the table, the tube's floor plate and walls (or the wall), the
+    tools; how long a look of the global camera takes to come."""
     grasp = grasp_height(tool_thickness(scenario))
+    if scenario.task == "reach":
+        return BehaviourSettings(table_z=scenario.table.top_z, grasp_height=grasp,
+                                 transport_height=grasp + scenario.wall.height + 0.04, place_height=grasp + 0.002,
+                                 look_period=1.0 / scenario.global_camera.fps)
     tube = scenario.tube
     return BehaviourSettings(table_z=scenario.table.top_z, grasp_height=grasp,
                              transport_height=grasp + tube.floor_thickness + tube.wall_height + 0.04,
@@ -91,21 +104,23 @@ def MakeFkPlant() -> MultibodyPlant:
 
 
 def MakeIkWorld(scenario: Scenario) -> tuple[Diagram, MultibodyPlant]:
-    """Baxter, the table and the tube, in a plant of the controllers' own: what inverse kinematics keeps clear
-    of. The tube's shape is known; where it is, the controllers learn from perception (IkController puts it
-    there before each solve), so its body here starts far away."""
+    """Baxter, the table and the task's fixture (the tube, or the wall), in a plant of the controllers' own: what
+    inverse kinematics keeps clear of. The fixture's shape is known; where it is, the controllers learn from
+    perception (IkController puts it there before each solve), so its body here starts far away."""
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
     AddBaxter(plant)
     AddTable(plant, scenario.table)
-    Parser(plant).AddModelsFromString(scene_models.tube_sdf(scenario.tube, corner_points=False), "sdf")
-    tube = plant.GetBodyByName("tube")
-    plant.SetDefaultFloatingBaseBodyPose(tube, RigidTransform([IK_TUBE_AWAY, 0.0, scenario.table.top_z]))
+    model = (scene_models.wall_sdf(scenario.wall, corner_points=False) if scenario.task == "reach"
+             else scene_models.tube_sdf(scenario.tube, corner_points=False))
+    Parser(plant).AddModelsFromString(model, "sdf")
+    fixture = plant.GetBodyByName(fixture_name(scenario))
+    plant.SetDefaultFloatingBaseBodyPose(fixture, RigidTransform([IK_FIXTURE_AWAY, 0.0, scenario.table.top_z]))
     plant.Finalize()
-    # Only the robot's distance to the scene counts: the tube stands on the table.
+    # Only the robot's distance to the scene counts: the fixture stands on the table.
     scene = plant.GetCollisionGeometriesForBody(plant.GetBodyByName("table"))
     scene_graph.collision_filter_manager().Apply(CollisionFilterDeclaration().ExcludeBetween(
-        GeometrySet(plant.GetCollisionGeometriesForBody(tube)), GeometrySet(scene)))
+        GeometrySet(plant.GetCollisionGeometriesForBody(fixture)), GeometrySet(scene)))
     return builder.Build(), plant
 
 

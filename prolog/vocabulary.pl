@@ -105,6 +105,8 @@ qualitative_value(Value) :- value_kind(Value, _).
 object_kind(cube).
 object_kind(tube).
 object_kind(tool).
+object_kind(wall).     % the reach task's low block against the cube
+object_kind(zone).     % the reach task's zone drawn on the table
 object_kind(unknown).  % a shape perception cannot place in a class: it has no literals
 
 %!  task_goal(?Goal) is det.

@@ -1,13 +1,13 @@
 """IkController: moves Baxter's right gripper to a goal with Drake's InverseKinematics and a smooth joint
 trajectory within the arm's velocity limits (Table 1's "IK solving").
 
-A new goal is planned once, from where the arm is commanded to be: straight-line goals are cut into short
-Cartesian steps, each solved from the previous one (so the gripper, and a tool it holds, travels along the
-line, turning evenly on the way); free goals are one solve (arm_kinematics.solve_gripper_down). Each solve
-keeps the gripper pointing down, turned by the goal's yaw, respects joint limits and keeps the robot clear of
-the table and of the tube, where perception last saw it. The gripper turns to a yaw the least way that keeps
-the wrist joint within its limits (arm_kinematics.wrist_turn). A goal without a solution gives a failed status
-with the reason, and the arm holds still: it never jumps.
+A new goal is planned once, from where the arm is commanded to be: straight-line goals are cut into short Cartesian
+steps, each solved from the previous one (so the gripper, and a tool it holds, travels along the line, turning
+evenly on the way); free goals are one solve (arm_kinematics.solve_gripper_down). Each solve keeps the gripper
+pointing down, turned by the goal's yaw, respects joint limits and keeps the robot clear of the table and of the
+scene's fixture (the tube, or the reach task's wall), where perception last saw it. The gripper turns to a yaw the
+least way that keeps the wrist joint within its limits (arm_kinematics.wrist_turn). A goal without a solution gives
+a failed status with the reason, and the arm holds still: it never jumps.
 """
 
 from dataclasses import dataclass
@@ -39,6 +39,9 @@ TURN_SPACING = np.radians(5.0)  # a straight move's steps turn the gripper at mo
 STEP_JUMP = 0.5  # radians: a straight step that moves a joint further has left the arm's branch
 BRANCH_RETRY_OFFSET = 1e-3  # radians added to (or taken from) every arm joint for other starts
 ARRIVE_ANGLE = 0.02  # radians: the gripper has arrived when it is turned as the goal within this
+# The fixtures an IK world may hold, each a body named as the kind of object perception reports it as, whose body
+# frame is the object's frame on the table.
+FIXTURES = ("tube", "wall")
 
 
 @dataclass(frozen=True)
@@ -125,7 +128,7 @@ def _straight_step(plant, plant_context, q_full: np.ndarray, X_WG: RigidTransfor
 
 
 class IkController(LeafSystem):
-    """Inputs `arm_goal` (ArmGoal), `baxter.state` and `primitive_states` (where the tube is); outputs
+    """Inputs `arm_goal` (ArmGoal), `baxter.state` and `primitive_states` (where the fixture is); outputs
     `right_arm.desired_state` and `arm_status`.
 
     `ik_world` is a diagram holding `plant` (Baxter and the fixed scene it must keep clear of) and its
@@ -158,7 +161,8 @@ class IkController(LeafSystem):
         self._fingers = [plant.GetJointByName(name).position_start() for name in FINGER_JOINTS]
         self._velocity_limits = right_arm_velocity_limits(plant)
         self._gripper = plant.GetFrameByName(GRIPPER_FRAME)
-        self._tube = plant.GetBodyByName("tube")
+        (self._fixture,) = (kind for kind in FIXTURES if plant.HasBodyNamed(kind))
+        self._fixture_body = plant.GetBodyByName(self._fixture)
         self._q_default = plant.GetPositions(self._plant_context).copy()
 
     @staticmethod
@@ -166,14 +170,14 @@ class IkController(LeafSystem):
         return PiecewisePolynomial.ZeroOrderHold([t, t + 1.0], np.column_stack([q, q]))
 
     def _measured_q_full(self, context) -> np.ndarray:
-        """The IK world's configuration: Baxter as measured, the tube where perception saw it."""
+        """The IK world's configuration: Baxter as measured, the fixture where perception saw it."""
         self._plant.SetPositions(self._plant_context, self._q_default)
-        tubes = self._seen.Eval(context).of_kind("tube")
-        if tubes:
-            X_WTube = self._tube.EvalPoseInWorld(self._plant_context)
-            pose = tubes[0].pose  # the middle of its mouth, x along its axis
-            self._plant.SetFreeBodyPose(self._plant_context, self._tube, RigidTransform(
-                RotationMatrix.MakeZRotation(pose.yaw), [pose.x, pose.y, X_WTube.translation()[2]]))
+        seen = self._seen.Eval(context).of_kind(self._fixture)
+        if seen:
+            X_WFixture = self._fixture_body.EvalPoseInWorld(self._plant_context)
+            pose = seen[0].pose  # the tube's at the middle of its mouth, x along its axis; the wall's at its centre
+            self._plant.SetFreeBodyPose(self._plant_context, self._fixture_body, RigidTransform(
+                RotationMatrix.MakeZRotation(pose.yaw), [pose.x, pose.y, X_WFixture.translation()[2]]))
         q = self._plant.GetPositions(self._plant_context).copy()
         q[self._baxter_rows] = self._state.Eval(context)[:len(BAXTER_JOINTS)]
         # The model couples the fingers (a mimic joint), and inverse kinematics keeps that constraint: measured,

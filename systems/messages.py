@@ -9,8 +9,9 @@ Primitive states: every object has its own frame in the table plane, its pose in
 rectangle of its footprint in that frame, whose corners are the paper's (X_min, Y_min, X_max, Y_max) when the
 object lies square to W (section 4.2). A tool also carries its parts in its own frame: the handle's box and each
 hook's box, with the end of the handle the hook is at and the side it sticks out to. The tube carries its inner
-free space. Frames and words are in docs/conventions.md: a tool's +x runs along its handle to its back end (the end
-its hooks are nearer, "Tool frame"), the tube's +x along its axis into it; "left" is +y of the frame.
+free space. The reach task's wall and zone are rectangles: their pose and extent. Frames and words are in
+docs/conventions.md: a tool's +x runs along its handle to its back end (the end its hooks are nearer, "Tool
+frame"), the tube's +x along its axis into it; "left" is +y of the frame.
 
 The same words on the Prolog side are in prolog/vocabulary.pl; tests/systems/test_messages.py checks that the
 two agree.
@@ -24,7 +25,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 # The vocabulary: kinds of objects, the words of hooks, cubes and plans.
-OBJECT_KINDS = ("cube", "tube", "tool", "unknown")  # unknown: a shape perception cannot place in a class
+# The reach task's wall is the low block against the cube, its zone the rectangle drawn on the table; unknown: a
+# shape perception cannot place in a class.
+OBJECT_KINDS = ("cube", "tube", "tool", "wall", "zone", "unknown")
 SIDES = ("left", "right")  # a hook's side of its handle; the tube's wall a cube is against
 HOOK_ENDS = ("back", "front", "middle")
 DEPTHS = ("shallow", "deep")  # the half of the tube a cube lies in

@@ -1,10 +1,13 @@
-"""Algorithm 1 on one image: every cube, tube, tool and unknown shape it shows wholly, in the table plane of W.
+"""Algorithm 1 on one image: every cube, tube, tool, wall, zone and unknown shape it shows wholly, in the table
+plane of W. The scene's knowledge says which of the tube, the wall and the zone to look for (Knowledge.kinds).
 
 Per silhouette (systems/perception/contours.py): the tube is a silhouette with its floor as the largest region in
-it; a tool a silhouette whose footprint is a tool's shape; the cube is found by its top face alone, a region in a
-silhouette (on the table, or in the tube's, standing on its floor), as its side faces run into the dark faces of
-the tube's walls; what is left, and is not the cube's own silhouette, is an unknown shape. Each footprint is found
-in the object's own frame (systems/perception/footprints.py) and classified (systems/perception/shapes.py).
+it; the zone a flat rectangle of its size; a tool a silhouette whose footprint is a tool's shape; the cube is found
+by its top face alone, a region in a silhouette (on the table, in the tube's standing on its floor, or in the wall's
+that stands against it), as its side faces run into the dark faces of the tube's walls; so is the wall, the cube
+beside it being joined to its silhouette; what is left, and is not the cube's or the wall's own silhouette, is an
+unknown shape. Each footprint is found in the object's own frame (systems/perception/footprints.py) and classified
+(systems/perception/shapes.py).
 """
 
 from __future__ import annotations
@@ -33,19 +36,26 @@ from systems.perception.footprints import axis_directions, footprint_of, footpri
 from systems.perception.shapes import (
     CUBE_SIZE_RATIO,
     TOOL_LENGTH,
+    WALL_HIDDEN,
+    WALL_SIZE_TOLERANCE,
+    ZONE_SIZE_TOLERANCE,
     Detection,
     Knowledge,
     classify_cube,
+    classify_rectangle,
     classify_tools,
     classify_tube,
     cube_behind_walls,
     cube_detection,
     face_box,
     floor_box,
+    rectangle_detection,
     tool_detection,
     tube_box,
     tube_detection,
     unknown_detection,
+    wall_box,
+    wall_sized,
 )
 
 CUBE_CLEANING = 0.3  # a cube's face is cleaned of details narrower than this part of its side
@@ -128,14 +138,24 @@ def detect_objects(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidT
     contours = find_contours(edges)
     outlines = silhouettes(contours, edges, lambda: look.table_edge(edges.shape))
     polygons = [look.rays(polygon) for polygon in boundaries([s.points for s in outlines], [False] * len(outlines))]
-    tubes, shapes = [], []  # shapes: (silhouette, rays, frame, its tool or None), in the silhouettes' order
+    height, width = edges.shape
+    faces = [face for face in range(len(contours.points))
+             if contours.is_hole(face) and contours.area(face) >= MIN_CONTOUR_PIXELS
+             and not touches_border(contours.points[face], width, height)]
+    # The wall: the face likeliest its top; the silhouette it is in (the cube's too, beside it) is no other object.
+    walls = [(face, wall) for face in faces if "wall" in knowledge.kinds
+             and (wall := _wall_of(contours, face, look)) is not None]
+    wall = min(walls, key=lambda w: _misfit(w[1], knowledge.wall_size), default=None)
+    tubes, zones, shapes = [], [], []  # shapes: (silhouette, rays, frame, its tool or None), in the silhouettes' order
     for silhouette, rays, found in zip(outlines, polygons, look.frames([s.points for s in outlines], polygons,
                                                                       knowledge.table_z), strict=True):
-        if found is None:
+        if found is None or (wall is not None and _holds(silhouette, contours, wall[0])):
             continue
         frame, length, width = found
-        if (tube := _tube_of(silhouette, rays, frame, length, width, look)) is not None:
+        if "tube" in knowledge.kinds and (tube := _tube_of(silhouette, rays, frame, length, width, look)) is not None:
             tubes.append((silhouette, tube))
+        elif "zone" in knowledge.kinds and (zone := _zone_of(rays, frame, length, width, look)) is not None:
+            zones.append(zone)
         else:
             shapes.append((silhouette, rays, frame, _tool_sized(length, width)))
     # The tools among the others, all at once.
@@ -145,24 +165,24 @@ def detect_objects(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidT
               for silhouette, rays, frame, tool_sized in shapes]
     tools = [tool for *_, tool in shapes if tool is not None]
     others = [(silhouette, rays, frame) for silhouette, rays, frame, tool in shapes if tool is None]
-    # One tube and one cube in the scene: the likeliest of each. The cube is any region of the image that is its
-    # top face: in the tube's silhouette, on the table alone, or in a silhouette joined to the arm that pulled it.
+    # One tube, zone and cube in the scene: the likeliest of each. The cube is any region of the image that is its
+    # top face: in the tube's silhouette, on the table alone, against the wall, or in a silhouette joined to the arm
+    # that pulled it.
     tube = max(tubes, key=lambda t: t[1].features.area, default=None)
+    zone = min(zones, key=lambda z: _misfit(z, knowledge.zone_size), default=None)
     in_tube = set(tube[0].contours.descendants(tube[0].index)) if tube and tube[0].contours is contours else set()
-    height, width = edges.shape
     cubes = []
-    for face in range(len(contours.points)):
-        if contours.is_hole(face) and contours.area(face) >= MIN_CONTOUR_PIXELS \
-                and not touches_border(contours.points[face], width, height):
+    for face in faces:
+        if wall is None or face != wall[0]:
             if (cube := _cube_of(contours, face, tube[1] if face in in_tube else None, look)) is not None:
                 cubes.append((face, cube))
     size = knowledge.cube_size
     cube = min(cubes, key=lambda c: abs(c[1].extent.width_x - size) + abs(c[1].extent.width_y - size), default=None)
     detections = tools + ([cube[1]] if cube else []) + ([tube[1]] if tube else [])
+    detections += ([wall[1]] if wall else []) + ([zone] if zone else [])
     if with_unknown:
         for silhouette, rays, frame in others:
-            if cube is None or cube[0] not in silhouette.contours.descendants(silhouette.index) \
-                    or silhouette.contours is not contours:
+            if cube is None or not _holds(silhouette, contours, cube[0]):
                 unknown = _unknown_of(rays, frame, look)
                 if unknown is not None:
                     detections.append(unknown)
@@ -197,6 +217,62 @@ def _tube_of(silhouette: Silhouette, rays: Rays, frame: Pose2, length: float, wi
         return None
     free = floor_box(inner)
     return tube_detection(tube_box(footprint), free, frame, features)
+
+
+def _holds(silhouette: Silhouette, contours: Contours, face: int) -> bool:
+    """Whether a silhouette (of the image's contours) holds the region `face` of the contours."""
+    return silhouette.contours is contours and face in contours.descendants(silhouette.index)
+
+
+def _misfit(detection: Detection, size) -> float:
+    """How far a rectangle's sides are from those of the known size (its length and width, the longer first)."""
+    long_side, short_side = max(size[0], size[1]), min(size[0], size[1])
+    sides = sorted((detection.extent.width_x, detection.extent.width_y), reverse=True)
+    return abs(sides[0] - long_side) + abs(sides[1] - short_side)
+
+
+def _zone_of(rays: Rays, frame: Pose2, length: float, width: float, look: Look) -> Detection | None:
+    """The zone, if a silhouette this long and wide on the table (its frame `frame`) is its: a flat rectangle of its
+    size, drawn on the table."""
+    zone_length, zone_width, raise_z = look.knowledge.zone_size
+    long_side, short_side = max(zone_length, zone_width), min(zone_length, zone_width)
+    if not (abs(length - long_side) <= 2 * ZONE_SIZE_TOLERANCE and abs(width - short_side) <= 2 * ZONE_SIZE_TOLERANCE):
+        return None
+    z = look.knowledge.table_z + raise_z
+    footprint = footprint_of(rays, z, z, frame)
+    if footprint is None:
+        return None
+    features = classify_rectangle(footprint, zone_length, zone_width, ZONE_SIZE_TOLERANCE, ZONE_SIZE_TOLERANCE)
+    if features is None:
+        return None
+    return rectangle_detection("zone", face_box(footprint), frame, zone_length, zone_width, features)
+
+
+def _wall_of(contours: Contours, face: int, look: Look) -> Detection | None:
+    """The wall, if region `face` of the contours is its top face (or the part of it a taller neighbour leaves in
+    view: shapes.wall_box)."""
+    knowledge = look.knowledge
+    wall_length, wall_width, wall_height = knowledge.wall_size
+    top = knowledge.table_z + wall_height
+    low, high = min(wall_length, wall_width) - WALL_HIDDEN, max(wall_length, wall_width) + WALL_SIZE_TOLERANCE
+    area = look.plane_area(contours.area(face), top)
+    if not (0.5 * wall_length * wall_width <= area <= high ** 2 and look.plane_sides_within(contours.points[face], top,
+                                                                                             0.8 * low, 1.1 * high)):
+        return None
+    rays = look.rays(contours.boundary(face))
+    if rays.misses(top):
+        return None
+    frame, length, width = rectangle_frame(rays.at(top))
+    if not wall_sized(length, width, knowledge):
+        return None
+    footprint = footprint_of(rays, top, top, frame)
+    if footprint is None:
+        return None
+    features = classify_rectangle(footprint, wall_length, wall_width, WALL_HIDDEN, WALL_SIZE_TOLERANCE)
+    if features is None:
+        return None
+    box = wall_box(face_box(footprint), frame, look.projector.X_WC.translation(), knowledge)
+    return rectangle_detection("wall", box, frame, wall_length, wall_width, features)
 
 
 def _tool_sized(length: float, width: float) -> bool:

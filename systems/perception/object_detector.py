@@ -2,9 +2,9 @@
 
 Rendering is paid for only when a camera is looked through, and a camera is looked through only when what it
 shows is needed (`wrist_look_needed`):
-- the global camera, at its rate, always: it gives the world (the cube, the tube and the tools), which the
-  translator, the planner and a learner watching the episode read throughout, and which may change whenever the
-  arm acts;
+- the global camera, at its rate, always: it gives the world (the cube, the tube or the wall and the zone, the
+  tools), which the translator, the planner and a learner watching the episode read throughout, and which may
+  change whenever the arm acts;
 - the wrist camera only when it can tell what the global camera cannot: at its rate while the fingers are as far
   apart as some tool's handle is wide and nothing is held yet (a grasp may begin: the camera sees whether a handle
   is between the fingers); every WRIST_LOOK_PERIOD while a tool is held (to correct where the tool sits in the
@@ -131,7 +131,8 @@ class ObjectDetector(LeafSystem):
         view = detect_objects(rgb, self._global_camera, self._X_WGlobal, self._knowledge)
         previous = state.get_abstract_state(self._record).get_value()
         grasp = state.get_abstract_state(self._grasp).get_value()
-        record = world_record(previous, view, context.get_time(), grasp.tool_id if grasp is not None else None)
+        record = world_record(previous, view, context.get_time(), grasp.tool_id if grasp is not None else None,
+                              self._knowledge.kinds)
         state.get_mutable_abstract_state(self._record).set_value(record)
         if not record.valid:
             state.get_mutable_abstract_state(self._grasp).set_value(None)

@@ -1,13 +1,14 @@
 """The record (PrimitiveStates, the paper's /pri_states): detections become objects with ids that stay the same
 from one look to the next.
 
-The cube is `cube`, the tube `tube`; tools are `tool_1`, `tool_2`, ... and unknown shapes `unknown_1`, ..., each
-numbered when first seen (from the robot's left to its right, then front to back) and matched by place from one
-look to the next. A tool keeps its frame (docs/conventions.md, "Tool frame"): one whose hooks name its back end is
-seen so in every look, whatever its yaw; one whose hooks name no end (a stick, a middle hook), and a tool whose
-hooks are hidden, keeps the end its last estimate had. An object the cameras do not see keeps its last place (the arm
-hides it, or the tool is in the tube). A silhouette of no known shape that covers a known object is that object
-joined to another or partly hidden (a tool in the tube, a tool pushed against another), not a new object.
+The cube is `cube`, the tube `tube`, the reach task's wall and zone `wall` and `zone`; tools are `tool_1`, `tool_2`,
+... and unknown shapes `unknown_1`, ..., each numbered when first seen (from the robot's left to its right, then
+front to back) and matched by place from one look to the next. A tool keeps its frame (docs/conventions.md, "Tool
+frame"): one whose hooks name its back end is seen so in every look, whatever its yaw; one whose hooks name no end
+(a stick, a middle hook), and a tool whose hooks are hidden, keeps the end its last estimate had. An object the
+cameras do not see keeps its last place (the arm hides it, or the tool is in the tube). A silhouette of no known
+shape that covers a known object is that object joined to another or partly hidden (a tool in the tube, a tool
+pushed against another), not a new object.
 """
 
 from __future__ import annotations
@@ -114,18 +115,20 @@ def merged_objects(previous: tuple[DetectedObject, ...], view: View, keep: str |
 
 
 def _record_order(o: DetectedObject):
-    """Cube, tube, tools by number, unknown shapes by number."""
-    return (("cube", "tube", "tool", "unknown").index(o.kind), _number(o.id), o.id)
+    """Cube, tube, wall, zone, tools by number, unknown shapes by number."""
+    return (("cube", "tube", "wall", "zone", "tool", "unknown").index(o.kind), _number(o.id), o.id)
 
 
-def world_record(previous: PrimitiveStates, view: View, time: float, held: str | None = None) -> PrimitiveStates:
+def world_record(previous: PrimitiveStates, view: View, time: float, held: str | None = None,
+                 required: tuple[str, ...] = ("tube", "cube")) -> PrimitiveStates:
     """The record after a look of the global camera, or a flagged empty one when the image cannot be trusted: too
-    dark, or (before anything is known) without the cube or the tube, which every scene has."""
+    dark, or (before anything is known) without one of the `required` objects the scene has (Knowledge.kinds: the
+    tube and the cube; or the reach task's zone, wall and cube)."""
     if view.brightness < MIN_BRIGHTNESS:
         return PrimitiveStates(time, valid=False, reason=f"too dark: the global camera's image has a median grey "
                                                          f"level of {view.brightness:.0f}, below {MIN_BRIGHTNESS:.0f}")
     if not previous.valid:
-        missing = [kind for kind in ("tube", "cube") if not view.of_kind(kind)]
+        missing = [kind for kind in required if not view.of_kind(kind)]
         if missing:
             return PrimitiveStates(time, valid=False, reason=f"no {' and no '.join(missing)} found in the global "
                                                              f"camera's image")

@@ -1,5 +1,6 @@
-"""Shape classes (Algorithm 1, step 7): which footprint is a tool, the tube or the cube, and each one's frame and
-boxes in it (docs/conventions.md). A shape that is none of these is `unknown`, with its footprint.
+"""Shape classes (Algorithm 1, step 7): which footprint is a tool, the tube, the cube, the reach task's wall or its
+zone, and each one's frame and boxes in it (docs/conventions.md). A shape that is none of these is `unknown`, with
+its footprint.
 
 Shape decides the class, never colour:
 - a tool is a long rectilinear shape: a handle (the footprint's length, nearly all of its columns) and hooks, any
@@ -7,8 +8,12 @@ Shape decides the class, never colour:
   non-convex ones), its corners those of its handle and hooks;
 - the tube is a region of the tube's size that nearly fills its rectangle, with its floor seen as a hole; its
   mouth is the end where the floor reaches the rectangle's end (a wall closes the other);
-- the cube is a square face of about the cube's size.
-What the classes need of the scene (heights, sizes, the table) is background knowledge: `Knowledge`.
+- the cube is a square face of about the cube's size;
+- the wall is a rectangular top face of the wall's length and width, at the wall's height (a taller neighbour, the
+  cube beside it, may hide a strip of it);
+- the zone is a flat rectangle of the zone's size drawn on the table.
+What the classes need of the scene (heights, sizes, the table, which of these it holds) is background knowledge:
+`Knowledge`.
 """
 
 from __future__ import annotations
@@ -42,6 +47,11 @@ class Knowledge:
     tool_thickness: float
     tube_size: tuple[float, float] | None = None  # the tube's outer length (along its axis) and width; None: any
     table: tuple[float, float, float, float] | None = None  # the table top (x_min, y_min, x_max, y_max) in W
+    # The objects the scene holds besides the tools (and unknown shapes): perception looks for these, and trusts a
+    # first look only if it finds them all. The tube task's, or the reach task's ("zone", "wall", "cube").
+    kinds: tuple[str, ...] = ("tube", "cube")
+    wall_size: tuple[float, float, float] | None = None  # the wall block's length, width and height
+    zone_size: tuple[float, float, float] | None = None  # the zone's length, width and its drawing's height
 
 
 # What a tool, a tube and a cube can look like, in metres (background knowledge, loose on purpose).
@@ -506,6 +516,74 @@ def cube_behind_walls(cube: Box2, X_WF: Pose2, tube: Detection, camera_position:
         moves[2] = inner.x_max - seen.x_max
     # The same moves in the cube's frame, whose axes are the tube's turned by a few degrees.
     return Box2(cube.x_min + moves[0], cube.y_min + moves[1], cube.x_max + moves[2], cube.y_max + moves[3])
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# The reach task's wall and zone.
+
+WALL_HIDDEN = 0.015  # a taller neighbour (the cube) may hide a strip of the wall's top face this wide, at most
+WALL_SIZE_TOLERANCE = 0.006  # a wall's face, or a zone, may measure this much larger than it is
+ZONE_SIZE_TOLERANCE = 0.01  # ...and a zone this much smaller or larger
+RECTANGLE_FILL = 0.85  # a rectangle's footprint fills its box this much at least (its raster's edge cells count half)
+
+
+def wall_sized(length: float, width: float, knowledge: Knowledge) -> bool:
+    """Whether a face this long and wide (m, on the plane of the wall's top) may be the wall's: as large as the
+    wall's top, or smaller by a strip a taller neighbour hides."""
+    wall_length, wall_width, _ = knowledge.wall_size
+    return (wall_length - WALL_HIDDEN <= length <= wall_length + WALL_SIZE_TOLERANCE
+            and wall_width - WALL_HIDDEN <= width <= wall_width + WALL_SIZE_TOLERANCE)
+
+
+def classify_rectangle(footprint: Footprint, length: float, width: float, low: float, high: float) -> \
+        ShapeFeatures | None:
+    """A rectangle of about length x width (its sides within `low` below and `high` above them, its longer side
+    along the footprint's x): its box nearly filled, the features of its box."""
+    box, area = footprint.box(), footprint.area
+    if box is None or area < RECTANGLE_FILL * box.width_x * box.width_y:
+        return None
+    long_side, short_side = max(length, width), min(length, width)
+    if not (long_side - low <= box.width_x <= long_side + high
+            and short_side - low <= box.width_y <= short_side + high):
+        return None
+    return ShapeFeatures(4, area, 2 * (box.width_x + box.width_y), (90.0,) * 4, True, box.width_x, box.width_y)
+
+
+def wall_box(face: Box2, frame: Pose2, camera_position: np.ndarray, knowledge: Knowledge) -> Box2:
+    """The wall's top face from the part of it seen (`face`, a box in `frame`, x along its longer side): a side
+    that measures short of the wall's size is hidden in part by a taller neighbour, the cube beside it. Only a side
+    that faces the point below the camera can be hidden (a line of sight to the face passes over what lies between
+    it and that point), so that side goes out to the wall's size; the other is where it is seen."""
+    wall_length, wall_width, _ = knowledge.wall_size
+    c_x, c_y = frame.inverse().apply(np.asarray(camera_position, float)[:2]).tolist()
+    x_min, y_min, x_max, y_max = face.corners()
+    sizes = (max(wall_length, wall_width), min(wall_length, wall_width))
+    if x_max - x_min < sizes[0]:
+        if c_x < x_min:
+            x_min = x_max - sizes[0]
+        elif c_x > x_max:
+            x_max = x_min + sizes[0]
+    if y_max - y_min < sizes[1]:
+        if c_y < y_min:
+            y_min = y_max - sizes[1]
+        elif c_y > y_max:
+            y_max = y_min + sizes[1]
+    return Box2(x_min, y_min, x_max, y_max)
+
+
+def rectangle_detection(kind: str, box: Box2, frame: Pose2, length: float, width: float,
+                        features: ShapeFeatures | None = None) -> Detection:
+    """The wall or the zone whose rectangle is `box` in the frame `frame` (x along its longer side): its frame at
+    the rectangle's centre, +x along its `length` (the wall's along the zone's direction, the zone's towards the
+    cube), the way away from the robot (yaw in (-pi/2, pi/2]; docs/conventions.md)."""
+    x, y = box.center
+    turn = 0.0 if length >= width else math.pi / 2
+    yaw = wrap_angle(frame.yaw + turn)
+    if not -math.pi / 2 + ALONG_Y < yaw <= math.pi / 2 + ALONG_Y:
+        turn += math.pi
+    X_FO = Pose2(x, y, turn)
+    centred = Box2(box.x_min - x, box.y_min - y, box.x_max - x, box.y_max - y)
+    return Detection(kind, frame.compose(X_FO), rebox(centred, Pose2(0.0, 0.0, turn)), features=features)
 
 
 # ----------------------------------------------------------------------------------------------------------------

@@ -1,11 +1,15 @@
 """Scenario files: the shipped ones load; each kind of wrong scenario fails at load, naming field and value."""
 
+import dataclasses as dc
 import textwrap
 
+import numpy as np
 import pytest
 
-from diagrams.scenario import MODELS_DIR, ScenarioError
+from diagrams.scenario import MODELS_DIR, ScenarioError, Tube, Wall, Zone
+from diagrams.scenario_checks import check_scenario
 from diagrams.scenario_loading import LoadScenario
+from diagrams.scene_geometry import scene_cube_pose, wall_pose
 from systems.baxter_names import GRIPPER_MAX_OPENING
 
 SCENARIOS = sorted((MODELS_DIR / "scenarios").glob("*.yaml"))
@@ -140,3 +144,61 @@ def test_hooks_anywhere_on_either_side_a_handle_wider_than_the_gripper_and_turne
     assert scenario.tube.yaw_deg == 30 and [t.yaw_deg for t in scenario.tools] == [-170, 45, 45]
     assert [h.at for h in scenario.shapes["rake"].hooks] == [0.02, 0.12]
     assert scenario.shapes["thick"].handle_width > GRIPPER_MAX_OPENING
+
+
+REACH = "task: reach\n" + VALID
+
+
+def test_a_reach_scenario_has_a_zone_and_a_wall_and_no_tube(tmp_path):
+    scenario = LoadScenario(MODELS_DIR / "scenarios" / "reach.yaml")
+    assert scenario.task == "reach" and scenario.tube is None
+    assert scenario.zone.yaw_deg == 15.0 and scenario.wall.height < scenario.cube.size
+    # Left out, the reach task's fields take their defaults; a tube scenario has none of them.
+    bare = LoadScenario(write(tmp_path, REACH))
+    assert bare.zone == Zone() and bare.wall == Wall() and bare.tube is None
+    tube = LoadScenario(MODELS_DIR / "scenarios" / "default.yaml")
+    assert tube.task == "tube" and tube.zone is None and tube.wall is None and tube.tube is not None
+
+
+def test_the_reach_scene_stands_where_its_fields_put_it(tmp_path):
+    scenario = LoadScenario(write(tmp_path, REACH + "zone: {x: 0.6, y: -0.1, yaw_deg: 90, length: 0.1}\n"
+                                                    "cube: {depth: 0.05, side: right}\n"))
+    cube, wall = scene_cube_pose(scenario), wall_pose(scenario.zone, scenario.cube, scenario.wall)
+    # Along the zone's +x (W's +y): its far edge at y -0.05, the cube's near face 0.05 beyond, its centre 0.025
+    # further; the wall on the cube's right (W's +x here), its far end flush with the cube's far face.
+    assert (cube.x, cube.y) == pytest.approx((0.6, 0.025)) and cube.yaw == pytest.approx(np.pi / 2)
+    assert (wall.x, wall.y) == pytest.approx((0.6 + 0.025 + 0.015, 0.05 - 0.04))
+
+
+@pytest.mark.parametrize("text, words", [
+    ("task: hammer\n" + VALID, ["task", "'hammer'"]),
+    (REACH + "tube: {mouth_x: 0.6}\n", ["tube", "tube task", "'reach'"]),
+    (VALID + "zone: {x: 0.7}\n", ["zone", "reach task", "'tube'"]),
+    (VALID + "wall: {height: 0.02}\n", ["wall", "reach task", "'tube'"]),
+    (REACH + "wall: {height: 0.06}\n", ["wall.height", "0.06", "low"]),
+    (REACH + "wall: {mass: 0}\n", ["wall.mass", "0"]),
+    (REACH + "zone: {color: [0.80, 0.74, 0.62, 1.0]}\n", ["zone.color", "grey level"]),
+    (REACH + "zone: {width: -0.2}\n", ["zone.width", "-0.2"]),
+    (REACH + "zone: {yaw_deg: 270}\n", ["zone.yaw_deg", "270"]),
+    (REACH + "cube: {depth: -0.01}\n", ["cube.depth", "-0.01"]),
+    (REACH + "cube: {side: middle}\n", ["cube.side", "'middle'"]),
+    # the wall reaching back onto the zone, the cube off the table, a tool on the drawn zone
+    (REACH + "wall: {length: 0.3}\n", ["wall", "on top of", "zone"]),
+    (REACH + "cube: {depth: 0.4}\n", ["wall", "not on the table"]),
+    (REACH.replace("x: 0.55, y: -0.35", "x: 0.72, y: -0.08, yaw_deg: 15"),
+     ["tools[0] (hook)", "on top of", "zone"]),
+])
+def test_wrong_reach_scenarios_fail_naming_the_field_and_value(tmp_path, text, words):
+    with pytest.raises(ScenarioError) as error:
+        LoadScenario(write(tmp_path, text))
+    for word in words:
+        assert word in str(error.value), (word, str(error.value))
+    assert "\n" not in str(error.value)
+
+
+def test_a_scenario_built_in_python_needs_its_tasks_fields():
+    scenario = LoadScenario(MODELS_DIR / "scenarios" / "reach.yaml")
+    for field, value, words in (("wall", None, "wall is missing"), ("tube", Tube(), "tube is no field of the reach")):
+        broken = dc.replace(scenario, **{field: value})
+        with pytest.raises(ScenarioError, match=words):
+            check_scenario(broken)
