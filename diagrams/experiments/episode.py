@@ -19,7 +19,7 @@ from pydrake.math import RigidTransform
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Diagram, EventStatus
 
-from diagrams.experiments.judge import TUBE_DRAG_LIMIT, judge
+from diagrams.experiments.judge import Judge
 from diagrams.experiments.overlay import rgb_of
 from diagrams.scenario import Scenario
 from diagrams.tool_use import MakeToolUseDiagram
@@ -63,11 +63,13 @@ class ActionRecord:
 
 @dc.dataclass
 class Outcome:
-    """One episode. `result` is success or failure (physics: did the cube leave the tube?) or error (the
-    episode could not be carried out: IK failure, dropped tool, lost detection, no plan, no tool to choose).
+    """One episode. `result` is success or failure (physics, by the task: did the cube leave the tube, is it within
+    reach?) or error (the episode could not be carried out: IK failure, dropped tool, lost detection, no plan, no
+    tool to choose).
     `pose` is the constraint solver's goal for position_tool (None if it never ran): its plan step, whether it
     was solved, `tool_pose` (X_WT as x, y, yaw), `tool_pose_in_tube` (the solver's own x, y of T in the tube's
-    frame, T aligned with it), the literals dropped to solve it and why it was not."""
+    frame, T aligned with it), the literals dropped to solve it and why it was not. `fixture_moved` is how far
+    the task's fixture (the tube, or the wall) moved in the table plane."""
 
     result: str
     reason: str
@@ -79,7 +81,7 @@ class Outcome:
     pose: dict | None
     cube_start: list[float]
     cube_end: list[float]
-    tube_drag: float
+    fixture_moved: float
     simulated_s: float
     wall_s: float
 
@@ -106,6 +108,7 @@ class EpisodeRun:
     def __init__(self, scenario: Scenario, choose: Chooser | None = None, hypothesis=None,
                  meshcat: Meshcat | None = None, live: bool = False):
         self.diagram = MakeToolUseDiagram(scenario, None, hypothesis, meshcat)
+        self.judge = Judge(scenario)
         self.choose = choose
         self.choice: Choice | None = None
         self.meshcat = meshcat
@@ -134,7 +137,7 @@ class EpisodeRun:
 
     def run(self, time_limit: float = 90.0) -> Outcome:
         wall = time.perf_counter()
-        cube_start, tube_start = self._pose("cube").translation(), self._pose("tube")
+        cube_start, fixture_start = self._pose("cube").translation(), self._pose(self.judge.fixture)
         self._actions: list[ActionRecord] = []
         self._pose_goal = None
         self._active = ActiveAction()
@@ -151,7 +154,7 @@ class EpisodeRun:
         try:
             self._choose()
         except NoChoice as no_choice:
-            return self._finish(cube_start, tube_start, wall, error=str(no_choice))
+            return self._finish(cube_start, fixture_start, wall, error=str(no_choice))
         try:
             if self._active.plan_status not in FINAL_STATUSES:
                 self._watch(time_limit)
@@ -160,9 +163,9 @@ class EpisodeRun:
             self.simulator.AdvanceTo(self.context.get_time() + SETTLE_TIME)
         except RuntimeError as failed:  # the physics diverged (SceneGraph refuses a non-finite pose): no outcome
             first_line = str(failed).splitlines()[0] if str(failed) else type(failed).__name__
-            return self._finish(cube_start, tube_start, wall, error=f"the simulation failed at "
+            return self._finish(cube_start, fixture_start, wall, error=f"the simulation failed at "
                                 f"{self.context.get_time():.2f} s: {first_line}")
-        return self._finish(cube_start, tube_start, wall, time_limit=time_limit)
+        return self._finish(cube_start, fixture_start, wall, time_limit=time_limit)
 
     def _watch(self, time_limit: float) -> None:
         """Simulates to the time limit, or until the monitor ends the episode; a monitor already set on the
@@ -229,9 +232,9 @@ class EpisodeRun:
                 self._pose_goal = {"step": goal.step, "solved": goal.solved,
                                    "tool_pose": None if target is None else [target.x, target.y, target.yaw],
                                    "dropped": [str(t) for t in goal.dropped], "reason": goal.reason}
-                if target is not None:  # the solver's own (x, y): the held tool's frame in the tube's, aligned
-                    tube = self._output(self._detector, "primitive_states", context).by_id(active.args[3])
-                    X_UT = tube.pose.inverse().compose(target)
+                if target is not None:  # the solver's own (x, y): the held tool's frame in its scene object's, aligned
+                    scene_object = self._output(self._detector, "primitive_states", context).by_id(active.args[3])
+                    X_UT = scene_object.pose.inverse().compose(target)
                     self._pose_goal["tool_pose_in_tube"] = [X_UT.x, X_UT.y]
         if active.plan_status in FINAL_STATUSES:
             return EventStatus.ReachedTermination(self._planner, f"the plan ended: {active.plan_status}")
@@ -242,29 +245,28 @@ class EpisodeRun:
         looks = self._detector.looks(self._detector.GetMyContextFromRoot(context)).global_camera
         return bool(looks) and looks[-1] >= t - 1e-9
 
-    def _finish(self, cube_start, tube_start, wall: float, time_limit: float | None = None,
+    def _finish(self, cube_start, fixture_start, wall: float, time_limit: float | None = None,
                 error: str | None = None) -> Outcome:
         if self.meshcat is not None:
             self.meshcat.StopRecording()
             self.meshcat.PublishRecording()
         active = self._active
-        cube_end, tube_end = self._pose("cube").translation(), self._pose("tube")
-        success, drag = judge(cube_end, tube_start, tube_end)
+        cube_end = self._pose("cube").translation()
+        verdict = self.judge(cube_end, fixture_start, self._pose(self.judge.fixture))
         if error is not None:
             result, reason = "error", error
-        elif success:
-            result, reason = "success", "the cube left the tube"
+        elif verdict.success:
+            result, reason = "success", verdict.reason
         elif active.plan_status in ("failed", "no_plan"):
             result, reason = "error", active.reason
         elif active.plan_status == "complete":
-            result, reason = "failure", ("the tube was dragged" if drag >= TUBE_DRAG_LIMIT
-                                         else "the plan completed but the cube is still in the tube")
+            result, reason = "failure", verdict.reason
         else:
             result, reason = "error", f"time limit of {time_limit:g} s reached during {active.name or 'planning'}"
         tool = self.choice.tool if self.choice is not None else None
         return Outcome(result, reason, tool, active.plan_status, active.reason, self._actions,
                        [str(t) for t in self.before_pull], self._pose_goal,
-                       cube_start.tolist(), cube_end.tolist(), drag, self.context.get_time(),
+                       cube_start.tolist(), cube_end.tolist(), verdict.moved, self.context.get_time(),
                        time.perf_counter() - wall)
 
 

@@ -46,7 +46,7 @@ def test_teacher_demonstration_succeeds_with_the_cube_on_the_left(teacher_left):
     assert outcome.plan_status == "complete"
     assert [a.name for a in outcome.actions] == ["find_tool", "grip_tool", "position_tool", "pull_cube",
                                                  "move_tool_away", "ungrip_tool"]
-    assert outcome.cube_end[0] < outcome.cube_start[0] - 0.1 and outcome.tube_drag < 0.02
+    assert outcome.cube_end[0] < outcome.cube_start[0] - 0.1 and outcome.fixture_moved < 0.02
     assert "in_tube_side(cube, tube, left)" in outcome.abstract_state_before_pull
     assert outcome.pose["solved"] and not outcome.pose["dropped"]
 

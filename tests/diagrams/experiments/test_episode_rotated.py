@@ -25,7 +25,7 @@ def test_a_rotated_episode_takes_the_cube_out(name):
     outcome = run.run(time_limit=40.0)
     assert outcome.result == "success", outcome.reason
     assert [a.name for a in outcome.actions] == ACTIONS
-    assert outcome.tube_drag < 0.02
+    assert outcome.fixture_moved < 0.02
     # The tool was placed along the tube's axis, its back end into the tube.
     assert abs(wrap_angle(outcome.pose["tool_pose"][2] - math.radians(scenario.tube.yaw_deg))) < math.radians(1.5)
     run.close()
