@@ -140,13 +140,14 @@ class Zone:
 class Wall:
     """The low block standing against the cube's `cube.side` face in the reach task, its far end flush with the
     cube's far face: `length` along the zone's direction, `width` across it, `height` below the cube's top (so
-    the camera sees the cube's top whole). Heavy, so that a tool dragged past it does not move it."""
+    the camera sees the cube's top whole). Heavy, so that a tool dragged past it does not move it. `color` is its
+    RGBA, a grey level apart from the cube's so that the edge between their top faces shows."""
 
     length: float = 0.08
     width: float = 0.03
     height: float = 0.03
     mass: float = 2.0
-    color: list[float] = dc.field(default_factory=lambda: [0.45, 0.47, 0.50, 1.0])
+    color: list[float] = dc.field(default_factory=lambda: [0.60, 0.62, 0.66, 1.0])
 
 
 def wrist_camera_config() -> CameraConfig:

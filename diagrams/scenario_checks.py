@@ -27,8 +27,9 @@ HOOK_SIDES = (*SIDES, "both")  # a scenario's hook may stick out to both sides a
 MAX_HOOK_LENGTH = 0.15
 OBJECT_GAP = 0.01  # footprints closer than this are on top of each other
 CONTACT_APPROXIMATIONS = ("sap", "lagged", "similar", "tamsi")
-# The zone is a drawing: only its grey level against the table's shows its edges (an edge detector's step).
-MIN_GREY_STEP = 0.1
+# The zone is a drawing: only its grey level against the table's shows its edges; the wall's top face meets the
+# cube's with no shaded side between them where the camera looks over the cube. Both need this step of grey.
+MIN_GREY_STEP = 0.2
 TOUCHING = {frozenset(("cube", "wall"))}  # footprints that stand against each other by design
 
 
@@ -147,6 +148,10 @@ def _check_reach_scene(zone: Zone, cube: Cube, wall: Wall, table: Table) -> None
     for field in ("length", "width", "height", "mass"):
         _positive(f"wall.{field}", getattr(wall, field))
     _color("wall.color", wall.color)
+    if abs(_grey(wall.color) - _grey(cube.color)) < MIN_GREY_STEP:
+        raise ScenarioError(f"wall.color {wall.color!r} is too near the cube's grey level (grey "
+                            f"{_grey(wall.color):.2f} against {_grey(cube.color):.2f}; they must differ by "
+                            f"{MIN_GREY_STEP}): the edge between their tops would not show")
     if wall.height >= cube.size:
         raise ScenarioError(f"wall.height {wall.height!r} is not below the cube's top (cube.size {cube.size!r}): "
                             f"the wall is a low block")

@@ -244,6 +244,10 @@ def _top_height(thing: DetectedObject, tubes: list[Box2], knowledge: Knowledge) 
         return knowledge.table_z + knowledge.tool_thickness
     if thing.kind == "tube":
         return knowledge.tube_top_z
+    if thing.kind == "wall":
+        return knowledge.table_z + knowledge.wall_size[2]
+    if thing.kind == "zone":
+        return knowledge.table_z + knowledge.zone_size[2]
     x, y = thing.pose.x, thing.pose.y
     inside = any(t.x_min < x < t.x_max and t.y_min < y < t.y_max for t in tubes)
     return (knowledge.tube_floor_z if inside else knowledge.table_z) + knowledge.cube_size

@@ -3,8 +3,8 @@
 
 A tool has room where
 - its footprint (its handle and hooks as they lie, rotated) keeps its gap from each footprint already taken on the
-  table, each with a gap of its own (the tube, the way into the tube's mouth, the other tools): distances between
-  the footprints as they lie;
+  table, each with a gap of its own (the tube, the way into the tube's mouth, the reach task's pull way, the other
+  tools): distances between the footprints as they lie;
 - it lies in the global camera's view, from the table up to VIEW_HEIGHT (the tube's walls), VIEW_MARGIN pixels
   inside the image (the camera's own pinhole model, systems/perception/camera.py);
 - the right arm can take it (ArmReach.graspable: the behaviours' grasp, planned as the IK controller plans it).
@@ -15,14 +15,18 @@ the same footprints and distances.
 import numpy as np
 
 from diagrams.experiments.reach import ArmReach
-from diagrams.scenario import Scenario, Tube
-from diagrams.scene_geometry import footprints_distance, tool_boxes, tube_extent, tube_pose, world_corners
+from diagrams.scenario import Cube, Scenario, Tube, Zone
+from diagrams.scene_geometry import footprints_distance, tool_boxes, tube_extent, tube_pose, world_corners, zone_pose
 from diagrams.system_config import camera_model, global_camera_pose
 from systems.perception.camera import Projector
 
 VIEW_MARGIN = 20  # pixels: every object is this far inside the global camera's image...
 VIEW_HEIGHT = 0.07  # ...from the table up to this height (the tube's walls)
 MOUTH_WAY_LENGTH = 1.0  # the way into the tube's mouth runs this far out of it, past the table's edge
+# The reach task's pull way runs from this far behind the cube's far face (where the hook goes down) to this far
+# nearer the robot than the zone's near edge (where the held tool's front end goes as the cube comes in).
+PULL_WAY_BEHIND = 0.05
+PULL_WAY_BEFORE = 0.10
 
 # Footprints taken on the table, each a union of convex polygons, with the gap a tool keeps from it.
 Taken = list[tuple[list[np.ndarray], float]]
@@ -33,6 +37,14 @@ def mouth_way(tube: Tube) -> np.ndarray:
     four corners in W."""
     _, y0, _, y1 = tube_extent(tube)
     return world_corners(tube_pose(tube), (-MOUTH_WAY_LENGTH, y0, 0.0, y1))
+
+
+def pull_way(zone: Zone, cube: Cube) -> np.ndarray:
+    """The way the held tool takes in the reach task: as wide as the zone, from behind the cube to before the zone
+    (the zone, the cube and the wall on it), as four corners in W."""
+    half = zone.length / 2
+    return world_corners(zone_pose(zone), (-half - PULL_WAY_BEFORE, -zone.width / 2,
+                                           half + cube.depth + cube.size + PULL_WAY_BEHIND, zone.width / 2))
 
 
 class ToolRoom:

@@ -1,12 +1,19 @@
 """Whether the right arm can work in a layout: the behaviours' own arm goals, planned as the IK controller plans
-them, in the controllers' own world (the robot, the table and the tube where the layout puts it).
+them, in the controllers' own world (the robot, the table and the task's fixture, the tube or the wall, where the
+layout puts it).
 
 The experimenter's view of a layout, not the robot's: the objects are where the scenario puts them
 (`layout_record`), as perception would report them. For each tool, its grasp: above its grasp point, turned along
-its handle, from home, then straight down (find_tool). For each hook the constraint solver can place behind the
-cube (PLACEMENT_HYPOTHESIS: any hook on the cube's side touching its back face), from that grasp: up, over the
-solver's pose and turned to the tube's yaw, down into the tube (position_tool), back along the tube's axis
-(pull_cube) and up (move_tool_away). Each goal is solved from where the last one left the arm, as in an episode.
+its handle, from home, then straight down (find_tool). In the tube task, for each hook the constraint solver can
+place behind the cube (PLACEMENT_HYPOTHESIS: any hook on the cube's side touching its back face), from that grasp:
+up, over the solver's pose and turned to the tube's yaw, down into the tube (position_tool), back along the tube's
+axis (pull_cube) and up (move_tool_away). Each goal is solved from where the last one left the arm, as in an
+episode.
+
+In the reach task, the cube (`CubeReach`): the gripper pointing down over the cube's top, at any yaw, cannot be
+reached (the arm cannot take it), while every tool of the reach tool sets (REACH_TOOL_SETS) with a hook at its back
+end on the wall's side, held at its grasp point, has its gripper within reach with the hook behind the cube (its
+handle on the cube's open side, along the zone's axis) and with the cube pulled to the zone's centre.
 """
 
 from __future__ import annotations
@@ -15,23 +22,33 @@ import dataclasses as dc
 import math
 
 import numpy as np
+from pydrake.common.yaml import yaml_load_typed
 from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.multibody.inverse_kinematics import InverseKinematics
+from pydrake.solvers import Solve
 
-from diagrams.scenario import Scenario
+from diagrams.scenario import MODELS_DIR, Scenario, ToolSet
 from diagrams.scene_geometry import (
+    cube_extent,
     cube_pose,
     hook_sides,
+    reach_cube_pose,
     tool_parts,
     tool_pose,
     tube_extent,
     tube_free_space,
     tube_pose,
+    wall_extent,
+    wall_pose,
+    zone_extent,
+    zone_pose,
 )
+from diagrams.station import fixture_name
 from diagrams.system_config import MakeIkWorld, behaviour_settings
-from systems.arm_kinematics import right_arm_indices
-from systems.baxter_names import LEFT_ARM_JOINTS
+from systems.arm_kinematics import right_arm_indices, solve_gripper_down
+from systems.baxter_names import GRIPPER_FRAME, LEFT_ARM_JOINTS
 from systems.behaviours import placed_gripper_pose, pulled_gripper_pose
-from systems.ik_controller import joint_waypoints
+from systems.ik_controller import TABLE_CLEARANCE, joint_waypoints
 from systems.messages import (
     ActiveAction,
     ArmGoal,
@@ -46,7 +63,7 @@ from systems.messages import (
 )
 from systems.perception.shapes import hook_end, hooked_end
 from systems.prolog_engine import Var
-from systems.tool_geometry import grasp_pose
+from systems.tool_geometry import grasp_point, grasp_pose
 from systems.translator import primitive_goal_of
 
 STEP_SPACING = 0.02  # the IK controller's (diagrams/system_config.py builds it with its default)
@@ -54,6 +71,16 @@ _HANDLE, _HOOK, _CUBE, _TUBE, _SIDE = (Var(n) for n in ("Handle", "Hook", "Cube"
 # Where a hook goes to take the cube out, whatever the end it is at: on the cube's side, against its back face.
 PLACEMENT_HYPOTHESIS = [Term("tool_pose", (_HANDLE, _HOOK, _CUBE, _TUBE)), Term("in_tube_side", (_CUBE, _TUBE, _SIDE)),
                         Term("attached_side", (_HANDLE, _HOOK, _SIDE)), Term("touching", (_HOOK, _CUBE, "back"))]
+# The reach task's cube: the tools whose hook must be able to get behind it (the tube task's tool sets), how far
+# the gripper stays over the cube's top, how far the handle is from the cube's open face and the hook behind its
+# far face; and how far off pointing straight down (radians) the gripper may be.
+REACH_TOOL_SETS = ("wide_hooks", "narrow_hooks")
+OVER_CUBE = 0.01
+HANDLE_GAP = 0.01
+HOOK_GAP = 0.005
+DOWN_TOLERANCE = 1e-3
+SHOULDER_FRAME = "right_upper_shoulder"  # its origin is on the axis of the first joint, right_s0
+ON_THE_WAY = 0.8  # the second start: the solution this part of the way from the shoulder's axis to the point
 
 
 def tool_object(name: str, shape, X_WB: Pose2, turn: bool | None = None) -> DetectedObject:
@@ -82,14 +109,70 @@ def tool_object(name: str, shape, X_WB: Pose2, turn: bool | None = None) -> Dete
     return DetectedObject("tool", name, pose, extent, handle=handle, hooks=tuple(hooks))
 
 
+def hook_behind_cube(tool: DetectedObject, cube, X_WCube: Pose2) -> DetectedObject | None:
+    """The tool (in its frame T) placed to pull the reach task's cube (the scenario's Cube, at X_WCube, its axes
+    the zone's): T along the zone's axis, its back end towards the cube's far side, its handle HANDLE_GAP from the
+    cube's open face and its hook at the back on the wall's side HOOK_GAP behind the cube's far face. None for a
+    tool without such a hook, or with one so long that it would reach past the cube into the wall."""
+    hook = next((h for h in tool.hooks if h.end == "back" and h.side == cube.side), None)
+    if hook is None or hook.box.width_y > cube.size + HANDLE_GAP:
+        return None
+    half = cube.size / 2
+    x = half + HOOK_GAP - hook.box.x_min
+    y = -half - HANDLE_GAP - tool.handle.y_max if cube.side == "left" else half + HANDLE_GAP - tool.handle.y_min
+    return dc.replace(tool, pose=X_WCube.compose(Pose2(x, y)))
+
+
 def layout_record(scenario: Scenario, held_tool: str | None = None) -> PrimitiveStates:
-    """The cube, the tube and the tools where the scenario puts them, each tool under its scenario name."""
-    half = scenario.cube.size / 2
-    cube = DetectedObject("cube", "cube", cube_pose(scenario.tube, scenario.cube), Box2(-half, -half, half, half))
+    """The cube, the tube (or the wall and the zone) and the tools where the scenario puts them, each tool under its
+    scenario name. The wall's and the zone's frames are the scenario's (docs/conventions.md: perception reports
+    them with +x the way away from the robot)."""
+    tools = tuple(tool_object(t.name, scenario.shapes[t.name], tool_pose(t)) for t in scenario.tools)
+    if scenario.task == "reach":
+        zone, cube, wall = scenario.zone, scenario.cube, scenario.wall
+        scene = (DetectedObject("cube", "cube", reach_cube_pose(zone, cube), Box2(*cube_extent(cube))),
+                 DetectedObject("wall", "wall", wall_pose(zone, cube, wall), Box2(*wall_extent(wall))),
+                 DetectedObject("zone", "zone", zone_pose(zone), Box2(*zone_extent(zone))))
+        return PrimitiveStates(0.0, (*scene, *tools), held_tool=held_tool)
+    cube = DetectedObject("cube", "cube", cube_pose(scenario.tube, scenario.cube), Box2(*cube_extent(scenario.cube)))
     tube = DetectedObject("tube", "tube", tube_pose(scenario.tube), Box2(*tube_extent(scenario.tube)),
                           free_space=Box2(*tube_free_space(scenario.tube)))
-    tools = tuple(tool_object(t.name, scenario.shapes[t.name], tool_pose(t)) for t in scenario.tools)
     return PrimitiveStates(0.0, (cube, tube, *tools), held_tool=held_tool)
+
+
+def fixture_of(record: PrimitiveStates) -> DetectedObject:
+    """The task's fixture in a record: the tube, or the wall."""
+    return (record.of_kind("tube") or record.of_kind("wall"))[0]
+
+
+def placement_yaw(record: PrimitiveStates) -> float:
+    """The yaw a held tool is turned to for its placement: the tube's axis, or the zone's (its hooks towards the
+    cube)."""
+    return (record.of_kind("tube") or record.of_kind("zone"))[0].pose.yaw
+
+
+def reach_tool_shapes() -> dict:
+    """The shapes of the reach tool sets, by name."""
+    shapes = {}
+    for name in REACH_TOOL_SETS:
+        shapes.update(yaml_load_typed(filename=str(MODELS_DIR / "tools" / f"{name}.yaml"), schema=ToolSet).tools)
+    return shapes
+
+
+@dc.dataclass(frozen=True)
+class CubeReach:
+    """The reach task's cube in a layout: why the arm could take it ('' when it cannot: the gripper pointing down
+    over its top has no joint angles), and per tool shape of the reach tool sets with a back hook on the wall's
+    side why its gripper cannot be where the hook is behind the cube, or where the cube is pulled to ('' when it
+    can)."""
+
+    over_cube: str
+    hooks: dict[str, str]
+
+    @property
+    def suits(self) -> bool:
+        """The cube out of the arm's reach, and within every such tool's."""
+        return bool(self.over_cube) and bool(self.hooks) and not any(self.hooks.values())
 
 
 @dc.dataclass(frozen=True)
@@ -115,15 +198,15 @@ class Reach:
 
 
 class ArmReach:
-    """The controllers' IK world for a scenario's robot, table and tube shape; `reach(layout)` plans the
-    behaviours' arm goals in a layout of that scenario (the module's doc)."""
+    """The controllers' IK world for a scenario's robot, table and fixture shape (the tube, or the wall);
+    `reach(layout)` plans the behaviours' arm goals in a layout of that scenario (the module's doc)."""
 
     def __init__(self, scenario: Scenario):
         self._world, self._plant = MakeIkWorld(scenario)
         self._context = self._world.CreateDefaultContext()
         self._plant_context = self._plant.GetMyMutableContextFromRoot(self._context)
-        self._tube = self._plant.GetBodyByName("tube")
-        self._tube_z = self._tube.EvalPoseInWorld(self._plant_context).translation()[2]
+        self._fixture = self._plant.GetBodyByName(fixture_name(scenario))
+        self._fixture_z = self._fixture.EvalPoseInWorld(self._plant_context).translation()[2]
         q = self._plant.GetPositions(self._plant_context).copy()
         q[[self._plant.GetJointByName(n).position_start() for n in LEFT_ARM_JOINTS]] = scenario.left_arm_posture
         self._q_default = q
@@ -137,6 +220,8 @@ class ArmReach:
         grasps, taken = self._grasps(layout, until_failure=True)
         if any(grasps.values()):
             return False
+        if layout.task == "reach":
+            return True  # what the arm must do with the cube is the reach task's behaviours'
         for side, depth in cubes or [(layout.cube.side, layout.cube.depth)]:
             moved = dc.replace(layout, cube=dc.replace(layout.cube, side=side, depth=depth))
             reach = Reach(grasps, self._placements(moved, taken, until_failure=not out_of_reach))
@@ -150,24 +235,25 @@ class ArmReach:
         return not self._grasps(layout, only=layout.tools[index].name)[0][layout.tools[index].name]
 
     def reach(self, layout: Scenario) -> Reach:
-        """The layout's Reach, whole."""
+        """The layout's Reach, whole (in the reach task, its grasps: what the arm must do with the cube is the
+        reach task's behaviours')."""
         grasps, taken = self._grasps(layout)
-        return Reach(grasps, self._placements(layout, taken))
+        return Reach(grasps, self._placements(layout, taken) if layout.task == "tube" else {})
 
     def _grasps(self, layout: Scenario, until_failure: bool = False, only: str | None = None):
         """Per tool (`only` that one) why its grasp fails ('' if it does not); and the tools taken, each with its
         grasp pose and the arm's configuration holding it."""
         z = _heights(layout)
         record = layout_record(layout)
-        tube = record.by_id("tube")
-        q_home = self._home(layout, tube.pose)
+        fixture, yaw = fixture_of(record), placement_yaw(record)
+        q_home = self._home(layout, fixture.pose)
         grasps, taken = {}, []
         for tool in record.of_kind("tool"):
             if only is not None and tool.id != only:
                 continue
-            X_WG = grasp_pose(tool, tube.pose.yaw)
+            X_WG = grasp_pose(tool, yaw)
             # The same grasp in the same place is planned once (randomize asks tool by tool, then for the layout).
-            key = (tool.pose, tool.handle, tube.pose, tuple(layout.right_arm_posture), tuple(z.values()))
+            key = (tool.pose, tool.handle, fixture.pose, yaw, tuple(layout.right_arm_posture), tuple(z.values()))
             if key not in self._planned_grasps:
                 q = q_home.copy()
                 why = self._carry_out(q, [(X_WG, z["hover_height"], False), (X_WG, z["grasp_height"], True)])
@@ -207,11 +293,82 @@ class ArmReach:
                     return placements
         return placements
 
-    def _home(self, layout: Scenario, X_WTube: Pose2) -> np.ndarray:
-        """The IK world's configuration: the arms at home, the tube where the layout puts it."""
+    @property
+    def shoulder(self) -> np.ndarray:
+        """Where the right shoulder's first joint's axis (right_s0, vertical) meets the table plane, (x, y) in W:
+        the arm reaches pointing down about as far from it every way."""
         self._plant.SetPositions(self._plant_context, self._q_default)
-        self._plant.SetFreeBodyPose(self._plant_context, self._tube, RigidTransform(
-            RotationMatrix.MakeZRotation(X_WTube.yaw), [X_WTube.x, X_WTube.y, self._tube_z]))
+        return self._plant.GetFrameByName(SHOULDER_FRAME).CalcPoseInWorld(self._plant_context).translation()[:2]
+
+    def cube_reach(self, layout: Scenario) -> CubeReach:
+        """The reach task's cube in the layout (CubeReach, the module's doc)."""
+        record = layout_record(layout)
+        q_home = self._home(layout, fixture_of(record).pose)
+        cube, zone = record.by_id("cube"), record.by_id("zone")
+        over_cube = self._pointing_down(q_home, (cube.pose.x, cube.pose.y, layout.table.top_z + layout.cube.size
+                                                 + OVER_CUBE))
+        place = layout.table.top_z + behaviour_settings(layout).place_height
+        # The pull brings the cube along the zone's axis to the zone's centre.
+        pull = -(zone.pose.inverse().compose(cube.pose).x) * np.array([np.cos(zone.pose.yaw), np.sin(zone.pose.yaw)])
+        hooks = {}
+        for name, shape in reach_tool_shapes().items():
+            tool = hook_behind_cube(tool_object(name, shape, Pose2(0.0, 0.0)), layout.cube, cube.pose)
+            if tool is not None:
+                p_WG = tool.pose.apply(grasp_point(tool.handle))
+                hooks[name] = (self._pointing_down(q_home, (*p_WG, place), tool.pose.yaw)
+                               or self._pointing_down(q_home, (*(p_WG + pull), place), tool.pose.yaw))
+        return CubeReach(over_cube, hooks)
+
+    def _pointing_down(self, q_home: np.ndarray, p_WG, yaw: float | None = None) -> str:
+        """Why no joint angles of the right arm put the gripper pointing down at p_WG ('' when some do), along
+        `yaw` (the fingers closing across a handle along it, either way round) or, None, at any yaw; clear of the
+        table. Solved from home, and from the solution at a point on the way out from the shoulder (SNOPT, started
+        far, now and then stops short of what the arm reaches)."""
+        p = np.asarray(p_WG, float)
+        q, reason = self._solve_down(q_home, p, yaw)
+        if not reason:
+            return ""
+        shoulder = self.shoulder
+        on_the_way = np.array([*(shoulder + ON_THE_WAY * (p[:2] - shoulder)), p[2]])
+        q_way, failed = self._solve_down(q_home, on_the_way, yaw)
+        return reason if failed else self._solve_down(q_way, p, yaw)[1]
+
+    def _solve_down(self, q_seed: np.ndarray, p: np.ndarray, yaw: float | None) -> tuple[np.ndarray, str]:
+        """One try of `_pointing_down` from q_seed: the configuration (whole) and '', or q_seed and why it failed."""
+        plant, context = self._plant, self._plant_context
+        arm = right_arm_indices(plant)
+        if yaw is not None:
+            reason = ""
+            for turn in (yaw, yaw + np.pi):
+                result = solve_gripper_down(plant, q_seed, p, turn, min_distance=TABLE_CLEARANCE,
+                                            plant_context=context)
+                if result.success:
+                    q = q_seed.copy()
+                    q[arm] = result.q
+                    return q, ""
+                reason = reason or result.reason
+            return q_seed, reason
+        gripper = plant.GetFrameByName(GRIPPER_FRAME)
+        ik = InverseKinematics(plant, context, with_joint_limits=True)
+        q = ik.q()
+        prog = ik.get_mutable_prog()
+        ik.AddPositionConstraint(gripper, [0, 0, 0], plant.world_frame(), p - 1e-4, p + 1e-4)
+        ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), [0, 0, -1], gripper, [0, 0, 1], 0, DOWN_TOLERANCE)
+        ik.AddMinimumDistanceLowerBoundConstraint(TABLE_CLEARANCE)
+        fixed = [i for i in range(plant.num_positions()) if i not in arm]
+        prog.AddBoundingBoxConstraint(q_seed[fixed], q_seed[fixed], q[fixed])
+        prog.AddQuadraticErrorCost(np.eye(len(arm)), q_seed[arm], q[arm])
+        result = Solve(prog, q_seed)
+        if result.is_success():
+            return result.GetSolution(q), ""
+        return q_seed, (f"no joint angles put {GRIPPER_FRAME} pointing down at p_WG {np.round(p, 4).tolist()} "
+                        f"({result.get_solver_id().name()}: {result.get_solution_result().name})")
+
+    def _home(self, layout: Scenario, X_WFixture: Pose2) -> np.ndarray:
+        """The IK world's configuration: the arms at home, the fixture where the layout puts it."""
+        self._plant.SetPositions(self._plant_context, self._q_default)
+        self._plant.SetFreeBodyPose(self._plant_context, self._fixture, RigidTransform(
+            RotationMatrix.MakeZRotation(X_WFixture.yaw), [X_WFixture.x, X_WFixture.y, self._fixture_z]))
         q = self._plant.GetPositions(self._plant_context).copy()
         q[right_arm_indices(self._plant)] = layout.right_arm_posture
         return q

@@ -2,8 +2,9 @@
 # against its left side; the goal is its centre inside the zone drawn on the table nearer the robot. The five
 # candidate tools of default.yaml; the teacher demonstrates with tool_a (a narrow hook on the left at the back:
 # its handle comes down on the cube's open right side, its hook behind the cube).
-# The table reaches further than the tube task's and the global camera looks 5 cm further out and to the left,
-# so that the cube, 0.86 m from the right shoulder's axis (the arm reaches 0.79 m pointing down), is in view.
+# The table reaches further than the tube task's and the global camera looks 5 cm further out, so that the cube,
+# 0.86 m from the right shoulder's axis (the arm reaches 0.79 m pointing down), is in view; tool_e lies nearer the
+# robot than in default.yaml, where the arm cannot take it.
 task: reach
 seed: 0
 plant_config:
@@ -38,7 +39,7 @@ tools:
   - {name: tool_b, shape: hook_right_back, x: 0.60, y: -0.44, color: [0.16, 0.42, 0.24, 1.0]}
   - {name: tool_c, shape: hooks_both_back, x: 0.60, y: -0.59, color: [0.16, 0.42, 0.24, 1.0]}
   - {name: tool_d, shape: stick, x: 0.60, y: -0.72, color: [0.16, 0.42, 0.24, 1.0]}
-  - {name: tool_e, shape: hook_left_front, x: 0.60, y: -0.84, color: [0.16, 0.42, 0.24, 1.0]}
+  - {name: tool_e, shape: hook_left_front, x: 0.52, y: -0.84, color: [0.16, 0.42, 0.24, 1.0]}
 teacher_tool: tool_a
 global_camera:
   name: global_camera
@@ -52,5 +53,5 @@ global_camera:
   z_far: 4.95
   renderer_name: vtk
   X_PB:
-    translation: [0.70, -0.40, 1.10]
+    translation: [0.70, -0.45, 1.10]
     rotation: !Rpy {deg: [180.0, 0.0, -90.0]}

@@ -142,13 +142,19 @@ def detect_objects(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidT
     faces = [face for face in range(len(contours.points))
              if contours.is_hole(face) and contours.area(face) >= MIN_CONTOUR_PIXELS
              and not touches_border(contours.points[face], width, height)]
-    # The wall: the face likeliest its top; the silhouette it is in (the cube's too, beside it) is no other object.
-    walls = [(face, wall) for face in faces if "wall" in knowledge.kinds
-             and (wall := _wall_of(contours, face, look)) is not None]
+    frames = look.frames([s.points for s in outlines], polygons, knowledge.table_z)
+    # The wall: the face likeliest its top, its direction its silhouette's (every edge of a box's outline, at the
+    # top or the base, runs along its sides on the table plane); the silhouette it is in (the cube's too, beside
+    # it) is no other object.
+    walls = []
+    if "wall" in knowledge.kinds:
+        directions = {s.index: found[0].yaw for s, found in zip(outlines, frames, strict=True)
+                      if found is not None and s.contours is contours}
+        walls = [(face, wall) for face in faces
+                 if (wall := _wall_of(contours, face, look, directions.get(int(contours.parent[face])))) is not None]
     wall = min(walls, key=lambda w: _misfit(w[1], knowledge.wall_size), default=None)
     tubes, zones, shapes = [], [], []  # shapes: (silhouette, rays, frame, its tool or None), in the silhouettes' order
-    for silhouette, rays, found in zip(outlines, polygons, look.frames([s.points for s in outlines], polygons,
-                                                                      knowledge.table_z), strict=True):
+    for silhouette, rays, found in zip(outlines, polygons, frames, strict=True):
         if found is None or (wall is not None and _holds(silhouette, contours, wall[0])):
             continue
         frame, length, width = found
@@ -174,7 +180,9 @@ def detect_objects(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidT
     cubes = []
     for face in faces:
         if wall is None or face != wall[0]:
-            if (cube := _cube_of(contours, face, tube[1] if face in in_tube else None, look)) is not None:
+            # A face of the wall's silhouette (a child of the same edges) is the cube against the wall.
+            against = wall[1] if wall is not None and contours.parent[face] == contours.parent[wall[0]] else None
+            if (cube := _cube_of(contours, face, tube[1] if face in in_tube else None, look, against)) is not None:
                 cubes.append((face, cube))
     size = knowledge.cube_size
     cube = min(cubes, key=lambda c: abs(c[1].extent.width_x - size) + abs(c[1].extent.width_y - size), default=None)
@@ -248,9 +256,9 @@ def _zone_of(rays: Rays, frame: Pose2, length: float, width: float, look: Look) 
     return rectangle_detection("zone", face_box(footprint), frame, zone_length, zone_width, features)
 
 
-def _wall_of(contours: Contours, face: int, look: Look) -> Detection | None:
+def _wall_of(contours: Contours, face: int, look: Look, direction: float | None) -> Detection | None:
     """The wall, if region `face` of the contours is its top face (or the part of it a taller neighbour leaves in
-    view: shapes.wall_box)."""
+    view: shapes.wall_box); its sides along `direction` (modulo a quarter turn; None: the face's own)."""
     knowledge = look.knowledge
     wall_length, wall_width, wall_height = knowledge.wall_size
     top = knowledge.table_z + wall_height
@@ -262,7 +270,12 @@ def _wall_of(contours: Contours, face: int, look: Look) -> Detection | None:
     rays = look.rays(contours.boundary(face))
     if rays.misses(top):
         return None
-    frame, length, width = rectangle_frame(rays.at(top))
+    if direction is None:
+        (found,) = look.frames([contours.points[face]], [rays], top)
+        if found is None:
+            return None
+        direction = found[0].yaw
+    frame, length, width = object_frame(direction, rays.at(top))
     if not wall_sized(length, width, knowledge):
         return None
     footprint = footprint_of(rays, top, top, frame)
@@ -293,12 +306,14 @@ def _tools_of(rays: list[Rays], frames: list[Pose2], look: Look) -> list[Detecti
     return tools
 
 
-def _cube_of(contours: Contours, face: int, tube: Detection | None, look: Look) -> Detection | None:
+def _cube_of(contours: Contours, face: int, tube: Detection | None, look: Look,
+             wall: Detection | None = None) -> Detection | None:
     """The cube, if region `face` of the contours is its top face; in the tube (`tube`, whose silhouette holds
     the face) it stands on the tube's floor and the walls may hide a strip of it. There, seen square to the tube
     (within SQUARE_TO_TUBE), it is square to the tube: it lies on the tube's flat floor against a wall, and the
     tube's long walls give its direction far better than the cube's small top face, whose sides run into the
-    walls' dark faces and shaded sides."""
+    walls' dark faces and shaded sides. So it is, on the table, to the reach task's `wall` it stands against (whose
+    silhouette holds the face)."""
     knowledge = look.knowledge
     top = (knowledge.tube_floor_z if tube is not None else knowledge.table_z) + knowledge.cube_size
     low, high = 0.8 * CUBE_SIZE_RATIO[0] * knowledge.cube_size, 1.2 * CUBE_SIZE_RATIO[1] * knowledge.cube_size
@@ -311,12 +326,12 @@ def _cube_of(contours: Contours, face: int, tube: Detection | None, look: Look) 
     frame, length, width = rectangle_frame(rays.at(top))  # a small square: its rectangle is its frame
     if not (low <= width and length <= high):
         return None
-    if tube is not None:
-        # The cube's axes named as the tube's: x along the tube's axis.
-        turns = round(wrap_angle(tube.pose.yaw - frame.yaw) / (math.pi / 2))
+    if (against := tube or wall) is not None:
+        # The cube's axes named as the tube's (or the wall's): x along the tube's axis.
+        turns = round(wrap_angle(against.pose.yaw - frame.yaw) / (math.pi / 2))
         yaw = wrap_angle(frame.yaw + turns * math.pi / 2)
-        if abs(wrap_angle(yaw - tube.pose.yaw)) < SQUARE_TO_TUBE:
-            yaw = tube.pose.yaw
+        if abs(wrap_angle(yaw - against.pose.yaw)) < SQUARE_TO_TUBE:
+            yaw = against.pose.yaw
         frame = Pose2(frame.x, frame.y, yaw)
     footprint = footprint_of(rays, top, top, frame, cleaning=CUBE_CLEANING * knowledge.cube_size)
     features = classify_cube(footprint, knowledge) if footprint is not None else None

@@ -178,6 +178,7 @@ def test_the_reach_scene_stands_where_its_fields_put_it(tmp_path):
     (REACH + "wall: {height: 0.06}\n", ["wall.height", "0.06", "low"]),
     (REACH + "wall: {mass: 0}\n", ["wall.mass", "0"]),
     (REACH + "zone: {color: [0.80, 0.74, 0.62, 1.0]}\n", ["zone.color", "grey level"]),
+    (REACH + "wall: {color: [0.45, 0.47, 0.50, 1.0]}\n", ["wall.color", "grey level"]),
     (REACH + "zone: {width: -0.2}\n", ["zone.width", "-0.2"]),
     (REACH + "zone: {yaw_deg: 270}\n", ["zone.yaw_deg", "270"]),
     (REACH + "cube: {depth: -0.01}\n", ["cube.depth", "-0.01"]),
