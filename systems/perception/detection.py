@@ -45,6 +45,7 @@ from systems.perception.shapes import (
     classify_rectangle,
     classify_tools,
     classify_tube,
+    cube_against_wall,
     cube_behind_walls,
     cube_detection,
     face_box,
@@ -340,6 +341,8 @@ def _cube_of(contours: Contours, face: int, tube: Detection | None, look: Look,
     box = face_box(footprint)
     if tube is not None:
         box = cube_behind_walls(box, frame, tube, look.projector.X_WC.translation(), knowledge)
+    elif wall is not None and frame.yaw == wall.pose.yaw:
+        box = cube_against_wall(box, frame, wall, knowledge)
     return cube_detection(box, frame, features)
 
 

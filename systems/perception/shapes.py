@@ -522,6 +522,7 @@ def cube_behind_walls(cube: Box2, X_WF: Pose2, tube: Detection, camera_position:
 # The reach task's wall and zone.
 
 WALL_HIDDEN = 0.015  # a taller neighbour (the cube) may hide a strip of the wall's top face this wide, at most
+BLOCK_CONTACT = 0.004  # a cube's side this close to the wall block's inner face is against it
 WALL_SIZE_TOLERANCE = 0.006  # a wall's face, or a zone, may measure this much larger than it is
 ZONE_SIZE_TOLERANCE = 0.01  # ...and a zone this much smaller or larger
 RECTANGLE_FILL = 0.85  # a rectangle's footprint fills its box this much at least (its raster's edge cells count half)
@@ -569,6 +570,23 @@ def wall_box(face: Box2, frame: Pose2, camera_position: np.ndarray, knowledge: K
         elif c_y > y_max:
             y_max = y_min + sizes[1]
     return Box2(x_min, y_min, x_max, y_max)
+
+
+def cube_against_wall(cube: Box2, X_WF: Pose2, wall: Detection, knowledge: Knowledge) -> Box2:
+    """The cube's top face `cube` (a box in the frame X_WF, whose axes are the wall's), where its side towards the
+    wall ends within BLOCK_CONTACT of the wall's inner face: it stands against the wall, that side at the wall's
+    inner face (known from the wall's outer side and its width, `wall_box`) and the other, on its open side, the
+    cube's size from it. Where the camera looks over the cube at the wall, the edge between their tops, with no
+    shaded side between them, is the weakest of the face's; on the open side a side face a pixel or two wide joins
+    its two edges into one band, which takes a pixel or two off the face."""
+    X_FW = X_WF.inverse().compose(wall.pose)
+    _, y_min, _, y_max = corners_box(wall.extent, X_FW).corners()
+    x_min, c_min, x_max, c_max = cube.corners()
+    if X_FW.y > 0 and abs(c_max - y_min) < BLOCK_CONTACT:
+        return Box2(x_min, y_min - knowledge.cube_size, x_max, y_min)
+    if X_FW.y < 0 and abs(c_min - y_max) < BLOCK_CONTACT:
+        return Box2(x_min, y_max, x_max, y_max + knowledge.cube_size)
+    return cube
 
 
 def rectangle_detection(kind: str, box: Box2, frame: Pose2, length: float, width: float,

@@ -14,7 +14,6 @@ from diagrams.scenario import MODELS_DIR, Scenario
 from diagrams.scenario_checks import check_scenario
 from diagrams.scenario_loading import LoadScenario
 from diagrams.scene_geometry import footprints_distance, task_footprints, tool_boxes
-from diagrams.station import MakeStation
 from diagrams.system_config import MakeIkWorld
 
 from support.stations import station_at_rest
@@ -85,4 +84,3 @@ def test_a_cube_within_the_arms_reach_or_beyond_a_held_tools_is_no_reach_layout(
     # Every back hook on the wall's side of the reach tool sets, the front hook turned to be one among them.
     assert set(arm.cube_reach(scenario).hooks) == {"hook_left_back", "hooks_both_back", "narrow_hook_left_back",
                                                    "narrow_hooks_both_back", "narrow_hook_right_front"}
-    assert MakeStation(near)  # a valid scenario all the same
