@@ -247,14 +247,21 @@ def _zone_of(rays: Rays, frame: Pose2, length: float, width: float, look: Look) 
     long_side, short_side = max(zone_length, zone_width), min(zone_length, zone_width)
     if not (abs(length - long_side) <= 2 * ZONE_SIZE_TOLERANCE and abs(width - short_side) <= 2 * ZONE_SIZE_TOLERANCE):
         return None
-    z = look.knowledge.table_z + raise_z
+    return _rectangle_of("zone", rays, look.knowledge.table_z + raise_z, frame, look.knowledge.zone_size,
+                         ZONE_SIZE_TOLERANCE, ZONE_SIZE_TOLERANCE, lambda box: box)
+
+
+def _rectangle_of(kind: str, rays: Rays, z: float, frame: Pose2, size, low: float, high: float,
+                  seen_box) -> Detection | None:
+    """The zone or the wall (`kind`, of known `size`: its length and width first) whose flat face on the plane at
+    height z the rays go through, in the frame `frame`: a rectangle of that size, within `low` below and `high`
+    above it (shapes.classify_rectangle); its box is `seen_box` of the face's (the wall's puts back what the cube
+    hides)."""
     footprint = footprint_of(rays, z, z, frame)
-    if footprint is None:
-        return None
-    features = classify_rectangle(footprint, zone_length, zone_width, ZONE_SIZE_TOLERANCE, ZONE_SIZE_TOLERANCE)
+    features = None if footprint is None else classify_rectangle(footprint, size[0], size[1], low, high)
     if features is None:
         return None
-    return rectangle_detection("zone", face_box(footprint), frame, zone_length, zone_width, features)
+    return rectangle_detection(kind, seen_box(face_box(footprint)), frame, size[0], size[1], features)
 
 
 def _wall_of(contours: Contours, face: int, look: Look, direction: float | None) -> Detection | None:
@@ -279,14 +286,9 @@ def _wall_of(contours: Contours, face: int, look: Look, direction: float | None)
     frame, length, width = object_frame(direction, rays.at(top))
     if not wall_sized(length, width, knowledge):
         return None
-    footprint = footprint_of(rays, top, top, frame)
-    if footprint is None:
-        return None
-    features = classify_rectangle(footprint, wall_length, wall_width, WALL_HIDDEN, WALL_SIZE_TOLERANCE)
-    if features is None:
-        return None
-    box = wall_box(face_box(footprint), frame, look.projector.X_WC.translation(), knowledge)
-    return rectangle_detection("wall", box, frame, wall_length, wall_width, features)
+    camera = look.projector.X_WC.translation()
+    return _rectangle_of("wall", rays, top, frame, knowledge.wall_size, WALL_HIDDEN, WALL_SIZE_TOLERANCE,
+                         lambda box: wall_box(box, frame, camera, knowledge))
 
 
 def _tool_sized(length: float, width: float) -> bool:

@@ -16,7 +16,7 @@ from diagrams.scenario_loading import LoadScenario
 from diagrams.scene_geometry import footprints_distance, task_footprints, tool_boxes
 from diagrams.system_config import MakeIkWorld
 
-from support.stations import station_at_rest
+from support.stations import displacements, station_at_rest
 
 REACH = MODELS_DIR / "scenarios" / "reach.yaml"
 
@@ -32,12 +32,7 @@ def test_the_zone_is_drawn_and_the_wall_and_the_cube_rest_against_each_other_for
     assert all(inspector.GetProximityProperties(g) is None for g in drawn)
     assert not plant.HasBodyNamed("tube") and plant.GetBodyByName("wall").default_mass() == scenario.wall.mass
     names = ["cube", "wall"] + [t.name for t in scenario.tools]
-    context = plant.GetMyContextFromRoot(simulator.get_context())
-    start = {n: plant.GetBodyByName(n).EvalPoseInWorld(context).translation().copy() for n in names}
-    simulator.AdvanceTo(2.0)
-    context = plant.GetMyContextFromRoot(simulator.get_context())
-    for name in names:
-        moved = np.linalg.norm(plant.GetBodyByName(name).EvalPoseInWorld(context).translation() - start[name])
+    for name, moved in displacements(station, simulator, names, 2.0).items():
         assert moved < 1e-3, f"{name} moved {moved * 1000:.2f} mm"
 
 

@@ -8,7 +8,15 @@ from diagrams.station import MakeStation, desired_state_map
 from systems.arm_kinematics import joint_trajectory, right_arm_indices, right_arm_velocity_limits
 from systems.baxter_names import FINGER_JOINTS, GRIPPER_FRAME, LEFT_ARM_JOINTS, RIGHT_ARM_JOINTS
 
-from support.stations import commanded_station, concatenate, default_scenario, gripper_goals, hold, station_at_rest
+from support.stations import (
+    commanded_station,
+    concatenate,
+    default_scenario,
+    displacements,
+    gripper_goals,
+    hold,
+    station_at_rest,
+)
 
 GRASP_X, GRASP_Y = 0.55, -0.30  # over tool_a's handle, where the gripper takes it (tool_geometry)
 OPEN = 0.04
@@ -87,14 +95,8 @@ def test_gripper_takes_a_tool_lifts_it_5cm_and_holds_it_3s():
 def test_cube_in_the_tube_and_tools_on_the_table_stay_put_for_5s():
     scenario = default_scenario()
     station, simulator = station_at_rest(scenario)
-    plant = station.GetSubsystemByName("plant")
     names = ["cube", "tube"] + [t.name for t in scenario.tools]
-    context = plant.GetMyContextFromRoot(simulator.get_context())
-    start = {n: plant.GetBodyByName(n).EvalPoseInWorld(context).translation().copy() for n in names}
-    simulator.AdvanceTo(5.0)
-    context = plant.GetMyContextFromRoot(simulator.get_context())
-    for name in names:
-        moved = np.linalg.norm(plant.GetBodyByName(name).EvalPoseInWorld(context).translation() - start[name])
+    for name, moved in displacements(station, simulator, names, 5.0).items():
         assert moved < 1e-3, f"{name} moved {moved * 1000:.2f} mm"
 
 

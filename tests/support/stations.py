@@ -63,6 +63,19 @@ def commanded_station(scenario, arm_trajectory, gripper_trajectory, log_period=0
     return diagram, station, simulator
 
 
+def displacements(station, simulator, names, until: float) -> dict[str, float]:
+    """How far (m) each body of `names` moves from now until the simulated time `until`."""
+    plant = station.GetSubsystemByName("plant")
+
+    def positions():
+        context = plant.GetMyContextFromRoot(simulator.get_context())
+        return {n: plant.GetBodyByName(n).EvalPoseInWorld(context).translation().copy() for n in names}
+
+    start = positions()
+    simulator.AdvanceTo(until)
+    return {n: float(np.linalg.norm(p - start[n])) for n, p in positions().items()}
+
+
 def station_at_rest(scenario):
     """The station holding the scenario's postures, with inputs fixed."""
     station = MakeStation(scenario)
