@@ -8,10 +8,12 @@ import math
 
 import numpy as np
 import pytest
+from pydrake.math import RigidTransform, RotationMatrix
 
 from diagrams.experiments.randomize import randomized_scenario
 from diagrams.scenario import MODELS_DIR
 from diagrams.scenario_loading import LoadScenario
+from diagrams.scene_geometry import zone_pose
 from diagrams.station import MakeStation
 from diagrams.system_config import camera_model, global_camera_pose, scene_knowledge
 from systems.messages import PrimitiveStates, wrap_angle
@@ -121,3 +123,19 @@ def test_the_detector_names_the_reach_scene_and_trusts_a_first_look_only_with_it
     assert [o.id for o in record.of_kind("tool")] == [f"tool_{k}" for k in range(1, 6)]
     empty = world_record(PrimitiveStates(valid=False, reason="first look"), View((), 128.0), 0.0, required=KINDS)
     assert not empty.valid and empty.reason == "no zone and no wall and no cube found in the global camera's image"
+
+
+def test_the_cube_pulled_onto_the_zone_or_across_its_edge_is_found_and_the_zone_stays():
+    scenario = LoadScenario(REACH)
+    rig = Rig(scenario)
+    first = rig.look()
+    X_WZone = zone_pose(scenario.zone)
+    for along in (0.0, scenario.zone.length / 2, 0.10):  # on the zone, its centre on the far edge, beyond
+        p_WCube = X_WZone.apply((along, 0.0))
+        rig.move_body("cube", RigidTransform(RotationMatrix.MakeZRotation(X_WZone.yaw),
+                                             [*p_WCube, scenario.table.top_z + scenario.cube.size / 2]))
+        record = rig.look()
+        cube = record.by_id("cube")
+        assert np.linalg.norm(cube.pose.apply(cube.extent.center) - p_WCube) < 0.002, along
+        assert record.by_id("zone").corners() == pytest.approx(first.by_id("zone").corners(), abs=0.002)
+        assert record.by_id("wall").corners() == pytest.approx(first.by_id("wall").corners(), abs=0.002)
