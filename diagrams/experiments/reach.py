@@ -13,6 +13,13 @@ taken in (its handle object, prolog/world.pl's <tool>_grasp_<k>) and one of its 
   from there up, over the solver's pose and turned to the tube's yaw, down into the tube (position_tool), back
   along the tube's axis (pull_cube) and up (move_tool_away). Each goal is solved from where the last one left the
   arm, as in an episode; the first that cannot be planned says why not.
+The IK world holds the task's fixture, the tube or the wall, where the record puts it; the ways are the tube
+task's (a reach task's record has only its grasps).
+
+In the reach task, the cube (`CubeReach`): the gripper pointing down over the cube's top, at any yaw, cannot be
+reached (the arm cannot take it), while every tool of the reach tool sets (REACH_TOOL_SETS) with a hook at its back
+end on the wall's side, held at its grasp point, has its gripper within reach with the hook behind the cube (its
+handle on the cube's open side, along the zone's axis) and with the cube pulled to the zone's centre.
 """
 
 from __future__ import annotations
@@ -21,24 +28,34 @@ import dataclasses as dc
 import math
 
 import numpy as np
+from pydrake.common.yaml import yaml_load_typed
 from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.multibody.inverse_kinematics import InverseKinematics
+from pydrake.solvers import Solve
 
 from diagrams.experiments.version_space import Use
-from diagrams.scenario import Scenario
+from diagrams.scenario import MODELS_DIR, Scenario, ToolSet
 from diagrams.scene_geometry import (
+    cube_extent,
     cube_pose,
     hook_sides,
+    reach_cube_pose,
     tool_parts,
     tool_pose,
     tube_extent,
     tube_free_space,
     tube_pose,
+    wall_extent,
+    wall_pose,
+    zone_extent,
+    zone_pose,
 )
+from diagrams.station import fixture_name
 from diagrams.system_config import MakeIkWorld, behaviour_settings
-from systems.arm_kinematics import right_arm_indices
-from systems.baxter_names import LEFT_ARM_JOINTS
+from systems.arm_kinematics import right_arm_indices, solve_gripper_down
+from systems.baxter_names import GRIPPER_FRAME, LEFT_ARM_JOINTS
 from systems.behaviours import placed_gripper_pose, pulled_gripper_pose
-from systems.ik_controller import joint_waypoints
+from systems.ik_controller import TABLE_CLEARANCE, joint_waypoints
 from systems.messages import (
     GRASPS,
     ActiveAction,
@@ -56,7 +73,7 @@ from systems.messages import (
 )
 from systems.perception.shapes import hook_end, hook_order, hooked_end
 from systems.prolog_engine import Var
-from systems.tool_geometry import grasp_pose
+from systems.tool_geometry import grasp_point, grasp_pose
 from systems.translator import primitive_goal_of
 
 STEP_SPACING = 0.02  # the IK controller's (diagrams/system_config.py builds it with its default)
@@ -64,6 +81,17 @@ _HANDLE, _HOOK, _CUBE, _TUBE, _SIDE = (Var(n) for n in ("Handle", "Hook", "Cube"
 # Where a hook goes to take the cube out, whatever the end it is at: on the cube's side, against its back face.
 PLACEMENT_HYPOTHESIS = [Term("tool_pose", (_HANDLE, _HOOK, _CUBE, _TUBE)), Term("in_tube_side", (_CUBE, _TUBE, _SIDE)),
                         Term("attached_side", (_HANDLE, _HOOK, _SIDE)), Term("touching", (_HOOK, _CUBE, "back"))]
+
+# The reach task's cube: the tools whose hook must be able to get behind it (the tube task's tool sets), how far
+# the gripper stays over the cube's top, how far the handle is from the cube's open face and the hook behind its
+# far face; and how far off pointing straight down (radians) the gripper may be.
+REACH_TOOL_SETS = ("wide_hooks", "narrow_hooks")
+OVER_CUBE = 0.01
+HANDLE_GAP = 0.01
+HOOK_GAP = 0.005
+DOWN_TOLERANCE = 1e-3
+SHOULDER_FRAME = "right_upper_shoulder"  # its origin is on the axis of the first joint, right_s0
+ON_THE_WAY = 0.8  # the second start: the solution this part of the way from the shoulder's axis to the point
 
 
 def tool_object(name: str, shape, X_WB: Pose2, turn: bool | None = None) -> DetectedObject:
@@ -92,14 +120,70 @@ def tool_object(name: str, shape, X_WB: Pose2, turn: bool | None = None) -> Dete
     return DetectedObject("tool", name, pose, extent, handle=handle, hooks=hook_order(hooks))
 
 
+def hook_behind_cube(tool: DetectedObject, cube, X_WCube: Pose2) -> DetectedObject | None:
+    """The tool (in its frame T) placed to pull the reach task's cube (the scenario's Cube, at X_WCube, its axes
+    the zone's): T along the zone's axis, its back end towards the cube's far side, its handle HANDLE_GAP from the
+    cube's open face and its hook at the back on the wall's side HOOK_GAP behind the cube's far face. None for a
+    tool without such a hook, or with one so long that it would reach past the cube into the wall."""
+    hook = next((h for h in tool.hooks if h.end == "back" and h.side == cube.side), None)
+    if hook is None or hook.box.width_y > cube.size + HANDLE_GAP:
+        return None
+    half = cube.size / 2
+    x = half + HOOK_GAP - hook.box.x_min
+    y = -half - HANDLE_GAP - tool.handle.y_max if cube.side == "left" else half + HANDLE_GAP - tool.handle.y_min
+    return dc.replace(tool, pose=X_WCube.compose(Pose2(x, y)))
+
+
 def layout_record(scenario: Scenario, held_tool: str | None = None) -> PrimitiveStates:
-    """The cube, the tube and the tools where the scenario puts them, each tool under its scenario name."""
-    half = scenario.cube.size / 2
-    cube = DetectedObject("cube", "cube", cube_pose(scenario.tube, scenario.cube), Box2(-half, -half, half, half))
+    """The cube, the tube (or the wall and the zone) and the tools where the scenario puts them, each tool under its
+    scenario name. The wall's and the zone's frames are the scenario's (docs/conventions.md: perception reports
+    them with +x the way away from the robot)."""
+    tools = tuple(tool_object(t.name, scenario.shapes[t.name], tool_pose(t)) for t in scenario.tools)
+    if scenario.task == "reach":
+        zone, cube, wall = scenario.zone, scenario.cube, scenario.wall
+        scene = (DetectedObject("cube", "cube", reach_cube_pose(zone, cube), Box2(*cube_extent(cube))),
+                 DetectedObject("wall", "wall", wall_pose(zone, cube, wall), Box2(*wall_extent(wall))),
+                 DetectedObject("zone", "zone", zone_pose(zone), Box2(*zone_extent(zone))))
+        return PrimitiveStates(0.0, (*scene, *tools), held_tool=held_tool)
+    cube = DetectedObject("cube", "cube", cube_pose(scenario.tube, scenario.cube), Box2(*cube_extent(scenario.cube)))
     tube = DetectedObject("tube", "tube", tube_pose(scenario.tube), Box2(*tube_extent(scenario.tube)),
                           free_space=Box2(*tube_free_space(scenario.tube)))
-    tools = tuple(tool_object(t.name, scenario.shapes[t.name], tool_pose(t)) for t in scenario.tools)
     return PrimitiveStates(0.0, (cube, tube, *tools), held_tool=held_tool)
+
+
+def fixture_of(record: PrimitiveStates) -> DetectedObject:
+    """The task's fixture in a record: the tube, or the wall."""
+    return (record.of_kind("tube") or record.of_kind("wall"))[0]
+
+
+def placement_yaw(record: PrimitiveStates) -> float:
+    """The yaw a held tool is turned to for its placement: the tube's axis, or the zone's (its hooks towards the
+    cube)."""
+    return (record.of_kind("tube") or record.of_kind("zone"))[0].pose.yaw
+
+
+def reach_tool_shapes() -> dict:
+    """The shapes of the reach tool sets, by name."""
+    shapes = {}
+    for name in REACH_TOOL_SETS:
+        shapes.update(yaml_load_typed(filename=str(MODELS_DIR / "tools" / f"{name}.yaml"), schema=ToolSet).tools)
+    return shapes
+
+
+@dc.dataclass(frozen=True)
+class CubeReach:
+    """The reach task's cube in a layout: why the arm could take it ('' when it cannot: the gripper pointing down
+    over its top has no joint angles), and per tool shape of the reach tool sets with a back hook on the wall's
+    side why its gripper cannot be where the hook is behind the cube, or where the cube is pulled to ('' when it
+    can)."""
+
+    over_cube: str
+    hooks: dict[str, str]
+
+    @property
+    def suits(self) -> bool:
+        """The cube out of the arm's reach, and within every such tool's."""
+        return bool(self.over_cube) and bool(self.hooks) and not any(self.hooks.values())
 
 
 @dc.dataclass(frozen=True)
@@ -142,7 +226,8 @@ class Reach:
 
 
 class ArmReach:
-    """The controllers' IK world for a scenario's robot, table and tube shape, and the behaviours' heights; `reach`
+    """The controllers' IK world for a scenario's robot, table and fixture shape (the tube, or the wall), and the
+    behaviours' heights; `reach`
     plans the ways of a record of a layout of that scenario (the module's doc). Grasps and ways once planned are
     kept: the same tool in the same place, or the same way in the same scene, is planned once."""
 
@@ -150,8 +235,8 @@ class ArmReach:
         self._world, self._plant = MakeIkWorld(scenario)
         self._context = self._world.CreateDefaultContext()
         self._plant_context = self._plant.GetMyMutableContextFromRoot(self._context)
-        self._tube = self._plant.GetBodyByName("tube")
-        self._tube_z = self._tube.EvalPoseInWorld(self._plant_context).translation()[2]
+        self._fixture = self._plant.GetBodyByName(fixture_name(scenario))
+        self._fixture_z = self._fixture.EvalPoseInWorld(self._plant_context).translation()[2]
         q = self._plant.GetPositions(self._plant_context).copy()
         q[[self._plant.GetJointByName(n).position_start() for n in LEFT_ARM_JOINTS]] = scenario.left_arm_posture
         q[right_arm_indices(self._plant)] = scenario.right_arm_posture
@@ -173,6 +258,8 @@ class ArmReach:
         for tool in record.of_kind("tool"):
             if all(self._grasp(record, tool, grasp)[0] for grasp in GRASPS):
                 return False
+        if layout.task == "reach":
+            return True  # what the arm must do with the cube is the reach task's behaviours'
         for side, depth in cubes or [(layout.cube.side, layout.cube.depth)]:
             reach = self.reach(layout_record(dc.replace(layout, cube=dc.replace(layout.cube, side=side,
                                                                                  depth=depth))))
@@ -188,13 +275,15 @@ class ArmReach:
         return any(not self._grasp(record, tool, grasp)[0] for grasp in GRASPS)
 
     def reach(self, record: PrimitiveStates) -> Reach:
-        """The record's Reach, whole: every grasp of every tool, every way of every hook."""
+        """The record's Reach, whole: every grasp of every tool, every way of every hook (in the reach task, its
+        grasps: what the arm must do with the cube is the reach task's behaviours')."""
         grasps, ways = {}, []
         for tool in record.of_kind("tool"):
             for grasp in GRASPS:
                 grasps[(tool.id, grasp)] = self._grasp(record, tool, grasp)[0]
-                ways += [self.way(record, Use(tool.id, grasp_id(tool.id, grasp), hook_id(tool.id, k)))
-                         for k in range(1, len(tool.hooks) + 1)]
+                if record.of_kind("tube"):
+                        ways += [self.way(record, Use(tool.id, grasp_id(tool.id, grasp), hook_id(tool.id, k)))
+                             for k in range(1, len(tool.hooks) + 1)]
         return Reach(grasps, tuple(ways))
 
     def way(self, record: PrimitiveStates, use: Use, hypothesis: list = PLACEMENT_HYPOTHESIS) -> Way:
@@ -232,20 +321,91 @@ class ArmReach:
     def _grasp(self, record: PrimitiveStates, tool: DetectedObject, grasp: int):
         """Why the arm cannot take the tool in `grasp` ('' when it can), the grasp's pose and the arm's
         configuration holding the tool."""
-        tube = record.by_id("tube")
-        X_WG = grasp_pose(tool, tube.pose.yaw, grasp)
-        key = (X_WG, tube.pose)
+        fixture = fixture_of(record)
+        X_WG = grasp_pose(tool, placement_yaw(record), grasp)
+        key = (X_WG, fixture.pose)
         if key not in self._planned_grasps:
-            q = self._home(tube.pose)
+            q = self._home(fixture.pose)
             why = self._carry_out(q, [(X_WG, self._z["hover_height"], False), (X_WG, self._z["grasp_height"], True)])
             self._planned_grasps[key] = (why, X_WG, q)
         return self._planned_grasps[key]
 
-    def _home(self, X_WTube: Pose2) -> np.ndarray:
-        """The IK world's configuration: the arms at home, the tube at X_WTube."""
+    @property
+    def shoulder(self) -> np.ndarray:
+        """Where the right shoulder's first joint's axis (right_s0, vertical) meets the table plane, (x, y) in W:
+        the arm reaches pointing down about as far from it every way."""
         self._plant.SetPositions(self._plant_context, self._q_home)
-        self._plant.SetFreeBodyPose(self._plant_context, self._tube, RigidTransform(
-            RotationMatrix.MakeZRotation(X_WTube.yaw), [X_WTube.x, X_WTube.y, self._tube_z]))
+        return self._plant.GetFrameByName(SHOULDER_FRAME).CalcPoseInWorld(self._plant_context).translation()[:2]
+
+    def cube_reach(self, layout: Scenario) -> CubeReach:
+        """The reach task's cube in the layout (CubeReach, the module's doc)."""
+        record = layout_record(layout)
+        q_home = self._home(fixture_of(record).pose)
+        cube, zone = record.by_id("cube"), record.by_id("zone")
+        over_cube = self._pointing_down(q_home, (cube.pose.x, cube.pose.y, layout.table.top_z + layout.cube.size
+                                                 + OVER_CUBE))
+        place = layout.table.top_z + behaviour_settings(layout).place_height
+        # The pull brings the cube along the zone's axis to the zone's centre.
+        pull = -(zone.pose.inverse().compose(cube.pose).x) * np.array([np.cos(zone.pose.yaw), np.sin(zone.pose.yaw)])
+        hooks = {}
+        for name, shape in reach_tool_shapes().items():
+            tool = hook_behind_cube(tool_object(name, shape, Pose2(0.0, 0.0)), layout.cube, cube.pose)
+            if tool is not None:
+                p_WG = tool.pose.apply(grasp_point(tool.handle))
+                hooks[name] = (self._pointing_down(q_home, (*p_WG, place), tool.pose.yaw)
+                               or self._pointing_down(q_home, (*(p_WG + pull), place), tool.pose.yaw))
+        return CubeReach(over_cube, hooks)
+
+    def _pointing_down(self, q_home: np.ndarray, p_WG, yaw: float | None = None) -> str:
+        """Why no joint angles of the right arm put the gripper pointing down at p_WG ('' when some do), along
+        `yaw` (the fingers closing across a handle along it, either way round) or, None, at any yaw; clear of the
+        table. Solved from home, and from the solution at a point on the way out from the shoulder (SNOPT, started
+        far, now and then stops short of what the arm reaches)."""
+        p = np.asarray(p_WG, float)
+        q, reason = self._solve_down(q_home, p, yaw)
+        if not reason:
+            return ""
+        shoulder = self.shoulder
+        on_the_way = np.array([*(shoulder + ON_THE_WAY * (p[:2] - shoulder)), p[2]])
+        q_way, failed = self._solve_down(q_home, on_the_way, yaw)
+        return reason if failed else self._solve_down(q_way, p, yaw)[1]
+
+    def _solve_down(self, q_seed: np.ndarray, p: np.ndarray, yaw: float | None) -> tuple[np.ndarray, str]:
+        """One try of `_pointing_down` from q_seed: the configuration (whole) and '', or q_seed and why it failed."""
+        plant, context = self._plant, self._plant_context
+        arm = right_arm_indices(plant)
+        if yaw is not None:
+            reason = ""
+            for turn in (yaw, yaw + np.pi):
+                result = solve_gripper_down(plant, q_seed, p, turn, min_distance=TABLE_CLEARANCE,
+                                            plant_context=context)
+                if result.success:
+                    q = q_seed.copy()
+                    q[arm] = result.q
+                    return q, ""
+                reason = reason or result.reason
+            return q_seed, reason
+        gripper = plant.GetFrameByName(GRIPPER_FRAME)
+        ik = InverseKinematics(plant, context, with_joint_limits=True)
+        q = ik.q()
+        prog = ik.get_mutable_prog()
+        ik.AddPositionConstraint(gripper, [0, 0, 0], plant.world_frame(), p - 1e-4, p + 1e-4)
+        ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), [0, 0, -1], gripper, [0, 0, 1], 0, DOWN_TOLERANCE)
+        ik.AddMinimumDistanceLowerBoundConstraint(TABLE_CLEARANCE)
+        fixed = [i for i in range(plant.num_positions()) if i not in arm]
+        prog.AddBoundingBoxConstraint(q_seed[fixed], q_seed[fixed], q[fixed])
+        prog.AddQuadraticErrorCost(np.eye(len(arm)), q_seed[arm], q[arm])
+        result = Solve(prog, q_seed)
+        if result.is_success():
+            return result.GetSolution(q), ""
+        return q_seed, (f"no joint angles put {GRIPPER_FRAME} pointing down at p_WG {np.round(p, 4).tolist()} "
+                        f"({result.get_solver_id().name()}: {result.get_solution_result().name})")
+
+    def _home(self, X_WFixture: Pose2) -> np.ndarray:
+        """The IK world's configuration: the arms at home, the fixture at X_WFixture."""
+        self._plant.SetPositions(self._plant_context, self._q_home)
+        self._plant.SetFreeBodyPose(self._plant_context, self._fixture, RigidTransform(
+            RotationMatrix.MakeZRotation(X_WFixture.yaw), [X_WFixture.x, X_WFixture.y, self._fixture_z]))
         return self._plant.GetPositions(self._plant_context).copy()
 
     def _carry_out(self, q: np.ndarray, moves: list[tuple[Pose2, float, bool]]) -> str:

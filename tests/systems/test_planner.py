@@ -100,7 +100,7 @@ def test_plans_table_1():
 def test_stage_states_are_what_the_effects_need():
     assert lit("touching", "tool_1_hook_1", "cube", "back") in POSITIONED
     assert {lit("out_of_tube", "cube", "tube"), lit("touching", "tool_1_hook_1", "cube", "back")} <= set(PULLED)
-    assert lit("away_from", "tool_1", "cube") in MOVED_AWAY and lit("gripping", "tool_1", "tool_1_grasp_1") in MOVED_AWAY
+    assert {lit("away_from", "tool_1", "cube"), lit("gripping", "tool_1", "tool_1_grasp_1")} <= set(MOVED_AWAY)
     assert lit("gripper_empty") in RELEASED
 
 

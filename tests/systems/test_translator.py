@@ -85,7 +85,7 @@ def test_tool_set_structure():
         lit("attached_end", "tool_5_grasp_1", "tool_5_hook_1", "front"),
         lit("attached_side", "tool_5_grasp_1", "tool_5_hook_1", "left"),
     } | {  # held at the other end, each hook is at the other end and on the other side
-        lit(name, "tool_%s_grasp_2" % h[5], h, {"back": "front", "front": "back", "left": "right", "right": "left"}[v])
+        lit(name, f"tool_{h[5]}_grasp_2", h, {"back": "front", "front": "back", "left": "right", "right": "left"}[v])
         for name, h, v in [("attached_end", "tool_1_hook_1", "back"), ("attached_side", "tool_1_hook_1", "left"),
                            ("attached_end", "tool_2_hook_1", "back"), ("attached_side", "tool_2_hook_1", "right"),
                            ("attached_end", "tool_3_hook_1", "back"), ("attached_side", "tool_3_hook_1", "left"),
