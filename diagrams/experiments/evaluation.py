@@ -81,12 +81,13 @@ def way_text(use: Use) -> str:
 
 
 def feasible_choice(space: VersionSpace, states: PrimitiveStates, abstract, reach: ArmReach) -> ToolChoice | None:
-    """The version space's choice among the uses the first look shows that the robot's own IK, on what it
-    perceived, can carry out with the pose the choice would run with: the highest ranked that satisfies G, or when
-    none is left, the choice beyond the version space (the model refuses it); None when no use is left at all."""
+    """The version space's choice among the uses the first look shows that the robot's own solver and IK, on what
+    it perceived, can carry out with the pose the choice would run with (every literal of the tool_pose hypothesis
+    kept, and the arm's moves planned): the highest ranked that satisfies G, or when none is left, the choice beyond
+    the version space (the model refuses it); None when no use is left at all."""
     tried: list[Use] = []
     while (choice := space.select_tool(abstract, tried)) is not None and choice.satisfies_hg:
-        if reach.way(states, choice.use, space.experiment_hypothesis(choice.example)).arm == "":
+        if reach.way(states, choice.use, space.experiment_hypothesis(choice.example)).possible:
             return choice
         tried.append(choice.use)
     return choice

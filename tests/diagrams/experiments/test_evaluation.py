@@ -15,6 +15,7 @@ from diagrams.experiments.evaluation import (
     OUTCOMES,
     configuration_of,
     evaluate,
+    feasible_choice,
     first_look_name,
     labelled,
     proof_of,
@@ -22,14 +23,14 @@ from diagrams.experiments.evaluation import (
     version_space_chooser,
     wilson_interval,
 )
-from diagrams.experiments.reach import ArmReach, layout_record
+from diagrams.experiments.reach import ArmReach, Way, layout_record
 from diagrams.experiments.version_space import Use, VersionSpace
 from diagrams.scenario import MODELS_DIR, ToolPlacement
 from diagrams.scenario_loading import LoadScenario
 from systems.translator import abstract_state_of
 
 from support.hypotheses import SHORT_HYPOTHESIS
-from support.records import CUBE_LEFT, HOOK_LEFT_FRONT, HOOK_RIGHT_BACK, record, tool
+from support.records import CUBE_LEFT, HOOK_LEFT_BACK, HOOK_LEFT_FRONT, HOOK_RIGHT_BACK, record, tool
 
 SHORT = MODELS_DIR / "scenarios" / "short.yaml"
 DEFAULT = MODELS_DIR / "scenarios" / "default.yaml"
@@ -126,6 +127,31 @@ def test_the_model_refuses_when_no_use_at_hand_satisfies_h_g():
     with pytest.raises(NoChoice, match="no tool at hand satisfies h_g"):
         version_space_chooser(space, reach, chosen)(seen, abstract_state_of(seen))
     assert chosen == [None]
+
+
+class SolverDrops:
+    """The robot's own reach where the solver cannot keep the hypothesis for `dropped`'s tool (the arm could carry
+    its pose out), and keeps it for every other use."""
+
+    def __init__(self, dropped: str):
+        self.dropped, self.asked = dropped, []
+
+    def way(self, states, use, hypothesis):
+        self.asked.append(use.tool)
+        return Way(use, "the solver cannot keep touching(Hook, Cube, back)" if use.tool == self.dropped else "", "")
+
+
+def test_the_robot_passes_over_a_use_whose_pose_its_solver_cannot_keep_the_hypothesis_for():
+    """Two left hooks at the back for a cube on the left: both satisfy G. The first ranked is passed over when the
+    solver would drop a literal of h_s's placement for it, though the arm could carry the pose out."""
+    space = VersionSpace.from_file(SHORT_HYPOTHESIS)
+    seen = record(cube=CUBE_LEFT, tools=(tool("tool_1", **HOOK_LEFT_BACK), tool("tool_2", **HOOK_LEFT_BACK, dy=-0.2)))
+    abstract = abstract_state_of(seen)
+    first = feasible_choice(space, seen, abstract, SolverDrops(dropped=""))
+    assert first.satisfies_hg
+    reach = SolverDrops(dropped=first.use.tool)
+    choice = feasible_choice(space, seen, abstract, reach)
+    assert choice.satisfies_hg and choice.use.tool != first.use.tool and reach.asked[0] == first.use.tool
 
 
 def test_a_short_evaluation_reports_every_field_and_no_path(tmp_path):
