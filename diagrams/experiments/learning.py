@@ -46,7 +46,12 @@ from diagrams.experiments.learning_result import (
 from diagrams.experiments.overlay import write_global_overlay
 from diagrams.experiments.randomize import with_cube
 from diagrams.experiments.results import file_digest, write_atomically
-from diagrams.experiments.segmentation import demonstration_example, example_of, tool_action_preconditions
+from diagrams.experiments.segmentation import (
+    demonstration_example,
+    example_of,
+    hook_that_pulled,
+    tool_action_preconditions,
+)
 from diagrams.experiments.teacher import tool_chooser
 from diagrams.experiments.version_space import LearningError, Option, Use, VersionSpace, candidates
 from diagrams.scenario import Scenario
@@ -248,6 +253,9 @@ class LearningRun:
         # The example is the grasp's and the hook's that the tool was taken and placed with (the planner is held to
         # the chosen ones).
         used = Use(use.tool, outcome.gripped_handle or use.handle, outcome.placed_hook or use.hook)
+        pre = (tool_action_preconditions(run.trace) or run.before_pull) if outcome.result == "success" else None
+        if pre is not None:  # a positive example is about the hook that took the cube out
+            used = dc.replace(used, hook=hook_that_pulled(pre, used.tool, used.hook))
         execution = Execution(used, outcome.pose, tuple(a.name for a in outcome.actions), tuple(outcome.cube_end),
                               outcome.simulated_s)
         # Algorithm 2 ends learning when the solver finds no pose (line 8); here the solver runs once the tool is
@@ -257,8 +265,7 @@ class LearningRun:
         no_pose = (outcome.pose is not None and not outcome.pose["solved"]
                    and outcome.pose["reason"] != NO_POSE_IN_HAND)
         if outcome.result == "success":
-            example = example_of(tool_action_preconditions(run.trace) or run.before_pull, used)
-            label = "positive"
+            example, label = example_of(pre, used), "positive"
         elif outcome.result == "failure":
             example, label = example_of(run.before_pull or run.first_look[1], used), "negative"
         else:

@@ -12,7 +12,7 @@ from diagrams.apps.report import attempts
 from diagrams.experiments.configurations import Place, configurations, imagined_record, learning_layout
 from diagrams.experiments.learning import DEMONSTRATION, LearningRun, LearningSettings, without_candidates
 from diagrams.experiments.learning_result import Demonstration, LearningResult, Selection, Trial
-from diagrams.experiments.segmentation import example_of
+from diagrams.experiments.segmentation import example_of, hook_that_pulled
 from diagrams.experiments.version_space import Bounds, Candidate, LearningError, Option, Use, VersionSpace, candidates
 from diagrams.scenario import MODELS_DIR
 from diagrams.scenario_loading import LoadScenario
@@ -62,6 +62,19 @@ def test_the_robot_imagines_the_cube_at_another_place_in_the_tube_it_sees():
     free = tube.part_in_world(tube.free_space)
     assert cube.y_min == pytest.approx(free.y_min) and cube.x_min == pytest.approx(free.x_min + 0.12)
     assert [o.id for o in imagined.objects] == [o.id for o in seen.objects]
+
+
+def test_a_positive_example_is_about_the_hook_that_took_the_cube_out():
+    """A T planned with its right hook for a cube on the right: the placement pushed the cube to the left wall,
+    where its left hook was behind it and pulled it out. The example is the left hook's."""
+    pre = [lit("hook", "tool_1", "tool_1_hook_1"), lit("hook", "tool_1", "tool_1_hook_2"),
+           lit("in_tube_side", "cube", "tube", "left"), lit("touching", "tool_1_hook_1", "cube", "back")]
+    assert hook_that_pulled(pre, "tool_1", "tool_1_hook_2") == "tool_1_hook_1"
+    assert hook_that_pulled(pre, "tool_1", "tool_1_hook_1") == "tool_1_hook_1"
+    untouched = pre[:-1]
+    assert hook_that_pulled(untouched, "tool_1", "tool_1_hook_2") == "tool_1_hook_2"
+    assert hook_that_pulled(untouched, "tool_1") == "tool_1_hook_1"
+    assert hook_that_pulled(untouched[2:], "tool_1") is None
 
 
 def test_after_k_successes_the_experiment_tests_a_literal_of_hs_not_in_hg():
