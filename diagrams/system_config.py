@@ -4,7 +4,8 @@ The station (diagrams/station.py) is the world. The systems know of it only what
 with, as plain values, never the plant's poses:
   ObjectDetector      both cameras' models and rates, the global camera's pose (the wrist camera's comes from
                       Baxter's kinematics, MakeFkPlant), and the scene's known heights and sizes (scene_knowledge)
-  VisualServo         the wrist camera's model and rate, the scene knowledge, Baxter's kinematics
+  VisualServo         the wrist camera's model (with the rows its gripper hides) and rate, the scene knowledge,
+                      Baxter's kinematics
   Behaviours          the heights the gripper works at and how long a look of the global camera takes to come
                       (behaviour_settings)
   IkController        a world of its own to keep clear of, Baxter, the table and the task fixture's shape (the
@@ -14,7 +15,11 @@ with, as plain values, never the plant's poses:
 The Translator and the PrologPlanner are told nothing of the scenario: they know what perception reports.
 """
 
-from pydrake.geometry import CollisionFilterDeclaration, GeometrySet, Meshcat
+import dataclasses as dc
+import functools
+
+import numpy as np
+from pydrake.geometry import Box, CollisionFilterDeclaration, Cylinder, GeometrySet, Meshcat
 from pydrake.math import RigidTransform
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
@@ -26,10 +31,11 @@ from diagrams.scenario import Scenario, ScenarioError, ToolShape
 from diagrams.scene_geometry import tube_extent
 from diagrams.station import AddBaxter, AddTable, fixture_name, viewer_camera
 from systems.action_display import ActionDisplay, sign_pose
+from systems.baxter_names import FINGER_JOINTS, WRIST_CAMERA_FRAME, WRIST_JOINT
 from systems.behaviours import Behaviours, BehaviourSettings
 from systems.gripper_controller import GripperController
 from systems.ik_controller import IkController
-from systems.perception.camera import CameraModel
+from systems.perception.camera import CameraModel, rows_hidden_by_boxes
 from systems.perception.object_detector import ObjectDetector
 from systems.perception.shapes import Knowledge
 from systems.tool_geometry import grasp_height
@@ -44,6 +50,46 @@ def camera_model(config: CameraConfig) -> CameraModel:
     intrinsics = config.MakeCameras()[0].core().intrinsics()
     return CameraModel(intrinsics.width(), intrinsics.height(), intrinsics.focal_x(), intrinsics.focal_y(),
                        intrinsics.center_x(), intrinsics.center_y())
+
+
+def wrist_camera_model(config: CameraConfig) -> CameraModel:
+    """camera_model of the wrist camera, with the rows of its image the gripper hides (CameraModel.hidden_top)."""
+    camera = camera_model(config)
+    return dc.replace(camera, hidden_top=rows_the_hand_hides(camera, config.clipping_near))
+
+
+@functools.cache
+def rows_the_hand_hides(camera: CameraModel, near: float) -> int:
+    """The wrist camera's first rows that the bodies its wrist joint carries (the hand, the gripper and its fingers
+    at either end of their travel) hide, from their visual boxes in the camera's frame (a cylinder by the box
+    around it)."""
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
+    AddBaxter(plant)
+    plant.Finalize()
+    inspector = scene_graph.model_inspector()
+    camera_frame = plant.GetFrameByName(WRIST_CAMERA_FRAME)
+    bodies = plant.GetBodiesKinematicallyAffectedBy([plant.GetJointByName(WRIST_JOINT).index()])
+    fingers = [plant.GetJointByName(name) for name in FINGER_JOINTS]
+    boxes = []
+    for limits in ("position_lower_limits", "position_upper_limits"):
+        context = plant.CreateDefaultContext()
+        for joint in fingers:
+            joint.set_translation(context, getattr(joint, limits)()[0])
+        for body in bodies:
+            X_CB = plant.CalcRelativeTransform(context, camera_frame, plant.get_body(body).body_frame())
+            for geometry in plant.GetVisualGeometriesForBody(plant.get_body(body)):
+                shape, X_BG = inspector.GetShape(geometry), inspector.GetPoseInFrame(geometry)
+                if isinstance(shape, Box):
+                    half = np.array([shape.width(), shape.depth(), shape.height()]) / 2
+                elif isinstance(shape, Cylinder):
+                    half = np.array([shape.radius(), shape.radius(), shape.length() / 2])
+                else:
+                    raise ScenarioError(f"the wrist camera's hidden rows: the gripper's visual {type(shape).__name__} "
+                                        f"of {plant.get_body(body).name()} is neither a box nor a cylinder")
+                X_CG = X_CB @ X_BG
+                boxes.append((X_CG.rotation().matrix(), X_CG.translation(), half))
+    return rows_hidden_by_boxes(camera, boxes, near)
 
 
 def global_camera_pose(config: CameraConfig) -> RigidTransform:
@@ -127,13 +173,13 @@ def MakeIkWorld(scenario: Scenario) -> tuple[Diagram, MultibodyPlant]:
 def MakeObjectDetector(scenario: Scenario, fk_plant: MultibodyPlant | None = None) -> ObjectDetector:
     """Perception for the scenario's cameras and scene."""
     return ObjectDetector(camera_model(scenario.global_camera), global_camera_pose(scenario.global_camera),
-                          scenario.global_camera.fps, camera_model(scenario.wrist_camera), scenario.wrist_camera.fps,
-                          scene_knowledge(scenario), fk_plant or MakeFkPlant())
+                          scenario.global_camera.fps, wrist_camera_model(scenario.wrist_camera),
+                          scenario.wrist_camera.fps, scene_knowledge(scenario), fk_plant or MakeFkPlant())
 
 
 def MakeVisualServo(scenario: Scenario, fk_plant: MultibodyPlant | None = None) -> VisualServo:
     """The visual servo for the scenario's wrist camera and scene."""
-    return VisualServo(fk_plant or MakeFkPlant(), camera_model(scenario.wrist_camera), scene_knowledge(scenario),
+    return VisualServo(fk_plant or MakeFkPlant(), wrist_camera_model(scenario.wrist_camera), scene_knowledge(scenario),
                        scenario.wrist_camera.fps)
 
 

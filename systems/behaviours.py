@@ -187,8 +187,9 @@ def _find_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -> 
         return _move(state, target, s.table_z + s.hover_height, "to_hover", s.reach_speed_fraction, straight=False)
     if state.phase == "to_hover" and _arrived(state, o.arm):
         # The servo measures the grasp point from the end the hand takes: the grasp frame's front end.
-        request = ServoRequest(state.next_id, tool_id, (state.target.x, state.target.y),
-                               in_grasp(tool, grasp).pose.yaw)
+        held = in_grasp(tool, grasp)
+        request = ServoRequest(state.next_id, tool_id, (state.target.x, state.target.y), held.pose.yaw,
+                               held.handle.width_x)
         return replace(state, servo_request=request, next_id=state.next_id + 1, phase="servo", servo_corrections=0)
     if state.phase == "servo" and o.servo.request_id == state.servo_request.request_id:
         if o.servo.state == "lost":

@@ -475,12 +475,14 @@ class ServoRequest(Immutable):
     """Centre the wrist camera's view of `tool` (a perception id) over the grasp point expected at
     `p_W_expected` (x, y in W, from the global view), the gripper turned along its handle; `yaw_expected` is
     the tool's yaw from the global view (which end of the handle is its front end, the grasp point's
-    reference). A new `request_id` starts a new servoing."""
+    reference), `handle_length` its handle's length from the global view (the grasp point is measured from the
+    back end when the gripper hides the front one; 0: unknown). A new `request_id` starts a new servoing."""
 
     request_id: int = 0
     tool: str = ""
     p_W_expected: tuple[float, float] = (0.0, 0.0)
     yaw_expected: float = 0.0
+    handle_length: float = 0.0
 
 
 @dataclass(frozen=True)

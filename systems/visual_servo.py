@@ -18,9 +18,9 @@ from pydrake.systems.sensors import ImageRgba8U
 
 from systems.arm_kinematics import gripper_yaw
 from systems.baxter_names import BAXTER_JOINTS, GRIPPER_FRAME, WRIST_CAMERA_FRAME
-from systems.messages import ServoRequest, ServoStatus, wrap_angle, wrap_half_turn
+from systems.messages import Box2, ServoRequest, ServoStatus, wrap_angle, wrap_half_turn
 from systems.perception.camera import CameraModel, checked_pixels, plane_to_pixels
-from systems.perception.held_tool import handle_bands
+from systems.perception.held_tool import Band, handle_bands
 from systems.perception.shapes import Knowledge
 from systems.tool_geometry import grasp_point
 
@@ -46,17 +46,29 @@ class Measurement:
     yaw_error: float
 
 
+def seen_grasp_point(band: Band, handle_length: float) -> np.ndarray | None:
+    """The grasp point of a handle's band (its frame's x toward the back end), in W: measured from the front end when
+    it is in view, else from the back end and the handle's length (`handle_length`, 0: unknown); None when neither
+    end is in view (the band may be any part of the handle)."""
+    box = band.box
+    if band.ends_in_view[0]:
+        return band.pose.apply(grasp_point(box))
+    if band.ends_in_view[1] and handle_length > 0.0:
+        return band.pose.apply(grasp_point(Box2(box.x_max - handle_length, box.y_min, box.x_max, box.y_max)))
+    return None
+
+
 def image_error(rgb: np.ndarray, camera: CameraModel, X_WC, knowledge: Knowledge, p_WG: np.ndarray, yaw_WG: float,
-                expected_xy: np.ndarray, expected_yaw: float, search_radius: float) -> Measurement | None:
+                expected_xy: np.ndarray, expected_yaw: float, search_radius: float,
+                handle_length: float = 0.0) -> Measurement | None:
     """The errors of the handle whose grasp point is nearest `expected_xy` in the wrist image, on the plane of the
     handles' top faces (the plane's known depth under the camera scales the pixels to metres); each handle's front
-    end, which the grasp point is measured from, is the end away from `expected_yaw` (the tool's yaw, from the
-    global view); `yaw_WG` is the gripper's yaw. None when no handle is near enough."""
+    end, which the grasp point is measured from (seen_grasp_point), is the end away from `expected_yaw` (the tool's
+    yaw, from the global view); `yaw_WG` is the gripper's yaw. None when no handle is near enough."""
     z = knowledge.table_z + knowledge.tool_thickness
-    # The bands whose front end is in view.
     bands = [band.facing(expected_yaw) for band in handle_bands(rgb, camera, X_WC, knowledge, z)]
-    seen = [(band.pose.apply(grasp_point(band.box)), band) for band in bands if band.ends_in_view[0]]
-    seen = [(p, band) for p, band in seen if np.linalg.norm(p - expected_xy) <= search_radius]
+    seen = [(seen_grasp_point(band, handle_length), band) for band in bands]
+    seen = [(p, band) for p, band in seen if p is not None and np.linalg.norm(p - expected_xy) <= search_radius]
     if not seen:
         return None
     grasp_xy, band = min(seen, key=lambda found: np.linalg.norm(found[0] - expected_xy))
@@ -119,7 +131,7 @@ class VisualServo(LeafSystem):
         rgb = checked_pixels(self._image.Eval(context), self._camera, "wrist_camera.rgb_image")
         state.get_mutable_abstract_state(self._looks).set_value((*self.looks(context), context.get_time()))
         measured = image_error(rgb, self._camera, X_WC, self._knowledge, p_WG, yaw, np.asarray(request.p_W_expected),
-                               request.yaw_expected, settings.search_radius)
+                               request.yaw_expected, settings.search_radius, request.handle_length)
         state.get_mutable_abstract_state(self._status).set_value(self._next(status, p_WG, yaw, measured))
 
     def _next(self, status: ServoStatus, p_WG: np.ndarray, yaw: float, measured: Measurement | None) -> ServoStatus:

@@ -20,6 +20,9 @@ class CameraModel:
     fy: float
     cx: float
     cy: float
+    # The image's first rows that the camera's own mount hides (the wrist camera's: the gripper in front of it), so
+    # that an edge there is the mount's, not the scene's.
+    hidden_top: int = 0
 
 
 class Projector:
@@ -114,6 +117,32 @@ def pixels_to_plane(pixels: np.ndarray, camera: CameraModel, X_WC: RigidTransfor
 def plane_to_pixels(xy: np.ndarray, z: float, camera: CameraModel, X_WC: RigidTransform) -> np.ndarray:
     """Projector(camera, X_WC).to_pixels(xy, z)."""
     return Projector(camera, X_WC).to_pixels(xy, z)
+
+
+def rows_hidden_by_boxes(camera: CameraModel, boxes_C, near: float) -> int:
+    """How many of the image's first rows the boxes (each (R_CB, p_CB, half sizes) in the camera's frame C: +z along
+    the optical axis, +y down the image) hide, of their parts beyond the near clipping plane z = `near` (what a
+    renderer draws): one past the lowest row whose pixel centre one of them covers, where it overlaps the image."""
+    signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], dtype=float)
+    edges = [(i, j) for i in range(8) for j in range(i + 1, 8) if np.count_nonzero(signs[i] != signs[j]) == 1]
+    rows = 0
+    for R_CB, p_CB, half in boxes_C:
+        corners = (signs * np.asarray(half)) @ np.asarray(R_CB).T + np.asarray(p_CB)
+        kept = [c for c in corners if c[2] >= near]
+        for i, j in edges:  # where an edge crosses the near plane
+            a, b = corners[i], corners[j]
+            if (a[2] - near) * (b[2] - near) < 0:
+                kept.append(a + (near - a[2]) / (b[2] - a[2]) * (b - a))
+        if not kept:
+            continue
+        p = np.array(kept)
+        u = camera.fx * p[:, 0] / p[:, 2] + camera.cx
+        v = camera.fy * p[:, 1] / p[:, 2] + camera.cy
+        if u.max() < 0 or u.min() > camera.width or v.min() > camera.height:
+            continue
+        # Rows 0 .. r-1 have their centres (row + 0.5) at or above the box's lowest point.
+        rows = max(rows, int(np.clip(np.floor(v.max() + 0.5), 0, camera.height)))
+    return rows
 
 
 def checked_pixels(image, camera: CameraModel, port: str) -> np.ndarray:

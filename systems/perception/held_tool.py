@@ -1,9 +1,10 @@
 """Handles seen by the wrist camera, and the tool in the gripper.
 
 From the wrist camera, close above, a handle is seen by its top face: a band as wide as a handle, in the plane of
-the handles' top faces, as far as the camera sees it (the gripper hides the part beyond it, the image's border may
-cut it). The visual servo aims at a band's front end; the tool in the gripper is the band between the fingers,
-along the gripper's axis.
+the handles' top faces, as far as the camera sees it (the gripper hides the part beyond it, the image's first
+rows, CameraModel.hidden_top; the image's border may cut it). The visual servo aims at a band's front end (or, when
+the gripper hides it, at the back end less the handle's length); the tool in the gripper is the band between the
+fingers, along the gripper's axis.
 
 A grasp begins when the fingers close on a tool of the record whose handle the wrist camera sees between them,
 and lasts while the fingers stay closed on that handle's width. The tool's frame, the record's when the grasp began
@@ -23,7 +24,7 @@ from pydrake.math import RigidTransform
 
 from systems.baxter_names import FINGERTIP_OVERLAP
 from systems.messages import Box2, Immutable, Pose2, PrimitiveStates, wrap_angle
-from systems.perception.camera import CameraModel
+from systems.perception.camera import CameraModel, Rays
 from systems.perception.contours import MIN_CONTOUR_PIXELS, Pixels, boundaries, find_contours, pixels_of
 from systems.perception.detection import Look
 from systems.perception.footprints import footprints_of
@@ -40,7 +41,8 @@ END_MARGIN = 5  # pixels: a band's end this close to the image's border may be c
 @dataclass(frozen=True)
 class Band:
     """A handle's top face as the wrist camera sees it: its frame (x along the band, yaw in (-pi/2, pi/2]), its
-    box in that frame, and whether each end (-x, +x) is in view rather than cut by the image's border."""
+    box in that frame, and whether each end (-x, +x) is in view rather than cut by the image's border or the rows
+    the gripper hides."""
 
     pose: Pose2
     box: Box2
@@ -60,9 +62,11 @@ def handle_bands(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidTra
     """The handles the wrist camera sees from above, in the plane of the handles' top faces at height top_z: the
     regions of the image (its RGB(A) pixels or its Pixels) that are long bands of a handle's width."""
     edges = pixels_of(image).edges.copy()
-    # The image's border closes a band that runs out of view.
+    # The image's border and the rows the gripper hides close a band that runs out of view (and the gripper, dark
+    # as a shadow, is no region of its own).
     edges[[0, -1], :] = 255
     edges[:, [0, -1]] = 255
+    edges[:camera.hidden_top + 1] = 255
     contours = find_contours(edges)
     look = Look(camera, X_WC, knowledge)
     regions = [i for i in range(len(contours.points)) if contours.is_hole(i) and contours.area(i) >= MIN_CONTOUR_PIXELS]
@@ -78,23 +82,39 @@ def handle_bands(image: np.ndarray | Pixels, camera: CameraModel, X_WC: RigidTra
             # crossbar) is no long band as a whole; its handle, split off, is.
             if width >= 0.5 * TOOL_HANDLE_WIDTH[0]:
                 wide.append((rays, frame))
-    footprints = [footprint for footprint in footprints_of([rays for rays, _ in wide], top_z, top_z,
-                                                           [frame for _, frame in wide]) if footprint is not None]
+    bands = _bands_of(wide, look, top_z)
+    # A region whose longer side is not its handle's (the stub of a handle close under the camera, and the whole
+    # crossbar of a T at its end) has its frame across the handle: split again a quarter turn round.
+    across = [(rays, frame.compose(Pose2(0.0, 0.0, math.pi / 2)))
+              for (rays, frame), band in zip(wide, bands, strict=True) if band is None]
+    return [band for band in bands + _bands_of(across, look, top_z) if band is not None]
+
+
+def _bands_of(regions: list[tuple[Rays, Pose2]], look: Look, top_z: float) -> list[Band | None]:
+    """The band of each region (its rays and frame) whose footprint in that frame splits into a handle as wide as
+    a handle, and more than twice as long as wide (None where it does not)."""
+    camera = look.projector.camera
+    footprints = footprints_of([rays for rays, _ in regions], top_z, top_z, [frame for _, frame in regions])
+    splits = iter(split_tools([footprint for footprint in footprints if footprint is not None]))
     bands = []
-    for footprint, parts in zip(footprints, split_tools(footprints), strict=True):
-        if parts is None:
-            continue
-        handle = parts.handle
-        if not (TOOL_HANDLE_WIDTH[0] <= handle.width_y <= TOOL_HANDLE_WIDTH[1] and handle.width_x > 2 * handle.width_y):
+    for footprint in footprints:
+        parts = next(splits) if footprint is not None else None
+        handle = parts.handle if parts is not None else None
+        if handle is None or not (TOOL_HANDLE_WIDTH[0] <= handle.width_y <= TOOL_HANDLE_WIDTH[1]
+                                  and handle.width_x > 2 * handle.width_y):
+            bands.append(None)
             continue
         x, y = handle.center
         turn = not -math.pi / 2 + ALONG_Y < wrap_angle(footprint.frame.yaw) <= math.pi / 2 + ALONG_Y
         pose = footprint.frame.compose(Pose2(x, y, math.pi if turn else 0.0))
         half_l, half_w = handle.width_x / 2, handle.width_y / 2
-        ends = look.projector.to_pixels(pose.apply([[-half_l, 0.0], [half_l, 0.0]]), top_z)
+        ends_and_sides = look.projector.to_pixels(
+            pose.apply([[-half_l, 0.0], [half_l, 0.0], [0.0, -half_w], [0.0, half_w]]), top_z)
         in_view = tuple(bool(END_MARGIN <= u <= camera.width - END_MARGIN
-                             and END_MARGIN <= v <= camera.height - END_MARGIN) for u, v in ends)
-        bands.append(Band(pose, Box2(-half_l, -half_w, half_l, half_w), in_view))
+                             and camera.hidden_top + END_MARGIN <= v <= camera.height - END_MARGIN)
+                        for u, v in ends_and_sides)
+        # A side cut by the image's border leaves the width unmeasured: the region's handle is not this one.
+        bands.append(Band(pose, Box2(-half_l, -half_w, half_l, half_w), in_view[:2]) if all(in_view[2:]) else None)
     return bands
 
 

@@ -6,7 +6,7 @@ import numpy as np
 from pydrake.math import RigidTransform
 
 from diagrams.station import MakeStation
-from diagrams.system_config import camera_model, global_camera_pose
+from diagrams.system_config import camera_model, global_camera_pose, wrist_camera_model
 from systems.baxter_names import WRIST_CAMERA_FRAME
 
 from support.stations import default_scenario, gripper_goals
@@ -98,3 +98,19 @@ def test_camera_pose_is_the_scenarios():
     np.testing.assert_allclose(X_WC.translation(), camera.X_PB.translation)
     # Looking straight down.
     np.testing.assert_allclose(X_WC.rotation().matrix()[:, 2], [0, 0, -1], atol=1e-12)
+
+
+def test_the_wrist_camera_model_knows_the_rows_its_gripper_hides():
+    """The gripper is what stays dark in the wrist image wherever the hand hovers (the scene's dark shadows move
+    with it): exactly the first hidden_top rows, the model's, from the gripper's boxes."""
+    base = default_scenario()
+    dark = []
+    for x, y, yaw in [(0.45, -0.75, 0.0), (0.55, -0.45, 0.6), (0.62, -0.05, -0.4)]:
+        (q,) = gripper_goals(base, [0.25], x, y, yaw=yaw)
+        station = MakeStation(default_scenario(right_arm_posture=list(q)))
+        rgb = np.asarray(station.GetOutputPort("wrist_camera.rgb_image").Eval(station.CreateDefaultContext()).data)
+        dark.append(rgb[..., :3].max(axis=2) < 40)
+    gripper_rows = np.nonzero(np.logical_and.reduce(dark).any(axis=1))[0]
+    hidden = wrist_camera_model(base.wrist_camera).hidden_top
+    assert hidden > 0 and camera_model(base.wrist_camera).hidden_top == 0
+    assert gripper_rows.min() == 0 and gripper_rows.max() + 1 == hidden

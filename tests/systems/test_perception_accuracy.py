@@ -183,8 +183,10 @@ def test_global_camera_sees_every_turned_object_right_over_210_random_layouts(pe
 
 
 # Layouts of the default scenario where the camera looks over the tube's wall at a cube against it, with the tube
-# turned 35-37 degrees: the wall hides a strip of the cube's face that ends in a cut corner.
-CUBE_BY_THE_WALL_SEEDS = (50267, 50346)
+# turned 35-40 degrees: the wall hides a strip of the cube's face that ends in a cut corner. 9124 is a held-out
+# run's layout where no cube was found: the mouth at (0.604, -0.231), the tube at -40.0 degrees, the cube against
+# its right wall 0.078 m deep.
+CUBE_BY_THE_WALL_SEEDS = (50267, 50346, 9124)
 
 
 def test_cube_against_the_wall_the_camera_looks_over_is_found(perception_ground_truth):

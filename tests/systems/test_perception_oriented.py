@@ -24,6 +24,7 @@ from systems.perception.held_tool import Grasp, handle_bands
 from systems.perception.object_detector import WRIST_LOOK_PERIOD, wrist_look_needed
 from systems.perception.record import merged_objects, world_record
 from systems.perception.shapes import Knowledge
+from systems.tool_geometry import grasp_height, grasp_pose
 
 from support.records import tool
 from support.rig import Rig
@@ -353,6 +354,26 @@ def test_a_turned_tool_held_in_the_gripper_is_tracked_with_its_yaw(perception_gr
     # The fingers open: nothing is held any more.
     rig.set_finger_gap(0.04)
     assert rig.look().held_tool is None
+
+
+# A T and an L taken by the hook's end (grasp 2), as the behaviours take it: the wrist camera, close above the handle,
+# sees its stub from the gripper's edge (CameraModel.hidden_top) to the hook, which reaches the image's border. The
+# region is shorter along the handle than across a T's crossbar, and the dark gripper is as wide as a handle.
+@pytest.mark.parametrize("shape, yaw_deg", [("hooks_both_back", 40.9), ("hook_right_back", -20.0)])
+def test_a_tool_taken_by_its_hooks_end_is_seen_held_in_that_grasp(shape, yaw_deg):
+    placement = ToolPlacement("tool_a", shape, 0.68, -0.45, yaw_deg=yaw_deg)
+    scenario = default_scenario(tools=[placement], teacher_tool="")
+    rig = Rig(scenario)
+    (seen,) = rig.look().of_kind("tool")
+    thickness = scenario.shapes[placement.name].thickness
+    X_WG = grasp_pose(seen, 0.0, 2)
+    rig.put_gripper_down(X_WG.x, X_WG.y, grasp_height(thickness), X_WG.yaw)
+    rig.set_finger_gap(scenario.shapes[placement.name].handle_width)
+    record = rig.look()
+    assert (record.held_tool, record.held_grasp) == (seen.id, 2)
+    held = record.by_id(seen.id)
+    assert np.hypot(held.pose.x - seen.pose.x, held.pose.y - seen.pose.y) < 0.005
+    assert yaw_error(held.pose.yaw, seen.pose.yaw) < math.radians(1.5)
 
 
 def test_the_wrist_camera_is_looked_through_only_when_it_can_tell_something():

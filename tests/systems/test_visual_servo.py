@@ -93,3 +93,26 @@ def test_the_servo_measures_the_grasp_point_from_the_turned_tools_front_end():
     plant = station.GetSubsystemByName("plant")
     p_WG = plant.GetFrameByName(GRIPPER_FRAME).CalcPoseInWorld(plant.GetMyContextFromRoot(context)).translation()
     np.testing.assert_allclose(status.target_xy, p_WG[:2] + 0.8 * (grasp - p_WG[:2]), atol=2e-3)
+
+
+@pytest.mark.parametrize("tool_yaw_deg", [180.0, -176.0])
+def test_the_servo_measures_from_the_back_end_when_the_gripper_hides_the_front_one(tool_yaw_deg):
+    """A tool turned about half a turn, taken by the end away from the robot with the gripper at about yaw 0 (the
+    wrist turned least, tool_geometry.grasp_yaw): the gripper hides that end in the wrist image (the image's first
+    rows, CameraModel.hidden_top), so the handle's band ends at the gripper's edge. The grasp point is then measured
+    from the back end, the handle's length from it."""
+    scenario, station, context, grasp = hovering(np.array([-0.015, 0.0]), tool_yaw_deg, turn_deg=180.0)
+    shape = scenario.shapes[scenario.tools[0].name]
+    servo = MakeVisualServo(scenario)
+    servo_context = servo.CreateDefaultContext()
+    servo.GetInputPort("wrist_camera.rgb_image").FixValue(
+        servo_context, station.GetOutputPort("wrist_camera.rgb_image").Eval(context))
+    servo.GetInputPort("baxter.state").FixValue(servo_context, station.GetOutputPort("baxter.state").Eval(context))
+    servo.GetInputPort("servo_request").FixValue(servo_context, ServoRequest(
+        1, "tool_1", tuple(grasp), np.radians(tool_yaw_deg), shape.handle_length))
+    Simulator(servo, servo_context).AdvanceTo(0.01)
+    status = servo.GetOutputPort("servo_status").Eval(servo_context)
+    assert status.state == "servoing", status
+    plant = station.GetSubsystemByName("plant")
+    p_WG = plant.GetFrameByName(GRIPPER_FRAME).CalcPoseInWorld(plant.GetMyContextFromRoot(context)).translation()
+    np.testing.assert_allclose(status.target_xy, p_WG[:2] + 0.8 * (grasp - p_WG[:2]), atol=2e-3)
