@@ -253,9 +253,17 @@ class LearningRun:
         # The example is the grasp's and the hook's that the tool was taken and placed with (the planner is held to
         # the chosen ones).
         used = Use(use.tool, outcome.gripped_handle or use.handle, outcome.placed_hook or use.hook)
-        pre = (tool_action_preconditions(run.trace) or run.before_pull) if outcome.result == "success" else None
-        if pre is not None:  # a positive example is about the hook that took the cube out
-            used = dc.replace(used, hook=hook_that_pulled(pre, used.tool, used.hook))
+        reason, pulled = outcome.reason, None
+        if outcome.result == "success":
+            # A positive example is about the hook that took the cube out: one seen against the cube's back before
+            # the pull. With none seen there (the placement pushed the cube off the planned hook, and the pull
+            # caught it somehow), the state before the pull does not say how the tool did it: no example.
+            pre = tool_action_preconditions(run.trace) or run.before_pull
+            pulled = hook_that_pulled(pre, used.tool, used.hook)
+            if pulled is not None:
+                used = dc.replace(used, hook=pulled)
+            else:
+                reason = f"{reason}, but no hook of {used.tool} was seen against the cube's back before the pull"
         execution = Execution(used, outcome.pose, tuple(a.name for a in outcome.actions), tuple(outcome.cube_end),
                               outcome.simulated_s)
         # Algorithm 2 ends learning when the solver finds no pose (line 8); here the solver runs once the tool is
@@ -264,13 +272,15 @@ class LearningRun:
         # execution error, repeated as any other.
         no_pose = (outcome.pose is not None and not outcome.pose["solved"]
                    and outcome.pose["reason"] != NO_POSE_IN_HAND)
-        if outcome.result == "success":
+        if pulled is not None:
             example, label = example_of(pre, used), "positive"
+        elif outcome.result == "success":
+            example, label = None, "none"
         elif outcome.result == "failure":
             example, label = example_of(run.before_pull or run.first_look[1], used), "negative"
         else:
             example, label = None, ("repeat" if repeats < self.settings.max_repeats and not no_pose else "none")
         if example is not None:
             space = space.updated(label, example)
-        return Trial(index, place, label, outcome.result, outcome.reason, space.bounds(), selection, execution,
+        return Trial(index, place, label, outcome.result, reason, space.bounds(), selection, execution,
                      example), space

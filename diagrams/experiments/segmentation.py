@@ -45,7 +45,9 @@ def demonstration_example(trace, tool: str) -> tuple[NewAction, Use, Term]:
     if not held:
         raise LearningError(f"the demonstration's tool {tool} was not seen in the gripper before it took the cube "
                             f"out")
-    hook = hook_that_pulled(action.pre, tool)
+    # The teacher's hook is the one it placed against the cube; with none seen there, its first.
+    hooks = [lit.args[1] for lit in action.pre if lit.name == "hook" and lit.args[0] == tool]
+    hook = hook_that_pulled(action.pre, tool) or (hooks[0] if hooks else None)
     if hook is None:
         raise LearningError(f"the demonstration's tool {tool} has no hook")
     use = Use(tool, held[0], hook)
@@ -54,14 +56,12 @@ def demonstration_example(trace, tool: str) -> tuple[NewAction, Use, Term]:
 
 def hook_that_pulled(pre, tool: str, planned: str | None = None) -> str | None:
     """The hook of `tool` that took the cube out, from the literals true before the tool action that did (`pre`):
-    one the tool pose placed against the cube's back, `planned` if it is such a hook. The placement may have pushed
-    the cube to the tube's other wall, where another hook of the tool is behind it. With none touching, `planned`,
-    or else the tool's first hook (None: it has none)."""
-    hooks = [lit.args[1] for lit in pre if lit.name == "hook" and lit.args[0] == tool]
-    touching = [h for h in hooks if Term("touching", (h, "cube", "back")) in pre]
-    if planned in touching or not touching:
-        return planned or (hooks[0] if hooks else None)
-    return touching[0]
+    one the tool pose placed against the cube's back, `planned` if it is such a hook (the placement may have pushed
+    the cube to the tube's other wall, where another hook of the tool is behind it); None when no hook of the tool
+    is seen against the cube's back."""
+    touching = [lit.args[0] for lit in pre if lit.name == "touching" and lit.args[1:] == ("cube", "back")
+                and Term("hook", (tool, lit.args[0])) in pre]
+    return planned if planned in touching else (touching[0] if touching else None)
 
 
 def example_of(state, use: Use) -> Term:

@@ -71,10 +71,9 @@ def test_a_positive_example_is_about_the_hook_that_took_the_cube_out():
            lit("in_tube_side", "cube", "tube", "left"), lit("touching", "tool_1_hook_1", "cube", "back")]
     assert hook_that_pulled(pre, "tool_1", "tool_1_hook_2") == "tool_1_hook_1"
     assert hook_that_pulled(pre, "tool_1", "tool_1_hook_1") == "tool_1_hook_1"
-    untouched = pre[:-1]
-    assert hook_that_pulled(untouched, "tool_1", "tool_1_hook_2") == "tool_1_hook_2"
-    assert hook_that_pulled(untouched, "tool_1") == "tool_1_hook_1"
-    assert hook_that_pulled(untouched[2:], "tool_1") is None
+    assert hook_that_pulled(pre, "tool_2", "tool_2_hook_1") is None  # another tool's hook is not this tool's
+    # No hook seen against the cube's back: the state does not say which did the work (the trial gives no example).
+    assert hook_that_pulled(pre[:-1], "tool_1", "tool_1_hook_2") is None
 
 
 def test_after_k_successes_the_experiment_tests_a_literal_of_hs_not_in_hg():
