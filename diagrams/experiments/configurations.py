@@ -13,9 +13,10 @@ from typing import NamedTuple
 import numpy as np
 
 from diagrams.experiments.randomize import with_cube, workable_scenario
-from diagrams.experiments.reach import tool_object
+from diagrams.experiments.reach import ArmReach, layout_record, tool_object
+from diagrams.experiments.version_space import Use
 from diagrams.scenario import Scenario
-from systems.messages import SIDES, Pose2, PrimitiveStates, Term
+from systems.messages import SIDES, Pose2, PrimitiveStates, Term, grasp_id, hook_id
 
 # Where the experimenter can put the cube (metres from the mouth to its front face): a shallow place and a deep
 # one (its centre in the tube's back half), each drawn from the seed within these ranges, against either wall.
@@ -69,18 +70,28 @@ def learning_layout(scenario: Scenario, seed: int) -> Scenario:
     the right arm can work in with the cube at every place of the seed's configurations, with the cube at the
     seed's shallow place. The teacher sets up its own demonstration: the cube against the wall its tool's hook is
     on when the hand holds the tool by the end away from the hook (the hook's side in the tool's own frame; the
-    seed's draw when its tool has hooks on both sides), its tool lying at any yaw."""
+    seed's draw when its tool has hooks on both sides), its tool lying at any yaw, where the arm can take it by
+    that end and take the cube out with it (ArmReach's way, planned as the controllers plan it)."""
     if seed == 0:
         return scenario
     teacher = scenario.teacher_tool
     sides = ({hook.side for hook in tool_object(teacher, scenario.shapes[teacher], Pose2(0.0, 0.0)).hooks}
              if teacher else set())
     shallow = configuration_depths(seed)["shallow"]
+    reach = ArmReach(scenario)
 
     def demonstration_side(layout: Scenario) -> str:
         return next(iter(sides)) if len(sides) == 1 else layout.cube.side
 
-    layout = workable_scenario(scenario, seed,
+    def teacher_can(layout: Scenario) -> bool:
+        if not teacher:
+            return True
+        record = layout_record(with_cube(layout, demonstration_side(layout), shallow))
+        handle = grasp_id(teacher, 1)
+        return any(reach.way(record, Use(teacher, handle, hook_id(teacher, k))).possible
+                   for k in range(1, len(record.by_id(teacher).hooks) + 1))
+
+    layout = workable_scenario(scenario, seed, reach, accept=teacher_can,
                                cubes=lambda layout: configurations(seed, Place(demonstration_side(layout), shallow)))
     return with_cube(layout, demonstration_side(layout), shallow)
 

@@ -10,9 +10,11 @@ import pytest
 
 from diagrams.apps.report import attempts
 from diagrams.experiments.configurations import Place, configurations, imagined_record, learning_layout
+from diagrams.experiments.episode import EpisodeRun
 from diagrams.experiments.learning import DEMONSTRATION, LearningRun, LearningSettings, without_candidates
 from diagrams.experiments.learning_result import Demonstration, LearningResult, Selection, Trial
 from diagrams.experiments.segmentation import example_of, hook_that_pulled
+from diagrams.experiments.teacher import tool_chooser
 from diagrams.experiments.version_space import Bounds, Candidate, LearningError, Option, Use, VersionSpace, candidates
 from diagrams.scenario import MODELS_DIR
 from diagrams.scenario_loading import LoadScenario
@@ -22,6 +24,7 @@ from systems.translator import abstract_state_of
 from support.records import CUBE_LEFT, HOOK_LEFT_BACK, HOOK_LEFT_FRONT, lit, record, tool
 
 SHORT = MODELS_DIR / "scenarios" / "short.yaml"
+DEFAULT = MODELS_DIR / "scenarios" / "default.yaml"
 
 
 class Interrupted(Exception):
@@ -53,6 +56,18 @@ def test_seeds_draw_whole_layouts_and_seed_0_is_the_scenario():
               for layout in layouts]
     assert len({tuple(p) for p in places}) == 3
     assert [(t.x, t.y) for t in learning_layout(scenario, 2).tools] == places[1][:-1]  # the same seed: the same
+
+
+def test_a_seed_draws_a_layout_where_the_teacher_can_take_its_tool_by_the_end_away_from_its_hook():
+    """Seed 16's first workable draw put the teacher's tool where the arm could take it only by its hook's end
+    (the demonstration failed: no joint angles over its grasp point). The layout is drawn on, and the
+    demonstration takes the cube out."""
+    scenario = learning_layout(LoadScenario(DEFAULT), 16)
+    run = EpisodeRun(scenario, choose=tool_chooser(scenario, scenario.teacher_tool))
+    outcome = run.run(time_limit=40.0)
+    run.close()
+    assert outcome.result == "success", outcome.reason
+    assert outcome.gripped_handle.endswith("_grasp_1")
 
 
 def test_the_robot_imagines_the_cube_at_another_place_in_the_tube_it_sees():
