@@ -19,6 +19,10 @@ from diagrams.apps.report.pieces import (
     data_uri,
     degrees,
     fields,
+    grasp_number,
+    grasp_text,
+    hypothesis_clauses,
+    literals,
     mm,
     seconds,
     words,
@@ -26,8 +30,9 @@ from diagrams.apps.report.pieces import (
 from diagrams.experiments.learning import DEMONSTRATION, attempt_name
 
 # The trial fields the page shows in their own places; any other is listed under the attempt.
-SHOWN = {"trial", "cube", "tool", "hook", "hook_used", "grasp", "score", "selection", "tested", "pose", "outcome",
-         "reason", "plan", "cube_end", "simulated_s", "label", "example", "hs", "hg", "hs_size", "hg_size"}
+SHOWN = {"trial", "cube", "tool", "hook", "hook_used", "grasp", "grasp_used", "score", "selection", "tested", "pose",
+         "outcome", "reason", "plan", "cube_end", "simulated_s", "label", "example", "hs", "hg", "g", "hs_size",
+         "hg_size"}
 # What the learner's words for why a literal of h_s was never tested mean (prolog/learner.pl, converged/3).
 UNTESTED_REASONS = {
     "no_candidate_violates": "every tool and cube place at hand satisfies it, so no experiment could test it",
@@ -58,14 +63,15 @@ def context(directory: Path, result: dict) -> dict:
     if demonstration is None:
         raise ReportError(f"{directory / 'result.json'} has no demonstration: it is not a learning result")
     named = attempts(result)
-    final_hg = summary.get("final_hg", named[-1][1].get("hg") if named else demonstration.get("hg"))
-    final_hs = summary.get("final_hs", named[-1][1].get("hs") if named else demonstration.get("hs"))
+    last = named[-1][1] if named else demonstration
+    final_hg = hypothesis_clauses(summary, "final_hg", "final_g") or hypothesis_clauses(last)
+    final_hs = clauses(summary.get("final_hs")) or clauses(last.get("hs"))
     return {
         "title": " · ".join(part for part in ("Learning", task_of(result), identity.get("scenario"),
                                               seed_text(identity.get("seed"))) if part),
         "outcome": outcome_line(result),
         "skipped": not_carried_out(result),
-        "final_hg": clauses(final_hg), "final_hs": clauses(final_hs),
+        "final_hg": final_hg, "final_hs": final_hs,
         "hypothesis_file": "hypothesis.pl" if (directory / "hypothesis.pl").exists() else None,
         "settings": fields(identity.get("settings", {})),
         "identity": fields(identity, leave_out=("scenario", "seed", "settings", "task")),
@@ -74,8 +80,9 @@ def context(directory: Path, result: dict) -> dict:
         "demonstration": demonstration_card(directory, demonstration),
         "trials": [trial_card(directory, name, trial) for name, trial in named],
         "untested": untested(result),
-        "summary": fields(summary, leave_out=("converged", "final_hs", "final_hg", "untested", "stopped",
-                                              "trials", "trials_to_convergence")),
+        "summary": fields(summary, leave_out=("converged", "converged_except", "final_hs", "final_hg", "final_g",
+                                              "untested", "not_carried_out", "stopped", "trials",
+                                              "trials_to_convergence", "examples")),
     }
 
 
@@ -89,17 +96,17 @@ def seed_text(seed) -> str | None:
 
 
 def convergence(result: dict) -> tuple[str, dict]:
-    """How learning ended, as the result says it ('converged', 'converged_except', ... or '' if it did not
-    converge), and what it says about it (untested literals, experiments not carried out)."""
-    for key in ("converged_except", "converged"):
-        details = result.get(key)
-        if details:
-            return key, details if isinstance(details, dict) else {}
-    summary = result.get("summary", {})
-    state = summary.get("convergence")
-    if isinstance(state, str) and state:
-        return ("" if state.startswith("not") else state), {}
-    return ("converged" if summary.get("converged") else ""), {}
+    """How learning ended: 'converged' (h_s and G agree on every candidate at hand), 'converged_except' (on all but
+    the experiments that could not be carried out, which counts as not converged) or '' (it did not converge),
+    with the file's record of it (the untested literals and the experiments not carried out)."""
+    for key in ("converged", "converged_except"):
+        if isinstance(result.get(key), dict):
+            return key, result[key]
+    return "", {}
+
+
+def plural(count: int, word: str) -> str:
+    return f"{count} {word}{'' if count == 1 else 's'}"
 
 
 def outcome_line(result: dict) -> str:
@@ -107,48 +114,41 @@ def outcome_line(result: dict) -> str:
     count = summary.get("trials", sum(t.get("label") != "repeat" for t in trials))
     repeats = sum(t.get("label") == "repeat" for t in trials)
     state, _ = convergence(result)
-    if state:
-        after = summary.get("trials_to_convergence", count)
-        line = f"{words(state).capitalize()} after {after} trial{'s' if after != 1 else ''}"
+    skipped = not_carried_out(result)
+    if state == "converged":
+        line = f"Converged after {plural(summary.get('trials_to_convergence', count), 'trial')}"
+    elif state == "converged_except":
+        line = (f"Converged after {plural(count, 'trial')} except for {plural(len(skipped), 'experiment')} that "
+                f"could not be carried out, which counts as not converged")
     else:
-        line = f"Did not converge in {count} trial{'s' if count != 1 else ''}"
+        line = f"Did not converge in {plural(count, 'trial')}"
         if summary.get("stopped"):
             line += f": {summary['stopped']}"
     examples = summary.get("examples")
     more = [f"{examples} examples, the demonstration's included" if examples is not None else None,
-            f"{repeats} repeat{'s' if repeats != 1 else ''} after an execution error" if repeats else None]
-    skipped = not_carried_out(result)
-    if skipped:
-        more.append(f"{len(skipped)} experiment{'s' if len(skipped) != 1 else ''} not carried out")
+            f"{plural(repeats, 'repeat')} after an execution error" if repeats else None]
     more = [m for m in more if m]
     return line + (f" ({'; '.join(more)})" if more else "") + "."
 
 
 def not_carried_out(result: dict) -> list[str]:
     _, details = convergence(result)
-    found = details.get("not_carried_out") or details.get("candidates") or []
-    return [text if isinstance(text, str) else ", ".join(f"{k} {v}" for k, v in fields(text)) for text in found]
+    return [text for text in details.get("not_carried_out") or [] if isinstance(text, str)]
 
 
 def untested(result: dict) -> list[dict]:
     _, details = convergence(result)
-    found = details.get("untested") or result.get("summary", {}).get("untested") or []
-    listed = []
-    for item in found:
-        if isinstance(item, dict):
-            reason = item.get("reason", "")
-            listed.append({"literal": item.get("literal", ""), "reason": words(reason),
-                           "why": UNTESTED_REASONS.get(reason, "")})
-        else:
-            listed.append({"literal": str(item), "reason": "", "why": ""})
-    return listed
+    return [{"literal": item.get("literal", ""), "reason": words(item.get("reason", "")),
+             "why": UNTESTED_REASONS.get(item.get("reason"), "")}
+            for item in details.get("untested") or [] if isinstance(item, dict)]
 
 
 def example_text(trial: dict) -> str:
+    """The use an example is of: the tool, which end the hand held, the hook, and the cube's place."""
     tool, hook = trial.get("tool"), trial.get("hook_used") or trial.get("hook")
-    cube = trial.get("cube", {})
-    return ", ".join(part for part in (f"{tool} with {hook}" if tool and hook else tool,
-                                       cube_text(cube)) if part)
+    grasp = grasp_text(trial.get("grasp_used") or trial.get("grasp"))
+    use = " ".join(part for part in (tool, f"by {grasp}" if grasp else None, f"with {hook}" if hook else None) if part)
+    return ", ".join(part for part in (use, cube_text(trial.get("cube", {}))) if part)
 
 
 def cube_text(cube: dict) -> str:
@@ -163,29 +163,43 @@ def version_space_rows(demonstration: dict, named: list[tuple[str, dict]]) -> li
     """Per attempt, the literals that left and entered h_s and h_g, and the example that did it."""
     rows = [{"name": DEMONSTRATION, "number": "0", "label": "demonstration", "example": example_text(demonstration),
              "hs_in": clause_literals(demonstration.get("hs")), "hs_out": [],
-             "hg_in": clause_literals(demonstration.get("hg")), "hg_out": [],
-             "sizes": sizes(None, demonstration)}]
+             "g": g_change(None, demonstration), "sizes": sizes(None, demonstration)}]
     previous = demonstration
     for name, trial in named:
         hs_in, hs_out = changes(clause_literals(previous.get("hs")), clause_literals(trial.get("hs")))
-        hg_in, hg_out = changes(clause_literals(previous.get("hg")), clause_literals(trial.get("hg")))
         rows.append({"name": name, "number": trial_number(name, trial), "label": trial.get("label", ""),
                      "example": example_text(trial) if trial.get("label") in ("positive", "negative") else "",
-                     "reason": trial.get("reason", ""), "hs_in": hs_in, "hs_out": hs_out, "hg_in": hg_in,
-                     "hg_out": hg_out, "sizes": sizes(previous, trial)})
+                     "reason": trial.get("reason", ""), "hs_in": hs_in, "hs_out": hs_out,
+                     "g": g_change(previous, trial), "sizes": sizes(previous, trial)})
         previous = trial
     return rows
 
 
-def sizes(previous: dict | None, current: dict) -> str:
-    def size(record, key):
-        value = record.get(f"{key}_size")
-        return value if value is not None else len(clause_literals(record.get(key)))
+def g_change(previous: dict | None, current: dict) -> dict:
+    """G after an attempt: each of its clauses as its literals, each marked whether it entered (no clause of G held
+    it before), and the literals that left (no clause holds them now); `changed` whether G is not what it was."""
+    before = hypothesis_clauses(previous) if previous is not None else []
+    after = hypothesis_clauses(current)
+    held = clause_literals(before)
+    now = clause_literals(after)
+    return {"changed": previous is None or [" ".join(c.split()) for c in before] != [" ".join(c.split())
+                                                                                     for c in after],
+            "clauses": [[(literal, literal not in held) for literal in literals(text)] for text in after],
+            "left": [literal for literal in held if literal not in now]}
 
-    if previous is None:
-        return f"|h_s| {size(current, 'hs')}, |h_g| {size(current, 'hg')}"
-    return (f"|h_s| {size(previous, 'hs')} → {size(current, 'hs')}, "
-            f"|h_g| {size(previous, 'hg')} → {size(current, 'hg')}")
+
+def sizes(previous: dict | None, current: dict) -> list[str]:
+    """|h_s| and |h_g| after the attempt (from what they were before it), and how many clauses G holds when it holds
+    more than one."""
+    records = [r for r in (previous, current) if r is not None]
+
+    def change(count):
+        return " → ".join(str(count(record)) for record in records)
+
+    lines = [f"|h_s| {change(lambda r: r['hs_size'])}", f"|h_g| {change(lambda r: r['hg_size'])}"]
+    if any(len(hypothesis_clauses(r)) > 1 for r in records):
+        lines.append(f"G: {change(lambda r: len(hypothesis_clauses(r)))} clauses")
+    return lines
 
 
 def trial_number(name: str, trial: dict) -> str:
@@ -206,7 +220,8 @@ def replay(directory: Path, name: str) -> str | None:
 
 def demonstration_card(directory: Path, demonstration: dict) -> dict:
     action = demonstration.get("new_action") or {}
-    return {"name": DEMONSTRATION, "tool": demonstration.get("tool"), "cube": cube_text(demonstration.get("cube", {})),
+    return {"name": DEMONSTRATION, "tool": demonstration.get("tool"), "grasp": grasp_text(demonstration.get("grasp")),
+            "hook": demonstration.get("hook"), "cube": cube_text(demonstration.get("cube", {})),
             "outcome": demonstration.get("outcome", ""), "simulated": seconds(demonstration.get("simulated_s"))
             if demonstration.get("simulated_s") is not None else None,
             "look": look(directory, DEMONSTRATION), "replay": replay(directory, DEMONSTRATION),
@@ -216,11 +231,13 @@ def demonstration_card(directory: Path, demonstration: dict) -> dict:
 def trial_card(directory: Path, name: str, trial: dict) -> dict:
     selection = trial.get("selection")
     hook, used = trial.get("hook"), trial.get("hook_used")
+    grasp, grasp_used = grasp_number(trial.get("grasp")), grasp_number(trial.get("grasp_used"))
     return {
         "name": name, "number": trial_number(name, trial), "outcome": trial.get("outcome", ""),
         "label": trial.get("label", ""), "reason": trial.get("reason", ""),
         "cube": cube_text(trial.get("cube", {})), "tool": trial.get("tool"), "hook": hook,
-        "hook_used": used if used and used != hook else None, "grasp": trial.get("grasp"),
+        "hook_used": used if used and used != hook else None, "grasp": grasp_text(grasp),
+        "grasp_used": grasp_text(grasp_used) if grasp_used is not None and grasp_used != grasp else None,
         "selection": SELECTIONS.get(selection, words(selection)) if selection else None,
         "score": trial.get("score"), "tested": trial.get("tested") or [],
         "pose": pose(trial.get("pose")), "plan": trial.get("plan") or [],

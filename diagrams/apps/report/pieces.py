@@ -7,6 +7,8 @@ import json
 import math
 from pathlib import Path
 
+from systems.messages import grasp_of
+
 MISSING = "–"
 
 
@@ -168,6 +170,37 @@ def clause_literals(value) -> list[str]:
 def changes(before: list[str], after: list[str]) -> tuple[list[str], list[str]]:
     """The literals that entered (in `after` only) and left (in `before` only)."""
     return [lit for lit in after if lit not in before], [lit for lit in before if lit not in after]
+
+
+def hypothesis_clauses(record: dict, key: str = "hg", each: str = "g") -> list[str]:
+    """The clauses of a record's G: its list of them (`g`, or a summary's `final_g`) when it has one, else its one
+    clause's text (`hg`)."""
+    listed = clauses(record.get(each))
+    return listed or clauses(record.get(key))
+
+
+# -- grasps ----------------------------------------------------------------------------------------------------
+
+# The end of the tool's handle the hand takes in each grasp (docs/conventions.md): grasp 1 near the front end, the
+# hooks' end away from the hand; grasp 2 near the back end, the hooks' end.
+GRASP_ENDS = {1: "front", 2: "back"}
+
+
+def grasp_number(grasp) -> int | None:
+    """A grasp as its number: from a handle object's name (<tool>_grasp_<k>) or the number itself; None for
+    anything else."""
+    if isinstance(grasp, str):
+        try:
+            return grasp_of(grasp)[1]
+        except ValueError:
+            return None
+    return grasp if grasp in GRASP_ENDS else None
+
+
+def grasp_text(grasp) -> str | None:
+    """Which end of the tool the hand holds: 'its back end (grasp 2)'; None when there is no grasp."""
+    number = grasp_number(grasp)
+    return None if number is None else f"its {GRASP_ENDS[number]} end (grasp {number})"
 
 
 # -- images ----------------------------------------------------------------------------------------------------

@@ -75,21 +75,24 @@ def test_literals_are_read_from_the_prolog_text():
 def test_the_learning_page_leads_with_the_outcome_and_the_final_hypothesis(tmp_path):
     page = page_of(tmp_path, "learn")
     result = json.loads((DATA / "learn" / "result.json").read_text())
-    assert result["summary"]["trials_to_convergence"] == 3
+    assert result["summary"]["trials_to_convergence"] == 5 and "converged" in result
     header = section(page, '<header class="page">', "</header>")
-    assert "Converged after 3 trials (4 examples, the demonstration&#39;s included)." in header
+    assert "Converged after 5 trials (6 examples, the demonstration&#39;s included)." in header
+    assert "Not carried out" not in header
     assert page.index("Final h<sub>g</sub>") < page.index('alt="the learning curve"') < page.index('id="trial_01"')
     assert "attached_end(Handle, Hook, back),\n    attached_side(Handle, Hook, Side)," in section(
         page, "Final h<sub>g</sub>", "</pre>")
-    # Trial 3 succeeded with a hook on the right: h_s lost the left side and gained the shared Side; h_g gained
-    # the back end and the shared Side. Trial 2 changed nothing.
-    third = section(page, '<tr id="vs_trial_03">', "</tr>")
-    assert "<b>positive</b>: tool_3 with tool_3_hook_1, cube right 118.0 mm deep" in third
-    hs, hg = third.split("<td>")[2:4]
+    # Trial 5 succeeded with a hook on the right: h_s lost the left side and gained the shared Side; G's two clauses
+    # gave way to one, the back end and the shared Side. Trial 2 changed nothing.
+    fifth = section(page, '<tr id="vs_trial_05">', "</tr>")
+    assert ("<b>positive</b>: tool_3 by its front end (grasp 1) with tool_3_hook_1, cube right 118.0 mm deep"
+            in fifth)
+    hs, g = fifth.split("<td")[3:5]
     assert '<li class="left">attached_side(Handle, Hook, left)</li>' in hs
     assert '<li class="entered">attached_side(Handle, Hook, Side)</li>' in hs
-    assert '<li class="entered">attached_end(Handle, Hook, back)</li>' in hg
-    assert "|h_s| 17 → 15, |h_g| 1 → 3" in third
+    assert '<li class="entered">attached_end(Handle, Hook, back)</li>' in g
+    assert '<li class="left">in_tube_side(Cube, Tube, left)</li>' in g and "clause 1" not in g
+    assert "|h_s| 17 → 15<br>|h_g| 1 → 3<br>G: 2 → 1 clauses" in fifth
     assert text_of(section(page, '<tr id="vs_trial_02">', "</tr>")).count("unchanged") == 2
     # Each attempt: its first look, its choice, the solver's pose in the tube's frame, its plan and outcome.
     first = section(page, '<article class="card trial" id="trial_01">')
@@ -97,13 +100,58 @@ def test_the_learning_page_leads_with_the_outcome_and_the_final_hypothesis(tmp_p
     assert f'<span class="x">{1000 * x:.1f} mm</span>' in first
     assert f'<span class="y">{1000 * y:+.1f} mm</span>'.replace("-", "−") in first
     assert 'alt="trial_01: the first look, marked"' in first and '<a href="trial_01_selection.png">' in first
-    assert "Chose <b>tool_1</b> with <b>tool_1_hook_1</b>" in first and "beside(tool_1_handle, cube, tube)" in first
+    assert ("Chose <b>tool_1</b> with <b>tool_1_hook_1</b>, held by <b class=\"grasp\">its front end (grasp 1)</b>."
+            in first)
+    assert '<li class="left">beside(tool_1_grasp_1, cube, tube)</li>' in first
     assert "<code>find_tool</code> → <code>grip_tool</code>" in first
     assert "the plan completed but the cube is still in the tube" in first and "Meshcat replay" not in first
     untested = section(page, '<h2 id="untested">', "</ul>")
     assert "<code>fits_across(Hook, Tube)</code>: no candidate violates (every tool" in untested
-    assert page.count('src="data:image/png;base64,') == 1 + 4  # the learning curve, the four first looks
+    assert untested.count("<li>") == len(result["converged"]["untested"])
+    assert page.count('src="data:image/png;base64,') == 1 + 6  # the learning curve, the six first looks
     assert "<script" not in page and "http" not in page  # nothing to load
+
+
+def test_every_clause_of_g_and_the_end_the_hand_held_are_shown(tmp_path):
+    """G's two equally small clauses after trial 1, each listed; the grasp of each attempt as the end of the tool
+    held, in its card and in its example."""
+    result = json.loads((DATA / "learn" / "result.json").read_text())
+    assert [len(t["g"]) for t in result["trials"]] == [2, 2, 2, 2, 1]
+    page = page_of(tmp_path, "learn")
+    g = section(page, '<tr id="vs_trial_01">', "</tr>").split('<td class="g">')[1]
+    assert "clause 1 of 2" in g and "clause 2 of 2" in g
+    assert g.count('<ul class="literals">') == 2
+    assert all(f'<li class="entered">{literal}</li>' in g
+               for clause in result["trials"][0]["g"] for literal in literals(clause))
+    for trial in result["trials"]:
+        end = {"1": "front", "2": "back"}[trial["grasp"][-1]]
+        name = f"trial_{trial['trial']:02d}"
+        assert f'held by <b class="grasp">its {end} end (grasp {trial["grasp"][-1]})</b>' in section(
+            page, f'id="{name}"')
+        assert f"{trial['tool']} by its {end} end" in section(page, f'<tr id="vs_{name}">', "</tr>")
+        assert "the hand took it by" not in section(page, f'id="{name}"')  # it took the grasp chosen
+    assert 'and <b>tool_1_hook_1</b>, held by its front end (grasp 1)' in section(page, f'id="{DEMONSTRATION}"')
+
+
+def converged_except(result):
+    """The run as it would read had trial 3's experiment (tool_1 held by its back end) not been carried out: learning
+    converged on every other candidate."""
+    result["converged_except"] = {**result.pop("converged"),
+                                  "not_carried_out": ["tool_1 (grasp 2) with tool_1_hook_1, cube right 0.118 m"]}
+    result["summary"].update(converged=False, trials_to_convergence=None,
+                             converged_except=result["converged_except"]["not_carried_out"],
+                             not_carried_out=result["converged_except"]["not_carried_out"])
+
+
+def test_convergence_except_for_experiments_not_carried_out_says_what_was_skipped(tmp_path):
+    page = page_of(tmp_path, "learn", converged_except)
+    header = text_of(section(page, '<header class="page">', "</header>"))
+    assert ("Converged after 5 trials except for 1 experiment that could not be carried out, which counts as not "
+            "converged (6 examples, the demonstration's included).") in header.replace("&#39;", "'")
+    assert '<ul class="skipped"><li>tool_1 (grasp 2) with tool_1_hook_1, cube right 0.118 m</li></ul>' in page
+    assert "None" not in text_of(page)
+    untested = section(page, '<h2 id="untested">', "</ul>")
+    assert "<code>fits_across(Hook, Tube)</code>: no candidate violates" in untested
 
 
 def test_a_repeat_an_untried_experiment_and_a_replay_are_shown_where_they_happened(tmp_path):
@@ -117,7 +165,7 @@ def test_a_repeat_an_untried_experiment_and_a_replay_are_shown_where_they_happen
     page = write_report(directory)[-1].read_text()
     assert '<article class="card trial" id="trial_03">' in page and 'id="trial_03_repeat_1"' in page
     repeat = section(page, 'id="trial_03_repeat_1"')
-    assert "Trial 3 (repeat 1)" in repeat and "success" in repeat
+    assert "Trial 3 (repeat 1)" in repeat and "failure" in repeat
     assert "the tool slipped" in section(page, '<article class="card trial" id="trial_03">')
     assert "no example (repeat: the tool slipped)" in section(page, '<tr id="vs_trial_03">', "</tr>")
     assert "1 repeat after an execution error" in section(page, '<header class="page">', "</header>")
@@ -125,25 +173,22 @@ def test_a_repeat_an_untried_experiment_and_a_replay_are_shown_where_they_happen
 
 
 def test_fields_to_come_are_shown_when_the_result_has_them(tmp_path):
-    """A grasp beside tool and hook, convergence with the candidates not carried out, h_g as a set of clauses, a
-    named task, and fields the page does not know: each is shown, readably."""
+    """Another grasp taken than the one chosen, h_g as a set of clauses at the end, a named task, and fields the
+    page does not know: each is shown, readably."""
     def edit(result):
         result["identity"]["task"] = "tube"
-        result["trials"][0]["grasp"] = "front"
+        result["trials"][0]["grasp_used"] = "tool_1_grasp_2"
         result["trials"][0]["tested_literal"] = {"literal": "attached_end(Handle, Hook, back)", "weight": 0.5}
-        result["converged_except"] = {**result.pop("converged"),
-                                      "not_carried_out": ["tool_2 with tool_2_hook_1, cube left 0.046 m"]}
-        result["summary"]["final_hg"] = ["tool_pose(A, B, C, D) :- p(A).", "tool_pose(A, B, C, D) :- q(B)."]
+        result["summary"]["final_g"] = ["tool_pose(A, B, C, D) :- p(A).", "tool_pose(A, B, C, D) :- q(B)."]
 
     page = page_of(tmp_path, "learn", edit)
     assert "<h1>Learning · task tube · short.yaml · seed 0</h1>" in page
-    header = text_of(section(page, '<header class="page">', "</header>"))
-    assert "Converged except after 3 trials" in header and "1 experiment not carried out" in header
-    assert "Not carried out: tool_2 with tool_2_hook_1, cube left 0.046 m." in header
     final = section(page, "Final h<sub>g</sub>", "<h2>Learning curve")
     assert final.count('<pre class="prolog">') == 2 and "q(B)." in final
+    assert "G holds 2 clauses, equally small: a tool satisfies G when it satisfies every one of them." in final
     first = section(page, 'id="trial_01"')
-    assert "held by its <b>front</b> end" in first
+    assert "held by <b class=\"grasp\">its front end (grasp 1)</b>; the hand took it by its back end (grasp 2)" in first
+    assert "tool_1 by its back end (grasp 2) with tool_1_hook_1" in section(page, '<tr id="vs_trial_01">', "</tr>")
     assert "<dt>literal</dt><dd>attached_end(Handle, Hook, back)</dd><dt>weight</dt><dd>0.5</dd>" in first
 
 
