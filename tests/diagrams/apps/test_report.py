@@ -198,35 +198,37 @@ def test_the_evaluation_page_gives_the_rates_the_failures_and_a_row_per_episode(
     evaluation = json.loads((DATA / "evaluation" / "evaluation.json").read_text())
     page = page_of(tmp_path, "evaluation")
     header = text_of(section(page, '<header class="page">', "</header>"))
-    n, successes = len(evaluation["episodes"]), evaluation["successes"]
-    assert (f"Success rate over all {n} episodes: {100 * successes / n:.0f} %, {successes} of {n} (Wilson 95 % "
-            f"interval ") in header
-    assert f"Success rate over the {evaluation['workable']} workable episodes" in header
+    n, successes, possible = evaluation["episodes_run"], evaluation["successes"], evaluation["possible"]
+    assert (n, successes, possible) == (4, 1, 4)
+    assert "Success rate over all 4 episodes: 25 %, 1 of 4 (Wilson 95 % interval 5–70 %)" in header
+    assert ("Success rate over the 4 episodes not proved impossible: 25 %, 1 of 4 (Wilson 95 % interval 5–70 %)"
+            in header)
     rows = [section(page, f'<tr id="episode_{e["episode"]}"', "</tr>") for e in evaluation["episodes"]]
     for episode, row in zip(evaluation["episodes"], rows, strict=True):
-        assert f'{1000 * episode["cube"]["depth"]:.1f} mm' in row
+        assert f'<td class="number depth">{1000 * episode["cube"]["depth"]:.1f} mm</td>' in row
+        assert f'<td class="number ways">{episode["ways"]}</td>' in row
+        held = {1: "front end (1)", 2: "back end (2)", None: "–"}[episode["grasp"]]
+        assert f'<td class="nowrap grasp">{held}</td>' in row
         assert ('src="data:image/png;base64,' in row) == (episode["outcome"] != "success")
     outcomes = {e["outcome"] for e in evaluation["episodes"]}
     assert page.count("<svg") == 1 and page.count('<g id="outcome_') == len(outcomes)
     by_tool = text_of(section(page, '<table class="by-tool">', "</table>"))
-    assert all(e["shape"] in by_tool for e in evaluation["episodes"] if e["shape"])
+    assert "f_shape front end (1) hook_1 1 1 success 1" in by_tool and "no tool chosen – – 3 0 failure 3" in by_tool
 
 
-def test_the_evaluation_page_shows_each_category_and_rate_the_file_lists(tmp_path):
-    def edit(evaluation):
-        evaluation["excluded"] = [{"category": "no_tool", "count": 2, "reason": "no hook on the cube's side works"},
-                                  {"category": "out_of_view", "count": 1, "reason": "the cube was hidden"}]
-        evaluation["seeds"] = [{"seed": 0, "successes": 2, "success_rate": 0.667,
-                                "success_rate_wilson95": [0.2, 0.94]}]
-        evaluation["pooled"] = {"successes": 5, "episodes": 6, "success_rate": 0.833,
-                                "success_rate_wilson95": [0.44, 0.97]}
-
-    page = page_of(tmp_path, "evaluation", edit)
-    categories = text_of(section(page, '<table class="categories">', "</table>"))
-    assert "no tool 2 no hook on the cube's side works" in categories.replace("&#39;", "'")
-    assert "out of view 1 the cube was hidden" in categories
-    assert "67 %" in section(page, '<h2 id="seeds">', "</table>") and "20–94 %" in page
-    assert "Success rate over all 6 episodes: 83 %, 5 of 6 (Wilson 95 % interval 44–97 %)" in page
+def test_the_evaluation_page_gives_each_category_its_count_and_what_it_means(tmp_path):
+    """The failures with what a failure is, and each excluded category, though none of the layouts was proved
+    impossible, with its count and the file's reason."""
+    evaluation = json.loads((DATA / "evaluation" / "evaluation.json").read_text())
+    page = page_of(tmp_path, "evaluation")
+    rows = {c: text_of(section(page, f'<tr id="category_{c}">', "</tr>")).replace("&#39;", "'")
+            for c in ("failure", "no_tool", "unreachable")}
+    assert rows["failure"].split()[:3] == ["failure", "3", "the"] and rows["failure"].endswith("1 , 2 , 3 ")
+    for item in evaluation["excluded"]:
+        row = rows[item["category"]]
+        assert f"excluded {item['count']} Left out of the rate over the episodes not proved impossible: " in row
+        assert item["reason"] in row
+    assert 'id="category_refused"' not in page and 'id="category_success"' not in page
 
 
 def test_the_multi_seed_page_groups_the_seeds_by_their_h_g_and_links_their_pages(tmp_path):
