@@ -138,9 +138,14 @@ def not_carried_out(result: dict) -> list[str]:
 
 def untested(result: dict) -> list[dict]:
     _, details = convergence(result)
+    return untested_literals(details.get("untested"))
+
+
+def untested_literals(items) -> list[dict]:
+    """Each literal of h_s that learning never tested (a result's `untested`), with its reason in words and what
+    the reason means."""
     return [{"literal": item.get("literal", ""), "reason": words(item.get("reason", "")),
-             "why": UNTESTED_REASONS.get(item.get("reason"), "")}
-            for item in details.get("untested") or [] if isinstance(item, dict)]
+             "why": UNTESTED_REASONS.get(item.get("reason"), "")} for item in items or [] if isinstance(item, dict)]
 
 
 def example_text(trial: dict) -> str:

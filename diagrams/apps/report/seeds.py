@@ -7,12 +7,22 @@ seeds that learned the same clauses grouped), and a row per seed linking to its 
 
 from pathlib import Path
 
-from diagrams.apps.report.pieces import clauses, data_uri, field_value, fields, plain_number, seconds, words
+from diagrams.apps.report.learning import untested_literals
+from diagrams.apps.report.pieces import (
+    data_uri,
+    field_value,
+    fields,
+    hypothesis_clauses,
+    plain_number,
+    seconds,
+    words,
+)
 from diagrams.experiments.seeds import seed_folder
 
 # The seed fields the rows show in their own columns; others get columns of their own.
-SEED_COLUMNS = {"seed", "folder", "converged", "trials", "trials_to_convergence", "final_hs", "final_hg",
-                "final_hs_size", "final_hg_size", "stopped", "wall_s"}
+SEED_COLUMNS = {"seed", "folder", "converged", "converged_except", "trials", "trials_to_convergence", "final_hs",
+                "final_hg", "final_g", "final_hs_size", "final_hg_size", "untested", "not_carried_out", "stopped",
+                "wall_s"}
 
 
 def seed_dirs(directory: Path, summary: dict) -> list[Path]:
@@ -41,7 +51,13 @@ def context(directory: Path, summary: dict) -> dict:
 def distribution_line(distribution: dict, runs: list[dict]) -> str:
     converged = distribution.get("converged", sum(bool(r.get("converged")) for r in runs))
     line = f"Converged in {converged} of {distribution.get('seeds', len(runs))} seeds"
-    if converged and distribution.get("median") is not None:
+    excepted = sum(bool(r.get("converged_except")) for r in runs)
+    if excepted:
+        line += (f" ({excepted} more converged except for experiments not carried out, which counts as not "
+                 f"converged)")
+    if converged and distribution.get("min") is not None and distribution.get("min") == distribution.get("max"):
+        line += f"; trials to convergence: {plain_number(distribution['min'])} in every one"
+    elif converged and distribution.get("median") is not None:
         line += f"; trials to convergence: median {plain_number(distribution['median'])}"
         if distribution.get("q1") is not None and distribution.get("q3") is not None:
             line += f" (quartiles {plain_number(distribution['q1'])}–{plain_number(distribution['q3'])})"
@@ -60,9 +76,9 @@ def hg_groups(directory: Path, runs: list[dict]) -> list[dict]:
     that learned nothing last."""
     groups: dict[tuple, list[dict]] = {}
     for row in runs:
-        key = tuple(" ".join(text.split()) for text in clauses(row.get("final_hg")))
+        key = tuple(" ".join(text.split()) for text in hypothesis_clauses(row, "final_hg", "final_g"))
         groups.setdefault(key, []).append(row)
-    shown = [{"clauses": clauses(rows[0].get("final_hg")),
+    shown = [{"clauses": hypothesis_clauses(rows[0], "final_hg", "final_g"),
               "seeds": [{"seed": r.get("seed"), "href": link(directory, r)} for r in rows],
               "why": "; ".join(dict.fromkeys(r["stopped"] for r in rows if r.get("stopped"))) if not key else ""}
              for key, rows in groups.items()]
@@ -70,12 +86,22 @@ def hg_groups(directory: Path, runs: list[dict]) -> list[dict]:
 
 
 def seed_row(directory: Path, row: dict, extra_columns: list[str]) -> dict:
-    converged = row.get("converged")
     return {"seed": row.get("seed"), "href": link(directory, row), "folder": seed_folder(directory, row["seed"]).name,
-            "state": ("converged" if converged else "did not converge") if row.get("final_hs") or converged
-            else "could not learn",
+            "state": seed_state(row),
+            "untested": untested_literals(row.get("untested")),
+            "not_carried_out": [text for text in row.get("not_carried_out") or [] if isinstance(text, str)],
             "trials": row.get("trials"), "to_convergence": row.get("trials_to_convergence"),
             "sizes": (f"{row['final_hs_size']}, {row['final_hg_size']}"
                       if row.get("final_hs_size") is not None and row.get("final_hg_size") is not None else None),
             "stopped": row.get("stopped") or "", "wall": seconds(row["wall_s"]) if row.get("wall_s") else None,
             "more": [field_value(c, row.get(c)) for c in extra_columns]}
+
+
+def seed_state(row: dict) -> str:
+    if row.get("converged"):
+        return "converged"
+    if row.get("converged_except"):
+        count = len(row["converged_except"])
+        return (f"converged except for {count} experiment{'s' if count != 1 else ''} not carried out: not "
+                f"converged")
+    return "did not converge" if row.get("final_hs") else "could not learn"

@@ -237,12 +237,35 @@ def test_the_multi_seed_page_groups_the_seeds_by_their_h_g_and_links_their_pages
     written = write_report(directory)
     assert written == [directory / s["folder"] / "report.html" for s in summary["seeds"]] + [directory / "report.html"]
     page = written[-1].read_text()
-    converged = summary["trials_to_convergence"]["converged"]
-    assert f"Converged in {converged} of {len(summary['seeds'])} seeds" in page
+    assert "Converged in 2 of 2 seeds; trials to convergence: 5 in every one." in page
     assert all(f'<a href="{s["folder"]}/report.html">seed {s["seed"]}</a>' in page for s in summary["seeds"])
     groups = page.count('<div class="group">')
-    assert groups == len({" ".join((s["final_hg"] or "").split()) for s in summary["seeds"]})
+    assert groups == len({tuple(" ".join(c.split()) for c in s["final_g"]) for s in summary["seeds"]}) == 1
     assert page.count('src="data:image/png;base64,') == 1
+    for row in summary["seeds"]:
+        cells = section(page, f'<tr><td class="number">{row["seed"]}</td>', "</tr>")
+        assert "<td>converged</td>" in cells
+        untested = section(cells, '<td class="untested">', "</td>")
+        assert f"<summary>{len(row['untested'])} literals</summary>" in untested
+        assert all(f"<li>{u['literal']}<br>" in untested for u in row["untested"])
+        assert '<td class="skipped">–</td>' in cells and not row["not_carried_out"]
+
+
+def test_a_seed_that_converged_except_for_what_it_could_not_carry_out_says_so(tmp_path):
+    def edit(summary):
+        seed = summary["seeds"][1]
+        skipped = ["tool_1 (grasp 2) with tool_1_hook_1, cube right 0.119 m"]
+        seed.update(converged=False, trials_to_convergence=None, converged_except=skipped, not_carried_out=skipped)
+        summary["trials_to_convergence"].update(converged=1, median=5.0, q1=5.0, q3=5.0)
+
+    page = page_of(tmp_path, "seeds", edit)
+    assert ("Converged in 1 of 2 seeds (1 more converged except for experiments not carried out, which counts as "
+            "not converged); trials to convergence: 5 in every one.") in page
+    cells = section(page, '<tr><td class="number">1</td>', "</tr>")
+    assert "<td>converged except for 1 experiment not carried out: not converged</td>" in cells
+    assert ('<td class="skipped"><ul><li>tool_1 (grasp 2) with tool_1_hook_1, cube right 0.119 m</li></ul></td>'
+            in cells)
+    assert '<td class="number">–</td>' in cells  # no trials to convergence
 
 
 def test_the_design_page_shows_the_tool_its_stl_its_constraints_and_the_test(tmp_path):
