@@ -61,8 +61,8 @@ def context(directory: Path, evaluation: dict) -> dict:
                                                    evaluation.get("scenario"),
                                                    f"seed {evaluation['seed']}" if "seed" in evaluation else None)
                             if part),
-        "headline": (f"Pooled over the {len(models)} models: " if several else "") + rates[0] if rates
-        else f"{len(rows)} episodes",
+        "headline": headline(rates[0], len(models), len({e["episode"] for e, _, _ in by_episode(models)}))
+        if rates and several else rates[0] if rates else f"{len(rows)} episodes",
         "rates": rates[1:],
         "models": [model_row(model) for model in models] if several else [],
         "categories": categories(models, overall, several),
@@ -75,6 +75,11 @@ def context(directory: Path, evaluation: dict) -> dict:
         "facts": fields({k: v for k, v in evaluation.items() if k not in SHOWN and not RATE.match(k)
                          and not k.endswith("wilson95")}),
     }
+
+
+def headline(rate: str, models: int, layouts: int) -> str:
+    """The pooled rate's line of an evaluation of several models."""
+    return f"Pooled over the {models} models on the same {layouts} layouts, the {rate[0].lower()}{rate[1:]}"
 
 
 def by_episode(models: list[dict]) -> list[tuple[dict, int, dict]]:

@@ -1,15 +1,14 @@
-"""The report pages: what they say about a learning run, an evaluation, a multi-seed run and a
-design, and, in headless Chromium at 1280 x 800, that each loads without errors, fits the window, shows its
-images, reads no None, NaN, ? or raw JSON, shows the solver's pose as result.json has it and plots a marker per
+"""The report pages: what they say about a learning run, an evaluation (of one model and of several), a multi-seed
+run and a design, and, in headless Chromium at 1280 x 800, that each loads without errors, fits the window, shows
+its images, reads no None, NaN, ? or raw JSON, shows the solver's pose as result.json has it and plots a marker per
 episode; and that a recorded Meshcat replay shows the scene.
 
-The runs are real and recorded in data/:
-- learn/ is `tooluse learn --scenario models/scenarios/short.yaml` (seed 0);
-- evaluation/ is `tooluse evaluate --hypothesis learn/hypothesis.pl --seed 1 --episodes 3` (on
-  models/scenarios/default.yaml; the third episode is no_tool);
-- seeds/ is `tooluse learn --scenario models/scenarios/short.yaml --seeds 0-1 --workers 2` (the seeds' result.json
-  files only);
-- design/ is `tooluse design --hypothesis tests/support/short_hypothesis.pl --scenario models/scenarios/design.yaml`.
+The runs are real ones of the current code, recorded in data/ (data/README.md says how each was made):
+- learn/, `tooluse learn --scenario models/scenarios/short.yaml --seed 0 --trials 8`;
+- evaluation/, its hypothesis on 4 layouts of models/scenarios/unseen.yaml (seed 1), 3 of them failures;
+- seeds/, `tooluse learn --scenario models/scenarios/short.yaml --seeds 0-1 --trials 8`;
+- evaluation_models/, the two seeds' hypotheses on the first 2 of those layouts;
+- design/, `tooluse design` of learn/'s hypothesis on models/scenarios/design.yaml.
 The replay test records one short episode of its own."""
 
 import json
@@ -34,7 +33,9 @@ from systems.action_display import ACTION_COLORS
 from support.browser import console_errors, headless_chromium, open_page, page_checks, screenshot, wait_for
 
 DATA = Path(__file__).parent / "data"
-KINDS = ("learn", "evaluation", "seeds", "design")
+KINDS = ("learn", "evaluation", "evaluation_models", "seeds", "design")
+FILES = {"learn": "result.json", "evaluation": "evaluation.json", "evaluation_models": "evaluation.json",
+         "seeds": "summary.json", "design": "design.json"}
 
 
 def run_dir(tmp_path: Path, kind: str, edit=None) -> Path:
@@ -42,8 +43,7 @@ def run_dir(tmp_path: Path, kind: str, edit=None) -> Path:
     directory = tmp_path / kind
     shutil.copytree(DATA / kind, directory)
     if edit is not None:
-        path = directory / {"learn": "result.json", "evaluation": "evaluation.json", "seeds": "summary.json",
-                            "design": "design.json"}[kind]
+        path = directory / FILES[kind]
         data = json.loads(path.read_text())
         edit(data)
         path.write_text(json.dumps(data))
@@ -231,6 +231,35 @@ def test_the_evaluation_page_gives_each_category_its_count_and_what_it_means(tmp
     assert 'id="category_refused"' not in page and 'id="category_success"' not in page
 
 
+def test_an_evaluation_of_several_models_gives_the_pooled_rates_each_models_and_a_row_per_episode_and_model(
+        tmp_path):
+    evaluation = json.loads((DATA / "evaluation_models" / "evaluation.json").read_text())
+    models, pooled = evaluation["models"], evaluation["pooled"]
+    assert [m["hypothesis"] for m in models] == ["seed-00", "seed-01"] and pooled["episodes_run"] == 4
+    page = page_of(tmp_path, "evaluation_models")
+    header = text_of(section(page, '<header class="page">', "</header>"))
+    assert ("Pooled over the 2 models on the same 2 layouts, the success rate over all 4 episodes: 50 %, 2 of 4 "
+            "(Wilson 95 % interval 15–85 %)") in header
+    assert "Success rate over the 4 episodes not proved impossible: 50 %, 2 of 4" in header
+    table = section(page, '<table class="models">', "</table>")
+    for model in models:
+        row = text_of(section(table, f'<td class="nowrap">{model["hypothesis"]}</td>', "</tr>"))
+        low, high = model["success_rate_wilson95"]
+        assert (f"{100 * model['success_rate']:.0f} %, {model['successes']} of {model['episodes_run']} (Wilson 95 % "
+                f"interval {100 * low:.0f}–{100 * high:.0f} %)") in row
+        assert f"of {model['possible']}" in row and "success 1, failure 1" in row
+    failure = text_of(section(page, '<tr id="category_failure">', "</tr>"))
+    assert failure.split()[:4] == ["failure", "1", "1", "2"]
+    # A row per episode and model, the layout's cells once per episode, each failure's own first look.
+    episodes = section(page, '<table class="episodes">', "</table>")
+    assert episodes.count('<td class="nowrap model">') == 4 and episodes.count('rowspan="2"') == 6 * 2
+    for m, model in enumerate(models):
+        for e in model["episodes"]:
+            look = f"model_{m:02d}_episode_{e['episode']:03d}_first_look.png"
+            assert (f'<a href="{look}">' in episodes) == (e["outcome"] != "success")
+    assert page.count('<g id="outcome_') == len({e["outcome"] for m in models for e in m["episodes"]})
+
+
 def test_the_multi_seed_page_groups_the_seeds_by_their_h_g_and_links_their_pages(tmp_path):
     summary = json.loads((DATA / "seeds" / "summary.json").read_text())
     directory = run_dir(tmp_path, "seeds")
@@ -295,37 +324,55 @@ def test_a_folder_without_a_run_is_a_clear_error(tmp_path):
 
 # -- in a browser --------------------------------------------------------------------------------------------------
 
+def seed_converged_except(summary):
+    """The multi-seed run as it would read had seed 1 not carried out one experiment (see converged_except)."""
+    skipped = ["tool_1 (grasp 2) with tool_1_hook_1, cube right 0.119 m"]
+    summary["seeds"][1].update(converged=False, trials_to_convergence=None, converged_except=skipped,
+                               not_carried_out=skipped)
+    summary["trials_to_convergence"].update(converged=1)
+
+
+# The pages the browser opens: each recorded run's, and runs that end otherwise (the recorded ones, edited).
+PAGES = {**{kind: (kind, None) for kind in KINDS}, "learn, converged except": ("learn", converged_except),
+         "seeds, converged except": ("seeds", seed_converged_except)}
+
+
 @pytest.fixture(scope="module")
 def pages(tmp_path_factory):
-    """Each recorded run's page, written into a copy of its folder."""
-    root = tmp_path_factory.mktemp("pages")
-    return {kind: write_report(run_dir(root, kind))[-1] for kind in KINDS}
+    """Each page of PAGES, written into a copy of its run's folder."""
+    pages = {}
+    for name, (kind, edit) in PAGES.items():
+        root = tmp_path_factory.mktemp(kind)
+        pages[name] = write_report(run_dir(root, kind, edit))[-1]
+    return pages
 
 
 @pytest.fixture(scope="module")
 def checked(pages):
     """What headless Chromium at 1280 x 800 finds on each page, with the learning page's poses and the evaluation
-    plot's markers."""
+    plots' markers."""
     found = {}
     with headless_chromium(1280, 800) as browser:
-        for kind, path in pages.items():
+        for name, path in pages.items():
             open_page(browser, path)
-            found[kind] = page_checks(browser)
-            if kind == "learn":
+            found[name] = page_checks(browser)
+            if name == "learn":
                 found["poses"] = browser.execute_script(
                     "return [...document.querySelectorAll('article.trial')].map(a => { const p = "
                     "a.querySelector('p.pose'); return [a.id, p && p.dataset.frame, p && p.querySelector('.x')"
                     ".textContent, p && p.querySelector('.y').textContent]; });")
-            if kind == "evaluation":
-                found["markers"] = browser.execute_script(
-                    "return [...document.querySelectorAll('.plot svg g[id^=\"outcome_\"] use')].length;")
-            found[kind]["errors"] = console_errors(browser)
+            if name.startswith("evaluation"):
+                # Each marker is a link (the marker a path or a use of one) to the row of its episode.
+                found[name]["markers"] = browser.execute_script(
+                    "return [...document.querySelectorAll('.plot svg g[id^=\"outcome_\"] a')].map(a => { const id = "
+                    "a.getAttribute('xlink:href').slice(1); return [id, document.getElementById(id) !== null]; });")
+            found[name]["errors"] = console_errors(browser)
     return found
 
 
-@pytest.mark.parametrize("kind", KINDS)
-def test_each_page_fits_the_window_shows_its_images_and_reads_well(kind, checked):
-    page = checked[kind]
+@pytest.mark.parametrize("name", PAGES)
+def test_each_page_fits_the_window_shows_its_images_and_reads_well(name, checked):
+    page = checked[name]
     assert page["errors"] == []
     assert page["scroll_width"] <= page["inner_width"] == 1280, "the page scrolls sideways"
     assert page["images"] and all(width > 0 for _, width in page["images"]), page["images"]
@@ -334,6 +381,7 @@ def test_each_page_fits_the_window_shows_its_images_and_reads_well(kind, checked
         assert not re.search(rf"\b{word}\b", text), word
     assert "?" not in text
     assert not re.search(r'\{\s*"', text) and not re.search(r'"\w+"\s*:', text), "raw JSON on the page"
+    assert not re.search(r"\d\.\d{4,}", text), "a number not rounded to what it means"
 
 
 def test_the_learning_page_shows_the_solvers_pose_as_the_result_has_it(checked):
@@ -344,9 +392,13 @@ def test_the_learning_page_shows_the_solvers_pose_as_the_result_has_it(checked):
     assert shown == expected
 
 
-def test_the_evaluation_plot_has_a_marker_per_episode(checked):
-    evaluation = json.loads((DATA / "evaluation" / "evaluation.json").read_text())
-    assert checked["markers"] == len(evaluation["episodes"])
+@pytest.mark.parametrize("kind", ["evaluation", "evaluation_models"])
+def test_the_evaluation_plot_has_a_marker_per_episode_and_model(kind, checked):
+    evaluation = json.loads((DATA / kind / "evaluation.json").read_text())
+    models = evaluation.get("models", [evaluation])
+    markers = checked[kind]["markers"]
+    assert len(markers) == sum(len(m["episodes"]) for m in models) > 0
+    assert sorted(markers) == sorted([f"episode_{e['episode']}", True] for m in models for e in m["episodes"])
 
 
 @pytest.fixture(scope="module")
