@@ -59,11 +59,13 @@ bench: setup
 REPORT_DATA := tests/diagrams/apps/data
 docs: setup
 	rm -rf runs/docs && mkdir -p runs/docs
-	for kind in learn evaluation seeds design; do \
+	for kind in learn evaluation evaluation_models seeds design; do \
 	  cp -r $(REPORT_DATA)/$$kind runs/docs/ && $(BIN)/tooluse report runs/docs/$$kind || exit 1; done
 	$(BIN)/python tests/support/browser.py runs/docs/learn/report.html docs/report_learning.png 1280 900
-	$(BIN)/python tests/support/browser.py runs/docs/learn/report.html#trial_02 docs/report_learning_trial.png 1280 900
+	$(BIN)/python tests/support/browser.py runs/docs/learn/report.html#version-space docs/report_learning_version_space.png 1280 900
+	$(BIN)/python tests/support/browser.py runs/docs/learn/report.html#trial_03 docs/report_learning_trial.png 1280 900
 	$(BIN)/python tests/support/browser.py runs/docs/evaluation/report.html docs/report_evaluation.png 1280 900
+	$(BIN)/python tests/support/browser.py runs/docs/evaluation_models/report.html docs/report_evaluation_models.png 1280 900
 	$(BIN)/python tests/support/browser.py runs/docs/seeds/report.html docs/report_seeds.png 1280 900
 	$(BIN)/python tests/support/browser.py runs/docs/design/report.html docs/report_design.png 1280 900
 

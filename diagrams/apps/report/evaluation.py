@@ -79,7 +79,7 @@ def context(directory: Path, evaluation: dict) -> dict:
 
 def headline(rate: str, models: int, layouts: int) -> str:
     """The pooled rate's line of an evaluation of several models."""
-    return f"Pooled over the {models} models on the same {layouts} layouts, the {rate[0].lower()}{rate[1:]}"
+    return f"{models} models × the same {layouts} layouts, pooled: {rate[0].lower()}{rate[1:]}"
 
 
 def by_episode(models: list[dict]) -> list[tuple[dict, int, dict]]:

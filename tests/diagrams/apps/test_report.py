@@ -238,8 +238,8 @@ def test_an_evaluation_of_several_models_gives_the_pooled_rates_each_models_and_
     assert [m["hypothesis"] for m in models] == ["seed-00", "seed-01"] and pooled["episodes_run"] == 4
     page = page_of(tmp_path, "evaluation_models")
     header = text_of(section(page, '<header class="page">', "</header>"))
-    assert ("Pooled over the 2 models on the same 2 layouts, the success rate over all 4 episodes: 50 %, 2 of 4 "
-            "(Wilson 95 % interval 15–85 %)") in header
+    assert ("2 models × the same 2 layouts, pooled: success rate over all 4 episodes: 50 %, 2 of 4 (Wilson 95 % "
+            "interval 15–85 %)") in header
     assert "Success rate over the 4 episodes not proved impossible: 50 %, 2 of 4" in header
     table = section(page, '<table class="models">', "</table>")
     for model in models:
