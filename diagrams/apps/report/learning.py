@@ -82,7 +82,8 @@ def context(directory: Path, result: dict) -> dict:
         "untested": untested(result),
         "summary": fields(summary, leave_out=("converged", "converged_except", "final_hs", "final_hg", "final_g",
                                               "untested", "not_carried_out", "stopped", "trials",
-                                              "trials_to_convergence", "examples")),
+                                              "trials_to_convergence", "examples", "initial_hs_size",
+                                              "final_hs_size", "final_hg_size")),
     }
 
 

@@ -125,8 +125,16 @@ def fields(values: dict, leave_out=()) -> list[tuple[str, object]]:
             continue
         text = field_value(key, value)
         if text is not None:
-            shown.append((words(key), text))
+            shown.append((label(key), text))
     return shown
+
+
+def label(key: str) -> str:
+    """A field's name as words, less the unit its value is shown in: time_limit_s -> time limit."""
+    for suffix in (ending for ending, _ in UNITS if ending.startswith("_")):
+        if str(key).endswith(suffix) and len(str(key)) > len(suffix):
+            return words(str(key).removesuffix(suffix))
+    return words(key)
 
 
 def table(rows: list[dict]) -> dict:

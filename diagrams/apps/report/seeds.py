@@ -32,7 +32,7 @@ def seed_dirs(directory: Path, summary: dict) -> list[Path]:
 def context(directory: Path, summary: dict) -> dict:
     runs = summary.get("seeds", [])
     extra_columns = list(dict.fromkeys(k for s in runs for k in s if k not in SEED_COLUMNS))
-    distribution = summary.get("trials_to_convergence") or summary.get("distribution") or {}
+    distribution = summary.get("trials_to_convergence") or {}
     return {
         "title": " · ".join(str(part) for part in (f"Learning over {len(runs)} seeds", summary.get("task"),
                                                    summary.get("scenario")) if part),
@@ -43,7 +43,7 @@ def context(directory: Path, summary: dict) -> dict:
         "seeds": [seed_row(directory, s, extra_columns) for s in runs],
         "settings": fields(summary.get("settings", {})),
         "facts": fields({k: v for k, v in summary.items()
-                         if k not in ("seeds", "trials_to_convergence", "distribution", "settings", "scenario",
+                         if k not in ("seeds", "trials_to_convergence", "settings", "scenario",
                                       "task")}),
     }
 

@@ -58,6 +58,10 @@ def section(page: str, start: str, end: str = "</article>") -> str:
     return page.split(start, 1)[1].split(end, 1)[0]
 
 
+def header_html(page: str) -> str:
+    return section(page, '<header class="page">', "</header>")
+
+
 def text_of(html: str) -> str:
     return re.sub(r"\s+", " ", re.sub(r"<[^>]+>", " ", html))
 
@@ -76,9 +80,10 @@ def test_the_learning_page_leads_with_the_outcome_and_the_final_hypothesis(tmp_p
     page = page_of(tmp_path, "learn")
     result = json.loads((DATA / "learn" / "result.json").read_text())
     assert result["summary"]["trials_to_convergence"] == 5 and "converged" in result
-    header = section(page, '<header class="page">', "</header>")
+    header = header_html(page)
     assert "Converged after 5 trials (6 examples, the demonstration&#39;s included)." in header
     assert "Not carried out" not in header
+    assert "<h2>Summary</h2>" not in page  # the sizes are in the version space's rows
     assert page.index("Final h<sub>g</sub>") < page.index('alt="the learning curve"') < page.index('id="trial_01"')
     assert "attached_end(Handle, Hook, back),\n    attached_side(Handle, Hook, Side)," in section(
         page, "Final h<sub>g</sub>", "</pre>")
@@ -145,7 +150,7 @@ def converged_except(result):
 
 def test_convergence_except_for_experiments_not_carried_out_says_what_was_skipped(tmp_path):
     page = page_of(tmp_path, "learn", converged_except)
-    header = text_of(section(page, '<header class="page">', "</header>"))
+    header = text_of(header_html(page))
     assert ("Converged after 5 trials except for 1 experiment that could not be carried out, which counts as not "
             "converged (6 examples, the demonstration's included).") in header.replace("&#39;", "'")
     assert '<ul class="skipped"><li>tool_1 (grasp 2) with tool_1_hook_1, cube right 0.118 m</li></ul>' in page
@@ -168,7 +173,7 @@ def test_a_repeat_an_untried_experiment_and_a_replay_are_shown_where_they_happen
     assert "Trial 3 (repeat 1)" in repeat and "failure" in repeat
     assert "the tool slipped" in section(page, '<article class="card trial" id="trial_03">')
     assert "no example (repeat: the tool slipped)" in section(page, '<tr id="vs_trial_03">', "</tr>")
-    assert "1 repeat after an execution error" in section(page, '<header class="page">', "</header>")
+    assert "1 repeat after an execution error" in header_html(page)
     assert '<a href="trial_02.html">Meshcat replay</a>' in section(page, 'id="trial_02"')
 
 
@@ -197,9 +202,10 @@ def test_fields_to_come_are_shown_when_the_result_has_them(tmp_path):
 def test_the_evaluation_page_gives_the_rates_the_failures_and_a_row_per_episode(tmp_path):
     evaluation = json.loads((DATA / "evaluation" / "evaluation.json").read_text())
     page = page_of(tmp_path, "evaluation")
-    header = text_of(section(page, '<header class="page">', "</header>"))
+    header = text_of(header_html(page))
     n, successes, possible = evaluation["episodes_run"], evaluation["successes"], evaluation["possible"]
     assert (n, successes, possible) == (4, 1, 4)
+    assert "<dt>time limit</dt><dd>60.0 s</dd>" in header_html(page)
     assert "Success rate over all 4 episodes: 25 %, 1 of 4 (Wilson 95 % interval 5–70 %)" in header
     assert ("Success rate over the 4 episodes not proved impossible: 25 %, 1 of 4 (Wilson 95 % interval 5–70 %)"
             in header)
@@ -237,7 +243,7 @@ def test_an_evaluation_of_several_models_gives_the_pooled_rates_each_models_and_
     models, pooled = evaluation["models"], evaluation["pooled"]
     assert [m["hypothesis"] for m in models] == ["seed-00", "seed-01"] and pooled["episodes_run"] == 4
     page = page_of(tmp_path, "evaluation_models")
-    header = text_of(section(page, '<header class="page">', "</header>"))
+    header = text_of(header_html(page))
     assert ("2 models × the same 2 layouts, pooled: success rate over all 4 episodes: 50 %, 2 of 4 (Wilson 95 % "
             "interval 15–85 %)") in header
     assert "Success rate over the 4 episodes not proved impossible: 50 %, 2 of 4" in header
