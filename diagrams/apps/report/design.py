@@ -10,7 +10,17 @@ from pathlib import Path
 
 import trimesh
 
-from diagrams.apps.report.pieces import data_uri, field_value, fields, mm, read_json, seconds, words
+from diagrams.apps.report.pieces import (
+    GRASP_ENDS,
+    data_uri,
+    field_value,
+    fields,
+    grasp_number,
+    mm,
+    read_json,
+    seconds,
+    words,
+)
 
 # design.json's lengths, all in metres.
 LENGTHS = {"inner_length", "inner_width", "cube_size", "cube_depth", "handle_length", "handle_width", "thickness",
@@ -53,12 +63,18 @@ def context(directory: Path, design: dict) -> dict:
         "files": [name for name in ("tool.yaml", "tool.stl", "design.png", "outcome.json", "design.json")
                   if (directory / name).exists()],
         "replay": "replay.html" if (directory / "replay.html").exists() else None,
-        "actions": [{"name": a.get("name", ""), "args": ", ".join(a.get("args", [])),
+        "actions": [{"name": a.get("name", ""), "args": ", ".join(map(argument, a.get("args", []))),
                      "start": seconds(a.get("start")), "end": seconds(a.get("end"))}
                     for a in outcome.get("actions", []) if isinstance(a, dict)],
         "simulated": seconds(outcome["simulated_s"]) if outcome.get("simulated_s") is not None else None,
         "facts": fields({k: v for k, v in design.items() if k not in SHOWN and k not in ("task", "scenario")}),
     }
+
+
+def argument(text: str) -> str:
+    """An action's argument, a grasp with the end of the tool it holds: tool_3_grasp_1 (its front end)."""
+    number = grasp_number(text)
+    return f"{text} (its {GRASP_ENDS[number]} end)" if number is not None else text
 
 
 def read_outcome(directory: Path) -> dict:

@@ -314,6 +314,10 @@ def test_the_design_page_shows_the_tool_its_stl_its_constraints_and_the_test(tmp
     assert constraints.count("<li") == len(design["constraints"])
     assert "✓ <code>learned(attached_side(handle, hook, right)) (a literal of h_g)</code>" in constraints
     assert 'alt="the designed tool and its place in the tube"' in page and "<code>pull_cube</code>" in page
+    outcome = json.loads((DATA / "design" / "outcome.json").read_text())
+    grip = next(a for a in outcome["actions"] if a["name"] == "grip_tool")
+    assert grip["args"] == ["tool_3", "tool_3_grasp_1"]
+    assert "<td><code>grip_tool</code></td><td><code>tool_3, tool_3_grasp_1 (its front end)</code></td>" in page
 
 
 def test_a_folder_without_a_run_is_a_clear_error(tmp_path):
