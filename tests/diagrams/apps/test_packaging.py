@@ -114,7 +114,7 @@ def test_a_non_editable_install_runs_from_another_directory(tmp_path):
     shutil.copytree(ROOT / "tests" / "diagrams" / "apps" / "data" / "design", design)
     report = tooluse("report", str(design))
     assert report.returncode == 0, report.stderr
-    assert "The constraints it satisfies" in (design / "report.html").read_text()
+    assert "The constraints of the design problem" in (design / "report.html").read_text()
     where = subprocess.run([str(venv / "bin" / "python"), "-c", "import diagrams.scenario as s, systems.prolog_engine "
                             "as p; print(s.MODELS_DIR); print(p.PROLOG_DIR)"], capture_output=True, text=True,
                            cwd=elsewhere, env=env, check=True).stdout.split()
