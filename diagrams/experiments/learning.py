@@ -98,6 +98,12 @@ def progress_line(trial: Trial) -> str:
             f"({trial.label}; {trial.reason})")
 
 
+def files_left(folder: Path) -> list[str]:
+    """The files of a learning folder with no result.json that forbid starting there: all but the selection image a
+    demonstration that failed leaves (the next start writes it again)."""
+    return [p.name for p in folder.iterdir() if p.name != f"{DEMONSTRATION}_selection.png"] if folder.is_dir() else []
+
+
 class LearningRun:
     def __init__(self, scenario: Scenario, scenario_path: Path, seed: int, out_dir: Path,
                  settings: LearningSettings = LearningSettings(), record: bool = False,
@@ -115,9 +121,7 @@ class LearningRun:
 
     def _load_previous(self) -> LearningResult | None:
         if not self.result_path.exists():
-            # A demonstration that failed leaves its selection image, which the next start writes again.
-            leftovers = [p.name for p in self.out.iterdir()
-                         if p.name != f"{DEMONSTRATION}_selection.png"] if self.out.is_dir() else []
+            leftovers = files_left(self.out)
             if leftovers:
                 raise LearningError(f"--out {str(self.out)!r} holds files but no result.json ({leftovers[:5]}); "
                                     f"give an empty or new folder")

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from diagrams.experiments.learning import LearningRun, LearningSettings
+from diagrams.experiments.learning import LearningRun, LearningSettings, files_left
 from diagrams.experiments.learning_result import same_run
 from diagrams.experiments.parallel import Workers, ask, scenario_from_text, scenario_text, tell
 from diagrams.experiments.results import file_digest, write_atomically
@@ -148,6 +148,8 @@ def _previous_result(scenario, scenario_file: Path, seed: int, out: Path, settin
     if not folder.exists():
         return None
     path = folder / "result.json"
+    if folder.is_dir() and not path.exists() and not files_left(folder):
+        return None  # a seed whose demonstration failed: it starts again
     if not folder.is_dir() or not path.is_file():
         raise LearningError(f"--out: {str(folder)!r} is not a seed's folder of a learning run; give another --out")
     text = path.read_text()

@@ -5,7 +5,7 @@ import json
 
 import diagrams.experiments.seeds as seeds_module
 from diagrams.experiments.configurations import Place
-from diagrams.experiments.learning import LearningSettings
+from diagrams.experiments.learning import DEMONSTRATION, LearningSettings
 from diagrams.experiments.learning_result import Convergence, Demonstration, LearningResult, Trial
 from diagrams.experiments.parallel import Workers
 from diagrams.experiments.version_space import Bounds, LearningError, Use
@@ -22,9 +22,11 @@ class StandInRun:
 
     def __init__(self, scenario, scenario_file, seed, out, settings, record=False, progress=print):
         self.seed, self.out, self.progress = seed, out, progress
+        self.identity = {}  # what its result.json says it is
 
     def run(self) -> LearningResult:
-        if self.seed == 1:
+        if self.seed == 1:  # as a real run, it leaves the demonstration's selection image
+            (self.out / f"{DEMONSTRATION}_selection.png").write_bytes(b"an image")
             raise LearningError(FAILED_DEMONSTRATION)
         start, learned = Bounds("h_s0.", "h_g0.", 17, 0, ("h_g0.",)), Bounds("h_s.", "h_g.", 15, 3, ("h_g.",))
         place = Place("left", 0.08)
@@ -57,3 +59,11 @@ def test_a_seed_that_cannot_learn_is_reported_and_the_others_go_on(tmp_path, mon
     assert json.loads((tmp_path / "summary.json").read_text()) == summary
     assert (tmp_path / "trials_histogram.png").stat().st_size > 0
     assert not (tmp_path / "seed-01" / "result.json").exists() and (tmp_path / "seed-02" / "result.json").exists()
+    # The same command again resumes every seed, the one that could not learn too (its folder holds only the
+    # demonstration's image): it is tried again.
+    lines.clear()
+    with Workers(1) as workers:
+        again = seeds_module.learn_seeds(SHORT, [0, 1, 2, 3], tmp_path, LearningSettings(), workers,
+                                         progress=lines.append)
+    assert {run["seed"]: run["stopped"] for run in again["seeds"]}[1] == FAILED_DEMONSTRATION
+    assert any(line.startswith("seed  1: cannot learn: ") for line in lines)
