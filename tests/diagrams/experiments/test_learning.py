@@ -85,6 +85,7 @@ def test_a_positive_example_is_about_the_hook_that_took_the_cube_out():
     pre = [lit("hook", "tool_1", "tool_1_hook_1"), lit("hook", "tool_1", "tool_1_hook_2"),
            lit("in_tube_side", "cube", "tube", "left"), lit("touching", "tool_1_hook_1", "cube", "back")]
     assert hook_that_pulled(pre, "tool_1", "tool_1_hook_2") == "tool_1_hook_1"
+    assert hook_that_pulled(["gripper_empty", *pre], "tool_1") == "tool_1_hook_1"  # atoms come as strings
     assert hook_that_pulled(pre, "tool_1", "tool_1_hook_1") == "tool_1_hook_1"
     assert hook_that_pulled(pre, "tool_2", "tool_2_hook_1") is None  # another tool's hook is not this tool's
     # No hook seen against the cube's back: the state does not say which did the work (the trial gives no example).
