@@ -11,7 +11,10 @@ with, as plain values, never the plant's poses:
                       tube's, or the wall's: MakeIkWorld), and the right arm's home posture
   GripperController   the fingers' PD gain
   ActionDisplay       the table's height and where Meshcat's camera looks from
-The Translator and the PrologPlanner are told nothing of the scenario: they know what perception reports.
+  Translator          the task (the tube, or reach: the literals it judges and the frame its solver works in)
+  PrologPlanner       the task (its action models and its goal)
+Beyond the task, the Translator and the PrologPlanner are told nothing of the scenario: they know what perception
+reports.
 """
 
 from pydrake.geometry import CollisionFilterDeclaration, GeometrySet, Meshcat
@@ -32,7 +35,9 @@ from systems.ik_controller import IkController
 from systems.perception.camera import CameraModel
 from systems.perception.object_detector import ObjectDetector
 from systems.perception.shapes import Knowledge
+from systems.planner import PrologPlanner
 from systems.tool_geometry import grasp_height
+from systems.translator import Translator
 from systems.visual_servo import VisualServo
 
 IK_FIXTURE_AWAY = -5.0  # x of the IK world's fixture while perception has not seen it: far out of reach
@@ -85,11 +90,12 @@ def behaviour_settings(scenario: Scenario) -> BehaviourSettings:
     tools; how long a look of the global camera takes to come."""
     grasp = grasp_height(tool_thickness(scenario))
     if scenario.task == "reach":
-        return BehaviourSettings(table_z=scenario.table.top_z, grasp_height=grasp,
+        return BehaviourSettings(task=scenario.task, pull_until="cube_at", table_z=scenario.table.top_z,
+                                 grasp_height=grasp,
                                  transport_height=grasp + scenario.wall.height + 0.04, place_height=grasp + 0.002,
                                  look_period=1.0 / scenario.global_camera.fps)
     tube = scenario.tube
-    return BehaviourSettings(table_z=scenario.table.top_z, grasp_height=grasp,
+    return BehaviourSettings(task=scenario.task, table_z=scenario.table.top_z, grasp_height=grasp,
                              transport_height=grasp + tube.floor_thickness + tube.wall_height + 0.04,
                              place_height=grasp + tube.floor_thickness + 0.002,
                              look_period=1.0 / scenario.global_camera.fps)
@@ -139,6 +145,17 @@ def MakeVisualServo(scenario: Scenario, fk_plant: MultibodyPlant | None = None) 
 
 def MakeBehaviours(scenario: Scenario) -> Behaviours:
     return Behaviours(behaviour_settings(scenario))
+
+
+def MakeTranslator(scenario: Scenario) -> Translator:
+    """The translator of the scenario's task."""
+    return Translator(scenario.task)
+
+
+def MakePlanner(scenario: Scenario, tool: str | None = None, hypothesis=None) -> PrologPlanner:
+    """The planner of the scenario's task, with `tool` and the tool_pose `hypothesis` (None: any tool; the task's
+    default hypothesis)."""
+    return PrologPlanner(scenario.task, tool=tool, hypothesis=hypothesis)
 
 
 def MakeIkController(scenario: Scenario) -> IkController:

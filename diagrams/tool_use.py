@@ -18,23 +18,23 @@ from diagrams.system_config import (
     MakeGripperController,
     MakeIkController,
     MakeObjectDetector,
+    MakePlanner,
+    MakeTranslator,
     MakeVisualServo,
 )
-from systems.planner import PrologPlanner
-from systems.translator import Translator
 
 
 def MakeToolUseDiagram(scenario: Scenario, tool: str | None = None, hypothesis=None,
                        meshcat: Meshcat | None = None) -> Diagram:
     """`tool` is the perception id of the tool to use (None: any the planner finds; the planner's `set_choice`
     chooses it later in a context); `hypothesis` the tool_pose clause the planner plans with, as [Head | Body]
-    Terms with Vars (None: the paper's default)."""
+    Terms with Vars (None: the paper's default for the scenario's task)."""
     fk_plant = MakeFkPlant()
     builder = DiagramBuilder()
     station = builder.AddNamedSystem("station", MakeStation(scenario, meshcat))
     detector = builder.AddNamedSystem("object_detector", MakeObjectDetector(scenario, fk_plant))
-    translator = builder.AddNamedSystem("translator", Translator())
-    planner = builder.AddNamedSystem("planner", PrologPlanner(tool=tool, hypothesis=hypothesis))
+    translator = builder.AddNamedSystem("translator", MakeTranslator(scenario))
+    planner = builder.AddNamedSystem("planner", MakePlanner(scenario, tool, hypothesis))
     behaviours = builder.AddNamedSystem("behaviours", MakeBehaviours(scenario))
     ik = builder.AddNamedSystem("ik_controller", MakeIkController(scenario))
     gripper = builder.AddNamedSystem("gripper_controller", MakeGripperController(scenario))

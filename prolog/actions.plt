@@ -12,7 +12,7 @@ default_hypothesis([tool_pose(H, K, C, T), attached_end(H, K, back), in_tube_sid
 % The tube, the cube against its left wall, and tool_1 (hook on the left at the back end) placed with
 % its hook on the cube's back face, held by the gripper in grasp 1; in the tube's frame, the tube at the origin.
 positioned_state(State) :-
-    abstract_state(world([tube(tube, pose(0.0, 0.0, 0.0), box(0.0, -0.07, 0.30, 0.07), box(0.0, -0.06, 0.29, 0.06)),
+    abstract_state(tube, world([tube(tube, pose(0.0, 0.0, 0.0), box(0.0, -0.07, 0.30, 0.07), box(0.0, -0.06, 0.29, 0.06)),
                           cube(cube, pose(0.105, 0.035, 0.0), box(-0.025, -0.025, 0.025, 0.025)),
                           tool(tool_1, pose(0.01, -0.0225, 0.0), box(-0.15, -0.01, 0.15, 0.01),
                                [box(0.12, 0.01, 0.15, 0.06)])],
@@ -28,12 +28,12 @@ holds_in(State, Hypothesis, Handle, Hook, Cube, Tube) :-
 :- begin_tests(default_hypothesis).
 
 test(default_is_the_papers) :-
-    default_tool_pose_hypothesis(Clause),
+    default_tool_pose_hypothesis(tube, Clause),
     assertion(Clause =@= (tool_pose(H, K, C, T) :- attached_end(H, K, back), in_tube_side(C, T, S),
                                                   attached_side(H, K, S), touching(K, C, back))).
 
 test(both_forms_split_alike) :-
-    default_tool_pose_hypothesis(Clause),
+    default_tool_pose_hypothesis(tube, Clause),
     default_hypothesis(List),
     tool_pose_split(Clause, h, k, c, t, C1, P1),
     tool_pose_split(List, h, k, c, t, C2, P2),
@@ -48,18 +48,18 @@ test(find_tool,
      [true(Model =@= [[in_tube(_, _), tool(t), handle(t, h), gripper_empty], [above_tool(t, h)],
                       [above_tool(_, _)], []])]) :-
     default_hypothesis(Hyp),
-    action(Hyp, find_tool(t, h), Pre, Add, Del, Constraints),
+    action(tube, Hyp, find_tool(t, h), Pre, Add, Del, Constraints),
     Model = [Pre, Add, Del, Constraints].
 
 test(grip_tool_needs_a_graspable_tool,
      [true(Model == [[above_tool(t, h), gripper_empty, graspable(t)], [gripping(t, h)], [gripper_empty], []])]) :-
     default_hypothesis(Hyp),
-    action(Hyp, grip_tool(t, h), Pre, Add, Del, Constraints),
+    action(tube, Hyp, grip_tool(t, h), Pre, Add, Del, Constraints),
     Model = [Pre, Add, Del, Constraints].
 
 test(position_tool) :-
     default_hypothesis(Hyp),
-    action(Hyp, position_tool(t, k, c, u), Pre, Add, Del, Constraints),
+    action(tube, Hyp, position_tool(t, k, c, u), Pre, Add, Del, Constraints),
     assertion(Pre =@= [gripping(t, H), hook(t, k), in_tube(c, u),
                        attached_end(H, k, back), in_tube_side(c, u, S), attached_side(H, k, S)]),
     assertion(Add == [touching(k, c, back)]),
@@ -69,7 +69,7 @@ test(position_tool) :-
 
 test(pull_cube) :-
     default_hypothesis(Hyp),
-    action(Hyp, pull_cube(t, k, c, u), Pre, Add, Del, Constraints),
+    action(tube, Hyp, pull_cube(t, k, c, u), Pre, Add, Del, Constraints),
     assertion(Pre =@= [gripping(t, H), hook(t, k), in_tube(c, u),
                        attached_end(H, k, back), in_tube_side(c, u, S), attached_side(H, k, S),
                        touching(k, c, back)]),
@@ -81,26 +81,26 @@ test(pull_cube) :-
 test(move_tool_away,
      [true(Model =@= [[gripping(t, _), cube(c)], [away_from(t, c)], [touching(_, c, _)], []])]) :-
     default_hypothesis(Hyp),
-    action(Hyp, move_tool_away(t, c), Pre, Add, Del, Constraints),
+    action(tube, Hyp, move_tool_away(t, c), Pre, Add, Del, Constraints),
     Model = [Pre, Add, Del, Constraints].
 
 test(ungrip_tool,
      [true(Model =@= [[gripping(t, _), cube(C), away_from(t, C)], [gripper_empty], [gripping(t, _)], []])]) :-
     default_hypothesis(Hyp),
-    action(Hyp, ungrip_tool(t), Pre, Add, Del, Constraints),
+    action(tube, Hyp, ungrip_tool(t), Pre, Add, Del, Constraints),
     Model = [Pre, Add, Del, Constraints].
 
 test(six_actions,
      [true(Names == [find_tool, grip_tool, position_tool, pull_cube, move_tool_away, ungrip_tool])]) :-
-    findall(Name, action_name(Name), Names).
+    findall(Name, action_name(tube, Name), Names).
 
 test(the_tool_use_actions_are_those_the_hypothesis_shapes,
      [true(Names == [position_tool, pull_cube])]) :-
-    findall(Name, uses_tool_pose(Name), Names).
+    findall(Name, uses_tool_pose(tube, Name), Names).
 
 test(the_tool_stays_held_through_placing_pulling_and_moving_it_away,
      [true(Names == [position_tool, pull_cube, move_tool_away])]) :-
-    findall(Name, keeps_tool_held(Name), Names).
+    findall(Name, keeps_tool_held(tube, Name), Names).
 
 :- end_tests(action_models).
 
@@ -116,13 +116,13 @@ test(another_clause_changes_position_tool) :-
     tool_pose_split(Hyp, h, k, c, t, Conditions, Placement),
     assertion(Conditions == [attached_end(h, k, back)]),
     assertion(Placement == [in_free_space(h, t)]),
-    action(Hyp, position_tool(tool, k, c, t), Pre, Add, _, _),
+    action(tube, Hyp, position_tool(tool, k, c, t), Pre, Add, _, _),
     Pre = [gripping(tool, Handle)|_],
     assertion(Add == [in_free_space(Handle, t)]).
 
 test(another_list_changes_pull_cube) :-
     Hyp = [tool_pose(H, K, C, _), attached_side(H, K, left), touching(K, C, front)],
-    action(Hyp, pull_cube(t, k, c, u), Pre, _, _, _),
+    action(tube, Hyp, pull_cube(t, k, c, u), Pre, _, _, _),
     assertion(Pre =@= [gripping(t, H2), hook(t, k), in_tube(c, u),
                        attached_side(H2, k, left), touching(k, c, front)]).
 
@@ -130,9 +130,9 @@ test(another_list_changes_pull_cube) :-
 test(each_call_uses_its_own_hypothesis) :-
     default_hypothesis(Default),
     Other = [tool_pose(H, K, C, _), attached_side(H, K, right), touching(K, C, front)],
-    action(Other, position_tool(t, k, c, u), _, AddOther, _, _),
-    action(Default, position_tool(t, k, c, u), _, AddDefault, _, _),
-    action(Other, position_tool(t, k, c, u), _, AddOtherAgain, _, _),
+    action(tube, Other, position_tool(t, k, c, u), _, AddOther, _, _),
+    action(tube, Default, position_tool(t, k, c, u), _, AddDefault, _, _),
+    action(tube, Other, position_tool(t, k, c, u), _, AddOtherAgain, _, _),
     assertion(AddOther == [touching(k, c, front)]),
     assertion(AddDefault == [touching(k, c, back)]),
     assertion(AddOtherAgain == AddOther),
@@ -143,7 +143,7 @@ test(empty_body) :-
     assertion(Conditions-Placement == []-[]).
 
 test(rejects_non_world_literal, [error(domain_error(world_literal, flies(_)))]) :-
-    action([tool_pose(H, _, _, _), flies(H)], position_tool(t, k, c, u), _, _, _, _).
+    action(tube, [tool_pose(H, _, _, _), flies(H)], position_tool(t, k, c, u), _, _, _, _).
 
 test(rejects_wrong_head, [error(type_error(tool_pose_head, pose(_)))]) :-
     tool_pose_split((pose(_) :- true), _, _, _, _, _, _).
@@ -152,6 +152,6 @@ test(rejects_non_hypothesis, [error(type_error(tool_pose_hypothesis, 42))]) :-
     tool_pose_split(42, _, _, _, _, _, _).
 
 test(needs_a_hypothesis, [error(instantiation_error)]) :-
-    action(_, pull_cube(t, k, c, u), _, _, _, _).
+    action(tube, _, pull_cube(t, k, c, u), _, _, _, _).
 
 :- end_tests(tool_pose_hypothesis).

@@ -77,7 +77,7 @@ in_world(Scene, Tool, Placement, world(Aligned, [held(tool, 1)], gripper(0.04166
 % every_literal_holds(+World, +VS): every body literal of h_s holds in World, the head being the tool's.
 every_literal_holds(World, version_space(clause(Head, Hs, _), _, _, _)) :-
     copy_term(Head-Hs, tool_pose(tool_grasp_1, tool_hook_1, cube, tube)-Literals),
-    forall(member(L, Literals), assertion(holds(World, L))).
+    forall(member(L, Literals), assertion(holds(tube, World, L))).
 
 :- begin_tests(design).
 
@@ -111,7 +111,7 @@ test(the_solver_places_the_designed_tool_keeping_every_literal) :-
     design(VS, Scene, design(Tool, _, _, _)),
     in_world(Scene, Tool, placement(-0.40, -0.30), Held),  % held, in front of the tube
     % the tube's frame is W here: the solver's pose is the handle's centre, aligned with the tube
-    position_goal([Head|Hs], Held, position_tool(tool, tool_hook_1, cube, tube), pose(X, Y, Dropped)),
+    position_goal(tube, [Head|Hs], Held, position_tool(tool, tool_hook_1, cube, tube), pose(X, Y, Dropped)),
     assertion(Dropped == []),
     in_world(Scene, Tool, placement(X, Y), Placed),
     every_literal_holds(Placed, VS).

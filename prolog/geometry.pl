@@ -32,6 +32,10 @@
 */
 :- module(geometry, [
     meaning/3,
+    inside/3,
+    centre_x/2,
+    centre_y/2,
+    side_of/5,
     part_size/3,
     satisfied/1,
     post/1,
@@ -43,19 +47,15 @@
 :- use_module(library(lists)).
 :- use_module(library(clpr), [{}/1]).
 
+:- multifile meaning/3.                 % each task module adds its situation literals' meanings
+
 %!  meaning(?Literal, +Slack, -Constraints) is nondet.
 %   Constraints, a list of comparisons that must all hold, are what Literal means with Slack, Literal being
 %   a literal with boxes (in one frame) or sizes in place of its objects. A value the literal takes (a side,
 %   an end, a face, a depth) may be left unbound: there is a solution for each value, in the vocabulary's
-%   order. The literals:
+%   order. The literals every task shares (each task's situation literals are stated in its task module,
+%   tube_task.pl and reach_task.pl, as clauses of this predicate):
 %
-%     in_tube(CubeBox, TubeBox)                     the cube's centre within the tube's box (no slack:
-%                                                   the box is the tube's outer one);
-%     in_tube_side(CubeBox, TubeBox, Side)          in the tube, its centre clearly left (+y) or right
-%                                                   (-y) of the tube's axis;
-%     in_tube_depth(CubeBox, TubeBox, Depth)        in the tube, its centre clearly in the front half
-%                                                   (shallow), or not (deep);
-%     out_of_tube(CubeBox, TubeBox)                 its centre clearly in front of the mouth (min x);
 %     attached_end(HandleBox, HookBox, End)         in the tool's frame: the hook's back face (+x) at
 %                                                   the handle's back end (back); its front face at the
 %                                                   front end and clearly not at the back (front);
@@ -83,22 +83,6 @@
 %                                                   right.
 %
 %   Sizes are part_size/3's. Fails for a Literal that is none of these.
-meaning(in_tube(Cube, Tube), _, Constraints) :-
-    inside(Cube, Tube, Constraints).
-meaning(in_tube_side(Cube, Tube, Side), slack(Clearly, _), Constraints) :-
-    inside(Cube, Tube, Inside),
-    centre_y(Cube, Y),
-    centre_y(Tube, Axis),
-    side_of(Side, Axis, Y, Clearly, Comparison),
-    append(Inside, [Comparison], Constraints).
-meaning(in_tube_depth(Cube, Tube, Depth), Slack, Constraints) :-
-    inside(Cube, Tube, Inside),
-    centre_x(Cube, X),
-    centre_x(Tube, Middle),
-    depth_of(Depth, X, Middle, Slack, Comparison),
-    append(Inside, [Comparison], Constraints).
-meaning(out_of_tube(Cube, box(X0, _, _, _)), slack(Clearly, _), [clearly_less(X, X0, Clearly)]) :-
-    centre_x(Cube, X).
 meaning(attached_end(box(_, _, HX1, _), box(_, _, KX1, _), back), slack(_, Within),
         [at_most(HX1, KX1, Within)]).
 meaning(attached_end(box(HX0, _, HX1, _), box(KX0, _, KX1, _), front), slack(Clearly, Within),
@@ -138,22 +122,23 @@ all_apart([Part|Parts], Cube, Slack, Constraints) :-
     append(Apart, More, Constraints),
     all_apart(Parts, Cube, Slack, More).
 
-% inside(Box, TubeBox, Constraints): Box's centre within TubeBox.
+%!  inside(?Box, ?Area, -Constraints) is det.
+%   Box's centre within the box Area (no slack).
 inside(Box, box(X0, Y0, X1, Y1),
        [at_most(X0, X, 0), at_most(X, X1, 0), at_most(Y0, Y, 0), at_most(Y, Y1, 0)]) :-
     centre_x(Box, X),
     centre_y(Box, Y).
 
+%!  centre_x(?Box, -X) is det.
+%!  centre_y(?Box, -Y) is det.
+%   The expression of the box's centre along x (y).
 centre_x(box(X0, _, X1, _), (X0 + X1) / 2).
 centre_y(box(_, Y0, _, Y1), (Y0 + Y1) / 2).
 
-% side_of(Side, Axis, Y, Clearly, Comparison): Y is clearly on Side (left: +y) of Axis.
+%!  side_of(?Side, +Axis, +Y, +Clearly, -Comparison) is nondet.
+%   Comparison says Y is clearly on Side (left: +y) of Axis.
 side_of(left, Axis, Y, Clearly, clearly_less(Axis, Y, Clearly)).
 side_of(right, Axis, Y, Clearly, clearly_less(Y, Axis, Clearly)).
-
-% depth_of(Depth, X, Middle, Slack, Comparison): X is in the front half (shallow) or not (deep).
-depth_of(shallow, X, Middle, slack(Clearly, _), clearly_less(X, Middle, Clearly)).
-depth_of(deep, X, Middle, slack(_, Within), at_most(Middle, X, Within)).
 
 % touching(Face, PartBox, CubeBox, Slack, Constraints): the part's facing side about equal to the cube's
 % Face, their extents along it overlapping clearly.

@@ -6,16 +6,19 @@
     sorts by name, not by Prolog's standard order): every predicate here that takes a state sorts it
     first, so set operations, examples and candidates do not depend on the order it came in.
 
+    - Nothing here names a task: the task (task.pl) is an argument where its goal, its place or its
+      action models are needed, and everything else follows from the examples.
     - The demonstration is segmented by explaining each change between consecutive states by the
-      effects of an action the robot already knows (known_action/1: the actions of Table 1 whose
+      effects of an action the robot already knows (known_action/2: the actions of Table 1 whose
       model does not depend on the tool_pose hypothesis, find_tool, grip_tool, move_tool_away and
-      ungrip_tool). The change that achieves the task (the cube out of the tube) matches none: it
-      is the new tool action, and the literals true just before it are its preconditions.
-    - An example is clause(tool_pose(Handle, Hook, Cube, Tube), Body, Types) (subsumption.pl): Body
+      ungrip_tool). The change that achieves the task's goal (in the tube task, the cube out of the
+      tube) matches none: it is the new tool action, and the literals true just before it are its
+      preconditions.
+    - An example is clause(tool_pose(Handle, Hook, Cube, Place), Body, Types) (subsumption.pl): Body
       is the literals of a state about the tool's handle in one grasp (world.pl: the Handle object of
-      the end the hand takes), one of its hooks, the cube and the tube only (type literals left out:
-      they are the typing), in standard order; Types types every object and gives each attribute
-      value its kind (side, end, depth).
+      the end the hand takes), one of its hooks, the cube and the task's place (the tube) only (type
+      literals left out: they are the typing), in standard order; Types types every object and gives
+      each attribute value its kind (side, end, depth).
     - A candidate is one way to try a tool: use(Tool, Handle, Hook), a tool in one of its two grasps
       with one of its hooks, with its example.
     - The version space is version_space(Hs, G, Positives, Negatives) (version_space.pl): G is its
@@ -51,11 +54,11 @@
     - Everything here is pure: the version space is an argument; nothing is asserted.
 */
 :- module(learner, [
-    known_action/1,
+    known_action/2,
     tool_action_preconditions/3,
     tool_action_model/3,
-    example/6,
-    candidates/2,
+    example/7,
+    candidates/3,
     experiment_hypothesis/3,
     general_hypothesis/2,
     select_tool/4,
@@ -75,49 +78,51 @@
 :- use_module(version_space, [hg_clause/3, hg_union/3, portray_hypothesis/2, hypothesis_variable_names/2]).
 :- use_module(subsumption, [match_hypothesis/5, rank_tools/4]).
 :- use_module(hg_search, [condition_literal/1]).
+:- use_module(task, [task_goal/2, task_pending/4, task_place/2]).
 
-%!  known_action(?Name) is nondet.
-%   The robot's background knowledge before learning: the actions whose model does not depend on the
-%   tool_pose hypothesis (actions:uses_tool_pose/1).
-known_action(Name) :-
-    action_name(Name),
-    \+ uses_tool_pose(Name).
+%!  known_action(+Task, ?Name) is nondet.
+%   The robot's background knowledge before learning: the actions of Task whose model does not depend on
+%   the tool_pose hypothesis (actions:uses_tool_pose/2).
+known_action(Task, Name) :-
+    action_name(Task, Name),
+    \+ uses_tool_pose(Task, Name).
 
-%!  tool_action_preconditions(+Trace, +Goal, -Before) is semidet.
-%   Before is the state just before the first change of Trace that makes Goal true and that no known
-%   action explains.
-tool_action_preconditions(Trace, Goal, Before) :-
-    tool_action_model(Trace, Goal, action(_, Before, _, _)).
+%!  tool_action_preconditions(+Task, +Trace, -Before) is semidet.
+%   Before is the state just before the first change of Trace that makes Task's goal true and that no
+%   known action explains.
+tool_action_preconditions(Task, Trace, Before) :-
+    tool_action_model(Task, Trace, action(_, Before, _, _)).
 
-%!  tool_action_model(+Trace, +Goal, -Action) is semidet.
+%!  tool_action_model(+Task, +Trace, -Action) is semidet.
 %   The new action the demonstration shows: Action = action(tool_action, Pre, Add, Delete) for the first
-%   change of Trace that makes Goal true and that no known action explains; Pre is the state before it,
-%   Add and Delete what the change added and removed, all sorted.
-tool_action_model(Trace, Goal, Action) :-
+%   change of Trace that makes Task's goal true and that no known action explains; Pre is the state before
+%   it, Add and Delete what the change added and removed, all sorted.
+tool_action_model(Task, Trace, Action) :-
+    task_goal(Task, Goal),
     maplist(sort, Trace, States),
-    new_action(States, Goal, Action).
+    new_action(States, Task-Goal, Action).
 
-new_action([Before, After|_], Goal, action(tool_action, Before, Added, Deleted)) :-
+new_action([Before, After|_], Task-Goal, action(tool_action, Before, Added, Deleted)) :-
     memberchk(Goal, After),
     \+ memberchk(Goal, Before),
-    \+ explained(Before, After, Goal),
+    \+ explained(Task, Before, After, Goal),
     !,
     ord_subtract(After, Before, Added),
     ord_subtract(Before, After, Deleted).
 new_action([_|States], Goal, Action) :-
     new_action(States, Goal, Action).
 
-% explained(+Before, +After, +Goal): a known action that makes Goal true accounts for the change from
+% explained(+Task, +Before, +After, +Goal): a known action that makes Goal true accounts for the change from
 % Before to After, two sorted states: its add effects appear and its delete effects vanish. Only the
 % effects are matched: some preconditions (above_tool/1) are not perceived. An action that does not
 % add Goal explains none of it (a pull that also left the tool apart from the cube looks like
 % move_tool_away's effects, and still takes the cube out).
-explained(Before, After, Goal) :-
+explained(Task, Before, After, Goal) :-
     ord_subtract(After, Before, Added),
     ord_subtract(Before, After, Deleted),
-    known_action(Name),
-    default_tool_pose_hypothesis(Any),          % the known actions do not use the hypothesis
-    action(Any, Action, _, Add, Delete, _),
+    known_action(Task, Name),
+    default_tool_pose_hypothesis(Task, Any),    % the known actions do not use the hypothesis
+    action(Task, Any, Action, _, Add, Delete, _),
     functor(Action, Name, _),
     Add \== [],
     subset_of(Add, Added),
@@ -130,25 +135,33 @@ subset_of([L|Ls], State) :-
     member(L, State),
     subset_of(Ls, State).
 
-%!  example(+State, +Tool, +Handle, +Hook, -Example, -Found) is det.
+%!  example(+Task, +State, +Tool, +Handle, +Hook, -Example, -Found) is det.
 %   Example is the ground clause for Tool used in the grasp of its Handle with Hook in State (Found =
-%   true), its body in standard order, or Found = false when State has no cube in a tube, or Handle or
-%   Hook is not a part of Tool.
-example(State0, Tool, Handle, Hook, clause(tool_pose(Handle, Hook, Cube, Tube), Body, Types), true) :-
+%   true), its body in standard order, or Found = false when State has no cube and no place of Task (the
+%   task still to do for them, or else any), or Handle or Hook is not a part of Tool.
+example(Task, State0, Tool, Handle, Hook, clause(tool_pose(Handle, Hook, Cube, Place), Body, Types), true) :-
     sort(State0, State),
     memberchk(handle(Tool, Handle), State),
     memberchk(hook(Tool, Hook), State),
-    (   memberchk(in_tube(Cube, Tube), State)
+    task_place(Task, PlaceKind),
+    (   task_pending(Task, Cube, Place, Pending), all_in(Pending, State)
     ->  true
-    ;   memberchk(cube(Cube), State), memberchk(tube(Tube), State)
+    ;   PlaceType =.. [PlaceKind, Place],
+        memberchk(cube(Cube), State), memberchk(PlaceType, State)
     ),
     !,
-    include(about([Handle, Hook, Cube, Tube]), State, Body),
-    Types0 = [Handle-handle, Hook-hook, Cube-cube, Tube-tube, Tool-tool],
+    include(about([Handle, Hook, Cube, Place]), State, Body),
+    Types0 = [Handle-handle, Hook-hook, Cube-cube, Place-PlaceKind, Tool-tool],
     findall(V-value(Kind), (member(L, Body), arg(_, L, V), value_kind(V, Kind)), Values),
     sort(Values, Kinds),
     append(Types0, Kinds, Types).
-example(_, _, _, _, none, false).
+example(_, _, _, _, _, none, false).
+
+% all_in(Literals, State): each of Literals is one of State, under one binding.
+all_in([], _).
+all_in([L|Ls], State) :-
+    member(L, State),
+    all_in(Ls, State).
 
 % about(Objects, Literal): Literal is not a type literal and is about Objects only.
 about(Objects, Literal) :-
@@ -157,12 +170,12 @@ about(Objects, Literal) :-
     forall(arg(_, Literal, A), ( memberchk(A, Objects) ; value_kind(A, _) )).
 
 
-%!  candidates(+State, -Candidates) is det.
+%!  candidates(+Task, +State, -Candidates) is det.
 %   One use(Tool, Handle, Hook)-Example per tool, grasp (the Handle object of each end the hand may
-%   take) and hook of State, in standard order: the ways the robot could try a tool. A tool the gripper
-%   cannot hold (no graspable/1 in State) is none: trying it would teach nothing of the tool pose, so it
-%   is never an example.
-candidates(State0, Candidates) :-
+%   take) and hook of State, in standard order: the ways the robot could try a tool for Task. A tool the
+%   gripper cannot hold (no graspable/1 in State) is none: trying it would teach nothing of the tool pose,
+%   so it is never an example.
+candidates(Task, State0, Candidates) :-
     sort(State0, State),
     findall(use(Tool, Handle, Hook),
             ( member(tool(Tool), State), memberchk(graspable(Tool), State),
@@ -170,7 +183,7 @@ candidates(State0, Candidates) :-
             Uses),
     findall(Use-Example,
             ( member(Use, Uses), Use = use(Tool, Handle, Hook),
-              example(State, Tool, Handle, Hook, Example, true) ),
+              example(Task, State, Tool, Handle, Hook, Example, true) ),
             Candidates).
 
 %!  experiment_hypothesis(+VersionSpace, +Example, -Hypothesis) is det.

@@ -58,7 +58,7 @@ demonstration([S0, S1, S2, S3, S4]) :-
 
 test(segment_finds_the_state_before_the_unexplained_pull) :-
     demonstration(Trace),
-    tool_action_preconditions(Trace, out_of_tube(cube, tube), Before),
+    tool_action_preconditions(tube, Trace, Before),
     nth1(3, Trace, Placed),
     msort(Placed, Before).
 
@@ -69,7 +69,7 @@ test(the_fixture_is_not_in_standard_order) :-
 
 test(the_new_action_model_holds_the_change_no_known_action_explains) :-
     demonstration(Trace),
-    tool_action_model(Trace, out_of_tube(cube, tube), action(tool_action, Pre, Add, Delete)),
+    tool_action_model(tube, Trace, action(tool_action, Pre, Add, Delete)),
     assertion(Add == [out_of_tube(cube, tube)]),
     assertion(Delete == [in_free_space(tool_1_grasp_1, tube), in_free_space(tool_1_grasp_2, tube),
                          in_tube(cube, tube), in_tube_side(cube, tube, left),
@@ -81,22 +81,22 @@ test(the_new_action_model_holds_the_change_no_known_action_explains) :-
 test(the_new_action_model_does_not_depend_on_the_order_of_states) :-
     demonstration(Trace),
     maplist(reverse, Trace, Reversed),
-    tool_action_model(Trace, out_of_tube(cube, tube), Action1),
-    tool_action_model(Reversed, out_of_tube(cube, tube), Action2),
+    tool_action_model(tube, Trace, Action1),
+    tool_action_model(tube, Reversed, Action2),
     assertion(Action1 == Action2).
 
 test(examples_do_not_depend_on_the_order_of_states) :-
     demonstration([_, _, Placed|_]),
     reverse(Placed, Reversed),
-    example(Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, E1, true),
-    example(Reversed, tool_1, tool_1_grasp_1, tool_1_hook_1, E2, true),
+    example(tube, Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, E1, true),
+    example(tube, Reversed, tool_1, tool_1_grasp_1, tool_1_hook_1, E2, true),
     assertion(E1 == E2),
     E1 = clause(_, Body, _),
     assertion(msort(Body, Body)).
 
 test(segment_fails_when_the_goal_is_never_seen, [fail]) :-
     demonstration([S0, S1, S2|_]),
-    tool_action_preconditions([S0, S1, S2], out_of_tube(cube, tube), _).
+    tool_action_preconditions(tube, [S0, S1, S2], _).
 
 test(a_pull_that_also_leaves_the_tool_apart_from_the_cube_is_a_new_action) :-
     % The change looks like move_tool_away's (away_from added, touching deleted), which does not take the
@@ -104,23 +104,18 @@ test(a_pull_that_also_leaves_the_tool_apart_from_the_cube_is_a_new_action) :-
     demonstration([S0, S1, S2|_]),
     state([gripping(tool_1, tool_1_grasp_1), away_from(tool_1, cube), out_of_tube(cube, tube)],
           [gripper_empty, in_tube(cube, tube), in_tube_side(cube, tube, left)], Pulled),
-    tool_action_model([S0, S1, S2, Pulled], out_of_tube(cube, tube), action(tool_action, Pre, Add, _)),
+    tool_action_model(tube, [S0, S1, S2, Pulled], action(tool_action, Pre, Add, _)),
     assertion(Add == [away_from(tool_1, cube), out_of_tube(cube, tube)]),
     msort(S2, Placed),
     assertion(Pre == Placed).
 
 test(the_known_actions_are_those_that_do_not_use_the_tool_pose,
      [true(Names == [find_tool, grip_tool, move_tool_away, ungrip_tool])]) :-
-    findall(Name, known_action(Name), Names).
-
-test(grip_is_explained_by_a_known_action) :-
-    demonstration([S0, S1|_]),
-    % gripping is an effect of grip_tool, so a goal made true by the same change would not be "new".
-    \+ tool_action_preconditions([S0, S1], gripping(tool_1, tool_1_grasp_1), _).
+    findall(Name, known_action(tube, Name), Names).
 
 test(example_holds_the_tool_pose_objects_and_their_typing) :-
     demonstration([_, _, Placed|_]),
-    example(Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, clause(Head, Body, Types), true),
+    example(tube, Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, clause(Head, Body, Types), true),
     Head == tool_pose(tool_1_grasp_1, tool_1_hook_1, cube, tube),
     memberchk(touching(tool_1_hook_1, cube, back), Body),
     memberchk(attached_side(tool_1_grasp_1, tool_1_hook_1, left), Body),
@@ -134,25 +129,25 @@ test(example_holds_the_tool_pose_objects_and_their_typing) :-
 
 test(example_of_a_non_hook_is_not_found) :-
     demonstration([S0|_]),
-    example(S0, tool_1, tool_1_grasp_1, tool_1_grasp_2, none, Found),
+    example(tube, S0, tool_1, tool_1_grasp_1, tool_1_grasp_2, none, Found),
     Found == false.
 
 test(candidates_one_per_tool_grasp_and_hook) :-
     demonstration([S0|_]),
-    candidates(S0, Candidates),
+    candidates(tube, S0, Candidates),
     pairs_keys(Candidates, Uses),
     Uses == [use(tool_1, tool_1_grasp_1, tool_1_hook_1), use(tool_1, tool_1_grasp_2, tool_1_hook_1),
              use(tool_2, tool_2_grasp_1, tool_2_hook_1), use(tool_2, tool_2_grasp_2, tool_2_hook_1)].
 
 test(experiment_takes_the_conditions_of_g_the_candidate_meets_and_hs_placement) :-
     demonstration([S0, _, Placed|_]),
-    example(Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, Demo, true),
+    example(tube, Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, Demo, true),
     init_version_space(Demo, VS0),
     VS0 = version_space(clause(_, HsBody, _), _, _, _),
     member(Side, HsBody), Side = attached_side(_, _, left), !,
     VS = version_space(clause(H, HsBody, T), [[Side]], [], []),
     VS0 = version_space(clause(H, _, T), _, _, _),
-    example(S0, tool_1, tool_1_grasp_1, tool_1_hook_1, Left, true),
+    example(tube, S0, tool_1, tool_1_grasp_1, tool_1_hook_1, Left, true),
     experiment_hypothesis(VS, Left, [Head|Body]),
     Head = tool_pose(_, _, _, _),
     Body = [First|Placement],
@@ -161,30 +156,30 @@ test(experiment_takes_the_conditions_of_g_the_candidate_meets_and_hs_placement) 
     memberchk(touching(_, _, back), Placement),
     \+ ( member(L, Placement), L = attached_end(_, _, _) ),
     % tool_2's hook is on the right: it meets no clause of G, and runs with the placement alone
-    example(S0, tool_2, tool_2_grasp_1, tool_2_hook_1, Right, true),
+    example(tube, S0, tool_2, tool_2_grasp_1, tool_2_hook_1, Right, true),
     experiment_hypothesis(VS, Right, [_|Beyond]),
     \+ memberchk(Side, Beyond).
 
 test(a_tool_the_gripper_cannot_hold_is_no_candidate) :-
     demonstration([S0|_]),
     subtract(S0, [graspable(tool_2)], S),
-    candidates(S, Candidates),
+    candidates(tube, S, Candidates),
     findall(T, member(use(T, _, _)-_, Candidates), Tools),
     Tools == [tool_1, tool_1].
 
 test(select_tool_prefers_the_tool_most_like_the_demonstration) :-
     demonstration([S0, _, Placed|_]),
-    example(Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, Demo, true),
+    example(tube, Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, Demo, true),
     init_version_space(Demo, VS),
-    candidates(S0, Candidates),
+    candidates(tube, S0, Candidates),
     select_tool(VS, Candidates, [], choice(Use, _, _, How)),
     Use-How == use(tool_1, tool_1_grasp_1, tool_1_hook_1)-exploit.
 
 test(select_tool_skips_what_failed_here) :-
     demonstration([S0, _, Placed|_]),
-    example(Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, Demo, true),
+    example(tube, Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, Demo, true),
     init_version_space(Demo, VS),
-    candidates(S0, Candidates),
+    candidates(tube, S0, Candidates),
     select_tool(VS, Candidates, [use(tool_1, tool_1_grasp_1, tool_1_hook_1)], choice(Use1, _, _, _)),
     assertion(Use1 == use(tool_1, tool_1_grasp_2, tool_1_hook_1)),
     select_tool(VS, Candidates, [use(tool_1, tool_1_grasp_1, tool_1_hook_1), use(tool_1, tool_1_grasp_2, tool_1_hook_1)],
@@ -193,11 +188,11 @@ test(select_tool_skips_what_failed_here) :-
 
 test(select_tool_goes_beyond_the_version_space_when_hg_rejects_all) :-
     demonstration([S0, _, Placed|_]),
-    example(Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, Demo, true),
+    example(tube, Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, Demo, true),
     init_version_space(Demo, version_space(Hs, _, P, N)),
     Hs = clause(_, HsBody, _),
     member(Narrow, HsBody), Narrow = narrower(_, _), !,
-    candidates(S0, Candidates),
+    candidates(tube, S0, Candidates),
     select_tool(version_space(Hs, [[Narrow]], P, N), Candidates,
                 [use(tool_1, tool_1_grasp_1, tool_1_hook_1), use(tool_1, tool_1_grasp_2, tool_1_hook_1)],
                 choice(use(Tool, _, _), _, _, How)),
@@ -205,9 +200,9 @@ test(select_tool_goes_beyond_the_version_space_when_hg_rejects_all) :-
 
 test(select_tool_fails_when_every_candidate_was_tried, [fail]) :-
     demonstration([S0, _, Placed|_]),
-    example(Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, Demo, true),
+    example(tube, Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, Demo, true),
     init_version_space(Demo, VS),
-    candidates(S0, Candidates),
+    candidates(tube, S0, Candidates),
     pairs_keys(Candidates, Uses),
     select_tool(VS, Candidates, Uses, _).
 
@@ -251,14 +246,14 @@ config_state(config(Side, Depth), Tools, State) :-
 % option(+Config, +Tools, -Option): Config-Candidates for the Tools.
 option(Config, Tools, Config-Candidates) :-
     config_state(Config, Tools, State),
-    candidates(State, Candidates).
+    candidates(tube, State, Candidates).
 
 % scene_vs(-VS): the version space after the teacher's demonstration with tool_1 in grasp 1, the cube
 % against the left wall at a shallow depth, the hook touching its back.
 scene_vs(VS) :-
     config_state(config(left, shallow), [tool_1], S0),
     append(S0, [touching(tool_1_hook_1, cube, back), in_free_space(tool_1_grasp_1, tube)], Placed),
-    example(Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, Demo, true),
+    example(tube, Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, Demo, true),
     init_version_space(Demo, VS).
 
 % learned(+Trials, +VS0, -VS): VS0 updated by each Outcome-Config-Tool (the table's example, in grasp 1)
@@ -269,7 +264,7 @@ learned([Trial|Trials], VS0, VS) :-
     config_state(Config, [Tool], State),
     atom_concat(Tool, '_hook_1', Hook),
     atomic_list_concat([Tool, '_grasp_', Grasp], Handle),
-    example(State, Tool, Handle, Hook, Example, true),
+    example(tube, State, Tool, Handle, Hook, Example, true),
     update_version_space(VS0, Outcome, Example, VS1),
     learned(Trials, VS1, VS).
 
@@ -436,7 +431,7 @@ test(converged_with_the_reasons_why_the_rest_is_untested) :-
 
 test(hypothesis_file_round_trip) :-
     demonstration([_, _, Placed|_]),
-    example(Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, Demo, true),
+    example(tube, Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, Demo, true),
     init_version_space(Demo, version_space(Hs, _, _, _)),
     Hs = clause(_, [First, Second|_], _),
     tmp_file_stream(text, File, Stream), close(Stream),
@@ -450,7 +445,7 @@ test(hypothesis_file_round_trip) :-
 
 test(a_file_of_one_h_g_is_read_as_g_of_one_clause) :-
     demonstration([_, _, Placed|_]),
-    example(Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, Demo, true),
+    example(tube, Placed, tool_1, tool_1_grasp_1, tool_1_hook_1, Demo, true),
     init_version_space(Demo, version_space(Hs, _, _, _)),
     Hs = clause(Head, [First|Body], Types),
     tmp_file_stream(text, File, Stream),

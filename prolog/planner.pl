@@ -12,11 +12,12 @@
     Every task ends with the gripper empty: the robot puts the tool down after using it (Table 1 ends
     with ungrip_tool), so that literal is added to the goal asked for.
 
-    Every call takes the tool_pose hypothesis the tool-use actions use (actions.pl).
+    Every call takes the task (task.pl), whose action models it plans with, and the tool_pose hypothesis the
+    tool-use actions use (actions.pl).
 */
 :- module(planner, [
-    plan/4,
-    planned_effects/4
+    plan/5,
+    planned_effects/5
 ]).
 
 :- use_module(library(apply)).
@@ -25,21 +26,23 @@
 :- use_module(library(ordsets)).
 :- use_module(actions).
 :- use_module(vocabulary, [literal_kind/2, qualitative_value/1, typed_object/2]).
+:- use_module(task, [task_pending/4, task_nothing_to_do/2]).
 
 %!  max_plan_length(-Length) is det.
 %   The longest plan searched for: a guard, well above Table 1's six actions.
 max_plan_length(12).
 
-%!  plan(+Hypothesis, +State, +Goal, -Result) is det.
-%   Result is plan(Actions), a shortest sequence of ground actions that takes State to one where the
-%   goal literal (or list of literals) Goal holds and the gripper is empty, or no_plan(Reason):
+%!  plan(+Task, +Hypothesis, +State, +Goal, -Result) is det.
+%   Result is plan(Actions), a shortest sequence of ground actions of Task that takes State to one where
+%   the goal literal (or list of literals) Goal holds and the gripper is empty, or no_plan(Reason):
 %       no_tool                        the state has no tool;
-%       nothing_in_tube                no cube is in a tube;
+%       Nothing                        nothing is left to do (the task's nothing_to_do/1: in the tube
+%                                      task nothing_in_tube, no cube is in a tube);
 %       no_tool_satisfies(tool_pose)   no tool, hook, cube and tube meet the hypothesis' conditions;
 %       not_graspable(Tools)           the tools that meet them (sorted) are too wide for the gripper;
 %       no_plan_within(Length)         anything else.
 %   Goal must be ground and name only objects of State; otherwise an error names the literal.
-plan(Hypothesis, State0, Goal, Result) :-
+plan(Task, Hypothesis, State0, Goal, Result) :-
     must_be(list, State0),
     goal_literals(Goal, Literals),
     sort(State0, State),
@@ -47,9 +50,9 @@ plan(Hypothesis, State0, Goal, Result) :-
     sort([gripper_empty|Literals], TaskGoal),
     tool_pose_split(Hypothesis, _, _, _, _, _, _),            % a malformed hypothesis is an error here
     split_state(State, Static, Fluents),
-    (   search(Hypothesis, Static, Fluents, TaskGoal, Actions)
+    (   search(Task-Hypothesis, Static, Fluents, TaskGoal, Actions)
     ->  Result = plan(Actions)
-    ;   no_plan_reason(Hypothesis, State, Reason),
+    ;   no_plan_reason(Task, Hypothesis, State, Reason),
         Result = no_plan(Reason)
     ).
 
@@ -86,11 +89,11 @@ static_literal(Literal) :-
     !,
     ( Kind == type ; Kind == structure ).
 
-% transition(Hypothesis, Static, Fluents, Action, Added, Next): Action's preconditions hold in the state
-% Static + Fluents; Added are its (ground) add effects and Next the fluents it leads to: those matching a
-% delete pattern removed, then the add effects added.
-transition(Hypothesis, Static, Fluents, Action, Added, Next) :-
-    action(Hypothesis, Action, Pre, Add, Delete, _),
+% transition(Task-Hypothesis, Static, Fluents, Action, Added, Next): Action's preconditions hold in the
+% state Static + Fluents; Added are its (ground) add effects and Next the fluents it leads to: those matching
+% a delete pattern removed, then the add effects added.
+transition(Task-Hypothesis, Static, Fluents, Action, Added, Next) :-
+    action(Task, Hypothesis, Action, Pre, Add, Delete, _),
     satisfied(Pre, Static, Fluents),
     must_be_ground_effects(Action, Add),
     exclude(matches_any(Delete), Fluents, Kept),
@@ -120,10 +123,11 @@ matches_any(Patterns, Literal) :-
     \+ Pattern \= Literal,
     !.
 
-% search(Hypothesis, Static, Fluents, Goal, Actions): breadth first, one layer of states per plan length.
-search(Hypothesis, Static, Fluents, Goal, Actions) :-
+% search(Task-Hypothesis, Static, Fluents, Goal, Actions): breadth first, one layer of states per plan
+% length.
+search(Model, Static, Fluents, Goal, Actions) :-
     list_to_assoc([Fluents-seen], Seen),
-    breadth_first([Fluents-[]], search(Hypothesis, Static, Goal), Seen, 0, Reversed),
+    breadth_first([Fluents-[]], search(Model, Static, Goal), Seen, 0, Reversed),
     reverse(Reversed, Actions).
 
 breadth_first(Layer, search(_, Static, Goal), _, _, Reversed) :-
@@ -147,8 +151,8 @@ goal_holds([Literal|Literals], Static, Fluents) :-
 % was not seen before, with its reversed plan.
 expand_layer([], _, Seen, Seen, []).
 expand_layer([Fluents-Reversed|Layer], Search, Seen0, Seen, Next) :-
-    Search = search(Hypothesis, Static, _),
-    findall(Action-Succ, transition(Hypothesis, Static, Fluents, Action, _, Succ), Moves),
+    Search = search(Model, Static, _),
+    findall(Action-Succ, transition(Model, Static, Fluents, Action, _, Succ), Moves),
     foldl(keep_unseen(Reversed), Moves, Seen0-Next, Seen1-Rest),
     expand_layer(Layer, Search, Seen1, Seen, Rest).
 
@@ -161,44 +165,56 @@ keep_unseen(Reversed, Action-State, Seen0-Next, Seen-Rest) :-
         Next = [State-[Action|Reversed]|Rest]
     ).
 
-% no_plan_reason(Hypothesis, State, Reason): why no plan exists, first cause first.
-no_plan_reason(_, State, no_tool) :-
+% no_plan_reason(Task, Hypothesis, State, Reason): why no plan exists, first cause first.
+no_plan_reason(_, _, State, no_tool) :-
     \+ memberchk(tool(_), State),
     !.
-no_plan_reason(_, State, nothing_in_tube) :-
-    \+ memberchk(in_tube(_, _), State),
-    !.
-no_plan_reason(Hypothesis, State, Reason) :-
-    setof(Tool, meets_conditions(Hypothesis, State, Tool), Tools),
+no_plan_reason(Task, _, State, Nothing) :-
+    \+ pending_in(Task, State, _, _),
+    !,
+    task_nothing_to_do(Task, Nothing).
+no_plan_reason(Task, Hypothesis, State, Reason) :-
+    setof(Tool, meets_conditions(Task, Hypothesis, State, Tool), Tools),
     !,
     (   memberchk(gripping(_, _), State) ; member(Tool, Tools), memberchk(graspable(Tool), State)
     ->  max_plan_length(Max),
         Reason = no_plan_within(Max)
     ;   Reason = not_graspable(Tools)
     ).
-no_plan_reason(_, _, no_tool_satisfies(tool_pose)).
+no_plan_reason(_, _, _, no_tool_satisfies(tool_pose)).
 
-% meets_conditions(Hypothesis, State, Tool): Tool's handle and a hook of it, with a cube in a tube, meet
-% the conditions of the tool-pose hypothesis in State.
-meets_conditions(Hypothesis, State, Tool) :-
-    member(in_tube(Cube, Tube), State),
+% pending_in(Task, State, Cube, Place): what holds while Task is still to do holds in State, for Cube and
+% Place.
+pending_in(Task, State, Cube, Place) :-
+    task_pending(Task, Cube, Place, Pending),
+    members(Pending, State).
+
+members([], _).
+members([Literal|Literals], State) :-
+    member(Literal, State),
+    members(Literals, State).
+
+% meets_conditions(Task, Hypothesis, State, Tool): Tool's handle and a hook of it, with a cube and a place
+% where the task is still to do, meet the conditions of the tool-pose hypothesis in State.
+meets_conditions(Task, Hypothesis, State, Tool) :-
+    pending_in(Task, State, Cube, Place),
     member(handle(Tool, Handle), State),
     member(hook(Tool, Hook), State),
-    tool_pose_split(Hypothesis, Handle, Hook, Cube, Tube, Conditions, _),
+    tool_pose_split(Hypothesis, Handle, Hook, Cube, Place, Conditions, _),
     split_state(State, Static, Fluents),
     satisfied(Conditions, Static, Fluents).
 
-%!  planned_effects(+Hypothesis, +State, +Actions, -Effects) is det.
-%   Effects lists, for each action of the plan Actions executed from State, its ground add effects:
+%!  planned_effects(+Task, +Hypothesis, +State, +Actions, -Effects) is det.
+%   Effects lists, for each action of the plan Actions of Task executed from State, its ground add effects:
 %   what the planner expects to observe once the action is done.
-planned_effects(Hypothesis, State0, Actions, Effects) :-
+planned_effects(Task, Hypothesis, State0, Actions, Effects) :-
     sort(State0, State),
     split_state(State, Static, Fluents),
-    foldl(planned_effect(Hypothesis, Static), Actions, Effects, Fluents, _).
+    foldl(planned_effect(Task-Hypothesis, Static), Actions, Effects, Fluents, _).
 
-% planned_effect(Hypothesis, Static, Action, Added, Fluents, Next): Action applies, adding Added.
-planned_effect(Hypothesis, Static, Action, Added, Fluents, Next) :-
-    (   transition(Hypothesis, Static, Fluents, Action, Added, Next)
+% planned_effect(Task-Hypothesis, Static, Action, Added, Fluents, Next): Action applies, adding Added.
+planned_effect(Model, Static, Action, Added, Fluents, Next) :-
+    (   transition(Model, Static, Fluents, Action, Added, Next)
     ->  true
     ;   domain_error(applicable_action, Action)
     ).

@@ -9,13 +9,16 @@
 default_hypothesis([tool_pose(H, K, C, T), attached_end(H, K, back), in_tube_side(C, T, S),
                     attached_side(H, K, S), touching(K, C, back)]).
 
-% plan(+State, +Goal, -Result), planned_effects(+State, +Plan, -Effects): with the default hypothesis.
+% plan(+State, +Goal, -Result), planned_effects(+State, +Plan, -Effects): the tube task's, with the default
+% hypothesis; plan(+Hypothesis, +State, +Goal, -Result) with another.
 plan(State, Goal, Result) :-
     default_hypothesis(Hypothesis),
     plan(Hypothesis, State, Goal, Result).
+plan(Hypothesis, State, Goal, Result) :-
+    plan(tube, Hypothesis, State, Goal, Result).
 planned_effects(State, Plan, Effects) :-
     default_hypothesis(Hypothesis),
-    planned_effects(Hypothesis, State, Plan, Effects).
+    planned_effects(tube, Hypothesis, State, Plan, Effects).
 
 % The cube in the tube against its left wall; tool_1 is a straight stick, tool_2 has a hook on the
 % left at the back end in grasp 1 (at the front, on the other side, in grasp 2); both lie on the table.
@@ -160,10 +163,10 @@ test(a_malformed_hypothesis_is_an_error, [error(type_error(tool_pose_hypothesis,
 % The search carries the type and structure literals aside: no action of Table 1 adds or deletes one.
 test(actions_change_no_static_literal) :-
     default_hypothesis(Hyp),
-    forall(( action(Hyp, position_tool(t, k, c, u), _, Add, Del, _)
-           ; action(Hyp, pull_cube(t, k, c, u), _, Add, Del, _)
+    forall(( action(tube, Hyp, position_tool(t, k, c, u), _, Add, Del, _)
+           ; action(tube, Hyp, pull_cube(t, k, c, u), _, Add, Del, _)
            ; member(A, [find_tool(t, h), grip_tool(t, h), move_tool_away(t, c), ungrip_tool(t)]),
-             action(Hyp, A, _, Add, Del, _) ),
+             action(tube, Hyp, A, _, Add, Del, _) ),
            forall(( member(L, Add) ; member(L, Del) ),
                   assertion(\+ ( vocabulary:literal_kind(L, Kind), memberchk(Kind, [type, structure]) )))).
 

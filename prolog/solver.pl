@@ -1,10 +1,10 @@
 /*  The constraint solver: the primitive goal of position_tool (section 4.3, Fig. 2a).
 
     The placement literals of the tool-pose hypothesis and the action's constraints become linear
-    constraints, in library(clpr), on where the held tool goes in the tube's frame U: the frame of the
-    grasp the hand holds it in (world.pl) at (X, Y), its axes along U's (the handle along the tube's
-    axis, its back end, the end away from the hand, towards the back wall). (X, Y) is the handle's
-    centre, whatever the grasp.
+    constraints, in library(clpr), on where the held tool goes in the frame U of the task's place (the
+    tube's, the reach task's zone's; world.pl): the frame of the grasp the hand holds it in at (X, Y),
+    its axes along U's (the handle along the place's axis, its back end, the end away from the hand,
+    away from the robot: towards the tube's back wall). (X, Y) is the handle's centre, whatever the grasp.
     They are posted one literal at a time: the action's physical limits first (the tube's walls), then
     the placement literals. A literal whose constraints cannot hold together with those already posted,
     or that has no numeric form, is left out and reported ("the unsolved constraints are ignored"). Each
@@ -14,14 +14,15 @@
 
     Numeric forms: geometry.pl's meaning of each literal, with every part's box (in the grasp's frame) moved to (X, Y) in
     U, the cube's and the tube's boxes in U, and the slack slack(T, 0), T the perception tolerance: contact
-    and containment exact, every clear comparison by the tolerance. The action's constraints:
+    and containment exact, every clear comparison by the tolerance. The action's constraints are the
+    task's limits (task:task_limits/6), their numeric forms its task_constraint/5. The tube task's:
       between_walls(Tool, Tube)     the whole tool between the side walls (y);
       before_back_wall(Tool, Tube)  the whole tool in front of the back wall (x);
       beside(Handle, Cube, Tube)    the handle on the open side of the cube (the side away from the
                                     wall the cube is against), not across it.
 */
 :- module(solver, [
-    position_goal/4,
+    position_goal/5,
     solve_placement/4
 ]).
 
@@ -31,24 +32,25 @@
 :- use_module(world).
 :- use_module(geometry, [meaning/3, post/1]).
 :- use_module(actions).
+:- use_module(task, [task_constraint/5]).
 
-%!  position_goal(+Hypothesis, +World, +Action, -Pose) is det.
-%   Pose is the primitive goal of Action, position_tool(Tool, Hook, Cube, Tube), in World (world.pl's
-%   term), with the tool_pose Hypothesis (actions.pl):
-%       pose(X, Y, Dropped)     put the frame of the grasp the tool is held in at (X, Y) in Tube's
+%!  position_goal(+Task, +Hypothesis, +World, +Action, -Pose) is det.
+%   Pose is the primitive goal of Action, position_tool(Tool, Hook, Cube, Place), of Task in World
+%   (world.pl's term), with the tool_pose Hypothesis (actions.pl):
+%       pose(X, Y, Dropped)     put the frame of the grasp the tool is held in at (X, Y) in Place's
 %                               frame, aligned with it; Dropped lists the constraint literals that
 %                               were left out;
 %       no_pose(Why)            nothing to move to: Why is preconditions_false (the action's
 %                               preconditions do not hold in the world) or dropped(Literals), when
 %                               not one constraint could be kept.
 %   An error names an argument of Action that is not an object of the world.
-position_goal(Hypothesis, World, Action, Pose) :-
+position_goal(Task, Hypothesis, World, Action, Pose) :-
     must_be_position_action(Action),
-    Action = position_tool(Tool, _, _, Tube),
-    world_view(World, Tube, View),
+    Action = position_tool(Tool, _, _, Place),
+    world_view(Task, World, Place, View),
     forall(arg(_, Action, Id), must_be_known_object(View, Id)),
     view_state(View, State),
-    action(Hypothesis, Action, Pre, Placement, _, Constraints),
+    action(Task, Hypothesis, Action, Pre, Placement, _, Constraints),
     (   holds_all(Pre, State)
     ->  append(Constraints, Placement, Literals),
         placement(View-State, Tool, Literals, Pose)
@@ -136,13 +138,12 @@ boxes_in_place(touching(Part, Cube, Face), View-_, At, touching(PartBox, CubeBox
 boxes_in_place(in_free_space(Part, Tube), View-_, At, in_free_space(PartBox, FreeBox)) :-
     moved(View, Part, At, PartBox),
     free_space_box(View, Tube, FreeBox).
-boxes_in_place(between_walls(Tool, Tube), View-_, At, between_walls(ToolBox, FreeBox)) :-
-    moved(View, Tool, At, ToolBox),
-    free_space_box(View, Tube, FreeBox).
-boxes_in_place(before_back_wall(Tool, Tube), View-_, At, before_back_wall(ToolBox, FreeBox)) :-
-    moved(View, Tool, At, ToolBox),
-    free_space_box(View, Tube, FreeBox).
-boxes_in_place(beside(Handle, Cube, Tube), View-State, At, beside(HandleBox, CubeBox, Side)) :-
-    memberchk(in_tube_side(Cube, Tube, Side), State),
-    moved(View, Handle, At, HandleBox),
-    frame_box(View, Cube, CubeBox).
+boxes_in_place(Limit, View-State, At, Meaning) :-
+    view_task(View, Task),
+    task_constraint(Task, Limit, State, Boxes, Meaning),
+    maplist(box_in_place(View, At), Boxes).
+
+% box_in_place(View, At, Box): the box a task's constraint asks for (task:task_constraint/5).
+box_in_place(View, At, moved(Id, Box)) :- moved(View, Id, At, Box).
+box_in_place(View, _, box(Id, Box)) :- frame_box(View, Id, Box).
+box_in_place(View, _, free(Id, Box)) :- free_space_box(View, Id, Box).

@@ -56,9 +56,9 @@ scene(X_WU, CubePlace, ToolName, ToolPose, Held, World) :-
 
 goal(World, Action, Pose) :-
     default_hypothesis(Hyp),
-    position_goal(Hyp, World, Action, Pose).
+    position_goal(tube, Hyp, World, Action, Pose).
 
-view(World, View) :- world_view(World, tube, View).
+view(World, View) :- world_view(tube, World, tube, View).
 
 close_to(Expected, Actual) :- abs(Expected - Actual) < 1.0e-6.
 
@@ -86,7 +86,7 @@ test(the_pose_makes_the_placement_hold) :-
     world(left, left, [held(tool_1, 1)], World),
     goal(World, position_tool(tool_1, tool_1_hook_1, cube, tube), pose(X, Y, [])),
     scene(pose(0.60, -0.05, 0.0), left, left, pose(X, Y, 0.0), [held(tool_1, 1)], Moved),
-    abstract_state(Moved, State),
+    abstract_state(tube, Moved, State),
     assertion(memberchk(touching(tool_1_hook_1, cube, back), State)),
     assertion(memberchk(in_free_space(tool_1_grasp_1, tube), State)),
     assertion(memberchk(in_free_space(tool_1_hook_1, tube), State)).
@@ -106,7 +106,7 @@ test(the_pose_is_the_held_grasps) :-
     Front = tool(_, _, Handle, Hooks),
     world_at(pose(0.60, -0.05, 0.0), [Tube, Cube, tool(tool_4, pose(X, Y, Turned), Handle, Hooks)],
              [held(tool_4, 2)], Moved),
-    abstract_state(Moved, State),
+    abstract_state(tube, Moved, State),
     assertion(memberchk(touching(tool_4_hook_1, cube, back), State)),
     assertion(memberchk(attached_end(tool_4_grasp_2, tool_4_hook_1, back), State)),
     assertion(memberchk(attached_side(tool_4_grasp_2, tool_4_hook_1, right), State)).
@@ -125,7 +125,7 @@ test(a_tube_at_30_degrees) :-
     Moved = world(Placed, _, _),
     memberchk(tool(tool_1, pose(_, _, ToolYaw), _, _), Placed),
     assertion(close_to(Yaw, ToolYaw)),
-    abstract_state(Moved, State),
+    abstract_state(tube, Moved, State),
     default_hypothesis([tool_pose(tool_1_grasp_1, tool_1_hook_1, cube, tube)|Body]),
     forall(member(L, Body), assertion(memberchk(L, State))),
     assertion(memberchk(in_free_space(tool_1_grasp_1, tube), State)).
@@ -161,7 +161,7 @@ test(unbounded_stays_where_it_is) :-
 
 test(learned_placement_literal_is_solved) :-
     world(left, left, [held(tool_1, 1)], World),
-    position_goal([tool_pose(H, K, C, T), attached_end(H, K, back), in_free_space(H, T), touching(K, C, back)],
+    position_goal(tube, [tool_pose(H, K, C, T), attached_end(H, K, back), in_free_space(H, T), touching(K, C, back)],
                   World, position_tool(tool_1, tool_1_hook_1, cube, tube), pose(X, Y, Dropped)),
     assertion(Dropped == []),
     assertion(close_to(0.01, X)),
@@ -172,7 +172,7 @@ test(each_goal_uses_its_own_hypothesis) :-
     world(left, left, [held(tool_1, 1)], World),
     Action = position_tool(tool_1, tool_1_hook_1, cube, tube),
     Front = [tool_pose(H, K, C, _), attached_end(H, K, back), touching(K, C, front)],
-    position_goal(Front, World, Action, pose(XFront, _, [])),
+    position_goal(tube, Front, World, Action, pose(XFront, _, [])),
     goal(World, Action, pose(XBack, _, [])),
     assertion(close_to(-0.07, XFront)),                    % the hook's back face (T x 0.15) on x 0.08
     assertion(close_to(0.01, XBack)).

@@ -7,7 +7,8 @@
 
     Literal kinds:
       type        what an object is: the typing of an example, never a condition of a hypothesis;
-      situation   where the cube is relative to the tube;
+      situation   where the cube is relative to the task's place: the tube, or the reach task's zone and wall
+                  (each task's are in its module, tube_task.pl and reach_task.pl, with their meanings);
       structure   how a tool is made: which end and side of its handle a hook is on, the parts' sizes against
                   each other and against the tube, and whether its handle fits between the gripper's fingertips.
                   A tool has a handle object for each of its two grasps (world.pl): the handle as the hand
@@ -25,14 +26,15 @@
     value_kind/2,
     cube_face/1,
     qualitative_value/1,
-    object_kind/1,
-    task_goal/1
+    object_kind/1
 ]).
 
 %!  literal_kind(?Template, ?Kind) is nondet.
 %   Template is the most general form of a literal the abstract state can hold, of Kind (see above).
 literal_kind(cube(_), type).
 literal_kind(tube(_), type).
+literal_kind(wall(_), type).
+literal_kind(zone(_), type).
 literal_kind(tool(_), type).
 literal_kind(part_of(_, _), type).
 literal_kind(handle(_, _), type).
@@ -41,6 +43,9 @@ literal_kind(in_tube(_, _), situation).
 literal_kind(in_tube_side(_, _, _), situation).
 literal_kind(in_tube_depth(_, _, _), situation).
 literal_kind(out_of_tube(_, _), situation).
+literal_kind(out_of_reach(_, _), situation).
+literal_kind(within_reach(_, _), situation).
+literal_kind(against_wall(_, _), situation).
 literal_kind(attached_end(_, _, _), structure).
 literal_kind(attached_side(_, _, _), structure).
 literal_kind(narrower(_, _), structure).
@@ -60,13 +65,16 @@ literal_kind(gripper_empty, gripper).
 world_literal(Template) :- literal_kind(Template, _).
 
 %!  type_literal(?Literal) is nondet.
-%   Literal says what an object is (cube/1, tube/1, tool/1, part_of/2, handle/2, hook/2).
+%   Literal says what an object is (cube/1, tube/1, wall/1, zone/1, tool/1, part_of/2, handle/2, hook/2).
 type_literal(Literal) :- literal_kind(Literal, type).
 
 %!  typed_object(?Literal, ?Id) is nondet.
-%   The type literal Literal types the object Id: the cube, the tube, a tool, or a part of a tool.
+%   The type literal Literal types the object Id: the cube, the tube, the wall, the zone, a tool, or a part of
+%   a tool.
 typed_object(cube(Id), Id).
 typed_object(tube(Id), Id).
+typed_object(wall(Id), Id).
+typed_object(zone(Id), Id).
 typed_object(tool(Id), Id).
 typed_object(part_of(Id, _), Id).
 typed_object(handle(_, Id), Id).
@@ -110,7 +118,3 @@ object_kind(tool).
 object_kind(wall).     % the reach task's low block against the cube
 object_kind(zone).     % the reach task's zone drawn on the table
 object_kind(unknown).  % a shape perception cannot place in a class: it has no literals
-
-%!  task_goal(?Goal) is det.
-%   The task: the cube out of the tube.
-task_goal(out_of_tube(cube, tube)).

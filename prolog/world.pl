@@ -9,6 +9,9 @@
         cube(Id, Pose, Extent)                O at the cube's centre;
         tube(Id, Pose, Outer, Free)           O at the middle of the mouth, +x along the axis into the tube;
                                               Outer its footprint, Free its inner floor;
+        wall(Id, Pose, Extent)                the reach task's low block, O at its footprint's centre;
+        zone(Id, Pose, Extent)                the reach task's zone drawn on the table, O at its centre, +x
+                                              the way away from the robot;
         tool(Id, Pose, Handle, Hooks)         the tool's own frame T (docs/conventions.md: +x along the
                                               handle towards the end its hooks are nearer), +y its left;
                                               Hooks a list of boxes.
@@ -24,20 +27,25 @@
     hand takes the handle near T's +x end. Hooks are <Tool>_hook_<N>, N = 1, 2, ... in the record's order,
     whatever the grasp.
 
-    Structural literals compare boxes in the grasp's frame (a tube's in the tube's), so they hold at any
-    pose. Situation and placement literals compare boxes in the tube's frame U (the first tube of the record;
-    W if there is none): the corners of every object and part are mapped into U and bounded, so back (+x),
-    front, left (+y), right and depth are relative to the tube's axis at any yaw.
+    Every call takes the task (task.pl). Its place (task:task_place/2: the tube, the reach task's zone) is
+    the frame U of the situation and the placement literals.
 
-    What each literal means in numbers is prolog/geometry.pl's, read here with the perception tolerance,
-    stated once in tolerance/1, as both slacks. The literals the abstract state can hold, and the words they
-    take, are prolog/vocabulary.pl's.
+    Structural literals compare boxes in the grasp's frame (a tube's in the tube's), so they hold at any
+    pose. Situation and placement literals compare boxes in U (the first object of the task's place kind in
+    the record; W if there is none): the corners of every object and part are mapped into U and bounded, so
+    back (+x), front, left (+y), right and depth are relative to the place's axis at any yaw. The situation
+    literals are the task's (task:task_situation/5), each about a cube.
+
+    What each literal means in numbers is prolog/geometry.pl's (the situation literals' stated in the task's
+    module as its clauses), read here with the perception tolerance, stated once in tolerance/1, as both
+    slacks. The literals the abstract state can hold, and the words they take, are prolog/vocabulary.pl's.
 */
 :- module(world, [
     tolerance/1,
-    abstract_state/2,
-    holds/2,
-    world_view/3,
+    abstract_state/3,
+    holds/3,
+    world_view/4,
+    view_task/2,
     view_state/2,
     known_object/2,
     grasp_name/3,
@@ -52,7 +60,8 @@
 :- use_module(library(lists)).
 :- use_module(library(yall)).
 :- use_module(vocabulary).
-:- use_module(geometry, [numeric_goal/3, part_size/3]).
+:- use_module(geometry, [numeric_goal/3, part_size/3, meaning/3, satisfied/1]).
+:- use_module(task, [task_place/2, task_situation/5]).
 
 :- set_prolog_flag(optimise, true).    % arithmetic compiled in line: the world is recomputed at every look
 
@@ -81,55 +90,64 @@ goal_expansion(size_of(Role, Box, size(Length, Width)), (Box = Template, Length 
 
 
 /* ---------------------------------------------------------------------------------------------
-   The world term and its view in the tube's frame
+   The world term and its view in the place's frame
    --------------------------------------------------------------------------------------------- */
 
-%   A view is the world compiled once for the literals:
-%       view(Cubes, Tubes, Tools, Held, Grip)
+%   A view is the world compiled once for the literals of a task:
+%       view(Task, Cubes, Tubes, Areas, Tools, Held, Grip)
 %   Cubes   [cube(Id, Box)], Box in U;
 %   Tubes   [tube(Id, Outer, Free, size(Length, Width))], Outer and Free in U, the size the free space's;
+%   Areas   [area(Kind, Id, Box)], the walls and the zones (Kind wall or zone), Box in U;
 %   Tools   [tool(Id, PoseU, Parts)], PoseU X_UT; Parts [part(Name, Role, OwnBox, Box, size(Length,
 %           Width))], Role grasp(1), grasp(2) (the handle in each grasp, those two first) or hook, OwnBox
 %           in T and Box in U (the sizes the size literals compare);
 %   Held    [] or [held(Tool, Grasp)]; Grip the widest handle the fingertips close on (MaxOpening -
 %           Margin).
 
-%!  world_view(+World, ?Tube, -View) is det.
-%   View is World in the frame of Tube (unbound: the first tube of the record, or W if it has none).
-%   A malformed World raises an error that names the part at fault.
-world_view(World, Tube, view(Cubes, Tubes, Tools, Held, Grip)) :-
+%!  world_view(+Task, +World, ?Place, -View) is det.
+%   View is World in the frame of Place, an object of Task's place kind (unbound: the first of the record,
+%   or W if it has none). A malformed World raises an error that names the part at fault.
+world_view(Task, World, Place, view(Task, Cubes, Tubes, Areas, Tools, Held, Grip)) :-
     check_world(World),
     World = world(Objects, Held, gripper(Opening, Margin)),
     Grip is Opening - Margin,
-    frame_of(Objects, Tube, Frame),
-    view_objects(Objects, Frame, Cubes-Tubes-Tools).
+    task_place(Task, Kind),
+    frame_of(Objects, Kind, Place, Frame),
+    view_objects(Objects, Frame, Cubes-Tubes-Areas-Tools).
 
-% frame_of(Objects, Tube, Frame): Frame is inverse(Cos, Sin, X, Y, Yaw) of Tube's pose X_WU.
-frame_of(Objects, Tube, inverse(C, S, X, Y, Yaw)) :-
-    (   memberchk(tube(Tube, pose(X, Y, Yaw), _, _), Objects)
-    ->  true
-    ;   var(Tube)
+% frame_of(Objects, Kind, Place, Frame): Frame is inverse(Cos, Sin, X, Y, Yaw) of the pose X_WU of Place,
+% an object of Kind.
+frame_of(Objects, Kind, Place, inverse(C, S, X, Y, Yaw)) :-
+    (   member(Object, Objects), functor(Object, Kind, _), arg(1, Object, Place)
+    ->  arg(2, Object, pose(X, Y, Yaw))
+    ;   var(Place)
     ->  X = 0.0, Y = 0.0, Yaw = 0.0
-    ;   existence_error(tube, Tube)
+    ;   existence_error(Kind, Place)
     ),
     C is cos(Yaw), S is sin(Yaw).
 
-% view_objects(Objects, Frame, Cubes-Tubes-Tools): the view's entries, in the record's order.
-view_objects([], _, []-[]-[]).
+% view_objects(Objects, Frame, Cubes-Tubes-Areas-Tools): the view's entries, in the record's order.
+view_objects([], _, []-[]-[]-[]).
 view_objects([Object|Objects], Frame, Entries) :-
     view_object(Object, Frame, Entries, Rest),
     view_objects(Objects, Frame, Rest).
 
-% view_object(Object, Frame, Cubes-Tubes-Tools, Rest): the view's entry for Object, in front of Rest.
-view_object(cube(Id, Pose, Extent), Frame, [cube(Id, Box)|Cs]-Us-Ts, Cs-Us-Ts) :-
+% view_object(Object, Frame, Cubes-Tubes-Areas-Tools, Rest): the view's entry for Object, in front of Rest.
+view_object(cube(Id, Pose, Extent), Frame, [cube(Id, Box)|Cs]-Us-As-Ts, Cs-Us-As-Ts) :-
     in_frame(Frame, Pose, Inverse),
     mapped_box(Inverse, Extent, Box).
-view_object(tube(Id, Pose, Outer, Free), Frame, Cs-[tube(Id, OuterU, FreeU, Size)|Us]-Ts, Cs-Us-Ts) :-
+view_object(tube(Id, Pose, Outer, Free), Frame, Cs-[tube(Id, OuterU, FreeU, Size)|Us]-As-Ts, Cs-Us-As-Ts) :-
     in_frame(Frame, Pose, Inverse),
     mapped_box(Inverse, Outer, OuterU),
     mapped_box(Inverse, Free, FreeU),
     size_of(tube, Free, Size).
-view_object(tool(Id, Pose, Handle, Hooks), Frame, Cs-Us-[tool(Id, PoseU, Parts)|Ts], Cs-Us-Ts) :-
+view_object(wall(Id, Pose, Extent), Frame, Cs-Us-[area(wall, Id, Box)|As]-Ts, Cs-Us-As-Ts) :-
+    in_frame(Frame, Pose, Inverse),
+    mapped_box(Inverse, Extent, Box).
+view_object(zone(Id, Pose, Extent), Frame, Cs-Us-[area(zone, Id, Box)|As]-Ts, Cs-Us-As-Ts) :-
+    in_frame(Frame, Pose, Inverse),
+    mapped_box(Inverse, Extent, Box).
+view_object(tool(Id, Pose, Handle, Hooks), Frame, Cs-Us-As-[tool(Id, PoseU, Parts)|Ts], Cs-Us-As-Ts) :-
     in_frame(Frame, Pose, Inverse),
     Inverse = pose_in(_, _, X, Y, Yaw),
     PoseU = pose(X, Y, Yaw),
@@ -206,9 +224,11 @@ check_object_term(Term) :-
     ;   type_error(object_term, Term)
     ).
 
-% object_term(Term): Term has the shape of a cube, tube or tool of the module comment.
+% object_term(Term): Term has the shape of a cube, tube, wall, zone or tool of the module comment.
 object_term(cube(Id, Pose, Box)) :- atom(Id), pose_term(Pose), box_term(Box).
 object_term(tube(Id, Pose, Outer, Free)) :- atom(Id), pose_term(Pose), box_term(Outer), box_term(Free).
+object_term(wall(Id, Pose, Box)) :- atom(Id), pose_term(Pose), box_term(Box).
+object_term(zone(Id, Pose, Box)) :- atom(Id), pose_term(Pose), box_term(Box).
 object_term(tool(Id, Pose, Handle, Hooks)) :-
     atom(Id), pose_term(Pose), box_term(Handle), is_list(Hooks), maplist(box_term, Hooks).
 
@@ -270,21 +290,27 @@ centred(Box, X, Y, Centred) :-
 shifted(X, Y, box(X0, Y0, X1, Y1), box(A0, B0, A1, B1)) :-
     A0 is X0 - X, B0 is Y0 - Y, A1 is X1 - X, B1 is Y1 - Y.
 
+%!  view_task(+View, -Task) is det.
+%   Task is the task the view is of.
+view_task(view(Task, _, _, _, _, _, _), Task).
+
 %!  known_object(+View, ?Id) is nondet.
-%   Id names something of the view: a cube, a tube, a tool or a tool's part.
-known_object(view(Cubes, _, _, _, _), Id) :- member(cube(Id, _), Cubes).
-known_object(view(_, Tubes, _, _, _), Id) :- member(tube(Id, _, _, _), Tubes).
-known_object(view(_, _, Tools, _, _), Id) :- member(tool(Id, _, _), Tools).
+%   Id names something of the view: a cube, a tube, a wall, a zone, a tool or a tool's part.
+known_object(view(_, Cubes, _, _, _, _, _), Id) :- member(cube(Id, _), Cubes).
+known_object(view(_, _, Tubes, _, _, _, _), Id) :- member(tube(Id, _, _, _), Tubes).
+known_object(view(_, _, _, Areas, _, _, _), Id) :- member(area(_, Id, _), Areas).
+known_object(view(_, _, _, _, Tools, _, _), Id) :- member(tool(Id, _, _), Tools).
 known_object(View, Id) :- part(View, _, Id, _, _, _).
 
 %!  frame_box(+View, +Id, -Box) is semidet.
-%   Box is the cube's or a part's box in the view's frame U.
-frame_box(view(Cubes, _, _, _, _), Id, Box) :- memberchk(cube(Id, Box), Cubes), !.
+%   Box is the cube's, a wall's, a zone's or a part's box in the view's frame U.
+frame_box(view(_, Cubes, _, _, _, _, _), Id, Box) :- memberchk(cube(Id, Box), Cubes), !.
+frame_box(view(_, _, _, Areas, _, _, _), Id, Box) :- memberchk(area(_, Id, Box), Areas), !.
 frame_box(View, Id, Box) :- part(View, _, Id, _, _, Box), !.
 
 %!  tool_frame_box(+View, +Grasp, +Id, -Box) is semidet.
 %   Box is a tool's (around all its parts) or a part's box in the frame of the tool's Grasp (1 or 2).
-tool_frame_box(view(_, _, Tools, _, _), Grasp, Id, Box) :-
+tool_frame_box(view(_, _, _, _, Tools, _, _), Grasp, Id, Box) :-
     memberchk(tool(Id, _, [part(_, _, Handle, _, _), _|Hooks]), Tools),
     !,
     foldl([part(_, _, Own, _, _), B0, B]>>enclosing(Own, B0, B), Hooks, Handle, Own),
@@ -296,14 +322,14 @@ enclosing(box(A0, B0, A1, B1), box(C0, D0, C1, D1), box(E0, F0, E1, F1)) :-
 
 %!  tool_frame_pose(+View, +Tool, -Pose) is semidet.
 %   Pose is pose(X, Y, Yaw), the tool's frame T in the view's frame U.
-tool_frame_pose(view(_, _, Tools, _, _), Tool, Pose) :- memberchk(tool(Tool, Pose, _), Tools).
+tool_frame_pose(view(_, _, _, _, Tools, _, _), Tool, Pose) :- memberchk(tool(Tool, Pose, _), Tools).
 
 %!  free_space_box(+View, +Tube, -Box) is semidet.
 %   Box is the tube's free space in the view's frame U.
-free_space_box(view(_, Tubes, _, _, _), Tube, Box) :- memberchk(tube(Tube, _, Box, _), Tubes).
+free_space_box(view(_, _, Tubes, _, _, _, _), Tube, Box) :- memberchk(tube(Tube, _, Box, _), Tubes).
 
 % part(View, Tool, Part, Role, OwnBox, Box): Part of Tool, its Role, its box in T and in U.
-part(view(_, _, Tools, _, _), Tool, Part, Role, Own, Box) :-
+part(view(_, _, _, _, Tools, _, _), Tool, Part, Role, Own, Box) :-
     member(tool(Tool, _, Parts), Tools),
     member(part(Part, Role, Own, Box, _), Parts).
 
@@ -318,19 +344,20 @@ view_state(View, Literals) :-
     phrase(state(View), All),
     sort(All, Literals).
 
-%!  abstract_state(+World, -Literals) is det.
-%   Literals is the sorted list of every ground literal that holds in World.
-abstract_state(World, Literals) :-
-    world_view(World, _, View),
+%!  abstract_state(+Task, +World, -Literals) is det.
+%   Literals is the sorted list of every ground literal of Task that holds in World.
+abstract_state(Task, World, Literals) :-
+    world_view(Task, World, _, View),
     view_state(View, Literals).
 
 % state(View): the literals, object by object: a grammar, so that none is built twice, its loops written
 % out as recursions over the lists (the world is judged anew at every look). Where one literal of a kind
 % holds, the next (narrower, then wider) is not tried: geometry.pl's cases of a kind exclude each other.
-state(view(Cubes, Tubes, Tools, Held, Grip)) -->
+state(view(Task, Cubes, Tubes, Areas, Tools, Held, Grip)) -->
     gripper_literals(Held),
     tube_literals(Tubes),
-    cube_literals(Cubes, Tubes),
+    area_literals(Areas),
+    cube_literals(Cubes, Task, Tubes, Areas),
     tool_literals(Tools, Cubes, Tubes, Grip).
 
 %   gripping(Tool, Handle): the gripper holds Tool in the grasp of its Handle object; gripper_empty: it holds
@@ -341,25 +368,26 @@ gripper_literals([held(Tool, Grasp)]) --> { grasp_name(Tool, Grasp, Handle) }, [
 tube_literals([]) --> [].
 tube_literals([tube(U, _, _, _)|Tubes]) --> [tube(U)], tube_literals(Tubes).
 
-%   The cube's situation (in_tube, in_tube_side, in_tube_depth, out_of_tube) is judged by its centre against
-%   the tube's outer box. (The free space is for what fits between the walls.)
-cube_literals([], _) --> [].
-cube_literals([cube(C, Box)|Cubes], Tubes) -->
-    [cube(C)],
-    situation(Tubes, C, Box),
-    cube_literals(Cubes, Tubes).
+area_literals([]) --> [].
+area_literals([area(Kind, Id, _)|Areas]) --> { Literal =.. [Kind, Id] }, [Literal], area_literals(Areas).
 
-situation([], _, _) --> [].
-situation([tube(U, Outer, _, _)|Tubes], C, Box) -->
-    (   { meets(in_tube(Box, Outer)) }
-    ->  [in_tube(C, U)],
-        (   { meets(in_tube_side(Box, Outer, Side)) } -> [in_tube_side(C, U, Side)] ; [] ),
-        (   { meets(in_tube_depth(Box, Outer, Depth)) } -> [in_tube_depth(C, U, Depth)] ; [] )
-    ;   { meets(out_of_tube(Box, Outer)) }
-    ->  [out_of_tube(C, U)]
-    ;   []
-    ),
-    situation(Tubes, C, Box).
+%   The cube's situation: each of the task's situation literals about it whose meaning holds on the boxes it
+%   names (a tube's outer box, a wall's or a zone's).
+cube_literals([], _, _, _) --> [].
+cube_literals([cube(C, Box)|Cubes], Task, Tubes, Areas) -->
+    { findall(L, situation_holds(Task, C-Box, Tubes, Areas, L), Situation) },
+    [cube(C)|Situation],
+    cube_literals(Cubes, Task, Tubes, Areas).
+
+situation_holds(Task, Cube, Tubes, Areas, Literal) :-
+    task_situation(Task, Literal, Cube, Boxes, Meaning),
+    maplist(situation_box(Tubes, Areas), Boxes),
+    tolerance(T),
+    meaning(Meaning, slack(T, T), Constraints),
+    satisfied(Constraints).
+
+situation_box(Tubes, _, outer(Id, Box)) :- member(tube(Id, Box, _, _), Tubes).
+situation_box(_, Areas, area(Kind, Id, Box)) :- member(area(Kind, Id, Box), Areas).
 
 % tool_literals(Tools, Cubes, Tubes, Grip): what each tool and its parts are, how it is made, where it is.
 tool_literals([], _, _, _) --> [].
@@ -468,16 +496,16 @@ all_apart([part(_, _, _, Box, _)|Parts], CubeBox) :-
    One literal
    --------------------------------------------------------------------------------------------- */
 
-%!  holds(+World, ?Literal) is nondet.
-%   Literal holds in World. Raises an error if Literal is not a world literal or names an object the
-%   world does not know, rather than quietly failing.
-holds(World, Literal) :-
+%!  holds(+Task, +World, ?Literal) is nondet.
+%   Literal of Task holds in World. Raises an error if Literal is not a world literal or names an object
+%   the world does not know, rather than quietly failing.
+holds(Task, World, Literal) :-
     must_be(callable, Literal),
     (   world_literal(Literal)
     ->  true
     ;   domain_error(world_literal, Literal)
     ),
-    world_view(World, _, View),
+    world_view(Task, World, _, View),
     forall(object_argument(Literal, Id), must_be_known_object(View, Id)),
     view_state(View, State),
     member(Literal, State).

@@ -76,7 +76,7 @@ positioned_scene(World) :-
     positioned_objects(Objects),
     world_of(Objects, [held(tool_1, 1)], World).
 
-state(World, State) :- abstract_state(World, State).
+state(World, State) :- abstract_state(tube, World, State).
 
 % The poses of U in W the rotation tests put the scenes at: 0, 30, -45, 90 and 180 degrees about
 % different points.
@@ -98,39 +98,39 @@ test(parts_are_named_by_the_world_model) :-
 
 test(malformed_object, [error(type_error(object_term, cube(cube, pose(0, 0, 0), box(1, 0, 0, 1))))]) :-
     gripper(G),
-    abstract_state(world([cube(cube, pose(0, 0, 0), box(1, 0, 0, 1))], [], G), _).
+    abstract_state(tube, world([cube(cube, pose(0, 0, 0), box(1, 0, 0, 1))], [], G), _).
 
 test(pose_must_be_numbers, [error(type_error(object_term, _))]) :-
     gripper(G),
-    abstract_state(world([cube(cube, pose(0, zero, 0), box(-1, -1, 1, 1))], [], G), _).
+    abstract_state(tube, world([cube(cube, pose(0, zero, 0), box(-1, -1, 1, 1))], [], G), _).
 
 test(held_tool_must_be_a_tool, [error(existence_error(tool, tool_9))]) :-
     tube_object(Tube),
     world_of([Tube], [held(tool_9, 1)], World),
-    abstract_state(World, _).
+    abstract_state(tube, World, _).
 
 test(a_held_tool_is_held_in_a_grasp, [error(type_error(held(tool, grasp), tool_1))]) :-
     scene(left, [tool_1], World),
-    abstract_state(World, _).
+    abstract_state(tube, World, _).
 
 test(one_held_tool_at_most, [error(domain_error(at_most_one_held_tool, [held(tool_1, 1), held(tool_2, 1)]))]) :-
     scene(left, [held(tool_1, 1), held(tool_2, 1)], World),
-    abstract_state(World, _).
+    abstract_state(tube, World, _).
 
 test(ids_are_unique, [error(domain_error(unique_object_ids, tube))]) :-
     tube_object(Tube),
     world_of([Tube, Tube], [], World),
-    abstract_state(World, _).
+    abstract_state(tube, World, _).
 
 test(gripper_is_two_numbers, [error(type_error(gripper(max_opening, margin), gripper(wide)))]) :-
-    abstract_state(world([], [], gripper(wide)), _).
+    abstract_state(tube, world([], [], gripper(wide)), _).
 
 test(not_a_world, [error(type_error(world(objects, held_tools, gripper), [tube]))]) :-
-    abstract_state([tube], _).
+    abstract_state(tube, [tube], _).
 
 test(empty_world, [true(State == [gripper_empty])]) :-
     gripper(G),
-    abstract_state(world([], [], G), State).
+    abstract_state(tube, world([], [], G), State).
 
 :- end_tests(world_term).
 
@@ -151,19 +151,19 @@ test(out_of_tube) :-
 
 test(side_left, [nondet, true(Side == left)]) :-
     scene(left, [], World),
-    holds(World, in_tube_side(cube, tube, Side)).
+    holds(tube, World, in_tube_side(cube, tube, Side)).
 
 test(side_right, [nondet, true(Side == right)]) :-
     scene(right, [], World),
-    holds(World, in_tube_side(cube, tube, Side)).
+    holds(tube, World, in_tube_side(cube, tube, Side)).
 
 test(depth_shallow, [nondet, true(Depth == shallow)]) :-
     scene(left, [], World),
-    holds(World, in_tube_depth(cube, tube, Depth)).
+    holds(tube, World, in_tube_depth(cube, tube, Depth)).
 
 test(depth_deep, [nondet, true(Depth == deep)]) :-
     scene(deep, [], World),
-    holds(World, in_tube_depth(cube, tube, Depth)).
+    holds(tube, World, in_tube_depth(cube, tube, Depth)).
 
 test(situation_is_judged_against_the_tube_box) :-
     % a free space that leaves out the cube's strip does not change where the cube is
@@ -180,24 +180,24 @@ test(situation_is_judged_against_the_tube_box) :-
 
 test(attached_end_back) :-
     scene(left, [], World),
-    assertion(holds(World, attached_end(tool_1_grasp_1, tool_1_hook_1, back))),
-    assertion(\+ holds(World, attached_end(tool_1_grasp_1, tool_1_hook_1, front))).
+    assertion(holds(tube, World, attached_end(tool_1_grasp_1, tool_1_hook_1, back))),
+    assertion(\+ holds(tube, World, attached_end(tool_1_grasp_1, tool_1_hook_1, front))).
 
 test(attached_end_front, [nondet, true(End == front)]) :-
     scene(left, [], World),
-    holds(World, attached_end(tool_5_grasp_1, tool_5_hook_1, End)).
+    holds(tube, World, attached_end(tool_5_grasp_1, tool_5_hook_1, End)).
 
 test(attached_end_middle, [nondet, true(End == middle)]) :-
     handle_box(Handle),
     world_of([tool(tool_1, pose(0.0, -0.3, 0.0), Handle, [box(-0.015, 0.01, 0.015, 0.06)])], [], World),
-    holds(World, attached_end(tool_1_grasp_1, tool_1_hook_1, End)).
+    holds(tube, World, attached_end(tool_1_grasp_1, tool_1_hook_1, End)).
 
 test(attached_side, [nondet, true(Sides == [left-left, right-right, t1-left, t2-right])]) :-
     scene(left, [], World),
-    holds(World, attached_side(tool_1_grasp_1, tool_1_hook_1, S1)),
-    holds(World, attached_side(tool_2_grasp_1, tool_2_hook_1, S2)),
-    holds(World, attached_side(tool_3_grasp_1, tool_3_hook_1, T1)),
-    holds(World, attached_side(tool_3_grasp_1, tool_3_hook_2, T2)),
+    holds(tube, World, attached_side(tool_1_grasp_1, tool_1_hook_1, S1)),
+    holds(tube, World, attached_side(tool_2_grasp_1, tool_2_hook_1, S2)),
+    holds(tube, World, attached_side(tool_3_grasp_1, tool_3_hook_1, T1)),
+    holds(tube, World, attached_side(tool_3_grasp_1, tool_3_hook_2, T2)),
     Sides = [S1-left, S2-right, t1-T1, t2-T2].
 
 % In grasp 2 the hand takes the handle at the end its hooks are nearer: the hooks are at the other end from
@@ -218,8 +218,8 @@ test(the_other_grasp_turns_ends_and_sides) :-
 test(a_middle_hook_is_in_the_middle_in_both_grasps) :-
     handle_box(Handle),
     world_of([tool(tool_1, pose(0.0, -0.3, 0.0), Handle, [box(-0.015, 0.01, 0.015, 0.06)])], [], World),
-    assertion(holds(World, attached_end(tool_1_grasp_2, tool_1_hook_1, middle))),
-    assertion(holds(World, attached_side(tool_1_grasp_2, tool_1_hook_1, right))).
+    assertion(holds(tube, World, attached_end(tool_1_grasp_2, tool_1_hook_1, middle))),
+    assertion(holds(tube, World, attached_side(tool_1_grasp_2, tool_1_hook_1, right))).
 
 test(grasp_names, [true(Tool-Grasp == tool_12-2)]) :-
     grasp_name(tool_12, 2, Name),
@@ -228,7 +228,7 @@ test(grasp_names, [true(Tool-Grasp == tool_12-2)]) :-
 
 test(no_hook_no_structure, [fail]) :-
     scene(left, [], World),
-    holds(World, attached_end(tool_4_grasp_1, _, _)).
+    holds(tube, World, attached_end(tool_4_grasp_1, _, _)).
 
 test(widths) :-
     scene(left, [], World),
@@ -252,10 +252,10 @@ test(lengths) :-
 
 test(fits_across) :-
     scene(left, [], World),
-    assertion(holds(World, fits_across(tool_1_hook_1, tube))),           % 0.05 + 0.02 against 0.12
+    assertion(holds(tube, World, fits_across(tool_1_hook_1, tube))),           % 0.05 + 0.02 against 0.12
     tube_object(Tube), handle_box(Handle),
     world_of([Tube, tool(tool_1, pose(0.0, -0.3, 0.0), Handle, [box(0.12, 0.01, 0.15, 0.11)])], [], Wide),
-    assertion(\+ holds(Wide, fits_across(tool_1_hook_1, tube))).         % 0.10 + 0.02: no room
+    assertion(\+ holds(tube, Wide, fits_across(tool_1_hook_1, tube))).         % 0.10 + 0.02: no room
 
 % The fingertips are 0.041666 - 0.003 = 0.038666 apart at most; a handle must be narrower by more than
 % the tolerance.
@@ -271,8 +271,8 @@ test(graspable_by_the_handle_width) :-
 test(graspable_by_the_gripper_given) :-
     handle_box(Handle),
     Tool = tool(tool_1, pose(0.0, -0.3, 0.0), Handle, []),
-    abstract_state(world([Tool], [], gripper(0.041666, 0.003)), Wide),
-    abstract_state(world([Tool], [], gripper(0.02, 0.003)), Narrow),
+    abstract_state(tube, world([Tool], [], gripper(0.041666, 0.003)), Wide),
+    abstract_state(tube, world([Tool], [], gripper(0.02, 0.003)), Narrow),
     assertion(memberchk(graspable(tool_1), Wide)),
     assertion(\+ memberchk(graspable(tool_1), Narrow)).
 
@@ -296,32 +296,32 @@ test(not_touching_one_centimetre_behind) :-
     tube_object(Tube), cube_object(left, Cube),
     tool_object(hook_left_back, pose(0.02, -0.0225, 0.0), Tool),
     world_of([Tube, Cube, Tool], [held(tool_1, 1)], World),
-    assertion(\+ holds(World, touching(tool_1_hook_1, cube, back))).
+    assertion(\+ holds(tube, World, touching(tool_1_hook_1, cube, back))).
 
 test(touching_needs_overlap_across) :-
     tube_object(Tube), cube_object(right, Cube),       % the hook is behind the left half, the cube right
     positioned_tool_1(Tool),
     world_of([Tube, Cube, Tool], [held(tool_1, 1)], World),
-    assertion(\+ holds(World, touching(tool_1_hook_1, cube, back))).
+    assertion(\+ holds(tube, World, touching(tool_1_hook_1, cube, back))).
 
 test(touching_the_side_faces) :-
     tube_object(Tube), cube_object(left, Cube),
     tool_object(stick, pose(0.105, 0.0, 0.0), Tool),       % the handle's left edge on the cube's right face
     world_of([Tube, Cube, Tool], [], World),
-    assertion(holds(World, touching(tool_4_grasp_1, cube, right))).
+    assertion(holds(tube, World, touching(tool_4_grasp_1, cube, right))).
 
 test(in_free_space) :-
     positioned_scene(World),
-    assertion(holds(World, in_free_space(tool_1_grasp_1, tube))),
-    assertion(holds(World, in_free_space(tool_1_hook_1, tube))),
+    assertion(holds(tube, World, in_free_space(tool_1_grasp_1, tube))),
+    assertion(holds(tube, World, in_free_space(tool_1_hook_1, tube))),
     scene(left, [], OnTable),
-    assertion(\+ holds(OnTable, in_free_space(tool_1_grasp_1, tube))).
+    assertion(\+ holds(tube, OnTable, in_free_space(tool_1_grasp_1, tube))).
 
 test(away_from) :-
     scene(left, [], World),
-    assertion(holds(World, away_from(tool_1, cube))),
+    assertion(holds(tube, World, away_from(tool_1, cube))),
     positioned_scene(Positioned),
-    assertion(\+ holds(Positioned, away_from(tool_1, cube))).
+    assertion(\+ holds(tube, Positioned, away_from(tool_1, cube))).
 
 test(gripping) :-
     scene(left, [held(tool_2, 1)], World),
@@ -379,7 +379,7 @@ test(a_tool_at_a_right_angle_to_the_tube_is_not_in_it) :-
     tube_object(Tube), cube_object(left, Cube),
     tool_object(stick, pose(0.20, 0.0, 1.5707963267948966), Tool),   % across the tube, over the walls
     world_of([Tube, Cube, Tool], [held(tool_4, 1)], World),
-    assertion(\+ holds(World, in_free_space(tool_4_grasp_1, tube))).
+    assertion(\+ holds(tube, World, in_free_space(tool_4_grasp_1, tube))).
 
 :- end_tests(tube_frame).
 
@@ -408,16 +408,16 @@ test(positioned_state) :-
 
 test(holds) :-
     scene(left, [], World),
-    assertion(holds(World, in_tube(cube, tube))),
-    assertion(\+ holds(World, out_of_tube(cube, tube))).
+    assertion(holds(tube, World, in_tube(cube, tube))),
+    assertion(\+ holds(tube, World, out_of_tube(cube, tube))).
 
 test(holds_unknown_object, [error(existence_error(object, cube_9))]) :-
     scene(left, [], World),
-    holds(World, in_tube(cube_9, tube)).
+    holds(tube, World, in_tube(cube_9, tube)).
 
 test(holds_not_a_literal, [error(domain_error(world_literal, flying(cube)))]) :-
     scene(left, [], World),
-    holds(World, flying(cube)).
+    holds(tube, World, flying(cube)).
 
 test(tolerance_is_stated_once, [true(T == 0.005)]) :-
     tolerance(T).

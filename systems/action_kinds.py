@@ -7,20 +7,23 @@ from dataclasses import dataclass
 from functools import cache
 
 from systems.prolog_engine import Var, engine
+from systems.tasks import check_task
 
 
 @dataclass(frozen=True)
 class ActionKinds:
     names: tuple[str, ...]  # the actions of Table 1, in the order of the models
-    holding: frozenset[str]  # need the tool in the gripper and leave it there (actions:keeps_tool_held/1)
+    holding: frozenset[str]  # need the tool in the gripper and leave it there (actions:keeps_tool_held/2)
 
 
 @cache
-def action_kinds() -> ActionKinds:
+def action_kinds(task: str) -> ActionKinds:
+    """The actions of `task`'s models (systems/tasks.py)."""
     prolog = engine()
     prolog.load_project_file("actions")
+    check_task(task)
 
     def names(predicate: str) -> tuple[str, ...]:
-        return tuple(found["Name"] for found in prolog.solutions(predicate, Var("Name")))
+        return tuple(found["Name"] for found in prolog.solutions(predicate, task, Var("Name")))
 
     return ActionKinds(names("actions:action_name"), frozenset(names("actions:keeps_tool_held")))

@@ -2,7 +2,8 @@
 carry it out (Table 1's technique column) and the goals they get:
 
   find_tool(T, H)         IK to above the grasp point of T in the grasp of its handle object H (known, from the
-                          global view), the gripper turned along T's handle (tool_geometry.grasp_pose), visual
+                          global view), the gripper turned along T's handle (tool_geometry.grasp_pose, by the
+                          yaw of the task's place), visual
                           servoing over it with the wrist camera (position and yaw), then straight down to take it
   grip_tool(T)            close the gripper; done when it holds something
   position_tool(T, ...)   the constraint solver's goal (the translator's primitive_goal, X_WT, where the held
@@ -10,9 +11,11 @@ carry it out (Table 1's technique column) and the goals they get:
                           yaw, lower it into the tube, then still until the global camera's next look. The
                           gripper goes where it must for the tool to get there: X_WG_target = X_WT_target X_TG,
                           X_TG from where perception sees the held tool
-  pull_cube(T, ...)       IK straight back along the tube's axis until the tool's back end, and so the cube in
-                          front of its hook, is past the tube's mouth; then still until the global camera's next
-                          look, so that perception sees the cube where the pull left it before anything moves again
+  pull_cube(T, ...)       IK straight back along the place's axis (the tube's; the reach task's zone's), turned as
+                          it is: in the tube task until the tool's back end, and so the cube in front of its hook,
+                          is past the tube's mouth; in the reach task until the cube, dragged before the hook, is
+                          at the zone's centre (`pull_until`); then still until the global camera's next look, so
+                          that perception sees the cube where the pull left it before anything moves again
   move_tool_away(T, C)    IK straight up, out of the tube
   ungrip_tool(T)          open the gripper
 
@@ -46,6 +49,7 @@ from systems.messages import (
     ServoRequest,
     ServoStatus,
 )
+from systems.tasks import task_place
 from systems.tool_geometry import grasp_pose, in_grasp
 
 BEHAVIOUR_PERIOD = 0.05  # seconds between two updates
@@ -53,13 +57,18 @@ BEHAVIOUR_PERIOD = 0.05  # seconds between two updates
 
 @dataclass(frozen=True)
 class BehaviourSettings:
-    """Heights are of the gripper frame above the table top (metres)."""
+    """Heights are of the gripper frame above the table top (metres). `task` is the task the actions are of
+    (systems/tasks.py): its place (the tube, the reach task's zone) is what the tools are turned and pulled
+    along."""
 
+    task: str = "tube"
     table_z: float = -0.18
     hover_height: float = 0.25  # where the wrist camera looks down on a tool
     grasp_height: float = 0.0065  # fingertips 3 mm above the table, around a 15 mm handle
     transport_height: float = 0.1065  # the tool's bottom 10 cm up: above the tube's walls
     place_height: float = 0.0145  # the tool's bottom 2 mm above the tube's floor plate
+    pull_until: str = "tool_past"  # tool_past: the tool's back end pull_margin past the place's origin (the
+    # tube's mouth); cube_at: the cube's centre at the place's origin (the reach task's zone's centre)
     pull_margin: float = 0.02  # pull until the tool's back end is this far past the mouth
     look_period: float = 0.5  # seconds between the global camera's looks (at 0, look_period, ...)
     settle_time: float = 0.15  # seconds the arm takes to come still once it has arrived (seen: 0.2 after a pull)
@@ -132,12 +141,19 @@ def placed_gripper_pose(X_WT: Pose2, X_WT_target: Pose2, X_WG: Pose2) -> Pose2:
     return X_WT_target.compose(X_WT.inverse().compose(X_WG))
 
 
-def pulled_gripper_pose(tool, tube, X_WG: Pose2, margin: float) -> Pose2:
-    """Where the gripper goes to pull the tool it holds out of the tube: straight back along the tube's axis, turned
-    as it is, until the tool's back end (the far end of its footprint in the tube's frame) is `margin` past the
-    mouth. (The hook behind the cube brings the cube out before it.)"""
-    distance = float(tube.pose.inverse().apply(tool.corners())[:, 0].max()) + margin
-    pulled = Pose2(X_WG.x, X_WG.y, tube.pose.yaw).compose(Pose2(-distance, 0.0))
+def pull_distance(tool, cube, place, settings: BehaviourSettings) -> float:
+    """How far the pull goes along the place's axis (`settings.pull_until`): until the tool's back end (the far end
+    of its footprint in the place's frame) is pull_margin past the place's origin, or until the cube's centre is at
+    it. (The hook behind the cube brings the cube before it.)"""
+    if settings.pull_until == "cube_at":
+        return float(place.pose.inverse().apply((cube.pose.x, cube.pose.y))[0])
+    return float(place.pose.inverse().apply(tool.corners())[:, 0].max()) + settings.pull_margin
+
+
+def pulled_gripper_pose(place, X_WG: Pose2, distance: float) -> Pose2:
+    """Where the gripper goes to pull the tool it holds towards the robot: `distance` straight back along the
+    place's axis, turned as it is."""
+    pulled = Pose2(X_WG.x, X_WG.y, place.pose.yaw).compose(Pose2(-distance, 0.0))
     return Pose2(pulled.x, pulled.y, X_WG.yaw)
 
 
@@ -181,8 +197,8 @@ def _find_tool(state: BehaviourState, o: Observations, s: BehaviourSettings) -> 
         return _fail(state, f"perception does not see tool {tool_id}")
     grasp = o.active.grasp
     if state.phase == "start":
-        tubes = o.states.of_kind("tube")
-        target = grasp_pose(tool, tubes[0].pose.yaw if tubes else 0.0, grasp)
+        places = o.states.of_kind(task_place(s.task))
+        target = grasp_pose(tool, places[0].pose.yaw if places else 0.0, grasp)
         state = _grip(replace(state, target=target), "open", "start")
         return _move(state, target, s.table_z + s.hover_height, "to_hover", s.reach_speed_fraction, straight=False)
     if state.phase == "to_hover" and _arrived(state, o.arm):
@@ -241,11 +257,11 @@ def _pull_cube(state: BehaviourState, o: Observations, s: BehaviourSettings) -> 
     if state.phase == "start":
         use = o.active.tool_use
         try:
-            tool, tube = o.states.by_id(use.tool), o.states.by_id(use.tube)
+            tool, cube, place = (o.states.by_id(i) for i in (use.tool, use.cube, use.place))
         except KeyError as error:
             return _fail(state, f"perception lost an object of the pull: {error}")
         # (The tool's place comes from the grasp, which the arm does not hide; the tube's, from the global camera.)
-        pulled = pulled_gripper_pose(tool, tube, gripper_pose(o.arm), s.pull_margin)
+        pulled = pulled_gripper_pose(place, gripper_pose(o.arm), pull_distance(tool, cube, place, s))
         return _move(state, pulled, o.arm.p_WG[2], "pulling", s.pull_speed_fraction)
     if state.phase == "pulling" and _arrived(state, o.arm):
         return _observe(state, o, s)
@@ -300,7 +316,7 @@ class Behaviours(LeafSystem):
     def __init__(self, settings: BehaviourSettings, period: float = BEHAVIOUR_PERIOD):
         super().__init__()
         self._settings = settings
-        self._holding = action_kinds().holding
+        self._holding = action_kinds(settings.task).holding
         inputs = {"active_action": ActiveAction(), "primitive_states": PrimitiveStates(),
                   "primitive_goal": PrimitiveGoal(), "arm_status": ArmStatus(), "gripper_status": GripperStatus(),
                   "servo_status": ServoStatus()}

@@ -71,10 +71,6 @@ def _text_of(value: object) -> str:
     return str(value)
 
 
-# The task: the cube out of the tube.
-TASK_GOAL = Term("out_of_tube", ("cube", "tube"))
-
-
 # The world model's names of a tool's parts (prolog/world.pl): a handle object for each grasp, <tool>_grasp_<k>,
 # and the hooks, <tool>_hook_<n> in the record's order.
 def grasp_id(tool: str, grasp: int) -> str:
@@ -383,13 +379,14 @@ class ActiveAction(Immutable):
 
 @dataclass(frozen=True)
 class ToolUse(Immutable):
-    """The arguments of the tool-use actions of Table 1, position_tool(Tool, Hook, Cube, Tube) and
-    pull_cube(Tool, Hook, Cube, Tube): the held tool, the hook it is used by, the cube and the tube."""
+    """The arguments of the tool-use actions of Table 1, position_tool(Tool, Hook, Cube, Place) and
+    pull_cube(Tool, Hook, Cube, Place): the held tool, the hook it is used by, the cube and the task's place (the
+    tube, or the reach task's zone: systems/tasks.py)."""
 
     tool: str
     hook: str
     cube: str
-    tube: str
+    place: str
 
 
 @dataclass(frozen=True)

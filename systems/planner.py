@@ -25,8 +25,9 @@ from functools import cache
 from pydrake.common.value import AbstractValue, Value
 from pydrake.systems.framework import LeafSystem
 
-from systems.messages import OBJECT_KINDS, TASK_GOAL, ActiveAction, ControllerStatus, Immutable, Term
+from systems.messages import OBJECT_KINDS, ActiveAction, ControllerStatus, Immutable, Term
 from systems.prolog_engine import Var, engine
+from systems.tasks import check_task, task_goal
 
 
 @dataclass(frozen=True)
@@ -69,24 +70,26 @@ class PlannerChoice(Immutable):
 
 
 @cache
-def default_hypothesis() -> Term:
-    """The paper's tool_pose clause (actions:default_tool_pose_hypothesis/1), as a Term with Vars (read once)."""
+def default_hypothesis(task: str) -> Term:
+    """The paper's tool_pose clause for `task` (actions:default_tool_pose_hypothesis/2), as a Term with Vars (read
+    once)."""
     prolog = engine()
     prolog.load_project_file("actions")
-    return prolog.once("actions:default_tool_pose_hypothesis", Var("Clause"))["Clause"]
+    return prolog.once("actions:default_tool_pose_hypothesis", check_task(task), Var("Clause"))["Clause"]
 
 
-def make_plan(abstract_state: tuple[Term, ...], goal: Term, hypothesis: object) -> PlanResult:
-    """Plans from `abstract_state` to `goal` with prolog/planner.pl and the tool_pose `hypothesis` (raises
-    PrologError if the goal names an object the state does not have, or the hypothesis is malformed)."""
+def make_plan(task: str, abstract_state: tuple[Term, ...], goal: Term, hypothesis: object) -> PlanResult:
+    """Plans from `abstract_state` to `goal` with prolog/planner.pl, the action models of `task` and the tool_pose
+    `hypothesis` (raises PrologError if the goal names an object the state does not have, or the hypothesis is
+    malformed)."""
     prolog = engine()
     prolog.load_project_file("planner")
     state = list(abstract_state)
-    result = prolog.once("planner:plan", hypothesis, state, goal, Var("Result"))["Result"]
+    result = prolog.once("planner:plan", check_task(task), hypothesis, state, goal, Var("Result"))["Result"]
     if result.name == "no_plan":
         return PlanResult(found=False, reason=str(result.args[0]), hypothesis=hypothesis)
     actions = result.args[0]
-    effects = prolog.once("planner:planned_effects", hypothesis, state, actions, Var("Effects"))["Effects"]
+    effects = prolog.once("planner:planned_effects", task, hypothesis, state, actions, Var("Effects"))["Effects"]
     return PlanResult(found=True, plan=tuple(_action_term(a) for a in actions),
                       effects=tuple(tuple(_action_term(e) for e in added) for added in effects), hypothesis=hypothesis)
 
@@ -166,21 +169,23 @@ class PrologPlanner(LeafSystem):
     (ControllerStatus); output `active_action` (ActiveAction, which carries the hypothesis its plan was made
     with), computed from the abstract state only (no direct feedthrough). Updates every `period` seconds.
 
-    What it plans with is a parameter of the context, a PlannerChoice: the tool and the hook it is held to
-    (None: any) and the tool_pose hypothesis. `tool`, `hook` and `hypothesis` (None: the paper's default) are
-    its default; `set_choice` sets it in a context, e.g. once the first look has shown which tools there are."""
+    It plans for `task` (systems/tasks.py), to `goal` (None: the task's). What it plans with is a parameter of the
+    context, a PlannerChoice: the tool and the hook it is held to (None: any) and the tool_pose hypothesis. `tool`,
+    `hook` and `hypothesis` (None: the paper's default) are its default; `set_choice` sets it in a context, e.g.
+    once the first look has shown which tools there are."""
 
-    def __init__(self, goal: Term = TASK_GOAL, period: float = 0.05, max_replans: int = 3,
+    def __init__(self, task: str, goal: Term | None = None, period: float = 0.05, max_replans: int = 3,
                  tool: str | None = None, hook: str | None = None, hypothesis: object = None):
         super().__init__()
-        if not isinstance(goal, Term):
+        if goal is not None and not isinstance(goal, Term):
             raise TypeError(f"goal must be a Term, got {goal!r}")
         if period <= 0 or max_replans < 0:
             raise ValueError(f"need period > 0 and max_replans >= 0, got {period}, {max_replans}")
         engine().load_project_file("planner")
-        self._goal = goal
+        self._task = check_task(task)
+        self._goal = task_goal(task) if goal is None else goal
         self._max_replans = max_replans
-        self._hypothesis = default_hypothesis() if hypothesis is None else hypothesis
+        self._hypothesis = default_hypothesis(task) if hypothesis is None else hypothesis
         self._choice = self.DeclareAbstractParameter(Value[object](self._chosen(tool, hook, hypothesis, None)))
         self._observed = self.DeclareAbstractInputPort("abstract_state", AbstractValue.Make(()))
         self._controller = self.DeclareAbstractInputPort("controller_status",
@@ -203,7 +208,7 @@ class PrologPlanner(LeafSystem):
         if choice.tool is not None:
             observed = restricted_to_choice(observed, choice.tool, choice.hook, choice.handle)
         updated = next_progress(progress, observed, controller,
-                                lambda s: make_plan(s, self._goal, choice.hypothesis), self._max_replans)
+                                lambda s: make_plan(self._task, s, self._goal, choice.hypothesis), self._max_replans)
         state.get_mutable_abstract_state(self._progress).set_value(updated)
 
     def set_choice(self, context, tool: str | None, hook: str | None = None, hypothesis: object = None,

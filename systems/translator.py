@@ -1,14 +1,14 @@
 """The translator (the paper's /translator node, section 4.1): primitive states in, abstract state and
 primitive goal out.
 
-`abstract_state_of(states)` passes perception's record to the Prolog world model (prolog/world.pl) as one world
-term and returns the ground literals that hold, as a sorted tuple of `Term`s, e.g.
-Term('attached_side', ('tool_1_handle', 'tool_1_hook_1', 'left')). `primitive_goal_of(states, action)` runs the
-constraint solver (prolog/solver.pl) for the active position_tool action, with the tool_pose hypothesis its plan
-was made with, and returns where the held tool's frame must go: the solver's pose in the tube's frame turned
-into W. `Translator` is the Drake system around both; its outputs are computed in output callbacks from its
-inputs, so it has direct feedthrough and the planner's discrete state breaks the translator -> planner ->
-translator cycle.
+`abstract_state_of(task, states)` passes perception's record to the Prolog world model (prolog/world.pl) as one
+world term and returns the ground literals of the task (systems/tasks.py) that hold, as a sorted tuple of `Term`s,
+e.g. Term('attached_side', ('tool_1_handle', 'tool_1_hook_1', 'left')). `primitive_goal_of(task, states, action)`
+runs the constraint solver (prolog/solver.pl) for the active position_tool action, with the tool_pose hypothesis
+its plan was made with, and returns where the held tool's frame must go: the solver's pose in the frame of the
+task's place (the tube's, the reach task's zone's) turned into W. `Translator` is the Drake system around both;
+its outputs are computed in output callbacks from its inputs, so it has direct feedthrough and the planner's
+discrete state breaks the translator -> planner -> translator cycle.
 """
 
 from __future__ import annotations
@@ -21,6 +21,7 @@ from pydrake.systems.framework import LeafSystem
 from systems.baxter_names import FINGERTIP_OVERLAP, GRIPPER_MAX_OPENING
 from systems.messages import ActiveAction, Box2, DetectedObject, Pose2, PrimitiveGoal, PrimitiveStates, Term
 from systems.prolog_engine import PrologEngine, Var, engine
+from systems.tasks import check_task
 
 ABSTRACT_LAYER_FILES = ("world", "actions", "solver")
 POSITION_ACTION = "position_tool"
@@ -53,6 +54,8 @@ def object_term(obj: DetectedObject) -> Term | None:
         return Term("cube", (obj.id, _pose(obj.pose), _box(obj.extent)))
     if obj.kind == "tube":
         return Term("tube", (obj.id, _pose(obj.pose), _box(obj.extent), _box(obj.free_space)))
+    if obj.kind in ("wall", "zone"):
+        return Term(obj.kind, (obj.id, _pose(obj.pose), _box(obj.extent)))
     if obj.kind == "tool":
         return Term("tool", (obj.id, _pose(obj.pose), _box(obj.handle), [_box(hook.box) for hook in obj.hooks]))
     return None
@@ -81,19 +84,20 @@ def literal_of(value: object) -> Term:
     return term
 
 
-def abstract_state_of(states: PrimitiveStates, gripper: tuple[float, float] = BAXTER_GRIPPER) -> tuple[Term, ...]:
-    """Every ground literal that holds in the record, sorted by name then arguments. An invalid record
+def abstract_state_of(task: str, states: PrimitiveStates,
+                      gripper: tuple[float, float] = BAXTER_GRIPPER) -> tuple[Term, ...]:
+    """Every ground literal of `task` that holds in the record, sorted by name then arguments. An invalid record
     (perception cannot be trusted) gives the empty state."""
     states = _checked_record(states)
     if not states.valid:
         return ()
-    return abstract_layer().literals("world:abstract_state", world_term(states, gripper))
+    return abstract_layer().literals("world:abstract_state", check_task(task), world_term(states, gripper))
 
 
-def primitive_goal_of(states: PrimitiveStates, action: ActiveAction,
+def primitive_goal_of(task: str, states: PrimitiveStates, action: ActiveAction,
                       gripper: tuple[float, float] = BAXTER_GRIPPER) -> PrimitiveGoal:
-    """The solver's pose for `action` when it is a running position_tool, else an unsolved goal. The solver uses
-    the tool_pose hypothesis the action carries, the one its plan was made with."""
+    """The solver's pose for `action` of `task` when it is a running position_tool, else an unsolved goal. The
+    solver uses the tool_pose hypothesis the action carries, the one its plan was made with."""
     states = _checked_record(states)
     if not isinstance(action, ActiveAction):
         raise TypeError(f"active_action must be an ActiveAction, got {type(action).__name__}: {action!r:.200}")
@@ -103,31 +107,32 @@ def primitive_goal_of(states: PrimitiveStates, action: ActiveAction,
         return PrimitiveGoal(step=action.step, action=action.term, reason=f"perception: {states.reason}")
     if action.hypothesis is None:
         return PrimitiveGoal(step=action.step, action=action.term, reason="the action carries no tool_pose hypothesis")
-    pose = abstract_layer().once("solver:position_goal", action.hypothesis, world_term(states, gripper),
-                                 action.term, Var("Pose"))["Pose"]
+    pose = abstract_layer().once("solver:position_goal", check_task(task), action.hypothesis,
+                                 world_term(states, gripper), action.term, Var("Pose"))["Pose"]
     if pose.name == "no_pose":
         why = pose.args[0]
         dropped = tuple(literal_of(v) for v in why.args[0]) if isinstance(why, Term) else ()
         return PrimitiveGoal(step=action.step, action=action.term, dropped=dropped, reason=str(why))
     x, y, dropped = pose.args
     use = action.tool_use
-    tool, tube = states.by_id(use.tool), states.by_id(use.tube)
-    # The solver's pose is the held grasp's frame in the tube's frame, aligned with it; the tool's frame T is that
-    # frame in grasp 1 and half a turn from it in grasp 2: X_WT = X_WTube X_TubeG X_GT.
+    tool, place = states.by_id(use.tool), states.by_id(use.place)
+    # The solver's pose is the held grasp's frame in the place's frame, aligned with it; the tool's frame T is that
+    # frame in grasp 1 and half a turn from it in grasp 2: X_WT = X_WPlace X_PlaceG X_GT.
     turn = math.pi if states.held_grasp == 2 else 0.0
     return PrimitiveGoal(step=action.step, action=action.term, solved=True,
-                         tool_pose=tube.pose.compose(Pose2(float(x), float(y), turn)), handle=tool.handle,
+                         tool_pose=place.pose.compose(Pose2(float(x), float(y), turn)), handle=tool.handle,
                          dropped=tuple(literal_of(v) for v in dropped), reason="")
 
 
 class Translator(LeafSystem):
     """Input `primitive_states` (PrimitiveStates) and `active_action` (ActiveAction); outputs
-    `abstract_state` (tuple of Term, see abstract_state_of) and `primitive_goal` (PrimitiveGoal). `gripper` is
-    (max opening, fingertip overlap) in metres, which graspable/1 judges a handle's width by."""
+    `abstract_state` (tuple of Term, see abstract_state_of) and `primitive_goal` (PrimitiveGoal), both of `task`.
+    `gripper` is (max opening, fingertip overlap) in metres, which graspable/1 judges a handle's width by."""
 
-    def __init__(self, gripper: tuple[float, float] = BAXTER_GRIPPER):
+    def __init__(self, task: str, gripper: tuple[float, float] = BAXTER_GRIPPER):
         super().__init__()
         abstract_layer()
+        self._task = check_task(task)
         self._gripper = tuple(float(v) for v in gripper)
         self._states = self.DeclareAbstractInputPort("primitive_states", AbstractValue.Make(PrimitiveStates()))
         self._action = self.DeclareAbstractInputPort("active_action", AbstractValue.Make(ActiveAction()))
@@ -140,7 +145,8 @@ class Translator(LeafSystem):
                                    self.input_port_ticket(self._action.get_index())})
 
     def _calc_abstract_state(self, context, output) -> None:
-        output.set_value(abstract_state_of(self._states.Eval(context), self._gripper))
+        output.set_value(abstract_state_of(self._task, self._states.Eval(context), self._gripper))
 
     def _calc_primitive_goal(self, context, output) -> None:
-        output.set_value(primitive_goal_of(self._states.Eval(context), self._action.Eval(context), self._gripper))
+        output.set_value(primitive_goal_of(self._task, self._states.Eval(context), self._action.Eval(context),
+                                           self._gripper))

@@ -13,9 +13,12 @@ import time
 from collections.abc import Callable
 from dataclasses import replace
 
-from systems.messages import TASK_GOAL, ActiveAction, Box2, DetectedObject, Hook, Pose2, PrimitiveStates
+from systems.messages import ActiveAction, Box2, DetectedObject, Hook, Pose2, PrimitiveStates
 from systems.planner import default_hypothesis, make_plan
+from systems.tasks import task_goal
 from systems.translator import abstract_state_of, primitive_goal_of
+
+TASK = "tube"  # the record's scene is the tube task's
 
 # (id, handle box, hooks as (box, end, side)) in metres, W.
 _TOOLS = (
@@ -81,13 +84,13 @@ def bench_abstract_layer(repeats: int = 200) -> dict:
         raise ValueError(f"repeats must be at least 1, got {repeats}")
     records = [nudged(bench_record(), r) for r in range(repeats)]
     held = [nudged(bench_record(held_tool="tool_1"), r) for r in range(repeats)]
-    states = [abstract_state_of(record) for record in records]
-    hypothesis = default_hypothesis()
+    states = [abstract_state_of(TASK, record) for record in records]
+    hypothesis = default_hypothesis(TASK)
     position = ActiveAction(name="position_tool", args=("tool_1", "tool_1_hook_1", "cube", "tube"), step=1,
                             plan_status="running", hypothesis=hypothesis)
     return {
         "literals": len(states[0]),
-        "translator_update": _microseconds(abstract_state_of, records),
-        "plan": _microseconds(lambda state: make_plan(state, TASK_GOAL, hypothesis), states),
-        "primitive_goal": _microseconds(lambda record: primitive_goal_of(record, position), held),
+        "translator_update": _microseconds(lambda record: abstract_state_of(TASK, record), records),
+        "plan": _microseconds(lambda state: make_plan(TASK, state, task_goal(TASK), hypothesis), states),
+        "primitive_goal": _microseconds(lambda record: primitive_goal_of(TASK, record, position), held),
     }

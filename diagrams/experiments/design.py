@@ -306,7 +306,8 @@ class DesignRun:
         """The first look at the scenario and the version space's selection in it (None when the table has no
         tool with a hook, or perception cannot be trusted)."""
         states = look(self.scenario)
-        return states, self.space.select_tool(abstract_state_of(states), []) if states.valid else None
+        task = self.scenario.task
+        return states, self.space.select_tool(task, abstract_state_of(task, states), []) if states.valid else None
 
     def run(self) -> DesignReport:
         states, selection = self.first_look()

@@ -80,24 +80,25 @@ def way_text(use: Use) -> str:
     return f"{use.tool} in grasp {use.grasp} with {use.hook}"
 
 
-def feasible_choice(space: VersionSpace, states: PrimitiveStates, abstract, reach: ArmReach) -> ToolChoice | None:
-    """The version space's choice among the uses the first look shows that the robot's own IK, on what it
+def feasible_choice(task: str, space: VersionSpace, states: PrimitiveStates, abstract,
+                    reach: ArmReach) -> ToolChoice | None:
+    """The version space's choice for `task` among the uses the first look shows that the robot's own IK, on what it
     perceived, can carry out with the pose the choice would run with: the highest ranked that satisfies G, or when
     none is left, the choice beyond the version space (the model refuses it); None when no use is left at all."""
     tried: list[Use] = []
-    while (choice := space.select_tool(abstract, tried)) is not None and choice.satisfies_hg:
+    while (choice := space.select_tool(task, abstract, tried)) is not None and choice.satisfies_hg:
         if reach.way(states, choice.use, space.experiment_hypothesis(choice.example)).arm == "":
             return choice
         tried.append(choice.use)
     return choice
 
 
-def version_space_chooser(space: VersionSpace, reach: ArmReach, chosen: list):
+def version_space_chooser(task: str, space: VersionSpace, reach: ArmReach, chosen: list):
     """The episode's choice by the version space (feasible_choice), with the conditions of G and h_s's placement as
     the tool_pose hypothesis; the choice, or None when no use satisfies G (the model refuses: the episode ends
     before it starts), is appended to `chosen`."""
     def choose(states, abstract) -> Choice:
-        choice = feasible_choice(space, states, abstract, reach) if states.valid else None
+        choice = feasible_choice(task, space, states, abstract, reach) if states.valid else None
         if choice is None:
             raise NoChoice(states.reason or "no tool the arm can use")
         if not choice.satisfies_hg:
@@ -192,7 +193,7 @@ def model_episode(space: VersionSpace, configuration, reach: ArmReach, proof, ch
                   time_limit: float) -> tuple[dict, bytes | None]:
     """One model on the episode's layout: its row and, if it did not succeed, its first look marked (PNG)."""
     chosen: list = []
-    run = EpisodeRun(configuration, choose=version_space_chooser(space, reach, chosen))
+    run = EpisodeRun(configuration, choose=version_space_chooser(configuration.task, space, reach, chosen))
     outcome = run.run(time_limit)
     run.close()
     choice = chosen[0] if chosen else None

@@ -191,7 +191,7 @@ class LearningRun:
         if outcome.result != "success":
             raise LearningError(f"the teacher's demonstration with {scenario.teacher_tool} did not succeed: "
                                 f"{outcome.result} ({outcome.reason})")
-        new_action, use, example = demonstration_example(run.trace, tool)
+        new_action, use, example = demonstration_example(scenario.task, run.trace, tool)
         bounds = VersionSpace.from_demonstration(example).bounds()
         self.progress(f"demonstration: tool {scenario.teacher_tool} ({use_text(use)}), cube {scenario.cube.side} "
                       f"{scenario.cube.depth:.3f} m: {outcome.result}; |h_s| {bounds.hs_size}, "
@@ -215,7 +215,8 @@ class LearningRun:
         current = self._current(result)
         if self._look is None:
             self._look = look(with_cube(self.layout, *current))
-        return [Option(place.term(), candidates(abstract_state_of(imagined_record(self._look, place))))
+        task = self.scenario.task
+        return [Option(place.term(), candidates(task, abstract_state_of(task, imagined_record(self._look, place))))
                 for place in configurations(self.seed, current)]
 
     def _trial(self, result: LearningResult, space: VersionSpace, options: list[Option]):
@@ -257,10 +258,11 @@ class LearningRun:
         no_pose = (outcome.pose is not None and not outcome.pose["solved"]
                    and outcome.pose["reason"] != NO_POSE_IN_HAND)
         if outcome.result == "success":
-            example = example_of(tool_action_preconditions(run.trace) or run.before_pull, used)
+            task = self.scenario.task
+            example = example_of(task, tool_action_preconditions(task, run.trace) or run.before_pull, used)
             label = "positive"
         elif outcome.result == "failure":
-            example, label = example_of(run.before_pull or run.first_look[1], used), "negative"
+            example, label = example_of(self.scenario.task, run.before_pull or run.first_look[1], used), "negative"
         else:
             example, label = None, ("repeat" if repeats < self.settings.max_repeats and not no_pose else "none")
         if example is not None:

@@ -54,7 +54,7 @@ from diagrams.station import fixture_name
 from diagrams.system_config import MakeIkWorld, behaviour_settings
 from systems.arm_kinematics import right_arm_indices, solve_gripper_down
 from systems.baxter_names import GRIPPER_FRAME, LEFT_ARM_JOINTS
-from systems.behaviours import placed_gripper_pose, pulled_gripper_pose
+from systems.behaviours import placed_gripper_pose, pull_distance, pulled_gripper_pose
 from systems.ik_controller import TABLE_CLEARANCE, joint_waypoints
 from systems.messages import (
     GRASPS,
@@ -235,6 +235,7 @@ class ArmReach:
         self._world, self._plant = MakeIkWorld(scenario)
         self._context = self._world.CreateDefaultContext()
         self._plant_context = self._plant.GetMyMutableContextFromRoot(self._context)
+        self._task = scenario.task
         self._fixture = self._plant.GetBodyByName(fixture_name(scenario))
         self._fixture_z = self._fixture.EvalPoseInWorld(self._plant_context).translation()[2]
         q = self._plant.GetPositions(self._plant_context).copy()
@@ -242,7 +243,7 @@ class ArmReach:
         q[right_arm_indices(self._plant)] = scenario.right_arm_posture
         self._q_home = q
         settings = behaviour_settings(scenario)
-        self._margin = settings.pull_margin
+        self._settings = settings
         self._z = {name: settings.table_z + getattr(settings, name)
                    for name in ("hover_height", "grasp_height", "transport_height", "place_height")}
         self._planned_grasps: dict = {}
@@ -299,8 +300,9 @@ class ArmReach:
     def _way(self, record: PrimitiveStates, tool: DetectedObject, tube: DetectedObject, use: Use,
              hypothesis: list) -> Way:
         held = dc.replace(record, held_tool=tool.id, held_grasp=use.grasp)
-        goal = primitive_goal_of(held, ActiveAction("position_tool", (tool.id, use.hook, "cube", "tube"), 0, 1,
-                                                    "running", hypothesis=hypothesis))
+        action = ActiveAction("position_tool", (tool.id, use.hook, "cube", "tube"), 0, 1, "running",
+                              hypothesis=hypothesis)
+        goal = primitive_goal_of(self._task, held, action)
         if not goal.solved:
             return Way(use, ("the hook is not on the cube's side" if goal.reason == "preconditions_false"
                              else f"no pose: {goal.reason}"), None)
@@ -309,7 +311,8 @@ class ArmReach:
         if why:
             return Way(use, geometry, f"the grasp: {why}")
         target = placed_gripper_pose(tool.pose, goal.tool_pose, X_WG)
-        pulled = pulled_gripper_pose(dc.replace(tool, pose=goal.tool_pose), tube, target, self._margin)
+        distance = pull_distance(dc.replace(tool, pose=goal.tool_pose), record.by_id("cube"), tube, self._settings)
+        pulled = pulled_gripper_pose(tube, target, distance)
         z = self._z
         self._home(tube.pose)
         why = self._carry_out(q.copy(), [

@@ -2,13 +2,15 @@
 example of a trial (prolog/learner.pl).
 
 The robot sees the world between actions, in the abstract states of the trace taken while the arm was at rest.
-The change among them that took the cube out of the tube and that no known action explains is the new tool
-action; the literals true just before it are its preconditions, and a trial's example is made of them, about
-the tool's handle in the grasp it was held in, the hook it was used with, the cube and the tube.
+The change among them that achieved the task's goal (the cube out of the tube) and that no known action explains
+is the new tool action; the literals true just before it are its preconditions, and a trial's example is made of
+them, about the tool's handle in the grasp it was held in, the hook it was used with, the cube and the task's
+place (the tube). Every function takes the task (systems/tasks.py).
 """
 
 from diagrams.experiments.version_space import LearningError, NewAction, Use, example, new_action
 from systems.messages import Term
+from systems.tasks import task_goal, task_place
 
 
 def settled_states(trace) -> list[list]:
@@ -22,41 +24,41 @@ def settled_states(trace) -> list[list]:
     return kept
 
 
-def tool_action_model(trace) -> NewAction | None:
-    """The new action of a trace, in its settled states; None when the robot never saw the cube come out."""
-    return new_action(settled_states(trace))
+def tool_action_model(task: str, trace) -> NewAction | None:
+    """The new action of a trace, in its settled states; None when the robot never saw the task's goal achieved."""
+    return new_action(task, settled_states(trace))
 
 
-def tool_action_preconditions(trace) -> tuple[Term, ...] | None:
+def tool_action_preconditions(task: str, trace) -> tuple[Term, ...] | None:
     """The literals true before the tool action (see tool_action_model), or None."""
-    action = tool_action_model(trace)
+    action = tool_action_model(task, trace)
     return None if action is None else action.pre
 
 
-def demonstration_example(trace, tool: str) -> tuple[NewAction, Use, Term]:
+def demonstration_example(task: str, trace, tool: str) -> tuple[NewAction, Use, Term]:
     """The new action model the demonstration shows, how the teacher used the tool (the grasp it held it in and the
     hook it placed behind the cube), and the first positive example: its preconditions about that handle and
     hook, the cube and the tube."""
-    action = tool_action_model(trace)
+    action = tool_action_model(task, trace)
     if action is None:
-        raise LearningError("the demonstration never took the cube out of the tube as the robot saw it, so "
-                            "there is no tool action to learn from")
+        raise LearningError(f"the demonstration never achieved the task's goal ({task_goal(task)}) as the robot saw "
+                            f"it, so there is no tool action to learn from")
     held = [lit.args[1] for lit in action.pre if lit.name == "gripping" and lit.args[0] == tool]
     if not held:
-        raise LearningError(f"the demonstration's tool {tool} was not seen in the gripper before it took the cube "
-                            f"out")
+        raise LearningError(f"the demonstration's tool {tool} was not seen in the gripper before it achieved the "
+                            f"task's goal")
     hooks = [lit.args[1] for lit in action.pre if lit.name == "hook" and lit.args[0] == tool]
     # The hook that did the work is the one the tool pose placed against the cube.
     touching = [h for h in hooks if Term("touching", (h, "cube", "back")) in action.pre] or hooks
     if not touching:
         raise LearningError(f"the demonstration's tool {tool} has no hook")
     use = Use(tool, held[0], touching[0])
-    return action, use, example_of(action.pre, use)
+    return action, use, example_of(task, action.pre, use)
 
 
-def example_of(state, use: Use) -> Term:
-    found = example(state, use)
+def example_of(task: str, state, use: Use) -> Term:
+    found = example(task, state, use)
     if found is None:
         raise LearningError(f"no example for tool {use.tool} in the grasp of {use.handle} with hook {use.hook}: the "
-                            f"cube is not in a tube")
+                            f"state has no cube and no {task_place(task)}")
     return found

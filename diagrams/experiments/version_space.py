@@ -22,7 +22,7 @@ import dataclasses as dc
 from pathlib import Path
 
 from diagrams.scenario import ScenarioError
-from systems.messages import TASK_GOAL, Term, grasp_of
+from systems.messages import Term, grasp_of
 from systems.prolog_engine import PrologError, Var
 from systems.translator import abstract_layer
 
@@ -77,9 +77,10 @@ class Candidate:
         return _pair(self.use.term(), self.example)
 
 
-def candidates(state) -> tuple[Candidate, ...]:
-    """One candidate per tool the gripper can hold, grasp and hook of the abstract state, in standard order."""
-    return tuple(map(Candidate.of_term, prolog().once("learner:candidates", list(state), Var("Cs"))["Cs"]))
+def candidates(task: str, state) -> tuple[Candidate, ...]:
+    """One candidate per tool the gripper can hold, grasp and hook of the abstract state of `task`, in standard
+    order."""
+    return tuple(map(Candidate.of_term, prolog().once("learner:candidates", task, list(state), Var("Cs"))["Cs"]))
 
 
 @dc.dataclass(frozen=True)
@@ -141,8 +142,8 @@ class Untested:
 
 @dc.dataclass(frozen=True)
 class NewAction:
-    """action(tool_action, Pre, Add, Delete): the change that took the cube out of the tube and that no known action
-    explains; Pre is the state before it, Add and Delete what it added and removed."""
+    """action(tool_action, Pre, Add, Delete): the change that achieved the task's goal (the cube out of the tube) and
+    that no known action explains; Pre is the state before it, Add and Delete what it added and removed."""
 
     pre: tuple[Term, ...]
     add: tuple[Term, ...]
@@ -153,16 +154,17 @@ class NewAction:
                 "delete": [str(t) for t in self.delete]}
 
 
-def new_action(states: list[list]) -> NewAction | None:
-    """The new action of a sequence of abstract states, None when the cube never comes out of the tube in them."""
-    found = prolog().once("learner:tool_action_model", states, TASK_GOAL, Var("Action"))
+def new_action(task: str, states: list[list]) -> NewAction | None:
+    """The new action of a sequence of abstract states of `task`, None when its goal is never achieved in them."""
+    found = prolog().once("learner:tool_action_model", task, states, Var("Action"))
     return None if found is None else NewAction(*(tuple(part) for part in found["Action"].args[1:]))
 
 
-def example(state, use: Use) -> Term | None:
-    """The example of trying a tool in the abstract state as `use` says; None when the state has no cube in a tube
-    or the handle or the hook is not one of the tool's."""
-    found = prolog().once("learner:example", list(state), use.tool, use.handle, use.hook, Var("E"), Var("Found"))
+def example(task: str, state, use: Use) -> Term | None:
+    """The example of trying a tool in the abstract state of `task` as `use` says; None when the state has no cube
+    and no place of the task (the tube) or the handle or the hook is not one of the tool's."""
+    found = prolog().once("learner:example", task, list(state), use.tool, use.handle, use.hook, Var("E"),
+                          Var("Found"))
     return found["E"] if found["Found"] == "true" else None
 
 
@@ -255,10 +257,10 @@ class VersionSpace:
         of G, h_s's placement."""
         return prolog().once("learner:general_hypothesis", self.term, Var("H"))["H"]
 
-    def select_tool(self, state, tried: list[Use]) -> ToolChoice | None:
-        """The paper's tool selection among the candidates of the abstract state less the uses `tried`; None when
-        none is left."""
-        options = [c.term() for c in candidates(state)]
+    def select_tool(self, task: str, state, tried: list[Use]) -> ToolChoice | None:
+        """The paper's tool selection among the candidates of the abstract state of `task` less the uses `tried`;
+        None when none is left."""
+        options = [c.term() for c in candidates(task, state)]
         result = prolog().once("learner:select_tool", self.term, options, [u.term() for u in tried], Var("Choice"))
         return None if result is None else ToolChoice.of_term(result["Choice"])
 

@@ -34,10 +34,10 @@
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module(library(random)).
-:- use_module('../../prolog/world', [aligned_object/2, abstract_state/2, holds/2]).
+:- use_module('../../prolog/world', [aligned_object/2, abstract_state/3, holds/3]).
 :- use_module('../../prolog/version_space', [init_version_space/2, update_version_space/4,
                                               hg_clause/3]).
-:- use_module('../../prolog/learner', [example/6, candidates/2, choose_experiment/6, converged/2,
+:- use_module('../../prolog/learner', [example/7, candidates/3, choose_experiment/6, converged/2,
                                         untested/3, hypothesis_text/2]).
 
 max_trials(30).
@@ -109,7 +109,7 @@ options(Scene, config(Side, Depth), Options) :-
 
 option(Scene, Config, Config-Candidates) :-
     table_state(Scene, Config, State),
-    candidates(State, Candidates).
+    candidates(tube, State, Candidates).
 
 other_side(left, right).
 other_side(right, left).
@@ -142,13 +142,13 @@ other_kind_depth(Layout, Depth, Depth2) :-
 depth_kind(Layout, Depth, Kind) :-
     scene_objects(Layout-[], config(left, Depth), Objects),
     box_world(Layout, Objects, [], World),
-    holds(World, in_tube_depth(cube, tube, Kind)),
+    holds(tube, World, in_tube_depth(cube, tube, Kind)),
     !.
 
 % oracle(+Scene, +Config, +Use, -Outcome): what the physics does (see the module comment).
 oracle(Scene, Config, use(Tool, Handle, Hook), Outcome) :-
     table_state(Scene, Config, State),
-    example(State, Tool, Handle, Hook, clause(tool_pose(Handle, Hook, Cube, Tube), Body, _), true),
+    example(tube, State, Tool, Handle, Hook, clause(tool_pose(Handle, Hook, Cube, Tube), Body, _), true),
     (   memberchk(attached_end(Handle, Hook, back), Body),
         memberchk(attached_side(Handle, Hook, Side), Body),
         memberchk(in_tube_side(Cube, Tube, Side), Body),
@@ -189,7 +189,7 @@ table_state(Scene, Config, State) :-
     Scene = Layout-_,
     scene_objects(Scene, Config, Objects),
     box_world(Layout, Objects, [], World),
-    abstract_state(World, State).
+    abstract_state(tube, World, State).
 
 % placed_example(+Scene, +Config, +Use, +Grasp, +HookNumber, -Example): the example of the use's tool held in
 % Grasp, its hook HookNumber placed against the cube's back face, the handle along the cube's open side. In
@@ -209,10 +209,10 @@ placed_example(Scene, Config, use(Tool, _, _), Grasp, HookNumber, Example) :-
     placement(Side, Cube, Handle, Hook, Dx, Dy),
     maplist(moved(Dx, Dy), [Box, Handle|Hooks], [Box1, Handle1|Hooks1]),
     box_world(Layout, [tool(Tool, Box1, Handle1, Hooks1)|Objects1], [held(Tool, 1)], World),
-    abstract_state(World, State),
+    abstract_state(tube, World, State),
     format(atom(HookId), '~w_hook_~d', [Tool, HookNumber]),
     format(atom(HandleId), '~w_grasp_1', [Tool]),
-    example(State, Tool, HandleId, HookId, Example, true).
+    example(tube, State, Tool, HandleId, HookId, Example, true).
 
 % turned_about(+Handle, +Box, -Turned): Box turned half a turn about the centre of the box Handle.
 turned_about(box(HX0, HY0, HX1, HY1), box(X0, Y0, X1, Y1), box(A0, B0, A1, B1)) :-

@@ -53,7 +53,7 @@ def lit(name, *args):
     return Term(name, args)
 
 
-HYPOTHESIS = default_hypothesis()  # the paper's tool_pose clause
+HYPOTHESIS = default_hypothesis("tube")  # the paper's tool_pose clause
 POSITION = ActiveAction(name="position_tool", args=("tool_1", "tool_1_hook_1", "cube", "tube"), index=2, step=3,
                         plan_status="running", hypothesis=HYPOTHESIS)
 

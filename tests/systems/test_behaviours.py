@@ -25,7 +25,7 @@ from systems.messages import (
 from systems.tool_geometry import grasp_point, grasp_yaw, in_grasp
 
 SETTINGS = BehaviourSettings()
-HOLDING = action_kinds().holding
+HOLDING = action_kinds("tube").holding
 TOOL = DetectedObject.square_to_world("tool", "tool_1", Box2(0.40, -0.31, 0.70, -0.24),
                                       handle=Box2(0.40, -0.31, 0.70, -0.29),
                                       hooks=(Hook(Box2(0.688, -0.29, 0.70, -0.24), "back", "left"),))
@@ -133,6 +133,22 @@ def test_pull_cube_pulls_until_the_tool_and_the_cube_before_its_hook_are_past_th
     distance = TOOL.world_box().x_max - TUBE.pose.x + SETTINGS.pull_margin
     assert state.arm_goal.straight
     assert state.arm_goal.p_WG == pytest.approx((HERE[0] - distance, HERE[1], HERE[2]))
+
+
+def test_the_reach_tasks_pull_drags_the_cube_along_the_zones_axis_to_its_centre():
+    """The zone turned 15 degrees, its centre 0.20 m before the cube's along its axis: the gripper goes 0.20 m back
+    along that axis, whatever the tool, turned as it is."""
+    yaw = math.radians(15.0)
+    zone = DetectedObject("zone", "zone", Pose2(0.70, -0.10, yaw), Box2(-0.07, -0.10, 0.07, 0.10))
+    cube = DetectedObject("cube", "cube", zone.pose.compose(Pose2(0.20, 0.0)), Box2(-0.025, -0.025, 0.025, 0.025))
+    states = PrimitiveStates(0.0, (TOOL, cube, zone), held_tool="tool_1", held_grasp=1)
+    settings = BehaviourSettings(task="reach", pull_until="cube_at")
+    pull = action("pull_cube", 4, "tool_1", "tool_1_hook_1", "cube", "zone")
+    state = next_behaviour(BehaviourState(), Observations(pull, states, NO_GOAL, STILL_HERE, NO_GRIPPER, NO_SERVO),
+                           settings, action_kinds("reach").holding)
+    assert state.arm_goal.straight and state.arm_goal.yaw == pytest.approx(STILL_HERE.yaw)
+    assert state.arm_goal.p_WG == pytest.approx((HERE[0] - 0.20 * math.cos(yaw), HERE[1] - 0.20 * math.sin(yaw),
+                                                 HERE[2]))
 
 
 def test_a_dropped_tool_fails_the_action():

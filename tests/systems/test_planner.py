@@ -44,7 +44,7 @@ class Harness:
     """A PrologPlanner in its own context and simulator, its inputs fixed by the test."""
 
     def __init__(self, **options):
-        self.planner = PrologPlanner(period=PERIOD, **options)
+        self.planner = PrologPlanner("tube", period=PERIOD, **options)
         self.context = self.planner.CreateDefaultContext()
         self.simulator = Simulator(self.planner, self.context)
         self.observe(())
@@ -69,7 +69,7 @@ class Harness:
 # is a straight stick).
 def seen(cube=CUBE_LEFT, dx=0.0, dy=0.0, held="tool_1"):
     tools = (tool("tool_1", **HOOK_LEFT_BACK, dx=dx, dy=dy), tool("tool_2", **STICK))
-    return abstract_state_of(record(cube=cube, tools=tools, held=held))
+    return abstract_state_of("tube", record(cube=cube, tools=tools, held=held))
 
 
 ON_TABLE = seen(held=None)
@@ -170,14 +170,14 @@ def test_gives_up_after_max_replans():
 
 def test_no_plan_without_a_tool_with_reason():
     harness = Harness()
-    harness.observe(abstract_state_of(record(tools=())))
+    harness.observe(abstract_state_of("tube", record(tools=())))
     active = harness.tick()
     assert (active.plan_status, active.reason, active.name) == ("no_plan", "no_tool", "")
 
 
 def test_no_plan_when_no_tool_satisfies_the_tool_pose():
     harness = Harness()
-    harness.observe(abstract_state_of(record(tools=(tool("tool_2", **STICK),))))
+    harness.observe(abstract_state_of("tube", record(tools=(tool("tool_2", **STICK),))))
     assert harness.tick().reason == "no_tool_satisfies(tool_pose)"
 
 
@@ -205,7 +205,7 @@ def test_controller_status_is_checked():
 
 
 def test_active_action_has_no_direct_feedthrough():
-    planner = PrologPlanner()
+    planner = PrologPlanner("tube")
     assert not planner.HasDirectFeedthrough(0, 0) and not planner.HasDirectFeedthrough(1, 0)
 
 
@@ -213,8 +213,8 @@ def abstract_layer_diagram(hypothesis=None):
     """A Translator and a PrologPlanner in one Diagram, closing the loop; the record and the controller's status
     are inputs, the primitive goal the output."""
     builder = DiagramBuilder()
-    translator = builder.AddSystem(Translator())
-    planner = builder.AddSystem(PrologPlanner(period=PERIOD, hypothesis=hypothesis))
+    translator = builder.AddSystem(Translator("tube"))
+    planner = builder.AddSystem(PrologPlanner("tube", period=PERIOD, hypothesis=hypothesis))
     builder.Connect(translator.GetOutputPort("abstract_state"), planner.GetInputPort("abstract_state"))
     builder.Connect(planner.GetOutputPort("active_action"), translator.GetInputPort("active_action"))
     builder.ExportInput(translator.GetInputPort("primitive_states"), "primitive_states")
@@ -250,7 +250,7 @@ def test_two_diagrams_in_one_process_plan_and_place_with_their_own_hypotheses():
 
 
 def test_next_progress_without_a_simulator():
-    plan = make_plan(GRIPPED, Term("out_of_tube", ("cube", "tube")), HYPOTHESIS)
+    plan = make_plan("tube", GRIPPED, Term("out_of_tube", ("cube", "tube")), HYPOTHESIS)
     assert plan.found and len(plan.plan) == 4
     running = next_progress(PlanProgress(), GRIPPED, ControllerStatus(), lambda s: plan, max_replans=1)
     assert (running.status, running.index, running.step) == ("running", 0, 1)
@@ -258,13 +258,14 @@ def test_next_progress_without_a_simulator():
 
 
 def test_make_plan_reports_the_reason():
-    assert make_plan(abstract_state_of(record(tools=())), Term("out_of_tube", ("cube", "tube")),
+    assert make_plan("tube", abstract_state_of("tube", record(tools=())), Term("out_of_tube", ("cube", "tube")),
                      HYPOTHESIS) == PlanResult(found=False, reason="no_tool", hypothesis=HYPOTHESIS)
 
 
 def test_a_tool_too_wide_to_grip_is_never_planned_with():
     wide = tool("tool_1", handle=(0.42, -0.34, 0.72, -0.30), hooks=HOOK_LEFT_BACK["hooks"])  # 0.04 across
-    result = make_plan(abstract_state_of(record(tools=(wide,))), Term("out_of_tube", ("cube", "tube")), HYPOTHESIS)
+    result = make_plan("tube", abstract_state_of("tube", record(tools=(wide,))), Term("out_of_tube", ("cube", "tube")),
+                       HYPOTHESIS)
     assert result == PlanResult(found=False, reason="not_graspable([tool_1])", hypothesis=HYPOTHESIS)
 
 
@@ -279,7 +280,7 @@ def right_side_hypothesis():
 
 def test_two_planners_in_one_process_each_plan_with_their_own_hypothesis():
     both = (tool("tool_1", **HOOK_LEFT_BACK), tool("tool_2", **HOOK_RIGHT_BACK))
-    observed = abstract_state_of(record(tools=both))
+    observed = abstract_state_of("tube", record(tools=both))
     default, right = Harness(), Harness(hypothesis=right_side_hypothesis())
     for harness in (default, right, default):                 # built and stepped in turn, in one process
         harness.observe(observed)
@@ -294,18 +295,18 @@ def test_the_choice_set_in_a_context_holds_the_planner_to_it():
     both = (tool("tool_1", **HOOK_LEFT_BACK), tool("tool_2", **HOOK_RIGHT_BACK))
     harness = Harness()
     harness.planner.set_choice(harness.context, "tool_2", None, right_side_hypothesis())
-    harness.observe(abstract_state_of(record(tools=both)))
+    harness.observe(abstract_state_of("tube", record(tools=both)))
     active = harness.tick()
     assert active.args == ("tool_2", "tool_2_grasp_1") and active.hypothesis == right_side_hypothesis()
     other = Harness()                                          # another context keeps the default
-    other.observe(abstract_state_of(record(tools=both)))
+    other.observe(abstract_state_of("tube", record(tools=both)))
     assert other.tick().args == ("tool_1", "tool_1_grasp_1")
 
 
 def test_a_chosen_tool_without_a_hypothesis_keeps_the_planner_s_own():
     harness = Harness(hypothesis=right_side_hypothesis())
     harness.planner.set_choice(harness.context, "tool_2")
-    harness.observe(abstract_state_of(record(tools=(tool("tool_2", **HOOK_RIGHT_BACK),))))
+    harness.observe(abstract_state_of("tube", record(tools=(tool("tool_2", **HOOK_RIGHT_BACK),))))
     assert harness.tick().hypothesis == right_side_hypothesis()
 
 
@@ -314,7 +315,7 @@ def test_a_hook_needs_its_tool():
     with pytest.raises(ValueError, match="hook"):
         harness.planner.set_choice(harness.context, None, "tool_1_hook_1")
     with pytest.raises(ValueError, match="hook"):
-        PrologPlanner(hook="tool_1_hook_1")
+        PrologPlanner("tube", hook="tool_1_hook_1")
 
 
 # tool_3 has a hook on the left (tool_3_hook_1) and one on the right (tool_3_hook_2), both at the back end.
@@ -323,19 +324,19 @@ def test_with_a_two_hook_tool_the_plan_uses_the_pinned_hook_only():
     for cube, hook in ((CUBE_LEFT, "tool_3_hook_1"), (CUBE_RIGHT, "tool_3_hook_2")):
         harness = Harness()
         harness.planner.set_choice(harness.context, "tool_3", hook)
-        harness.observe(abstract_state_of(record(cube=cube, tools=t_tool)))
+        harness.observe(abstract_state_of("tube", record(cube=cube, tools=t_tool)))
         plan = harness.tick().plan
         assert [str(a) for a in plan if a.name in ("position_tool", "pull_cube")] == [
             f"position_tool(tool_3, {hook}, cube, tube)", f"pull_cube(tool_3, {hook}, cube, tube)"]
     # The hook on the wrong side pinned: no plan, although the other hook would do.
     harness = Harness()
     harness.planner.set_choice(harness.context, "tool_3", "tool_3_hook_2")
-    harness.observe(abstract_state_of(record(cube=CUBE_LEFT, tools=t_tool)))
+    harness.observe(abstract_state_of("tube", record(cube=CUBE_LEFT, tools=t_tool)))
     assert harness.tick().reason == "no_tool_satisfies(tool_pose)"
 
 
 def test_restricted_to_choice_leaves_out_the_other_tools_and_hooks():
-    state = abstract_state_of(record())
+    state = abstract_state_of("tube", record())
     kept = restricted_to_choice(state, "tool_3", "tool_3_hook_2")
     mentioned = {a for t in kept for a in t.args}
     assert {"tool_3", "tool_3_grasp_1", "tool_3_grasp_2", "tool_3_hook_2", "cube", "tube"} <= mentioned
@@ -344,11 +345,11 @@ def test_restricted_to_choice_leaves_out_the_other_tools_and_hooks():
 
 
 def test_a_chosen_grasp_leaves_out_the_other_grasps_handle_unless_the_tool_is_held_so():
-    state = abstract_state_of(record())
+    state = abstract_state_of("tube", record())
     kept = restricted_to_choice(state, "tool_5", "tool_5_hook_1", "tool_5_grasp_2")
     mentioned = {a for t in kept for a in t.args}
     assert "tool_5_grasp_2" in mentioned and "tool_5_grasp_1" not in mentioned
-    held = abstract_state_of(record(held="tool_5"))  # held in grasp 1: that handle stays, to plan a regrasp from
+    held = abstract_state_of("tube", record(held="tool_5"))  # held in grasp 1: that handle stays, to plan a regrasp
     assert "tool_5_grasp_1" in {a for t in restricted_to_choice(held, "tool_5", None, "tool_5_grasp_2")
                                 for a in t.args}
 
@@ -358,7 +359,7 @@ def test_the_planner_takes_a_front_hook_by_its_other_end():
     against a cube on the right."""
     harness = Harness()
     harness.planner.set_choice(harness.context, "tool_5")
-    harness.observe(abstract_state_of(record(cube=CUBE_RIGHT, tools=(tool("tool_5", **HOOK_LEFT_FRONT),))))
+    harness.observe(abstract_state_of("tube", record(cube=CUBE_RIGHT, tools=(tool("tool_5", **HOOK_LEFT_FRONT),))))
     plan = [str(a) for a in harness.tick().plan]
     assert plan[:2] == ["find_tool(tool_5, tool_5_grasp_2)", "grip_tool(tool_5, tool_5_grasp_2)"]
 

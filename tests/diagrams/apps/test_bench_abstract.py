@@ -20,11 +20,11 @@ def test_every_repeat_has_a_record_of_its_own():
 
 
 def test_a_few_millimetres_keep_the_scene_s_literals():
-    assert abstract_state_of(nudged(bench_record(), 7)) == abstract_state_of(bench_record())
+    assert abstract_state_of("tube", nudged(bench_record(), 7)) == abstract_state_of("tube", bench_record())
 
 
 def test_the_bench_reports_each_figure():
     figures = bench_abstract_layer(repeats=3)
-    assert figures["literals"] == len(abstract_state_of(bench_record()))
+    assert figures["literals"] == len(abstract_state_of("tube", bench_record()))
     for name in ("translator_update", "plan", "primitive_goal"):
         assert figures[name]["repeats"] == 3 and figures[name]["median_us"] > 0

@@ -124,7 +124,7 @@ def test_the_model_refuses_when_no_use_at_hand_satisfies_h_g():
     seen = record(cube=CUBE_LEFT, tools=(tool("tool_1", **HOOK_RIGHT_BACK), tool("tool_2", **HOOK_LEFT_FRONT)))
     chosen = []
     with pytest.raises(NoChoice, match="no tool at hand satisfies h_g"):
-        version_space_chooser(space, reach, chosen)(seen, abstract_state_of(seen))
+        version_space_chooser("tube", space, reach, chosen)(seen, abstract_state_of("tube", seen))
     assert chosen == [None]
 
 

@@ -69,11 +69,12 @@ def test_after_k_successes_the_experiment_tests_a_literal_of_hs_not_in_hg():
     the end away from it (grasp 1), satisfies it and violates only attached_end(Handle, Hook, back), which the
     experiment then tests; held by the hook's end (grasp 2) the hook is at the back but on the right."""
     placed = record(cube=CUBE_LEFT, tools=(tool("tool_1", **HOOK_LEFT_BACK, dx=0.04, dy=0.2375),), held="tool_1")
-    before = abstract_state_of(placed)
+    before = abstract_state_of("tube", placed)
     assert lit("touching", "tool_1_hook_1", "cube", "back") in before
-    space = VersionSpace.from_demonstration(example_of(before, Use("tool_1", "tool_1_grasp_1", "tool_1_hook_1")))
-    seen = abstract_state_of(record(cube=CUBE_LEFT, tools=(tool("tool_2", **HOOK_LEFT_FRONT),)))
-    options = [Option(Place("left", 0.08).term(), candidates(seen))]
+    demonstrated = Use("tool_1", "tool_1_grasp_1", "tool_1_hook_1")
+    space = VersionSpace.from_demonstration(example_of("tube", before, demonstrated))
+    seen = abstract_state_of("tube", record(cube=CUBE_LEFT, tools=(tool("tool_2", **HOOK_LEFT_FRONT),)))
+    options = [Option(Place("left", 0.08).term(), candidates("tube", seen))]
     experiment = space.choose_experiment(options, [], 3, 3)
     assert [c.use.handle for c in options[0].candidates] == ["tool_2_grasp_1", "tool_2_grasp_2"]
     assert (experiment.use, experiment.how) == (Use("tool_2", "tool_2_grasp_1", "tool_2_hook_1"), "test")
