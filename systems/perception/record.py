@@ -8,7 +8,9 @@ frame"): one whose hooks name its back end is seen so in every look, whatever it
 (a stick, a middle hook), and a tool whose hooks are hidden, keeps the end its last estimate had. An object the
 cameras do not see keeps its last place (the arm hides it, or the tool is in the tube). A silhouette of no known
 shape that covers a known object is that object joined to another or partly hidden (a tool in the tube, a tool
-pushed against another), not a new object.
+pushed against another), not a new object. A fixture (the tube, the wall, the zone: what no action moves) seen
+further than MATCH_DISTANCE from where the record has it is something else taken for it (the white gripper over
+the hidden wall, seen as a strip of the wall's size), and is left out.
 """
 
 from __future__ import annotations
@@ -39,6 +41,7 @@ from systems.polygons import convex_distance
 MATCH_DISTANCE = 0.08  # a detection whose centre is within this of an object of the last record is that object
 MIN_BRIGHTNESS = 60.0  # median grey level below which an image is too dark to be trusted
 NUMBERED = ("tool", "unknown")  # the kinds whose ids are numbered
+FIXTURES = ("tube", "wall", "zone")  # the kinds no action moves
 
 
 def turned(detection):
@@ -69,8 +72,9 @@ def _center(o) -> tuple[float, float]:
 
 def assign_ids(previous: tuple[DetectedObject, ...], view: View) -> list[tuple[Detection, str]]:
     """Every detection of a view with its id (the module's doc): a tool or an unknown shape takes the id of the
-    nearest object of its kind in the last record within MATCH_DISTANCE, or else a new number."""
-    labelled = [(d, d.kind) for d in view.detections if d.kind not in NUMBERED]
+    nearest object of its kind in the last record within MATCH_DISTANCE, or else a new number; a fixture further
+    than that from where the last record has it is none."""
+    labelled = [(d, d.kind) for d in view.detections if d.kind not in NUMBERED and not _elsewhere(d, previous)]
     for kind in NUMBERED:
         found = view.of_kind(kind)
         known = [o for o in previous if o.kind == kind]
@@ -86,6 +90,12 @@ def assign_ids(previous: tuple[DetectedObject, ...], view: View) -> list[tuple[D
             ids[k] = f"{kind}_{number}"
         labelled += [(found[k], ids[k]) for k in range(len(found))]
     return labelled
+
+
+def _elsewhere(detection: Detection, previous: tuple[DetectedObject, ...]) -> bool:
+    """A fixture detected MATCH_DISTANCE or further from where the last record has it."""
+    return detection.kind in FIXTURES and any(o.id == detection.kind and math.dist(_center(detection), _center(o))
+                                              >= MATCH_DISTANCE for o in previous)
 
 
 def _number(object_id: str) -> int:

@@ -17,13 +17,13 @@ from diagrams.scene_geometry import tool_parts
 from diagrams.system_config import camera_model, scene_knowledge
 from systems.arm_kinematics import R_WG_DOWN
 from systems.baxter_names import FINGERTIP_OVERLAP, GRIPPER_FRAME, WRIST_CAMERA_FRAME
-from systems.messages import DetectedObject, Pose2, PrimitiveStates, wrap_angle
+from systems.messages import Box2, DetectedObject, Pose2, PrimitiveStates, wrap_angle
 from systems.perception.camera import CameraModel, checked_pixels, plane_to_pixels
 from systems.perception.detection import View, detect_objects
 from systems.perception.held_tool import Grasp, handle_bands
 from systems.perception.object_detector import WRIST_LOOK_PERIOD, wrist_look_needed
 from systems.perception.record import merged_objects, world_record
-from systems.perception.shapes import Knowledge
+from systems.perception.shapes import Detection, Knowledge
 
 from support.records import tool
 from support.rig import Rig
@@ -130,6 +130,21 @@ def test_a_shape_that_is_no_tool_cube_or_tube_is_unknown_with_its_footprint(poly
     assert np.all(np.abs(inside) <= [unknown.extent.x_max + 0.003, unknown.extent.y_max + 0.003])
     # Never forced into a class, and left out where only known objects are wanted.
     assert not detect_objects(drawing([turned]), CAMERA, X_WC_DOWN, FLAT, with_unknown=False).detections
+
+
+def test_a_fixture_seen_far_from_where_it_was_is_something_else_and_the_cube_may_move_anywhere():
+    """The arm over the reach task's wall hides it and its white gripper is seen as a strip of the wall's size, 0.2 m
+    away: the wall stays where it was. The cube, dragged, is taken where it is seen; the wall nudged a little too."""
+    strip = Box2(-0.04, -0.015, 0.04, 0.015)
+    wall = DetectedObject("wall", "wall", Pose2(0.88, 0.0, 0.26), strip)
+    cube = DetectedObject("cube", "cube", Pose2(0.90, -0.04, 0.26), Box2(-0.025, -0.025, 0.025, 0.025))
+    record = (cube, wall)
+    gripper = Detection("wall", Pose2(0.70, -0.19, 0.26), strip)
+    dragged = Detection("cube", Pose2(0.70, -0.09, 0.26), cube.extent)
+    merged = {o.id: o for o in merged_objects(record, View((gripper, dragged), 120.0))}
+    assert merged["wall"].pose == wall.pose and merged["cube"].pose == dragged.pose
+    nudged = Detection("wall", Pose2(0.89, 0.005, 0.26), strip)
+    assert {o.id: o for o in merged_objects(record, View((nudged,), 120.0))}["wall"].pose == nudged.pose
 
 
 def test_an_unknown_shape_keeps_its_id_and_one_that_covers_a_known_object_is_that_object():
