@@ -1,10 +1,12 @@
 """Where the experimenter puts the cube (Algorithm 2's generate_experiment), the world a seed learns in, and what
 the robot expects to see with the cube at each place.
 
-A configuration is a Place of the cube: against the left or right wall of the tube, `depth` metres from the
-mouth to its front face. Each seed has a shallow and a deep place (CONFIGURATION_DEPTHS); after a success the
-cube goes against the other wall, from a shallow place to the deep one and back. The learner is offered every
-place at once, the current one first, each as the abstract state the robot expects there (imagined_record).
+A configuration is a Place of the cube. In the tube task: against the left or right wall of the tube, `depth`
+metres from the mouth to its front face. Each seed has a shallow and a deep place (CONFIGURATION_DEPTHS); after a
+success the cube goes against the other wall, from a shallow place to the deep one and back. In the reach task:
+the wall against the cube's left or right side, the cube `depth` beyond the zone's far edge, the layout's (the
+task has no literal of the depth); after a success the wall goes to the cube's other side. The learner is offered
+every place at once, the current one first, each as the abstract state the robot expects there (imagined_record).
 """
 
 import dataclasses as dc
@@ -48,18 +50,25 @@ def configuration_depths(seed: int) -> dict[str, float]:
     return {name: round(float(rng.uniform(*bounds)), 3) for name, bounds in CONFIGURATION_DEPTHS.items()}
 
 
-def next_configuration(seed: int, place: Place) -> Place:
-    """Where the experimenter puts the cube after a success at `place`: against the other wall, at the seed's deep
-    place if it was shallow and its shallow place if it was deep."""
+def _other(side: str) -> str:
+    return {"left": "right", "right": "left"}[side]
+
+
+def next_configuration(task: str, seed: int, place: Place) -> Place:
+    """Where the experimenter puts the cube after a success at `place`: in the tube task against the other wall,
+    at the seed's deep place if it was shallow and its shallow place if it was deep; in the reach task the wall at
+    the cube's other side."""
+    if task == "reach":
+        return Place(_other(place.side), place.depth)
     depths = configuration_depths(seed)
     deep = place.depth >= CONFIGURATION_DEPTHS["deep"][0]
-    return Place({"left": "right", "right": "left"}[place.side], depths["shallow" if deep else "deep"])
+    return Place(_other(place.side), depths["shallow" if deep else "deep"])
 
 
-def configurations(seed: int, current: Place) -> list[Place]:
-    """The cube's places the experimenter can set up, the current one first: against either wall, at the seed's
-    shallow and deep places."""
-    depths = configuration_depths(seed).values()
+def configurations(task: str, seed: int, current: Place) -> list[Place]:
+    """The cube's places the experimenter can set up, the current one first: in the tube task against either wall,
+    at the seed's shallow and deep places; in the reach task the wall at either side of the cube, where it is."""
+    depths = [current.depth] if task == "reach" else configuration_depths(seed).values()
     return [current] + [Place(side, depth) for side in SIDES for depth in depths if (side, depth) != current]
 
 
@@ -69,25 +78,33 @@ def learning_layout(scenario: Scenario, seed: int) -> Scenario:
     the right arm can work in with the cube at every place of the seed's configurations, with the cube at the
     seed's shallow place. The teacher sets up its own demonstration: the cube against the wall its tool's hook is
     on when the hand holds the tool by the end away from the hook (the hook's side in the tool's own frame; the
-    seed's draw when its tool has hooks on both sides), its tool lying at any yaw."""
+    seed's draw when its tool has hooks on both sides), its tool lying at any yaw. In the reach task the cube stays
+    where the layout has it, the wall on the side the teacher's hook is on."""
     if seed == 0:
         return scenario
     teacher = scenario.teacher_tool
     sides = ({hook.side for hook in tool_object(teacher, scenario.shapes[teacher], Pose2(0.0, 0.0)).hooks}
              if teacher else set())
-    shallow = configuration_depths(seed)["shallow"]
 
     def demonstration_side(layout: Scenario) -> str:
         return next(iter(sides)) if len(sides) == 1 else layout.cube.side
 
-    layout = workable_scenario(scenario, seed,
-                               cubes=lambda layout: configurations(seed, Place(demonstration_side(layout), shallow)))
+    if scenario.task == "reach":
+        layout = workable_scenario(scenario, seed)
+        return with_cube(layout, demonstration_side(layout), layout.cube.depth)
+    shallow = configuration_depths(seed)["shallow"]
+    layout = workable_scenario(scenario, seed, cubes=lambda layout: configurations(
+        scenario.task, seed, Place(demonstration_side(layout), shallow)))
     return with_cube(layout, demonstration_side(layout), shallow)
 
 
-def imagined_record(record: PrimitiveStates, place: Place) -> PrimitiveStates:
+def imagined_record(task: str, record: PrimitiveStates, place: Place) -> PrimitiveStates:
     """What the robot expects to see with the cube at `place`: the record with its cube moved there, in the tube as
-    perception measured it."""
+    perception measured it; in the reach task, the cube on the zone's axis `depth` beyond its far edge and the wall
+    against its `side`, its far end flush with the cube's far face (docs/conventions.md), as perception measured
+    them."""
+    if task == "reach":
+        return _imagined_reach(record, place)
     tube, cube = record.by_id("tube"), record.by_id("cube")
     size = cube.extent.width_x
     free = tube.free_space
@@ -95,3 +112,13 @@ def imagined_record(record: PrimitiveStates, place: Place) -> PrimitiveStates:
     x, y = tube.pose.apply((place.depth + size / 2, y))
     moved = dc.replace(cube, pose=Pose2(float(x), float(y), tube.pose.yaw))
     return dc.replace(record, objects=tuple(moved if o.id == "cube" else o for o in record.objects))
+
+
+def _imagined_reach(record: PrimitiveStates, place: Place) -> PrimitiveStates:
+    zone, cube, wall = record.by_id("zone"), record.by_id("cube"), record.by_id("wall")
+    size = cube.extent.width_x
+    x = zone.extent.x_max + place.depth + size / 2  # the cube's centre, in the zone's frame
+    across = (size + wall.extent.width_y) / 2 * (1.0 if place.side == "left" else -1.0)
+    moved = {"cube": dc.replace(cube, pose=zone.pose.compose(Pose2(x, 0.0))),
+             "wall": dc.replace(wall, pose=zone.pose.compose(Pose2(x + (size - wall.extent.width_x) / 2, across)))}
+    return dc.replace(record, objects=tuple(moved.get(o.id, o) for o in record.objects))

@@ -206,7 +206,7 @@ class LearningRun:
         """The cube's place for the next trial: where the last trial had it, moved on after a success (the
         demonstration is one)."""
         last = result.last
-        return next_configuration(self.seed, last.cube) if last.outcome == "success" else last.cube
+        return next_configuration(self.scenario.task, self.seed, last.cube) if last.outcome == "success" else last.cube
 
     def _options(self, result: LearningResult) -> list[Option]:
         """An option for every place the cube can be put, the current one first: the candidates of the abstract
@@ -216,8 +216,9 @@ class LearningRun:
         if self._look is None:
             self._look = look(with_cube(self.layout, *current))
         task = self.scenario.task
-        return [Option(place.term(), candidates(task, abstract_state_of(task, imagined_record(self._look, place))))
-                for place in configurations(self.seed, current)]
+        return [Option(place.term(), candidates(task, abstract_state_of(task, imagined_record(task, self._look,
+                                                                                              place))))
+                for place in configurations(task, self.seed, current)]
 
     def _trial(self, result: LearningResult, space: VersionSpace, options: list[Option]):
         index = 1 + result.trial_count

@@ -12,6 +12,7 @@ from diagrams.apps.report import attempts
 from diagrams.experiments.configurations import Place, configurations, imagined_record, learning_layout
 from diagrams.experiments.learning import DEMONSTRATION, LearningRun, LearningSettings, without_candidates
 from diagrams.experiments.learning_result import Demonstration, LearningResult, Selection, Trial
+from diagrams.experiments.reach import layout_record
 from diagrams.experiments.segmentation import example_of
 from diagrams.experiments.version_space import Bounds, Candidate, LearningError, Option, Use, VersionSpace, candidates
 from diagrams.scenario import MODELS_DIR
@@ -22,6 +23,7 @@ from systems.translator import abstract_state_of
 from support.records import CUBE_LEFT, HOOK_LEFT_BACK, HOOK_LEFT_FRONT, lit, record, tool
 
 SHORT = MODELS_DIR / "scenarios" / "short.yaml"
+REACH = MODELS_DIR / "scenarios" / "reach.yaml"
 
 
 class Interrupted(Exception):
@@ -37,12 +39,13 @@ def interrupt_after(trials: int):
 
 
 def test_the_cube_can_be_put_against_either_wall_shallow_or_deep_the_current_place_first():
-    places = configurations(3, Place("right", 0.08))
+    places = configurations("tube", 3, Place("right", 0.08))
     assert places[0] == ("right", 0.08) and len(places) == 5
     assert {place.side for place in places} == {"left", "right"}
     depths = sorted({place.depth for place in places[1:]})
     assert 0.04 <= depths[0] <= 0.09 and 0.11 <= depths[1] <= 0.125
-    assert configurations(3, Place("right", 0.08)) == places and configurations(4, Place("right", 0.08)) != places
+    assert configurations("tube", 3, Place("right", 0.08)) == places
+    assert configurations("tube", 4, Place("right", 0.08)) != places
 
 
 def test_seeds_draw_whole_layouts_and_seed_0_is_the_scenario():
@@ -57,10 +60,23 @@ def test_seeds_draw_whole_layouts_and_seed_0_is_the_scenario():
 
 def test_the_robot_imagines_the_cube_at_another_place_in_the_tube_it_sees():
     seen = record(cube=CUBE_LEFT)
-    imagined = imagined_record(seen, Place("right", 0.12))
+    imagined = imagined_record("tube", seen, Place("right", 0.12))
     cube, tube = imagined.by_id("cube").world_box(), seen.by_id("tube")
     free = tube.part_in_world(tube.free_space)
     assert cube.y_min == pytest.approx(free.y_min) and cube.x_min == pytest.approx(free.x_min + 0.12)
+    assert [o.id for o in imagined.objects] == [o.id for o in seen.objects]
+
+
+def test_in_the_reach_task_the_experimenter_puts_the_wall_at_the_cubes_other_side():
+    """The places are the wall's two sides, the cube where it is; imagined at the right, as perception measured the
+    zone, the cube and the wall, the robot expects the wall against the cube's right face."""
+    assert configurations("reach", 3, Place("left", 0.10)) == [Place("left", 0.10), Place("right", 0.10)]
+    seen = layout_record(LoadScenario(REACH))
+    assert lit("against_wall", "cube", "left") in abstract_state_of("reach", seen)
+    imagined = imagined_record("reach", seen, Place("right", 0.10))
+    state = abstract_state_of("reach", imagined)
+    assert lit("against_wall", "cube", "right") in state and lit("out_of_reach", "cube", "zone") in state
+    assert imagined.by_id("cube").pose == pytest.approx(seen.by_id("cube").pose)
     assert [o.id for o in imagined.objects] == [o.id for o in seen.objects]
 
 
