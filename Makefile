@@ -9,9 +9,13 @@ BIN := $(VENV)/bin
 APT_PACKAGES := swi-prolog-nox libx11-6 libsm6 libxt6 libglib2.0-0 libgomp1 \
                 libegl1 libgl1 libopengl0 libegl-mesa0 libgl1-mesa-dri libglx-mesa0 \
                 chromium chromium-driver
-SCENARIO ?= models/scenarios/default.yaml
+TASK ?= tube
+# Each task's learning scenario: the paper's tube (default.yaml), or the reach task's (reach.yaml).
+TASK_SCENARIO_tube := models/scenarios/default.yaml
+TASK_SCENARIO_reach := models/scenarios/reach.yaml
+SCENARIO ?= $(or $(TASK_SCENARIO_$(TASK)),$(error TASK must be tube or reach, got '$(TASK)'))
 SEED ?= 0
-OUT ?= runs/learn-seed$(SEED)
+OUT ?= runs/learn$(if $(filter-out tube,$(TASK)),-$(TASK))-seed$(SEED)
 
 .PHONY: setup test lint pytest plunit simulate learn bench docs clean
 
@@ -47,7 +51,8 @@ test: lint plunit pytest
 simulate: setup
 	$(BIN)/tooluse simulate --scenario $(SCENARIO) --out runs/simulate --snapshot runs/simulate
 
-# The paper's learning experiment; run again with the same OUT, it resumes after the last finished trial.
+# The paper's learning experiment (TASK=reach: the reach task's); run again with the same OUT, it resumes after the
+# last finished trial.
 learn: setup
 	$(BIN)/tooluse learn --scenario $(SCENARIO) --seed $(SEED) --out $(OUT)
 

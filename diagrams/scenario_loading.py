@@ -54,10 +54,17 @@ def _give_task_scene(scenario: Scenario, raw: dict, path: Path) -> None:
             if task != scenario.task and field in raw:
                 raise ScenarioError(f"{path}: {field} is a field of the {task} task; this scenario's task is "
                                     f"{scenario.task!r}")
+    with_task_scene(scenario)
+
+
+def with_task_scene(scenario: Scenario) -> Scenario:
+    """The scenario with its task's scene: in the reach task no tube (the schema's default), the zone and the wall
+    at their defaults where unset. (Also for a scenario read back from its YAML text, which leaves None out.)"""
     if scenario.task == "reach":
         scenario.tube = None
         scenario.zone = scenario.zone or Zone()
         scenario.wall = scenario.wall or Wall()
+    return scenario
 
 
 def _yaml_load(path: Path, schema):

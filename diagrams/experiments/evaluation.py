@@ -39,7 +39,7 @@ from diagrams.experiments.episode import Choice, EpisodeRun, NoChoice
 from diagrams.experiments.overlay import global_overlay, png_bytes
 from diagrams.experiments.parallel import Workers, scenario_from_text, scenario_text
 from diagrams.experiments.randomize import workable_scenario
-from diagrams.experiments.reach import PLACEMENT_HYPOTHESIS, ArmReach, Reach, layout_record
+from diagrams.experiments.reach import ArmReach, Reach, layout_record, placement_hypothesis
 from diagrams.experiments.results import file_digest
 from diagrams.experiments.teacher import scenario_tool_of, teacher_tool_id
 from diagrams.experiments.version_space import LearningError, ToolChoice, Use, VersionSpace
@@ -139,7 +139,8 @@ class PhysicsChecks:
             def choose(states, abstract) -> Choice:
                 """The way, its tool pointed at as the teacher points at a tool, named as perception names it."""
                 tool = teacher_tool_id(self._configuration, use.tool, states)
-                return Choice(tool, use.hook.replace(use.tool, tool, 1), PLACEMENT_HYPOTHESIS,
+                return Choice(tool, use.hook.replace(use.tool, tool, 1),
+                              placement_hypothesis(self._configuration.task),
                               use.handle.replace(use.tool, tool, 1))
             run = EpisodeRun(self._configuration, choose=choose)
             self._outcomes[use] = run.run(self._time_limit).result
@@ -225,7 +226,7 @@ def evaluation_episode(space_terms: list, scenario_yaml: str, seed: int, episode
     checks = PhysicsChecks(configuration, layout, time_limit)
     common = {"episode": episode, "layout_seed": layout_seed(seed, episode),
               "cube": {"side": configuration.cube.side, "depth": configuration.cube.depth},
-              "tube_yaw_deg": configuration.tube.yaw_deg, "ways": len(layout.possible)}
+              **place_yaw(configuration), "ways": len(layout.possible)}
     rows = []
     for term in space_terms:
         row, first_look = model_episode(VersionSpace(term), configuration, reach, proof, checks, time_limit)
@@ -233,12 +234,22 @@ def evaluation_episode(space_terms: list, scenario_yaml: str, seed: int, episode
     return rows
 
 
+def place_yaw(configuration) -> dict:
+    """The yaw of the task's place in a layout, as a row names it: tube_yaw_deg (the tube's axis), or zone_yaw_deg
+    (the reach task's zone's)."""
+    if configuration.task == "reach":
+        return {"zone_yaw_deg": configuration.zone.yaw_deg}
+    return {"tube_yaw_deg": configuration.tube.yaw_deg}
+
+
 def episode_line(row: dict, episodes: int, model: str = "") -> str:
     cube = row["cube"]
     grasp = f"grasp {row['grasp']}, " if row.get("grasp") else ""
+    place, yaw = next((key.removesuffix("_yaw_deg"), row[key]) for key in ("tube_yaw_deg", "zone_yaw_deg")
+                      if key in row)
     return (f"{model}episode {row['episode'] + 1:3d}/{episodes}: tool {row['tool'] or '-'} ({row['shape'] or '-'}, "
-            f"{grasp}hook {row['hook'] or '-'})  cube {cube['side']:<5} {cube['depth']:.3f} m  tube "
-            f"{row['tube_yaw_deg']:+4.0f} deg  {row['outcome']:<7} ({row['reason']})")
+            f"{grasp}hook {row['hook'] or '-'})  cube {cube['side']:<5} {cube['depth']:.3f} m  {place} "
+            f"{yaw:+4.0f} deg  {row['outcome']:<7} ({row['reason']})")
 
 
 def summarize(rows: list[dict]) -> dict:

@@ -26,6 +26,7 @@ from collections.abc import Callable
 from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
 
 from diagrams.scenario import Scenario
+from diagrams.scenario_loading import with_task_scene
 
 MAX_RETRIES = 3  # reruns of a run whose worker died
 POLL_S = 0.5  # seconds between two calls of map's `poll` while runs are under way
@@ -42,7 +43,7 @@ def scenario_text(scenario: Scenario) -> str:
 
 
 def scenario_from_text(text: str) -> Scenario:
-    return yaml_load_typed(schema=Scenario, data=text)
+    return with_task_scene(yaml_load_typed(schema=Scenario, data=text))
 
 
 class Workers:

@@ -71,18 +71,20 @@ def evaluation_svg(episodes: list[dict]) -> str:
     """The outcomes of an evaluation's episodes over the cube's depth and the tube's yaw, as SVG text: a marker
     per episode with both (in the group `outcome_<outcome>`, linking to the page's row `episode_<N>`), coloured
     by its outcome."""
-    placed = [e for e in episodes if _number(e.get("cube", {}).get("depth")) and _number(e.get("tube_yaw_deg"))]
+    place = "zone" if any("zone_yaw_deg" in e for e in episodes) else "tube"  # the reach task's zone, or the tube
+    key = f"{place}_yaw_deg"
+    placed = [e for e in episodes if _number(e.get("cube", {}).get("depth")) and _number(e.get(key))]
     figure, axes = plt.subplots(figsize=(7.5, 3.8))
     for outcome in dict.fromkeys(e["outcome"] for e in placed):
         shown = [e for e in placed if e["outcome"] == outcome]
         marker, color = OUTCOME_MARKERS.get(outcome, OTHER)
-        points = axes.scatter([1000 * e["cube"]["depth"] for e in shown], [e["tube_yaw_deg"] for e in shown],
+        points = axes.scatter([1000 * e["cube"]["depth"] for e in shown], [e[key] for e in shown],
                               marker=marker, color=color, s=46, label=f"{outcome.replace('_', ' ')} ({len(shown)})",
                               zorder=3)
         points.set_gid(f"outcome_{outcome}")
         points.set_urls([f"#episode_{e['episode']}" for e in shown])
-    axes.set_xlabel("cube depth behind the mouth (mm)")
-    axes.set_ylabel("tube yaw (degrees)")
+    axes.set_xlabel("cube depth behind the mouth (mm)" if place == "tube" else "cube depth beyond the zone (mm)")
+    axes.set_ylabel(f"{place} yaw (degrees)")
     axes.grid(alpha=0.3)
     if placed:
         axes.legend(fontsize=8, loc="center left", bbox_to_anchor=(1.01, 0.5), frameon=False)

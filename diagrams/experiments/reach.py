@@ -7,14 +7,14 @@ perception would report them; what decides a layout before anything runs) or the
 reported: what the robot knows before it acts). A way to take the cube out is a `Use`: a tool, the grasp it is
 taken in (its handle object, prolog/world.pl's <tool>_grasp_<k>) and one of its hooks. For each:
 - the geometry: the constraint solver (prolog/solver.pl) places the hook against the cube's back face on the cube's
-  side (PLACEMENT_HYPOTHESIS) keeping every constraint of position_tool (between the walls, before the back wall,
-  the handle beside the cube); the literals it would have to leave out otherwise say why not;
+  side (the tube task's; the wall's in the reach task: placement_hypothesis) keeping every constraint of
+  position_tool (between the walls, before the back wall, the handle beside the cube); the literals it would have
+  to leave out otherwise say why not;
 - the arm: the grasp, above the grasp point turned along the handle, from home, then straight down (find_tool);
-  from there up, over the solver's pose and turned to the tube's yaw, down into the tube (position_tool), back
-  along the tube's axis (pull_cube) and up (move_tool_away). Each goal is solved from where the last one left the
-  arm, as in an episode; the first that cannot be planned says why not.
-The IK world holds the task's fixture, the tube or the wall, where the record puts it; the ways are the tube
-task's (a reach task's record has only its grasps).
+  from there up, over the solver's pose and turned to the place's yaw (the tube's, the zone's), down (into the
+  tube; onto the table) (position_tool), back along the place's axis (pull_cube) and up (move_tool_away). Each goal
+  is solved from where the last one left the arm, as in an episode; the first that cannot be planned says why not.
+The IK world holds the task's fixture, the tube or the wall, where the record puts it.
 
 In the reach task, the cube (`CubeReach`): the gripper pointing down over the cube's top, at any yaw, cannot be
 reached (the arm cannot take it), while every tool of the reach tool sets (REACH_TOOL_SETS) with a hook at its back
@@ -73,14 +73,24 @@ from systems.messages import (
 )
 from systems.perception.shapes import hook_end, hook_order, hooked_end
 from systems.prolog_engine import Var
+from systems.tasks import task_place
 from systems.tool_geometry import grasp_point, grasp_pose
 from systems.translator import primitive_goal_of
 
 STEP_SPACING = 0.02  # the IK controller's (diagrams/system_config.py builds it with its default)
-_HANDLE, _HOOK, _CUBE, _TUBE, _SIDE = (Var(n) for n in ("Handle", "Hook", "Cube", "Tube", "Side"))
-# Where a hook goes to take the cube out, whatever the end it is at: on the cube's side, against its back face.
-PLACEMENT_HYPOTHESIS = [Term("tool_pose", (_HANDLE, _HOOK, _CUBE, _TUBE)), Term("in_tube_side", (_CUBE, _TUBE, _SIDE)),
-                        Term("attached_side", (_HANDLE, _HOOK, _SIDE)), Term("touching", (_HOOK, _CUBE, "back"))]
+_HANDLE, _HOOK, _CUBE, _PLACE, _SIDE = (Var(n) for n in ("Handle", "Hook", "Cube", "Place", "Side"))
+# Where a hook goes to take the cube out, whatever the end it is at, against the cube's back face: in the tube task
+# on the cube's side, in the reach task on the wall's.
+PLACEMENT_SIDES = {"tube": Term("in_tube_side", (_CUBE, _PLACE, _SIDE)), "reach": Term("against_wall", (_CUBE, _SIDE))}
+
+
+def placement_hypothesis(task: str) -> list:
+    """The tool_pose clause, as [Head | Body], that places a hook where it takes the cube out in `task`."""
+    return [Term("tool_pose", (_HANDLE, _HOOK, _CUBE, _PLACE)), PLACEMENT_SIDES[task],
+            Term("attached_side", (_HANDLE, _HOOK, _SIDE)), Term("touching", (_HOOK, _CUBE, "back"))]
+
+
+PLACEMENT_HYPOTHESIS = placement_hypothesis("tube")
 
 # The reach task's cube: the tools whose hook must be able to get behind it (the tube task's tool sets), how far
 # the gripper stays over the cube's top, how far the handle is from the cube's open face and the hook behind its
@@ -276,31 +286,31 @@ class ArmReach:
         return any(not self._grasp(record, tool, grasp)[0] for grasp in GRASPS)
 
     def reach(self, record: PrimitiveStates) -> Reach:
-        """The record's Reach, whole: every grasp of every tool, every way of every hook (in the reach task, its
-        grasps: what the arm must do with the cube is the reach task's behaviours')."""
+        """The record's Reach, whole: every grasp of every tool, every way of every hook."""
         grasps, ways = {}, []
         for tool in record.of_kind("tool"):
             for grasp in GRASPS:
                 grasps[(tool.id, grasp)] = self._grasp(record, tool, grasp)[0]
-                if record.of_kind("tube"):
-                        ways += [self.way(record, Use(tool.id, grasp_id(tool.id, grasp), hook_id(tool.id, k)))
-                             for k in range(1, len(tool.hooks) + 1)]
+                ways += [self.way(record, Use(tool.id, grasp_id(tool.id, grasp), hook_id(tool.id, k)))
+                         for k in range(1, len(tool.hooks) + 1)]
         return Reach(grasps, tuple(ways))
 
-    def way(self, record: PrimitiveStates, use: Use, hypothesis: list = PLACEMENT_HYPOTHESIS) -> Way:
+    def way(self, record: PrimitiveStates, use: Use, hypothesis: list | None = None) -> Way:
         """The verdicts on taking the record's cube out as `use` says (the module's doc), the tool placed by the
-        tool_pose `hypothesis` (default PLACEMENT_HYPOTHESIS: the hook behind the cube, on its side). The arm's
-        verdict is given whenever the solver finds a pose, even one that leaves a literal out."""
-        tool, tube = record.by_id(use.tool), record.by_id("tube")
-        key = (use, tool.pose, tool.handle, tool.hooks, tube.pose, record.by_id("cube").pose, repr(hypothesis))
+        tool_pose `hypothesis` (None: the task's placement_hypothesis, the hook behind the cube). The arm's verdict
+        is given whenever the solver finds a pose, even one that leaves a literal out."""
+        hypothesis = placement_hypothesis(self._task) if hypothesis is None else hypothesis
+        tool, place = record.by_id(use.tool), record.by_id(task_place(self._task))
+        key = (use, tool.pose, tool.handle, tool.hooks, place.pose, fixture_of(record).pose, record.by_id("cube").pose,
+               repr(hypothesis))
         if key not in self._planned_ways:
-            self._planned_ways[key] = self._way(record, tool, tube, use, hypothesis)
+            self._planned_ways[key] = self._way(record, tool, place, use, hypothesis)
         return self._planned_ways[key]
 
-    def _way(self, record: PrimitiveStates, tool: DetectedObject, tube: DetectedObject, use: Use,
+    def _way(self, record: PrimitiveStates, tool: DetectedObject, place: DetectedObject, use: Use,
              hypothesis: list) -> Way:
         held = dc.replace(record, held_tool=tool.id, held_grasp=use.grasp)
-        action = ActiveAction("position_tool", (tool.id, use.hook, "cube", "tube"), 0, 1, "running",
+        action = ActiveAction("position_tool", (tool.id, use.hook, "cube", place.id), 0, 1, "running",
                               hypothesis=hypothesis)
         goal = primitive_goal_of(self._task, held, action)
         if not goal.solved:
@@ -311,10 +321,10 @@ class ArmReach:
         if why:
             return Way(use, geometry, f"the grasp: {why}")
         target = placed_gripper_pose(tool.pose, goal.tool_pose, X_WG)
-        distance = pull_distance(dc.replace(tool, pose=goal.tool_pose), record.by_id("cube"), tube, self._settings)
-        pulled = pulled_gripper_pose(tube, target, distance)
+        distance = pull_distance(dc.replace(tool, pose=goal.tool_pose), record.by_id("cube"), place, self._settings)
+        pulled = pulled_gripper_pose(place, target, distance)
         z = self._z
-        self._home(tube.pose)
+        self._home(fixture_of(record).pose)
         why = self._carry_out(q.copy(), [
             (X_WG, z["transport_height"], True), (target, z["transport_height"], True),
             (target, z["place_height"], True), (pulled, z["place_height"], True),

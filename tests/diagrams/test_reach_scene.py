@@ -81,3 +81,14 @@ def test_a_cube_within_the_arms_reach_or_beyond_a_held_tools_is_no_reach_layout(
     # Every back hook on the wall's side of the reach tool sets, the front hook turned to be one among them.
     assert set(arm.cube_reach(scenario).hooks) == {"hook_left_back", "hooks_both_back", "narrow_hook_left_back",
                                                    "narrow_hooks_both_back", "narrow_hook_right_front"}
+
+
+def test_the_ways_of_the_reach_scene_are_the_hooks_on_the_walls_side():
+    """reach.yaml, the wall on the cube's left: the solver puts a left hook behind the cube with its handle on the open
+    side, and the arm can carry the placement and the drag out; a right hook at the back, in grasp 1, is on the
+    wrong side for the solver."""
+    reach = ArmReach(LoadScenario(REACH)).reach(layout_record(LoadScenario(REACH)))
+    ways = {(w.use.tool, w.use.grasp, w.use.hook): w for w in reach.ways}
+    assert ways[("tool_a", 1, "tool_a_hook_1")].possible, ways[("tool_a", 1, "tool_a_hook_1")]
+    assert ways[("tool_b", 1, "tool_b_hook_1")].geometry == "the hook is not on the cube's side"
+    assert reach.possible and not reach.out_of_reach

@@ -6,6 +6,7 @@ import textwrap
 import numpy as np
 import pytest
 
+from diagrams.experiments.parallel import scenario_from_text, scenario_text
 from diagrams.scenario import MODELS_DIR, ScenarioError, Tube, Wall, Zone
 from diagrams.scenario_checks import check_scenario
 from diagrams.scenario_loading import LoadScenario
@@ -158,6 +159,15 @@ def test_a_reach_scenario_has_a_zone_and_a_wall_and_no_tube(tmp_path):
     assert bare.zone == Zone() and bare.wall == Wall() and bare.tube is None
     tube = LoadScenario(MODELS_DIR / "scenarios" / "default.yaml")
     assert tube.task == "tube" and tube.zone is None and tube.wall is None and tube.tube is not None
+
+
+@pytest.mark.parametrize("name", ["default.yaml", "reach.yaml"])
+def test_a_scenario_read_back_from_its_text_is_the_same(name):
+    """As a worker reads it (diagrams/experiments/parallel.py): a reach scenario gets no tube back."""
+    scenario = LoadScenario(MODELS_DIR / "scenarios" / name)
+    again = scenario_from_text(scenario_text(scenario))
+    assert again.task == scenario.task and again.tube == scenario.tube
+    assert (again.zone, again.wall, again.cube) == (scenario.zone, scenario.wall, scenario.cube)
 
 
 def test_the_reach_scene_stands_where_its_fields_put_it(tmp_path):

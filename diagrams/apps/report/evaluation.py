@@ -29,7 +29,8 @@ from diagrams.experiments.plots import evaluation_svg
 # The top-level fields the page shows in their own places.
 SHOWN = {"hypothesis", "scenario", "seed", "episodes", "excluded", "seeds", "pooled"}
 # The episode fields the rows show in their own columns; others get columns of their own.
-EPISODE_COLUMNS = {"episode", "layout_seed", "tool", "shape", "hook", "cube", "tube_yaw_deg", "outcome", "reason"}
+EPISODE_COLUMNS = {"episode", "layout_seed", "tool", "shape", "hook", "cube", "tube_yaw_deg", "zone_yaw_deg", "outcome",
+                   "reason"}
 RATE = re.compile(r"(?P<name>\w*?)_?rate(_(?P<over>\w+?))?$")
 
 
@@ -148,7 +149,8 @@ def episode_row(directory: Path, episode: dict, extra_columns: list[str]) -> dic
             "tool": episode.get("tool") or MISSING, "shape": episode.get("shape"),
             "hook": hook_number(episode) or MISSING,
             "side": cube.get("side") or (episode["cube"] if isinstance(episode.get("cube"), str) else MISSING),
-            "depth": mm(cube.get("depth", episode.get("depth"))), "yaw": degrees(episode.get("tube_yaw_deg")),
+            "depth": mm(cube.get("depth", episode.get("depth"))),
+            "yaw": degrees(episode.get("tube_yaw_deg", episode.get("zone_yaw_deg"))),
             "outcome": episode.get("outcome", ""), "reason": episode.get("reason", ""),
             "look": {"src": uri, "href": look.name, "alt": f"episode {number}: the first look, marked"}
             if uri else None,

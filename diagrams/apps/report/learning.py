@@ -223,23 +223,31 @@ def trial_card(directory: Path, name: str, trial: dict) -> dict:
         "hook_used": used if used and used != hook else None, "grasp": trial.get("grasp"),
         "selection": SELECTIONS.get(selection, words(selection)) if selection else None,
         "score": trial.get("score"), "tested": trial.get("tested") or [],
-        "pose": pose(trial.get("pose")), "plan": trial.get("plan") or [],
+        "pose": pose(trial.get("pose"), place_of(trial.get("plan") or [])), "plan": trial.get("plan") or [],
         "simulated": seconds(trial.get("simulated_s")) if trial.get("simulated_s") is not None else None,
         "look": look(directory, name), "replay": replay(directory, name),
         "more": fields({k: v for k, v in trial.items() if k not in SHOWN}),
     }
 
 
-def pose(record) -> dict | None:
-    """The solver's pose as the page shows it: the held tool's frame in the tube's frame when the result has it,
-    else in the world's; what was dropped to solve it, or why there is none."""
+def place_of(plan: list[str]) -> str:
+    """The task's place the plan's position_tool placed the tool relative to (its last argument: the tube, or the
+    reach task's zone); the tube when the plan has none."""
+    placed = [a for a in plan if a.startswith("position_tool(")]
+    return placed[0].rstrip(")").rsplit(",", 1)[-1].strip() if placed else "tube"
+
+
+def pose(record, place: str = "tube") -> dict | None:
+    """The solver's pose as the page shows it: the held tool's frame in the frame of the task's `place` (the
+    result's tool_pose_in_tube, whatever the place) when the result has it, else in the world's; what was dropped
+    to solve it, or why there is none."""
     if not record:
         return None
     shown = {"solved": bool(record.get("solved")), "reason": record.get("reason", ""),
              "dropped": record.get("dropped") or [], "frame": None, "x": None, "y": None, "yaw": None}
-    in_tube, in_world = record.get("tool_pose_in_tube"), record.get("tool_pose")
-    if in_tube:
-        shown.update(frame="tube", x=mm(in_tube[0]), y=mm(in_tube[1], signed=True))
+    in_place, in_world = record.get("tool_pose_in_tube"), record.get("tool_pose")
+    if in_place:
+        shown.update(frame=place, x=mm(in_place[0]), y=mm(in_place[1], signed=True))
     elif in_world:
         shown.update(frame="world", x=mm(in_world[0]), y=mm(in_world[1], signed=True),
                      yaw=degrees(math.degrees(in_world[2])) if len(in_world) > 2 else None)
