@@ -90,8 +90,8 @@ def behaviour_settings(scenario: Scenario) -> BehaviourSettings:
     tools; how long a look of the global camera takes to come."""
     grasp = grasp_height(tool_thickness(scenario))
     if scenario.task == "reach":
-        return BehaviourSettings(task=scenario.task, pull_until="cube_at", table_z=scenario.table.top_z,
-                                 grasp_height=grasp,
+        return BehaviourSettings(task=scenario.task, pull_until="cube_at", clear_margin=0.02,
+                                 table_z=scenario.table.top_z, grasp_height=grasp,
                                  transport_height=grasp + scenario.wall.height + 0.04, place_height=grasp + 0.002,
                                  look_period=1.0 / scenario.global_camera.fps)
     tube = scenario.tube

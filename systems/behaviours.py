@@ -14,8 +14,10 @@ carry it out (Table 1's technique column) and the goals they get:
   pull_cube(T, ...)       IK straight back along the place's axis (the tube's; the reach task's zone's), turned as
                           it is: in the tube task until the tool's back end, and so the cube in front of its hook,
                           is past the tube's mouth; in the reach task until the cube, dragged before the hook, is
-                          at the zone's centre (`pull_until`); then still until the global camera's next look, so
-                          that perception sees the cube where the pull left it before anything moves again
+                          at the zone's centre (`pull_until`); in the reach task the tool is then lifted and drawn
+                          back until it is clear of the zone (`clear_margin`: the arm and the tool over the cube hide
+                          it from the global camera); then still until the global camera's next look, so that
+                          perception sees the cube where the pull left it before anything moves again
   move_tool_away(T, C)    IK straight up, out of the tube
   ungrip_tool(T)          open the gripper
 
@@ -70,6 +72,9 @@ class BehaviourSettings:
     pull_until: str = "tool_past"  # tool_past: the tool's back end pull_margin past the place's origin (the
     # tube's mouth); cube_at: the cube's centre at the place's origin (the reach task's zone's centre)
     pull_margin: float = 0.02  # pull until the tool's back end is this far past the mouth
+    # After the pull, lift the tool and draw it back until its back end is this far before the place's near edge
+    # (None: leave it where the pull ends, as in the tube, whose mouth the global camera sees past the tool).
+    clear_margin: float | None = None
     look_period: float = 0.5  # seconds between the global camera's looks (at 0, look_period, ...)
     settle_time: float = 0.15  # seconds the arm takes to come still once it has arrived (seen: 0.2 after a pull)
     # Peak joint speeds of the moves as fractions of the joint limits: fast where the arm moves free of the
@@ -148,6 +153,13 @@ def pull_distance(tool, cube, place, settings: BehaviourSettings) -> float:
     if settings.pull_until == "cube_at":
         return float(place.pose.inverse().apply((cube.pose.x, cube.pose.y))[0])
     return float(place.pose.inverse().apply(tool.corners())[:, 0].max()) + settings.pull_margin
+
+
+def clear_distance(tool, place, settings: BehaviourSettings) -> float:
+    """How far back along the place's axis the tool goes after the pull to be clear of the place: until its back end
+    is clear_margin before the place's near edge (its footprint's least x in its frame)."""
+    back_end = float(place.pose.inverse().apply(tool.corners())[:, 0].max())
+    return back_end - place.extent.x_min + settings.clear_margin
 
 
 def pulled_gripper_pose(place, X_WG: Pose2, distance: float) -> Pose2:
@@ -263,7 +275,17 @@ def _pull_cube(state: BehaviourState, o: Observations, s: BehaviourSettings) -> 
         # (The tool's place comes from the grasp, which the arm does not hide; the tube's, from the global camera.)
         pulled = pulled_gripper_pose(place, gripper_pose(o.arm), pull_distance(tool, cube, place, s))
         return _move(state, pulled, o.arm.p_WG[2], "pulling", s.pull_speed_fraction)
-    if state.phase == "pulling" and _arrived(state, o.arm):
+    if state.phase == "pulling" and _arrived(state, o.arm) and s.clear_margin is not None:
+        return _move(state, gripper_pose(o.arm), s.table_z + s.transport_height, "lifting", s.lift_speed_fraction)
+    if state.phase == "lifting" and _arrived(state, o.arm):
+        use = o.active.tool_use
+        try:
+            tool, place = o.states.by_id(use.tool), o.states.by_id(use.place)
+        except KeyError as error:
+            return _fail(state, f"perception lost an object of the pull: {error}")
+        cleared = pulled_gripper_pose(place, gripper_pose(o.arm), clear_distance(tool, place, s))
+        return _move(state, cleared, o.arm.p_WG[2], "clearing", s.carry_speed_fraction)
+    if state.phase in ("pulling", "clearing") and _arrived(state, o.arm):
         return _observe(state, o, s)
     return _observed(state, o)
 

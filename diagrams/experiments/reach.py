@@ -54,7 +54,7 @@ from diagrams.station import fixture_name
 from diagrams.system_config import MakeIkWorld, behaviour_settings
 from systems.arm_kinematics import right_arm_indices, solve_gripper_down
 from systems.baxter_names import GRIPPER_FRAME, LEFT_ARM_JOINTS
-from systems.behaviours import placed_gripper_pose, pull_distance, pulled_gripper_pose
+from systems.behaviours import clear_distance, placed_gripper_pose, pull_distance, pulled_gripper_pose
 from systems.ik_controller import TABLE_CLEARANCE, joint_waypoints
 from systems.messages import (
     GRASPS,
@@ -324,11 +324,15 @@ class ArmReach:
         distance = pull_distance(dc.replace(tool, pose=goal.tool_pose), record.by_id("cube"), place, self._settings)
         pulled = pulled_gripper_pose(place, target, distance)
         z = self._z
+        moves = [(X_WG, z["transport_height"], True), (target, z["transport_height"], True),
+                 (target, z["place_height"], True), (pulled, z["place_height"], True),
+                 (pulled, z["transport_height"], True)]
+        if self._settings.clear_margin is not None:  # then drawn back, clear of the place (the behaviours')
+            moved = dc.replace(tool, pose=pulled_gripper_pose(place, goal.tool_pose, distance))
+            moves.append((pulled_gripper_pose(place, pulled, clear_distance(moved, place, self._settings)),
+                          z["transport_height"], True))
         self._home(fixture_of(record).pose)
-        why = self._carry_out(q.copy(), [
-            (X_WG, z["transport_height"], True), (target, z["transport_height"], True),
-            (target, z["place_height"], True), (pulled, z["place_height"], True),
-            (pulled, z["transport_height"], True)])
+        why = self._carry_out(q.copy(), moves)
         return Way(use, geometry, f"the placement and pull: {why}" if why else "")
 
     def _grasp(self, record: PrimitiveStates, tool: DetectedObject, grasp: int):

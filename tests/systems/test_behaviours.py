@@ -151,6 +151,30 @@ def test_the_reach_tasks_pull_drags_the_cube_along_the_zones_axis_to_its_centre(
                                                  HERE[2]))
 
 
+def test_after_the_drag_the_reach_tasks_tool_is_lifted_and_drawn_back_clear_of_the_zone():
+    """The zone at yaw 0, its near edge at x 0.63; the tool's back end, after the drag, at 0.70: lifted to the
+    transport height, then 0.07 + clear_margin back, then still until the global camera has looked."""
+    zone = DetectedObject("zone", "zone", Pose2(0.70, -0.10, 0.0), Box2(-0.07, -0.10, 0.07, 0.10))
+    cube = DetectedObject("cube", "cube", Pose2(0.70, -0.10, 0.0), Box2(-0.025, -0.025, 0.025, 0.025))
+    states = PrimitiveStates(0.0, (TOOL, cube, zone), held_tool="tool_1", held_grasp=1)
+    settings = BehaviourSettings(task="reach", pull_until="cube_at", clear_margin=0.02)
+    holding = action_kinds("reach").holding
+    pull = action("pull_cube", 4, "tool_1", "tool_1_hook_1", "cube", "zone")
+
+    def seen(arm):
+        return Observations(pull, states, NO_GOAL, arm, NO_GRIPPER, NO_SERVO)
+    state = next_behaviour(BehaviourState(), seen(STILL_HERE), settings, holding)
+    state = next_behaviour(state, seen(arrive(state)), settings, holding)
+    assert state.phase == "lifting"
+    assert state.arm_goal.p_WG == pytest.approx((HERE[0], HERE[1], settings.table_z + settings.transport_height))
+    lifted = (HERE[0], HERE[1], settings.table_z + settings.transport_height)
+    state = next_behaviour(state, seen(arrive(state, lifted)), settings, holding)
+    assert state.phase == "clearing" and state.arm_goal.straight
+    assert state.arm_goal.p_WG == pytest.approx((HERE[0] - (0.70 - 0.63 + 0.02), HERE[1], lifted[2]))
+    state = next_behaviour(state, seen(arrive(state)), settings, holding)
+    assert state.phase == "observing"
+
+
 def test_a_dropped_tool_fails_the_action():
     pull = action("pull_cube", 4, "tool_1", "tool_1_hook_1", "cube", "tube")
     state = dataclasses.replace(BehaviourState(), gripper_goal=dataclasses.replace(BehaviourState().gripper_goal,

@@ -205,3 +205,19 @@ def test_convergence_does_not_wait_for_experiments_that_could_not_be_carried_out
     left, right = without_candidates(options, failed)
     assert left == Option(Place("left", 0.07).term(), (both[0], both[2]))  # the same hook in the other grasp stays
     assert right == options[1]  # it may be carried out against the other wall
+
+
+@pytest.mark.slow
+def test_the_same_learner_learns_the_reach_task(tmp_path):
+    """reach.yaml, seed 0 (about 3 minutes): the demonstration's new action is the drag into the zone, a success with
+    the wall at the cube's other side generalises the side, and h_g asks for a hook on the wall's side."""
+    LearningRun(LoadScenario(REACH), REACH, 0, tmp_path, SETTINGS, progress=lambda line: None).run()
+    result = json.loads((tmp_path / "result.json").read_text())
+    summary = result["summary"]
+    assert "within_reach(cube, zone)" in result["demonstration"]["new_action"]["add"]
+    assert any(t["label"] == "positive" and t["cube"]["side"] != result["demonstration"]["cube"]["side"]
+               for t in result["trials"])
+    hg = summary["final_hg"]
+    assert "against_wall(Cube, Side)" in hg and "attached_side(Handle, Hook, Side)" in hg
+    assert "tube" not in hg
+    assert summary["final_hs_size"] < summary["initial_hs_size"]
