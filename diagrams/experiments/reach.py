@@ -90,8 +90,6 @@ def placement_hypothesis(task: str) -> list:
             Term("attached_side", (_HANDLE, _HOOK, _SIDE)), Term("touching", (_HOOK, _CUBE, "back"))]
 
 
-PLACEMENT_HYPOTHESIS = placement_hypothesis("tube")
-
 # The reach task's cube: the tools whose hook must be able to get behind it (the tube task's tool sets), how far
 # the gripper stays over the cube's top, how far the handle is from the cube's open face and the hook behind its
 # far face; and how far off pointing straight down (radians) the gripper may be.

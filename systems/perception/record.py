@@ -41,7 +41,7 @@ from systems.polygons import convex_distance
 MATCH_DISTANCE = 0.08  # a detection whose centre is within this of an object of the last record is that object
 MIN_BRIGHTNESS = 60.0  # median grey level below which an image is too dark to be trusted
 NUMBERED = ("tool", "unknown")  # the kinds whose ids are numbered
-FIXTURES = ("tube", "wall", "zone")  # the kinds no action moves
+UNMOVED = ("tube", "wall", "zone")  # the fixtures: the kinds no action moves
 
 
 def turned(detection):
@@ -94,7 +94,7 @@ def assign_ids(previous: tuple[DetectedObject, ...], view: View) -> list[tuple[D
 
 def _elsewhere(detection: Detection, previous: tuple[DetectedObject, ...]) -> bool:
     """A fixture detected MATCH_DISTANCE or further from where the last record has it."""
-    return detection.kind in FIXTURES and any(o.id == detection.kind and math.dist(_center(detection), _center(o))
+    return detection.kind in UNMOVED and any(o.id == detection.kind and math.dist(_center(detection), _center(o))
                                               >= MATCH_DISTANCE for o in previous)
 
 

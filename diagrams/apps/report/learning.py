@@ -72,7 +72,7 @@ def context(directory: Path, result: dict) -> dict:
         "curve": data_uri(directory / "learning_curve.png"),
         "version_space": version_space_rows(demonstration, named),
         "demonstration": demonstration_card(directory, demonstration),
-        "trials": [trial_card(directory, name, trial) for name, trial in named],
+        "trials": [trial_card(directory, name, trial, place_of(demonstration)) for name, trial in named],
         "untested": untested(result),
         "summary": fields(summary, leave_out=("converged", "final_hs", "final_hg", "untested", "stopped",
                                               "trials", "trials_to_convergence")),
@@ -213,7 +213,7 @@ def demonstration_card(directory: Path, demonstration: dict) -> dict:
             "action": [(words(part), action[part]) for part in ("pre", "add", "delete") if action.get(part)]}
 
 
-def trial_card(directory: Path, name: str, trial: dict) -> dict:
+def trial_card(directory: Path, name: str, trial: dict, place: str = "tube") -> dict:
     selection = trial.get("selection")
     hook, used = trial.get("hook"), trial.get("hook_used")
     return {
@@ -223,18 +223,20 @@ def trial_card(directory: Path, name: str, trial: dict) -> dict:
         "hook_used": used if used and used != hook else None, "grasp": trial.get("grasp"),
         "selection": SELECTIONS.get(selection, words(selection)) if selection else None,
         "score": trial.get("score"), "tested": trial.get("tested") or [],
-        "pose": pose(trial.get("pose"), place_of(trial.get("plan") or [])), "plan": trial.get("plan") or [],
+        "pose": pose(trial.get("pose"), place), "plan": trial.get("plan") or [],
         "simulated": seconds(trial.get("simulated_s")) if trial.get("simulated_s") is not None else None,
         "look": look(directory, name), "replay": replay(directory, name),
         "more": fields({k: v for k, v in trial.items() if k not in SHOWN}),
     }
 
 
-def place_of(plan: list[str]) -> str:
-    """The task's place the plan's position_tool placed the tool relative to (its last argument: the tube, or the
-    reach task's zone); the tube when the plan has none."""
-    placed = [a for a in plan if a.startswith("position_tool(")]
-    return placed[0].rstrip(")").rsplit(",", 1)[-1].strip() if placed else "tube"
+def place_of(demonstration: dict) -> str:
+    """The task's place the tool pose is relative to (the tube, or the reach task's zone): the last object of the
+    demonstration's example's head, tool_pose(Handle, Hook, Cube, Place); the tube when the result has none."""
+    example = demonstration.get("example")
+    head = example.get("a", [None])[0] if isinstance(example, dict) else None
+    args = head.get("a") if isinstance(head, dict) else None
+    return args[3] if isinstance(args, list) and len(args) == 4 and isinstance(args[3], str) else "tube"
 
 
 def pose(record, place: str = "tube") -> dict | None:
