@@ -33,8 +33,8 @@ from diagrams.experiments.plots import evaluation_svg
 SHOWN = {"hypothesis", "scenario", "seed", "episodes", "excluded", "models", "pooled", "counts", "successes",
          "episodes_run", "possible"}
 # The episode fields the rows show in their own columns; others get columns of their own.
-EPISODE_COLUMNS = {"episode", "layout_seed", "tool", "grasp", "shape", "hook", "cube", "tube_yaw_deg", "ways",
-                   "outcome", "reason"}
+EPISODE_COLUMNS = {"episode", "layout_seed", "tool", "grasp", "shape", "hook", "cube", "tube_yaw_deg", "zone_yaw_deg",
+                   "ways", "outcome", "reason"}
 RATE = re.compile(r"(?P<name>\w*?)_?rate(_(?P<over>\w+?))?$")
 # The episodes a rate is over, by the name of the field that counts them (the rate's name ends in it).
 OVER = {"possible": "episodes not proved impossible"}
@@ -187,8 +187,9 @@ def episode_row(directory: Path, episode: dict, model: int | None, label: str | 
             "layout_seed": episode.get("layout_seed", MISSING),
             "tool": episode.get("tool") or MISSING, "shape": episode.get("shape"),
             "held_by": held_by(episode), "hook": hook_number(episode) or MISSING,
-            "side": cube.get("side") or MISSING, "depth": mm(cube.get("depth")),
-            "yaw": degrees(episode.get("tube_yaw_deg")),
+            "side": cube.get("side") or (episode["cube"] if isinstance(episode.get("cube"), str) else MISSING),
+            "depth": mm(cube.get("depth", episode.get("depth"))),
+            "yaw": degrees(episode.get("tube_yaw_deg", episode.get("zone_yaw_deg"))),
             "ways": episode.get("ways", MISSING),
             "outcome": episode.get("outcome", ""), "reason": episode.get("reason", ""),
             "look": {"src": uri, "href": look.name, "alt": f"episode {number}: the first look, marked"
