@@ -200,7 +200,7 @@ class LearningRun:
         if outcome.result != "success":
             raise LearningError(f"the teacher's demonstration with {scenario.teacher_tool} did not succeed: "
                                 f"{outcome.result} ({outcome.reason})")
-        new_action, use, example = demonstration_example(run.trace, tool)
+        new_action, use, example = demonstration_example(scenario.task, run.trace, tool)
         bounds = VersionSpace.from_demonstration(example).bounds()
         self.progress(f"demonstration: tool {scenario.teacher_tool} ({use_text(use)}), cube {scenario.cube.side} "
                       f"{scenario.cube.depth:.3f} m: {outcome.result}; |h_s| {bounds.hs_size}, "
@@ -215,7 +215,7 @@ class LearningRun:
         """The cube's place for the next trial: where the last trial had it, moved on after a success (the
         demonstration is one)."""
         last = result.last
-        return next_configuration(self.seed, last.cube) if last.outcome == "success" else last.cube
+        return next_configuration(self.scenario.task, self.seed, last.cube) if last.outcome == "success" else last.cube
 
     def _options(self, result: LearningResult) -> list[Option]:
         """An option for every place the cube can be put, the current one first: the candidates of the abstract
@@ -224,8 +224,10 @@ class LearningRun:
         current = self._current(result)
         if self._look is None:
             self._look = look(with_cube(self.layout, *current))
-        return [Option(place.term(), candidates(abstract_state_of(imagined_record(self._look, place))))
-                for place in configurations(self.seed, current)]
+        task = self.scenario.task
+        return [Option(place.term(), candidates(task, abstract_state_of(task, imagined_record(task, self._look,
+                                                                                              place))))
+                for place in configurations(task, self.seed, current)]
 
     def _trial(self, result: LearningResult, space: VersionSpace, options: list[Option]):
         index = 1 + result.trial_count
@@ -262,7 +264,7 @@ class LearningRun:
             # A positive example is about the hook that took the cube out: one seen against the cube's back before
             # the pull. With none seen there (the placement pushed the cube off the planned hook, and the pull
             # caught it somehow), the state before the pull does not say how the tool did it: no example.
-            pre = tool_action_preconditions(run.trace) or run.before_pull
+            pre = tool_action_preconditions(self.scenario.task, run.trace) or run.before_pull
             pulled = hook_that_pulled(pre, used.tool, used.hook)
             if pulled is not None:
                 used = dc.replace(used, hook=pulled)
@@ -277,11 +279,11 @@ class LearningRun:
         no_pose = (outcome.pose is not None and not outcome.pose["solved"]
                    and outcome.pose["reason"] != NO_POSE_IN_HAND)
         if pulled is not None:
-            example, label = example_of(pre, used), "positive"
+            example, label = example_of(self.scenario.task, pre, used), "positive"
         elif outcome.result == "success":
             example, label = None, "none"
         elif outcome.result == "failure":
-            example, label = example_of(run.before_pull or run.first_look[1], used), "negative"
+            example, label = example_of(self.scenario.task, run.before_pull or run.first_look[1], used), "negative"
         else:
             example, label = None, ("repeat" if repeats < self.settings.max_repeats and not no_pose else "none")
         if example is not None:

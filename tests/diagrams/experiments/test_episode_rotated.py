@@ -45,7 +45,7 @@ def test_a_back_hook_tool_turned_about_half_a_turn_is_taken_by_its_far_end_as_th
                                                    ("hook_right_back", 0.60, -0.55, 0.0)])
     space = VersionSpace.from_file(SHORT_HYPOTHESIS)
     chosen = []
-    run = EpisodeRun(scenario, choose=version_space_chooser(space, ArmReach(scenario), chosen))
+    run = EpisodeRun(scenario, choose=version_space_chooser("tube", space, ArmReach(scenario), chosen))
     outcome = run.run(time_limit=40.0)
     (choice,) = chosen
     turned = scenario_tool_of(scenario, choice.use.tool, run.first_look[0])
