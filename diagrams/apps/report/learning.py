@@ -78,7 +78,7 @@ def context(directory: Path, result: dict) -> dict:
         "curve": data_uri(directory / "learning_curve.png"),
         "version_space": version_space_rows(demonstration, named),
         "demonstration": demonstration_card(directory, demonstration),
-        "trials": [trial_card(directory, name, trial) for name, trial in named],
+        "trials": [trial_card(directory, name, trial, place_of(demonstration)) for name, trial in named],
         "untested": untested(result),
         "summary": fields(summary, leave_out=("converged", "converged_except", "final_hs", "final_hg", "final_g",
                                               "untested", "not_carried_out", "stopped", "trials",
@@ -234,7 +234,7 @@ def demonstration_card(directory: Path, demonstration: dict) -> dict:
             "action": [(words(part), action[part]) for part in ("pre", "add", "delete") if action.get(part)]}
 
 
-def trial_card(directory: Path, name: str, trial: dict) -> dict:
+def trial_card(directory: Path, name: str, trial: dict, place: str = "tube") -> dict:
     selection = trial.get("selection")
     hook, used = trial.get("hook"), trial.get("hook_used")
     grasp, grasp_used = grasp_number(trial.get("grasp")), grasp_number(trial.get("grasp_used"))
@@ -246,23 +246,33 @@ def trial_card(directory: Path, name: str, trial: dict) -> dict:
         "grasp_used": grasp_text(grasp_used) if grasp_used is not None and grasp_used != grasp else None,
         "selection": SELECTIONS.get(selection, words(selection)) if selection else None,
         "score": trial.get("score"), "tested": trial.get("tested") or [],
-        "pose": pose(trial.get("pose")), "plan": trial.get("plan") or [],
+        "pose": pose(trial.get("pose"), place), "plan": trial.get("plan") or [],
         "simulated": seconds(trial.get("simulated_s")) if trial.get("simulated_s") is not None else None,
         "look": look(directory, name), "replay": replay(directory, name),
         "more": fields({k: v for k, v in trial.items() if k not in SHOWN}),
     }
 
 
-def pose(record) -> dict | None:
-    """The solver's pose as the page shows it: the held tool's frame in the tube's frame when the result has it,
-    else in the world's; what was dropped to solve it, or why there is none."""
+def place_of(demonstration: dict) -> str:
+    """The task's place the tool pose is relative to (the tube, or the reach task's zone): the last object of the
+    demonstration's example's head, tool_pose(Handle, Hook, Cube, Place); the tube when the result has none."""
+    example = demonstration.get("example")
+    head = example.get("a", [None])[0] if isinstance(example, dict) else None
+    args = head.get("a") if isinstance(head, dict) else None
+    return args[3] if isinstance(args, list) and len(args) == 4 and isinstance(args[3], str) else "tube"
+
+
+def pose(record, place: str = "tube") -> dict | None:
+    """The solver's pose as the page shows it: the held tool's frame in the frame of the task's `place` (the
+    result's tool_pose_in_tube, whatever the place) when the result has it, else in the world's; what was dropped
+    to solve it, or why there is none."""
     if not record:
         return None
     shown = {"solved": bool(record.get("solved")), "reason": record.get("reason", ""),
              "dropped": record.get("dropped") or [], "frame": None, "x": None, "y": None, "yaw": None}
-    in_tube, in_world = record.get("tool_pose_in_tube"), record.get("tool_pose")
-    if in_tube:
-        shown.update(frame="tube", x=mm(in_tube[0]), y=mm(in_tube[1], signed=True))
+    in_place, in_world = record.get("tool_pose_in_tube"), record.get("tool_pose")
+    if in_place:
+        shown.update(frame=place, x=mm(in_place[0]), y=mm(in_place[1], signed=True))
     elif in_world:
         shown.update(frame="world", x=mm(in_world[0]), y=mm(in_world[1], signed=True),
                      yaw=degrees(math.degrees(in_world[2])) if len(in_world) > 2 else None)

@@ -125,7 +125,7 @@ def test_the_model_refuses_when_no_use_at_hand_satisfies_h_g():
     seen = record(cube=CUBE_LEFT, tools=(tool("tool_1", **HOOK_RIGHT_BACK), tool("tool_2", **HOOK_LEFT_FRONT)))
     chosen = []
     with pytest.raises(NoChoice, match="no tool at hand satisfies h_g"):
-        version_space_chooser(space, reach, chosen)(seen, abstract_state_of(seen))
+        version_space_chooser("tube", space, reach, chosen)(seen, abstract_state_of("tube", seen))
     assert chosen == [None]
 
 
@@ -146,11 +146,11 @@ def test_the_robot_passes_over_a_use_whose_pose_its_solver_cannot_keep_the_hypot
     solver would drop a literal of h_s's placement for it, though the arm could carry the pose out."""
     space = VersionSpace.from_file(SHORT_HYPOTHESIS)
     seen = record(cube=CUBE_LEFT, tools=(tool("tool_1", **HOOK_LEFT_BACK), tool("tool_2", **HOOK_LEFT_BACK, dy=-0.2)))
-    abstract = abstract_state_of(seen)
-    first = feasible_choice(space, seen, abstract, SolverDrops(dropped=""))
+    abstract = abstract_state_of("tube", seen)
+    first = feasible_choice("tube", space, seen, abstract, SolverDrops(dropped=""))
     assert first.satisfies_hg
     reach = SolverDrops(dropped=first.use.tool)
-    choice = feasible_choice(space, seen, abstract, reach)
+    choice = feasible_choice("tube", space, seen, abstract, reach)
     assert choice.satisfies_hg and choice.use.tool != first.use.tool and reach.asked[0] == first.use.tool
 
 

@@ -13,6 +13,7 @@ from diagrams.experiments.configurations import Place, configurations, imagined_
 from diagrams.experiments.episode import EpisodeRun
 from diagrams.experiments.learning import DEMONSTRATION, LearningRun, LearningSettings, without_candidates
 from diagrams.experiments.learning_result import Demonstration, LearningResult, Selection, Trial
+from diagrams.experiments.reach import layout_record
 from diagrams.experiments.segmentation import example_of, hook_that_pulled
 from diagrams.experiments.teacher import tool_chooser
 from diagrams.experiments.version_space import Bounds, Candidate, LearningError, Option, Use, VersionSpace, candidates
@@ -25,6 +26,7 @@ from support.records import CUBE_LEFT, HOOK_LEFT_BACK, HOOK_LEFT_FRONT, lit, rec
 
 SHORT = MODELS_DIR / "scenarios" / "short.yaml"
 DEFAULT = MODELS_DIR / "scenarios" / "default.yaml"
+REACH = MODELS_DIR / "scenarios" / "reach.yaml"
 
 
 class Interrupted(Exception):
@@ -40,12 +42,13 @@ def interrupt_after(trials: int):
 
 
 def test_the_cube_can_be_put_against_either_wall_shallow_or_deep_the_current_place_first():
-    places = configurations(3, Place("right", 0.08))
+    places = configurations("tube", 3, Place("right", 0.08))
     assert places[0] == ("right", 0.08) and len(places) == 5
     assert {place.side for place in places} == {"left", "right"}
     depths = sorted({place.depth for place in places[1:]})
     assert 0.04 <= depths[0] <= 0.09 and 0.11 <= depths[1] <= 0.125
-    assert configurations(3, Place("right", 0.08)) == places and configurations(4, Place("right", 0.08)) != places
+    assert configurations("tube", 3, Place("right", 0.08)) == places
+    assert configurations("tube", 4, Place("right", 0.08)) != places
 
 
 def test_seeds_draw_whole_layouts_and_seed_0_is_the_scenario():
@@ -72,7 +75,7 @@ def test_a_seed_draws_a_layout_where_the_teacher_can_take_its_tool_by_the_end_aw
 
 def test_the_robot_imagines_the_cube_at_another_place_in_the_tube_it_sees():
     seen = record(cube=CUBE_LEFT)
-    imagined = imagined_record(seen, Place("right", 0.12))
+    imagined = imagined_record("tube", seen, Place("right", 0.12))
     cube, tube = imagined.by_id("cube").world_box(), seen.by_id("tube")
     free = tube.part_in_world(tube.free_space)
     assert cube.y_min == pytest.approx(free.y_min) and cube.x_min == pytest.approx(free.x_min + 0.12)
@@ -91,17 +94,30 @@ def test_a_positive_example_is_about_the_hook_that_took_the_cube_out():
     # No hook seen against the cube's back: the state does not say which did the work (the trial gives no example).
     assert hook_that_pulled(pre[:-1], "tool_1", "tool_1_hook_2") is None
 
+def test_in_the_reach_task_the_experimenter_puts_the_wall_at_the_cubes_other_side():
+    """The places are the wall's two sides, the cube where it is; imagined at the right, as perception measured the
+    zone, the cube and the wall, the robot expects the wall against the cube's right face."""
+    assert configurations("reach", 3, Place("left", 0.10)) == [Place("left", 0.10), Place("right", 0.10)]
+    seen = layout_record(LoadScenario(REACH))
+    assert lit("against_wall", "cube", "left") in abstract_state_of("reach", seen)
+    imagined = imagined_record("reach", seen, Place("right", 0.10))
+    state = abstract_state_of("reach", imagined)
+    assert lit("against_wall", "cube", "right") in state and lit("out_of_reach", "cube", "zone") in state
+    assert imagined.by_id("cube").pose == pytest.approx(seen.by_id("cube").pose)
+    assert [o.id for o in imagined.objects] == [o.id for o in seen.objects]
+
 
 def test_after_k_successes_the_experiment_tests_a_literal_of_hs_not_in_hg():
     """From a demonstration with the left hook at the back, h_g is `true`: a front hook on the cube's side, held by
     the end away from it (grasp 1), satisfies it and violates only attached_end(Handle, Hook, back), which the
     experiment then tests; held by the hook's end (grasp 2) the hook is at the back but on the right."""
     placed = record(cube=CUBE_LEFT, tools=(tool("tool_1", **HOOK_LEFT_BACK, dx=0.04, dy=0.2375),), held="tool_1")
-    before = abstract_state_of(placed)
+    before = abstract_state_of("tube", placed)
     assert lit("touching", "tool_1_hook_1", "cube", "back") in before
-    space = VersionSpace.from_demonstration(example_of(before, Use("tool_1", "tool_1_grasp_1", "tool_1_hook_1")))
-    seen = abstract_state_of(record(cube=CUBE_LEFT, tools=(tool("tool_2", **HOOK_LEFT_FRONT),)))
-    options = [Option(Place("left", 0.08).term(), candidates(seen))]
+    demonstrated = Use("tool_1", "tool_1_grasp_1", "tool_1_hook_1")
+    space = VersionSpace.from_demonstration(example_of("tube", before, demonstrated))
+    seen = abstract_state_of("tube", record(cube=CUBE_LEFT, tools=(tool("tool_2", **HOOK_LEFT_FRONT),)))
+    options = [Option(Place("left", 0.08).term(), candidates("tube", seen))]
     experiment = space.choose_experiment(options, [], 3, 3)
     assert [c.use.handle for c in options[0].candidates] == ["tool_2_grasp_1", "tool_2_grasp_2"]
     assert (experiment.use, experiment.how) == (Use("tool_2", "tool_2_grasp_1", "tool_2_hook_1"), "test")
@@ -216,3 +232,19 @@ def test_convergence_does_not_wait_for_experiments_that_could_not_be_carried_out
     left, right = without_candidates(options, failed)
     assert left == Option(Place("left", 0.07).term(), (both[0], both[2]))  # the same hook in the other grasp stays
     assert right == options[1]  # it may be carried out against the other wall
+
+
+@pytest.mark.slow
+def test_the_same_learner_learns_the_reach_task(tmp_path):
+    """reach.yaml, seed 0 (about 3 minutes): the demonstration's new action is the drag into the zone, a success with
+    the wall at the cube's other side generalises the side, and h_g asks for a hook on the wall's side."""
+    LearningRun(LoadScenario(REACH), REACH, 0, tmp_path, SETTINGS, progress=lambda line: None).run()
+    result = json.loads((tmp_path / "result.json").read_text())
+    summary = result["summary"]
+    assert "within_reach(cube, zone)" in result["demonstration"]["new_action"]["add"]
+    assert any(t["label"] == "positive" and t["cube"]["side"] != result["demonstration"]["cube"]["side"]
+               for t in result["trials"])
+    hg = summary["final_hg"]
+    assert "against_wall(Cube, Side)" in hg and "attached_side(Handle, Hook, Side)" in hg
+    assert "tube" not in hg
+    assert summary["final_hs_size"] < summary["initial_hs_size"]
