@@ -43,12 +43,12 @@ def demonstration_example(task: str, trace, tool: str) -> tuple[NewAction, Use, 
     if action is None:
         raise LearningError(f"the demonstration never achieved the task's goal ({task_goal(task)}) as the robot saw "
                             f"it, so there is no tool action to learn from")
-    held = [lit.args[1] for lit in compounds(action.pre, "gripping") if lit.args[0] == tool]
+    held = [lit.args[1] for lit in action.pre if lit.name == "gripping" and lit.args[0] == tool]
     if not held:
         raise LearningError(f"the demonstration's tool {tool} was not seen in the gripper before it achieved the "
                             f"task's goal")
     # The teacher's hook is the one it placed against the cube; with none seen there, its first.
-    hooks = [lit.args[1] for lit in compounds(action.pre, "hook") if lit.args[0] == tool]
+    hooks = [lit.args[1] for lit in action.pre if lit.name == "hook" and lit.args[0] == tool]
     hook = hook_that_pulled(action.pre, tool) or (hooks[0] if hooks else None)
     if hook is None:
         raise LearningError(f"the demonstration's tool {tool} has no hook")
@@ -61,14 +61,9 @@ def hook_that_pulled(pre, tool: str, planned: str | None = None) -> str | None:
     one the tool pose placed against the cube's back, `planned` if it is such a hook (the placement may have pushed
     the cube to the tube's other wall, where another hook of the tool is behind it); None when no hook of the tool
     is seen against the cube's back."""
-    touching = [lit.args[0] for lit in compounds(pre, "touching") if lit.args[1:] == ("cube", "back")
+    touching = [lit.args[0] for lit in pre if lit.name == "touching" and lit.args[1:] == ("cube", "back")
                 and Term("hook", (tool, lit.args[0])) in pre]
     return planned if planned in touching else (touching[0] if touching else None)
-
-
-def compounds(state, name: str) -> list[Term]:
-    """The literals `name`(...) of an abstract state (whose atoms, such as gripper_empty, come as plain strings)."""
-    return [lit for lit in state if isinstance(lit, Term) and lit.name == name]
 
 
 def example_of(task: str, state, use: Use) -> Term:

@@ -24,7 +24,7 @@ from pathlib import Path
 from diagrams.scenario import ScenarioError
 from systems.messages import Term, grasp_of
 from systems.prolog_engine import PrologError, Var
-from systems.translator import abstract_layer
+from systems.translator import abstract_layer, literal_of
 
 
 class LearningError(ScenarioError):
@@ -157,7 +157,8 @@ class NewAction:
 def new_action(task: str, states: list[list]) -> NewAction | None:
     """The new action of a sequence of abstract states of `task`, None when its goal is never achieved in them."""
     found = prolog().once("learner:tool_action_model", task, states, Var("Action"))
-    return None if found is None else NewAction(*(tuple(part) for part in found["Action"].args[1:]))
+    # Prolog gives an atom literal (gripper_empty) as a plain string: each literal as a Term, as the translator's.
+    return None if found is None else NewAction(*(tuple(map(literal_of, part)) for part in found["Action"].args[1:]))
 
 
 def example(task: str, state, use: Use) -> Term | None:

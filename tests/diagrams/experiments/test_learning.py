@@ -16,7 +16,16 @@ from diagrams.experiments.learning_result import Demonstration, LearningResult, 
 from diagrams.experiments.reach import layout_record
 from diagrams.experiments.segmentation import example_of, hook_that_pulled
 from diagrams.experiments.teacher import tool_chooser
-from diagrams.experiments.version_space import Bounds, Candidate, LearningError, Option, Use, VersionSpace, candidates
+from diagrams.experiments.version_space import (
+    Bounds,
+    Candidate,
+    LearningError,
+    Option,
+    Use,
+    VersionSpace,
+    candidates,
+    new_action,
+)
 from diagrams.scenario import MODELS_DIR
 from diagrams.scenario_loading import LoadScenario
 from systems.messages import Term
@@ -88,7 +97,7 @@ def test_a_positive_example_is_about_the_hook_that_took_the_cube_out():
     pre = [lit("hook", "tool_1", "tool_1_hook_1"), lit("hook", "tool_1", "tool_1_hook_2"),
            lit("in_tube_side", "cube", "tube", "left"), lit("touching", "tool_1_hook_1", "cube", "back")]
     assert hook_that_pulled(pre, "tool_1", "tool_1_hook_2") == "tool_1_hook_1"
-    assert hook_that_pulled(["gripper_empty", *pre], "tool_1") == "tool_1_hook_1"  # atoms come as strings
+    assert hook_that_pulled([lit("gripper_empty"), *pre], "tool_1") == "tool_1_hook_1"  # an atom literal too
     assert hook_that_pulled(pre, "tool_1", "tool_1_hook_1") == "tool_1_hook_1"
     assert hook_that_pulled(pre, "tool_2", "tool_2_hook_1") is None  # another tool's hook is not this tool's
     # No hook seen against the cube's back: the state does not say which did the work (the trial gives no example).
@@ -105,6 +114,16 @@ def test_in_the_reach_task_the_experimenter_puts_the_wall_at_the_cubes_other_sid
     assert lit("against_wall", "cube", "right") in state and lit("out_of_reach", "cube", "zone") in state
     assert imagined.by_id("cube").pose == pytest.approx(seen.by_id("cube").pose)
     assert [o.id for o in imagined.objects] == [o.id for o in seen.objects]
+
+
+def test_the_new_action_gives_every_literal_as_a_term_atoms_too():
+    """Prolog gives an atom literal (gripper_empty) as a plain string; the new action's literals are Terms, as the
+    translator's are, so that segmentation reads them by name (held-out seed 115's demonstration held one)."""
+    before = [lit("cube", "cube"), lit("tube", "tube"), lit("in_tube", "cube", "tube"), lit("gripper_empty")]
+    after = [lit("cube", "cube"), lit("tube", "tube"), lit("out_of_tube", "cube", "tube"), lit("gripper_empty")]
+    action = new_action("tube", [before, after])
+    assert Term("gripper_empty") in action.pre and action.add == (lit("out_of_tube", "cube", "tube"),)
+    assert all(isinstance(literal, Term) for part in (action.pre, action.add, action.delete) for literal in part)
 
 
 def test_after_k_successes_the_experiment_tests_a_literal_of_hs_not_in_hg():
