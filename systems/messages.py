@@ -29,6 +29,7 @@ import numpy as np
 # shape perception cannot place in a class.
 OBJECT_KINDS = ("cube", "tube", "tool", "wall", "zone", "unknown")
 SIDES = ("left", "right")  # a hook's side of its handle; the tube's wall a cube is against
+OTHER_SIDE = {"left": "right", "right": "left"}
 HOOK_ENDS = ("back", "front", "middle")
 DEPTHS = ("shallow", "deep")  # the half of the tube a cube lies in
 GRASPS = (1, 2)  # the end of a tool's handle the hand takes: 1 near its frame's -x end, 2 near its +x end

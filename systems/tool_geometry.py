@@ -9,10 +9,9 @@ the hand takes: the grasp point, the gripper's yaw and the placement are all the
 import dataclasses
 import math
 
-from systems.messages import Box2, DetectedObject, Hook, Pose2, wrap_angle
+from systems.messages import OTHER_SIDE, Box2, DetectedObject, Hook, Pose2, wrap_angle
 
 _OTHER_END = {"back": "front", "front": "back", "middle": "middle"}
-_OTHER_SIDE = {"left": "right", "right": "left"}
 
 # Along the handle from its front end (-x), far enough from a hook at that end to leave room for the fingers.
 GRASP_OFFSET = 0.10
@@ -53,7 +52,7 @@ def in_grasp(tool: DetectedObject, grasp: int) -> DetectedObject:
     def flip(box: Box2) -> Box2:
         return Box2(-box.x_max, -box.y_max, -box.x_min, -box.y_min)
 
-    hooks = tuple(Hook(flip(h.box), _OTHER_END[h.end], _OTHER_SIDE[h.side]) for h in tool.hooks)
+    hooks = tuple(Hook(flip(h.box), _OTHER_END[h.end], OTHER_SIDE[h.side]) for h in tool.hooks)
     return dataclasses.replace(tool, pose=tool.pose.compose(Pose2(0.0, 0.0, math.pi)), extent=flip(tool.extent),
                                handle=flip(tool.handle), hooks=hooks)
 

@@ -18,7 +18,7 @@ from diagrams.experiments.randomize import with_cube, workable_scenario
 from diagrams.experiments.reach import ArmReach, layout_record, tool_object
 from diagrams.experiments.version_space import Use
 from diagrams.scenario import Scenario
-from systems.messages import SIDES, Pose2, PrimitiveStates, Term, grasp_id, hook_id
+from systems.messages import OTHER_SIDE, SIDES, Pose2, PrimitiveStates, Term, grasp_id, hook_id
 
 # Where the experimenter can put the cube (metres from the mouth to its front face): a shallow place and a deep
 # one (its centre in the tube's back half), each drawn from the seed within these ranges, against either wall.
@@ -51,19 +51,15 @@ def configuration_depths(seed: int) -> dict[str, float]:
     return {name: round(float(rng.uniform(*bounds)), 3) for name, bounds in CONFIGURATION_DEPTHS.items()}
 
 
-def _other(side: str) -> str:
-    return {"left": "right", "right": "left"}[side]
-
-
 def next_configuration(task: str, seed: int, place: Place) -> Place:
     """Where the experimenter puts the cube after a success at `place`: in the tube task against the other wall,
     at the seed's deep place if it was shallow and its shallow place if it was deep; in the reach task the wall at
     the cube's other side."""
     if task == "reach":
-        return Place(_other(place.side), place.depth)
+        return Place(OTHER_SIDE[place.side], place.depth)
     depths = configuration_depths(seed)
     deep = place.depth >= CONFIGURATION_DEPTHS["deep"][0]
-    return Place(_other(place.side), depths["shallow" if deep else "deep"])
+    return Place(OTHER_SIDE[place.side], depths["shallow" if deep else "deep"])
 
 
 def configurations(task: str, seed: int, current: Place) -> list[Place]:
